@@ -4,7 +4,8 @@ from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from reproisar.power import (PowerCase, capped_water_filling, capped_water_filling_bisection,
-                             capped_water_filling_cvxpy, kkt_certificate, water_level_sum)
+                             capped_water_filling_cvxpy, kkt_certificate, water_level_sum,
+                             ReferenceSolverError)
 
 
 def objective(a, P):
@@ -55,7 +56,7 @@ def test_allocation_is_feasible_and_satisfies_kkt(inst):
     assert r.kkt.holds(1e-9), r.kkt
 
 
-@given(instances(cases=("active",)), st.integers(0, 2**32 - 1))
+@given(instances(cases=("active", "cap")), st.integers(0, 2**32 - 1))
 def test_no_random_feasible_point_does_better(inst, seed):
     a, L, pmax, E, d, _ = inst
     P = capped_water_filling(a, L, pmax, E, d).power_w
@@ -64,24 +65,57 @@ def test_no_random_feasible_point_does_better(inst, seed):
     for _ in range(20):
         Q = L + rng.uniform(0, 1, L.size) * (pmax - L)
         free = E / d - L.sum()
-        if (Q - L).sum() > free:
+        if (Q - L).sum() > free > 0:
             Q = L + (Q - L) * free / (Q - L).sum()
         assert objective(a, Q) <= best + 1e-9 * max(1.0, abs(best))
         for t in (1e-3, 1e-1):  # small feasible moves from the optimum
             assert objective(a, P + t * (Q - P)) <= best + 1e-12 * max(1.0, abs(best))
 
 
-@given(instances(cases=("active", "cap")))
-def test_matches_cvxpy_clarabel(inst):
-    a, L, pmax, E, d, case = inst
-    ours = capped_water_filling(a, L, pmax, E, d)
-    ref = capped_water_filling_cvxpy(a, L, pmax, E, d)
-    # objective: 1e-6 relative, and the closed form is never worse than the interior-point answer
-    assert objective(a, ours.power_w) == pytest.approx(objective(a, ref.power_w), rel=1e-6, abs=1e-9)
-    assert objective(a, ours.power_w) >= objective(a, ref.power_w) - 1e-9
-    # allocation: an interior-point solve is accurate only to ~sqrt(gap tolerance) along the
-    # flat directions of the objective (seen: 2.5e-6 P_max at a gap tolerance of 1e-10)
-    assert np.max(np.abs(ours.power_w - ref.power_w)) <= 1e-4 * pmax
+#: the cvxpy comparison must have checked at least this share of the drawn instances; the rest are
+#: instances on which Clarabel itself raised or reported a status other than 'optimal' (counted, printed)
+MIN_CHECKED_SHARE = 0.8
+
+
+def test_matches_cvxpy_clarabel():
+    """The closed form against Clarabel, on the instances where Clarabel reports 'optimal'.
+
+    The closed form is judged on every instance by its KKT certificate and by random feasible points
+    (the two tests above); this one only compares with the third-party solver, so an instance on which
+    Clarabel fails is skipped and counted, never retried, and the test fails if too few were checked.
+    """
+    counts = {"checked": 0, "skipped": 0}
+    skipped_status = []
+
+    @given(instances(cases=("active", "cap")))
+    def compare(inst):
+        a, L, pmax, E, d, case = inst
+        ours = capped_water_filling(a, L, pmax, E, d)
+        try:
+            ref = capped_water_filling_cvxpy(a, L, pmax, E, d)
+        except ReferenceSolverError as exc:
+            counts["skipped"] += 1
+            skipped_status.append(exc.status)
+            return
+        counts["checked"] += 1
+        # the reference may end slightly outside C9 (Clarabel's feasibility tolerance), so it can beat
+        # the exact optimum by that much: objectives agree to 1e-6 relative, ours is lower by < eps
+        o, r = objective(a, ours.power_w), objective(a, ref.power_w)
+        eps = 1e-8 * max(1.0, abs(r))
+        assert o == pytest.approx(r, rel=1e-6, abs=1e-9)
+        assert o >= r - eps
+        # allocation: Σ log1p(a_i P_i) is strongly concave with modulus m_i = a_i²/(1 + a_i P_max)² in
+        # P_i, so at the optimum P*, f(P*) − f(P) ≥ ½ Σ m_i (P_i − P*_i)² for every feasible P. An
+        # interior-point answer is only as close as that allows along flat directions (seen: 1.2e-4 P_max
+        # between two slots of equal small a), so its distance is judged by this bound, not a fixed one.
+        m = a ** 2 / (1 + a * pmax) ** 2
+        assert 0.5 * np.sum(m * (ours.power_w - ref.power_w) ** 2) <= max(o - r, 0.0) + eps
+
+    compare()
+    total = counts["checked"] + counts["skipped"]
+    print(f"cvxpy comparison: {counts['checked']} of {total} instances checked; skipped (Clarabel not "
+          f"'optimal'): {counts['skipped']} {sorted(set(skipped_status))}")
+    assert total > 0 and counts["checked"] >= MIN_CHECKED_SHARE * total, (counts, skipped_status)
 
 
 @given(instances(cases=("active",)))

@@ -274,12 +274,21 @@ def capped_water_filling_bisection(a, lower_w, p_max_w, energy_j, slot_s, rtol=1
     return _finish(a, lower, p_max, energy_j, slot_s, 0.5 * (lo_mu + hi_mu))
 
 
+class ReferenceSolverError(RuntimeError):
+    """The cvxpy/Clarabel reference did not deliver an ``optimal`` answer (``status`` says what it did)."""
+
+    def __init__(self, status: str, message: str):
+        self.status = status
+        super().__init__(message)
+
+
 def capped_water_filling_cvxpy(a, lower_w, p_max_w, energy_j, slot_s, **solver_options):
     """(P̃2) through cvxpy + Clarabel, the reference implementation for the tests and benchmark.
 
     Variables are scaled to P / min(P_max, E^s/(Nδ)); returns a :class:`PowerAllocation` (the
     case is read off the solution; KKT from the solver's dual of C9).
-    Raises ``RuntimeError`` if the solver does not report ``optimal``.
+    Raises :class:`ReferenceSolverError` (with the status) if Clarabel raises or does not report
+    ``optimal`` with either tolerance set: a reference that failed is never compared against.
     """
     import cvxpy as cp
 
@@ -295,11 +304,15 @@ def capped_water_filling_cvxpy(a, lower_w, p_max_w, energy_j, slot_s, **solver_o
     for opts in (tight, solver_options):  # tight tolerances first; Clarabel's defaults if they stall
         with warnings.catch_warnings():  # "may be inaccurate": the status below is what we act on
             warnings.filterwarnings("ignore", message="Solution may be inaccurate")
-            prob.solve(solver=cp.CLARABEL, **opts)
+            try:
+                prob.solve(solver=cp.CLARABEL, **opts)
+            except cp.error.SolverError as exc:
+                raise ReferenceSolverError("solver_error", f"Clarabel raised on the power subproblem: {exc}") from exc
         if prob.status == cp.OPTIMAL:
             break
     else:
-        raise RuntimeError(f"cvxpy/Clarabel returned status {prob.status!r} for the power subproblem")
+        raise ReferenceSolverError(str(prob.status),
+                                   f"cvxpy/Clarabel returned status {prob.status!r} for the power subproblem")
     P = np.clip(np.asarray(x.value, float) * scale, lower, p_max)
     lam = float(c9.dual_value) / scale  # = λ̃δ: dual of Σx ≤ E^s/(δ scale), per watt
     case = PowerCase.ALL_AT_PMAX if done is not None else PowerCase.ENERGY_ACTIVE
