@@ -5,15 +5,27 @@
 
 import re
 
+from snakemake.exceptions import WorkflowError
+
 from reproisar import pipeline
 
 
 configfile: Path(workflow.basedir) / "config" / "config.yaml"
 
 
-CFG = pipeline.validate_config(config, "config")
+try:
+    CFG = pipeline.validate_config(config, "config")
+except pipeline.ConfigError as exc:  # one line naming the key, the value and the allowed range; no job runs
+    raise WorkflowError(f"bad config: {exc}") from None
 RUN_IDS = pipeline.all_run_ids(CFG)
 TABLE_RUNS = pipeline.table_run_dirs(CFG)
+# A run folder whose files disagree with the checksums in its summary.json (truncated, edited) or whose
+# recording does not read back is invalidated here, so this invocation rebuilds it.
+if workflow.is_main_process:
+    pipeline.invalidate_corrupt_runs(
+        [f"results/runs/{r}" for r in RUN_IDS],
+        {f"results/runs/{r}": f"recordings/{r}.rrd" for r in RUN_IDS},
+    )
 # Snakemake tracks only the script files: the library's files are inputs so that editing them reruns what
 # uses them (solver files for every rule; plotting, claims and report files only for their rules).
 LIB = pipeline.library_files("solver")

@@ -79,7 +79,7 @@ def test_ao_history_is_nondecreasing_and_solution_feasible(kw, heading_model):
 
 @pytest.mark.parametrize("kw,constraint", [
     (dict(uav_energy_j=1000.0), "C3"),
-    (dict(wavelength_m=20.0, uav_z0_m=400.0), "C6"),
+    (dict(v_max_mps=0.5, z_min_m=400.0, uav_z0_m=400.0), "C6"),
     (dict(snr_min_db=60.0), "C4"),
 ])
 def test_infeasible_scenarios_name_the_constraint(kw, constraint):

@@ -1,6 +1,7 @@
 import json
 import math
 
+import numpy as np
 import pytest
 import yaml
 from hypothesis import given
@@ -67,31 +68,59 @@ def test_scenario_is_immutable():
         s.p_max_w = 3.0
 
 
-@pytest.mark.parametrize("name,value,needle", [
-    ("receiver_bandwidth_hz", 0.0, "must be > 0"),
-    ("comm_bandwidth_hz", -1e6, "must be > 0"),
-    ("signal_bandwidth_hz", 0.0, "must be > 0"),
-    ("receiver_temperature_k", 0.0, "must be > 0"),
-    ("receiver_temperature_k", -3.0, "must be > 0"),
-    ("isarac_energy_j", 0.0, "must be > 0"),
-    ("uav_energy_j", -5.0, "must be > 0"),
-    ("processing_gain", 0.0, "must be > 0"),
-    ("rcs_m2", -0.1, "must be > 0"),
-    ("p_max_w", -1.0, "must be > 0"),
-    ("p0_w", -3.4, "must be > 0"),
-    ("p1_w", 0.0, "must be > 0"),
-    ("system_loss_db", -1.0, "must be >= 0"),
-    ("observation_angle_rad", 0.0, "(0, pi/2)"),
-    ("observation_angle_rad", math.pi / 2, "(0, pi/2)"),
-    ("observation_angle_rad", 2.0, "(0, pi/2)"),
-    ("wavelength_m", float("nan"), "finite"),
-    ("haps_radius_m", float("inf"), "finite"),
-])
-def test_bad_values_are_rejected_naming_parameter_and_value(name, value, needle):
+#: every bad-value class: signs, zeros, non-finite values, and magnitudes whose linear form or whose
+#: downstream products overflow or underflow (each rejected against the parameter's documented range)
+BAD_VALUES = [
+    ("receiver_bandwidth_hz", 0.0), ("comm_bandwidth_hz", -1e6), ("signal_bandwidth_hz", 0.0),
+    ("receiver_temperature_k", 0.0), ("receiver_temperature_k", -3.0), ("receiver_temperature_k", 1e-300),
+    ("isarac_energy_j", 0.0), ("uav_energy_j", -5.0), ("processing_gain", 0.0), ("processing_gain", 1e300),
+    ("rcs_m2", -0.1), ("p_max_w", -1.0), ("p0_w", -3.4), ("p1_w", 0.0), ("system_loss_db", -1.0),
+    ("observation_angle_rad", 0.0), ("observation_angle_rad", math.pi / 2), ("observation_angle_rad", 2.0),
+    ("wavelength_m", float("nan")), ("haps_radius_m", float("inf")),
+    ("rho0_db", 1e4), ("snr_min_db", 1e4), ("snr_min_db", -1e4), ("g_t_dbi", 1e4), ("noise_power_dbm", -1e4),
+    ("user_rx_gain_dbi", -1e4), ("wavelength_m", 1e300), ("haps_radius_m", 1e300), ("uav_x0_m", 1e300),
+    ("comm_bandwidth_hz", 1e308), ("duration_s", 1e12),
+]
+
+
+@pytest.mark.parametrize("name,value", BAD_VALUES)
+def test_bad_values_are_rejected_naming_parameter_value_and_range(name, value):
     with pytest.raises(ScenarioError) as e:
         Scenario(**{name: value})
     msg = str(e.value)
-    assert name in msg and needle in msg and repr(float(value)) in msg.replace("'", "")
+    assert "\n" not in msg
+    assert name in msg and f"{float(value)!r}" in msg
+    assert f"allowed range {SPECS[name].valid.text()}" in msg
+
+
+def test_every_parameter_has_a_documented_range_holding_its_default():
+    for p in PARAMETERS:
+        assert p.valid.reason.strip() and p.valid.contains(p.default), p.name
+        assert p.valid.lo < p.valid.hi
+
+
+@given(st.data())
+def test_every_value_inside_the_ranges_gives_finite_linear_forms(data):
+    values = {}
+    for p in PARAMETERS:
+        lo = p.valid.lo if p.valid.brackets[0] == "[" else math.nextafter(p.valid.lo, math.inf)
+        hi = p.valid.hi if p.valid.brackets[1] == "]" else math.nextafter(p.valid.hi, -math.inf)
+        values[p.name] = data.draw(st.sampled_from([lo, hi, p.default]), label=p.name)
+    try:
+        s = Scenario(**values)
+    except ScenarioError as exc:  # only the cross-parameter checks may refuse a combination of extremes
+        assert any(w in str(exc) for w in ("z_min_m", "uav_z0_m", "integer multiple", "haps_altitude_m",
+                                           "slots")), exc
+        return
+    for name in ("g_t", "g_r", "g_r_c", "system_loss", "noise_figure", "snr_min", "rho0", "noise_power_w",
+                 "sar_noise_power_w", "sar_link_constant", "zeta", "comm_gain_constant"):
+        v = getattr(s, name)
+        assert math.isfinite(v) and v > 0, (name, v)
+
+
+@pytest.mark.parametrize("value", [np.int64(50), np.float32(50.5), np.float64(45.0), np.int32(60)])
+def test_numpy_scalars_are_numbers(value):
+    assert Scenario(p_max_w=value).p_max_w == float(value)
 
 
 @pytest.mark.parametrize("value", ["10", None, True, [1.0], {"a": 1}])

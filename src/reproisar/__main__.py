@@ -9,25 +9,58 @@ Prints the parameter table with provenance and one progress line per (P8)
 solve, then writes results/runs/<run_id>/{slots.csv, history.csv,
 scenario.json, summary.json} and recordings/<run_id>.rrd -- the same files
 the workflow writes, through the same function (reproisar.pipeline.run_scenario).
+
+Exit codes (one meaning each):
+  0  a solution, verified against the original constraints C1-C9 (converged or iteration_cap)
+  1  no solution: infeasible (with a closed-form certificate) or no_feasible_start (phase I's
+     best violation is in summary.json)
+  2  bad input: a parameter, option, file or run id was rejected before any solve
+  3  solver failure (P8 never optimal) or an unexpected error; the traceback goes to
+     <out>/<run_id>/error.log
 """
 
 from __future__ import annotations
 
 import argparse
+import re
 import sys
+import traceback
 from pathlib import Path
 
-from .ao import AOOptions
+from .ao import AOOptions, check_problem_size
+from .status import EXIT_BAD_INPUT, EXIT_FAILURE, EXIT_OK, exit_code
 from .scenario import Scenario, ScenarioError, parse_assignment
 from .trajectory import Errata
+
+
+#: a run id names one folder: no path separator and no '..'
+RUN_ID_RE = re.compile(r"[A-Za-z0-9_.=+-]+")
 
 
 def _parse_set(items: list[str]) -> dict[str, float]:
     return dict(parse_assignment(item) for item in items)
 
 
+def _check_run_id(rid: str) -> str:
+    if not RUN_ID_RE.fullmatch(rid) or rid in (".", ".."):
+        raise ValueError(f"--run-id {rid!r} must be a plain name of letters, digits and . _ = + - (no path "
+                         "separator, no '..')")
+    return rid
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, exit code 2 (bad input), as for every other bad input
+        print(f"error: {message} (see reproisar --help)", file=sys.stderr)
+        sys.exit(EXIT_BAD_INPUT)
+
+
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="reproisar", description=__doc__.split("\n\n")[0],
+    ap = _Parser(prog="reproisar", description=__doc__.split("\n\n")[0],
+                                 epilog="exit codes: " + "; ".join(
+                                     f"{c} {m}" for c, m in ((0, "verified solution"), (1, "no solution (infeasible "
+                                                             "or no feasible start, with evidence)"),
+                                                            (2, "bad input"), (3, "solver failure or unexpected "
+                                                             "error (traceback in <out>/<run_id>/error.log)"))),
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("scenario", nargs="?", help="YAML file with scenario overrides (default: the defaults)")
     ap.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="override one parameter")
@@ -35,31 +68,44 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", default="results/runs", help="parent folder of the run folder [results/runs]")
     ap.add_argument("--recordings", default="recordings", help="folder of the .rrd recording [recordings]")
     ap.add_argument("--no-recording", action="store_true", help="do not write the rerun recording")
-    ap.add_argument("--tol", type=float, default=1e-6, help="AO stopping tolerance ξ [1e-6]")
-    ap.add_argument("--max-iter", type=int, default=50, help="AO iteration cap [50]")
+    ap.add_argument("--tol", type=float, default=1e-6, help="AO stopping tolerance ξ, in (0, 0.1] [1e-6]")
+    ap.add_argument("--max-iter", type=int, default=50, help="AO iteration cap, in [1, 10000] [50]")
     ap.add_argument("--paper-errata", action="store_true",
                     help="build P8 with all three errata in the paper's printed form")
     ap.add_argument("--show-defaults", action="store_true", help="print the parameter table and exit")
-    args = ap.parse_args(argv)
+    args = ap.parse_args(argv)  # argparse itself exits with 2 on a malformed command line
     try:
         scn = Scenario.from_yaml(args.scenario) if args.scenario else Scenario()
         if args.set:
             scn = scn.replace(**_parse_set(args.set))
         errata = Errata("paper", "paper", "paper") if args.paper_errata else Errata()
         options = AOOptions(tol=args.tol, max_iter=args.max_iter, errata=errata)
+        if args.show_defaults:
+            print(scn.table())
+            return EXIT_OK
+        check_problem_size(scn, options)
+        rid = _check_run_id(args.run_id or (Path(args.scenario).stem if args.scenario else "default"))
     except (ScenarioError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
-        return 2
-    if args.show_defaults:
-        print(scn.table())
-        return 0
+        return EXIT_BAD_INPUT
     from .pipeline import run_scenario
 
-    rid = args.run_id or (Path(args.scenario).stem if args.scenario else "default")
     rec = None if args.no_recording else Path(args.recordings) / f"{rid}.rrd"
-    res = run_scenario(scn, options, Path(args.out) / rid, rec, rid)
-    print(f"wrote {Path(args.out) / rid}/" + ("" if rec is None else f" and {rec} (open with: rerun {rec})"))
-    return 0 if res.status != "infeasible" else 1
+    outdir = Path(args.out) / rid
+    try:
+        res = run_scenario(scn, options, outdir, rec, rid)
+    except Exception as exc:  # noqa: BLE001 - an unexpected error: one line here, the traceback in the log
+        outdir.mkdir(parents=True, exist_ok=True)
+        log = outdir / "error.log"
+        log.write_text(traceback.format_exc())
+        print(f"error: unexpected {type(exc).__name__}: {' '.join(str(exc).split())[:300]} (traceback in {log})",
+              file=sys.stderr)
+        return EXIT_FAILURE
+    print(f"wrote {outdir}/" + ("" if rec is None else f" and {rec} (open with: rerun {rec})"))
+    code = exit_code(res.status)
+    if code:
+        print(f"{res.status}: {res.stop_reason}", file=sys.stderr)
+    return code
 
 
 if __name__ == "__main__":

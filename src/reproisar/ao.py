@@ -24,6 +24,8 @@ The default here is 1e-6.
 
 from __future__ import annotations
 
+import math
+import numbers
 import time
 from dataclasses import dataclass, field
 from typing import Callable
@@ -34,9 +36,10 @@ from scipy.optimize import minimize_scalar
 from . import model
 from . import physics as ph
 from .feasibility import DEFAULT_TOL, FeasibilityReport, check_solution
+from .infeasibility import Evidence, certificate, phase_one
 from .power import PowerAllocation, PowerCase, capped_water_filling
 from .scenario import Scenario
-from .trajectory import Errata, Linearization, TrajectoryProblem
+from .trajectory import Errata, Linearization, TrajectoryProblem, max_slots, memory_estimate_bytes
 
 
 @dataclass(frozen=True)
@@ -82,17 +85,68 @@ class AOOptions:
     #: (with the report) instead of an error. Never the default.
     enforce_feasibility: bool = True
 
+    #: the memory the trajectory step may use [GiB]; a larger problem is refused before it is built
+    memory_limit_gib: float = 4.0
+
     def __post_init__(self) -> None:
-        if not (isinstance(self.tol, (int, float)) and self.tol > 0):
-            raise ValueError(f"AOOptions.tol must be > 0; got {self.tol!r}")
-        if not (isinstance(self.max_iter, int) and self.max_iter >= 1):
-            raise ValueError(f"AOOptions.max_iter must be an integer >= 1; got {self.max_iter!r}")
+        def real(name, lo, hi, lo_open=True):
+            v = getattr(self, name)
+            ok = isinstance(v, numbers.Real) and not isinstance(v, bool) and math.isfinite(v)
+            ok = ok and (v > lo if lo_open else v >= lo) and v <= hi
+            if not ok:
+                raise ValueError(f"AOOptions.{name} = {v!r} is outside its allowed range "
+                                 f"{'(' if lo_open else '['}{lo:g}, {hi:g}]")
+            object.__setattr__(self, name, float(v))
+
+        real("tol", 0.0, 0.1)
+        if not (isinstance(self.max_iter, numbers.Integral) and not isinstance(self.max_iter, bool)
+                and 1 <= self.max_iter <= 10_000):
+            raise ValueError(f"AOOptions.max_iter = {self.max_iter!r} must be an integer in [1, 10000]")
+        object.__setattr__(self, "max_iter", int(self.max_iter))
+        for name in ("trust_region_m", "trust_region_min_m", "trust_region_max_m"):
+            real(name, 0.0, 1e6)
+        real("feasibility_tol", 0.0, 1e-2)
+        real("memory_limit_gib", 0.0, 1e4)
+        if self.heading_rad is not None:
+            real("heading_rad", -4 * math.pi, 4 * math.pi, lo_open=False)
         if self.heading_model not in ("frozen", "linearized"):
-            raise ValueError(f"AOOptions.heading_model must be 'frozen' or 'linearized'; got {self.heading_model!r}")
-        if not 0 < self.trust_region_min_m <= self.trust_region_m <= self.trust_region_max_m:
+            raise ValueError(f"AOOptions.heading_model = {self.heading_model!r} must be 'frozen' or 'linearized'")
+        if self.dpp not in ("auto", "always", "never"):
+            raise ValueError(f"AOOptions.dpp = {self.dpp!r} must be 'auto', 'always' or 'never'")
+        if not isinstance(self.errata, Errata):
+            raise ValueError(f"AOOptions.errata must be an Errata; got {self.errata!r}")
+        if not isinstance(self.solver_options, dict):
+            raise ValueError(f"AOOptions.solver_options must be a dict; got {self.solver_options!r}")
+        for name in ("keep_iterates", "enforce_feasibility"):
+            if not isinstance(getattr(self, name), bool):
+                raise ValueError(f"AOOptions.{name} must be true or false; got {getattr(self, name)!r}")
+        if not self.trust_region_min_m <= self.trust_region_m <= self.trust_region_max_m:
             raise ValueError("AOOptions trust regions must satisfy 0 < trust_region_min_m <= trust_region_m <= "
                              f"trust_region_max_m; got {self.trust_region_min_m}, {self.trust_region_m}, "
                              f"{self.trust_region_max_m}")
+
+
+class ProblemTooLarge(ValueError):
+    """The trajectory step of this scenario would not fit in the memory limit (bad input, not a crash)."""
+
+
+def check_problem_size(scn: Scenario, options: "AOOptions") -> int:
+    """Refuse, before anything is built, a scenario whose trajectory step exceeds the memory limit.
+
+    Returns the estimated peak memory [bytes]; raises :class:`ProblemTooLarge` naming N, the estimate
+    and the limit (``AOOptions.memory_limit_gib``). The estimate is
+    :func:`reproisar.trajectory.memory_estimate_bytes`.
+    """
+    use_dpp = options.dpp == "always" or (options.dpp == "auto" and scn.n_slots <= TrajectoryProblem.DPP_MAX_SLOTS)
+    need = memory_estimate_bytes(scn.n_slots, use_dpp)
+    limit = options.memory_limit_gib * 2 ** 30
+    if need > limit:
+        n_max = max_slots(limit, use_dpp)
+        raise ProblemTooLarge(
+            f"N = duration_s / slot_s = {scn.duration_s:g} / {scn.slot_s:g} = {scn.n_slots} slots needs about "
+            f"{need / 2 ** 30:.3g} GiB in the trajectory step (dpp={'on' if use_dpp else 'off'}), above the "
+            f"memory limit of {options.memory_limit_gib:g} GiB (AOOptions.memory_limit_gib); allowed: N <= {n_max}")
+    return int(need)
 
 
 @dataclass(frozen=True)
@@ -101,7 +155,10 @@ class AOResult:
 
     scenario: Scenario
     options: AOOptions
-    status: str  # 'converged' | 'iteration_cap' | 'infeasible' | 'solver_failure' | 'violates_constraints'
+    #: 'converged' | 'iteration_cap' (a verified solution) | 'infeasible' (with a certificate) |
+    #: 'no_feasible_start' (no start found, with phase I's best violation) | 'solver_failure' |
+    #: 'violates_constraints' (diagnostic runs only)
+    status: str
     stop_reason: str
     iterations: int
     history: tuple[IterationRecord, ...]
@@ -124,6 +181,9 @@ class AOResult:
     floor_energy_ratio: float | None = None  # Σ L̃_n δ / E^s at the final trajectory
     feasibility: FeasibilityReport | None = None
     infeasible_constraint: str | None = None
+    #: why there is no solution ('infeasible': a certificate; 'no_feasible_start': the phase-I search),
+    #: or how the start was found when the heuristic failed and phase I succeeded
+    evidence: Evidence | None = None
 
     @property
     def compile_s(self) -> float:
@@ -247,24 +307,41 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
     The returned solution has passed :func:`~reproisar.feasibility.check_solution`;
     a violation raises :class:`~reproisar.feasibility.FeasibilityError`.
     """
+    check_problem_size(scn, options)
     t_start = time.perf_counter()
     fixed = options.heading_rad
     heading_of = (lambda q: np.full(scn.n_slots, float(fixed))) if fixed is not None else (
         lambda q: ph.flight_heading(q, model.uav_start(scn)))
+    evidence = None
     try:
         if initial is None:
-            q, V = initial_trajectory(scn, fixed)
+            cert = certificate(scn)
+            if cert is not None:
+                return AOResult(scn, options, "infeasible", cert.message, 0, (), (), (),
+                                time.perf_counter() - t_start, infeasible_constraint=cert.constraint, evidence=cert)
+            try:
+                q, V = initial_trajectory(scn, fixed)
+            except ScenarioInfeasible as exc:
+                if fixed is not None:  # phase I steers the heading freely; with a fixed one, report the start
+                    raise
+                evidence = phase_one(scn, options.feasibility_tol)
+                if evidence.start_point is None:
+                    return AOResult(scn, options, "no_feasible_start", f"start heuristic: {exc}; {evidence.message}",
+                                    0, (), (), (), time.perf_counter() - t_start,
+                                    infeasible_constraint=evidence.constraint, evidence=evidence)
+                q, V = evidence.start_point
         else:
             q, V = (np.asarray(initial[0], float), np.asarray(initial[1], float))
-            geo, a, floor = _true_state(scn, q, heading_of(q))
-            alloc = _water_fill(scn, a, floor)
-            if alloc.case is PowerCase.INFEASIBLE:
-                raise ScenarioInfeasible("C4", f"initial trajectory: {alloc.infeasibility.message()}")
-            rep = check_solution(scn, q, V, alloc.power_w, geo.heading_rad, options.feasibility_tol)
-            if not rep.feasible:
-                raise ScenarioInfeasible(",".join(rep.violated()), f"initial trajectory: {rep.summary()}")
+        geo, a, floor = _true_state(scn, q, heading_of(q))
+        alloc = _water_fill(scn, a, floor)
+        if alloc.case is PowerCase.INFEASIBLE:
+            raise ScenarioInfeasible("C4 with C8" if alloc.infeasibility.slots_above_pmax else "C4 with C9",
+                                     f"initial trajectory: {alloc.infeasibility.message()}")
+        rep = check_solution(scn, q, V, alloc.power_w, geo.heading_rad, options.feasibility_tol)
+        if not rep.feasible:
+            raise ScenarioInfeasible(",".join(rep.violated()), f"initial trajectory: {rep.summary()}")
     except ScenarioInfeasible as exc:
-        return AOResult(scn, options, "infeasible", str(exc), 0, (), (), (), time.perf_counter() - t_start,
+        return AOResult(scn, options, "no_feasible_start", str(exc), 0, (), (), (), time.perf_counter() - t_start,
                         infeasible_constraint=exc.constraint)
 
     prob = problem if problem is not None else TrajectoryProblem(scn, options.errata, options.solver_options,
@@ -360,5 +437,6 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
         power_w=P, sar_snr=snr, range_resolution_m=model.range_resolution_m(scn, geo),
         azimuth_resolution_m=model.azimuth_resolution_m(scn, geo, V), propulsion_w=model.propulsion_power(scn, V),
         rate_bps=model.rate_bps(scn, P, a), sum_rate_bps=R, power_case=alloc.case.value,
-        floor_energy_ratio=float(np.sum(floor) * scn.slot_s / scn.isarac_energy_j), feasibility=rep)
+        floor_energy_ratio=float(np.sum(floor) * scn.slot_s / scn.isarac_energy_j), feasibility=rep,
+        evidence=evidence)
     return res

@@ -16,6 +16,8 @@ from typing import Callable, Mapping
 import numpy as np
 import pandas as pd
 
+from .status import NO_SOLUTION
+
 REPRODUCED, NOT_REPRODUCED, NOT_TESTABLE = "reproduced", "not reproduced", "not testable"
 
 #: "nondecreasing" up to solver noise: a step may drop by at most this fraction of the largest value
@@ -68,7 +70,7 @@ def _nt(cid, fig, text, criterion, reason):
 
 
 def _feasible(df, col="isarac_status"):
-    return df[df[col] != "infeasible"]
+    return df[~df[col].isin(NO_SOLUTION)]
 
 
 # --------------------------------------------------------------------------- Fig. 3
@@ -99,7 +101,7 @@ def _extent(d):
 def fig4_range(t: pd.DataFrame) -> Claim:
     text = "a longer sensing time T spans a larger horizontal range"
     crit = "the diagonal of the horizontal bounding box (start included) increases strictly with T"
-    ok_t = t[t.status != "infeasible"]
+    ok_t = t[~t.status.isin(NO_SOLUTION)]
     Ts = sorted(ok_t.duration_s.unique())
     if len(Ts) < 2:
         return _nt("fig4_range", "Fig. 4", text, crit, "fewer than two feasible durations")
@@ -111,7 +113,7 @@ def fig4_range(t: pd.DataFrame) -> Claim:
 def fig4_altitude_varies(t: pd.DataFrame) -> Claim:
     text = "the altitude varies along the trajectory (3D, not planar)"
     crit = f"max z − min z ≥ {ALTITUDE_VARIATION_M:g} m for every T"
-    ok_t = t[t.status != "infeasible"]
+    ok_t = t[~t.status.isin(NO_SOLUTION)]
     if ok_t.empty:
         return _nt("fig4_altitude_varies", "Fig. 4", text, crit, "no feasible trajectory")
     spans = ok_t.groupby("duration_s").z_m.agg(lambda z: z.max() - z.min())
@@ -126,7 +128,7 @@ def _beats(cid, fig, t, label):
     if t.empty:
         return _nt(cid, fig, text, crit, "empty table")
     gain = t.isarac_sum_rate_bps - t.comm_only_sum_rate_bps
-    infeasible = (t.isarac_status == "infeasible").sum()
+    infeasible = t.isarac_status.isin(NO_SOLUTION).sum()
     rel = gain / t.comm_only_sum_rate_bps
     ev = (f"gain {rel.min() * 100:.3f} %..{rel.max() * 100:.3f} % over {len(t)} points "
           f"({gain.min() / 1e6:.3f}..{gain.max() / 1e6:.3f} Mbit/s); {infeasible} infeasible")
@@ -180,7 +182,7 @@ def _traces_at(t: pd.DataFrame, p_values, min_rows: int = 1):
     """({P_max: feasible trace}, None) or (None, the first P_max without a feasible trace)."""
     out = {}
     for p in p_values:
-        d = t[(t.p_max_w == p) & (t.status != "infeasible")]
+        d = t[(t.p_max_w == p) & (~t.status.isin(NO_SOLUTION))]
         if len(d) < min_rows:
             return None, p
         out[p] = d
@@ -236,7 +238,7 @@ def fig8_declines_then_stabilizes(t: pd.DataFrame) -> Claim:
     crit = (f"for every trace: mean speed of the first 20 % of slots ≥ (1 + {DECLINE_FRACTION:g}) × mean of the "
             f"last 50 %, whose coefficient of variation ≤ {STABLE_CV:g}")
     ev, ok = [], True
-    ok_t = t[t.status != "infeasible"]
+    ok_t = t[~t.status.isin(NO_SOLUTION)]
     if ok_t.empty:
         return _nt("fig8_declines_then_stabilizes", "Fig. 8", text, crit, "no feasible trace")
     for p, d in ok_t.groupby("p_max_w"):
@@ -251,7 +253,7 @@ def fig8_declines_then_stabilizes(t: pd.DataFrame) -> Claim:
 def fig8_pmax_marginal(t: pd.DataFrame) -> Claim:
     text = "P_max changes the speed profile only marginally"
     crit = f"RMS difference between any two traces ≤ {MARGINAL_FRACTION:.0%} of the mean speed"
-    ok_t = t[t.status != "infeasible"]
+    ok_t = t[~t.status.isin(NO_SOLUTION)]
     traces = {p: d.sort_values("t_s").speed_mps.to_numpy() for p, d in ok_t.groupby("p_max_w")}
     if len(traces) < 2:
         return _nt("fig8_pmax_marginal", "Fig. 8", text, crit, "fewer than two feasible traces")
@@ -281,7 +283,7 @@ def fig9_single_degrades_then_infeasible(t: pd.DataFrame) -> Claim:
     crit = (f"some step between feasible points drops by > {DEGRADE_FRACTION:.1%}, and the sweep ends "
             "infeasible with no feasible point after the first infeasible one")
     s = t.sort_values("snr_min_db")
-    feas = (s.single_haps_status != "infeasible").to_numpy()
+    feas = (~s.single_haps_status.isin(NO_SOLUTION)).to_numpy()
     if not feas.any():
         return _nt("fig9_single_degrades_then_infeasible", "Fig. 9(a)", text, crit, "never feasible")
     y = s.single_haps_sum_rate_bps.to_numpy()[feas]

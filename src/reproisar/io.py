@@ -8,10 +8,12 @@ column contract.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
+import os
 from pathlib import Path
-from typing import Any
+from typing import Any, Mapping
 
 import numpy as np
 import pandas as pd
@@ -82,6 +84,7 @@ def summary_dict(res: AOResult, run_id: str) -> dict[str, Any]:
         "status": res.status,
         "stop_reason": res.stop_reason,
         "infeasible_constraint": res.infeasible_constraint,
+        "evidence": None if res.evidence is None else res.evidence.as_dict(),
         "sum_rate_bps": res.sum_rate_bps,
         "iterations": res.iterations,
         "p8_solves": len(res.history),
@@ -100,25 +103,102 @@ def summary_dict(res: AOResult, run_id: str) -> dict[str, Any]:
     }
 
 
-def write_run(res: AOResult, outdir: str | Path, run_id: str) -> dict[str, Path]:
-    """Write scenario.json, summary.json, history.csv and (if feasible) slots.csv into ``outdir``."""
+def _atomic_write(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` through a temporary name in the same folder, then rename."""
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    with open(tmp, "wb") as fh:
+        fh.write(data)
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def _csv_bytes(df: pd.DataFrame) -> bytes:
+    return df.to_csv(index=False).encode()
+
+
+def file_record(data: bytes, rows: int) -> dict[str, Any]:
+    """What summary.json records of a table: data rows, bytes and SHA-256."""
+    return {"rows": int(rows), "bytes": len(data), "sha256": hashlib.sha256(data).hexdigest()}
+
+
+class RunOutputError(ValueError):
+    """A run folder is incomplete or does not match what its summary.json records."""
+
+
+def write_run(res: AOResult, outdir: str | Path, run_id: str, extras: Mapping[str, Any] | None = None
+              ) -> dict[str, Path]:
+    """Write scenario.json, history.csv, slots.csv and, last, summary.json into ``outdir``, each atomically.
+
+    summary.json records the row count, size and SHA-256 of slots.csv and history.csv
+    (``files``), so :func:`verify_run` can tell a truncated or edited table from the one written.
+    ``extras`` adds JSON-able entries to the summary (e.g. per-run baselines and bounds).
+    """
     out = Path(outdir)
     out.mkdir(parents=True, exist_ok=True)
     paths = {"scenario": out / "scenario.json", "summary": out / "summary.json", "history": out / "history.csv",
              "slots": out / "slots.csv"}
-    res.scenario.to_json(paths["scenario"])
-    paths["summary"].write_text(json.dumps(summary_dict(res, run_id), indent=2, ensure_ascii=False))
-    history_frame(res).to_csv(paths["history"], index=False)
-    if res.uav_m is not None:
-        slots_frame(res).to_csv(paths["slots"], index=False)
-    else:  # an infeasible run still has a (header-only) table, so downstream rules find it
-        pd.DataFrame(columns=list(SLOT_COLUMNS)).to_csv(paths["slots"], index=False)
+    paths["summary"].unlink(missing_ok=True)  # a run folder without summary.json is incomplete
+    _atomic_write(paths["scenario"], res.scenario.to_json().encode())
+    hist = history_frame(res)
+    # an infeasible run still has a (header-only) table, so downstream rules find it
+    slots = slots_frame(res) if res.uav_m is not None else pd.DataFrame(columns=list(SLOT_COLUMNS))
+    files = {}
+    for name, df in (("history", hist), ("slots", slots)):
+        data = _csv_bytes(df)
+        _atomic_write(paths[name], data)
+        files[paths[name].name] = file_record(data, len(df))
+    summary = summary_dict(res, run_id)
+    summary["files"] = files
+    if extras:
+        summary.update({k: _clean_tree(v) for k, v in extras.items()})
+    _atomic_write(paths["summary"], json.dumps(summary, indent=2, ensure_ascii=False).encode())
     return paths
 
 
+def _clean_tree(x: Any) -> Any:
+    if isinstance(x, Mapping):
+        return {k: _clean_tree(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_clean_tree(v) for v in x]
+    return _clean(x)
+
+
+def verify_run(run_dir: str | Path) -> dict[str, Any]:
+    """The run's summary, after checking every file it records; :class:`RunOutputError` names the file."""
+    d = Path(run_dir)
+    for f in ("summary.json", "scenario.json", "history.csv", "slots.csv"):
+        if not (d / f).is_file() or (d / f).stat().st_size == 0:
+            raise RunOutputError(f"{d / f}: missing or empty (the run did not finish; rerun it)")
+    try:
+        summary = json.loads((d / "summary.json").read_text(encoding="utf-8"))
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise RunOutputError(f"{d / 'summary.json'}: not valid JSON ({exc})") from None
+    files = summary.get("files") if isinstance(summary, dict) else None
+    if not isinstance(files, dict) or set(files) != {"slots.csv", "history.csv"}:
+        raise RunOutputError(f"{d / 'summary.json'}: has no checksums of slots.csv and history.csv "
+                             "(written by an older version, or edited; rerun the run)")
+    for name, rec in files.items():
+        data = (d / name).read_bytes()
+        if len(data) != rec["bytes"] or hashlib.sha256(data).hexdigest() != rec["sha256"]:
+            raise RunOutputError(f"{d / name}: {len(data)} bytes whose SHA-256 differs from the {rec['bytes']} "
+                                 f"bytes ({rec['rows']} rows) recorded in summary.json: truncated or edited")
+    try:
+        read_scenario(d / "scenario.json")
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise RunOutputError(f"{d / 'scenario.json'}: unreadable ({exc})") from None
+    return summary
+
+
 def read_summary(path: str | Path) -> dict[str, Any]:
-    return json.loads(Path(path).read_text())
+    return json.loads(Path(path).read_text(encoding="utf-8"))
 
 
 def read_scenario(path: str | Path) -> Scenario:
     return Scenario.from_json(path)
+
+
+def write_table(df: pd.DataFrame, path: str | Path) -> pd.DataFrame:
+    """Write one aggregate table atomically (the one writer of results/tables and results/beyond)."""
+    _atomic_write(Path(path), _csv_bytes(df))
+    return df

@@ -19,14 +19,14 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 
 import numpy as np
 import pandas as pd
-import yaml
 
 from . import io, model
 from . import physics as ph
-from .ao import AOOptions, AOResult, IterationRecord, run_ao
+from .ao import AOOptions, AOResult, IterationRecord, ProblemTooLarge, check_problem_size, run_ao
 from .baselines import communication_only, single_haps_isarac
 from .bounds import sum_rate_upper_bound
-from .scenario import SPECS, Provenance, Scenario, ScenarioError, parse_assignment
+from .scenario import SPECS, Provenance, Scenario, ScenarioError, load_yaml, parse_assignment
+from .status import NO_SOLUTION, SOLVED
 from .trajectory import Errata
 
 CONFIG_KEYS = {"scenario", "ao", "figures"}
@@ -61,17 +61,26 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     missing = sorted(FIGURE_KEYS - set(out["figures"]))
     if missing:
         raise ConfigError(f"{origin}: figures needs every grid; missing {missing}")
+    opts = ao_options(out)
     for key, values in out["figures"].items():
         if not isinstance(values, list) or not values:
             raise ConfigError(f"{origin}: figures.{key} must be a non-empty list; got {values!r}")
         for v in values:
-            run_id(out, FIGURE_PARAM[key], v)  # validates each point as a scenario
+            rid = run_id(out, FIGURE_PARAM[key], v)  # validates each point as a scenario
+            try:
+                check_problem_size(scenario_for(out, rid), opts)
+            except ProblemTooLarge as exc:
+                raise ConfigError(f"{origin}: figures.{key} point {v!r}: {exc}") from None
     return out
 
 
 def load_config(path: str | Path) -> dict[str, Any]:
     path = Path(path)
-    return validate_config(yaml.safe_load(path.read_text()) or {}, str(path))
+    try:
+        data = load_yaml(path)
+    except ScenarioError as exc:
+        raise ConfigError(str(exc)) from None
+    return validate_config(data or {}, str(path))
 
 
 def base_scenario(cfg: Mapping[str, Any]) -> Scenario:
@@ -103,7 +112,7 @@ def run_id(cfg: Mapping[str, Any], param: str, value: float) -> str:
     try:
         base.replace(**{param: value})
     except ScenarioError as exc:
-        raise ConfigError(f"run {param}={value!r}: {exc}") from exc
+        raise ConfigError(f"run {param}={value!r}: {exc}") from None
     if float(value) == getattr(base, param):
         return "default"
     return f"{param}={_fmt(value)}"
@@ -188,7 +197,8 @@ def run_point(cfg: Mapping[str, Any], rid: str, outdir, recording_path, log_path
 
 # ----------------------------------------------------------------------------- tables
 def _summary(run_dir) -> dict:
-    return io.read_summary(Path(run_dir) / "summary.json")
+    """The run's summary after :func:`reproisar.io.verify_run` (a partial run is never aggregated)."""
+    return io.verify_run(run_dir)
 
 
 def table_fig2(cfg: Mapping[str, Any], out_csv) -> pd.DataFrame:
@@ -207,7 +217,7 @@ def table_fig2(cfg: Mapping[str, Any], out_csv) -> pd.DataFrame:
         rows.append(pd.DataFrame({"kind": label, "index": np.arange(len(fp)), "x_m": fp[:, 0], "y_m": fp[:, 1],
                                   "z_m": 0.0}))
     df = pd.concat(rows, ignore_index=True)
-    df.to_csv(out_csv, index=False)
+    io.write_table(df, out_csv)
     return df
 
 
@@ -215,14 +225,19 @@ def table_fig3(run_dir, out_csv) -> pd.DataFrame:
     s = _summary(run_dir)
     h = s["objective_history_bps"]
     df = pd.DataFrame({"iteration": np.arange(len(h)), "sum_rate_bps": h, "status": s["status"]})
-    df.to_csv(out_csv, index=False)
+    io.write_table(df, out_csv)
     return df
 
 
 def _read_run(run_dir) -> tuple[Scenario, dict, pd.DataFrame]:
     """The scenario, summary and slot table of one run folder."""
     d = Path(run_dir)
-    return io.read_scenario(d / "scenario.json"), _summary(d), pd.read_csv(d / "slots.csv")
+    s = _summary(d)
+    slots = pd.read_csv(d / "slots.csv")
+    if len(slots) != s["files"]["slots.csv"]["rows"]:
+        raise io.RunOutputError(f"{d / 'slots.csv'}: {len(slots)} rows, summary.json records "
+                                f"{s['files']['slots.csv']['rows']}")
+    return io.read_scenario(d / "scenario.json"), s, slots
 
 
 def table_fig4(run_dirs: Iterable, out_csv) -> pd.DataFrame:
@@ -236,7 +251,7 @@ def table_fig4(run_dirs: Iterable, out_csv) -> pd.DataFrame:
         df.insert(1, "status", s["status"])
         frames.append(df)
     out = pd.concat(frames, ignore_index=True)
-    out.to_csv(out_csv, index=False)
+    io.write_table(out, out_csv)
     return out
 
 
@@ -255,7 +270,7 @@ def _sweep(run_dirs: Iterable, out_csv, param: str) -> pd.DataFrame:
                      "nadir_bound_bps": sum_rate_upper_bound(scn, "nadir").sum_rate_bps,
                      "gap_to_bound_rel": None if rate is None else (ub - rate) / ub, "run_id": s["run_id"]})
     df = pd.DataFrame(rows).sort_values(param, ignore_index=True)
-    df.to_csv(out_csv, index=False)
+    io.write_table(df, out_csv)
     return df
 
 
@@ -268,7 +283,7 @@ def table_fig7_8(run_dirs, out_csv) -> pd.DataFrame:
         df.insert(1, "status", s["status"])
         frames.append(df)
     out = pd.concat(frames, ignore_index=True)
-    out.to_csv(out_csv, index=False)
+    io.write_table(out, out_csv)
     return out
 
 
@@ -287,28 +302,65 @@ def table_fig9(run_dirs, out_csv) -> pd.DataFrame:
                      "single_haps_reason": single.reason, "scene": "bistatic beam centres" if scene is not None
                      else "communication-only user", "run_id": s["run_id"]})
     df = pd.DataFrame(rows).sort_values("snr_min_db", ignore_index=True)
-    df.to_csv(out_csv, index=False)
+    io.write_table(df, out_csv)
     return df
 
 
-def check_outputs(run_dirs: Iterable) -> list[str]:
-    """Problems a CI run should fail on: a missing file or an unexplained status."""
+def check_outputs(run_dirs: Iterable, recordings: Mapping[str, Any] | None = None) -> list[str]:
+    """Problems a CI run should fail on: a missing, partial or edited file, a recording that does not
+    read back with the run's slots, or an unexplained status. ``recordings``: run folder -> .rrd path."""
     problems = []
     for d in run_dirs:
         d = Path(d)
-        for f in ("slots.csv", "summary.json", "scenario.json", "history.csv"):
-            if not (d / f).is_file() or (d / f).stat().st_size == 0:
-                problems.append(f"{d / f} missing or empty")
-        if (d / "summary.json").is_file():
-            s = json.loads((d / "summary.json").read_text())
-            allowed = ("converged", "iteration_cap", "infeasible")
-            if d.parent.name == "errata":  # diagnostic runs may end with violations, by design
-                allowed += ("violates_constraints",)
-            if s["status"] not in allowed:
-                problems.append(f"{d}: status {s['status']!r}: {s['stop_reason']}")
-            if s["status"] == "infeasible" and not s.get("infeasible_constraint"):
-                problems.append(f"{d}: infeasible without a named constraint")
+        try:
+            s = io.verify_run(d)
+        except io.RunOutputError as exc:
+            problems.append(str(exc))
+            continue
+        rec = (recordings or {}).get(str(d))
+        if rec is not None:
+            from .recording import RecordingError, verify_recording
+
+            try:
+                verify_recording(rec, s["files"]["slots.csv"]["rows"] if s["status"] in SOLVED else 0)
+            except RecordingError as exc:
+                problems.append(str(exc))
+        allowed = SOLVED + NO_SOLUTION
+        if d.parent.name == "errata":  # diagnostic runs may end with violations, by design
+            allowed += ("violates_constraints",)
+        if s["status"] not in allowed:
+            problems.append(f"{d}: status {s['status']!r}: {s['stop_reason']}")
+        if s["status"] in NO_SOLUTION and not (s.get("infeasible_constraint") and s.get("evidence")):
+            problems.append(f"{d}: {s['status']} without a named constraint and its evidence")
     return problems
+
+
+def invalidate_corrupt_runs(run_dirs: Iterable, recordings: Mapping[str, Any] | None = None,
+                           out=None) -> list[str]:
+    """Delete the summary.json of every existing run folder that fails :func:`reproisar.io.verify_run`
+    (and of every run whose recording fails :func:`reproisar.recording.verify_recording`), so that the
+    next ``snakemake`` reruns it; returns one line per run invalidated. Missing runs are left alone
+    (Snakemake builds them anyway)."""
+    lines = []
+    for d in map(Path, run_dirs):
+        if not (d / "summary.json").exists():
+            continue
+        try:
+            s = io.verify_run(d)
+            rec = (recordings or {}).get(str(d))
+            if rec is not None and Path(rec).exists():
+                from .recording import RecordingError, verify_recording
+
+                try:
+                    verify_recording(rec, s["files"]["slots.csv"]["rows"] if s["status"] in SOLVED else 0)
+                except RecordingError as exc:
+                    raise io.RunOutputError(str(exc)) from None
+        except io.RunOutputError as exc:
+            (d / "summary.json").unlink()
+            lines.append(f"rebuilding {d}: {exc}")
+    for line in lines:
+        print(line, file=out if out is not None else sys.stderr)
+    return lines
 
 
 TABLES = ("fig2_haps_orbit", "fig3_convergence", "fig4_trajectories", "fig5_sum_rate_vs_T", "fig6_sum_rate_vs_pmax",
@@ -463,7 +515,7 @@ def table_errata(run_dirs: Iterable, out_csv) -> pd.DataFrame:
                      "final_violations": "; ".join(f"{k} {x:.3g}" for k, x in bad.items()) or "none",
                      "test": v["test"]})
     df = pd.DataFrame(rows)
-    df.to_csv(out_csv, index=False)
+    io.write_table(df, out_csv)
     return df
 
 
@@ -501,7 +553,7 @@ def make_claims(cfg: Mapping[str, Any], table_dir, out_csv) -> pd.DataFrame:
         if p.is_file():
             tables[name] = pd.read_csv(p)
     df = evaluate(tables, base_scenario(validate_config(cfg)).isarac_energy_j)
-    df.to_csv(out_csv, index=False)
+    io.write_table(df, out_csv)
     return df
 
 
@@ -565,8 +617,8 @@ def multistart_point(cfg: Mapping[str, Any], rid: str, out_csv, out_traj_csv) ->
                                        "x_m": res.uav_m[:, 0], "y_m": res.uav_m[:, 1], "z_m": res.uav_m[:, 2],
                                        "beam_x_m": res.beam_m[:, 0], "beam_y_m": res.beam_m[:, 1]}))
     df = pd.DataFrame(rows)
-    df.to_csv(out_csv, index=False)
-    (pd.concat(trajs, ignore_index=True) if trajs else pd.DataFrame()).to_csv(out_traj_csv, index=False)
+    io.write_table(df, out_csv)
+    io.write_table(pd.concat(trajs, ignore_index=True) if trajs else pd.DataFrame(), out_traj_csv)
     return df
 
 
@@ -584,7 +636,7 @@ def multistart_table(point_csvs: Iterable, run_dirs: Iterable, out_csv) -> pd.Da
                      "best_start": best.start, "default_start_bps": s["sum_rate_bps"],
                      "best_gain_over_default_rel": (best.sum_rate_bps - s["sum_rate_bps"]) / s["sum_rate_bps"]})
     df = pd.DataFrame(rows).sort_values("duration_s", ignore_index=True)
-    df.to_csv(out_csv, index=False)
+    io.write_table(df, out_csv)
     return df
 
 
@@ -621,7 +673,7 @@ def crosscheck_table(cfg: Mapping[str, Any], duration_s: float, out_csv) -> pd.D
                          "slsqp_worst_violation": max(cc.feasibility.violation.values()),
                          "slsqp_violated": ",".join(cc.feasibility.violated()) or "none", "slsqp_wall_s": cc.wall_s})
     df = pd.DataFrame(rows)
-    df.to_csv(out_csv, index=False)
+    io.write_table(df, out_csv)
     return df
 
 
@@ -630,7 +682,7 @@ def long_aperture_table(cfg: Mapping[str, Any], slot_values_s, out_csv) -> pd.Da
 
     cfg = validate_config(cfg)
     df = pd.DataFrame(aperture_timing(base_scenario(cfg), slot_values_s, ao_options(cfg)))
-    df.to_csv(out_csv, index=False)
+    io.write_table(df, out_csv)
     return df
 
 
@@ -676,7 +728,7 @@ def sensitivity_point(cfg: Mapping[str, Any], point: str, workdir, out_csv) -> p
     df = make_claims(cfg, work / "tables", out_csv)
     df.insert(0, "parameter", name)
     df.insert(1, "value", value)
-    df.to_csv(out_csv, index=False)
+    io.write_table(df, out_csv)
     return df
 
 
@@ -698,7 +750,7 @@ def sensitivity_table(point_csvs: Iterable, default_claims_csv, out_csv) -> pd.D
         row["verdict_flips"] = flips
         rows.append(row)
     df = pd.DataFrame(rows).sort_values("verdict_flips", ascending=False, ignore_index=True)
-    df.to_csv(out_csv, index=False)
+    io.write_table(df, out_csv)
     return df
 
 

@@ -18,6 +18,8 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
+from .status import NO_SOLUTION  # noqa: E402
+
 COLUMN_IN = 3.5
 STYLE = {"font.size": 8, "axes.labelsize": 8, "legend.fontsize": 7, "xtick.labelsize": 7, "ytick.labelsize": 7,
          "axes.grid": True, "grid.alpha": 0.3, "lines.linewidth": 1.2, "lines.markersize": 4,
@@ -84,7 +86,7 @@ def fig4(table: pd.DataFrame, outputs) -> None:
             d = table[table.duration_s == T]
             ax = fig.add_subplot(1, len(durations), i + 1, projection="3d")
             ax.set_title(f"({chr(97 + i)}) T = {T:g} s", fontsize=8)
-            if d.status.iloc[0] == "infeasible":
+            if d.status.iloc[0] in NO_SOLUTION:
                 ax.text2D(0.5, 0.5, "infeasible", transform=ax.transAxes, ha="center", color="crimson")
                 continue
             ax.plot(d.x_m, d.y_m, d.z_m, "--", color="k", label="UAV trajectory")
@@ -105,9 +107,9 @@ def _sweep_plot(table, xcol, xlabel, outputs):
     with plt.rc_context(STYLE):
         fig, (ax, ax2) = plt.subplots(2, 1, figsize=(COLUMN_IN, 3.4), sharex=True,
                                       gridspec_kw={"height_ratios": [2, 1]})
-        ok = table.isarac_status != "infeasible"
+        ok = ~table.isarac_status.isin(NO_SOLUTION)
         ax.plot(table[xcol][ok], table.isarac_sum_rate_bps[ok] / 1e6, "o-", label="proposed ISARAC (AO)")
-        okc = table.comm_only_status != "infeasible"
+        okc = ~table.comm_only_status.isin(NO_SOLUTION)
         ax.plot(table[xcol][okc], table.comm_only_sum_rate_bps[okc] / 1e6, "s--", label="communication-only")
         has_ub = "upper_bound_bps" in table
         if has_ub:
@@ -142,7 +144,7 @@ def _traces(table, col, ylabel, outputs, cap=False):
         styles = ["-", "--", "-.", ":"]
         for i, (pm, d) in enumerate(table.groupby("p_max_w")):
             color = f"C{i}"
-            if d.status.iloc[0] == "infeasible":
+            if d.status.iloc[0] in NO_SOLUTION:
                 ax.plot([], [], "x", color="crimson", label=f"P_max = {pm:g} W: infeasible")
                 continue
             # distinct line styles: curves that coincide stay visible
@@ -165,8 +167,8 @@ def fig8(table: pd.DataFrame, outputs) -> None:
 
 def fig9a(table: pd.DataFrame, outputs) -> None:
     """Sum rate vs SNR_min, bistatic vs single HAPs; infeasible points marked."""
-    okb = table.bistatic_status != "infeasible"
-    oks = table.single_haps_status != "infeasible"
+    okb = ~table.bistatic_status.isin(NO_SOLUTION)
+    oks = ~table.single_haps_status.isin(NO_SOLUTION)
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(COLUMN_IN, 2.5))
         ax.plot(table.snr_min_db[okb], table.bistatic_sum_rate_bps[okb] / 1e6, "o-", label="HAPs-UAV bistatic (AO)")
@@ -182,7 +184,7 @@ def fig9a(table: pd.DataFrame, outputs) -> None:
 
 def fig9b(table: pd.DataFrame, outputs) -> None:
     """Normalized sensing energy floor Σ L_n δ / E^s vs SNR_min, with the budget line at 1."""
-    okb = table.bistatic_status != "infeasible"
+    okb = ~table.bistatic_status.isin(NO_SOLUTION)
     with plt.rc_context(STYLE):
         fig, ax = plt.subplots(figsize=(COLUMN_IN, 2.5))
         ax.semilogy(table.snr_min_db, table.bistatic_floor_ratio.where(okb), "o-", label="HAPs-UAV bistatic")

@@ -24,6 +24,8 @@ relative.
 
 from __future__ import annotations
 
+import os
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -59,16 +61,16 @@ def write_recording(res: AOResult, path: str | Path, run_id: str) -> Path:
     """Write the recording of a feasible run to ``path`` (an infeasible run logs its reason only)."""
     import rerun as rr
 
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
+    final = Path(path)
+    final.parent.mkdir(parents=True, exist_ok=True)
+    path = final.with_name(f".{final.name}.tmp{os.getpid()}")  # renamed once it reads back complete
     rec = rr.RecordingStream("reproisar", recording_id=run_id)
     rec.save(str(path))
     rec.send_blueprint(_blueprint(), make_active=True, make_default=True)
     rec.log("/world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
     rec.log("/status", rr.TextDocument(f"run {run_id}: {res.status} -- {res.stop_reason}"), static=True)
     if res.uav_m is None:
-        rec.flush()
-        return path
+        return _finish(rec, path, final, 0)
     scn = res.scenario
     theta = np.linspace(0, 2 * np.pi, 361)
     orbit = np.c_[scn.haps_radius_m * np.cos(theta), scn.haps_radius_m * np.sin(theta),
@@ -103,8 +105,46 @@ def write_recording(res: AOResult, path: str | Path, run_id: str) -> Path:
         rec.set_time("ao_iteration", sequence=k)
         rec.log("/world/ao/trajectory", rr.LineStrips3D([np.vstack([start, q])], colors=[[120, 120, 120]]))
         rec.log("/series/ao/sum_rate_mbps", rr.Scalars(obj / 1e6))
+    return _finish(rec, path, final, scn.n_slots)
+
+
+class RecordingError(ValueError):
+    """A recording is missing, empty or does not read back with the expected number of slots."""
+
+
+def _finish(rec, tmp: Path, final: Path, n_slots: int) -> Path:
     rec.flush()
-    return path
+    rec.disconnect()
+    verify_recording(tmp, n_slots)
+    os.replace(tmp, final)
+    return final
+
+
+def verify_recording(path: str | Path, n_slots: int) -> None:
+    """Read ``path`` back: it must hold the run status and, for a solved run, ``n_slots`` slots of
+    every per-slot series. ``rerun rrd verify`` alone accepts a 0-byte file; this does not."""
+    path = Path(path)
+    if not path.is_file() or path.stat().st_size == 0:
+        raise RecordingError(f"{path}: missing or empty recording")
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # e.g. 'no footer/manifest': a file cut short
+            series = read_series(path)
+            entities = _entities(path)
+    except Exception as exc:  # noqa: BLE001 - any decoding failure means a corrupt file
+        raise RecordingError(f"{path}: does not decode as a rerun recording ({type(exc).__name__}: {exc})") from None
+    if "/status" not in entities:
+        raise RecordingError(f"{path}: has no /status entry (truncated?)")
+    for name in ("power_w", "speed_mps", "altitude_m", "sar_snr_db", "rate_mbps") if n_slots else ():
+        got = len(series.get(f"/series/{name}", ()))
+        if got != n_slots:
+            raise RecordingError(f"{path}: /series/{name} has {got} slots, expected {n_slots} (truncated?)")
+
+
+def _entities(path: str | Path) -> set[str]:
+    from rerun.chunk import RrdReader
+
+    return {str(c.entity_path) for c in RrdReader(str(path)).store().stream().to_chunks()}
 
 
 def read_series(path: str | Path) -> dict[str, np.ndarray]:

@@ -151,6 +151,36 @@ def c4_surrogate_lhs(haps_m, uav_m, heading_rad, alpha_rad, lin_uav_m, paper_gra
     return (np.sqrt(g5sq) + g6) ** 2 - g5sq_lin - g6sq_lin
 
 
+def _steps(v, v0):
+    """q_n − q_{n−1} along one axis for n = 1..N, with q_0 = ``v0`` (also for N = 1, where diff is empty)."""
+    return v[:1] - v0 if v.shape[0] == 1 else cp.hstack([v[:1] - v0, cp.diff(v)])
+
+
+#: peak-memory model of one AO run [bytes], fitted to peak RSS measured on 2026-12-13 (Python 3.11, cvxpy
+#: 1.9.3, Clarabel 0.11.1): 150 MiB of interpreter and libraries, 0.047 MiB per slot when (P8) is
+#: re-canonicalized per solve (N = 240..2400: 151..251 MiB), and 0.0024 MiB per slot² for the one-time DPP
+#: compile (N = 200: 236 MiB; N = 1200: 3.6 GB). The estimate adds a 50 % margin.
+_MEM_BASE_B, _MEM_PER_SLOT_B, _MEM_DPP_PER_SLOT2_B, _MEM_MARGIN = 150 * 2 ** 20, 0.047 * 2 ** 20, 0.0024 * 2 ** 20, 1.5
+
+
+def memory_estimate_bytes(n_slots: int, use_dpp: bool) -> float:
+    """Estimated peak memory of an AO run with ``n_slots`` slots [bytes] (see the model above)."""
+    n = float(n_slots)
+    per = _MEM_PER_SLOT_B * n + (_MEM_DPP_PER_SLOT2_B * n * n if use_dpp else 0.0)
+    return _MEM_MARGIN * (_MEM_BASE_B + per)
+
+
+def max_slots(limit_bytes: float, use_dpp: bool) -> int:
+    """The largest N whose :func:`memory_estimate_bytes` fits in ``limit_bytes``."""
+    budget = limit_bytes / _MEM_MARGIN - _MEM_BASE_B
+    if budget <= 0:
+        return 0
+    if use_dpp:
+        a, b = _MEM_DPP_PER_SLOT2_B, _MEM_PER_SLOT_B
+        return int((-b + math.sqrt(b * b + 4 * a * budget)) / (2 * a))
+    return int(budget / _MEM_PER_SLOT_B)
+
+
 class TrajectoryProblem:
     """(P8) for one scenario: build once, then :meth:`solve` at successive linearization points."""
 
@@ -214,9 +244,7 @@ class TrajectoryProblem:
         ex, ey = cx - xp, cy - yp
         vd_km = scn.v_max_mps * scn.slot_s / KM
         x0, y0, z0 = self.start_m / KM
-        dx = cp.hstack([x[:1] - x0, cp.diff(x)])
-        dy = cp.hstack([y[:1] - y0, cp.diff(y)])
-        dz = cp.hstack([z[:1] - z0, cp.diff(z)])
+        dx, dy, dz = (_steps(v, v0) for v, v0 in ((x, x0), (y, y0), (z, z0)))
         V = scn.v_max_mps
         k0 = N * scn.slot_s * scn.p0_w / scn.uav_energy_j
         k2 = scn.slot_s * scn.p0_w * 3 * V ** 2 / (scn.u_tip_mps ** 2 * scn.uav_energy_j)

@@ -28,6 +28,7 @@ rule check_runs:
     input:
         LIB,
         summaries=expand("results/runs/{run_id}/summary.json", run_id=RUN_IDS),
+        recordings=expand("recordings/{run_id}.rrd", run_id=RUN_IDS),
     output:
         "results/check.txt",
     log:

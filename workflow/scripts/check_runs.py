@@ -1,11 +1,11 @@
-"""Fail the workflow if a run is missing files or ended with an unexplained status."""
+"""Fail the workflow if a run is missing, partial or edited, its recording does not read back, or its status is unexplained."""
 from pathlib import Path
 
 from reproisar import pipeline
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 dirs = [Path(s).parent for s in sm.input.summaries]
-problems = pipeline.check_outputs(dirs)
+problems = pipeline.check_outputs(dirs, dict(zip(map(str, dirs), sm.input.recordings)))
 with open(sm.log[0], "w") as log:
     print("\n".join(problems) or f"{len(dirs)} runs complete", file=log)
 if problems:

@@ -1,0 +1,216 @@
+"""Evidence before a scenario is called infeasible: closed-form certificates and a Phase-I search.
+
+A run is reported ``infeasible`` only with a certificate: a bound that no trajectory can beat.
+When no certificate applies and the documented start heuristic
+(:func:`reproisar.ao.initial_trajectory`) finds no feasible point, :func:`phase_one` searches
+for one; if it fails too, the run is reported ``no_feasible_start`` with the smallest worst
+normalized violation it reached (the number a reader needs to judge how close it came), never
+``infeasible``.
+
+Certificates (each a lower bound over every trajectory allowed by C1, C2 and C7):
+
+* **C6 with C2 and C7** -- C6 needs V_n ≥ λ z_n / (d_min^a T_w cos α) ≥ that at z_min; above V
+  no speed is allowed.
+* **C3 with C6** -- the propulsion energy is at least N δ min P(V) over the speeds C6 allows at
+  z_min (eq 4), so above E no trajectory is allowed.
+* **C4 with C8 / C9** -- the power floor of slot n is L̃_n = SNR_min ‖p_n − q_c^n‖² ‖q_n − q_c^n‖² / K
+  (eq 9). ‖q_n − q_c^n‖² = z_n² / cos² α with z_n ≥ max(z_min, z_0 − n δ V), and ‖p_n − q_c^n‖² ≥ H² + ρ_n² where
+  ρ_n is the horizontal distance from p_n to the nearest beam centre reachable in n slots
+  (‖q_0 − p_n‖_xy − n δ V − z_max tan α, at least 0). A floor above P_max in some slot (C8), or a
+  floor energy Σ L_n δ above E^s (C9), is a certificate.
+
+Phase I minimizes, over (q, V) inside the bounds of C2 and C7, the largest violation of C1, C3,
+C5, C6 and, with the powers set to their floor L̃_n (so C4 holds), of C8 and C9 in log form. It
+runs scipy's SLSQP from the start family of :data:`PHASE_ONE_STARTS` and keeps the best point,
+judged by :func:`reproisar.feasibility.check_solution` on the original constraints.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import minimize
+
+from . import model
+from . import physics as ph
+from .feasibility import DEFAULT_TOL, check_solution
+from .scenario import Scenario
+
+
+@dataclass(frozen=True)
+class Evidence:
+    """Why a scenario has no solution: ``kind`` is 'certificate' or 'phase_one'."""
+
+    kind: str
+    constraint: str  # the constraint(s) named, e.g. 'C4 with C9'
+    message: str
+    worst_violation: float  # certificate: the normalized amount by which the bound fails; phase I: best reached
+    starts: int = 0  # phase I: how many starts were searched
+    start_point: tuple[np.ndarray, np.ndarray] | None = None  # phase I: a feasible (q, V) when one was found
+
+    def as_dict(self) -> dict:
+        return {"kind": self.kind, "constraint": self.constraint, "message": self.message,
+                "worst_violation": float(self.worst_violation), "starts": self.starts}
+
+
+def _min_azimuth_speed(scn: Scenario, z_m: float) -> float:
+    return scn.min_speed_for_azimuth_per_m * z_m
+
+
+def power_floor_lower_bound_w(scn: Scenario) -> np.ndarray:
+    """A lower bound on the power floor L̃_n of every slot over every allowed trajectory [W] (N,)."""
+    p = model.haps_orbit(scn)
+    q0 = model.uav_start(scn)
+    n = model.slot_indices(scn)
+    reach = n * scn.slot_s * scn.v_max_mps + scn.z_max_m * math.tan(scn.observation_angle_rad)
+    rho = np.maximum(np.hypot(p[:, 0] - q0[0], p[:, 1] - q0[1]) - reach, 0.0)
+    d_p2 = scn.haps_altitude_m ** 2 + rho ** 2
+    z_low = np.maximum(scn.z_min_m, scn.uav_z0_m - n * scn.slot_s * scn.v_max_mps)  # C1, C2, C7 from z_0
+    d_q2 = (z_low / math.cos(scn.observation_angle_rad)) ** 2
+    return ph.bistatic_power_floor(d_p2, d_q2, scn.snr_min, scn.sar_link_constant)
+
+
+def certificate(scn: Scenario) -> Evidence | None:
+    """A closed-form proof that ``scn`` has no feasible point, or None (see the module docstring)."""
+    v_c6 = _min_azimuth_speed(scn, scn.z_min_m)
+    if v_c6 > scn.v_max_mps:
+        return Evidence("certificate", "C6 with C2",
+                        f"C6 (azimuth resolution) needs V ≥ {v_c6:.6g} m/s even at z_min = {scn.z_min_m:g} m, above "
+                        f"the speed limit V = {scn.v_max_mps:g} m/s (C2)", (v_c6 - scn.v_max_mps) / scn.v_max_mps)
+    v = np.linspace(v_c6, scn.v_max_mps, 4001)
+    e_min = float(scn.n_slots * scn.slot_s * np.min(model.propulsion_power(scn, v)))
+    if e_min > scn.uav_energy_j * (1 + DEFAULT_TOL):
+        return Evidence("certificate", "C3 with C6",
+                        f"C3: the least propulsion energy of any trajectory meeting C6, N δ min P(V) = {e_min:.6g} J, "
+                        f"exceeds E = {scn.uav_energy_j:.6g} J", (e_min - scn.uav_energy_j) / scn.uav_energy_j)
+    floor = power_floor_lower_bound_w(scn)
+    if floor.max() > scn.p_max_w * (1 + DEFAULT_TOL):
+        n = int(np.argmax(floor))
+        return Evidence("certificate", "C4 with C8",
+                        f"C4: at the closest geometry any trajectory can reach, slot {n + 1} needs at least "
+                        f"{floor[n]:.6g} W for SNR_min = {scn.snr_min_db:g} dB, above P_max = {scn.p_max_w:g} W (C8)",
+                        (floor[n] - scn.p_max_w) / scn.p_max_w)
+    e_floor = float(floor.sum() * scn.slot_s)
+    if e_floor > scn.isarac_energy_j * (1 + DEFAULT_TOL):
+        return Evidence("certificate", "C4 with C9",
+                        f"C4: at the closest geometry any trajectory can reach, the sensing floors need at least "
+                        f"Σ L_n δ = {e_floor:.6g} J for SNR_min = {scn.snr_min_db:g} dB, above E^s = "
+                        f"{scn.isarac_energy_j:.6g} J (C9)", (e_floor - scn.isarac_energy_j) / scn.isarac_energy_j)
+    return None
+
+
+# ----------------------------------------------------------------------------- phase I
+#: the documented starts of the Phase-I search: (heading offset from the direction to the HAPs [deg],
+#: altitude profile, speed factor × the minimum-power speed)
+PHASE_ONE_STARTS = tuple((h, prof, f) for prof in ("level", "descend", "climb") for h in (0, 90, 180, 270)
+                         for f in (1.0, 3.0))
+
+
+def _floor_powers(scn: Scenario, q, gamma=None):
+    geo = model.geometry(scn, q, gamma)
+    return model.bistatic_power_floor(scn, geo)
+
+
+def _start(scn: Scenario, heading_offset_deg: float, profile: str, speed_factor: float):
+    """The straight start of :func:`reproisar.ao.initial_trajectory`, without its feasibility check."""
+    from .ao import min_power_speed  # the one definition of the minimum-power speed
+
+    q0 = model.uav_start(scn)
+    p1 = model.haps_orbit(scn)[0]
+    d = p1[:2] - q0[:2]
+    gamma = (math.atan2(d[1], d[0]) if math.hypot(*d) > 1e-9 else 0.0) + math.radians(heading_offset_deg)
+    v = min(max(min_power_speed(scn) * speed_factor, _min_azimuth_speed(scn, scn.uav_z0_m)), scn.v_max_mps)
+    n = model.slot_indices(scn)[:, None]
+    target = {"level": scn.uav_z0_m, "descend": scn.z_min_m, "climb": scn.z_max_m}[profile]
+    vh = v if profile == "level" else v / math.sqrt(2.0)
+    q = q0[None, :] + n * vh * scn.slot_s * np.array([math.cos(gamma), math.sin(gamma), 0.0])
+    step = n[:, 0] * vh * scn.slot_s
+    q[:, 2] = (np.maximum(scn.uav_z0_m - step, target) if target < scn.uav_z0_m
+               else np.minimum(scn.uav_z0_m + step, target))
+    return q, np.full(scn.n_slots, v)
+
+
+def _merit_functions(scn: Scenario):
+    N = scn.n_slots
+    KM = 1000.0
+    q0 = model.uav_start(scn)
+    vd = scn.v_max_mps * scn.slot_s
+
+    def unpack(x):
+        return x[: 3 * N].reshape(N, 3) * KM, x[3 * N: 4 * N] * scn.v_max_mps, x[-1]
+
+    def violations(x):
+        q, v, _ = unpack(x)
+        prev = np.vstack([q0[None, :], q[:-1]])
+        c1 = (np.linalg.norm(q - prev, axis=1) - v * scn.slot_s) / vd
+        c3 = float(np.sum(model.propulsion_power(scn, np.maximum(v, 0.0))) * scn.slot_s) / scn.uav_energy_j - 1
+        geo = model.geometry(scn, q)
+        c5 = model.range_resolution_m(scn, geo) / scn.range_resolution_min_m - 1
+        c6 = (scn.wavelength_m * q[:, 2] - scn.azimuth_resolution_min_m * scn.cpi_s
+              * math.cos(scn.observation_angle_rad) * v) / (scn.azimuth_resolution_min_m * scn.v_max_mps)
+        floor = model.bistatic_power_floor(scn, geo)
+        c8 = np.log(floor / scn.p_max_w)
+        c9 = math.log(float(np.sum(floor)) * scn.slot_s / scn.isarac_energy_j)
+        return np.concatenate([c1, [c3], c5, c6, c8, [c9]])
+
+    def constraints(x):  # t − violation ≥ 0
+        return x[-1] - violations(x)
+
+    bounds = ([(None, None), (None, None), (scn.z_min_m / KM, scn.z_max_m / KM)] * N + [(0.0, 1.0)] * N
+              + [(None, None)])
+    return unpack, violations, constraints, bounds
+
+
+def _worst(scn: Scenario, q, v, tol: float):
+    rep = check_solution(scn, q, v, np.minimum(_floor_powers(scn, q), np.finfo(float).max), None, tol)
+    worst = max(rep.violation, key=rep.violation.get)
+    return rep, worst
+
+
+def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter: int = 100) -> Evidence:
+    """Search for a feasible (q, V): every start of :data:`PHASE_ONE_STARTS`, then SLSQP from the best.
+
+    Every start is judged by :func:`~reproisar.feasibility.check_solution` at the floor powers; the
+    ``refine`` starts with the smallest worst violation are then refined by SLSQP on the Phase-I
+    merit (``maxiter`` iterations each). Returns an :class:`Evidence` of kind 'phase_one': with
+    ``start_point`` set (worst violation ≤ ``tol``) when a feasible point was found, else with the
+    smallest worst normalized violation reached and its constraint.
+    """
+    unpack, violations, constraints, bounds = _merit_functions(scn)
+    n_starts = len(PHASE_ONE_STARTS)
+    best = (math.inf, "", None)
+    scored = []
+    for k, (h, prof, f) in enumerate(PHASE_ONE_STARTS, start=1):
+        q, v = _start(scn, h, prof, f)
+        with np.errstate(all="ignore"):
+            rep, worst = _worst(scn, q, v, tol)
+        if rep.violation[worst] <= tol:
+            return Evidence("phase_one", "", f"phase I: start {k} of {n_starts} (heading {h:+d}°, {prof}, "
+                            f"×{f:g} speed) is feasible", rep.violation[worst], k, (q, v))
+        scored.append((rep.violation[worst], worst, q, v))
+        best = min(best, (rep.violation[worst], worst, (q, v)), key=lambda b: b[0])
+    scored.sort(key=lambda r: r[0])
+    for _, _, q, v in scored[:refine]:
+        x0 = np.concatenate([q.ravel() / 1000.0, v / scn.v_max_mps, [0.0]])
+        with np.errstate(all="ignore"):
+            x0[-1] = float(np.nanmax(violations(x0)))
+            if not math.isfinite(x0[-1]):
+                continue
+            res = minimize(lambda x: x[-1], x0, method="SLSQP", bounds=bounds,
+                           constraints=[{"type": "ineq", "fun": constraints}], options={"maxiter": maxiter})
+            qq, vv, _ = unpack(res.x)
+            if not np.all(np.isfinite(qq)):
+                continue
+            vv = np.clip(vv, 0.0, scn.v_max_mps)
+            rep, worst = _worst(scn, qq, vv, tol)
+        if rep.violation[worst] < best[0]:
+            best = (rep.violation[worst], worst, (qq, vv))
+        if best[0] <= tol:
+            return Evidence("phase_one", "", f"phase I: SLSQP from the {n_starts} starts' best found a feasible "
+                            "start", best[0], n_starts, best[2])
+    return Evidence("phase_one", best[1] or "initial trajectory",
+                    f"phase I ({n_starts} starts, SLSQP from the best {refine}) reached a worst normalized violation "
+                    f"of {best[0]:.3e} in {best[1] or '?'} (tol {tol:g}); no certificate of infeasibility applies, "
+                    "so the scenario may still be feasible", best[0], n_starts)
