@@ -103,3 +103,55 @@ def test_bad_config_is_rejected_with_the_key(tmp_path):
     out = snakemake(tmp_path, "-n", config=bad)
     assert out.returncode != 0
     assert "max_iters" in out.stdout + out.stderr
+
+
+@pytest.fixture()
+def copy_of_built(built, tmp_path):
+    """A copy of the built work folder (with Snakemake's metadata), so that a test may damage it."""
+    work = tmp_path / "wf"
+    shutil.copytree(built, work, symlinks=True)
+    return work
+
+
+def _rerun_log(work):
+    return snakemake(work, "-c2")
+
+
+def test_a_truncated_run_output_is_detected_and_rebuilt(copy_of_built):
+    work = copy_of_built
+    slots = work / "results" / "runs" / "default" / "slots.csv"
+    good = slots.read_bytes()
+    slots.write_bytes(good[: len(good) // 2])  # cut short, newer than everything downstream
+    with pytest.raises(pipeline.io.RunOutputError, match="slots.csv.*truncated or edited"):
+        pipeline.io.verify_run(slots.parent)
+    out = _rerun_log(work)
+    text = out.stdout + out.stderr
+    assert out.returncode == 0, text[-3000:]
+    assert "rebuilding results/runs/default" in text and "ao_run" in text
+    assert pipeline.io.verify_run(slots.parent)["files"]["slots.csv"]["rows"] == len(pd.read_csv(slots)) > 0
+    assert "Nothing to be done" in (lambda o: o.stdout + o.stderr)(snakemake(work, "-n"))
+
+
+def test_deleted_outputs_and_an_empty_recording_are_rebuilt(copy_of_built):
+    work = copy_of_built
+    cfg = pipeline.load_config(TINY)
+    rid = [r for r in pipeline.all_run_ids(cfg) if r != "default"][0]
+    (work / "results" / "runs" / rid / "history.csv").unlink()
+    (work / "recordings" / "default.rrd").write_bytes(b"")  # 0 bytes: `rerun rrd verify` would accept it
+    out = _rerun_log(work)
+    text = out.stdout + out.stderr
+    assert out.returncode == 0, text[-3000:]
+    assert "rebuilding results/runs/default" in text
+    assert not pipeline.check_outputs(
+        [work / "results" / "runs" / r for r in pipeline.all_run_ids(cfg)],
+        {str(work / "results" / "runs" / r): work / "recordings" / f"{r}.rrd" for r in pipeline.all_run_ids(cfg)})
+
+
+def test_table_builders_refuse_a_partial_run(copy_of_built, tmp_path):
+    work = copy_of_built
+    run = work / "results" / "runs" / "default"
+    (run / "slots.csv").write_text((run / "slots.csv").read_text().splitlines()[0] + "\n")
+    with pytest.raises(pipeline.io.RunOutputError, match="slots.csv"):
+        pipeline.make_table("fig4_trajectories", pipeline.load_config(TINY), [run], tmp_path / "t.csv")
+    assert not (tmp_path / "t.csv").exists()
+    assert any("slots.csv" in p for p in pipeline.check_outputs([run]))

@@ -3,6 +3,7 @@ rule claims:
     input:
         LIB_CLAIMS,
         tables=expand("results/tables/{table}.csv", table=pipeline.CLAIM_TABLES),
+        summaries=sorted({f"{d}/summary.json" for t in pipeline.CLAIM_TABLES for d in TABLE_RUNS[t]}),
     output:
         report("results/claims.csv", caption="../report/claims.rst", category="Claims"),
     log:

@@ -1,0 +1,187 @@
+"""Every class of bad input is rejected before any solve: exit code 2 and one line naming the parameter
+(or file, option, run id), through the CLI, the API and the workflow config check."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import yaml
+
+from reproisar import pipeline
+from reproisar.__main__ import main
+from reproisar.ao import AOOptions, ProblemTooLarge, check_problem_size
+from reproisar.scenario import Scenario, ScenarioError
+
+#: (CLI arguments, the name the message must contain)
+CLI_CASES = [
+    (["--set", "rho0_db=1e4"], "rho0_db"),
+    (["--set", "snr_min_db=1e4"], "snr_min_db"),
+    (["--set", "snr_min_db=-1e4"], "snr_min_db"),
+    (["--set", "g_t_dbi=1e4"], "g_t_dbi"),
+    (["--set", "noise_power_dbm=-1e4"], "noise_power_dbm"),
+    (["--set", "user_rx_gain_dbi=-1e4"], "user_rx_gain_dbi"),
+    (["--set", "wavelength_m=1e300"], "wavelength_m"),
+    (["--set", "haps_radius_m=1e300"], "haps_radius_m"),
+    (["--set", "uav_x0_m=1e300"], "uav_x0_m"),
+    (["--set", "comm_bandwidth_hz=1e308"], "comm_bandwidth_hz"),
+    (["--set", "processing_gain=1e300"], "processing_gain"),
+    (["--set", "receiver_temperature_k=1e-300"], "receiver_temperature_k"),
+    (["--set", "duration_s=1e12"], "duration_s"),
+    (["--set", "slot_s=1e-5"], "slot_s"),
+    (["--set", "duration_s=3600", "--set", "slot_s=0.01"], "memory limit"),
+    (["--set", "p_max=3"], "p_max"),
+    (["--set", "p_max_w=abc"], "p_max_w"),
+    (["--tol", "inf"], "tol"),
+    (["--tol", "0"], "tol"),
+    (["--tol", "abc"], "--tol"),
+    (["--max-iter", "0"], "max_iter"),
+    (["--run-id", "../../x"], "--run-id"),
+    (["--run-id", "a/b"], "--run-id"),
+    (["--run-id", ".."], "--run-id"),
+]
+
+
+@pytest.mark.parametrize("args,name", CLI_CASES)
+def test_cli_rejects_bad_input_with_exit_2_and_one_line(args, name, tmp_path, capsys):
+    code = main(args + ["--out", str(tmp_path / "out"), "--recordings", str(tmp_path / "rec")]) \
+        if "--tol" not in args or args[-1] != "abc" else _argparse_exit(args, tmp_path)
+    err = capsys.readouterr().err.strip()
+    assert code == 2, err
+    assert len(err.splitlines()) == 1 and name in err and "Traceback" not in err, err
+    assert not (tmp_path / "out").exists() and not (tmp_path / "rec").exists()  # no run started
+
+
+def _argparse_exit(args, tmp_path):
+    with pytest.raises(SystemExit) as e:
+        main(args + ["--out", str(tmp_path / "out")])
+    return e.value.code
+
+
+@pytest.mark.parametrize("content,needle", [
+    (b"p_max_w: 3\np_max_w: 4\n", "duplicate key 'p_max_w'"),
+    (b"\xff\xfe\x00", "not UTF-8"),
+    (b"p_max_w: [1\n", "not valid YAML"),
+    (b"processing_gain: 1.5e7\n", "processing_gain"),
+    (b"- 1\n- 2\n", "mapping"),
+])
+def test_cli_rejects_bad_files_naming_the_file(tmp_path, capsys, content, needle):
+    f = tmp_path / "s.yaml"
+    f.write_bytes(content)
+    assert main([str(f), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and needle in err, err
+
+
+def test_cli_missing_file_and_folder(tmp_path, capsys):
+    assert main([str(tmp_path / "none.yaml")]) == 2
+    assert "none.yaml: no such file" in capsys.readouterr().err
+    assert main([str(tmp_path)]) == 2
+    assert "is a folder" in capsys.readouterr().err
+
+
+def test_cli_infeasible_exits_1_with_the_certificate(tmp_path, capsys):
+    code = main(["--set", "isarac_energy_j=1", "--out", str(tmp_path), "--no-recording", "--run-id", "e1"])
+    assert code == 1
+    s = pipeline.io.verify_run(tmp_path / "e1")
+    assert s["status"] == "infeasible" and s["infeasible_constraint"] == "C4 with C9"
+    assert "C9" in s["stop_reason"] and s["evidence"]["kind"] == "certificate"
+
+
+def test_cli_as_a_process_prints_no_traceback(tmp_path):
+    out = subprocess.run([sys.executable, "-m", "reproisar", "--set", "rho0_db=1e4"], capture_output=True,
+                         text=True, timeout=120, cwd=tmp_path)
+    assert out.returncode == 2 and "Traceback" not in out.stderr and "rho0_db" in out.stderr
+
+
+def test_unexpected_error_exits_3_with_traceback_in_the_log(tmp_path, capsys, monkeypatch):
+    import reproisar.pipeline as p
+
+    def boom(*a, **k):
+        raise ZeroDivisionError("injected")
+
+    monkeypatch.setattr(p, "run_scenario", boom)
+    assert main(["--out", str(tmp_path), "--run-id", "x", "--no-recording"]) == 3
+    err = capsys.readouterr().err
+    assert "ZeroDivisionError" in err and len(err.strip().splitlines()) == 1
+    assert "Traceback" in (tmp_path / "x" / "error.log").read_text()
+
+
+@pytest.mark.parametrize("kw", [dict(dpp="sometimes"), dict(tol=float("inf")), dict(tol=-1.0), dict(max_iter=0),
+                                dict(max_iter=2.5), dict(heading_model="curved"), dict(trust_region_m=float("nan")),
+                                dict(feasibility_tol=1.0), dict(memory_limit_gib=0.0), dict(keep_iterates="yes"),
+                                dict(heading_rad=float("inf"))])
+def test_ao_options_reject_every_bad_value(kw):
+    with pytest.raises(ValueError) as e:
+        AOOptions(**kw)
+    assert next(iter(kw)) in str(e.value)
+
+
+def test_numpy_scalars_are_accepted_by_the_options():
+    o = AOOptions(tol=np.float32(1e-5), max_iter=np.int64(7))
+    assert o.max_iter == 7 and isinstance(o.max_iter, int) and o.tol == pytest.approx(1e-5)
+
+
+def test_problem_size_is_refused_up_front_with_the_limit():
+    with pytest.raises(ProblemTooLarge, match=r"360000 slots.*memory limit of 4 GiB.*N <= "):
+        check_problem_size(Scenario(duration_s=3600.0, slot_s=0.01), AOOptions())
+    with pytest.raises(ProblemTooLarge, match="dpp=on"):
+        check_problem_size(Scenario(slot_s=0.025), AOOptions(dpp="always"))
+    assert check_problem_size(Scenario(), AOOptions()) < 4 * 2 ** 30
+
+
+def test_one_slot_is_supported():
+    from reproisar.ao import run_ao
+
+    r = run_ao(Scenario(duration_s=0.5, slot_s=0.5))
+    assert r.status == "converged" and r.uav_m.shape == (1, 3) and r.feasibility.feasible
+
+
+# ----------------------------------------------------------------------------- workflow config
+TINY = yaml.safe_load((pipeline.Path(__file__).parent / "data" / "tiny_config.yaml").read_text())
+
+
+def _with(path, value):
+    cfg = yaml.safe_load(yaml.safe_dump(TINY))
+    node = cfg
+    for k in path[:-1]:
+        node = node.setdefault(k, {})
+    node[path[-1]] = value
+    return cfg
+
+
+@pytest.mark.parametrize("path,value,name", [
+    (("figures", "fig9_snr_min_db"), [10000.0], "snr_min_db"),
+    (("figures", "fig5_durations_s"), [0.3], "duration_s"),
+    (("figures", "fig5_durations_s"), [], "fig5_durations_s"),
+    (("figures", "fig6_p_max_w"), [-5], "p_max_w"),
+    (("ao", "dpp"), "sometimes", "dpp"),
+    (("ao", "tol"), float("inf"), "tol"),
+    (("ao", "max_iters"), 3, "max_iters"),
+    (("ao", "errata"), {"c4_form": "printed"}, "c4_form"),
+    (("scenario", "rho0_db"), 1e4, "rho0_db"),
+    (("scenario", "processing_gain"), "1.5e7", "processing_gain"),
+    (("scenario", "slot_s"), 0.001, "memory limit"),
+])
+def test_config_check_rejects_each_bad_value_naming_it(path, value, name):
+    cfg = _with(path, value)
+    if path == ("scenario", "slot_s"):
+        cfg["scenario"]["duration_s"] = 3600.0
+        cfg["figures"] = {k: [3600.0] if "durations" in k else v for k, v in cfg["figures"].items()}
+    with pytest.raises((pipeline.ConfigError, ScenarioError)) as e:
+        pipeline.validate_config(cfg)
+    assert name in str(e.value) and "\n" not in str(e.value)
+
+
+def test_config_file_errors_name_the_file(tmp_path):
+    f = tmp_path / "c.yaml"
+    f.write_text("ao: {tol: 1.0e-6}\nao: {tol: 1.0e-5}\n")
+    with pytest.raises(pipeline.ConfigError, match="c.yaml.*duplicate key 'ao'"):
+        pipeline.load_config(f)
+    with pytest.raises(pipeline.ConfigError, match="none.yaml: no such file"):
+        pipeline.load_config(tmp_path / "none.yaml")
+
+
+def test_config_accepts_numpy_numbers():
+    cfg = _with(("figures", "fig6_p_max_w"), [np.int64(40), np.float32(50.0)])
+    assert pipeline.validate_config(cfg)

@@ -1,0 +1,99 @@
+"""Scenarios drawn inside the documented ranges end converged-and-verified or without a solution but
+with evidence -- never a crash, a NaN or an unexplained status."""
+
+import math
+
+import numpy as np
+from hypothesis import event, given, settings
+from hypothesis import strategies as st
+
+from reproisar import model
+from reproisar.ao import run_ao
+from reproisar.feasibility import check_solution
+from reproisar.infeasibility import certificate, power_floor_lower_bound_w
+from reproisar.scenario import SPECS, Scenario, ScenarioError
+from reproisar.status import NO_SOLUTION, SOLVED
+
+#: the parameters the fuzz varies (the others stay at their defaults), each over its whole documented range
+#: (log-uniform where the range spans decades); N is kept small (T ≤ 4 s) so that each run is quick
+FUZZED = ("snr_min_db", "rho0_db", "p_max_w", "isarac_energy_j", "uav_energy_j", "haps_radius_m", "haps_speed_mps",
+          "haps_theta0_rad", "uav_x0_m", "uav_y0_m", "comm_user_x_m", "wavelength_m", "processing_gain",
+          "g_t_dbi", "v_max_mps", "haps_altitude_m")
+
+
+def _value(name):
+    r = SPECS[name].valid
+    lo = max(r.lo, 1e-9) if r.brackets[0] != "[" else r.lo
+    if lo > 0 and r.hi / lo > 100:
+        return st.floats(math.log10(lo), math.log10(r.hi)).map(lambda e: 10.0 ** e)
+    return st.floats(lo, r.hi, exclude_min=r.brackets[0] != "[", exclude_max=r.brackets[1] == ")")
+
+
+scenarios = st.fixed_dictionaries(
+    {"duration_s": st.sampled_from([1.0, 2.0, 4.0]), "slot_s": st.sampled_from([0.5, 1.0])},
+    optional={**{n: _value(n) for n in FUZZED}, "uav_z0_m": st.floats(10.0, 500.0)})  # inside [z_min, z_max]
+
+
+@settings(max_examples=30)
+@given(scenarios)
+def test_every_scenario_in_range_is_solved_or_refused_with_evidence(kw):
+    try:
+        s = Scenario(**kw)
+    except ScenarioError as exc:  # only a cross-parameter rule may refuse a combination of in-range values
+        assert any(w in str(exc) for w in ("uav_z0_m", "haps_altitude_m")), exc
+        return
+    r = run_ao(s)
+    event(r.status)
+    assert r.status in SOLVED + NO_SOLUTION, (r.status, r.stop_reason)
+    if r.status in NO_SOLUTION:
+        assert r.infeasible_constraint and r.evidence is not None and r.sum_rate_bps is None
+        if r.status == "infeasible":
+            assert r.evidence.kind == "certificate" and r.evidence.worst_violation > 0
+        else:
+            assert r.evidence.kind == "phase_one" and r.evidence.worst_violation > r.options.feasibility_tol
+        assert r.evidence.constraint.split()[0] in r.stop_reason
+        return
+    assert check_solution(s, r.uav_m, r.speed_mps, r.power_w, r.heading_rad).feasible
+    for arr in (r.uav_m, r.power_w, r.speed_mps, r.rate_bps, r.sar_snr):
+        assert np.all(np.isfinite(arr))
+    assert math.isfinite(r.sum_rate_bps) and r.sum_rate_bps >= 0
+    assert np.all(np.diff(np.array(r.objective_history_bps)) >= 0)
+
+
+@given(st.integers(0, 2 ** 32 - 1), st.sampled_from([0.0, 1000.0, -3000.0]), st.floats(10.0, 500.0))
+def test_power_floor_bound_holds_on_random_reachable_trajectories(seed, x0, z0):
+    """The certificate's floor bound is below the true floor of every trajectory C1, C2 and C7 allow."""
+    s = Scenario(uav_x0_m=x0, uav_z0_m=z0, duration_s=10.0)
+    rng = np.random.default_rng(seed)
+    bound = power_floor_lower_bound_w(s)
+    q = model.uav_start(s)
+    traj = []
+    for _ in range(s.n_slots):  # a random walk at speeds up to V, heading anywhere, inside [z_min, z_max]
+        step = rng.normal(size=3)
+        step *= rng.uniform(0, 1) * s.v_max_mps * s.slot_s / np.linalg.norm(step)
+        q = q + step
+        q[2] = np.clip(q[2], s.z_min_m, s.z_max_m)
+        traj.append(q.copy())
+    traj = np.array(traj)
+    for heading in (None, rng.uniform(-np.pi, np.pi, s.n_slots)):
+        floor = model.bistatic_power_floor(s, model.geometry(s, traj, heading))
+        assert np.all(bound <= floor * (1 + 1e-12))
+
+
+def test_certificates_agree_with_their_constraint():
+    for kw, name in ((dict(isarac_energy_j=0.01), "C4 with C9"), (dict(snr_min_db=60.0), "C4 with C8"),
+                     (dict(uav_energy_j=100.0), "C3 with C6"), (dict(v_max_mps=0.5, z_min_m=400.0, uav_z0_m=400.0),
+                                                                "C6 with C2")):
+        c = certificate(Scenario(**kw))
+        assert c is not None and c.constraint == name and c.constraint.split()[-1] in c.message
+    assert certificate(Scenario()) is None
+
+
+def test_a_start_the_heuristic_misses_is_found_by_phase_one():
+    # the issue's reproducer: the straight level start fails, a descending start at 3x speed is feasible
+    s = Scenario(duration_s=5, slot_s=1, p_max_w=70.67, snr_min_db=19.16, haps_radius_m=2337.5, haps_speed_mps=47.8,
+                 haps_theta0_rad=1.963, rho0_db=-40.6, uav_x0_m=-1815.6, uav_y0_m=-137, uav_z0_m=199,
+                 isarac_energy_j=1919, uav_energy_j=5754, comm_user_x_m=-799)
+    r = run_ao(s)
+    assert r.status in SOLVED and r.evidence is not None and r.evidence.kind == "phase_one"
+    assert check_solution(s, r.uav_m, r.speed_mps, r.power_w, r.heading_rad).feasible
