@@ -4,19 +4,23 @@
 # One AO run per sweep point (rule ao_run); tables aggregate runs; figures read tables only.
 
 import re
-
-from snakemake.exceptions import WorkflowError
+import sys
 
 from reproisar import pipeline
+from reproisar.scenario import ScenarioError, load_yaml
 
 
 configfile: Path(workflow.basedir) / "config" / "config.yaml"
 
 
 try:
+    for _f in workflow.configfiles:  # Snakemake's own YAML loading keeps the last of two equal keys silently
+        load_yaml(_f)
     CFG = pipeline.validate_config(config, "config")
-except pipeline.ConfigError as exc:  # one line naming the key, the value and the allowed range; no job runs
-    raise WorkflowError(f"bad config: {exc}") from None
+except (pipeline.ConfigError, ScenarioError) as exc:
+    # bad input: one line naming the key, the value and the allowed range, exit code 2, no job runs
+    print(f"error: bad config: {exc}", file=sys.stderr)
+    sys.exit(2)
 RUN_IDS = pipeline.all_run_ids(CFG)
 TABLE_RUNS = pipeline.table_run_dirs(CFG)
 # A run folder whose files disagree with the checksums in its summary.json (truncated, edited) or whose

@@ -97,12 +97,22 @@ def test_changing_a_config_value_reruns_what_depends_on_it(built, tmp_path):
     assert "ao_run" in text and "Nothing to be done" not in text
 
 
-def test_bad_config_is_rejected_with_the_key(tmp_path):
+@pytest.mark.parametrize("old,new,name", [
+    ("max_iter: 2", "max_iters: 2", "max_iters"),
+    ("max_iter: 2", "max_iter: 2\n  dpp: sometimes", "dpp"),
+    ("fig9_snr_min_db: [-30, 20]", "fig9_snr_min_db: [10000.0]", "snr_min_db"),
+    ("fig5_durations_s: [2, 3]", "fig5_durations_s: [0.3]", "duration_s"),
+    ("ao:", "ao:\n  tol: 1.0e-5\nao:", "duplicate key 'ao'"),
+])
+def test_bad_config_is_rejected_before_any_job_with_exit_2(tmp_path, old, new, name):
     bad = tmp_path / "bad.yaml"
-    bad.write_text(TINY.read_text().replace("max_iter: 2", "max_iters: 2"))
-    out = snakemake(tmp_path, "-n", config=bad)
-    assert out.returncode != 0
-    assert "max_iters" in out.stdout + out.stderr
+    assert old in TINY.read_text()
+    bad.write_text(TINY.read_text().replace(old, new, 1))
+    out = snakemake(tmp_path, "-c2", config=bad)
+    err = [line for line in (out.stdout + out.stderr).splitlines() if line.startswith("error:")]
+    assert out.returncode == 2, out.stdout + out.stderr
+    assert len(err) == 1 and name in err[0], out.stdout + out.stderr
+    assert "Traceback" not in out.stdout + out.stderr and not (tmp_path / "results").exists()
 
 
 @pytest.fixture()
