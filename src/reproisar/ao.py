@@ -8,8 +8,8 @@ Each iteration k:
    **true** objective of (P1) and the **original** constraints C1–C9 are
    evaluated; the candidate is accepted only if the solver said ``optimal``,
    it is feasible and its true sum rate is not lower than that of
-   (q^(k−1), P^(k)). Otherwise the trust region shrinks (÷4) and P8 is
-   solved again; it grows (×2) after an accepted step.
+   (q^(k−1), P^(k)). Otherwise the trust region shrinks (÷ ``trust_region_shrink``, 4) and P8 is
+   solved again; it grows (× ``trust_region_grow``, 2) after an accepted step.
 
 So the objective history is nondecreasing by construction. The loop stops
 when ξ = |R^(k) − R^(k−1)| / R^(k) ≤ ``tol`` (status ``converged``), when no
@@ -71,6 +71,8 @@ class AOOptions:
     trust_region_m: float = 200.0
     trust_region_min_m: float = 0.05
     trust_region_max_m: float = 5000.0
+    trust_region_grow: float = 2.0  # factor after an accepted step
+    trust_region_shrink: float = 4.0  # divisor after a rejected step
     errata: Errata = Errata()
     heading_rad: float | None = None  # fixed heading γ for every slot; None: flight direction
     solver_options: dict = field(default_factory=dict)
@@ -105,6 +107,8 @@ class AOOptions:
         object.__setattr__(self, "max_iter", int(self.max_iter))
         for name in ("trust_region_m", "trust_region_min_m", "trust_region_max_m"):
             real(name, 0.0, 1e6)
+        real("trust_region_grow", 1.0, 100.0, lo_open=False)
+        real("trust_region_shrink", 1.0, 100.0)
         real("feasibility_tol", 0.0, 1e-2)
         real("memory_limit_gib", 0.0, 1e4)
         if self.heading_rad is not None:
@@ -397,9 +401,9 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
             if progress is not None:
                 progress(history[-1])
             if ok:
-                tr = min(tr * 2.0, options.trust_region_max_m)
+                tr = min(tr * options.trust_region_grow, options.trust_region_max_m)
                 break
-            tr /= 4.0
+            tr /= options.trust_region_shrink
             if tr < options.trust_region_min_m:
                 tr = options.trust_region_min_m
                 break

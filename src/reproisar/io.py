@@ -96,6 +96,8 @@ def summary_dict(res: AOResult, run_id: str) -> dict[str, Any]:
             "worst_normalized_violation": {k: _clean(v) for k, v in res.feasibility.violation.items()}},
         "timings_s": {"wall": res.wall_s, "compile": res.compile_s, "solve": res.solve_s},
         "options": {"tol": o.tol, "max_iter": o.max_iter, "trust_region_m": o.trust_region_m,
+                    "trust_region_grow": o.trust_region_grow, "trust_region_shrink": o.trust_region_shrink,
+                    "memory_limit_gib": o.memory_limit_gib,
                     "heading_rad": o.heading_rad, "heading_model": o.heading_model, "dpp": o.dpp,
                     "errata": vars(o.errata).copy(),
                     "enforce_feasibility": o.enforce_feasibility},
@@ -122,6 +124,10 @@ def file_record(data: bytes, rows: int) -> dict[str, Any]:
     return {"rows": int(rows), "bytes": len(data), "sha256": hashlib.sha256(data).hexdigest()}
 
 
+#: the files of a run folder whose rows, size and SHA-256 summary.json records
+RECORDED_FILES = ("scenario.json", "history.csv", "slots.csv")
+
+
 class RunOutputError(ValueError):
     """A run folder is incomplete or does not match what its summary.json records."""
 
@@ -130,8 +136,7 @@ def write_run(res: AOResult, outdir: str | Path, run_id: str, extras: Mapping[st
               ) -> dict[str, Path]:
     """Write scenario.json, history.csv, slots.csv and, last, summary.json into ``outdir``, each atomically.
 
-    summary.json records the row count, size and SHA-256 of slots.csv and history.csv
-    (``files``), so :func:`verify_run` can tell a truncated or edited table from the one written.
+    summary.json records the row count, size and SHA-256 of :data:`RECORDED_FILES` (``files``), so :func:`verify_run` can tell a truncated or edited table from the one written.
     ``extras`` adds JSON-able entries to the summary (e.g. per-run baselines and bounds).
     """
     out = Path(outdir)
@@ -139,11 +144,12 @@ def write_run(res: AOResult, outdir: str | Path, run_id: str, extras: Mapping[st
     paths = {"scenario": out / "scenario.json", "summary": out / "summary.json", "history": out / "history.csv",
              "slots": out / "slots.csv"}
     paths["summary"].unlink(missing_ok=True)  # a run folder without summary.json is incomplete
-    _atomic_write(paths["scenario"], res.scenario.to_json().encode())
+    scenario_bytes = res.scenario.to_json().encode()
+    _atomic_write(paths["scenario"], scenario_bytes)
     hist = history_frame(res)
     # an infeasible run still has a (header-only) table, so downstream rules find it
     slots = slots_frame(res) if res.uav_m is not None else pd.DataFrame(columns=list(SLOT_COLUMNS))
-    files = {}
+    files = {"scenario.json": file_record(scenario_bytes, len(res.scenario.values()))}
     for name, df in (("history", hist), ("slots", slots)):
         data = _csv_bytes(df)
         _atomic_write(paths[name], data)
@@ -175,8 +181,8 @@ def verify_run(run_dir: str | Path) -> dict[str, Any]:
     except (ValueError, UnicodeDecodeError) as exc:
         raise RunOutputError(f"{d / 'summary.json'}: not valid JSON ({exc})") from None
     files = summary.get("files") if isinstance(summary, dict) else None
-    if not isinstance(files, dict) or set(files) != {"slots.csv", "history.csv"}:
-        raise RunOutputError(f"{d / 'summary.json'}: has no checksums of slots.csv and history.csv "
+    if not isinstance(files, dict) or set(files) != set(RECORDED_FILES):
+        raise RunOutputError(f"{d / 'summary.json'}: has no checksums of {', '.join(RECORDED_FILES)} "
                              "(written by an older version, or edited; rerun the run)")
     for name, rec in files.items():
         data = (d / name).read_bytes()

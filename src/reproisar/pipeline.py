@@ -30,7 +30,9 @@ from .status import NO_SOLUTION, SOLVED
 from .trajectory import Errata
 
 CONFIG_KEYS = {"scenario", "ao", "figures"}
-AO_KEYS = {"tol", "max_iter", "trust_region_m", "heading_rad", "heading_model", "dpp", "errata"}
+AO_KEYS = {"tol", "max_iter", "trust_region_m", "trust_region_min_m", "trust_region_max_m", "trust_region_grow",
+           "trust_region_shrink", "feasibility_tol", "memory_limit_gib", "heading_rad", "heading_model", "dpp",
+           "errata"}
 FIGURE_KEYS = {"fig4_durations_s", "fig5_durations_s", "fig6_p_max_w", "fig7_p_max_w", "fig9_snr_min_db"}
 FIGURE_PARAM = {"fig4_durations_s": "duration_s", "fig5_durations_s": "duration_s", "fig6_p_max_w": "p_max_w",
                 "fig7_p_max_w": "p_max_w", "fig9_snr_min_db": "snr_min_db"}
