@@ -6,8 +6,8 @@
 import re
 import sys
 
-from reproisar import pipeline
-from reproisar.scenario import ScenarioError, load_yaml
+from reproisar import jobs as pipeline
+from reproisar.core.scenario import ScenarioError, load_yaml
 
 
 configfile: Path(workflow.basedir) / "config" / "config.yaml"

@@ -11,9 +11,9 @@ import time
 
 import numpy as np
 
-from reproisar.ao import AOOptions, run_ao
-from reproisar.scenario import Scenario
-from reproisar.trajectory import TrajectoryProblem
+from reproisar.solve.ao import AOOptions, run_ao
+from reproisar.core.scenario import Scenario
+from reproisar.solve.trajectory import TrajectoryProblem
 
 from _machine import machine, today
 

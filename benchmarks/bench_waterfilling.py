@@ -9,7 +9,7 @@ import time
 
 import numpy as np
 
-from reproisar.power import capped_water_filling, capped_water_filling_cvxpy
+from reproisar.solve.power import capped_water_filling, capped_water_filling_cvxpy
 
 from _machine import machine, today
 

@@ -3,11 +3,11 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from reproisar import model
-from reproisar.ao import AOOptions, initial_trajectory, run_ao
-from reproisar.feasibility import FeasibilityError, check_solution
-from reproisar.scenario import Scenario
-from reproisar.trajectory import Errata
+from reproisar.core import model
+from reproisar.solve.ao import AOOptions, initial_trajectory, run_ao
+from reproisar.core.feasibility import FeasibilityError, check_solution
+from reproisar.core.scenario import Scenario
+from reproisar.solve.trajectory import Errata
 
 
 @pytest.fixture(scope="module")
@@ -44,7 +44,7 @@ def test_result_carries_every_per_slot_quantity(default_run):
 
 
 def test_aoresult_beats_its_start_and_comm_only(default_run):
-    from reproisar.baselines import communication_only
+    from reproisar.solve.baselines import communication_only
     r = default_run
     assert r.objective_history_bps[-1] > r.objective_history_bps[0]
     assert r.sum_rate_bps > communication_only(r.scenario).sum_rate_bps

@@ -8,10 +8,10 @@ import numpy as np
 import pytest
 import yaml
 
-from reproisar import pipeline
+from reproisar import jobs as pipeline
 from reproisar.__main__ import main
-from reproisar.ao import AOOptions, ProblemTooLarge, check_problem_size
-from reproisar.scenario import Scenario, ScenarioError
+from reproisar.solve.ao import AOOptions, ProblemTooLarge, check_problem_size
+from reproisar.core.scenario import Scenario, ScenarioError
 
 #: (CLI arguments, the name the message must contain)
 CLI_CASES = [
@@ -95,7 +95,7 @@ def test_cli_as_a_process_prints_no_traceback(tmp_path):
 
 
 def test_unexpected_error_exits_3_with_traceback_in_the_log(tmp_path, capsys, monkeypatch):
-    import reproisar.pipeline as p
+    import reproisar.jobs as p
 
     def boom(*a, **k):
         raise ZeroDivisionError("injected")
@@ -131,7 +131,7 @@ def test_problem_size_is_refused_up_front_with_the_limit():
 
 
 def test_one_slot_is_supported():
-    from reproisar.ao import run_ao
+    from reproisar.solve.ao import run_ao
 
     r = run_ao(Scenario(duration_s=0.5, slot_s=0.5))
     assert r.status == "converged" and r.uav_m.shape == (1, 3) and r.feasibility.feasible

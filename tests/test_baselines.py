@@ -1,9 +1,9 @@
 import numpy as np
 import pytest
 
-from reproisar import model
-from reproisar.baselines import communication_only, single_haps_isarac
-from reproisar.scenario import Scenario
+from reproisar.core import model
+from reproisar.solve.baselines import communication_only, single_haps_isarac
+from reproisar.core.scenario import Scenario
 
 
 def test_communication_only_by_hand():

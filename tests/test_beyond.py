@@ -1,9 +1,10 @@
 import numpy as np
 import pandas as pd
 
-from reproisar import beyond, pipeline
-from reproisar.ao import run_ao, initial_trajectory
-from reproisar.scenario import Scenario
+from reproisar.study import beyond
+from reproisar import jobs as pipeline
+from reproisar.solve.ao import run_ao, initial_trajectory
+from reproisar.core.scenario import Scenario
 
 TINY = Scenario(duration_s=3.0)
 
@@ -69,7 +70,7 @@ def test_sensitivity_points_are_valid_scenarios():
 def test_linearized_headings_end_at_a_stationary_point_of_p3():
     # With the heading's first-order effect on the beam centre, the AO's fixed point is stationary for
     # (P3): SLSQP started there cannot improve it (the frozen-heading AO leaves ~1e-4 on the table).
-    from reproisar.ao import AOOptions
+    from reproisar.solve.ao import AOOptions
 
     scn = Scenario(duration_s=5.0)
     r = run_ao(scn, AOOptions(heading_model="linearized", tol=1e-9))
@@ -81,8 +82,8 @@ def test_linearized_headings_end_at_a_stationary_point_of_p3():
 def test_heading_model_is_validated():
     import pytest
 
-    from reproisar.ao import AOOptions
-    from reproisar.trajectory import TrajectoryProblem
+    from reproisar.solve.ao import AOOptions
+    from reproisar.solve.trajectory import TrajectoryProblem
 
     with pytest.raises(ValueError, match="heading_model"):
         AOOptions(heading_model="exact")

@@ -2,10 +2,10 @@ import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from reproisar import model
-from reproisar.ao import AOOptions, run_ao
-from reproisar.bounds import _lower_convex_envelope, beam_reach_m, max_mean_speed, sum_rate_upper_bound
-from reproisar.scenario import Scenario
+from reproisar.core import model
+from reproisar.solve.ao import AOOptions, run_ao
+from reproisar.solve.bounds import _lower_convex_envelope, beam_reach_m, max_mean_speed, sum_rate_upper_bound
+from reproisar.core.scenario import Scenario
 
 from test_ao import scenarios
 

@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from reproisar import claims as C
+from reproisar.study import claims as C
 
 
 def conv(values, status="converged"):

@@ -6,8 +6,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 from scipy.optimize import minimize_scalar
 
-from reproisar import physics as ph
-from reproisar.scenario import Scenario
+from reproisar.core import physics as ph
+from reproisar.core.scenario import Scenario
 
 # Zeng, Xu & Zhang (2019), "Energy minimization for wireless communication with rotary-wing UAV", Table I
 ZENG = dict(p0_w=79.86, p1_w=88.63, u_tip_mps=120.0, v0_mps=4.03, d0=0.6, air_density_kgpm3=1.225, solidity=0.05,

@@ -3,7 +3,7 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from reproisar.power import (PowerCase, capped_water_filling, capped_water_filling_bisection,
+from reproisar.solve.power import (PowerCase, capped_water_filling, capped_water_filling_bisection,
                              capped_water_filling_cvxpy, kkt_certificate, water_level_sum,
                              ReferenceSolverError)
 

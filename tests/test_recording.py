@@ -7,10 +7,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from reproisar import io
-from reproisar.ao import run_ao
-from reproisar.recording import SERIES, read_series, write_recording
-from reproisar.scenario import Scenario
+from reproisar.output import io
+from reproisar.solve.ao import run_ao
+from reproisar.output.recording import SERIES, read_series, write_recording
+from reproisar.core.scenario import Scenario
 
 
 def rerun_cli():

@@ -1,9 +1,9 @@
 import pandas as pd
 
-from reproisar import pipeline
-from reproisar.claims import CHECKS, evaluate
-from reproisar.report import FIGURE_TEXT, reproduction_markdown
-from reproisar.scenario import Scenario
+from reproisar import jobs as pipeline
+from reproisar.study.claims import CHECKS, evaluate
+from reproisar.output.report import FIGURE_TEXT, reproduction_markdown
+from reproisar.core.scenario import Scenario
 
 
 def test_reproduction_markdown_holds_claims_errata_and_parameters():

@@ -8,12 +8,12 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from reproisar import model
-from reproisar import physics as ph
-from reproisar.ao import initial_trajectory
-from reproisar.feasibility import check_solution
-from reproisar.scenario import Scenario
-from reproisar.trajectory import (Errata, Linearization, TrajectoryProblem, c4_surrogate_lhs, g4_linearization,
+from reproisar.core import model
+from reproisar.core import physics as ph
+from reproisar.solve.ao import initial_trajectory
+from reproisar.core.feasibility import check_solution
+from reproisar.core.scenario import Scenario
+from reproisar.solve.trajectory import (Errata, Linearization, TrajectoryProblem, c4_surrogate_lhs, g4_linearization,
                                   g5_sq_gradient, rate_surrogate)
 
 pos = st.floats(1e-3, 1e3)

@@ -11,6 +11,6 @@ try:
 except PackageNotFoundError:  # running from a source tree without installation
     __version__ = "0+unknown"
 
-from .scenario import Provenance, Scenario, ScenarioError  # noqa: E402
+from .core.scenario import Provenance, Scenario, ScenarioError  # noqa: E402
 
 __all__ = ["Scenario", "ScenarioError", "Provenance", "__version__"]

@@ -1,7 +1,8 @@
 """One beyond-the-paper figure, from its table(s)."""
 import pandas as pd
 
-from reproisar import pipeline, plotting
+from reproisar import jobs as pipeline
+from reproisar.output import plotting
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

@@ -1,5 +1,5 @@
 """Write BEYOND.md (see reproisar.report.beyond_markdown)."""
-from reproisar import pipeline
+from reproisar import jobs as pipeline
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

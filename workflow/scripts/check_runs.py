@@ -1,7 +1,7 @@
 """Fail the workflow if a run is missing, partial or edited, its recording does not read back, or its status is unexplained."""
 from pathlib import Path
 
-from reproisar import pipeline
+from reproisar import jobs as pipeline
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 dirs = [Path(s).parent for s in sm.input.summaries]

@@ -1,7 +1,7 @@
-"""Evaluate the claims (see reproisar.pipeline.make_claims), after verifying every run behind the tables."""
+"""Evaluate the claims (see reproisar.jobs.make_claims), after verifying every run behind the tables."""
 from pathlib import Path
 
-from reproisar import pipeline
+from reproisar import jobs as pipeline
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 problems = pipeline.check_outputs([Path(s).parent for s in sm.input.summaries])

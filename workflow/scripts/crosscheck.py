@@ -1,5 +1,5 @@
-"""SLSQP cross-check of the trajectory subproblem (see reproisar.pipeline.crosscheck_table)."""
-from reproisar import pipeline
+"""SLSQP cross-check of the trajectory subproblem (see reproisar.jobs.crosscheck_table)."""
+from reproisar import jobs as pipeline
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

@@ -1,7 +1,7 @@
-"""Table of the errata runs (see reproisar.pipeline.table_errata)."""
+"""Table of the errata runs (see reproisar.jobs.table_errata)."""
 from pathlib import Path
 
-from reproisar import pipeline
+from reproisar import jobs as pipeline
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

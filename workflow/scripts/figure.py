@@ -1,5 +1,5 @@
-"""Draw one figure from its table (see reproisar.pipeline.make_figure)."""
-from reproisar import pipeline
+"""Draw one figure from its table (see reproisar.jobs.make_figure)."""
+from reproisar import jobs as pipeline
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

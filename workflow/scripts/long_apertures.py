@@ -1,5 +1,5 @@
-"""AO time vs N (see reproisar.pipeline.long_aperture_table)."""
-from reproisar import pipeline
+"""AO time vs N (see reproisar.jobs.long_aperture_table)."""
+from reproisar import jobs as pipeline
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

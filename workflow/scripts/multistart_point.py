@@ -1,5 +1,5 @@
-"""Multi-start AO on one scenario (see reproisar.pipeline.multistart_point)."""
-from reproisar import pipeline
+"""Multi-start AO on one scenario (see reproisar.jobs.multistart_point)."""
+from reproisar import jobs as pipeline
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

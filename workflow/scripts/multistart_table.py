@@ -1,7 +1,7 @@
-"""Spread and best of the multi-start runs (see reproisar.pipeline.multistart_table)."""
+"""Spread and best of the multi-start runs (see reproisar.jobs.multistart_table)."""
 from pathlib import Path
 
-from reproisar import pipeline
+from reproisar import jobs as pipeline
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

@@ -1,7 +1,7 @@
-"""All claims under one changed assumption (see reproisar.pipeline.sensitivity_point)."""
+"""All claims under one changed assumption (see reproisar.jobs.sensitivity_point)."""
 from pathlib import Path
 
-from reproisar import pipeline
+from reproisar import jobs as pipeline
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 pipeline.sensitivity_point(sm.config, sm.wildcards.point, Path(sm.output[0]).parent, sm.output[0])

@@ -1,5 +1,5 @@
-"""Assumption x claim table (see reproisar.pipeline.sensitivity_table)."""
-from reproisar import pipeline
+"""Assumption x claim table (see reproisar.jobs.sensitivity_table)."""
+from reproisar import jobs as pipeline
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

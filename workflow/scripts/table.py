@@ -1,5 +1,5 @@
-"""Aggregate runs into one figure table (see reproisar.pipeline.make_table)."""
-from reproisar import pipeline
+"""Aggregate runs into one figure table (see reproisar.jobs.make_table)."""
+from reproisar import jobs as pipeline
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

@@ -30,10 +30,7 @@ from typing import Any, Literal, Mapping
 
 import yaml
 
-#: speed of light [m/s]
-SPEED_OF_LIGHT_MPS = 299_792_458.0
-#: Boltzmann's constant [J/K]
-BOLTZMANN_JPK = 1.380649e-23
+from .constants import BOLTZMANN_JPK, FOUR_PI_CUBED, SPEED_OF_LIGHT_MPS
 
 ProvenanceKind = Literal["paper", "assumed", "derived"]
 
@@ -563,7 +560,7 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
     def sar_link_constant(self) -> float:
         """G_t G_r λ³ σ0 A_p / ((4π)³ K T_b F_n B_r L_s) [m⁴/W]: SNR = P·this / (d_p² d_q²)."""
         return (self.g_t * self.g_r * self.wavelength_m ** 3 * self.rcs_m2 * self.processing_gain
-                / ((4 * math.pi) ** 3 * self.sar_noise_power_w))
+                / (FOUR_PI_CUBED * self.sar_noise_power_w))
 
     @property
     def zeta(self) -> float:

@@ -30,8 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import model
-from .ao import AOResult
+from ..core import model
+from ..solve.ao import AOResult
 
 SERIES = ("power_w", "speed_mps", "altitude_m", "sar_snr_db", "sar_snr_min_db", "rate_mbps")
 

@@ -51,9 +51,9 @@ from typing import Literal
 import cvxpy as cp
 import numpy as np
 
-from . import model
-from . import physics as ph
-from .scenario import Scenario
+from ..core import model
+from ..core import physics as ph
+from ..core.scenario import Scenario
 
 KM = 1000.0
 

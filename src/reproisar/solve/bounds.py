@@ -26,9 +26,9 @@ from functools import lru_cache
 
 import numpy as np
 
-from . import model
+from ..core import model
 from .power import PowerCase, capped_water_filling
-from .scenario import Scenario
+from ..core.scenario import Scenario
 
 
 @dataclass(frozen=True)

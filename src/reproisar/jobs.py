@@ -20,14 +20,16 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from . import io, model
-from . import physics as ph
-from .ao import AOOptions, AOResult, IterationRecord, ProblemTooLarge, check_problem_size, run_ao
-from .baselines import communication_only, single_haps_isarac
-from .bounds import sum_rate_upper_bound
-from .scenario import SPECS, Provenance, Scenario, ScenarioError, load_yaml, parse_assignment
-from .status import NO_SOLUTION, SOLVED
-from .trajectory import Errata
+from .output import io
+
+from .core import model
+from .core import physics as ph
+from .solve.ao import AOOptions, AOResult, IterationRecord, ProblemTooLarge, check_problem_size, run_ao
+from .solve.baselines import communication_only, single_haps_isarac
+from .solve.bounds import sum_rate_upper_bound
+from .core.scenario import SPECS, Provenance, Scenario, ScenarioError, load_yaml, parse_assignment
+from .core.status import NO_SOLUTION, SOLVED
+from .solve.trajectory import Errata
 
 CONFIG_KEYS = {"scenario", "ao", "figures"}
 AO_KEYS = {"tol", "max_iter", "trust_region_m", "trust_region_min_m", "trust_region_max_m", "trust_region_grow",
@@ -172,7 +174,7 @@ def progress_printer(stream=None, prefix: str = "") -> Callable[[IterationRecord
 def run_scenario(scn: Scenario, options: AOOptions, outdir: str | Path, recording_path: str | Path | None,
                  rid: str, log=None) -> AOResult:
     """Run the AO on ``scn`` and write the run contract (+ recording). Infeasible runs are written too."""
-    from .recording import write_recording
+    from .output.recording import write_recording
 
     out = log if log is not None else sys.stdout
     print(f"[{rid}] scenario (N = {scn.n_slots} slots):\n{scn.table()}\n", file=out, flush=True)
@@ -321,7 +323,7 @@ def check_outputs(run_dirs: Iterable, recordings: Mapping[str, Any] | None = Non
             continue
         rec = (recordings or {}).get(str(d))
         if rec is not None:
-            from .recording import RecordingError, verify_recording
+            from .output.recording import RecordingError, verify_recording
 
             try:
                 verify_recording(rec, s["files"]["slots.csv"]["rows"] if s["status"] in SOLVED else 0)
@@ -351,7 +353,7 @@ def invalidate_corrupt_runs(run_dirs: Iterable, recordings: Mapping[str, Any] | 
             s = io.verify_run(d)
             rec = (recordings or {}).get(str(d))
             if rec is not None and Path(rec).exists():
-                from .recording import RecordingError, verify_recording
+                from .output.recording import RecordingError, verify_recording
 
                 try:
                     verify_recording(rec, s["files"]["slots.csv"]["rows"] if s["status"] in SOLVED else 0)
@@ -403,7 +405,7 @@ FIGURES = {
 
 def make_figure(name: str, table_csv, outputs: Sequence) -> None:
     """Draw the named figure from its table (and nothing else)."""
-    from . import plotting
+    from .output import plotting
 
     t = pd.read_csv(table_csv)
     draw = {"fig2_haps_orbit": plotting.fig2, "fig3_convergence": plotting.fig3, "fig4_trajectories": plotting.fig4,
@@ -547,7 +549,7 @@ CLAIM_TABLES = ("fig3_convergence", "fig4_trajectories", "fig5_sum_rate_vs_T", "
 
 def make_claims(cfg: Mapping[str, Any], table_dir, out_csv) -> pd.DataFrame:
     """Evaluate every claim of Sec. IV on the figure tables in ``table_dir``."""
-    from .claims import evaluate
+    from .study.claims import evaluate
 
     tables = {}
     for name in CLAIM_TABLES:
@@ -580,30 +582,34 @@ def write_verdicts_html(claims_csv, fig: str, out_html) -> str:
 
 
 def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md) -> str:
-    from .report import write_reproduction as _write
+    from .output.report import write_reproduction as _write
 
     return _write(claims_csv, errata_csv, base_scenario(validate_config(cfg)), out_md)
 
 
-#: which library files each kind of rule depends on (so that restyling a plot does not re-solve)
-_SOLVER_FILES = ("__init__.py", "scenario.py", "physics.py", "model.py", "power.py", "trajectory.py", "ao.py",
-                 "feasibility.py", "baselines.py", "bounds.py", "io.py", "recording.py", "pipeline.py")
-_EXTRA_FILES = {"solver": (), "plotting": ("plotting.py",), "claims": ("claims.py",),
-                "report": ("claims.py", "report.py")}
+#: which library packages (and modules) each kind of rule depends on, so that restyling a plot does not
+#: re-solve and editing the report reruns only the report
+_PARTS = {
+    "solver": ("__init__.py", "core/*.py", "solve/*.py", "output/io.py", "output/recording.py", "study/*.py",
+               "jobs.py"),
+    "plotting": ("core/status.py", "output/plotting.py", "output/figures.py"),
+    "claims": ("core/status.py", "study/claims.py"),
+    "report": ("core/*.py", "study/claims.py", "output/report.py"),
+}
 
 
 def library_files(part: str = "solver") -> list[str]:
-    """Absolute paths of the library source files a rule of kind ``part`` depends on."""
-    if part not in _EXTRA_FILES:
-        raise ValueError(f"unknown part {part!r}; expected one of {sorted(_EXTRA_FILES)}")
+    """Absolute paths of the library source files a rule of kind ``part`` depends on (globbed per package)."""
+    if part not in _PARTS:
+        raise ValueError(f"unknown part {part!r}; expected one of {sorted(_PARTS)}")
     root = Path(__file__).resolve().parent
-    return [str(root / f) for f in _SOLVER_FILES + _EXTRA_FILES[part]]
+    return sorted({str(f) for pattern in _PARTS[part] for f in root.glob(pattern)})
 
 
 # ----------------------------------------------------------------------------- beyond the paper
 def multistart_point(cfg: Mapping[str, Any], rid: str, out_csv, out_traj_csv) -> pd.DataFrame:
     """The AO from every start of :func:`reproisar.beyond.start_family` on the scenario of run ``rid``."""
-    from .beyond import multistart
+    from .study.beyond import multistart
 
     cfg = validate_config(cfg)
     scn = scenario_for(cfg, rid)
@@ -650,8 +656,8 @@ def crosscheck_table(cfg: Mapping[str, Any], duration_s: float, out_csv) -> pd.D
     """
     from dataclasses import replace
 
-    from .ao import initial_trajectory, run_ao
-    from .beyond import crosscheck_p3
+    from .solve.ao import initial_trajectory, run_ao
+    from .study.beyond import crosscheck_p3
 
     cfg = validate_config(cfg)
     scn = base_scenario(cfg).replace(duration_s=duration_s)
@@ -680,7 +686,7 @@ def crosscheck_table(cfg: Mapping[str, Any], duration_s: float, out_csv) -> pd.D
 
 
 def long_aperture_table(cfg: Mapping[str, Any], slot_values_s, out_csv) -> pd.DataFrame:
-    from .beyond import aperture_timing
+    from .study.beyond import aperture_timing
 
     cfg = validate_config(cfg)
     df = pd.DataFrame(aperture_timing(base_scenario(cfg), slot_values_s, ao_options(cfg)))
@@ -757,7 +763,7 @@ def sensitivity_table(point_csvs: Iterable, default_claims_csv, out_csv) -> pd.D
 
 
 def write_beyond(bounds_csv, multistart_csv, crosscheck_csv, long_csv, sensitivity_csv, out_md) -> str:
-    from .report import beyond_markdown
+    from .output.report import beyond_markdown
 
     text = beyond_markdown(pd.read_csv(bounds_csv), pd.read_csv(multistart_csv), pd.read_csv(crosscheck_csv),
                            pd.read_csv(long_csv), pd.read_csv(sensitivity_csv))

@@ -11,9 +11,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .scenario import BOLTZMANN_JPK, SPEED_OF_LIGHT_MPS
+from .constants import BOLTZMANN_JPK, FOUR_PI_CUBED, SPEED_OF_LIGHT_MPS
 
-FOUR_PI_CUBED = (4.0 * np.pi) ** 3
 
 
 # --------------------------------------------------------------------------- geometry

@@ -20,11 +20,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import minimize
 
-from . import model
-from . import physics as ph
-from .ao import AOOptions, AOResult, ScenarioInfeasible, initial_trajectory, run_ao
-from .feasibility import FeasibilityReport, check_solution
-from .scenario import Scenario
+from ..core import model
+from ..core import physics as ph
+from ..solve.ao import AOOptions, AOResult, ScenarioInfeasible, initial_trajectory, run_ao
+from ..core.feasibility import FeasibilityReport, check_solution
+from ..core.scenario import Scenario
 
 #: the family of initial trajectories: heading offsets from the direction to the HAPs [deg],
 #: altitude profiles and speed factors (× the minimum-power speed)

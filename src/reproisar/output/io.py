@@ -18,9 +18,11 @@ from typing import Any, Mapping
 import numpy as np
 import pandas as pd
 
-from . import __version__, model
-from .ao import AOResult
-from .scenario import Scenario
+from .. import __version__
+
+from ..core import model
+from ..solve.ao import AOResult
+from ..core.scenario import Scenario
 
 #: slots.csv columns, in order (units in the names)
 SLOT_COLUMNS = (

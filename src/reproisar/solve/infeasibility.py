@@ -33,10 +33,10 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import minimize
 
-from . import model
-from . import physics as ph
-from .feasibility import DEFAULT_TOL, check_solution
-from .scenario import Scenario
+from ..core import model
+from ..core import physics as ph
+from ..core.feasibility import DEFAULT_TOL, check_solution
+from ..core.scenario import Scenario
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from .scenario import SPECS, Scenario
+from ..core.scenario import SPECS, Scenario
 
 #: figure -> (file stem(s), what the paper says, in a few words)
 FIGURE_TEXT = {

@@ -19,11 +19,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import model
-from . import physics as ph
-from .feasibility import FeasibilityReport, check_power_only
+from ..core import model
+from ..core import physics as ph
+from ..core.feasibility import FeasibilityReport, check_power_only
 from .power import PowerAllocation, PowerCase, capped_water_filling
-from .scenario import Scenario
+from ..core.scenario import Scenario
 
 
 @dataclass(frozen=True)

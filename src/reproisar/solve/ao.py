@@ -33,12 +33,12 @@ from typing import Callable
 import numpy as np
 from scipy.optimize import minimize_scalar
 
-from . import model
-from . import physics as ph
-from .feasibility import DEFAULT_TOL, FeasibilityReport, check_solution
+from ..core import model
+from ..core import physics as ph
+from ..core.feasibility import DEFAULT_TOL, FeasibilityReport, check_solution
 from .infeasibility import Evidence, certificate, phase_one
 from .power import PowerAllocation, PowerCase, capped_water_filling
-from .scenario import Scenario
+from ..core.scenario import Scenario
 from .trajectory import Errata, Linearization, TrajectoryProblem, max_slots, memory_estimate_bytes
 
 
