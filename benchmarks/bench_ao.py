@@ -10,12 +10,11 @@ import argparse
 import time
 
 import numpy as np
-
-from reproisar.solve.ao import AOOptions, run_ao
-from reproisar.core.scenario import Scenario
-from reproisar.solve.trajectory import TrajectoryProblem
-
 from _machine import machine, today
+
+from reproisar.core.scenario import Scenario
+from reproisar.solve.ao import AOOptions, run_ao
+from reproisar.solve.trajectory import TrajectoryProblem
 
 
 def main():

@@ -6,7 +6,6 @@ Usage: rm -rf results recordings logs .snakemake && time snakemake -c2 && python
 from pathlib import Path
 
 import pandas as pd
-
 from _machine import machine, today
 
 rows = []

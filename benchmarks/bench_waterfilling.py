@@ -8,10 +8,9 @@ import argparse
 import time
 
 import numpy as np
+from _machine import machine, today
 
 from reproisar.solve.power import capped_water_filling, capped_water_filling_cvxpy
-
-from _machine import machine, today
 
 
 def instance(n, rng):

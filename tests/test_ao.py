@@ -4,9 +4,9 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from reproisar.core import model
-from reproisar.solve.ao import AOOptions, initial_trajectory, run_ao
 from reproisar.core.feasibility import FeasibilityError, check_solution
 from reproisar.core.scenario import Scenario
+from reproisar.solve.ao import AOOptions, initial_trajectory, run_ao
 from reproisar.solve.trajectory import Errata
 
 

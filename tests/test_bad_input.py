@@ -8,10 +8,13 @@ import numpy as np
 import pytest
 import yaml
 
-from reproisar import jobs as pipeline
+from pathlib import Path
+
+from reproisar.output import io
+from reproisar.study import config as pipeline
 from reproisar.__main__ import main
-from reproisar.solve.ao import AOOptions, ProblemTooLarge, check_problem_size
 from reproisar.core.scenario import Scenario, ScenarioError
+from reproisar.solve.ao import AOOptions, ProblemTooLarge, check_problem_size
 
 #: (CLI arguments, the name the message must contain)
 CLI_CASES = [
@@ -83,7 +86,7 @@ def test_cli_missing_file_and_folder(tmp_path, capsys):
 def test_cli_infeasible_exits_1_with_the_certificate(tmp_path, capsys):
     code = main(["--set", "isarac_energy_j=1", "--out", str(tmp_path), "--no-recording", "--run-id", "e1"])
     assert code == 1
-    s = pipeline.io.verify_run(tmp_path / "e1")
+    s = io.verify_run(tmp_path / "e1")
     assert s["status"] == "infeasible" and s["infeasible_constraint"] == "C4 with C9"
     assert "C9" in s["stop_reason"] and s["evidence"]["kind"] == "certificate"
 
@@ -95,7 +98,7 @@ def test_cli_as_a_process_prints_no_traceback(tmp_path):
 
 
 def test_unexpected_error_exits_3_with_traceback_in_the_log(tmp_path, capsys, monkeypatch):
-    import reproisar.jobs as p
+    import reproisar.jobs.runs as p
 
     def boom(*a, **k):
         raise ZeroDivisionError("injected")
@@ -138,7 +141,7 @@ def test_one_slot_is_supported():
 
 
 # ----------------------------------------------------------------------------- workflow config
-TINY = yaml.safe_load((pipeline.Path(__file__).parent / "data" / "tiny_config.yaml").read_text())
+TINY = yaml.safe_load((Path(__file__).parent / "data" / "tiny_config.yaml").read_text())
 
 
 def _with(path, value):

@@ -2,8 +2,8 @@ import numpy as np
 import pytest
 
 from reproisar.core import model
-from reproisar.solve.baselines import communication_only, single_haps_isarac
 from reproisar.core.scenario import Scenario
+from reproisar.solve.baselines import communication_only, single_haps_isarac
 
 
 def test_communication_only_by_hand():

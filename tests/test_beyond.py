@@ -1,10 +1,11 @@
 import numpy as np
 import pandas as pd
 
-from reproisar.study import beyond
-from reproisar import jobs as pipeline
-from reproisar.solve.ao import run_ao, initial_trajectory
+from reproisar.jobs.beyond import sensitivity_point_ids
+from reproisar.study import config as pipeline
 from reproisar.core.scenario import Scenario
+from reproisar.solve.ao import initial_trajectory, run_ao
+from reproisar.study import beyond
 
 TINY = Scenario(duration_s=3.0)
 
@@ -43,16 +44,13 @@ def test_aperture_timing_rows():
     assert all(r["wall_s"] > 0 and r["status"] == "converged" for r in rows)
 
 
-def test_sensitivity_table_marks_flips(tmp_path):
+def test_sensitivity_table_marks_flips():
     base = pd.DataFrame({"claim_id": ["a", "b"], "verdict": ["reproduced", "not reproduced"]})
-    base.to_csv(tmp_path / "base.csv", index=False)
-    pts = []
-    for v, (va, vb) in {0.01: ("reproduced", "not reproduced"), 0.1: ("not reproduced", "not reproduced")}.items():
-        p = tmp_path / f"p{v}.csv"
-        pd.DataFrame({"parameter": "wavelength_m", "value": v, "claim_id": ["a", "b"],
-                      "verdict": [va, vb]}).to_csv(p, index=False)
-        pts.append(p)
-    df = pipeline.sensitivity_table(pts, tmp_path / "base.csv", tmp_path / "out.csv")
+    pts = pd.concat([pd.DataFrame({"parameter": "wavelength_m", "value": v, "claim_id": ["a", "b"],
+                                   "verdict": [va, vb]})
+                     for v, (va, vb) in {0.01: ("reproduced", "not reproduced"),
+                                         0.1: ("not reproduced", "not reproduced")}.items()], ignore_index=True)
+    df = beyond.sensitivity_summary(pts, base, {"wavelength_m": "bands"})
     row = df.iloc[0]
     assert row["a"] == "flips at 0.1 (not reproduced)" and row["b"] == "same" and row["verdict_flips"] == 1
 
@@ -61,7 +59,7 @@ def test_sensitivity_points_are_valid_scenarios():
     from pathlib import Path
 
     cfg = pipeline.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
-    for pid in pipeline.sensitivity_point_ids():
+    for pid in sensitivity_point_ids(cfg):
         (name, value), = pipeline.parse_run_id(pid).items()
         Scenario().replace(**{name: value})
         assert pipeline.run_id(cfg, name, value) == pid

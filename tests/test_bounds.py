@@ -1,13 +1,16 @@
 import numpy as np
 from hypothesis import given, settings
-from hypothesis import strategies as st
+from test_ao import scenarios
 
 from reproisar.core import model
-from reproisar.solve.ao import AOOptions, run_ao
-from reproisar.solve.bounds import _lower_convex_envelope, beam_reach_m, max_mean_speed, sum_rate_upper_bound
 from reproisar.core.scenario import Scenario
-
-from test_ao import scenarios
+from reproisar.solve.ao import AOOptions, run_ao
+from reproisar.solve.bounds import (
+    _lower_convex_envelope,
+    beam_reach_m,
+    max_mean_speed,
+    sum_rate_upper_bound,
+)
 
 
 def test_envelope_is_below_and_convex():

@@ -8,11 +8,11 @@ from hypothesis import event, given, settings
 from hypothesis import strategies as st
 
 from reproisar.core import model
-from reproisar.solve.ao import run_ao
 from reproisar.core.feasibility import check_solution
-from reproisar.solve.infeasibility import certificate, power_floor_lower_bound_w
 from reproisar.core.scenario import SPECS, Scenario, ScenarioError
 from reproisar.core.status import NO_SOLUTION, SOLVED
+from reproisar.solve.ao import run_ao
+from reproisar.solve.infeasibility import certificate, power_floor_lower_bound_w
 
 #: the parameters the fuzz varies (the others stay at their defaults), each over its whole documented range
 #: (log-uniform where the range spans decades); N is kept small (T ≤ 4 s) so that each run is quick

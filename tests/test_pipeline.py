@@ -3,9 +3,9 @@ import json
 import pandas as pd
 import pytest
 
-from reproisar import jobs as pipeline
 from reproisar.__main__ import main
-from reproisar.jobs import ConfigError
+from reproisar.study import config as pipeline
+from reproisar.study.config import ConfigError
 
 TINY = {"scenario": {"duration_s": 3.0}, "ao": {"max_iter": 2},
         "figures": {"fig4_durations_s": [2, 3], "fig5_durations_s": [2, 3], "fig6_p_max_w": [40, 50],

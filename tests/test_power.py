@@ -3,9 +3,15 @@ import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
 
-from reproisar.solve.power import (PowerCase, capped_water_filling, capped_water_filling_bisection,
-                             capped_water_filling_cvxpy, kkt_certificate, water_level_sum,
-                             ReferenceSolverError)
+from reproisar.solve.power import (
+    PowerCase,
+    ReferenceSolverError,
+    capped_water_filling,
+    capped_water_filling_bisection,
+    capped_water_filling_cvxpy,
+    kkt_certificate,
+    water_level_sum,
+)
 
 
 def objective(a, P):

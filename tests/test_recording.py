@@ -7,10 +7,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from reproisar.output import io
-from reproisar.solve.ao import run_ao
-from reproisar.output.recording import SERIES, read_series, write_recording
 from reproisar.core.scenario import Scenario
+from reproisar.output import io
+from reproisar.study.record import record_of
+from reproisar.output.recording import SERIES, read_series, write_recording
+from reproisar.solve.ao import run_ao
 
 
 def rerun_cli():
@@ -22,7 +23,7 @@ def rerun_cli():
 def recorded(tmp_path_factory):
     d = tmp_path_factory.mktemp("rec")
     res = run_ao(Scenario(duration_s=5.0))
-    io.write_run(res, d / "run", "tiny")
+    io.write_run(record_of(res, "tiny"), d / "run")
     write_recording(res, d / "tiny.rrd", "tiny")
     return res, d
 

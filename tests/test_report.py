@@ -1,9 +1,10 @@
 import pandas as pd
 
-from reproisar import jobs as pipeline
-from reproisar.study.claims import CHECKS, evaluate
-from reproisar.output.report import FIGURE_TEXT, reproduction_markdown
+from reproisar.jobs.tables import verdicts_html
+from reproisar.output.figures import FIGURES
 from reproisar.core.scenario import Scenario
+from reproisar.output.report import reproduction_markdown
+from reproisar.study.claims import CHECKS, evaluate
 
 
 def test_reproduction_markdown_holds_claims_errata_and_parameters():
@@ -14,18 +15,15 @@ def test_reproduction_markdown_holds_claims_errata_and_parameters():
                             "accepted_infeasible_steps": 0, "final_violations": "none", "test": "tests/x.py::t"}])
     md = reproduction_markdown(claims, errata, Scenario())
     assert f"of {len(CHECKS)} claims" in md
-    for fig in FIGURE_TEXT:
-        assert f"### {fig}" in md
+    for f in FIGURES.values():
+        assert f"### {f.label}" in md and f"figures/{f.stem}.png" in md
     assert "+12.5 bit/s" in md and "tests/x.py::t" in md
     assert "isarac_energy_j" in md and "1.5 kJ" in md and "assumed" in md and "derived" in md
 
 
-def test_figure_labels_match_claims_and_captions():
-    labels = {lab for lab, _ in pipeline.FIGURE_CAPTIONS.values()}
-    assert set(FIGURE_TEXT) == labels
-    assert set(pipeline.FIGURE_CAPTIONS) == set(pipeline.FIGURES)
+def test_every_claim_belongs_to_a_figure():
+    labels = {f.label for f in FIGURES.values()}
     assert {label for _, label, _ in CHECKS.values()} <= labels
-    assert set(evaluate({}, 1500.0).figure) <= labels
 
 
 def test_verdicts_html_lists_only_that_figure(tmp_path):
@@ -34,6 +32,5 @@ def test_verdicts_html_lists_only_that_figure(tmp_path):
          "verdict": "reproduced"},
         {"claim_id": "b", "figure": "Fig. 9(b)", "claim": "y", "evidence": "e", "criterion": "c",
          "verdict": "not reproduced"}])
-    claims.to_csv(tmp_path / "c.csv", index=False)
-    html = pipeline.write_verdicts_html(tmp_path / "c.csv", "fig9a_sum_rate_vs_snrmin", tmp_path / "v.html")
+    html = verdicts_html(claims, "fig9a_sum_rate_vs_snrmin")
     assert ">x<" in html and ">y<" not in html

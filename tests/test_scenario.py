@@ -3,11 +3,16 @@ import math
 
 import numpy as np
 import pytest
-import yaml
 from hypothesis import given
 from hypothesis import strategies as st
 
-from reproisar.core.scenario import PARAMETERS, SPECS, Provenance, Scenario, ScenarioError
+from reproisar.core.scenario import (
+    PARAMETERS,
+    SPECS,
+    Provenance,
+    Scenario,
+    ScenarioError,
+)
 
 
 def test_defaults_are_valid_and_every_parameter_has_provenance():

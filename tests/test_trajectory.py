@@ -10,11 +10,18 @@ from hypothesis import strategies as st
 
 from reproisar.core import model
 from reproisar.core import physics as ph
-from reproisar.solve.ao import initial_trajectory
 from reproisar.core.feasibility import check_solution
 from reproisar.core.scenario import Scenario
-from reproisar.solve.trajectory import (Errata, Linearization, TrajectoryProblem, c4_surrogate_lhs, g4_linearization,
-                                  g5_sq_gradient, rate_surrogate)
+from reproisar.solve.ao import initial_trajectory
+from reproisar.solve.trajectory import (
+    Errata,
+    Linearization,
+    TrajectoryProblem,
+    c4_surrogate_lhs,
+    g4_linearization,
+    g5_sq_gradient,
+    rate_surrogate,
+)
 
 pos = st.floats(1e-3, 1e3)
 

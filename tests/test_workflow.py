@@ -9,7 +9,13 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from reproisar import jobs as pipeline
+from reproisar.jobs import runs as R
+from reproisar.jobs import tables as J
+from reproisar.output import io
+from reproisar.output.figures import FIGURES
+from reproisar.study import config as C
+from reproisar.study.errata import ERRATA_VARIANTS
+from reproisar.study.tables import TABLES
 
 REPO = Path(__file__).resolve().parents[1]
 TINY = REPO / "tests" / "data" / "tiny_config.yaml"
@@ -31,15 +37,15 @@ def built(tmp_path_factory):
 
 
 def test_every_target_exists_and_is_valid(built):
-    cfg = pipeline.load_config(TINY)
-    for fig in pipeline.FIGURES:
+    cfg = C.load_config(TINY)
+    for fig in FIGURES:
         png, pdf = built / "figures" / f"{fig}.png", built / "figures" / f"{fig}.pdf"
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", png
         assert pdf.read_bytes()[:5] == b"%PDF-", pdf
-    for table in pipeline.TABLES:
+    for table in TABLES:
         df = pd.read_csv(built / "results" / "tables" / f"{table}.csv")
         assert len(df) > 0, table
-    for rid in pipeline.all_run_ids(cfg) + [f"errata_{v}" for v in pipeline.ERRATA_VARIANTS]:
+    for rid in C.all_run_ids(cfg) + [f"errata_{v}" for v in ERRATA_VARIANTS]:
         if rid.startswith("errata_"):
             rec = built / "recordings" / f"{rid}.rrd"
             assert subprocess.run([str(Path(sys.executable).with_name("rerun")), "rrd", "verify", str(rec)],
@@ -66,13 +72,14 @@ def test_every_target_exists_and_is_valid(built):
     assert len(claims) >= 17 and set(claims.verdict) <= {"reproduced", "not reproduced", "not testable"}
     assert "## The paper's errata" in (built / "REPRODUCTION.md").read_text()
     errata = pd.read_csv(built / "results" / "tables" / "errata_effects.csv")
-    assert set(errata.variant) == set(pipeline.ERRATA_VARIANTS)
-    for fig in pipeline.FIGURES:
+    assert set(errata.variant) == set(ERRATA_VARIANTS)
+    for fig in FIGURES:
         assert (built / "results" / "claims" / f"{fig}.html").stat().st_size > 0
     bench, logs = built / "results" / "benchmarks", built / "logs"
-    for rule in ("ao_run", "table", "figure"):
+    for rule in ("ao_run", "figure"):
         assert any((bench / rule).glob("*.tsv")) and any((logs / rule).glob("*.log")), rule
-    assert (bench / "check_runs.tsv").is_file() and (logs / "check_runs.log").is_file()
+    for job in ("tables", "claims", "errata", "reproduction"):
+        assert (bench / f"{job}.tsv").is_file() and (logs / f"{job}.log").is_file(), job
 
 
 def test_html_report_is_self_contained(built, tmp_path):
@@ -94,7 +101,7 @@ def test_changing_a_config_value_reruns_what_depends_on_it(built, tmp_path):
     out = snakemake(built, "-n", config=changed)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-2000:]
-    assert "ao_run" in text and "Nothing to be done" not in text
+    assert "ao_batch" in text and "Nothing to be done" not in text
 
 
 @pytest.mark.parametrize("old,new,name", [
@@ -132,36 +139,39 @@ def test_a_truncated_run_output_is_detected_and_rebuilt(copy_of_built):
     slots = work / "results" / "runs" / "default" / "slots.csv"
     good = slots.read_bytes()
     slots.write_bytes(good[: len(good) // 2])  # cut short, newer than everything downstream
-    with pytest.raises(pipeline.io.RunOutputError, match="slots.csv.*truncated or edited"):
-        pipeline.io.verify_run(slots.parent)
+    with pytest.raises(io.RunOutputError, match="slots.csv.*truncated or edited"):
+        io.verify_run(slots.parent)
     out = _rerun_log(work)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-3000:]
-    assert "rebuilding results/runs/default" in text and "ao_run" in text
-    assert pipeline.io.verify_run(slots.parent)["files"]["slots.csv"]["rows"] == len(pd.read_csv(slots)) > 0
+    assert "rebuilding results/runs/default" in text and "ao_batch" in text
+    assert io.verify_run(slots.parent)["files"]["slots.csv"]["rows"] == len(pd.read_csv(slots)) > 0
     assert "Nothing to be done" in (lambda o: o.stdout + o.stderr)(snakemake(work, "-n"))
 
 
 def test_deleted_outputs_and_an_empty_recording_are_rebuilt(copy_of_built):
     work = copy_of_built
-    cfg = pipeline.load_config(TINY)
-    rid = [r for r in pipeline.all_run_ids(cfg) if r != "default"][0]
+    cfg = C.load_config(TINY)
+    rid = [r for r in C.all_run_ids(cfg) if r != "default"][0]
     (work / "results" / "runs" / rid / "history.csv").unlink()
     (work / "recordings" / "default.rrd").write_bytes(b"")  # 0 bytes: `rerun rrd verify` would accept it
     out = _rerun_log(work)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-3000:]
     assert "rebuilding results/runs/default" in text
-    assert not pipeline.check_outputs(
-        [work / "results" / "runs" / r for r in pipeline.all_run_ids(cfg)],
-        {str(work / "results" / "runs" / r): work / "recordings" / f"{r}.rrd" for r in pipeline.all_run_ids(cfg)})
+    assert not R.check_outputs(
+        [work / "results" / "runs" / r for r in C.all_run_ids(cfg)],
+        {str(work / "results" / "runs" / r): work / "recordings" / f"{r}.rrd" for r in C.all_run_ids(cfg)})
 
 
 def test_table_builders_refuse_a_partial_run(copy_of_built, tmp_path):
     work = copy_of_built
     run = work / "results" / "runs" / "default"
     (run / "slots.csv").write_text((run / "slots.csv").read_text().splitlines()[0] + "\n")
-    with pytest.raises(pipeline.io.RunOutputError, match="slots.csv"):
-        pipeline.make_table("fig4_trajectories", pipeline.load_config(TINY), [run], tmp_path / "t.csv")
-    assert not (tmp_path / "t.csv").exists()
-    assert any("slots.csv" in p for p in pipeline.check_outputs([run]))
+    with pytest.raises(io.RunOutputError, match="slots.csv"):
+        io.read_run(run)
+    cfg = C.validate_config({**C.load_config(REPO / "config" / "config.yaml"), **C.load_config(TINY)})
+    with pytest.raises(SystemExit, match="slots.csv"):
+        J.make_tables(cfg, work / "results" / "runs", tmp_path, tmp_path / "check.txt")
+    assert not list(tmp_path.glob("*.csv"))
+    assert any("slots.csv" in p for p in R.check_outputs([run]))

@@ -27,11 +27,10 @@ import sys
 import traceback
 from pathlib import Path
 
-from .solve.ao import AOOptions, check_problem_size
-from .core.status import EXIT_BAD_INPUT, EXIT_FAILURE, EXIT_OK, exit_code
 from .core.scenario import Scenario, ScenarioError, parse_assignment
+from .core.status import EXIT_BAD_INPUT, EXIT_FAILURE, EXIT_OK, exit_code
+from .solve.ao import AOOptions, check_problem_size
 from .solve.trajectory import Errata
-
 
 #: a run id names one folder: no path separator and no '..'
 RUN_ID_RE = re.compile(r"[A-Za-z0-9_.=+-]+")
@@ -88,7 +87,7 @@ def main(argv: list[str] | None = None) -> int:
     except (ScenarioError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    from .jobs import run_scenario
+    from .jobs.runs import run_scenario
 
     rec = None if args.no_recording else Path(args.recordings) / f"{rid}.rrd"
     outdir = Path(args.out) / rid

@@ -1,27 +1,31 @@
-# Beyond the paper (issue: how good is the AO's answer, and how much do the conclusions depend on the
-# assumptions). Not part of the default target: `snakemake -c2 beyond`, or one of its parts:
+# Beyond the paper: how good is the AO's answer, and how much do the conclusions depend on the
+# assumptions. Not part of the default target: `snakemake -c2 beyond`, or one of its parts:
 #   upper bound:     part of the default target (results/tables/fig5_*.csv, fig6_*.csv, Figs. 5-6)
 #   multi-start:     snakemake -c2 figures/beyond_multistart.png
 #   second solver:   snakemake -c2 results/beyond/crosscheck.csv
 #   sensitivity:     snakemake -c2 figures/beyond_sensitivity.png
 #   long apertures:  snakemake -c2 figures/beyond_long_apertures.png
+# Every setting (grid, slots, cross-check size, sensitivity ranges) is in config/config.yaml, "beyond".
+import re
 
-MULTISTART_IDS = pipeline.figure_run_ids(CFG, "fig5_durations_s")
-SENSITIVITY_IDS = pipeline.sensitivity_point_ids()
-# finer slots at T = 30 s: N = 60, 120, 240, 600, 1200, 2400
-LONG_SLOTS = [0.5, 0.25, 0.125, 0.05, 0.025, 0.0125]
+from reproisar.jobs import beyond as BJ
+
+MULTISTART_IDS = C.grid_run_ids(CFG, CFG["beyond"]["multistart_grid"])
+SENSITIVITY_IDS = BJ.sensitivity_point_ids(CFG)
 
 
 rule multistart_point:
-    """The AO from every start of the family on one Fig. 5 scenario."""
+    """The AO from every start of the family on one scenario of the multi-start grid."""
     input:
-        LIB,
+        LIB["beyond"],
     output:
         starts="results/beyond/multistart/{run_id}.csv",
         trajectories="results/beyond/multistart/{run_id}_trajectories.csv",
     params:
         scenario=CFG["scenario"],
         ao=CFG["ao"],
+    wildcard_constraints:
+        run_id="|".join(re.escape(r) for r in MULTISTART_IDS),
     log:
         "logs/multistart/{run_id}.log",
     benchmark:
@@ -32,7 +36,7 @@ rule multistart_point:
 
 rule multistart_table:
     input:
-        LIB,
+        LIB["beyond"],
         points=expand("results/beyond/multistart/{run_id}.csv", run_id=MULTISTART_IDS),
         summaries=expand("results/runs/{run_id}/summary.json", run_id=MULTISTART_IDS),
     output:
@@ -46,15 +50,15 @@ rule multistart_table:
 
 
 rule crosscheck:
-    """(P3) by SLSQP from the AO's answer and from its start (T = 5 s, N = 10)."""
+    """(P3) by SLSQP from the AO's answer and from its start, on a short aperture."""
     input:
-        LIB,
+        LIB["beyond"],
     output:
         "results/beyond/crosscheck.csv",
     params:
         scenario=CFG["scenario"],
         ao=CFG["ao"],
-        duration_s=5.0,
+        duration_s=CFG["beyond"]["crosscheck_duration_s"],
     log:
         "logs/crosscheck.log",
     benchmark:
@@ -66,13 +70,13 @@ rule crosscheck:
 rule long_apertures:
     """AO time vs N; runs alone (all cores reserved) so that the timings are not shared."""
     input:
-        LIB,
+        LIB["beyond"],
     output:
         "results/beyond/long_apertures.csv",
     params:
         scenario=CFG["scenario"],
         ao=CFG["ao"],
-        slots=LONG_SLOTS,
+        slots=CFG["beyond"]["long_aperture_slots_s"],
     threads: 128  # more than any machine: Snakemake lowers it to the cores given, so this job runs alone
     log:
         "logs/long_apertures.log",
@@ -83,9 +87,9 @@ rule long_apertures:
 
 
 rule sensitivity_point:
-    """Every claim with one assumed parameter changed (its own runs, tables and claims)."""
+    """Every claim with one assumed parameter changed (its runs, tables and claims in one process)."""
     input:
-        LIB_CLAIMS,
+        LIB["beyond"],
     output:
         "results/beyond/sensitivity/{point}/claims.csv",
     params:
@@ -103,7 +107,7 @@ rule sensitivity_point:
 
 rule sensitivity_table:
     input:
-        LIB_CLAIMS,
+        LIB["beyond"],
         points=expand("results/beyond/sensitivity/{point}/claims.csv", point=SENSITIVITY_IDS),
         default="results/claims.csv",
     output:
@@ -116,54 +120,30 @@ rule sensitivity_table:
         "../scripts/sensitivity_table.py"
 
 
-rule multistart_figure:
+rule beyond_figures:
     input:
-        LIB_PLOT,
+        LIB["plotting"],
         multistart="results/beyond/multistart.csv",
         trajectories="results/beyond/multistart/default_trajectories.csv",
-    output:
-        report("figures/beyond_multistart.png", category="Beyond the paper"),
-    log:
-        "logs/beyond_figures/multistart.log",
-    benchmark:
-        "results/benchmarks/beyond_figures/multistart.tsv"
-    script:
-        "../scripts/beyond_figure.py"
-
-
-rule long_apertures_figure:
-    input:
-        LIB_PLOT,
         long_apertures="results/beyond/long_apertures.csv",
-    output:
-        report("figures/beyond_long_apertures.png", category="Beyond the paper"),
-    log:
-        "logs/beyond_figures/long_apertures.log",
-    benchmark:
-        "results/benchmarks/beyond_figures/long_apertures.tsv"
-    script:
-        "../scripts/beyond_figure.py"
-
-
-rule sensitivity_figure:
-    input:
-        LIB_PLOT,
         sensitivity="results/beyond/sensitivity.csv",
         points=expand("results/beyond/sensitivity/{point}/claims.csv", point=SENSITIVITY_IDS),
         default="results/claims.csv",
     output:
-        report("figures/beyond_sensitivity.png", category="Beyond the paper"),
+        multistart=report("figures/beyond_multistart.png", category="Beyond the paper"),
+        long_apertures=report("figures/beyond_long_apertures.png", category="Beyond the paper"),
+        sensitivity=report("figures/beyond_sensitivity.png", category="Beyond the paper"),
     log:
-        "logs/beyond_figures/sensitivity.log",
+        "logs/beyond_figures.log",
     benchmark:
-        "results/benchmarks/beyond_figures/sensitivity.tsv"
+        "results/benchmarks/beyond_figures.tsv"
     script:
         "../scripts/beyond_figure.py"
 
 
 rule beyond_report:
     input:
-        LIB_REPORT,
+        LIB["report"],
         bounds="results/tables/fig5_sum_rate_vs_T.csv",
         multistart="results/beyond/multistart.csv",
         crosscheck="results/beyond/crosscheck.csv",

@@ -1,11 +1,23 @@
 rule claims:
-    """Judge every claim of Sec. IV on the tables (a verdict never fails the workflow)."""
+    """Judge every claim of Sec. IV on the tables, and write the verdicts shown beside each figure."""
     input:
-        LIB_CLAIMS,
-        tables=expand("results/tables/{table}.csv", table=pipeline.CLAIM_TABLES),
-        summaries=sorted({f"{d}/summary.json" for t in pipeline.CLAIM_TABLES for d in TABLE_RUNS[t]}),
+        LIB["claims"],
+        tables=expand("results/tables/{table}.csv", table=CLAIM_TABLES),
+        check="results/check.txt",
     output:
-        report("results/claims.csv", caption="../report/claims.rst", category="Claims"),
+        claims=report("results/claims.csv", caption="../report/claims.rst", category="Claims"),
+        verdicts=[
+            report(
+                f"results/claims/{fig}.html",
+                caption="../report/verdicts.rst",
+                category="Figures",
+                subcategory=fig,
+                labels={"figure": fig, "item": "claims and verdicts"},
+            )
+            for fig in FIGURES
+        ],
+    params:
+        scenario=CFG["scenario"],
     log:
         "logs/claims.log",
     benchmark:
@@ -14,37 +26,16 @@ rule claims:
         "../scripts/claims.py"
 
 
-rule verdicts:
-    """The claims about one figure, shown beside it in the HTML report."""
-    input:
-        LIB,
-        claims="results/claims.csv",
-    output:
-        report(
-            "results/claims/{fig}.html",
-            caption="../report/verdicts.rst",
-            category="Figures",
-            subcategory="{fig}",
-            labels={"figure": "{fig}", "item": "claims and verdicts"},
-        ),
-    wildcard_constraints:
-        fig="|".join(pipeline.FIGURES),
-    log:
-        "logs/verdicts/{fig}.log",
-    benchmark:
-        "results/benchmarks/verdicts/{fig}.tsv"
-    script:
-        "../scripts/verdicts.py"
-
-
 rule reproduction:
     """REPRODUCTION.md: figures, verdicts, parameters with provenance, errata and their measured effect."""
     input:
-        LIB_REPORT,
+        LIB["report"],
         claims="results/claims.csv",
         errata="results/tables/errata_effects.csv",
     output:
         "REPRODUCTION.md",
+    params:
+        scenario=CFG["scenario"],
     log:
         "logs/reproduction.log",
     benchmark:

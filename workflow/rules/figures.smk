@@ -1,8 +1,8 @@
 rule figure:
     """Draw one figure (PNG and PDF) from its table only."""
     input:
-        LIB_PLOT,
-        table=lambda wc: f"results/tables/{pipeline.FIGURES[wc.fig]}.csv",
+        LIB["plotting"],
+        table=lambda wc: f"results/tables/{FIGURES[wc.fig].table}.csv",
     output:
         png=report(
             "figures/{fig}.png",
@@ -13,10 +13,10 @@ rule figure:
         ),
         pdf="figures/{fig}.pdf",
     params:
-        label=lambda wc: pipeline.FIGURE_CAPTIONS[wc.fig][0],
-        caption=lambda wc: pipeline.FIGURE_CAPTIONS[wc.fig][1],
+        label=lambda wc: FIGURES[wc.fig].label,
+        caption=lambda wc: FIGURES[wc.fig].caption,
     wildcard_constraints:
-        fig="|".join(pipeline.FIGURES),
+        fig="|".join(FIGURES),
     log:
         "logs/figure/{fig}.log",
     benchmark:

@@ -1,39 +1,43 @@
-wildcard_constraints:
-    run_id=r"default|[a-z0-9_]+=-?[0-9.e+]+",
+# AO runs in batches of CFG["workflow"]["batch"] sweep points: one job per batch (batch: 1 for a cluster).
+for _i, _ids in enumerate(BATCHES):
+
+    rule:
+        name:
+            f"ao_batch_{_i}"
+        input:
+            LIB["runs"],
+        output:
+            files=run_files(_ids),
+            recordings=[f"recordings/{r}.rrd" for r in _ids],
+        params:
+            run_ids=_ids,
+            scenario=CFG["scenario"],
+            ao=CFG["ao"],
+        resources:
+            mem_mb=batch_mem_mb(_ids),
+        log:
+            f"logs/ao_run/batch_{_i}.log",
+        benchmark:
+            f"results/benchmarks/ao_run/batch_{_i}.tsv"
+        script:
+            "../scripts/ao_run.py"
 
 
-rule ao_run:
-    """One AO run (Algorithm 1) of the scenario named by run_id, with its rerun recording."""
+rule errata:
+    """Every errata variant (the default scenario with one printed form) and the table of their effects."""
     input:
-        LIB,
+        LIB["runs"],
     output:
-        slots="results/runs/{run_id}/slots.csv",
-        history="results/runs/{run_id}/history.csv",
-        scenario="results/runs/{run_id}/scenario.json",
-        summary="results/runs/{run_id}/summary.json",
-        recording="recordings/{run_id}.rrd",
+        files=run_files(ERRATA, "results/errata"),
+        recordings=expand("recordings/errata_{variant}.rrd", variant=ERRATA),
+        table="results/tables/errata_effects.csv",
     params:
         scenario=CFG["scenario"],
         ao=CFG["ao"],
+        variants=ERRATA,
     log:
-        "logs/ao_run/{run_id}.log",
+        "logs/errata.log",
     benchmark:
-        "results/benchmarks/ao_run/{run_id}.tsv"
+        "results/benchmarks/errata.tsv"
     script:
-        "../scripts/ao_run.py"
-
-
-rule check_runs:
-    """Fail if any run is missing a file or ended with an unexplained status."""
-    input:
-        LIB,
-        summaries=expand("results/runs/{run_id}/summary.json", run_id=RUN_IDS),
-        recordings=expand("recordings/{run_id}.rrd", run_id=RUN_IDS),
-    output:
-        "results/check.txt",
-    log:
-        "logs/check_runs.log",
-    benchmark:
-        "results/benchmarks/check_runs.tsv"
-    script:
-        "../scripts/check_runs.py"
+        "../scripts/errata_run.py"

@@ -1,19 +1,17 @@
-rule table:
-    """Aggregate the runs behind one figure into results/tables/<table>.csv."""
+rule tables:
+    """Verify every run (files and recordings), then aggregate them into every figure table."""
     input:
-        LIB,
-        runs=lambda wc: [f"{d}/summary.json" for d in TABLE_RUNS[wc.table]],
-        slots=lambda wc: [f"{d}/slots.csv" for d in TABLE_RUNS[wc.table]],
+        LIB["tables"],
+        runs=run_files(table_runs()),
+        recordings=expand("recordings/{run_id}.rrd", run_id=table_runs()),
     output:
-        "results/tables/{table}.csv",
+        tables=expand("results/tables/{table}.csv", table=TABLES),
+        check="results/check.txt",
     params:
-        run_dirs=lambda wc: TABLE_RUNS[wc.table],
         scenario=CFG["scenario"],
-    wildcard_constraints:
-        table="|".join(pipeline.TABLES),
     log:
-        "logs/table/{table}.log",
+        "logs/tables.log",
     benchmark:
-        "results/benchmarks/table/{table}.tsv"
+        "results/benchmarks/tables.tsv"
     script:
-        "../scripts/table.py"
+        "../scripts/tables.py"

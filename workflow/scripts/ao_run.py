@@ -1,8 +1,5 @@
-"""One AO run: the installed library does everything (see reproisar.jobs.run_point)."""
-from pathlib import Path
-
-from reproisar import jobs as pipeline
+"""One batch of AO runs (see reproisar.jobs.runs.run_batch)."""
+from reproisar.jobs import runs
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-pipeline.run_point(sm.config, sm.wildcards.run_id, Path(sm.output.summary).parent, sm.output.recording,
-                   log_path=sm.log[0])
+runs.run_batch(sm.config, sm.params.run_ids, "results/runs", "recordings", sm.log[0])

@@ -1,7 +1,6 @@
-"""SLSQP cross-check of the trajectory subproblem (see reproisar.jobs.crosscheck_table)."""
-from reproisar import jobs as pipeline
+"""SLSQP cross-check of the trajectory subproblem (see reproisar.jobs.beyond.crosscheck_table)."""
+from reproisar.jobs import beyond
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    df = pipeline.crosscheck_table(sm.config, sm.params.duration_s, sm.output[0])
-    print(df.T.to_string(), file=log)
+    print(beyond.crosscheck_table(sm.config, sm.output[0]).T.to_string(), file=log)

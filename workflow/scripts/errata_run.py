@@ -1,8 +1,5 @@
-"""One errata variant (see reproisar.jobs.ERRATA_VARIANTS)."""
-from pathlib import Path
-
-from reproisar import jobs as pipeline
+"""Every errata variant and the table of their effects (see reproisar.jobs.runs.run_errata)."""
+from reproisar.jobs import runs
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-pipeline.run_errata_variant(sm.config, sm.wildcards.variant, Path(sm.output.summary).parent, sm.output.recording,
-                            sm.log[0])
+runs.run_errata(sm.config, sm.config["errata_variants"], "results/errata", "recordings", sm.output.table, sm.log[0])

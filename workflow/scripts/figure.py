@@ -1,7 +1,9 @@
-"""Draw one figure from its table (see reproisar.jobs.make_figure)."""
-from reproisar import jobs as pipeline
+"""Draw one figure from its table (see reproisar.output.figures.FIGURES)."""
+from pathlib import Path
+
+from reproisar.jobs import tables
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    pipeline.make_figure(sm.wildcards.fig, sm.input.table, [sm.output.png, sm.output.pdf])
+    tables.make_figures(Path(sm.input.table).parent, Path(sm.output.png).parent, [sm.wildcards.fig])
     print(f"{sm.wildcards.fig}: drawn from {sm.input.table}", file=log)

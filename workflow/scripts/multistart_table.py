@@ -1,9 +1,9 @@
-"""Spread and best of the multi-start runs (see reproisar.jobs.multistart_table)."""
+"""Spread and best of the multi-start runs (see reproisar.jobs.beyond.multistart_table)."""
 from pathlib import Path
 
-from reproisar import jobs as pipeline
+from reproisar.jobs import beyond
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    df = pipeline.multistart_table(sm.input.points, [Path(s).parent for s in sm.input.summaries], sm.output[0])
+    df = beyond.multistart_table(sm.input.points, [Path(s).parent for s in sm.input.summaries], sm.output[0])
     print(df.to_string(), file=log)

@@ -1,7 +1,6 @@
-"""Assumption x claim table (see reproisar.jobs.sensitivity_table)."""
-from reproisar import jobs as pipeline
+"""Assumption x claim table (see reproisar.jobs.beyond.sensitivity_table)."""
+from reproisar.jobs import beyond
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    df = pipeline.sensitivity_table(sm.input.points, sm.input.default, sm.output[0])
-    print(df.to_string(), file=log)
+    print(beyond.sensitivity_table(sm.config, sm.input.points, sm.input.default, sm.output[0]).to_string(), file=log)

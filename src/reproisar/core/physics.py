@@ -14,7 +14,6 @@ import numpy as np
 from .constants import BOLTZMANN_JPK, FOUR_PI_CUBED, SPEED_OF_LIGHT_MPS
 
 
-
 # --------------------------------------------------------------------------- geometry
 def haps_position(slot_index, radius_m, speed_mps, theta0_rad, altitude_m, slot_s):
     """HAPs position p_n on its circular orbit (Sec. II-B).

@@ -11,47 +11,8 @@ from pathlib import Path
 import pandas as pd
 
 from ..core.scenario import SPECS, Scenario
-
-#: figure -> (file stem(s), what the paper says, in a few words)
-FIGURE_TEXT = {
-    "Fig. 2": (["fig2_haps_orbit"], "the HAPs circles at 10 km; a blue arc marks the sensing duration; the shaded "
-               "ground area is the beam coverage"),
-    "Fig. 3": (["fig3_convergence"], "the sum rate increases monotonically and converges after about five "
-               "iterations"),
-    "Fig. 4": (["fig4_trajectories"], "the beam-centre projection is roughly semicircular while the altitude "
-               "varies; longer T spans a larger horizontal range, and each T gives a differently shaped path"),
-    "Fig. 5": (["fig5_sum_rate_vs_T"], "ISARAC beats communication-only; the sum rate rises with T and then "
-               "saturates because of C9"),
-    "Fig. 6": (["fig6_sum_rate_vs_pmax"], "both systems improve with P_max, ISARAC keeps a clear advantage, and "
-               "the gain saturates beyond about 50 W"),
-    "Fig. 7": (["fig7_power_traces"], "at 45 and 50 W the power sits at the cap; at 55 and 60 W C9 forces it to "
-               "vary below the cap"),
-    "Fig. 8": (["fig8_speed_traces"], "the speed declines and then stabilizes; P_max changes it only marginally"),
-    "Fig. 9(a)": (["fig9a_sum_rate_vs_snrmin"], "the bistatic sum rate is almost flat over SNR_min; the "
-                  "single-HAPs rate degrades and then becomes infeasible"),
-    "Fig. 9(b)": (["fig9b_energy_floor"], "the single-HAPs energy floor rises past the budget while the bistatic "
-                  "floor stays far below it"),
-}
-
-ERRATA_ROWS = [
-    ("eq (25), Sec. III-B", "(g5+g6)² − g5² − g6² equals 2·g5·g6, not g5·g6: the C4 surrogate is off by 2",
-     "right side 2√(P_t ζ); paper form `Errata(c4_form='paper')`", "eq25_paper"),
-    ("C̃5a–c, Sec. III-B", "t_n ≥ ‖p−q_c‖² with u_n t_n ≥ H² lets t_n grow: C5 is not enforced; squaring "
-     "cos β ≥ κ is valid only for κ ≥ 0", "κ ≤ 0: omitted (holds always); κ > 0: affine restriction "
-     "‖p−q_c‖²_lin ≥ H²/(1−κ²); paper form `Errata(c5_form='paper')`", "c5_paper_b20mhz"),
-    ("eq (28) / Appendix A", "the gradient of g5² lacks the factor 2 (Appendix A has it and writes tan η for "
-     "tan α)", "factor 2; paper form `Errata(g5_gradient='paper')`", "eq28_paper"),
-    ("Prop. 1, case 1 and proof", "writes Σ P δ = E for E^s; mixes λ and λ̃", "E^s; one multiplier λ̃δ = 1/μ "
-     "(KKT certificate in `power.kkt_certificate`)", None),
-    ("Algorithm 1", "reuses δ as the tolerance 10⁻¹⁰, below interior-point accuracy", "`AOOptions.tol = 1e-6`",
-     "tol_paper"),
-    ("Sec. III-B text", "'each iteration monotonically improves the objective' needs exact solves and fixed "
-     "headings", "a candidate is accepted only if optimal, feasible for C1–C9 and not worse (trust region "
-     "shrinks otherwise)", None),
-    ("eq (3) vs eq (28)", "γ is one angle but indexed γ_n; with γ_n the flight direction q_c is not affine in q",
-     "γ_n frozen at the previous iterate inside a step; `AOOptions(heading_rad=...)` for a fixed heading", None),
-    ("Table II", "E^s = '1.5 kW' and E = '10 kW' are energies", "read as 1.5 kJ and 10 kJ", None),
-]
+from ..study.errata import ERRATA
+from .figures import FIGURES, figures_of
 
 DEPENDENCIES = [
     ("wavelength_m (λ), processing_gain (A_p), snr_min_db", "SAR SNR and floors: Fig. 9 (both panels), C4 in "
@@ -98,13 +59,15 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
         "## Figure by figure",
         "",
     ]
-    for fig, (stems, words) in FIGURE_TEXT.items():
+    labels = list(dict.fromkeys(f.label for f in FIGURES.values()))
+    for fig in labels:
+        specs = figures_of(fig)
         out.append(f"### {fig}")
         out.append("")
-        out.append(f"*The paper:* {words}.")
+        out.append(f"*The paper:* {'; '.join(dict.fromkeys(f.paper_says for f in specs))}.")
         out.append("")
-        for st in stems:
-            out.append(f"![{fig}](figures/{st}.png)")
+        for f in specs:
+            out.append(f"![{fig}](figures/{f.stem}.png)")
         out.append("")
         sub = claims[claims.figure == fig]
         if sub.empty:
@@ -122,7 +85,7 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
             "of a few hundred bit/s (≈ 1e-6 of the sum rate) are within the AO's stopping tolerance: the runs "
             "stop at slightly different points of the same plateau (compare `tol_paper`).", ""]
     rows = []
-    for where, wrong, does, variant in ERRATA_ROWS:
+    for where, wrong, does, variant in ((e.where, e.problem, e.fix, e.variant) for e in ERRATA):
         if variant is not None and variant in set(errata.variant):
             e = errata[errata.variant == variant].iloc[0]
             delta = "-" if pd.isna(e.delta_vs_corrected_bps) else f"{e.delta_vs_corrected_bps:+.1f} bit/s"

@@ -22,8 +22,8 @@ import numpy as np
 from ..core import model
 from ..core import physics as ph
 from ..core.feasibility import FeasibilityReport, check_power_only
-from .power import PowerAllocation, PowerCase, capped_water_filling
 from ..core.scenario import Scenario
+from .power import PowerAllocation, PowerCase, capped_water_filling
 
 
 @dataclass(frozen=True)

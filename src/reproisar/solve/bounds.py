@@ -27,8 +27,8 @@ from functools import lru_cache
 import numpy as np
 
 from ..core import model
-from .power import PowerCase, capped_water_filling
 from ..core.scenario import Scenario
+from .power import PowerCase, capped_water_filling
 
 
 @dataclass(frozen=True)

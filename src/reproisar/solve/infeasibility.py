@@ -115,7 +115,7 @@ def _floor_powers(scn: Scenario, q, gamma=None):
 
 def _start(scn: Scenario, heading_offset_deg: float, profile: str, speed_factor: float):
     """The straight start of :func:`reproisar.ao.initial_trajectory`, without its feasibility check."""
-    from .ao import min_power_speed  # the one definition of the minimum-power speed
+    from .start import min_power_speed  # the one definition of the minimum-power speed
 
     q0 = model.uav_start(scn)
     p1 = model.haps_orbit(scn)[0]

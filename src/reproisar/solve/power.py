@@ -14,11 +14,11 @@ the rate objective Σ B log2(1 + a_n P_n) multiply them by B / ln 2.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from functools import cached_property
 import math
 import warnings
+from dataclasses import dataclass, field
 from enum import Enum
+from functools import cached_property
 
 import numpy as np
 

@@ -54,23 +54,9 @@ import numpy as np
 from ..core import model
 from ..core import physics as ph
 from ..core.scenario import Scenario
+from .options import DPP_MAX_SLOTS, Errata
 
 KM = 1000.0
-
-
-@dataclass(frozen=True)
-class Errata:
-    """Which form of each erratum to build (``"corrected"`` by default, ``"paper"`` as printed)."""
-
-    c4_form: Literal["corrected", "paper"] = "corrected"  # eq (25): 2·g5·g6 vs g5·g6
-    c5_form: Literal["corrected", "paper"] = "corrected"  # slacks t, u of C̃5a-c
-    g5_gradient: Literal["corrected", "paper"] = "corrected"  # eq (28): factor 2
-
-    def __post_init__(self) -> None:
-        for name in ("c4_form", "c5_form", "g5_gradient"):
-            v = getattr(self, name)
-            if v not in ("corrected", "paper"):
-                raise ValueError(f"Errata.{name} must be 'corrected' or 'paper'; got {v!r}")
 
 
 @dataclass(frozen=True)
@@ -156,36 +142,11 @@ def _steps(v, v0):
     return v[:1] - v0 if v.shape[0] == 1 else cp.hstack([v[:1] - v0, cp.diff(v)])
 
 
-#: peak-memory model of one AO run [bytes], fitted to peak RSS measured on 2026-12-13 (Python 3.11, cvxpy
-#: 1.9.3, Clarabel 0.11.1): 150 MiB of interpreter and libraries, 0.047 MiB per slot when (P8) is
-#: re-canonicalized per solve (N = 240..2400: 151..251 MiB), and 0.0024 MiB per slot² for the one-time DPP
-#: compile (N = 200: 236 MiB; N = 1200: 3.6 GB). The estimate adds a 50 % margin.
-_MEM_BASE_B, _MEM_PER_SLOT_B, _MEM_DPP_PER_SLOT2_B, _MEM_MARGIN = 150 * 2 ** 20, 0.047 * 2 ** 20, 0.0024 * 2 ** 20, 1.5
-
-
-def memory_estimate_bytes(n_slots: int, use_dpp: bool) -> float:
-    """Estimated peak memory of an AO run with ``n_slots`` slots [bytes] (see the model above)."""
-    n = float(n_slots)
-    per = _MEM_PER_SLOT_B * n + (_MEM_DPP_PER_SLOT2_B * n * n if use_dpp else 0.0)
-    return _MEM_MARGIN * (_MEM_BASE_B + per)
-
-
-def max_slots(limit_bytes: float, use_dpp: bool) -> int:
-    """The largest N whose :func:`memory_estimate_bytes` fits in ``limit_bytes``."""
-    budget = limit_bytes / _MEM_MARGIN - _MEM_BASE_B
-    if budget <= 0:
-        return 0
-    if use_dpp:
-        a, b = _MEM_DPP_PER_SLOT2_B, _MEM_PER_SLOT_B
-        return int((-b + math.sqrt(b * b + 4 * a * budget)) / (2 * a))
-    return int(budget / _MEM_PER_SLOT_B)
-
-
 class TrajectoryProblem:
     """(P8) for one scenario: build once, then :meth:`solve` at successive linearization points."""
 
     #: up to this many slots the DPP fast path is used by default (see :meth:`solve`)
-    DPP_MAX_SLOTS = 200
+    DPP_MAX_SLOTS = DPP_MAX_SLOTS
 
     def __init__(self, scn: Scenario, errata: Errata = Errata(), solver_options: dict | None = None,
                  dpp: Literal["auto", "always", "never"] = "auto",

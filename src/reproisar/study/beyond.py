@@ -22,9 +22,15 @@ from scipy.optimize import minimize
 
 from ..core import model
 from ..core import physics as ph
-from ..solve.ao import AOOptions, AOResult, ScenarioInfeasible, initial_trajectory, run_ao
 from ..core.feasibility import FeasibilityReport, check_solution
 from ..core.scenario import Scenario
+from ..solve.ao import (
+    AOOptions,
+    AOResult,
+    ScenarioInfeasible,
+    initial_trajectory,
+    run_ao,
+)
 
 #: the family of initial trajectories: heading offsets from the direction to the HAPs [deg],
 #: altitude profiles and speed factors (× the minimum-power speed)
@@ -153,3 +159,94 @@ def aperture_timing(scn: Scenario, slot_values_s, options: AOOptions = AOOptions
                      "iterations": res.iterations, "p8_solves": len(res.history), "compile_s": res.compile_s,
                      "solve_s": res.solve_s, "status": res.status, "sum_rate_bps": res.sum_rate_bps})
     return rows
+
+
+# --------------------------------------------------------------------------- tables of the studies
+def multistart_rows(scn: Scenario, rid: str, options: AOOptions = AOOptions()):
+    """The AO from every start of :func:`start_family` on ``scn``: (one row per start, trajectories)."""
+    import pandas as pd
+
+    rows, trajs = [], []
+    for st, res, note in multistart(scn, options):
+        rows.append({"run_id": rid, "duration_s": scn.duration_s, "start": st.label,
+                     "heading_offset_deg": st.heading_offset_deg, "profile": st.profile,
+                     "speed_factor": st.speed_factor, "status": "infeasible start" if res is None else res.status,
+                     "sum_rate_bps": None if res is None else res.sum_rate_bps,
+                     "iterations": None if res is None else res.iterations, "note": note})
+        if res is not None and res.uav_m is not None:
+            trajs.append(pd.DataFrame({"start": st.label, "slot": np.arange(1, scn.n_slots + 1),
+                                       "x_m": res.uav_m[:, 0], "y_m": res.uav_m[:, 1], "z_m": res.uav_m[:, 2],
+                                       "beam_x_m": res.beam_m[:, 0], "beam_y_m": res.beam_m[:, 1]}))
+    return pd.DataFrame(rows), (pd.concat(trajs, ignore_index=True) if trajs else pd.DataFrame())
+
+
+def multistart_summary(points, default_rates_bps):
+    """Per scenario: spread and best of the multi-start sum rates against the default-start AO run."""
+    import pandas as pd
+
+    rows = []
+    for m, default in zip(points, default_rates_bps):
+        ok = m[m.sum_rate_bps.notna()]
+        best = ok.loc[ok.sum_rate_bps.idxmax()]
+        rows.append({"duration_s": float(m.duration_s.iloc[0]), "starts": len(m), "feasible_starts": len(ok),
+                     "min_bps": ok.sum_rate_bps.min(), "max_bps": ok.sum_rate_bps.max(),
+                     "spread_rel": (ok.sum_rate_bps.max() - ok.sum_rate_bps.min()) / ok.sum_rate_bps.max(),
+                     "best_start": best.start, "default_start_bps": default,
+                     "best_gain_over_default_rel": (best.sum_rate_bps - default) / default})
+    return pd.DataFrame(rows).sort_values("duration_s", ignore_index=True)
+
+
+def crosscheck_rows(scn: Scenario, options: AOOptions = AOOptions()):
+    """(P3) by SLSQP at the AO's powers, from the AO's answer and from its start.
+
+    Two AO variants: the paper's frozen headings (``options``) and the linearized heading model with a
+    tight tolerance (an extension), to show which one ends at a stationary point of (P3).
+    """
+    from dataclasses import replace
+
+    import pandas as pd
+
+    variants = {"frozen headings (paper)": options,
+                "linearized headings, tol 1e-9": replace(options, heading_model="linearized", tol=1e-9)}
+    q0, v0 = initial_trajectory(scn)
+    rows = []
+    for name, opts in variants.items():
+        res = run_ao(scn, opts)
+        starts = {"from the AO answer": (res.uav_m, res.speed_mps)}
+        if name.startswith("frozen"):
+            starts["from the AO start"] = (q0, v0)
+        for label, (q, v) in starts.items():
+            cc = crosscheck_p3(scn, res.power_w, q, v, label)
+            rows.append({"n_slots": scn.n_slots, "ao_variant": name, "start": label,
+                         "ao_sum_rate_bps": res.sum_rate_bps, "ao_iterations": res.iterations,
+                         "slsqp_message": cc.message, "slsqp_sum_rate_bps": cc.objective_bps,
+                         "slsqp_minus_ao_rel": (cc.objective_bps - res.sum_rate_bps) / res.sum_rate_bps,
+                         "slsqp_feasible": cc.feasibility.feasible,
+                         "slsqp_worst_violation": max(cc.feasibility.violation.values()),
+                         "slsqp_violated": ",".join(cc.feasibility.violated()) or "none", "slsqp_wall_s": cc.wall_s})
+    return pd.DataFrame(rows)
+
+
+def sensitivity_summary(points, default_claims, reasons):
+    """Assumption × claim: how many values keep the default verdict, and where it flips.
+
+    ``points``: the claims of every sensitivity point (with ``parameter`` and ``value`` columns);
+    ``reasons``: parameter -> why its range is plausible (from the config).
+    """
+    import pandas as pd
+
+    base = default_claims.set_index("claim_id").verdict
+    rows = []
+    for name, g in points.groupby("parameter", sort=False):
+        row = {"parameter": name, "values": ", ".join(f"{v:g}" for v in sorted(g.value.unique())),
+               "range_reason": reasons[name]}
+        flips = 0
+        for cid in base.index:
+            sub = g[g.claim_id == cid]
+            changed = sub[sub.verdict != base[cid]]
+            flips += len(changed)
+            row[cid] = ("same" if changed.empty else
+                        "flips at " + ", ".join(f"{v:g} ({vd})" for v, vd in zip(changed.value, changed.verdict)))
+        row["verdict_flips"] = flips
+        rows.append(row)
+    return pd.DataFrame(rows).sort_values("verdict_flips", ascending=False, ignore_index=True)

@@ -1,0 +1,71 @@
+"""The beyond-the-paper studies as workflow jobs: multi-start, SLSQP cross-check, long apertures, sensitivity."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+import pandas as pd
+
+from ..output import io
+from ..study import beyond as B
+from ..study import config as C
+from ..study.judge import judge
+
+
+def multistart_point(cfg: Mapping[str, Any], rid: str, out_csv, out_traj_csv) -> pd.DataFrame:
+    """The AO from every start of :func:`reproisar.study.beyond.start_family` on the scenario of run ``rid``."""
+    df, traj = B.multistart_rows(C.scenario_for(cfg, rid), rid, C.ao_options(cfg))
+    io.write_table(traj, out_traj_csv)
+    return io.write_table(df, out_csv)
+
+
+def multistart_table(point_csvs: Iterable, run_dirs: Iterable, out_csv) -> pd.DataFrame:
+    points = [pd.read_csv(p) for p in point_csvs]
+    return io.write_table(B.multistart_summary(points, [io.verify_run(d)["sum_rate_bps"] for d in run_dirs]),
+                          out_csv)
+
+
+def crosscheck_table(cfg: Mapping[str, Any], out_csv) -> pd.DataFrame:
+    scn = C.base_scenario(cfg).replace(duration_s=cfg["beyond"]["crosscheck_duration_s"])
+    return io.write_table(B.crosscheck_rows(scn, C.ao_options(cfg)), out_csv)
+
+
+def long_aperture_table(cfg: Mapping[str, Any], out_csv) -> pd.DataFrame:
+    rows = B.aperture_timing(C.base_scenario(cfg), cfg["beyond"]["long_aperture_slots_s"], C.ao_options(cfg))
+    return io.write_table(pd.DataFrame(rows), out_csv)
+
+
+def sensitivity_point_ids(cfg: Mapping[str, Any]) -> list[str]:
+    """``<parameter>=<value>`` of every sensitivity point of the config."""
+    return [f"{p}={C._fmt(v)}" for p, e in cfg["beyond"]["sensitivity"].items() for v in e["values"]]
+
+
+def sensitivity_point(cfg: Mapping[str, Any], point: str, out_csv, log_path) -> pd.DataFrame:
+    """Every claim with one assumed parameter changed, judged in this process (no run files)."""
+    (name, value), = C.parse_run_id(point).items()
+    changed = C.validate_config({**cfg, "scenario": {**cfg["scenario"], name: value}})
+    with open(log_path, "w") as log:
+        df, _ = judge(changed, progress=lambda rid: print(f"{point}: run {rid} done", file=log, flush=True))
+    df.insert(0, "parameter", name)
+    df.insert(1, "value", value)
+    return io.write_table(df, out_csv)
+
+
+def sensitivity_table(cfg: Mapping[str, Any], point_csvs: Iterable, default_claims_csv, out_csv) -> pd.DataFrame:
+    points = pd.concat([pd.read_csv(p) for p in point_csvs], ignore_index=True)
+    reasons = {p: e["reason"] for p, e in cfg["beyond"]["sensitivity"].items()}
+    return io.write_table(B.sensitivity_summary(points, pd.read_csv(default_claims_csv), reasons), out_csv)
+
+
+def write_beyond(bounds_csv, multistart_csv, crosscheck_csv, long_csv, sensitivity_csv, out_md) -> str:
+    from ..output.report import beyond_markdown
+
+    text = beyond_markdown(pd.read_csv(bounds_csv), pd.read_csv(multistart_csv), pd.read_csv(crosscheck_csv),
+                           pd.read_csv(long_csv), pd.read_csv(sensitivity_csv))
+    Path(out_md).write_text(text)
+    return text
+
+
+def top_sensitive_parameters(sensitivity_csv, k: int = 2) -> list[str]:
+    return pd.read_csv(sensitivity_csv).head(k).parameter.tolist()

@@ -1,0 +1,82 @@
+"""Tables, figures, claims and REPRODUCTION.md as workflow jobs (one job each, every item inside)."""
+
+from __future__ import annotations
+
+import html
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import pandas as pd
+
+from ..output import io
+from ..output.figures import FIGURES
+from ..study import config as C
+from ..study.claims import evaluate
+from ..study.tables import CLAIM_TABLES, TABLES, build_tables
+from .runs import check_outputs, run_status_report
+
+
+def make_tables(cfg: Mapping[str, Any], run_root, table_dir, check_txt, recordings: Mapping[str, Any] | None = None
+                ) -> dict[str, pd.DataFrame]:
+    """Verify every run the tables need (files and recordings), then build and write every figure table.
+
+    Raises ``SystemExit`` naming each problem if any run is missing, partial, edited or unexplained:
+    no table is ever built from a partial run. ``check_txt`` gets one status line per run.
+    """
+    ids = sorted({r for t in TABLES.values() for r in t.run_ids(cfg)})
+    dirs = [Path(run_root) / r for r in ids]
+    problems = check_outputs(dirs, recordings)
+    if problems:
+        raise SystemExit("run check failed:\n" + "\n".join(problems))
+    runs = {r: io.read_run(d) for r, d in zip(ids, dirs)}
+    tables = build_tables(C.base_scenario(cfg), cfg, runs)
+    for name, df in tables.items():
+        io.write_table(df, Path(table_dir) / f"{name}.csv")
+    Path(check_txt).write_text(run_status_report(dirs))
+    return tables
+
+
+def make_figures(table_dir, figure_dir, stems: Sequence[str] | None = None) -> list[str]:
+    """Draw every figure (PNG and PDF) from its table, and nothing else."""
+    drawn = []
+    for stem in stems or FIGURES:
+        f = FIGURES[stem]
+        f.render(pd.read_csv(Path(table_dir) / f"{f.table}.csv"),
+                 [Path(figure_dir) / f"{stem}.png", Path(figure_dir) / f"{stem}.pdf"])
+        drawn.append(stem)
+    return drawn
+
+
+def verdicts_html(claims: pd.DataFrame, stem: str) -> str:
+    """The claims about one figure as a small HTML table (a report item beside the figure)."""
+    label = FIGURES[stem].label
+    sub = claims[claims.figure == label]
+    colors = {"reproduced": "#1a7f37", "not reproduced": "#cf222e", "not testable": "#9a6700"}
+    rows = "".join(
+        f"<tr><td><b style='color:{colors.get(r.verdict, '#000')}'>{html.escape(r.verdict)}</b></td>"
+        f"<td>{html.escape(r.claim)}</td><td>{html.escape(r.evidence)}</td><td>{html.escape(r.criterion)}</td></tr>"
+        for r in sub.itertuples())
+    return (f"<html><body style='font-family:sans-serif'><h3>{html.escape(label)}: claims and verdicts</h3>"
+            + ("<p>No quantitative claim.</p>" if sub.empty else
+               "<table border='1' cellpadding='4' style='border-collapse:collapse'><tr><th>verdict</th>"
+               f"<th>claim</th><th>evidence</th><th>criterion</th></tr>{rows}</table>") + "</body></html>")
+
+
+def make_claims(cfg: Mapping[str, Any], table_dir, out_csv, verdict_dir=None) -> pd.DataFrame:
+    """Every claim of Sec. IV judged on the tables in ``table_dir``; with ``verdict_dir``, also the
+    verdicts of each figure as ``<verdict_dir>/<stem>.html``."""
+    tables = {n: pd.read_csv(Path(table_dir) / f"{n}.csv") for n in CLAIM_TABLES
+              if (Path(table_dir) / f"{n}.csv").is_file()}
+    df = evaluate(tables, C.base_scenario(cfg).isarac_energy_j)
+    io.write_table(df, out_csv)
+    if verdict_dir is not None:
+        Path(verdict_dir).mkdir(parents=True, exist_ok=True)
+        for stem in FIGURES:
+            (Path(verdict_dir) / f"{stem}.html").write_text(verdicts_html(df, stem))
+    return df
+
+
+def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md) -> str:
+    from ..output.report import write_reproduction as _write
+
+    return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md)

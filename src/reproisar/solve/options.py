@@ -1,0 +1,150 @@
+"""Settings of Algorithm 1 and of the trajectory step, checked on construction, and the size check.
+
+Nothing here imports cvxpy, so a configuration can be validated without loading the solver.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from dataclasses import dataclass, field
+from typing import Literal
+
+from ..core.feasibility import DEFAULT_TOL
+from ..core.scenario import Scenario
+
+#: up to this many slots (P8) is compiled once as a DPP problem by default (``dpp='auto'``)
+DPP_MAX_SLOTS = 200
+
+
+@dataclass(frozen=True)
+class Errata:
+    """Which form of each erratum to build (``"corrected"`` by default, ``"paper"`` as printed)."""
+
+    c4_form: Literal["corrected", "paper"] = "corrected"  # eq (25): 2·g5·g6 vs g5·g6
+    c5_form: Literal["corrected", "paper"] = "corrected"  # slacks t, u of C̃5a-c
+    g5_gradient: Literal["corrected", "paper"] = "corrected"  # eq (28): factor 2
+
+    def __post_init__(self) -> None:
+        for name in ("c4_form", "c5_form", "g5_gradient"):
+            v = getattr(self, name)
+            if v not in ("corrected", "paper"):
+                raise ValueError(f"Errata.{name} must be 'corrected' or 'paper'; got {v!r}")
+
+
+#: peak-memory model of one AO run [bytes], fitted to peak RSS measured on 2026-12-13 (Python 3.11, cvxpy
+#: 1.9.3, Clarabel 0.11.1): 150 MiB of interpreter and libraries, 0.047 MiB per slot when (P8) is
+#: re-canonicalized per solve (N = 240..2400: 151..251 MiB), and 0.0024 MiB per slot² for the one-time DPP
+#: compile (N = 200: 236 MiB; N = 1200: 3.6 GB). The estimate adds a 50 % margin.
+_MEM_BASE_B, _MEM_PER_SLOT_B, _MEM_DPP_PER_SLOT2_B, _MEM_MARGIN = 150 * 2 ** 20, 0.047 * 2 ** 20, 0.0024 * 2 ** 20, 1.5
+
+
+def memory_estimate_bytes(n_slots: int, use_dpp: bool) -> float:
+    """Estimated peak memory of an AO run with ``n_slots`` slots [bytes] (see the model above)."""
+    n = float(n_slots)
+    per = _MEM_PER_SLOT_B * n + (_MEM_DPP_PER_SLOT2_B * n * n if use_dpp else 0.0)
+    return _MEM_MARGIN * (_MEM_BASE_B + per)
+
+
+def max_slots(limit_bytes: float, use_dpp: bool) -> int:
+    """The largest N whose :func:`memory_estimate_bytes` fits in ``limit_bytes``."""
+    budget = limit_bytes / _MEM_MARGIN - _MEM_BASE_B
+    if budget <= 0:
+        return 0
+    if use_dpp:
+        a, b = _MEM_DPP_PER_SLOT2_B, _MEM_PER_SLOT_B
+        return int((-b + math.sqrt(b * b + 4 * a * budget)) / (2 * a))
+    return int(budget / _MEM_PER_SLOT_B)
+
+
+@dataclass(frozen=True)
+class AOOptions:
+    """Settings of Algorithm 1 (not physics: those live in the Scenario)."""
+
+    tol: float = 1e-6
+    max_iter: int = 50
+    trust_region_m: float = 200.0
+    trust_region_min_m: float = 0.05
+    trust_region_max_m: float = 5000.0
+    trust_region_grow: float = 2.0  # factor after an accepted step
+    trust_region_shrink: float = 4.0  # divisor after a rejected step
+    errata: Errata = Errata()
+    heading_rad: float | None = None  # fixed heading γ for every slot; None: flight direction
+    solver_options: dict = field(default_factory=dict)
+    dpp: str = "auto"  # 'auto' | 'always' | 'never': see TrajectoryProblem.solve
+    #: 'frozen' (the paper's reading: γ_n fixed inside a step) or 'linearized' (an extension: the beam
+    #: centre's first-order dependence on the heading, so a fixed point is stationary for (P3))
+    heading_model: str = "frozen"
+    feasibility_tol: float = DEFAULT_TOL
+    keep_iterates: bool = True  # keep every accepted trajectory (for the iteration timeline)
+    #: False only for diagnostics (measuring what a paper-literal surrogate would return): candidates are
+    #: then accepted on the objective alone and a final violation gives status 'violates_constraints'
+    #: (with the report) instead of an error. Never the default.
+    enforce_feasibility: bool = True
+
+    #: the memory the trajectory step may use [GiB]; a larger problem is refused before it is built
+    memory_limit_gib: float = 4.0
+
+    def __post_init__(self) -> None:
+        def real(name, lo, hi, lo_open=True):
+            v = getattr(self, name)
+            ok = isinstance(v, numbers.Real) and not isinstance(v, bool) and math.isfinite(v)
+            ok = ok and (v > lo if lo_open else v >= lo) and v <= hi
+            if not ok:
+                raise ValueError(f"AOOptions.{name} = {v!r} is outside its allowed range "
+                                 f"{'(' if lo_open else '['}{lo:g}, {hi:g}]")
+            object.__setattr__(self, name, float(v))
+
+        real("tol", 0.0, 0.1)
+        if not (isinstance(self.max_iter, numbers.Integral) and not isinstance(self.max_iter, bool)
+                and 1 <= self.max_iter <= 10_000):
+            raise ValueError(f"AOOptions.max_iter = {self.max_iter!r} must be an integer in [1, 10000]")
+        object.__setattr__(self, "max_iter", int(self.max_iter))
+        for name in ("trust_region_m", "trust_region_min_m", "trust_region_max_m"):
+            real(name, 0.0, 1e6)
+        real("trust_region_grow", 1.0, 100.0, lo_open=False)
+        real("trust_region_shrink", 1.0, 100.0)
+        real("feasibility_tol", 0.0, 1e-2)
+        real("memory_limit_gib", 0.0, 1e4)
+        if self.heading_rad is not None:
+            real("heading_rad", -4 * math.pi, 4 * math.pi, lo_open=False)
+        if self.heading_model not in ("frozen", "linearized"):
+            raise ValueError(f"AOOptions.heading_model = {self.heading_model!r} must be 'frozen' or 'linearized'")
+        if self.dpp not in ("auto", "always", "never"):
+            raise ValueError(f"AOOptions.dpp = {self.dpp!r} must be 'auto', 'always' or 'never'")
+        if not isinstance(self.errata, Errata):
+            raise ValueError(f"AOOptions.errata must be an Errata; got {self.errata!r}")
+        if not isinstance(self.solver_options, dict):
+            raise ValueError(f"AOOptions.solver_options must be a dict; got {self.solver_options!r}")
+        for name in ("keep_iterates", "enforce_feasibility"):
+            if not isinstance(getattr(self, name), bool):
+                raise ValueError(f"AOOptions.{name} must be true or false; got {getattr(self, name)!r}")
+        if not self.trust_region_min_m <= self.trust_region_m <= self.trust_region_max_m:
+            raise ValueError("AOOptions trust regions must satisfy 0 < trust_region_min_m <= trust_region_m <= "
+                             f"trust_region_max_m; got {self.trust_region_min_m}, {self.trust_region_m}, "
+                             f"{self.trust_region_max_m}")
+
+
+class ProblemTooLarge(ValueError):
+    """The trajectory step of this scenario would not fit in the memory limit (bad input, not a crash)."""
+
+
+def check_problem_size(scn: Scenario, options: "AOOptions") -> int:
+    """Refuse, before anything is built, a scenario whose trajectory step exceeds the memory limit.
+
+    Returns the estimated peak memory [bytes]; raises :class:`ProblemTooLarge` naming N, the estimate
+    and the limit (``AOOptions.memory_limit_gib``). The estimate is
+    :func:`reproisar.trajectory.memory_estimate_bytes`.
+    """
+    use_dpp = options.dpp == "always" or (options.dpp == "auto" and scn.n_slots <= DPP_MAX_SLOTS)
+    need = memory_estimate_bytes(scn.n_slots, use_dpp)
+    limit = options.memory_limit_gib * 2 ** 30
+    if need > limit:
+        n_max = max_slots(limit, use_dpp)
+        raise ProblemTooLarge(
+            f"N = duration_s / slot_s = {scn.duration_s:g} / {scn.slot_s:g} = {scn.n_slots} slots needs about "
+            f"{need / 2 ** 30:.3g} GiB in the trajectory step (dpp={'on' if use_dpp else 'off'}), above the "
+            f"memory limit of {options.memory_limit_gib:g} GiB (AOOptions.memory_limit_gib); allowed: N <= {n_max}")
+    return int(need)
+
+

@@ -1,0 +1,190 @@
+"""The workflow configuration's meaning: its semantic checks, the runs it asks for, and their ids.
+
+The structure of ``config/config.yaml`` (keys, types, required sections) is checked by the JSON
+schema ``workflow/schemas/config.schema.yaml`` (Snakemake's ``validate``); :func:`validate_config`
+adds what a schema cannot say: every override and every sweep point is a valid
+:class:`~reproisar.core.scenario.Scenario` whose trajectory step fits in memory, every AO option
+is valid, and every errata variant and sensitivity parameter exists. It is called once, when the
+DAG is built (and by :func:`load_config`).
+
+Run ids name one AO run by the single scenario parameter it changes: ``default`` or
+``<parameter>=<value>`` (e.g. ``duration_s=20``, ``snr_min_db=-10``); a value equal to the
+configured default maps to ``default``, so a point shared by several figures is solved once.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Any, Mapping
+
+from ..core.scenario import SPECS, Provenance, Scenario, ScenarioError, load_yaml, parse_assignment
+from ..solve.options import AOOptions, Errata, ProblemTooLarge, check_problem_size
+
+#: sweep grid key of the config -> the scenario parameter it sweeps (the paper gives none of the grids
+#: in full; see config/config.yaml for the reasons of each range)
+GRIDS = {"fig4_durations_s": "duration_s", "fig5_durations_s": "duration_s", "fig6_p_max_w": "p_max_w",
+         "fig7_p_max_w": "p_max_w", "fig9_snr_min_db": "snr_min_db"}
+
+#: a run id is a folder name: no path separator, no '..'
+RUN_ID_RE = re.compile(r"default|[a-z0-9_]+=-?[0-9.e+-]+")
+
+
+class ConfigError(ValueError):
+    """A workflow configuration value is invalid (the message names it and says what is allowed)."""
+
+
+def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str, Any]:
+    """Check every value of the workflow config that the schema cannot; returns it as plain dicts."""
+    if not isinstance(cfg, Mapping):
+        raise ConfigError(f"{origin}: the config must be a mapping; got {type(cfg).__name__}")
+    known = {"scenario", "ao", "figures", "errata_variants", "workflow", "beyond"}
+    unknown = sorted(set(cfg) - known)
+    if unknown:
+        raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
+    out = {k: (dict(cfg.get(k) or {}) if k != "errata_variants" else list(cfg.get(k) or [])) for k in known}
+    base_scenario(out)
+    opts = ao_options(out)
+    bad = sorted(set(out["figures"]) ^ set(GRIDS))
+    if bad:
+        raise ConfigError(f"{origin}: figures must hold exactly the grids {sorted(GRIDS)}; unknown or missing: {bad}")
+    for key, values in out["figures"].items():
+        if not isinstance(values, list) or not values:
+            raise ConfigError(f"{origin}: figures.{key} must be a non-empty list; got {values!r}")
+        for v in values:
+            rid = run_id(out, GRIDS[key], v)  # validates each point as a scenario
+            try:
+                check_problem_size(scenario_for(out, rid), opts)
+            except ProblemTooLarge as exc:
+                raise ConfigError(f"{origin}: figures.{key} point {v!r}: {exc}") from None
+    from .errata import ERRATA_VARIANTS  # the registry of variants
+
+    for name in out["errata_variants"]:
+        if name not in ERRATA_VARIANTS:
+            raise ConfigError(f"{origin}: errata_variants: unknown variant {name!r}; expected some of "
+                              f"{sorted(ERRATA_VARIANTS)}")
+        errata_options(out, name)
+    batch = out["workflow"].get("batch", 1)
+    if isinstance(batch, bool) or not isinstance(batch, int) or not 1 <= batch <= 10_000:
+        raise ConfigError(f"{origin}: workflow.batch = {batch!r} must be an integer in [1, 10000] (sweep points per job)")
+    for name, entry in (out["beyond"].get("sensitivity") or {}).items():
+        if name not in SPECS:
+            raise ConfigError(f"{origin}: beyond.sensitivity: unknown scenario parameter {name!r}")
+        for v in entry["values"]:
+            run_id(out, name, v)
+    return out
+
+
+def schema_error(cfg: Mapping[str, Any], schema_path: str | Path) -> str:
+    """The first violation of the JSON schema as one line naming the key, e.g. ``ao.dpp: 'x' is not one of ...``."""
+    import jsonschema
+
+    schema = load_yaml(schema_path)
+    err = min(jsonschema.Draft202012Validator(schema).iter_errors(cfg), key=lambda e: len(e.path), default=None)
+    if err is None:
+        return "the config does not match workflow/schemas/config.schema.yaml"
+    where = ".".join(str(p) for p in err.absolute_path) or "(top level)"
+    return f"{where}: {' '.join(err.message.split())} (workflow/schemas/config.schema.yaml)"
+
+
+def load_config(path: str | Path) -> dict[str, Any]:
+    """Read and check a workflow config file (one-line :class:`ConfigError` naming the file or key)."""
+    path = Path(path)
+    try:
+        data = load_yaml(path)
+    except ScenarioError as exc:
+        raise ConfigError(str(exc)) from None
+    return validate_config(data or {}, str(path))
+
+
+def base_scenario(cfg: Mapping[str, Any]) -> Scenario:
+    """The library defaults with the config's ``scenario`` overrides."""
+    try:
+        return Scenario.from_dict(cfg.get("scenario") or {}, origin="the workflow config")
+    except ScenarioError as exc:
+        raise ConfigError(f"scenario: {exc}") from None
+
+
+def ao_options(cfg: Mapping[str, Any], **changes: Any) -> AOOptions:
+    """The config's AO options (``ao``), with ``changes`` applied (``errata`` entries merged)."""
+    o = dict(cfg.get("ao") or {})
+    errata = {**(o.pop("errata", None) or {}), **changes.pop("errata", {})}
+    o.update(changes)
+    try:
+        return AOOptions(errata=Errata(**errata), **o)
+    except (TypeError, ValueError) as exc:
+        raise ConfigError(f"ao: {' '.join(str(exc).split())}") from None
+
+
+def _fmt(v: float) -> str:
+    return f"{float(v):g}"
+
+
+def run_id(cfg: Mapping[str, Any], param: str, value: float) -> str:
+    """Canonical id of the run that sets ``param`` to ``value`` on the config's base scenario."""
+    if param not in SPECS:
+        raise ConfigError(f"unknown scenario parameter {param!r} in a run id")
+    base = base_scenario(cfg)
+    try:
+        base.replace(**{param: value})
+    except ScenarioError as exc:
+        raise ConfigError(f"run {param}={value!r}: {exc}") from None
+    if float(value) == getattr(base, param):
+        return "default"
+    return f"{param}={_fmt(value)}"
+
+
+def parse_run_id(rid: str) -> dict[str, float]:
+    """``default`` → {}; ``<parameter>=<value>`` → {parameter: value}."""
+    if rid == "default":
+        return {}
+    try:
+        name, value = parse_assignment(rid)
+    except ScenarioError as exc:
+        raise ConfigError(f"run id {rid!r} is neither 'default' nor '<parameter>=<value>': {exc}") from None
+    return {name: value}
+
+
+def grid_run_ids(cfg: Mapping[str, Any], key: str) -> list[str]:
+    """The run ids of one sweep grid of the config, in its order."""
+    return [run_id(cfg, GRIDS[key], v) for v in cfg["figures"][key]]
+
+
+def all_run_ids(cfg: Mapping[str, Any]) -> list[str]:
+    """Every run the figures need, each once (``default`` first)."""
+    ids = ["default"]
+    for key in sorted(GRIDS):
+        ids += grid_run_ids(cfg, key)
+    return sorted(set(ids), key=ids.index)
+
+
+def batches(run_ids: list[str], size: int) -> list[list[str]]:
+    """``run_ids`` in consecutive batches of at most ``size`` (one workflow job each)."""
+    return [run_ids[i:i + size] for i in range(0, len(run_ids), size)]
+
+
+def scenario_for(cfg: Mapping[str, Any], rid: str) -> Scenario:
+    """The scenario of run ``rid``: the base scenario with the run's one change, recorded as a sweep point."""
+    base = base_scenario(cfg)
+    over = parse_run_id(rid)
+    if not over:
+        return base
+    (name, value), = over.items()
+    prov = dict(base.provenance)
+    prov[name] = Provenance("assumed", f"sweep point of run {rid}")
+    return Scenario(provenance=prov, **{**base.values(), name: value})
+
+
+def errata_options(cfg: Mapping[str, Any], variant: str) -> tuple[Scenario, AOOptions]:
+    """Scenario and AO options of one errata variant on the config's base scenario."""
+    from .errata import ERRATA_VARIANTS
+
+    if variant not in ERRATA_VARIANTS:
+        raise ConfigError(f"unknown errata variant {variant!r}; expected one of {sorted(ERRATA_VARIANTS)}")
+    v = ERRATA_VARIANTS[variant]
+    base = base_scenario(cfg)
+    scn = base.replace(**v.scenario) if v.scenario else base
+    try:
+        return scn, ao_options(cfg, **dict(v.ao))
+    except ConfigError as exc:
+        raise ConfigError(f"errata variant {variant}: {exc}") from None

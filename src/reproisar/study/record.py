@@ -1,0 +1,159 @@
+"""One AO run as data: the per-slot table, the per-solve history and the summary (no files here).
+
+:func:`record_of` turns an :class:`~reproisar.solve.ao.AOResult` into a :class:`RunRecord`; the
+workflow writes it with :func:`reproisar.output.io.write_run` and reads it back with
+:func:`reproisar.output.io.read_run`, and the table builders of :mod:`reproisar.study.tables`
+aggregate records, whether they come from files or from memory (the sensitivity study and the
+calibration judge claims without writing a run).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+import numpy as np
+import pandas as pd
+
+from .. import __version__
+from ..core import model
+from ..core.scenario import Scenario
+from ..core.status import SOLVED
+from ..solve.ao import AOResult
+from ..solve.baselines import communication_only, single_haps_isarac
+from ..solve.bounds import sum_rate_upper_bound
+
+
+#: slots.csv columns, in order (units in the names)
+SLOT_COLUMNS = (
+    "slot", "t_s", "x_m", "y_m", "z_m", "speed_mps", "ground_speed_mps", "heading_rad", "beam_x_m", "beam_y_m",
+    "haps_x_m", "haps_y_m", "haps_z_m", "power_w", "sensing_floor_w", "sar_snr_db", "range_res_m",
+    "azimuth_res_m", "propulsion_w", "rate_bps",
+)
+
+
+def slots_frame(res: AOResult) -> pd.DataFrame:
+    """One row per slot of a feasible AO result (raises if the run was infeasible)."""
+    if res.uav_m is None:
+        raise ValueError(f"run is {res.status}: {res.stop_reason}; it has no slots")
+    scn = res.scenario
+    q = res.uav_m
+    prev = np.vstack([model.uav_start(scn)[None, :], q[:-1]])
+    geo = model.geometry(scn, q, res.heading_rad)
+    return pd.DataFrame({
+        "slot": model.slot_indices(scn),
+        "t_s": model.slot_times_s(scn),
+        "x_m": q[:, 0], "y_m": q[:, 1], "z_m": q[:, 2],
+        "speed_mps": res.speed_mps,
+        "ground_speed_mps": np.linalg.norm(q - prev, axis=1) / scn.slot_s,
+        "heading_rad": res.heading_rad,
+        "beam_x_m": res.beam_m[:, 0], "beam_y_m": res.beam_m[:, 1],
+        "haps_x_m": res.haps_m[:, 0], "haps_y_m": res.haps_m[:, 1], "haps_z_m": res.haps_m[:, 2],
+        "power_w": res.power_w,
+        "sensing_floor_w": model.bistatic_power_floor(scn, geo),
+        "sar_snr_db": 10 * np.log10(res.sar_snr),
+        "range_res_m": res.range_resolution_m,
+        "azimuth_res_m": res.azimuth_resolution_m,
+        "propulsion_w": res.propulsion_w,
+        "rate_bps": res.rate_bps,
+    }, columns=list(SLOT_COLUMNS))
+
+
+def history_frame(res: AOResult) -> pd.DataFrame:
+    """One row per solve of (P8) (accepted or rejected)."""
+    return pd.DataFrame([{
+        "iteration": h.iteration, "attempt": h.attempt, "objective_bps": h.objective_bps,
+        "candidate_bps": h.candidate_bps, "surrogate_bps": h.surrogate_bps, "solver_status": h.solver_status,
+        "accepted": h.accepted, "trust_region_m": h.trust_region_m, "compile_s": h.compile_s, "solve_s": h.solve_s,
+        "outcome": h.outcome, "note": h.note} for h in res.history],
+        columns=["iteration", "attempt", "objective_bps", "candidate_bps", "surrogate_bps", "solver_status",
+                 "accepted", "trust_region_m", "compile_s", "solve_s", "outcome", "note"])
+
+
+def _clean(x: Any) -> Any:
+    if isinstance(x, float) and not math.isfinite(x):
+        return str(x)  # 'inf': JSON has no infinity, and we never write NaN
+    if isinstance(x, (np.floating, np.integer)):
+        return _clean(x.item())
+    return x
+
+
+def summary_dict(res: AOResult, run_id: str) -> dict[str, Any]:
+    o = res.options
+    return {
+        "run_id": run_id,
+        "library_version": __version__,
+        "status": res.status,
+        "stop_reason": res.stop_reason,
+        "infeasible_constraint": res.infeasible_constraint,
+        "evidence": None if res.evidence is None else res.evidence.as_dict(),
+        "sum_rate_bps": res.sum_rate_bps,
+        "iterations": res.iterations,
+        "p8_solves": len(res.history),
+        "objective_history_bps": list(res.objective_history_bps),
+        "power_case": res.power_case,
+        "floor_energy_ratio": res.floor_energy_ratio,
+        "feasibility": None if res.feasibility is None else {
+            "feasible": res.feasibility.feasible, "tol": res.feasibility.tol,
+            "worst_normalized_violation": {k: _clean(v) for k, v in res.feasibility.violation.items()}},
+        "timings_s": {"wall": res.wall_s, "compile": res.compile_s, "solve": res.solve_s},
+        "options": {"tol": o.tol, "max_iter": o.max_iter, "trust_region_m": o.trust_region_m,
+                    "trust_region_grow": o.trust_region_grow, "trust_region_shrink": o.trust_region_shrink,
+                    "memory_limit_gib": o.memory_limit_gib,
+                    "heading_rad": o.heading_rad, "heading_model": o.heading_model, "dpp": o.dpp,
+                    "errata": vars(o.errata).copy(),
+                    "enforce_feasibility": o.enforce_feasibility},
+        "history": [{k: _clean(v) for k, v in row.items()} for row in history_frame(res).to_dict("records")],
+    }
+
+
+def clean_tree(x: Any) -> Any:
+    """``x`` with numpy scalars as Python numbers and non-finite floats as strings (JSON-able, no NaN)."""
+    if isinstance(x, Mapping):
+        return {k: clean_tree(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [clean_tree(v) for v in x]
+    return _clean(x)
+
+
+def run_extras(res: AOResult) -> dict[str, Any]:
+    """What the figure tables need beside the AO answer, computed in the run's own job: the
+    communication-only system (P9) and the single-HAPs system (P_H) on this run's beam centres
+    (Figs. 5, 6, 9), and the upper bounds on the sum rate (:mod:`reproisar.solve.bounds`)."""
+    scn = res.scenario
+    comm = communication_only(scn)
+    scene = res.beam_m[:, :2] if res.beam_m is not None else None
+    single = single_haps_isarac(scn, scene)
+    return {
+        "comm_only": {"status": comm.status, "sum_rate_bps": comm.sum_rate_bps},
+        "single_haps": {"status": single.status, "sum_rate_bps": single.sum_rate_bps,
+                        "floor_ratio": single.floor_energy_ratio, "reason": single.reason,
+                        "scene": "bistatic beam centres" if scene is not None else "communication-only user"},
+        "bounds": {"reachable_bps": sum_rate_upper_bound(scn, "reachable").sum_rate_bps,
+                   "nadir_bps": sum_rate_upper_bound(scn, "nadir").sum_rate_bps},
+    }
+
+
+@dataclass(frozen=True)
+class RunRecord:
+    """One run as the tables see it: id, scenario, summary (with the extras), slots and history."""
+
+    run_id: str
+    scenario: Scenario
+    summary: dict[str, Any]
+    slots: pd.DataFrame
+    history: pd.DataFrame
+
+    @property
+    def solved(self) -> bool:
+        return self.summary["status"] in SOLVED
+
+
+def record_of(res: AOResult, run_id: str, extras: bool = True) -> RunRecord:
+    """The :class:`RunRecord` of an AO result (``extras``: add :func:`run_extras` to the summary)."""
+    slots = slots_frame(res) if res.uav_m is not None else pd.DataFrame(columns=list(SLOT_COLUMNS))
+    summary = summary_dict(res, run_id)
+    if extras:
+        summary.update(clean_tree(run_extras(res)))
+    return RunRecord(run_id, res.scenario, summary, slots, history_frame(res))

@@ -1,0 +1,146 @@
+"""The figure tables: one :class:`TableSpec` each, built by a pure function of the runs it aggregates.
+
+Every builder takes :class:`~reproisar.study.record.RunRecord` s (and, for Fig. 2, the scenario)
+and returns a DataFrame; nothing here solves or writes. The baselines (P9, P_H) and the upper
+bounds a table shows were computed in each run's own job and saved in its summary
+(:func:`reproisar.study.record.run_extras`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Mapping, Sequence
+
+import numpy as np
+import pandas as pd
+
+from ..core import model
+from ..core import physics as ph
+from ..core.scenario import Scenario
+from .claims import CHECKS
+from .config import grid_run_ids
+from .record import RunRecord
+
+
+def fig2_haps_orbit(scn: Scenario, runs: Sequence[RunRecord] = ()) -> pd.DataFrame:
+    """HAPs orbit, sensing arc and the beam's ground footprint at the arc's start, middle and end."""
+    theta = np.linspace(0, 2 * np.pi, 361)
+    rows = [pd.DataFrame({"kind": "orbit", "index": np.arange(theta.size),
+                          "x_m": scn.haps_radius_m * np.cos(theta), "y_m": scn.haps_radius_m * np.sin(theta),
+                          "z_m": scn.haps_altitude_m})]
+    p = model.haps_orbit(scn)
+    rows.append(pd.DataFrame({"kind": "sensing_arc", "index": np.arange(len(p)), "x_m": p[:, 0], "y_m": p[:, 1],
+                              "z_m": p[:, 2]}))
+    half = ph.half_power_beamwidth_rad(scn.g_t) / 2
+    for label, n in (("footprint_start", 0), ("footprint_mid", len(p) // 2), ("footprint_end", len(p) - 1)):
+        fp = ph.cone_ground_footprint(p[n], model.comm_user(scn), half)
+        rows.append(pd.DataFrame({"kind": label, "index": np.arange(len(fp)), "x_m": fp[:, 0], "y_m": fp[:, 1],
+                                  "z_m": 0.0}))
+    return pd.concat(rows, ignore_index=True)
+
+
+def fig3_convergence(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
+    """True sum rate at each accepted AO iterate of the one run given."""
+    (r,) = runs
+    h = r.summary["objective_history_bps"]
+    return pd.DataFrame({"iteration": np.arange(len(h)), "sum_rate_bps": h, "status": r.summary["status"]})
+
+
+def fig4_trajectories(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
+    """Every slot of every run, with the start q_0 as slot 0."""
+    frames = []
+    for r in runs:
+        s = r.scenario
+        start = pd.DataFrame({"slot": [0], "t_s": [0.0], "x_m": [s.uav_x0_m], "y_m": [s.uav_y0_m], "z_m": [s.uav_z0_m]})
+        df = pd.concat([start, r.slots], ignore_index=True)
+        df.insert(0, "duration_s", s.duration_s)
+        df.insert(1, "status", r.summary["status"])
+        frames.append(df)
+    return pd.concat(frames, ignore_index=True)
+
+
+def _sweep(runs: Sequence[RunRecord], param: str) -> pd.DataFrame:
+    """Figs. 5 and 6: AO vs communication-only vs the upper bounds, one row per sweep point of ``param``."""
+    rows = []
+    for r in runs:
+        s = r.summary
+        rate, ub = s["sum_rate_bps"], s["bounds"]["reachable_bps"]
+        rows.append({param: getattr(r.scenario, param), "isarac_status": s["status"],
+                     "isarac_sum_rate_bps": rate, "isarac_iterations": s["iterations"],
+                     "isarac_reason": s["stop_reason"], "comm_only_status": s["comm_only"]["status"],
+                     "comm_only_sum_rate_bps": s["comm_only"]["sum_rate_bps"], "upper_bound_bps": ub,
+                     "nadir_bound_bps": s["bounds"]["nadir_bps"],
+                     "gap_to_bound_rel": None if rate is None else (ub - rate) / ub, "run_id": r.run_id})
+    return pd.DataFrame(rows).sort_values(param, ignore_index=True)
+
+
+def fig5_sum_rate_vs_T(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
+    return _sweep(runs, "duration_s")
+
+
+def fig6_sum_rate_vs_pmax(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
+    return _sweep(runs, "p_max_w")
+
+
+def fig7_8_traces(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
+    """Power and speed per slot for each traced P_max."""
+    frames = []
+    for r in runs:
+        df = r.slots[["slot", "t_s", "power_w", "sensing_floor_w", "speed_mps", "ground_speed_mps"]].copy()
+        df.insert(0, "p_max_w", r.scenario.p_max_w)
+        df.insert(1, "status", r.summary["status"])
+        frames.append(df)
+    return pd.concat(frames, ignore_index=True)
+
+
+def fig9_single_haps(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
+    """Bistatic AO vs single-HAPs (P_H, solved in each run's job on its beam centres) per SNR_min."""
+    rows = []
+    for r in runs:
+        s, single = r.summary, r.summary["single_haps"]
+        rows.append({"snr_min_db": r.scenario.snr_min_db,
+                     "bistatic_status": s["status"], "bistatic_sum_rate_bps": s["sum_rate_bps"],
+                     "bistatic_floor_ratio": s["floor_energy_ratio"],
+                     "single_haps_status": single["status"], "single_haps_sum_rate_bps": single["sum_rate_bps"],
+                     "single_haps_floor_ratio": single["floor_ratio"], "single_haps_reason": single["reason"],
+                     "scene": single["scene"], "run_id": r.run_id})
+    return pd.DataFrame(rows).sort_values("snr_min_db", ignore_index=True)
+
+
+@dataclass(frozen=True)
+class TableSpec:
+    """One figure table: its name (file stem), the config grid its runs come from, and its builder."""
+
+    name: str
+    grid: str | None  # a key of config 'figures', 'default' for the default run only, or None (no runs)
+    builder: Callable[[Scenario, Sequence[RunRecord]], pd.DataFrame]
+
+    @property
+    def claim_ids(self) -> tuple[str, ...]:
+        """The claims judged on this table (the registry of claims is :data:`reproisar.study.claims.CHECKS`)."""
+        return tuple(cid for cid, (table, _, _) in CHECKS.items() if table == self.name)
+
+    def run_ids(self, cfg: Mapping) -> list[str]:
+        if self.grid is None:
+            return []
+        return ["default"] if self.grid == "default" else grid_run_ids(cfg, self.grid)
+
+
+TABLES: dict[str, TableSpec] = {t.name: t for t in (
+    TableSpec("fig2_haps_orbit", None, fig2_haps_orbit),
+    TableSpec("fig3_convergence", "default", fig3_convergence),
+    TableSpec("fig4_trajectories", "fig4_durations_s", fig4_trajectories),
+    TableSpec("fig5_sum_rate_vs_T", "fig5_durations_s", fig5_sum_rate_vs_T),
+    TableSpec("fig6_sum_rate_vs_pmax", "fig6_p_max_w", fig6_sum_rate_vs_pmax),
+    TableSpec("fig7_8_traces", "fig7_p_max_w", fig7_8_traces),
+    TableSpec("fig9_single_haps", "fig9_snr_min_db", fig9_single_haps),
+)}
+
+#: the tables some claim is judged on
+CLAIM_TABLES = tuple(name for name, t in TABLES.items() if t.claim_ids)
+
+
+def build_tables(scn: Scenario, cfg: Mapping, runs: Mapping[str, RunRecord],
+                 names: Sequence[str] | None = None) -> dict[str, pd.DataFrame]:
+    """Every table of ``names`` (default: all) from the records ``runs`` (run id -> record)."""
+    return {n: TABLES[n].builder(scn, [runs[r] for r in TABLES[n].run_ids(cfg)]) for n in (names or TABLES)}

@@ -1,0 +1,59 @@
+# Config checks (once, before any job), the run ids and batches, library file lists and input functions.
+import sys
+
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import validate
+
+from reproisar.jobs import files as F
+from reproisar.jobs import runs as R
+from reproisar.output.figures import FIGURES
+from reproisar.core.scenario import ScenarioError, load_yaml
+from reproisar.study import config as C
+from reproisar.study.errata import ERRATA_VARIANTS
+from reproisar.study.tables import CLAIM_TABLES, TABLES
+
+
+def _bad_config(message):
+    """Bad input: one line naming the key, the value and the allowed range, exit code 2, no job runs."""
+    print(f"error: bad config: {' '.join(str(message).split())}", file=sys.stderr)
+    sys.exit(2)
+
+
+try:
+    for _f in workflow.configfiles:  # Snakemake's own YAML loading keeps the last of two equal keys silently
+        load_yaml(_f)
+    validate(config, "../schemas/config.schema.yaml")
+    CFG = C.validate_config(config, "config")
+except (C.ConfigError, ScenarioError) as exc:
+    _bad_config(exc)
+except WorkflowError:  # the schema refused it: name the key (Snakemake's message does not)
+    _bad_config(C.schema_error(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"))
+
+RUN_IDS = C.all_run_ids(CFG)
+BATCHES = C.batches(RUN_IDS, CFG["workflow"]["batch"])
+ERRATA = CFG["errata_variants"]
+#: library files per kind of rule: editing a module reruns only the rules that use it
+LIB = {part: F.library_files(part) for part in F.PARTS}
+RUN_FILES = ("summary.json", "slots.csv", "history.csv", "scenario.json")
+
+# A run folder whose files disagree with the checksums in its summary.json (truncated, edited) or whose
+# recording does not read back is invalidated here, so this invocation rebuilds it.
+if workflow.is_main_process:
+    R.invalidate_corrupt_runs([f"results/runs/{r}" for r in RUN_IDS],
+                              {f"results/runs/{r}": f"recordings/{r}.rrd" for r in RUN_IDS})
+
+
+def run_files(run_ids, root="results/runs"):
+    """Every file of the given runs."""
+    return [f"{root}/{r}/{f}" for r in run_ids for f in RUN_FILES]
+
+
+def table_runs():
+    """The runs the figure tables aggregate."""
+    return sorted({r for t in TABLES.values() for r in t.run_ids(CFG)})
+
+
+def batch_mem_mb(run_ids):
+    """Memory to request for one batch [MB]: the largest run's estimate (reproisar.solve.options)."""
+    opts = C.ao_options(CFG)
+    return max(1 + C.check_problem_size(C.scenario_for(CFG, r), opts) // 2**20 for r in run_ids)

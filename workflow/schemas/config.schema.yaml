@@ -1,0 +1,84 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  Structure of the reproisar workflow configuration (config/config.yaml). The values' meaning (every
+  override and sweep point a valid scenario, AO options in range, problem sizes within the memory limit)
+  is checked after this by reproisar.study.config.validate_config.
+type: object
+additionalProperties: false
+required: [scenario, ao, figures, errata_variants, workflow, beyond]
+properties:
+  scenario:
+    description: overrides of the library defaults (python -m reproisar --show-defaults), name -> number
+    type: object
+    additionalProperties:
+      anyOf:
+        - type: number
+        - type: object
+          required: [value]
+          properties:
+            value: {type: number}
+  ao:
+    type: object
+    additionalProperties: false
+    properties:
+      tol: {type: number, exclusiveMinimum: 0}
+      max_iter: {type: integer, minimum: 1}
+      trust_region_m: {type: number, exclusiveMinimum: 0}
+      trust_region_min_m: {type: number, exclusiveMinimum: 0}
+      trust_region_max_m: {type: number, exclusiveMinimum: 0}
+      trust_region_grow: {type: number, minimum: 1}
+      trust_region_shrink: {type: number, exclusiveMinimum: 1}
+      feasibility_tol: {type: number, exclusiveMinimum: 0}
+      memory_limit_gib: {type: number, exclusiveMinimum: 0}
+      heading_rad: {type: [number, "null"]}
+      heading_model: {enum: [frozen, linearized]}
+      dpp: {enum: [auto, always, never]}
+      errata:
+        type: object
+        additionalProperties: false
+        properties:
+          c4_form: {enum: [corrected, paper]}
+          c5_form: {enum: [corrected, paper]}
+          g5_gradient: {enum: [corrected, paper]}
+  figures:
+    type: object
+    additionalProperties: false
+    required: [fig4_durations_s, fig5_durations_s, fig6_p_max_w, fig7_p_max_w, fig9_snr_min_db]
+    properties:
+      fig4_durations_s: {$ref: "#/$defs/grid"}
+      fig5_durations_s: {$ref: "#/$defs/grid"}
+      fig6_p_max_w: {$ref: "#/$defs/grid"}
+      fig7_p_max_w: {$ref: "#/$defs/grid"}
+      fig9_snr_min_db: {$ref: "#/$defs/grid"}
+  errata_variants:
+    type: array
+    items: {type: string}
+    uniqueItems: true
+  workflow:
+    type: object
+    additionalProperties: false
+    required: [batch]
+    properties:
+      batch: {type: integer, minimum: 1}
+  beyond:
+    type: object
+    additionalProperties: false
+    required: [crosscheck_duration_s, long_aperture_slots_s, multistart_grid, sensitivity]
+    properties:
+      crosscheck_duration_s: {type: number, exclusiveMinimum: 0}
+      long_aperture_slots_s: {$ref: "#/$defs/grid"}
+      multistart_grid: {enum: [fig4_durations_s, fig5_durations_s, fig6_p_max_w, fig7_p_max_w, fig9_snr_min_db]}
+      sensitivity:
+        type: object
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [values, reason]
+          properties:
+            values: {$ref: "#/$defs/grid"}
+            reason: {type: string, minLength: 1}
+$defs:
+  grid:
+    type: array
+    minItems: 1
+    items: {type: number}
