@@ -3,18 +3,17 @@
 
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
 
-from pathlib import Path
-
-from reproisar.output import io
-from reproisar.study import config as pipeline
 from reproisar.__main__ import main
 from reproisar.core.scenario import Scenario, ScenarioError
+from reproisar.output import io
 from reproisar.solve.ao import AOOptions, ProblemTooLarge, check_problem_size
+from reproisar.study import config as pipeline
 
 #: (CLI arguments, the name the message must contain)
 CLI_CASES = [

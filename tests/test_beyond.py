@@ -1,11 +1,11 @@
 import numpy as np
 import pandas as pd
 
-from reproisar.jobs.beyond import sensitivity_point_ids
-from reproisar.study import config as pipeline
 from reproisar.core.scenario import Scenario
+from reproisar.jobs.beyond import sensitivity_point_ids
 from reproisar.solve.ao import initial_trajectory, run_ao
 from reproisar.study import beyond
+from reproisar.study import config as pipeline
 
 TINY = Scenario(duration_s=3.0)
 

@@ -9,9 +9,9 @@ import pytest
 
 from reproisar.core.scenario import Scenario
 from reproisar.output import io
-from reproisar.study.record import record_of
 from reproisar.output.recording import SERIES, read_series, write_recording
 from reproisar.solve.ao import run_ao
+from reproisar.study.record import record_of
 
 
 def rerun_cli():

@@ -1,8 +1,8 @@
 import pandas as pd
 
+from reproisar.core.scenario import Scenario
 from reproisar.jobs.tables import verdicts_html
 from reproisar.output.figures import FIGURES
-from reproisar.core.scenario import Scenario
 from reproisar.output.report import reproduction_markdown
 from reproisar.study.claims import CHECKS, evaluate
 

@@ -19,6 +19,7 @@ import pandas as pd
 from ..core.scenario import Scenario
 from ..study.record import RunRecord, clean_tree
 
+
 def _atomic_write(path: Path, data: bytes) -> None:
     """Write ``data`` to ``path`` through a temporary name in the same folder, then rename."""
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")

@@ -18,7 +18,14 @@ import re
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..core.scenario import SPECS, Provenance, Scenario, ScenarioError, load_yaml, parse_assignment
+from ..core.scenario import (
+    SPECS,
+    Provenance,
+    Scenario,
+    ScenarioError,
+    load_yaml,
+    parse_assignment,
+)
 from ..solve.options import AOOptions, Errata, ProblemTooLarge, check_problem_size
 
 #: sweep grid key of the config -> the scenario parameter it sweeps (the paper gives none of the grids

@@ -24,7 +24,6 @@ from ..solve.ao import AOResult
 from ..solve.baselines import communication_only, single_haps_isarac
 from ..solve.bounds import sum_rate_upper_bound
 
-
 #: slots.csv columns, in order (units in the names)
 SLOT_COLUMNS = (
     "slot", "t_s", "x_m", "y_m", "z_m", "speed_mps", "ground_speed_mps", "heading_rad", "beam_x_m", "beam_y_m",

@@ -1,0 +1,78 @@
+"""The package's layers, and that imports point one way only (core → solve → study → output → jobs)."""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+SRC = Path(__file__).resolve().parents[1] / "src" / "reproisar"
+#: a module may import from its own layer and the layers before it, never from a later one
+LAYERS = ("core", "solve", "study", "output", "jobs")
+MAX_LINES = 400
+
+
+def _layer(module: str) -> int | None:
+    parts = module.split(".")
+    if parts[0] != "reproisar" or len(parts) == 1:
+        return None  # third-party, or the package root (its __version__)
+    if parts[1] == "__main__":
+        return len(LAYERS)
+    return LAYERS.index(parts[1]) if parts[1] in LAYERS else None  # e.g. reproisar.__version__
+
+
+def _imports(path: Path, root: Path = SRC.parent):
+    """Absolute names of every reproisar module imported by ``path`` (also inside functions)."""
+    rel = path.relative_to(root).with_suffix("")
+    package = list(rel.parts[:-1]) if rel.name != "__init__" else list(rel.parts[:-1])
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            yield from (a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package[: len(package) - node.level + 1]
+                mod = ".".join(base + ([node.module] if node.module else []))
+                if node.module is None:  # from . import x: each name is a module
+                    yield from (f"{mod}.{a.name}" for a in node.names)
+                    continue
+                yield mod
+            else:
+                yield node.module
+
+
+MODULES = sorted(p for p in SRC.rglob("*.py"))
+
+
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(SRC)))
+def test_imports_point_one_way(path):
+    rel = path.relative_to(SRC)
+    own = len(LAYERS) if rel.name == "__main__.py" else (None if len(rel.parts) == 1 else LAYERS.index(rel.parts[0]))
+    if own is None:  # the package root: it may import only core (Scenario) and its version
+        assert all(_layer(m) in (None, 0) for m in _imports(path)), path
+        return
+    for mod in _imports(path):
+        layer = _layer(mod)
+        assert layer is None or layer <= own, f"{rel} imports {mod} from a later layer"
+
+
+def test_every_module_is_in_a_layer_and_short():
+    for path in MODULES:
+        rel = path.relative_to(SRC)
+        assert len(rel.parts) == 1 and rel.name in ("__init__.py", "__main__.py") or rel.parts[0] in LAYERS, rel
+        assert len(path.read_text().splitlines()) <= MAX_LINES, f"{rel} is over {MAX_LINES} lines"
+
+
+def test_the_solver_layers_know_nothing_of_files_workflow_or_plots():
+    banned = ("snakemake", "matplotlib", "rerun", "reproisar.output", "reproisar.jobs")
+    for path in MODULES:
+        rel = path.relative_to(SRC)
+        if rel.parts[0] in ("core", "solve"):
+            for mod in _imports(path):
+                assert not mod.startswith(banned), f"{rel} imports {mod}"
+
+
+def test_the_import_scan_sees_a_violation(tmp_path):
+    # the scan itself must be able to fail: relative and lazy imports from a later layer are named
+    bad = tmp_path / "reproisar" / "core" / "probe.py"
+    bad.parent.mkdir(parents=True)
+    bad.write_text("from ..output import io\n\ndef f():\n    from reproisar.jobs import runs\n")
+    assert set(_imports(bad, tmp_path)) == {"reproisar.output", "reproisar.jobs"}
