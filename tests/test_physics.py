@@ -89,8 +89,10 @@ def test_sar_snr_at_a_simple_geometry_by_hand():
     P, H, z = 50.0, 1e4, 100.0
     num = P * 100 * 100 * 0.03 ** 3 * 0.1 * 1.5e6
     den = (4 * math.pi) ** 3 * H ** 2 * (2 * z ** 2) * 1.380649e-23 * 290 * 10 ** 0.4 * 150e6 * 10 ** 0.3
-    snr = ph.sar_snr(P, H ** 2, 2 * z ** 2, s.g_t, s.g_r, s.wavelength_m, s.rcs_m2, s.processing_gain,
-                     s.receiver_temperature_k, s.noise_figure, s.receiver_bandwidth_hz, s.system_loss)
+    k = ph.sar_link_constant(s.g_t, s.g_r, s.wavelength_m, s.rcs_m2, s.processing_gain, s.receiver_temperature_k,
+                             s.noise_figure, s.receiver_bandwidth_hz, s.system_loss)
+    assert k == s.sar_link_constant  # eq (9) has one code path
+    snr = ph.sar_snr(P, H ** 2, 2 * z ** 2, k)
     assert snr == pytest.approx(num / den, rel=1e-12)
     # the floor is the power at which SNR = SNR_min
     L = ph.bistatic_power_floor(H ** 2, 2 * z ** 2, s.snr_min, s.sar_link_constant)

@@ -121,7 +121,7 @@ def check_solution(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, t
     geo = model.geometry(scn, q, heading_rad)
     out: dict[str, float] = {}
     slot: dict[str, int | None] = {}
-    prev = np.vstack([model.uav_start(scn)[None, :], q[:-1]])
+    prev = model.previous_positions(scn, q)
     step = np.linalg.norm(q - prev, axis=1)
     vd = scn.v_max_mps * scn.slot_s
     out["C1"], slot["C1"] = _worst((step - V * scn.slot_s) / vd)

@@ -37,6 +37,11 @@ def uav_start(scn: Scenario) -> np.ndarray:
     return np.array([scn.uav_x0_m, scn.uav_y0_m, scn.uav_z0_m])
 
 
+def previous_positions(scn: Scenario, uav_m) -> np.ndarray:
+    """q_{n−1} for n = 1..N, starting from the scenario's q_0 [m] (N, 3)."""
+    return ph.previous_positions(uav_m, uav_start(scn))
+
+
 def comm_user(scn: Scenario) -> np.ndarray:
     """Ground position of the communication-only user [m], shape (3,)."""
     return np.array([scn.comm_user_x_m, scn.comm_user_y_m, 0.0])
@@ -92,9 +97,7 @@ def bistatic_power_floor(scn: Scenario, geo: Geometry) -> np.ndarray:
 
 def sar_snr(scn: Scenario, geo: Geometry, power_w) -> np.ndarray:
     """eq (9), linear."""
-    return ph.sar_snr(power_w, geo.haps_to_beam_sq_m2, geo.uav_to_beam_sq_m2, scn.g_t, scn.g_r, scn.wavelength_m,
-                      scn.rcs_m2, scn.processing_gain, scn.receiver_temperature_k, scn.noise_figure,
-                      scn.receiver_bandwidth_hz, scn.system_loss)
+    return ph.sar_snr(power_w, geo.haps_to_beam_sq_m2, geo.uav_to_beam_sq_m2, scn.sar_link_constant)
 
 
 def range_resolution_m(scn: Scenario, geo: Geometry) -> np.ndarray:

@@ -1,10 +1,10 @@
 """The paper's physics: one vectorized function per equation.
 
 All inputs are numpy arrays (or scalars) in SI units unless a name says
-otherwise; gains and losses are *linear* here (the :class:`~reproisar.scenario.Scenario`
+otherwise; gains and losses are *linear* here (the :class:`~reproisar.core.scenario.Scenario`
 converts from dB). Arrays broadcast over slots; positions are ``(..., 3)``
 arrays ``[x, y, z]`` in metres, ground points ``(..., 2)`` or ``(..., 3)``.
-Equation numbers refer to the LaTeX source of Huang & Alouini.
+Equation numbers refer to the paper (see the package docstring of :mod:`reproisar`).
 """
 
 from __future__ import annotations
@@ -62,19 +62,47 @@ def beam_center(uav_position_m, heading_rad, alpha_rad):
     return np.stack([q[..., 0] + off * np.sin(g), q[..., 1] - off * np.cos(g), np.zeros_like(off)], axis=-1)
 
 
+def previous_positions(uav_position_m, start_m):
+    """q_{n−1} for n = 1..N: the start q_0 followed by q_1..q_{N−1} [m] (C1, eq 1).
+
+    Parameters
+    ----------
+    uav_position_m : (N, 3) array
+        q_1..q_N [m].
+    start_m : (3,) array
+        q_0 [m].
+
+    Returns
+    -------
+    (N, 3) array [m]
+    """
+    q = np.asarray(uav_position_m, dtype=float)
+    return np.vstack([np.asarray(start_m, dtype=float)[None, :], q[:-1]])
+
+
 def flight_heading(uav_position_m, start_m, fallback_rad=0.0, eps_m=1e-9):
-    """Flight direction γ_n of slot n: the angle of q_n − q_{n−1} from the x axis [rad].
+    """Flight direction γ_n of slot n: the angle of q_n − q_{n−1} from the x axis (eq 3).
 
     Slots with a horizontal displacement below ``eps_m`` keep the previous
     slot's heading (the first slot falls back to ``fallback_rad``).
 
     Parameters
     ----------
-    uav_position_m : (N, 3) array  q_1..q_N [m]
-    start_m : (3,) array  q_0 [m]
+    uav_position_m : (N, 3) array
+        q_1..q_N [m].
+    start_m : (3,) array
+        q_0 [m].
+    fallback_rad : float
+        Heading of a first slot without horizontal motion [rad].
+    eps_m : float
+        Smallest horizontal step that defines a direction [m].
+
+    Returns
+    -------
+    (N,) array [rad]
     """
     q = np.asarray(uav_position_m, dtype=float)
-    prev = np.vstack([np.asarray(start_m, dtype=float)[None, :], q[:-1]])
+    prev = previous_positions(q, start_m)
     d = q[:, :2] - prev[:, :2]
     moving = np.hypot(d[:, 0], d[:, 1]) > eps_m
     raw = np.arctan2(d[:, 1], d[:, 0])
@@ -84,7 +112,19 @@ def flight_heading(uav_position_m, start_m, fallback_rad=0.0, eps_m=1e-9):
 
 
 def squared_distance(a_m, b_m):
-    """‖a − b‖² over the last axis [m²] (``b`` may be a ground point with 2 coordinates)."""
+    """‖a − b‖² over the last axis [m²] (the distances of eq 9 and of ρ_n, Sec. II-D).
+
+    Parameters
+    ----------
+    a_m : (..., 3) array
+        Points [m].
+    b_m : (..., 3) or (..., 2) array
+        Points [m]; two coordinates mean a ground point (z = 0).
+
+    Returns
+    -------
+    (...) array [m²]
+    """
     a = np.asarray(a_m, dtype=float)
     b = np.asarray(b_m, dtype=float)
     if b.shape[-1] == 2:
@@ -93,7 +133,19 @@ def squared_distance(a_m, b_m):
 
 
 def cos_grazing_angle(haps_position_m, beam_center_m):
-    """cos β_n = horizontal distance / slant range from HAPs to the beam centre (Sec. II-B)."""
+    """cos β_n = horizontal distance / slant range from the HAPs to the beam centre (Sec. II-B, C5).
+
+    Parameters
+    ----------
+    haps_position_m : (..., 3) array
+        p_n [m].
+    beam_center_m : (..., 3) array
+        q_c^n [m].
+
+    Returns
+    -------
+    (...) array [1]
+    """
     p = np.asarray(haps_position_m, dtype=float)
     c = np.asarray(beam_center_m, dtype=float)
     horiz = np.hypot(p[..., 0] - c[..., 0], p[..., 1] - c[..., 1])
@@ -106,6 +158,25 @@ def propulsion_power(speed_mps, p0_w, p1_w, u_tip_mps, v0_mps, d0, air_density_k
     """Rotary-wing propulsion power P_n(V_n) [W] (eq 4, Zeng et al. 2019).
 
     P = P0 (1 + 3V²/u_tip²) + ½ d0 ϱ s A V³ + P1 (√(1 + V⁴/(4v0⁴)) − V²/(2v0²))^½
+
+    Parameters
+    ----------
+    speed_mps : array
+        UAV speed V_n [m/s].
+    p0_w, p1_w : float
+        Blade profile and induced power in hover P0, P1 [W].
+    u_tip_mps, v0_mps : float
+        Rotor tip speed u_tip and mean induced velocity in hover v0 [m/s].
+    d0, solidity : float
+        Fuselage drag ratio d0 and rotor solidity s [1].
+    air_density_kgpm3 : float
+        ϱ [kg/m³].
+    disc_area_m2 : float
+        Rotor disc area A [m²].
+
+    Returns
+    -------
+    array [W]
     """
     v = np.asarray(speed_mps, dtype=float)
     return (p0_w * (1.0 + 3.0 * v ** 2 / u_tip_mps ** 2)
@@ -118,6 +189,17 @@ def induced_velocity_ratio(speed_mps, v0_mps):
 
     Computed as h² = 1 / (√(1 + x²) + x), x = V²/(2v0²), which is the same
     number without cancellation at high speed.
+
+    Parameters
+    ----------
+    speed_mps : array
+        V_n [m/s].
+    v0_mps : float
+        Mean rotor induced velocity in hover v0 [m/s].
+
+    Returns
+    -------
+    array [1]
     """
     x = np.asarray(speed_mps, dtype=float) ** 2 / (2.0 * v0_mps ** 2)
     return np.sqrt(1.0 / (np.sqrt(1.0 + x ** 2) + x))
@@ -126,7 +208,8 @@ def induced_velocity_ratio(speed_mps, v0_mps):
 def propulsion_power_h(speed_mps, h, p0_w, p1_w, u_tip_mps, d0, air_density_kgpm3, solidity, disc_area_m2):
     """P̃_n(V_n, h_n) = P0 (1 + 3V²/u_tip²) + ½ d0 ϱ s A V³ + P1 h [W] (text after eq 21).
 
-    Equals eq (4) when h = h(V) (eq 20) and is jointly convex in (V ≥ 0, h).
+    Equals eq (4) when h = h(V) (eq 20) and is jointly convex in (V ≥ 0, h). Parameters as
+    :func:`propulsion_power`, with ``h`` the slack of eq (20) [1]; returns [W].
     """
     v = np.asarray(speed_mps, dtype=float)
     return (p0_w * (1.0 + 3.0 * v ** 2 / u_tip_mps ** 2)
@@ -134,42 +217,140 @@ def propulsion_power_h(speed_mps, h, p0_w, p1_w, u_tip_mps, d0, air_density_kgpm
 
 
 # --------------------------------------------------------------------------- SAR
-def sar_snr(transmit_power_w, haps_to_scene_sq_m2, uav_to_scene_sq_m2, g_t, g_r, wavelength_m, rcs_m2,
-            processing_gain, receiver_temperature_k, noise_figure, receiver_bandwidth_hz, system_loss):
+def sar_noise_power(receiver_temperature_k, noise_figure, receiver_bandwidth_hz, system_loss):
+    """The noise-and-loss term K T_b F_n B_r L_s of eq (9) [W] (F_n and L_s linear, B_r in Hz, T_b in K)."""
+    return BOLTZMANN_JPK * receiver_temperature_k * noise_figure * receiver_bandwidth_hz * system_loss
+
+
+def sar_link_constant(g_t, g_r, wavelength_m, rcs_m2, processing_gain, receiver_temperature_k, noise_figure,
+                      receiver_bandwidth_hz, system_loss):
+    """The constant of the bistatic radar equation: G_t G_r λ³ σ0 A_p / ((4π)³ K T_b F_n B_r L_s) (eq 9).
+
+    Parameters
+    ----------
+    g_t, g_r : float
+        Transmit and receive antenna gains, linear [1].
+    wavelength_m : float
+        Carrier wavelength λ [m].
+    rcs_m2 : float
+        Radar cross section σ0 [m²].
+    processing_gain : float
+        SAR processing gain A_p [1].
+    receiver_temperature_k : float
+        Receiver temperature T_b [K].
+    noise_figure, system_loss : float
+        F_n and L_s, linear [1].
+    receiver_bandwidth_hz : float
+        B_r [Hz].
+
+    Returns
+    -------
+    float [m⁴/W]: SNR = P_t · this / (‖p − q_c‖² ‖q − q_c‖²).
+    """
+    noise_w = sar_noise_power(receiver_temperature_k, noise_figure, receiver_bandwidth_hz, system_loss)
+    return g_t * g_r * wavelength_m ** 3 * rcs_m2 * processing_gain / (FOUR_PI_CUBED * noise_w)
+
+
+def sar_snr(transmit_power_w, haps_to_scene_sq_m2, uav_to_scene_sq_m2, sar_link_constant_m4pw):
     """Bistatic SAR echo SNR at the UAV (eq 9), linear.
 
     SNR = P_t G_t G_r λ³ σ0 A_p / ((4π)³ ‖p−q_c‖² ‖q−q_c‖² K T_b F_n B_r L_s)
+
+    Parameters
+    ----------
+    transmit_power_w : array
+        HAPs transmit power P_t(n) [W].
+    haps_to_scene_sq_m2, uav_to_scene_sq_m2 : array
+        ‖p_n − q_c^n‖² and ‖q_n − q_c^n‖² [m²].
+    sar_link_constant_m4pw : float
+        :func:`sar_link_constant` [m⁴/W].
+
+    Returns
+    -------
+    array [1]
     """
-    noise = BOLTZMANN_JPK * receiver_temperature_k * noise_figure * receiver_bandwidth_hz * system_loss
-    return (np.asarray(transmit_power_w, dtype=float) * g_t * g_r * wavelength_m ** 3 * rcs_m2 * processing_gain
-            / (FOUR_PI_CUBED * np.asarray(haps_to_scene_sq_m2) * np.asarray(uav_to_scene_sq_m2) * noise))
+    return (np.asarray(transmit_power_w, dtype=float) * sar_link_constant_m4pw
+            / (np.asarray(haps_to_scene_sq_m2) * np.asarray(uav_to_scene_sq_m2)))
 
 
 def bistatic_power_floor(haps_to_scene_sq_m2, uav_to_scene_sq_m2, snr_min, sar_link_constant_m4pw):
     """Sensing-induced power floor L̃_n [W] (Prop. 1): the P_t that makes eq (9) equal SNR_min.
 
     L̃_n = ‖p−q_c‖² ‖q−q_c‖² SNR_min / (G_t G_r λ³ σ0 A_p / ((4π)³ K T_b F_n B_r L_s))
+
+    Parameters
+    ----------
+    haps_to_scene_sq_m2, uav_to_scene_sq_m2 : array
+        ‖p_n − q_c^n‖² and ‖q_n − q_c^n‖² [m²].
+    snr_min : float
+        SNR_min, linear [1].
+    sar_link_constant_m4pw : float
+        :func:`sar_link_constant` [m⁴/W].
+
+    Returns
+    -------
+    array [W]
     """
     return np.asarray(haps_to_scene_sq_m2) * np.asarray(uav_to_scene_sq_m2) * snr_min / sar_link_constant_m4pw
 
 
 def monostatic_snr(transmit_power_w, haps_to_scene_m, sar_link_constant_m4pw):
-    """Single-HAPs echo SNR_H(n) = P_t G_t G_H^r λ³ σ0 A_p / ((4π)³ d_H⁴ K T_b F_n B_r L_s) (Sec. IV-B)."""
+    """Single-HAPs echo SNR_H(n) = P_t G_t G_H^r λ³ σ0 A_p / ((4π)³ d_H⁴ K T_b F_n B_r L_s) (Sec. IV-B).
+
+    ``transmit_power_w`` [W], ``haps_to_scene_m`` the distance d_H [m], ``sar_link_constant_m4pw``
+    [m⁴/W] (:func:`sar_link_constant` with G_r = G_H^r); returns the linear SNR [1].
+    """
     return np.asarray(transmit_power_w, dtype=float) * sar_link_constant_m4pw / np.asarray(haps_to_scene_m) ** 4
 
 
 def monostatic_power_floor(haps_to_scene_m, snr_min, sar_link_constant_m4pw):
-    """Single-HAPs sensing power floor L_H,n = SNR_min (4π)³ d_H⁴ K T_b F_n B_r L_s / (G_t G_H^r λ³ σ0 A_p) [W]."""
+    """Single-HAPs sensing power floor L_H,n = SNR_min (4π)³ d_H⁴ K T_b F_n B_r L_s / (G_t G_H^r λ³ σ0 A_p).
+
+    ``haps_to_scene_m`` d_H [m], ``snr_min`` linear [1], ``sar_link_constant_m4pw`` [m⁴/W]; returns [W]
+    (Sec. IV-B, Appendix B).
+    """
     return snr_min * np.asarray(haps_to_scene_m, dtype=float) ** 4 / sar_link_constant_m4pw
 
 
 def range_resolution(cos_beta, alpha_rad, bandwidth_hz):
-    """Bistatic range resolution δ_n^r = c / (B (sin α + cos β_n)) [m] (Sec. II-C)."""
+    """Bistatic range resolution δ_n^r = c / (B (sin α + cos β_n)) (Sec. II-C, C5).
+
+    Parameters
+    ----------
+    cos_beta : array
+        cos β_n [1] (:func:`cos_grazing_angle`).
+    alpha_rad : float
+        Observation angle α [rad].
+    bandwidth_hz : float
+        Waveform bandwidth B [Hz].
+
+    Returns
+    -------
+    array [m]
+    """
     return SPEED_OF_LIGHT_MPS / (bandwidth_hz * (np.sin(alpha_rad) + np.asarray(cos_beta, dtype=float)))
 
 
 def azimuth_resolution(altitude_m, speed_mps, wavelength_m, cpi_s, alpha_rad):
-    """Azimuth resolution δ_n^a = λ z_n / (T_w V_n cos α) [m] (Sec. II-C); inf at V = 0."""
+    """Azimuth resolution δ_n^a = λ z_n / (T_w V_n cos α) (Sec. II-C, C6); inf at V = 0.
+
+    Parameters
+    ----------
+    altitude_m : array
+        z_n [m].
+    speed_mps : array
+        V_n [m/s].
+    wavelength_m : float
+        λ [m].
+    cpi_s : float
+        Coherent processing interval T_w [s].
+    alpha_rad : float
+        α [rad].
+
+    Returns
+    -------
+    array [m]
+    """
     v = np.asarray(speed_mps, dtype=float)
     with np.errstate(divide="ignore"):
         return wavelength_m * np.asarray(altitude_m, dtype=float) / (cpi_s * v * np.cos(alpha_rad))
@@ -177,49 +358,25 @@ def azimuth_resolution(altitude_m, speed_mps, wavelength_m, cpi_s, alpha_rad):
 
 # --------------------------------------------------------------------------- communication
 def channel_gain(distance_sq_m2, rho0):
-    """Free-space LoS channel power gain ρ_n = ρ0 / ‖p_n − q_c^n‖² (Sec. II-D), linear."""
+    """Free-space LoS channel power gain ρ_n = ρ0 / ‖p_n − q_c^n‖² (Sec. II-D).
+
+    ``distance_sq_m2`` ‖p_n − q_c^n‖² [m²], ``rho0`` the gain at 1 m, linear [m²]; returns [1].
+    """
     return rho0 / np.asarray(distance_sq_m2, dtype=float)
 
 
 def user_snr(transmit_power_w, channel_gain_lin, g_t, g_r_c, noise_power_w):
-    """Received SNR at the ground user ψ_n = P_t G_t G_r^c ρ_n / σ̃0² (Sec. II-D), linear."""
+    """Received SNR at the ground user ψ_n = P_t G_t G_r^c ρ_n / σ̃0² (Sec. II-D).
+
+    ``transmit_power_w`` P_t [W], ``channel_gain_lin`` ρ_n [1], ``g_t``, ``g_r_c`` linear gains [1],
+    ``noise_power_w`` σ̃0² [W]; returns ψ_n, linear [1].
+    """
     return np.asarray(transmit_power_w, dtype=float) * g_t * g_r_c * np.asarray(channel_gain_lin) / noise_power_w
 
 
 def achievable_rate(snr, bandwidth_hz):
-    """R(n) = B log2(1 + ψ_n) [bit/s] (Sec. II-D)."""
+    """R(n) = B log2(1 + ψ_n) (Sec. II-D, the objective of P1).
+
+    ``snr`` ψ_n, linear [1]; ``bandwidth_hz`` B [Hz]; returns [bit/s].
+    """
     return bandwidth_hz * np.log2(1.0 + np.asarray(snr, dtype=float))
-
-
-# --------------------------------------------------------------------------- beam coverage (Fig. 2)
-def half_power_beamwidth_rad(gain_lin):
-    """Half-power beamwidth of a symmetric pencil beam from its gain [rad].
-
-    Kraus' approximation G ≈ 41253 / θ²_3dB [deg²] (θ in degrees); used only to
-    draw the HAPs beam coverage of Fig. 2 -- the paper gives no beamwidth.
-    """
-    return np.deg2rad(np.sqrt(41253.0 / np.asarray(gain_lin, dtype=float)))
-
-
-def cone_ground_footprint(apex_m, aim_m, half_angle_rad, n_points=181):
-    """Ground intersection (z = 0) of the cone with apex ``apex_m`` aimed at ground point ``aim_m`` [m].
-
-    Returns an (n_points, 2) closed polygon. Requires the cone to hit the
-    ground everywhere (half angle below the aim's elevation).
-    """
-    apex = np.asarray(apex_m, dtype=float)
-    aim = np.asarray(aim_m, dtype=float)
-    aim = np.r_[aim[:2], 0.0]
-    axis = aim - apex
-    axis /= np.linalg.norm(axis)
-    ref = np.array([1.0, 0.0, 0.0]) if abs(axis[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    u = np.cross(axis, ref)
-    u /= np.linalg.norm(u)
-    v = np.cross(axis, u)
-    phi = np.linspace(0, 2 * np.pi, n_points)
-    dirs = (np.cos(half_angle_rad) * axis[None, :]
-            + np.sin(half_angle_rad) * (np.cos(phi)[:, None] * u + np.sin(phi)[:, None] * v))
-    if np.any(dirs[:, 2] >= 0):
-        raise ValueError("the cone does not intersect the ground everywhere (half angle too wide)")
-    t = -apex[2] / dirs[:, 2]
-    return (apex[None, :] + t[:, None] * dirs)[:, :2]

@@ -24,7 +24,8 @@ from typing import Any, Mapping
 
 import yaml
 
-from .constants import BOLTZMANN_JPK, FOUR_PI_CUBED, SPEED_OF_LIGHT_MPS
+from . import physics as ph
+from .constants import SPEED_OF_LIGHT_MPS
 from .errors import ScenarioError
 
 # the parameter table and the YAML reader are part of this module's interface
@@ -301,14 +302,15 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
     @property
     def sar_noise_power_w(self) -> float:
         """K T_b F_n B_r L_s [W], the noise-and-loss term of eq (9)."""
-        return (BOLTZMANN_JPK * self.receiver_temperature_k * self.noise_figure
-                * self.receiver_bandwidth_hz * self.system_loss)
+        return ph.sar_noise_power(self.receiver_temperature_k, self.noise_figure, self.receiver_bandwidth_hz,
+                                  self.system_loss)
 
     @property
     def sar_link_constant(self) -> float:
-        """G_t G_r λ³ σ0 A_p / ((4π)³ K T_b F_n B_r L_s) [m⁴/W]: SNR = P·this / (d_p² d_q²)."""
-        return (self.g_t * self.g_r * self.wavelength_m ** 3 * self.rcs_m2 * self.processing_gain
-                / (FOUR_PI_CUBED * self.sar_noise_power_w))
+        """G_t G_r λ³ σ0 A_p / ((4π)³ K T_b F_n B_r L_s) [m⁴/W]: SNR = P·this / (d_p² d_q²) (eq 9)."""
+        return ph.sar_link_constant(self.g_t, self.g_r, self.wavelength_m, self.rcs_m2, self.processing_gain,
+                                    self.receiver_temperature_k, self.noise_figure, self.receiver_bandwidth_hz,
+                                    self.system_loss)
 
     @property
     def zeta(self) -> float:

@@ -143,7 +143,7 @@ def _merit_functions(scn: Scenario):
 
     def violations(x):
         q, v, _ = unpack(x)
-        prev = np.vstack([q0[None, :], q[:-1]])
+        prev = ph.previous_positions(q, q0)
         c1 = (np.linalg.norm(q - prev, axis=1) - v * scn.slot_s) / vd
         c3 = float(np.sum(model.propulsion_power(scn, np.maximum(v, 0.0))) * scn.slot_s) / scn.uav_energy_j - 1
         geo = model.geometry(scn, q)

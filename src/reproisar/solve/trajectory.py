@@ -286,7 +286,7 @@ class TrajectoryProblem:
         # offset o = z tan α R d/‖d‖ (R: rotation by −90°); d(o)/d(d) at d_k = z_k tan α/‖d_k‖ R (I − d̂ d̂ᵀ),
         # which maps d_k itself to 0, so the linearized beam centre equals eq (3) at the point
         if self.heading_model == "linearized":
-            prev = np.vstack([self.start_m[None, :], q[:-1]])
+            prev = ph.previous_positions(q, self.start_m)
             dk = np.hypot(q[:, 0] - prev[:, 0], q[:, 1] - prev[:, 1])
             kap = np.where(dk > 1.0, q[:, 2] * self.tan_a / np.maximum(dk, 1.0), 0.0)  # off below 1 m steps
             c_, s_ = np.cos(g), np.sin(g)

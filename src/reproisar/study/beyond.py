@@ -108,7 +108,7 @@ def _p3_functions(scn: Scenario, power_w: np.ndarray):
 
     def constraints(x):
         q, v = unpack(x)
-        prev = np.vstack([q0[None, :], q[:-1]])
+        prev = ph.previous_positions(q, q0)
         c1 = (v * scn.slot_s - np.linalg.norm(q - prev, axis=1)) / (scn.v_max_mps * scn.slot_s)
         c3 = (scn.uav_energy_j - float(np.sum(model.propulsion_power(scn, np.maximum(v, 0))) * scn.slot_s)) \
             / scn.uav_energy_j

@@ -38,7 +38,7 @@ def slots_frame(res: AOResult) -> pd.DataFrame:
         raise ValueError(f"run is {res.status}: {res.stop_reason}; it has no slots")
     scn = res.scenario
     q = res.uav_m
-    prev = np.vstack([model.uav_start(scn)[None, :], q[:-1]])
+    prev = model.previous_positions(scn, q)
     geo = model.geometry(scn, q, res.heading_rad)
     return pd.DataFrame({
         "slot": model.slot_indices(scn),

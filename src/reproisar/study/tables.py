@@ -14,8 +14,7 @@ from typing import Callable, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from ..core import model
-from ..core import physics as ph
+from ..core import coverage, model
 from ..core.scenario import Scenario
 from .claims import CHECKS
 from .config import grid_run_ids
@@ -31,9 +30,9 @@ def fig2_haps_orbit(scn: Scenario, runs: Sequence[RunRecord] = ()) -> pd.DataFra
     p = model.haps_orbit(scn)
     rows.append(pd.DataFrame({"kind": "sensing_arc", "index": np.arange(len(p)), "x_m": p[:, 0], "y_m": p[:, 1],
                               "z_m": p[:, 2]}))
-    half = ph.half_power_beamwidth_rad(scn.g_t) / 2
+    half = coverage.half_power_beamwidth_rad(scn.g_t) / 2
     for label, n in (("footprint_start", 0), ("footprint_mid", len(p) // 2), ("footprint_end", len(p) - 1)):
-        fp = ph.cone_ground_footprint(p[n], model.comm_user(scn), half)
+        fp = coverage.cone_ground_footprint(p[n], model.comm_user(scn), half)
         rows.append(pd.DataFrame({"kind": label, "index": np.arange(len(fp)), "x_m": fp[:, 0], "y_m": fp[:, 1],
                                   "z_m": 0.0}))
     return pd.concat(rows, ignore_index=True)

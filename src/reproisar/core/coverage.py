@@ -1,0 +1,38 @@
+"""The HAPs beam's ground coverage, drawn in Fig. 2 (the paper gives no beamwidth: an approximation)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def half_power_beamwidth_rad(gain_lin):
+    """Half-power beamwidth of a symmetric pencil beam from its gain [rad].
+
+    Kraus' approximation G ≈ 41253 / θ²_3dB [deg²] (θ in degrees); used only to
+    draw the HAPs beam coverage of Fig. 2 -- the paper gives no beamwidth.
+    """
+    return np.deg2rad(np.sqrt(41253.0 / np.asarray(gain_lin, dtype=float)))
+
+
+def cone_ground_footprint(apex_m, aim_m, half_angle_rad, n_points=181):
+    """Ground intersection (z = 0) of the cone with apex ``apex_m`` aimed at ground point ``aim_m`` [m].
+
+    Returns an (n_points, 2) closed polygon. Requires the cone to hit the
+    ground everywhere (half angle below the aim's elevation).
+    """
+    apex = np.asarray(apex_m, dtype=float)
+    aim = np.asarray(aim_m, dtype=float)
+    aim = np.r_[aim[:2], 0.0]
+    axis = aim - apex
+    axis /= np.linalg.norm(axis)
+    ref = np.array([1.0, 0.0, 0.0]) if abs(axis[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    u = np.cross(axis, ref)
+    u /= np.linalg.norm(u)
+    v = np.cross(axis, u)
+    phi = np.linspace(0, 2 * np.pi, n_points)
+    dirs = (np.cos(half_angle_rad) * axis[None, :]
+            + np.sin(half_angle_rad) * (np.cos(phi)[:, None] * u + np.sin(phi)[:, None] * v))
+    if np.any(dirs[:, 2] >= 0):
+        raise ValueError("the cone does not intersect the ground everywhere (half angle too wide)")
+    t = -apex[2] / dirs[:, 2]
+    return (apex[None, :] + t[:, None] * dirs)[:, :2]
