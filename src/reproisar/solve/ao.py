@@ -24,8 +24,9 @@ The default here is 1e-6.
 
 from __future__ import annotations
 
+import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Callable
 
 import numpy as np
@@ -120,6 +121,125 @@ def _h_of(scn: Scenario, speed):
     return ph.induced_velocity_ratio(speed, scn.v0_mps)
 
 
+@dataclass(frozen=True)
+class Iterate:
+    """One point of Algorithm 1: trajectory, speeds, headings, powers and the true state there."""
+
+    uav_m: np.ndarray
+    speed_mps: np.ndarray
+    heading_rad: np.ndarray
+    geo: model.Geometry
+    a: np.ndarray  # a_n, the user's gain per watt (Prop. 1) [1/W]
+    floor_w: np.ndarray  # L̃_n [W]
+    alloc: PowerAllocation
+    sum_rate_bps: float
+
+    @property
+    def power_w(self) -> np.ndarray:
+        return self.alloc.power_w
+
+
+def _heading_rule(scn: Scenario, options: AOOptions) -> Callable[[np.ndarray], np.ndarray]:
+    fixed = options.heading_rad
+    if fixed is not None:
+        return lambda q: np.full(scn.n_slots, float(fixed))
+    return lambda q: ph.flight_heading(q, model.uav_start(scn))
+
+
+def _start(scn: Scenario, options: AOOptions, initial, heading_of) -> tuple[Iterate | None, Evidence | None, str]:
+    """The first iterate, or (None, evidence, reason) when there is none (see the module docstring)."""
+    evidence = None
+    if initial is None:
+        cert = certificate(scn)
+        if cert is not None:
+            return None, cert, cert.message
+        try:
+            q, V = initial_trajectory(scn, options.heading_rad)
+        except ScenarioInfeasible as exc:
+            if options.heading_rad is not None:  # phase I steers the heading freely; a fixed one is reported
+                return None, Evidence("phase_one", exc.constraint, str(exc), math.inf), str(exc)
+            evidence = phase_one(scn, options.feasibility_tol)
+            if evidence.start_point is None:
+                return None, evidence, f"start heuristic: {exc}; {evidence.message}"
+            q, V = evidence.start_point
+    else:
+        q, V = (np.asarray(initial[0], float), np.asarray(initial[1], float))
+    gamma = heading_of(q)
+    geo, a, floor = _true_state(scn, q, gamma)
+    alloc = _water_fill(scn, a, floor)
+    if alloc.case is PowerCase.INFEASIBLE:
+        c = "C4 with C8" if alloc.infeasibility.slots_above_pmax else "C4 with C9"
+        msg = f"initial trajectory: {alloc.infeasibility.message()}"
+        return None, Evidence("phase_one", c, msg, math.inf), msg
+    rep = check_solution(scn, q, V, alloc.power_w, geo.heading_rad, options.feasibility_tol)
+    if not rep.feasible:
+        msg = f"initial trajectory: {rep.summary()}"
+        return None, Evidence("phase_one", ",".join(rep.violated()), msg, max(rep.violation.values())), msg
+    return Iterate(q, V, gamma, geo, a, floor, alloc, model.sum_rate_bps(scn, geo, alloc.power_w)), evidence, ""
+
+
+def power_step(scn: Scenario, it: Iterate) -> Iterate:
+    """Step 1 of an iteration: capped water-filling (Prop. 1) at the current trajectory, kept if not worse."""
+    alloc = _water_fill(scn, it.a, it.floor_w)
+    if alloc.case is PowerCase.INFEASIBLE:
+        return it
+    rate = model.sum_rate_bps(scn, it.geo, alloc.power_w)
+    if rate < it.sum_rate_bps:  # never lose to round-off in the water level
+        return it
+    return replace(it, alloc=alloc, sum_rate_bps=rate)
+
+
+def trajectory_step(scn: Scenario, options: AOOptions, prob: TrajectoryProblem, it: Iterate, iteration: int,
+                    attempt: int, trust_region_m: float, heading_of) -> tuple[IterationRecord, Iterate | None]:
+    """Steps 2-3: one solve of (P8) around ``it`` at its powers, judged on the true objective and C1–C9.
+
+    Returns the record of the attempt and the accepted iterate (None if the candidate was rejected).
+    """
+    P = it.power_w
+    step = prob.solve(Linearization(it.uav_m, it.speed_mps, _h_of(scn, it.speed_mps), it.heading_rad, P),
+                      trust_region_m)
+    note, cand_R, new, outcome = "", None, None, "rejected_solver"
+    if step.status != "optimal":
+        note = f"solver status {step.status}"
+    else:
+        g_new = heading_of(step.uav_m)
+        geo_n, a_n, floor_n = _true_state(scn, step.uav_m, g_new)
+        cand_R = model.sum_rate_bps(scn, geo_n, P)
+        rep = check_solution(scn, step.uav_m, step.speed_mps, P, g_new, options.feasibility_tol)
+        if not rep.feasible and options.enforce_feasibility:
+            note, outcome = "candidate " + rep.summary(), "rejected_infeasible"
+        elif cand_R < it.sum_rate_bps:
+            note, outcome = f"true objective decreased by {it.sum_rate_bps - cand_R:.6g} bit/s", "rejected_worse"
+        else:
+            outcome = "accepted" if rep.feasible else "accepted_infeasible"
+            note = "" if rep.feasible else "accepted although " + rep.summary()
+            new = Iterate(step.uav_m, step.speed_mps, g_new, geo_n, a_n, floor_n, it.alloc, cand_R)
+    rate = new.sum_rate_bps if new is not None else it.sum_rate_bps
+    rec = IterationRecord(iteration, attempt, rate, cand_R, step.surrogate_bps, step.status, step.compile_s,
+                          step.solve_s, new is not None, trust_region_m, note, outcome)
+    return rec, new
+
+
+def _finalize(scn: Scenario, options: AOOptions, it: Iterate, status: str, reason: str, k: int, history,
+              objective, iterates, t_start: float, evidence) -> AOResult:
+    """The final evaluation with the original functions, and the independent check against C1–C9."""
+    q, V, P, geo = it.uav_m, it.speed_mps, it.power_w, it.geo
+    rep = check_solution(scn, q, V, P, it.heading_rad, options.feasibility_tol)
+    if options.enforce_feasibility:
+        rep.raise_if_infeasible()
+    elif not rep.feasible:
+        status, reason = "violates_constraints", f"diagnostic run (enforce_feasibility=False): {rep.summary()}"
+    return AOResult(
+        scn, options, status, reason, k, tuple(history), tuple(objective), tuple(iterates),
+        time.perf_counter() - t_start, uav_m=q, speed_mps=V, heading_rad=it.heading_rad, beam_m=geo.beam_m,
+        haps_m=geo.haps_m, power_w=P, sar_snr=model.sar_snr(scn, geo, P),
+        range_resolution_m=model.range_resolution_m(scn, geo), azimuth_resolution_m=model.azimuth_resolution_m(scn, geo, V),
+        propulsion_w=model.propulsion_power(scn, V), rate_bps=model.rate_bps(scn, P, it.a),
+        sum_rate_bps=it.sum_rate_bps, power_case=it.alloc.case.value,
+        floor_energy_ratio=float(np.sum(it.floor_w) * scn.slot_s / scn.isarac_energy_j), feasibility=rep,
+        evidence=evidence)
+
+
 def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
            progress: Callable[[IterationRecord], None] | None = None,
            initial: tuple[np.ndarray, np.ndarray] | None = None,
@@ -129,109 +249,43 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
     ``progress`` is called with each :class:`IterationRecord` as it happens.
     ``initial`` overrides the initial (q, V) (it is checked like any iterate).
     ``problem`` reuses an already built :class:`TrajectoryProblem` for ``scn``.
-    The returned solution has passed :func:`~reproisar.feasibility.check_solution`;
-    a violation raises :class:`~reproisar.feasibility.FeasibilityError`.
+    The returned solution has passed :func:`~reproisar.core.feasibility.check_solution`;
+    a violation raises :class:`~reproisar.core.feasibility.FeasibilityError`.
     """
     check_problem_size(scn, options)
     t_start = time.perf_counter()
-    fixed = options.heading_rad
-    heading_of = (lambda q: np.full(scn.n_slots, float(fixed))) if fixed is not None else (
-        lambda q: ph.flight_heading(q, model.uav_start(scn)))
-    evidence = None
-    try:
-        if initial is None:
-            cert = certificate(scn)
-            if cert is not None:
-                return AOResult(scn, options, "infeasible", cert.message, 0, (), (), (),
-                                time.perf_counter() - t_start, infeasible_constraint=cert.constraint, evidence=cert)
-            try:
-                q, V = initial_trajectory(scn, fixed)
-            except ScenarioInfeasible as exc:
-                if fixed is not None:  # phase I steers the heading freely; with a fixed one, report the start
-                    raise
-                evidence = phase_one(scn, options.feasibility_tol)
-                if evidence.start_point is None:
-                    return AOResult(scn, options, "no_feasible_start", f"start heuristic: {exc}; {evidence.message}",
-                                    0, (), (), (), time.perf_counter() - t_start,
-                                    infeasible_constraint=evidence.constraint, evidence=evidence)
-                q, V = evidence.start_point
-        else:
-            q, V = (np.asarray(initial[0], float), np.asarray(initial[1], float))
-        geo, a, floor = _true_state(scn, q, heading_of(q))
-        alloc = _water_fill(scn, a, floor)
-        if alloc.case is PowerCase.INFEASIBLE:
-            raise ScenarioInfeasible("C4 with C8" if alloc.infeasibility.slots_above_pmax else "C4 with C9",
-                                     f"initial trajectory: {alloc.infeasibility.message()}")
-        rep = check_solution(scn, q, V, alloc.power_w, geo.heading_rad, options.feasibility_tol)
-        if not rep.feasible:
-            raise ScenarioInfeasible(",".join(rep.violated()), f"initial trajectory: {rep.summary()}")
-    except ScenarioInfeasible as exc:
-        return AOResult(scn, options, "no_feasible_start", str(exc), 0, (), (), (), time.perf_counter() - t_start,
-                        infeasible_constraint=exc.constraint)
-
+    heading_of = _heading_rule(scn, options)
+    it, evidence, why = _start(scn, options, initial, heading_of)
+    if it is None:
+        status = "infeasible" if evidence.kind == "certificate" else "no_feasible_start"
+        return AOResult(scn, options, status, why, 0, (), (), (), time.perf_counter() - t_start,
+                        infeasible_constraint=evidence.constraint, evidence=evidence)
     prob = problem if problem is not None else TrajectoryProblem(scn, options.errata, options.solver_options,
                                                                    options.dpp, options.heading_model)
-    gamma = heading_of(q)
-    geo, a, floor = _true_state(scn, q, gamma)
-    alloc = _water_fill(scn, a, floor)
-    P = alloc.power_w
-    R = model.sum_rate_bps(scn, geo, P)
-    objective = [R]
-    iterates = [q.copy()]
-    history: list[IterationRecord] = []
+    objective, iterates, history = [it.sum_rate_bps], [it.uav_m.copy()], []
     tr = options.trust_region_m
     status, reason = "iteration_cap", f"reached max_iter = {options.max_iter}"
     k = 0
     for k in range(1, options.max_iter + 1):
-        # 1. power at q^(k-1)
-        new_alloc = _water_fill(scn, a, floor)
-        if new_alloc.case is not PowerCase.INFEASIBLE:
-            R_wf = model.sum_rate_bps(scn, geo, new_alloc.power_w)
-            if R_wf >= R:  # never lose to round-off in the water level
-                alloc, P, R = new_alloc, new_alloc.power_w, R_wf
-        # 2.-3. trajectory, safeguarded
-        accepted = False
-        attempt = 0
-        while True:
+        it = power_step(scn, it)
+        new, attempt = None, 0
+        while new is None:
             attempt += 1
-            lin = Linearization(q, V, _h_of(scn, V), gamma, P)
-            step = prob.solve(lin, tr)
-            note, cand_R, ok, outcome = "", None, False, "rejected_solver"
-            if step.status != "optimal":
-                note = f"solver status {step.status}"
-            else:
-                g_new = heading_of(step.uav_m)
-                geo_n, a_n, floor_n = _true_state(scn, step.uav_m, g_new)
-                cand_R = model.sum_rate_bps(scn, geo_n, P)
-                rep = check_solution(scn, step.uav_m, step.speed_mps, P, g_new, options.feasibility_tol)
-                if not rep.feasible and options.enforce_feasibility:
-                    note, outcome = "candidate " + rep.summary(), "rejected_infeasible"
-                elif cand_R < R:
-                    note, outcome = f"true objective decreased by {R - cand_R:.6g} bit/s", "rejected_worse"
-                else:
-                    ok, outcome = True, "accepted" if rep.feasible else "accepted_infeasible"
-                    if not rep.feasible:
-                        note = "accepted although " + rep.summary()
-            if ok:
-                q, V, gamma = step.uav_m, step.speed_mps, g_new
-                geo, a, floor = geo_n, a_n, floor_n
-                R_old, R = R, cand_R
-                accepted = True
-            history.append(IterationRecord(k, attempt, R, cand_R, step.surrogate_bps, step.status, step.compile_s,
-                                           step.solve_s, ok, tr, note, outcome))
+            rec, new = trajectory_step(scn, options, prob, it, k, attempt, tr, heading_of)
+            history.append(rec)
             if progress is not None:
-                progress(history[-1])
-            if ok:
+                progress(rec)
+            if new is not None:
                 tr = min(tr * options.trust_region_grow, options.trust_region_max_m)
                 break
             tr /= options.trust_region_shrink
             if tr < options.trust_region_min_m:
                 tr = options.trust_region_min_m
                 break
-        if not accepted:
-            if R > objective[-1]:  # the power step alone still improved the objective
-                objective.append(R)
-                iterates.append(q.copy())
+        if new is None:
+            if it.sum_rate_bps > objective[-1]:  # the power step alone still improved the objective
+                objective.append(it.sum_rate_bps)
+                iterates.append(it.uav_m.copy())
             tried = [r for r in history if r.iteration == k]
             if all(r.solver_status != "optimal" for r in tried):
                 status, reason = "solver_failure", ("(P8) did not reach status optimal at any trust region in "
@@ -241,27 +295,12 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
                 status, reason = "converged", ("no improving feasible step down to the smallest trust region "
                                                f"({options.trust_region_min_m} m): stationary to solver precision")
             break
-        objective.append(R)
+        r_old, it = it.sum_rate_bps, new
+        objective.append(it.sum_rate_bps)
         if options.keep_iterates:
-            iterates.append(q.copy())
-        xi = abs(R - R_old) / abs(R) if R != 0 else 0.0
+            iterates.append(it.uav_m.copy())
+        xi = abs(it.sum_rate_bps - r_old) / abs(it.sum_rate_bps) if it.sum_rate_bps != 0 else 0.0
         if xi <= options.tol:
             status, reason = "converged", f"ξ = {xi:.3e} ≤ tol = {options.tol:g}"
             break
-
-    # final evaluation with the original functions, and the independent check
-    rep = check_solution(scn, q, V, P, gamma, options.feasibility_tol)
-    if options.enforce_feasibility:
-        rep.raise_if_infeasible()
-    elif not rep.feasible:
-        status, reason = "violates_constraints", f"diagnostic run (enforce_feasibility=False): {rep.summary()}"
-    snr = model.sar_snr(scn, geo, P)
-    res = AOResult(
-        scn, options, status, reason, k, tuple(history), tuple(objective), tuple(iterates),
-        time.perf_counter() - t_start, uav_m=q, speed_mps=V, heading_rad=gamma, beam_m=geo.beam_m, haps_m=geo.haps_m,
-        power_w=P, sar_snr=snr, range_resolution_m=model.range_resolution_m(scn, geo),
-        azimuth_resolution_m=model.azimuth_resolution_m(scn, geo, V), propulsion_w=model.propulsion_power(scn, V),
-        rate_bps=model.rate_bps(scn, P, a), sum_rate_bps=R, power_case=alloc.case.value,
-        floor_energy_ratio=float(np.sum(floor) * scn.slot_s / scn.isarac_energy_j), feasibility=rep,
-        evidence=evidence)
-    return res
+    return _finalize(scn, options, it, status, reason, k, history, objective, iterates, t_start, evidence)
