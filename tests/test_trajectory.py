@@ -147,3 +147,28 @@ def test_paper_c5_slacks_accept_a_point_that_violates_c5():
                   > s.range_resolution_min_m)
     # the corrected restriction (affine lower bound of ‖p − q_c‖² ≥ H²/(1−κ²)) rejects it
     assert np.all(d2 < H ** 2 / (1 - kappa ** 2))
+
+
+def test_constraints_are_keyed_by_the_papers_labels():
+    from reproisar.core import model
+    from reproisar.core import physics as ph
+    from reproisar.solve.start import initial_trajectory
+    from reproisar.solve.trajectory import Linearization, TrajectoryProblem
+
+    s = Scenario(duration_s=3.0)
+    prob = TrajectoryProblem(s)
+    assert {"C2", "C3a", "C6", "C7"} <= set(prob.constraints) and {"C1", "C3b", "C4"} <= set(prob.cone_columns)
+    with pytest.raises(KeyError, match="C9"):
+        prob.constraint("C9")  # C8 and C9 belong to the power step
+    q, v = initial_trajectory(s)
+    P = np.full(s.n_slots, s.p_max_w)
+    lin = Linearization(q, v, ph.induced_velocity_ratio(v, s.v0_mps), ph.flight_heading(q, model.uav_start(s)), P)
+    step = prob.solve(lin, 50.0)
+    assert step.status == "optimal"
+    assert all(c.value() for c in prob.constraint("C7"))
+    # the C1 columns of the shared cone are exactly ‖q_n − q_{n−1}‖ ≤ V_n δ at the solution
+    cone = prob.constraint("C1")[0]
+    cols = prob.cone_columns["C1"]
+    t = cone.args[0].value[cols]
+    X = cone.args[1].value[:, cols]
+    assert np.all(np.linalg.norm(X, axis=0) <= t + 1e-6)

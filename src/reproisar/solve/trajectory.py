@@ -160,17 +160,40 @@ class TrajectoryProblem:
         self.use_dpp = dpp == "always" or (dpp == "auto" and scn.n_slots <= self.DPP_MAX_SLOTS)
         self.errata = errata
         self.solver_options = dict(solver_options or {})
-        N = scn.n_slots
-        self.N = N
+        self.N = scn.n_slots
         self.haps_m = model.haps_orbit(scn)
         self.start_m = model.uav_start(scn)
         self.tan_a = math.tan(scn.observation_angle_rad)
         self.c6 = 1.0 / math.cos(scn.observation_angle_rad)
         self.kappa = scn.range_cos_beta_min
-        xp, yp = self.haps_m[:, 0] / KM, self.haps_m[:, 1] / KM
-        Hk = scn.haps_altitude_m / KM
+        self._build_variables()
+        self._build_parameters()
+        #: the constraints of (P8) keyed by the paper's labels (C1 ... C7, with C3a/C3b the split of C3 and
+        #: the epigraphs and trust region named as such); the conic ones share one SOC object (see
+        #: :attr:`cone_columns`)
+        self.constraints = self._build_constraints()
+        flat = []
+        for c in self.constraints.values():
+            flat.extend(c if isinstance(c, list) else [c])
+        # objective: Σ w_n ‖p_n − q_c^n‖² in km² (constant H² dropped), w_n = N_n / max N
+        self.problem = cp.Problem(cp.Minimize(self.p_w @ self.r), flat)
+        if not self.problem.is_dpp():
+            raise RuntimeError("internal error: (P8) is not DPP")
 
-        # --- variables
+    def constraint(self, label: str) -> list:
+        """The cvxpy constraints of one label of :attr:`constraints` (a cone label gives the shared SOC
+        object; :attr:`cone_columns` says which of its columns are that label's)."""
+        if label in self.cone_columns:
+            return [self.constraints["cones"]]
+        if label not in self.constraints:
+            raise KeyError(f"no constraint {label!r} in (P8); labels: {sorted(self.constraints) + sorted(self.cone_columns)}")
+        c = self.constraints[label]
+        return c if isinstance(c, list) else [c]
+
+    # ------------------------------------------------------------------ build
+    def _build_variables(self) -> None:
+        """The variables of (P8), scaled to km (positions) and to V (speeds)."""
+        N = self.N
         self.x = cp.Variable(N, name="x_km")
         self.y = cp.Variable(N, name="y_km")
         self.z = cp.Variable(N, name="z_km")
@@ -183,14 +206,18 @@ class TrajectoryProblem:
         self.h = cp.Variable(N, name="h")
         self.j = cp.Variable(N, name="inv_h")  # ≥ 1/h
         self.s = cp.Variable(N, name="s_km")  # ≥ g5 + g6
-        x, y, z, cx, cy, r, nu, h, s = self.x, self.y, self.z, self.cx, self.cy, self.r, self.nu, self.h, self.s
+        if self.errata.c5_form == "paper":
+            self.t = cp.Variable(N, name="t_km2")
+            self.u = cp.Variable(N, name="u")
 
-        # --- parameters: they enter only linear expressions
+    def _build_parameters(self) -> None:
+        """The parameters of (P8): they enter only linear expressions, so the problem is DPP."""
+        N = self.N
         P = lambda name, **kw: cp.Parameter(N, name=name, **kw)  # noqa: E731
         self.p_sg, self.p_cg = P("tan_a_sin_gamma"), P("tan_a_cos_gamma")
         # linearized heading (extension, see set_point): Jacobian of the beam offset w.r.t. the displacement;
         # only built when used, so the paper's frozen-heading problem keeps its smaller compile
-        if heading_model == "linearized":
+        if self.heading_model == "linearized":
             self.p_m11, self.p_m12, self.p_m21 = P("offset_jac_11"), P("offset_jac_12"), P("offset_jac_21")
         self.p_w = P("objective_weight", nonneg=True)
         self.p_g5x, self.p_g5y = P("g5sq_grad_beam_x"), P("g5sq_grad_beam_y")
@@ -199,9 +226,15 @@ class TrajectoryProblem:
         self.p_g4h, self.p_g4v, self.p_g4c = P("g4_dh"), P("g4_dnu"), P("g4_const")
         self.p_xk, self.p_yk, self.p_zk = P("x_k"), P("y_k"), P("z_k")
         self.p_tr = cp.Parameter(nonneg=True, name="trust_region_km")
-        if self.kappa > 0 and errata.c5_form == "corrected":
+        if self.kappa > 0 and self.errata.c5_form == "corrected":
             self.p_c5c = P("c5_const")
 
+    def _build_constraints(self) -> dict:
+        """C1–C7 of (P8) (C8, C9 belong to the power step), keyed by label, in a fixed order."""
+        scn, N, errata = self.scn, self.N, self.errata
+        x, y, z, cx, cy, r, nu, h, s = self.x, self.y, self.z, self.cx, self.cy, self.r, self.nu, self.h, self.s
+        xp, yp = self.haps_m[:, 0] / KM, self.haps_m[:, 1] / KM
+        Hk = scn.haps_altitude_m / KM
         ex, ey = cx - xp, cy - yp
         vd_km = scn.v_max_mps * scn.slot_s / KM
         x0, y0, z0 = self.start_m / KM
@@ -233,17 +266,17 @@ class TrajectoryProblem:
             ("C3b", g4 + 1, (2 * self.j, g4 - 1, zero)),  # j² ≤ G ⇒ h⁻² ≤ g̃4
         ]
         if errata.c5_form == "paper":
-            self.t = cp.Variable(N, name="t_km2")
-            self.u = cp.Variable(N, name="u")
             tt = self.t - Hk ** 2
             cones += [("C5b", tt + 1, (2 * ex, 2 * ey, tt - 1)),  # t ≥ ‖p − q_c‖²
                       ("C5c", self.u + self.t, (2 * Hv, self.u - self.t, zero))]  # [u H; H t] ⪰ 0
+        #: cone label -> the columns of the shared SOC object that hold its N cones
+        self.cone_columns = {label: slice(i * N, (i + 1) * N) for i, (label, _, _) in enumerate(cones)}
         t_all = cp.hstack([c[1] for c in cones])
         X_all = cp.vstack([cp.hstack([c[2][i] for c in cones]) for i in range(3)])
         # eq (3) at the frozen heading, plus (heading_model='linearized') the first-order change of the
         # beam offset with the slot's displacement (dx, dy) through the heading
         beam_x, beam_y = x + cp.multiply(self.p_sg, z), y - cp.multiply(self.p_cg, z)
-        if heading_model == "linearized":
+        if self.heading_model == "linearized":
             beam_x = beam_x + cp.multiply(self.p_m11, dx) + cp.multiply(self.p_m12, dy)
             beam_y = beam_y + cp.multiply(self.p_m21, dx) - cp.multiply(self.p_m11, dy)
         cons = {
@@ -264,13 +297,7 @@ class TrajectoryProblem:
         elif self.kappa > 0:  # g̃5² ≥ H²/(1−κ²), affine in the beam centre
             cons["C5"] = (self.p_c5c + cp.multiply(self.p_g5x, cx) + cp.multiply(self.p_g5y, cy)
                           >= Hk ** 2 / (1 - self.kappa ** 2))
-        flat = []
-        for c in cons.values():
-            flat.extend(c if isinstance(c, list) else [c])
-        # objective: Σ w_n ‖p_n − q_c^n‖² in km² (constant H² dropped), w_n = N_n / max N
-        self.problem = cp.Problem(cp.Minimize(self.p_w @ r), flat)
-        if not self.problem.is_dpp():
-            raise RuntimeError("internal error: (P8) is not DPP")
+        return cons
 
     # ------------------------------------------------------------------ parameters
     def set_point(self, lin: Linearization, trust_region_m: float) -> None:
