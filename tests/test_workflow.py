@@ -9,8 +9,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from reproisar.jobs import runs as R
 from reproisar.jobs import tables as J
+from reproisar.jobs import verify as R
 from reproisar.output import io
 from reproisar.output.figures import FIGURES
 from reproisar.study import config as C
@@ -76,9 +76,8 @@ def test_every_target_exists_and_is_valid(built):
     for fig in FIGURES:
         assert (built / "results" / "claims" / f"{fig}.html").stat().st_size > 0
     bench, logs = built / "results" / "benchmarks", built / "logs"
-    for rule in ("ao_run", "figure"):
-        assert any((bench / rule).glob("*.tsv")) and any((logs / rule).glob("*.log")), rule
-    for job in ("tables", "claims", "errata", "reproduction"):
+    assert any((bench / "ao_run").glob("batch_*.tsv")) and any((logs / "ao_run").glob("batch_*.log"))
+    for job in ("tables", "figures", "claims", "errata", "reproduction"):
         assert (bench / f"{job}.tsv").is_file() and (logs / f"{job}.log").is_file(), job
 
 

@@ -5,7 +5,8 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from reproisar.jobs import files as F
-from reproisar.jobs import runs as R
+from reproisar.jobs import verify as R
+from reproisar.jobs.figures import write_captions
 from reproisar.output.figures import FIGURES
 from reproisar.core.scenario import ScenarioError, load_yaml
 from reproisar.study import config as C
@@ -35,6 +36,8 @@ ERRATA = CFG["errata_variants"]
 #: library files per kind of rule: editing a module reruns only the rules that use it
 LIB = {part: F.library_files(part) for part in F.PARTS}
 RUN_FILES = ("summary.json", "slots.csv", "history.csv", "scenario.json")
+#: the report caption of each figure, written from its FigureSpec (the one home of captions)
+CAPTIONS = write_captions(Path(".snakemake") / "report_captions")
 
 # A run folder whose files disagree with the checksums in its summary.json (truncated, edited) or whose
 # recording does not read back is invalidated here, so this invocation rebuilds it.

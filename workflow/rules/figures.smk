@@ -1,25 +1,23 @@
-rule figure:
-    """Draw one figure (PNG and PDF) from its table only."""
+rule figures:
+    """Draw every figure (PNG and PDF), each from its table only, in one job."""
     input:
         LIB["plotting"],
-        table=lambda wc: f"results/tables/{FIGURES[wc.fig].table}.csv",
+        tables=expand("results/tables/{table}.csv", table=sorted({f.table for f in FIGURES.values()})),
     output:
-        png=report(
-            "figures/{fig}.png",
-            caption="../report/figure.rst",
-            category="Figures",
-            subcategory="{fig}",
-            labels={"figure": "{fig}", "item": "figure"},
-        ),
-        pdf="figures/{fig}.pdf",
-    params:
-        label=lambda wc: FIGURES[wc.fig].label,
-        caption=lambda wc: FIGURES[wc.fig].caption,
-    wildcard_constraints:
-        fig="|".join(FIGURES),
+        png=[
+            report(
+                f"figures/{fig}.png",
+                caption=CAPTIONS[fig],
+                category="Figures",
+                subcategory=fig,
+                labels={"figure": fig, "item": "figure"},
+            )
+            for fig in FIGURES
+        ],
+        pdf=expand("figures/{fig}.pdf", fig=FIGURES),
     log:
-        "logs/figure/{fig}.log",
+        "logs/figures.log",
     benchmark:
-        "results/benchmarks/figure/{fig}.tsv"
+        "results/benchmarks/figures.tsv"
     script:
-        "../scripts/figure.py"
+        "../scripts/figures.py"

@@ -11,8 +11,9 @@ _ROOT = Path(__file__).resolve().parents[1]
 PARTS = {
     "runs": ("__init__.py", "core/*.py", "solve/*.py", "study/config.py", "study/errata.py", "study/record.py",
              "output/io.py", "output/recording.py", "jobs/runs.py"),
-    "tables": ("core/*.py", "study/*.py", "output/io.py", "output/figures.py", "jobs/runs.py", "jobs/tables.py"),
-    "plotting": ("core/status.py", "output/plotting.py", "output/figures.py", "jobs/tables.py"),
+    "tables": ("core/*.py", "study/*.py", "output/io.py", "output/recording.py", "output/figures.py",
+               "jobs/verify.py", "jobs/tables.py"),
+    "plotting": ("core/status.py", "output/plotting.py", "output/figures.py", "jobs/figures.py"),
     "claims": ("core/status.py", "study/claims.py", "study/config.py", "output/figures.py", "jobs/tables.py"),
     "report": ("core/*.py", "study/claims.py", "study/errata.py", "output/report.py", "output/figures.py"),
     "beyond": ("core/*.py", "solve/*.py", "study/*.py", "output/io.py", "jobs/beyond.py"),

@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import Any, Callable, Iterable, Mapping, Sequence
+from typing import Any, Callable, Mapping, Sequence
 
 from ..core.scenario import Scenario
-from ..core.status import NO_SOLUTION, SOLVED
 from ..output import io
 from ..solve.ao import AOOptions, AOResult, IterationRecord, run_ao
 from ..study import config as C
@@ -68,66 +67,3 @@ def run_errata(cfg: Mapping[str, Any], variants: Sequence[str], run_root, record
             run_scenario(scn, opts, Path(run_root) / v, Path(recording_root) / f"errata_{v}.rrd", f"errata_{v}", log,
                          extras=False)
         io.write_table(table_errata([io.read_run(Path(run_root) / v) for v in variants]), table_csv)
-
-
-def _file_problems(d: Path, recording) -> tuple[dict | None, list[str]]:
-    """The run's summary (None if unreadable) and what is wrong with its files or its recording."""
-    try:
-        s = io.verify_run(d)
-    except io.RunOutputError as exc:
-        return None, [str(exc)]
-    if recording is not None:
-        from ..output.recording import RecordingError, verify_recording
-
-        try:
-            verify_recording(recording, s["files"]["slots.csv"]["rows"] if s["status"] in SOLVED else 0)
-        except RecordingError as exc:
-            return s, [str(exc)]
-    return s, []
-
-
-def check_outputs(run_dirs: Iterable, recordings: Mapping[str, Any] | None = None) -> list[str]:
-    """Problems a CI run should fail on: a missing, partial or edited file, a recording that does not
-    read back with the run's slots, or an unexplained status. ``recordings``: run folder -> .rrd path."""
-    problems = []
-    for d in map(Path, run_dirs):
-        s, bad = _file_problems(d, (recordings or {}).get(str(d)))
-        problems += bad
-        if s is None:
-            continue
-        allowed = SOLVED + NO_SOLUTION
-        if d.parent.name == "errata":  # diagnostic runs may end with violations, by design
-            allowed += ("violates_constraints",)
-        if s["status"] not in allowed:
-            problems.append(f"{d}: status {s['status']!r}: {s['stop_reason']}")
-        if s["status"] in NO_SOLUTION and not (s.get("infeasible_constraint") and s.get("evidence")):
-            problems.append(f"{d}: {s['status']} without a named constraint and its evidence")
-    return problems
-
-
-def invalidate_corrupt_runs(run_dirs: Iterable, recordings: Mapping[str, Any] | None = None, out=None) -> list[str]:
-    """Delete the summary.json of every existing run folder whose files or recording fail verification,
-    so that this ``snakemake`` invocation reruns it; one line per run invalidated. Missing runs are left
-    alone (Snakemake builds them anyway)."""
-    lines = []
-    for d in map(Path, run_dirs):
-        if not (d / "summary.json").exists():
-            continue
-        rec = (recordings or {}).get(str(d))
-        _, bad = _file_problems(d, rec if rec is not None and Path(rec).exists() else None)
-        if bad:
-            (d / "summary.json").unlink()
-            lines.append(f"rebuilding {d}: {bad[0]}")
-    for line in lines:
-        print(line, file=out if out is not None else sys.stderr)
-    return lines
-
-
-def run_status_report(run_dirs: Iterable) -> str:
-    """One line per run: id, status, sum rate, iterations, stop reason."""
-    lines = [f"{'run_id':28s} {'status':14s} {'sum_rate_Mbps':>14s} {'iters':>5s}  reason"]
-    for d in run_dirs:
-        s = io.verify_run(d)
-        rate = "-" if s["sum_rate_bps"] is None else f"{s['sum_rate_bps'] / 1e6:.6f}"
-        lines.append(f"{s['run_id']:28s} {s['status']:14s} {rate:>14s} {s['iterations']:5d}  {s['stop_reason']}")
-    return "\n".join(lines) + "\n"

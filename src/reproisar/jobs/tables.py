@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import html
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any, Mapping
 
 import pandas as pd
 
@@ -13,7 +13,7 @@ from ..output.figures import FIGURES
 from ..study import config as C
 from ..study.claims import evaluate
 from ..study.tables import CLAIM_TABLES, TABLES, build_tables
-from .runs import check_outputs, run_status_report
+from .verify import check_outputs, run_status_report
 
 
 def make_tables(cfg: Mapping[str, Any], run_root, table_dir, check_txt, recordings: Mapping[str, Any] | None = None
@@ -34,17 +34,6 @@ def make_tables(cfg: Mapping[str, Any], run_root, table_dir, check_txt, recordin
         io.write_table(df, Path(table_dir) / f"{name}.csv")
     Path(check_txt).write_text(run_status_report(dirs))
     return tables
-
-
-def make_figures(table_dir, figure_dir, stems: Sequence[str] | None = None) -> list[str]:
-    """Draw every figure (PNG and PDF) from its table, and nothing else."""
-    drawn = []
-    for stem in stems or FIGURES:
-        f = FIGURES[stem]
-        f.render(pd.read_csv(Path(table_dir) / f"{f.table}.csv"),
-                 [Path(figure_dir) / f"{stem}.png", Path(figure_dir) / f"{stem}.pdf"])
-        drawn.append(stem)
-    return drawn
 
 
 def verdicts_html(claims: pd.DataFrame, stem: str) -> str:

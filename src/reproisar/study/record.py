@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
 import numpy as np
 import pandas as pd
@@ -20,9 +20,9 @@ from .. import __version__
 from ..core import model
 from ..core.scenario import Scenario
 from ..core.status import SOLVED
-from ..solve.ao import AOResult
-from ..solve.baselines import communication_only, single_haps_isarac
-from ..solve.bounds import sum_rate_upper_bound
+
+if TYPE_CHECKING:  # the solver is imported only by the jobs that run it
+    from ..solve.ao import AOResult
 
 #: slots.csv columns, in order (units in the names)
 SLOT_COLUMNS = (
@@ -120,6 +120,9 @@ def run_extras(res: AOResult) -> dict[str, Any]:
     """What the figure tables need beside the AO answer, computed in the run's own job: the
     communication-only system (P9) and the single-HAPs system (P_H) on this run's beam centres
     (Figs. 5, 6, 9), and the upper bounds on the sum rate (:mod:`reproisar.solve.bounds`)."""
+    from ..solve.baselines import communication_only, single_haps_isarac
+    from ..solve.bounds import sum_rate_upper_bound
+
     scn = res.scenario
     comm = communication_only(scn)
     scene = res.beam_m[:, :2] if res.beam_m is not None else None
