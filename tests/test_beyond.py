@@ -2,7 +2,6 @@ import numpy as np
 import pandas as pd
 
 from reproisar.core.scenario import Scenario
-from reproisar.jobs.beyond import sensitivity_point_ids
 from reproisar.solve.ao import initial_trajectory, run_ao
 from reproisar.study import beyond
 from reproisar.study import config as pipeline
@@ -59,10 +58,11 @@ def test_sensitivity_points_are_valid_scenarios():
     from pathlib import Path
 
     cfg = pipeline.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
-    for pid in sensitivity_point_ids(cfg):
-        (name, value), = pipeline.parse_run_id(pid).items()
-        Scenario().replace(**{name: value})
-        assert pipeline.run_id(cfg, name, value) == pid
+    for name, entry in cfg["beyond"]["sensitivity"].items():
+        assert entry["reason"].strip()
+        for value in entry["values"]:
+            Scenario().replace(**{name: value})
+            assert pipeline.run_id(cfg, name, value) != "default"  # every point changes the scenario
 
 
 def test_linearized_headings_end_at_a_stationary_point_of_p3():

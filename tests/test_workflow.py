@@ -174,3 +174,21 @@ def test_table_builders_refuse_a_partial_run(copy_of_built, tmp_path):
         J.make_tables(cfg, work / "results" / "runs", tmp_path, tmp_path / "check.txt")
     assert not list(tmp_path.glob("*.csv"))
     assert any("slots.csv" in p for p in R.check_outputs([run]))
+
+
+def test_the_dag_runs_through_a_cluster_executor(tmp_path):
+    """Every job in its own process via snakemake-executor-plugin-cluster-generic and a local submit script
+    (workflow/profiles/local-cluster): the DAG needs no state shared in memory between jobs."""
+    cfg = tmp_path / "cluster.yaml"
+    cfg.write_text(TINY.read_text() + "workflow:\n  batch: 2\n")
+    submit = REPO / "workflow" / "profiles" / "local-cluster" / "submit.sh"
+    out = snakemake(tmp_path, "--executor", "cluster-generic", "--cluster-generic-submit-cmd", str(submit),
+                    "--jobs", "4", "--latency-wait", "5", config=cfg)
+    text = out.stdout + out.stderr
+    assert out.returncode == 0, text[-3000:]
+    submitted = sorted(p.name for p in (tmp_path / "logs" / "cluster").glob("snakejob.*.sh.out"))
+    assert sum(n.startswith("snakejob.ao_batch_") for n in submitted) == 3  # 6 runs in batches of 2
+    assert any(n.startswith("snakejob.figures.") for n in submitted)
+    runs = [tmp_path / "results" / "runs" / r for r in C.all_run_ids(C.load_config(cfg))]
+    assert not R.check_outputs(runs, {str(d): tmp_path / "recordings" / f"{d.name}.rrd" for d in runs})
+    assert (tmp_path / "REPRODUCTION.md").stat().st_size > 0

@@ -11,27 +11,31 @@ import re
 from reproisar.jobs import beyond as BJ
 
 MULTISTART_IDS = C.grid_run_ids(CFG, CFG["beyond"]["multistart_grid"])
-SENSITIVITY_IDS = BJ.sensitivity_point_ids(CFG)
+#: the multi-start family in two jobs (one per core); sensitivity: one job per parameter (all its values)
+MULTISTART_BATCHES = C.batches(MULTISTART_IDS, -(-len(MULTISTART_IDS) // 2))
+SENSITIVITY_PARAMS = list(CFG["beyond"]["sensitivity"])
 
 
-rule multistart_point:
-    """The AO from every start of the family on one scenario of the multi-start grid."""
-    input:
-        LIB["beyond"],
-    output:
-        starts="results/beyond/multistart/{run_id}.csv",
-        trajectories="results/beyond/multistart/{run_id}_trajectories.csv",
-    params:
-        scenario=CFG["scenario"],
-        ao=CFG["ao"],
-    wildcard_constraints:
-        run_id="|".join(re.escape(r) for r in MULTISTART_IDS),
-    log:
-        "logs/multistart/{run_id}.log",
-    benchmark:
-        "results/benchmarks/multistart/{run_id}.tsv"
-    script:
-        "../scripts/multistart_point.py"
+for _i, _ids in enumerate(MULTISTART_BATCHES):
+
+    rule:
+        name:
+            f"multistart_batch_{_i}"
+        input:
+            LIB["beyond"],
+        output:
+            starts=[f"results/beyond/multistart/{r}.csv" for r in _ids],
+            trajectories=[f"results/beyond/multistart/{r}_trajectories.csv" for r in _ids],
+        params:
+            run_ids=_ids,
+            scenario=CFG["scenario"],
+            ao=CFG["ao"],
+        log:
+            f"logs/multistart/batch_{_i}.log",
+        benchmark:
+            f"results/benchmarks/multistart/batch_{_i}.tsv"
+        script:
+            "../scripts/multistart_point.py"
 
 
 rule multistart_table:
@@ -86,21 +90,23 @@ rule long_apertures:
         "../scripts/long_apertures.py"
 
 
-rule sensitivity_point:
-    """Every claim with one assumed parameter changed (its runs, tables and claims in one process)."""
+rule sensitivity_parameter:
+    """Every claim with one assumed parameter changed, for each of its values (runs, tables and claims in
+    one process, no run files)."""
     input:
         LIB["beyond"],
     output:
-        "results/beyond/sensitivity/{point}/claims.csv",
+        "results/beyond/sensitivity/{parameter}.csv",
     params:
         scenario=CFG["scenario"],
         ao=CFG["ao"],
+        values=lambda wc: CFG["beyond"]["sensitivity"][wc.parameter]["values"],
     wildcard_constraints:
-        point="|".join(re.escape(p) for p in SENSITIVITY_IDS),
+        parameter="|".join(SENSITIVITY_PARAMS),
     log:
-        "logs/sensitivity/{point}.log",
+        "logs/sensitivity/{parameter}.log",
     benchmark:
-        "results/benchmarks/sensitivity/{point}.tsv"
+        "results/benchmarks/sensitivity/{parameter}.tsv"
     script:
         "../scripts/sensitivity_point.py"
 
@@ -108,7 +114,7 @@ rule sensitivity_point:
 rule sensitivity_table:
     input:
         LIB["beyond"],
-        points=expand("results/beyond/sensitivity/{point}/claims.csv", point=SENSITIVITY_IDS),
+        points=expand("results/beyond/sensitivity/{parameter}.csv", parameter=SENSITIVITY_PARAMS),
         default="results/claims.csv",
     output:
         "results/beyond/sensitivity.csv",
@@ -127,7 +133,7 @@ rule beyond_figures:
         trajectories="results/beyond/multistart/default_trajectories.csv",
         long_apertures="results/beyond/long_apertures.csv",
         sensitivity="results/beyond/sensitivity.csv",
-        points=expand("results/beyond/sensitivity/{point}/claims.csv", point=SENSITIVITY_IDS),
+        points=expand("results/beyond/sensitivity/{parameter}.csv", parameter=SENSITIVITY_PARAMS),
         default="results/claims.csv",
     output:
         multistart=report("figures/beyond_multistart.png", category="Beyond the paper"),

@@ -1,5 +1,5 @@
-"""All claims under one changed assumption (see reproisar.jobs.beyond.sensitivity_point)."""
+"""All claims under each value of one assumed parameter (see reproisar.jobs.beyond.sensitivity_parameter)."""
 from reproisar.jobs import beyond
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-beyond.sensitivity_point(sm.config, sm.wildcards.point, sm.output[0], sm.log[0])
+beyond.sensitivity_parameter(sm.config, sm.wildcards.parameter, sm.output[0], sm.log[0])

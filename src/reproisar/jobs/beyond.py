@@ -36,20 +36,25 @@ def long_aperture_table(cfg: Mapping[str, Any], out_csv) -> pd.DataFrame:
     return io.write_table(pd.DataFrame(rows), out_csv)
 
 
-def sensitivity_point_ids(cfg: Mapping[str, Any]) -> list[str]:
-    """``<parameter>=<value>`` of every sensitivity point of the config."""
-    return [f"{p}={C._fmt(v)}" for p, e in cfg["beyond"]["sensitivity"].items() for v in e["values"]]
-
-
-def sensitivity_point(cfg: Mapping[str, Any], point: str, out_csv, log_path) -> pd.DataFrame:
+def sensitivity_point(cfg: Mapping[str, Any], name: str, value: float, log) -> pd.DataFrame:
     """Every claim with one assumed parameter changed, judged in this process (no run files)."""
-    (name, value), = C.parse_run_id(point).items()
     changed = C.validate_config({**cfg, "scenario": {**cfg["scenario"], name: value}})
-    with open(log_path, "w") as log:
-        df, _ = judge(changed, progress=lambda rid: print(f"{point}: run {rid} done", file=log, flush=True))
+    df, _ = judge(changed, progress=lambda rid: print(f"{name}={value:g}: run {rid} done", file=log, flush=True))
     df.insert(0, "parameter", name)
     df.insert(1, "value", value)
-    return io.write_table(df, out_csv)
+    return df
+
+
+def sensitivity_parameter(cfg: Mapping[str, Any], name: str, out_csv, log_path) -> pd.DataFrame:
+    """Every value of one sensitivity parameter of the config (one workflow job), into one table."""
+    with open(log_path, "w") as log:
+        frames = [sensitivity_point(cfg, name, v, log) for v in cfg["beyond"]["sensitivity"][name]["values"]]
+    return io.write_table(pd.concat(frames, ignore_index=True), out_csv)
+
+
+def multistart_batch(cfg: Mapping[str, Any], run_ids, out_dir) -> list[pd.DataFrame]:
+    """:func:`multistart_point` for each run of one workflow job."""
+    return [multistart_point(cfg, r, f"{out_dir}/{r}.csv", f"{out_dir}/{r}_trajectories.csv") for r in run_ids]
 
 
 def sensitivity_table(cfg: Mapping[str, Any], point_csvs: Iterable, default_claims_csv, out_csv) -> pd.DataFrame:

@@ -50,7 +50,7 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
         "Written by the pipeline (`snakemake -c2`, rule `reproduction`) from `results/claims.csv`, "
         "`results/tables/errata_effects.csv` and the default scenario; do not edit by hand (the prose is in "
         "`src/reproisar/report.py`). Each claim of Section IV is judged by a criterion written down in "
-        "`src/reproisar/claims.py` and tested both ways in `tests/test_claims.py`. A claim that does not "
+        "`src/reproisar/study/claims.py` and tested both ways in `tests/test_claims.py`. A claim that does not "
         "reproduce is a finding about the paper under our documented assumptions, not a failure of the run.",
         "",
         f"**Verdicts:** {counts.get('reproduced', 0)} reproduced, {counts.get('not reproduced', 0)} not "
