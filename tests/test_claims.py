@@ -131,3 +131,55 @@ def test_evaluate_covers_every_claim_and_marks_missing_tables():
     assert (df[df.claim_id.str.startswith("fig9")].verdict == C.NOT_TESTABLE).all()
     for col in ("claim_id", "figure", "claim", "evidence", "criterion", "verdict"):
         assert col in df.columns
+
+
+def test_new_claims_both_ways():
+    x = [30, 40, 50, 60, 70]
+    up = sweep(x, [100, 150, 180, 181, 181], [90, 140, 170, 171, 171], "p_max_w")
+    down = sweep(x, [100, 150, 180, 181, 181], [90, 140, 170, 160, 150], "p_max_w")
+    assert C.fig6_both_improve(up).verdict == C.REPRODUCED
+    assert C.fig6_both_improve(down).verdict == C.NOT_REPRODUCED
+    rises = fig9([1.0] * 4, [1.0] * 4, ["optimal"] * 4, [1e-3] * 4, [0.1, 0.9, 3, 30])
+    falls = fig9([1.0] * 4, [1.0] * 4, ["optimal"] * 4, [1e-3] * 4, [0.1, 0.9, 0.9, 30])
+    assert C.fig9_single_floor_rises(rises).verdict == C.REPRODUCED
+    assert C.fig9_single_floor_rises(falls).verdict == C.NOT_REPRODUCED
+
+
+def test_audited_thresholds_sit_at_their_strength_words():
+    from reproisar.study.criteria import CLEAR, SMALL
+
+    x = [30, 40, 50, 60, 70]
+    # 'a clear advantage' is a 1 % gain: 0.5 % is not enough, 2 % is
+    small_gain = sweep(x, [100.5] * 5, [100.0] * 5, "p_max_w")
+    clear_gain = sweep(x, [102.0] * 5, [100.0] * 5, "p_max_w")
+    assert C.fig6_beats_comm_only(small_gain).verdict == C.NOT_REPRODUCED
+    assert C.fig6_beats_comm_only(clear_gain).verdict == C.REPRODUCED
+    assert C.fig5_beats_comm_only(sweep(x, [100.5] * 5, [100.0] * 5, "duration_s")).verdict == C.REPRODUCED
+    # 'not throughout at the peak': touching the cap in some slots is allowed, holding it in 90 % is not
+    n = 60
+    some = traces({55.0: np.r_[np.full(20, 55.0), np.linspace(40, 54, n - 20)],
+                   60.0: np.r_[np.full(20, 60.0), np.linspace(40, 58, n - 20)]})
+    most = traces({55.0: np.r_[np.full(57, 55.0), [45.0] * 3], 60.0: np.r_[np.full(57, 60.0), [45.0] * 3]})
+    assert C.fig7_varies_below_cap(some).verdict == C.REPRODUCED
+    assert C.fig7_varies_below_cap(most).verdict == C.NOT_REPRODUCED
+    # 'almost stable' is a spread of at most 10 %
+    assert SMALL == 0.10 and CLEAR == 0.01
+    flat9 = fig9([100.0, 95.0, 92.0, 91.0], [1.0] * 4, ["optimal"] * 4, [1e-3] * 4, [0.1] * 4)
+    assert C.fig9_bistatic_flat(flat9).verdict == C.REPRODUCED
+
+
+def test_every_claim_quotes_the_paper_verbatim_at_its_line():
+    from pathlib import Path
+
+    from reproisar.study.criteria import CHANGES, QUOTES, SECTION_IV_LINES
+
+    seeds = Path(__file__).resolve().parents[2] / "shared" / "seeds"
+    (seed,) = seeds.glob("000_*.txt")  # the paper's LaTeX source, beside the repository
+    lines = seed.read_text(encoding="utf-8").splitlines()
+    assert set(QUOTES) == set(C.CHECKS) and set(CHANGES) <= set(C.CHECKS)
+    for cid, quotes in QUOTES.items():
+        for line, quote in quotes:
+            assert SECTION_IV_LINES[0] <= line <= SECTION_IV_LINES[1], (cid, line)
+            assert quote in lines[line - 1], (cid, line, quote)
+    df = C.evaluate({}, 1500.0)
+    assert all(q.startswith("l. ") for q in df.quote)

@@ -11,6 +11,7 @@ from pathlib import Path
 import pandas as pd
 
 from ..core.scenario import SPECS, Scenario
+from ..study.criteria import CHANGES, SECTION_IV_LINES, STRENGTH
 from ..study.errata import ERRATA
 from .figures import FIGURES, figures_of
 
@@ -75,7 +76,8 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
         for _, c in sub.iterrows():
             out.append(f"- **{c.verdict}** — {c.claim}. Evidence: {c.evidence}. Criterion: {c.criterion}.")
         out.append("")
-    out += ["## All claims", "", _md_table(claims), ""]
+    out += ["## All claims", "", _md_table(claims.drop(columns=["quote"], errors="ignore")), ""]
+    out += criteria_audit_markdown(claims)
 
     out += ["## The paper's errata", "",
             "Each is implemented in its corrected form by default; the printed form is selectable where it "
@@ -219,3 +221,18 @@ def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: 
         "",
     ]
     return "\n".join(out)
+
+
+def criteria_audit_markdown(claims: pd.DataFrame) -> list[str]:
+    """The criteria audit: the sentence each claim encodes, the strength words, and what changed."""
+    out = ["## The criteria and the sentences they encode", "",
+           f"Each claim quotes the sentence(s) of Section IV it encodes, with their line in the paper's LaTeX source "
+           f"(Section IV is lines {SECTION_IV_LINES[0]}–{SECTION_IV_LINES[1]}; `tests/test_claims.py` checks every "
+           "quote verbatim). The criteria were audited and committed before any calibration search ran; a "
+           "search never changes them. The paper's strength words map to one threshold each, everywhere:", ""]
+    out += [f"- **{k}** = {v:g}: {why}" for k, (v, why) in STRENGTH.items()]
+    out += ["", _md_table(claims[["claim_id", "quote", "criterion"]]) if "quote" in claims else "", "",
+            "### Criteria that changed in the audit", "",
+            _md_table(pd.DataFrame([{"claim": cid, "before": b, "after": a, "the sentence that motivated it": why}
+                                    for cid, (b, a, why) in CHANGES.items()])), ""]
+    return out

@@ -10,45 +10,48 @@ tables for both verdicts (tests/test_claims.py).
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Callable, Mapping
 
 import numpy as np
 import pandas as pd
 
 from ..core.status import NO_SOLUTION
+from .criteria import CLEAR, FAR, SMALL, quote_text
 
 REPRODUCED, NOT_REPRODUCED, NOT_TESTABLE = "reproduced", "not reproduced", "not testable"
 
+# Thresholds: every strength word of the paper maps to one value (reproisar.study.criteria.STRENGTH).
 #: "nondecreasing" up to solver noise: a step may drop by at most this fraction of the largest value
 MONOTONE_RTOL = 1e-6
-#: "about five iterations": converged within this many AO iterations (inclusive range)
+#: "approximately five iterations": converged within this many AO iterations (inclusive range)
 ABOUT_FIVE = (3, 8)
-#: "the altitude varies": max z − min z along a trajectory at least this [m]
+#: "variations in the altitude dimension": max z − min z along a trajectory at least this [m]
 ALTITUDE_VARIATION_M = 10.0
-#: "saturates": the last step of a sweep adds less than this fraction of the first step's gain
-#: (per unit of the swept variable)
-SATURATION_FRACTION = 0.10
-#: "saturates beyond 50 W": the gain above the knee is below this fraction of the gain up to it
-KNEE_FRACTION = 0.10
+#: "negligible improvement": the last step of a sweep adds at most SMALL of the first step's gain
+SATURATION_FRACTION = SMALL
+#: "only marginal improvements" beyond 50 W: the gain above the knee at most SMALL of the gain up to it
+KNEE_FRACTION = SMALL
 KNEE_P_MAX_W = 50.0
-#: "hugs the cap": at least this share of slots within CAP_TOL of P_max
-HUG_SHARE, CAP_TOL = 0.9, 0.01
-#: "varies below the cap": (max − min) / mean of the power at least this
-VARIES_FRACTION = 0.05
-#: C9 "binds": |Σ P δ − E^s| / E^s at most this
+#: "almost always adheres closely to the ceiling": ≥ 1 − SMALL of the slots within CLEAR of P_max
+HUG_SHARE, CAP_TOL = 1 - SMALL, CLEAR
+#: "dynamically regulate": (max − min) / mean of the power at least CLEAR
+VARIES_FRACTION = CLEAR
+#: C9 "binds": |Σ P δ − E^s| / E^s at most this (the solver's tolerance, not a strength word)
 BINDS_TOL = 1e-6
-#: "declines then stabilizes": first-20 % mean speed at least DECLINE_FRACTION above the last-50 %
-#: mean, and the last 50 % with a coefficient of variation at most STABLE_CV
-DECLINE_FRACTION, STABLE_CV = 0.2, 0.1
-#: "P_max changes the speed only marginally": RMS difference between traces / mean speed at most this
-MARGINAL_FRACTION = 0.1
-#: "almost flat": (max − min) / max of the sum rate over the sweep at most this
-FLAT_FRACTION = 0.01
-#: "degrades": some feasible step of the single-HAPs rate drops by more than this fraction
-DEGRADE_FRACTION = 1e-3
-#: "far below the budget": the bistatic floor at most this at every sweep point
-FAR_BELOW = 0.1
+#: "decline–stabilization": first-20 % mean speed ≥ (1 + CLEAR) × the last-50 % mean, and the last
+#: 50 % with a coefficient of variation at most SMALL
+DECLINE_FRACTION, STABLE_CV = CLEAR, SMALL
+#: "only a marginal influence": RMS difference between traces / mean speed at most SMALL
+MARGINAL_FRACTION = SMALL
+#: "almost stable": (max − min) / max of the sum rate over the sweep at most SMALL
+FLAT_FRACTION = SMALL
+#: "clear rate degradation": the single-HAPs rate falls by at least CLEAR over its feasible points
+DEGRADE_FRACTION = CLEAR
+#: "clear advantage": ISARAC at least (1 + CLEAR) × communication-only
+ADVANTAGE_FRACTION = CLEAR
+#: "far below the budget": the bistatic floor at most FAR at every sweep point
+FAR_BELOW = FAR
 
 
 @dataclass(frozen=True)
@@ -59,6 +62,7 @@ class Claim:
     evidence: str
     criterion: str
     verdict: str
+    quote: str = ""  # the sentence(s) of Sec. IV it encodes, with their lines in the LaTeX source
 
 
 def _c(cid, fig, text, evidence, criterion, ok):
@@ -122,9 +126,10 @@ def fig4_altitude_varies(t: pd.DataFrame) -> Claim:
 
 
 # --------------------------------------------------------------------------- Figs. 5, 6
-def _beats(cid, fig, t, label):
+def _beats(cid, fig, t, label, margin):
     text = f"ISARAC beats communication-only at every {label}"
-    crit = "ISARAC sum rate > communication-only sum rate at every sweep point (infeasible ISARAC = fail)"
+    crit = (f"ISARAC sum rate ≥ (1 + {margin:.0%}) × communication-only at every sweep point (infeasible ISARAC "
+            "= fail)" if margin else "ISARAC sum rate > communication-only at every sweep point (infeasible = fail)")
     if t.empty:
         return _nt(cid, fig, text, crit, "empty table")
     gain = t.isarac_sum_rate_bps - t.comm_only_sum_rate_bps
@@ -132,15 +137,30 @@ def _beats(cid, fig, t, label):
     rel = gain / t.comm_only_sum_rate_bps
     ev = (f"gain {rel.min() * 100:.3f} %..{rel.max() * 100:.3f} % over {len(t)} points "
           f"({gain.min() / 1e6:.3f}..{gain.max() / 1e6:.3f} Mbit/s); {infeasible} infeasible")
-    return _c(cid, fig, text, ev, crit, bool(infeasible == 0 and (gain > 0).all()))
+    ok = (rel >= margin).all() if margin else (gain > 0).all()
+    return _c(cid, fig, text, ev, crit, bool(infeasible == 0 and ok))
 
 
 def fig5_beats_comm_only(t):
-    return _beats("fig5_beats_comm_only", "Fig. 5", t, "T")
+    return _beats("fig5_beats_comm_only", "Fig. 5", t, "T", 0.0)  # 'surpasses': any gain
 
 
 def fig6_beats_comm_only(t):
-    return _beats("fig6_beats_comm_only", "Fig. 6", t, "P_max")
+    return _beats("fig6_beats_comm_only", "Fig. 6", t, "P_max", ADVANTAGE_FRACTION)  # 'a clear advantage'
+
+
+def fig6_both_improve(t: pd.DataFrame) -> Claim:
+    text = "the sum rate of both systems improves with P_max"
+    crit = f"communication-only and ISARAC rates nondecreasing in P_max (to {MONOTONE_RTOL:g}) and rising overall"
+    f = _feasible(t).sort_values("p_max_w")
+    if len(f) < 2:
+        return _nt("fig6_both_improve", "Fig. 6", text, crit, "fewer than two feasible points")
+    ok, ev = True, []
+    for col, name in (("comm_only_sum_rate_bps", "comm-only"), ("isarac_sum_rate_bps", "ISARAC")):
+        y = f[col].to_numpy()
+        ok &= bool(np.all(np.diff(y) >= -MONOTONE_RTOL * y.max()) and y[-1] > y[0])
+        ev.append(f"{name} {y[0] / 1e6:.3f} → {y[-1] / 1e6:.3f} Mbit/s")
+    return _c("fig6_both_improve", "Fig. 6", text, "; ".join(ev), crit, ok)
 
 
 def fig5_rises_then_saturates(t: pd.DataFrame) -> Claim:
@@ -219,16 +239,19 @@ def fig7_c9_binds(t: pd.DataFrame, isarac_energy_j: float, p_values=(55.0, 60.0)
 
 
 def fig7_varies_below_cap(t: pd.DataFrame, p_values=(55.0, 60.0)) -> Claim:
-    text = "at P_max = 55 and 60 W the power varies over time below the cap"
-    crit = f"max P < P_max and (max − min)/mean of P ≥ {VARIES_FRACTION:.0%}, for each of these P_max"
+    text = "at P_max = 55 and 60 W the power is not held at the cap throughout: it varies over time"
+    crit = (f"< {HUG_SHARE:.0%} of slots within {CAP_TOL:.0%} of P_max and (max − min)/mean of P ≥ "
+            f"{VARIES_FRACTION:.0%}, for each of these P_max")
     traces, missing = _traces_at(t, p_values)
     if traces is None:
         return _nt("fig7_varies_below_cap", "Fig. 7", text, crit, f"no feasible trace at {missing:g} W")
     ev, ok = [], True
     for p, d in traces.items():
         spread = float((d.power_w.max() - d.power_w.min()) / d.power_w.mean())
-        ev.append(f"{p:g} W: {d.power_w.min():.4f}..{d.power_w.max():.4f} W (spread {spread:.2e})")
-        ok &= d.power_w.max() < p and spread >= VARIES_FRACTION
+        share = float(np.mean(d.power_w >= p * (1 - CAP_TOL)))
+        ev.append(f"{p:g} W: {d.power_w.min():.4f}..{d.power_w.max():.4f} W (spread {spread:.2e}, {share:.0%} at "
+                  "the cap)")
+        ok &= share < HUG_SHARE and spread >= VARIES_FRACTION
     return _c("fig7_varies_below_cap", "Fig. 7", text, "; ".join(ev), crit, ok)
 
 
@@ -280,20 +303,31 @@ def fig9_bistatic_flat(t: pd.DataFrame) -> Claim:
 
 def fig9_single_degrades_then_infeasible(t: pd.DataFrame) -> Claim:
     text = "the single-HAPs rate degrades as SNR_min grows and then becomes infeasible"
-    crit = (f"some step between feasible points drops by > {DEGRADE_FRACTION:.1%}, and the sweep ends "
-            "infeasible with no feasible point after the first infeasible one")
+    crit = (f"the rate falls by ≥ {DEGRADE_FRACTION:.0%} from the first to the last feasible point, and the sweep "
+            "ends infeasible with no feasible point after the first infeasible one")
     s = t.sort_values("snr_min_db")
     feas = (~s.single_haps_status.isin(NO_SOLUTION)).to_numpy()
     if not feas.any():
         return _nt("fig9_single_degrades_then_infeasible", "Fig. 9(a)", text, crit, "never feasible")
     y = s.single_haps_sum_rate_bps.to_numpy()[feas]
-    drops = -np.diff(y) / y[:-1] if len(y) > 1 else np.array([0.0])
+    drop = float((y[0] - y[-1]) / y[0])
     first_bad = int(np.argmin(feas)) if not feas.all() else len(feas)
     clean = feas.all() or not feas[first_bad:].any()
-    ev = (f"largest drop between feasible points {drops.max():.2e}; infeasible from "
+    ev = (f"falls by {drop:.2e} over the feasible points; infeasible from "
           + (f"{s.snr_min_db.iloc[first_bad]:g} dB" if not feas.all() else "nowhere"))
     return _c("fig9_single_degrades_then_infeasible", "Fig. 9(a)", text, ev, crit,
-              bool(drops.max() > DEGRADE_FRACTION and not feas.all() and clean))
+              bool(drop >= DEGRADE_FRACTION and not feas.all() and clean))
+
+
+def fig9_single_floor_rises(t: pd.DataFrame) -> Claim:
+    text = "the single-HAPs energy floor increases with SNR_min"
+    crit = "single-HAPs floor ratio strictly increasing over the SNR_min sweep"
+    s = t.sort_values("snr_min_db")
+    r = s.single_haps_floor_ratio.to_numpy()
+    if len(r) < 2:
+        return _nt("fig9_single_floor_rises", "Fig. 9(b)", text, crit, "fewer than two points")
+    return _c("fig9_single_floor_rises", "Fig. 9(b)", text, f"{r[0]:.3g} → {r[-1]:.3g}", crit,
+              bool(np.all(np.diff(r) > 0)))
 
 
 def fig9_single_floor_crosses(t: pd.DataFrame) -> Claim:
@@ -328,6 +362,7 @@ CHECKS: dict[str, tuple[str, str, Callable]] = {
     "fig5_beats_comm_only": ("fig5_sum_rate_vs_T", "Fig. 5", fig5_beats_comm_only),
     "fig5_rises_then_saturates": ("fig5_sum_rate_vs_T", "Fig. 5", fig5_rises_then_saturates),
     "fig6_beats_comm_only": ("fig6_sum_rate_vs_pmax", "Fig. 6", fig6_beats_comm_only),
+    "fig6_both_improve": ("fig6_sum_rate_vs_pmax", "Fig. 6", fig6_both_improve),
     "fig6_rises_then_saturates": ("fig6_sum_rate_vs_pmax", "Fig. 6", fig6_rises_then_saturates),
     "fig7_hugs_cap": ("fig7_8_traces", "Fig. 7", fig7_hugs_cap),
     "fig7_c9_binds": ("fig7_8_traces", "Fig. 7", fig7_c9_binds),
@@ -337,6 +372,7 @@ CHECKS: dict[str, tuple[str, str, Callable]] = {
     "fig9_bistatic_flat": ("fig9_single_haps", "Fig. 9(a)", fig9_bistatic_flat),
     "fig9_single_degrades_then_infeasible": ("fig9_single_haps", "Fig. 9(a)", fig9_single_degrades_then_infeasible),
     "fig9_single_floor_crosses": ("fig9_single_haps", "Fig. 9(b)", fig9_single_floor_crosses),
+    "fig9_single_floor_rises": ("fig9_single_haps", "Fig. 9(b)", fig9_single_floor_rises),
     "fig9_bistatic_floor_far_below": ("fig9_single_haps", "Fig. 9(b)", fig9_bistatic_floor_far_below),
 }
 
@@ -346,11 +382,12 @@ def evaluate(tables: Mapping[str, pd.DataFrame], isarac_energy_j: float) -> pd.D
     rows = []
     for cid, (table, label, fn) in CHECKS.items():
         if table not in tables:
-            rows.append(Claim(cid, label, cid, f"not testable: table {table} missing", "", NOT_TESTABLE))
+            rows.append(Claim(cid, label, cid, f"not testable: table {table} missing", "", NOT_TESTABLE,
+                              quote_text(cid)))
             continue
         args = (tables[table], isarac_energy_j) if fn is fig7_c9_binds else (tables[table],)
         claim = fn(*args)
         if claim.figure != label or claim.claim_id != cid:
             raise AssertionError(f"claim {cid}: check returned id {claim.claim_id!r} / figure {claim.figure!r}")
-        rows.append(claim)
+        rows.append(replace(claim, quote=quote_text(cid)))
     return pd.DataFrame([asdict(r) for r in rows])

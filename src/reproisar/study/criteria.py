@@ -1,0 +1,95 @@
+"""What each claim encodes: the paper's sentence (with its line in the LaTeX source), the strength words
+mapped to thresholds the same way everywhere, and every criterion that changed with its reason.
+
+The source is ``shared/seeds/000_a980665840a0d5f7.txt`` (the paper's LaTeX); Section IV spans lines
+973-1227. ``tests/test_claims.py`` checks that every quote stands verbatim on its line. These criteria
+were audited and committed before any calibration search ran; a search never changes them.
+"""
+
+from __future__ import annotations
+
+#: the paper's strength words -> (threshold, how it is applied). Every claim that quotes one of these
+#: words uses this threshold, so the same word is never judged two ways.
+STRENGTH = {
+    # an effect the paper calls small: at most 10 % of the reference quantity
+    "small": (0.10, "'negligible', 'only marginal', 'minor', 'almost': an effect of at most 10 % of its reference"),
+    # an effect the paper calls visible: at least 1 % of the plotted quantity (a line-width on the figure)
+    "clear": (0.01, "'clear', 'significant', 'dynamically regulate': an effect of at least 1 % of the plotted value"),
+    # far below: an order of magnitude
+    "far": (0.10, "'far below': at most a tenth of the reference"),
+}
+SMALL, CLEAR, FAR = (STRENGTH[k][0] for k in ("small", "clear", "far"))
+
+#: the seed file's line numbers of Section IV, for the report
+SECTION_IV_LINES = (973, 1227)
+
+#: claim id -> ((line, verbatim quote), ...): the sentence(s) of Section IV the claim encodes
+QUOTES: dict[str, tuple[tuple[int, str], ...]] = {
+    "fig3_monotone": ((1071, "the sum rate monotonically increases and converges after approximately five "
+                             "iterations"),),
+    "fig3_five_iterations": ((1071, "converges after approximately five iterations"),),
+    "fig4_range": ((1085, "as the sensing time increases from 20s to 40s, the UAV spans a larger horizontal "
+                          "range"),),
+    "fig4_altitude_varies": ((1085, "the actual trajectory exhibits variations in the altitude dimension"),),
+    "fig5_beats_comm_only": ((1095, "the communication performance of the HAPs–UAV ISARAC system surpasses that "
+                                    "of the communication-only case"),),
+    "fig5_rises_then_saturates": ((1095, "the sum rate initially increases with the sensing duration. However, once "
+                                         "the synthetic aperture time exceeds a certain threshold, further "
+                                         "extensions yield negligible improvement"),),
+    "fig6_beats_comm_only": ((1105, "with the ISARAC system consistently maintaining a clear advantage across the "
+                                    "entire range"),),
+    "fig6_both_improve": ((1105, "as transmit power gradually increases, the sum rate of both systems improves"),),
+    "fig6_rises_then_saturates": ((1106, "once the maximum transmit power exceeds 50 W, the performance gain "
+                                         "begins to saturate, and further power increases yield only marginal "
+                                         "improvements"),),
+    "fig7_hugs_cap": ((1121, "when $P_{\\max}$ is set to 45 W and 50 W, the transmit-power curve almost always "
+                             "adheres closely to the maximum power ceiling"),),
+    "fig7_c9_binds": ((1122, "the total-energy budget constraint $C9$ prevents the HAPs from maintaining "
+                             "transmission at the peak power level throughout the mission duration"),),
+    "fig7_varies_below_cap": ((1122, "prevents the HAPs from maintaining transmission at the peak power level "
+                                     "throughout the mission duration"),
+                              (1122, "the system must dynamically regulate its transmit power over time")),
+    "fig8_declines_then_stabilizes": ((1136, "the UAV velocity exhibits a consistent decline–stabilization "
+                                             "trend"),),
+    "fig8_pmax_marginal": ((1135, "variations in $P_{\\max}$ exert only a marginal influence on the overall "
+                                  "velocity profile"),),
+    "fig9_bistatic_flat": ((1220, "maintains an almost stable sensing-constrained sum rate over a wide range of "
+                                  "$\\mathrm{SNR}_{\\min}$ thresholds"),),
+    "fig9_single_degrades_then_infeasible": ((1221, "experiences a clear rate degradation as the SAR SNR "
+                                                    "requirement becomes more stringent and eventually becomes "
+                                                    "infeasible"),),
+    "fig9_single_floor_crosses": ((1208, "values above one indicate infeasibility under the available ISARAC "
+                                         "energy budget"),
+                                  (1221, "eventually becomes infeasible when the required sensing energy exceeds "
+                                         "the available ISARAC energy budget")),
+    "fig9_single_floor_rises": ((1223, "leading to a rapidly increasing sensing-induced transmit-energy floor as "
+                                       "the $\\mathrm{SNR}_{\\min}$ increases"),),
+    "fig9_bistatic_floor_far_below": ((1225, "remains far below the available energy budget"),),
+}
+
+#: criteria that changed in the audit: claim id -> (before, after, the sentence that motivated it)
+CHANGES: dict[str, tuple[str, str, str]] = {
+    "fig6_beats_comm_only": ("ISARAC > communication-only at every P_max (any positive gain)",
+                             "ISARAC ≥ (1 + 1 %) × communication-only at every P_max ('clear')",
+                             "consistently maintaining a clear advantage across the entire range (l. 1105)"),
+    "fig7_varies_below_cap": ("max P < P_max (never touching the cap) and (max − min)/mean ≥ 5 %",
+                              "fewer than 90 % of slots within 1 % of P_max (not 'throughout', the complement of "
+                              "'almost always') and (max − min)/mean ≥ 1 % ('dynamically regulate')",
+                              "prevents the HAPs from maintaining transmission at the peak power level throughout "
+                              "the mission duration (l. 1122)"),
+    "fig9_bistatic_flat": ("(max − min)/max ≤ 1 %", "(max − min)/max ≤ 10 % ('almost', as every small word)",
+                           "maintains an almost stable sensing-constrained sum rate (l. 1220)"),
+    "fig9_single_degrades_then_infeasible": (
+        "some step between feasible points drops by > 0.1 %",
+        "the single-HAPs rate falls by ≥ 1 % from its first to its last feasible point ('clear'), then infeasible",
+        "experiences a clear rate degradation (l. 1221)"),
+    "fig6_both_improve": ("(no claim)", "communication-only rate nondecreasing in P_max and rising overall",
+                          "the sum rate of both systems improves (l. 1105)"),
+    "fig9_single_floor_rises": ("(no claim)", "single-HAPs floor ratio strictly increasing in SNR_min",
+                                "a rapidly increasing sensing-induced transmit-energy floor (l. 1223)"),
+}
+
+
+def quote_text(claim_id: str) -> str:
+    """The quote(s) of a claim as one line: ``l. 1105: "..."; l. 1106: "..."``."""
+    return "; ".join(f'l. {line}: "{q}"' for line, q in QUOTES[claim_id])
