@@ -192,3 +192,14 @@ def test_parameter_names_carry_units():
     unitless = {"processing_gain", "rotor_solidity", "fuselage_drag_ratio"}
     for p in PARAMETERS:
         assert p.name in unitless or p.name.endswith(suffixes), p.name
+
+
+def test_extra_loss_is_the_remarks_generalized_channel():
+    # L_atm + L_add of Sec. II's Remark scales the user link exactly as a lower ρ0 would, and only it
+    s, lossy, low_rho = Scenario(), Scenario(extra_loss_db=12.5), Scenario(rho0_db=-72.5)
+    assert lossy.comm_gain_constant == pytest.approx(low_rho.comm_gain_constant, rel=1e-12)
+    assert lossy.comm_gain_constant == pytest.approx(s.comm_gain_constant * 10 ** -1.25, rel=1e-12)
+    assert lossy.sar_link_constant == s.sar_link_constant  # the SAR echo path is not the user's link
+    assert SPECS["extra_loss_db"].default == 0.0 and SPECS["extra_loss_db"].provenance.kind == "assumed"
+    with pytest.raises(ScenarioError, match="extra_loss_db"):
+        Scenario(extra_loss_db=-1.0)

@@ -171,6 +171,11 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               Range(-200.0, 0.0, "[]", "a channel gain at 1 m is a loss; below -200 dB no link exists"), -60.0,
               _assumed("not given; -60 dB as in UAV-communication papers (e.g. Zeng et al.); free space "
                        "(λ/4π)^2 at 10 GHz is -52.4 dB, the rest covers atmospheric/implementation loss")),
+    ParamSpec("extra_loss_db", "L_atm + L_add", "dB", "extra attenuation of the HAPs–user link (Sec. II Remark)",
+              Range(0.0, 100.0, "[]", "a loss; 100 dB is far beyond any rain or atmospheric attenuation"), 0.0,
+              _assumed("the Remark of Sec. II generalizes eq (10) by 10^(−(L_atm + L_add)/10) (atmospheric or rain "
+                       "attenuation and other deterministic losses, constant over the aperture here, no small-scale "
+                       "fading); 0 dB is the free-space model the paper simulates")),
     ParamSpec("user_rx_gain_dbi", "G_r^c", "dBi", "ground user receive gain",
               Range(-30.0, 60.0, "[]", "from a shielded handset to a large dish"), 0.0,
               _assumed("not given; omnidirectional user terminal")),

@@ -357,12 +357,13 @@ def azimuth_resolution(altitude_m, speed_mps, wavelength_m, cpi_s, alpha_rad):
 
 
 # --------------------------------------------------------------------------- communication
-def channel_gain(distance_sq_m2, rho0):
-    """Free-space LoS channel power gain ρ_n = ρ0 / ‖p_n − q_c^n‖² (Sec. II-D).
+def channel_gain(distance_sq_m2, rho0, extra_loss_db=0.0):
+    """LoS channel power gain ρ_n = ρ0 / ‖p_n − q_c^n‖² · 10^(−(L_atm + L_add)/10) (eq 10 and the Remark).
 
-    ``distance_sq_m2`` ‖p_n − q_c^n‖² [m²], ``rho0`` the gain at 1 m, linear [m²]; returns [1].
+    ``distance_sq_m2`` ‖p_n − q_c^n‖² [m²], ``rho0`` the gain at 1 m, linear [m²], ``extra_loss_db``
+    L_atm + L_add [dB] (0: free space, eq 10; no small-scale fading, |h_n|² = 1); returns [1].
     """
-    return rho0 / np.asarray(distance_sq_m2, dtype=float)
+    return rho0 / np.asarray(distance_sq_m2, dtype=float) * 10.0 ** (-np.asarray(extra_loss_db, dtype=float) / 10.0)
 
 
 def user_snr(transmit_power_w, channel_gain_lin, g_t, g_r_c, noise_power_w):

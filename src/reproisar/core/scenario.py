@@ -319,8 +319,10 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
 
     @property
     def comm_gain_constant(self) -> float:
-        """G_t G_r^c ρ0 / σ̃0² [m²/W]: a_n = this / ‖p_n − q_c^n‖² (Prop. 1)."""
-        return self.g_t * self.g_r_c * self.rho0 / self.noise_power_w
+        """G_t G_r^c ρ0 10^(−(L_atm + L_add)/10) / σ̃0² [m²/W]: a_n = this / ‖p_n − q_c^n‖² (Prop. 1, with the
+        Remark's generalized channel of Sec. II)."""
+        return ph.user_snr(1.0, ph.channel_gain(1.0, self.rho0, self.extra_loss_db), self.g_t, self.g_r_c,
+                           self.noise_power_w)
 
     @property
     def range_cos_beta_min(self) -> float:
@@ -347,7 +349,8 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
             "zeta_m4pw": {"value": self.zeta, "unit": "m^4/W", "symbol": "ζ",
                           "formula": "G_t G_r λ³ σ0 A_p / ((4π)³ SNR_min K T_b F_n B_r L_s)"},
             "comm_gain_constant_m2pw": {"value": self.comm_gain_constant, "unit": "m^2/W",
-                                        "symbol": "G_t G_r^c ρ0 / σ̃0²", "formula": "G_t G_r^c ρ0 / σ̃0²"},
+                                        "symbol": "G_t G_r^c ρ0 / σ̃0²",
+                                        "formula": "G_t G_r^c ρ0 10^(−(L_atm+L_add)/10) / σ̃0²"},
             "range_cos_beta_min": {"value": self.range_cos_beta_min, "unit": "1", "symbol": "κ",
                                    "formula": "c / (B d_min^r) − sin α  (C5: cos β_n ≥ κ)"},
             "azimuth_min_speed_per_altitude_1ps": {"value": self.min_speed_for_azimuth_per_m, "unit": "1/s",
