@@ -183,3 +183,28 @@ def test_every_claim_quotes_the_paper_verbatim_at_its_line():
             assert quote in lines[line - 1], (cid, line, quote)
     df = C.evaluate({}, 1500.0)
     assert all(q.startswith("l. ") for q in df.quote)
+
+
+def test_margins_agree_with_verdicts():
+    """The margin a search climbs never disagrees with the verdict: > 0 when reproduced, < 0 when not."""
+    x = [30, 40, 50, 60, 70]
+    n = 60
+    cases = [
+        C.fig3_monotone(conv([1.0, 2.0, 3.0])), C.fig3_monotone(conv([1.0, 3.0, 2.0])),
+        C.fig5_beats_comm_only(sweep(x, [101.0] * 5, [100.0] * 5, "duration_s")),
+        C.fig6_beats_comm_only(sweep(x, [100.5] * 5, [100.0] * 5, "p_max_w")),
+        C.fig6_both_improve(sweep(x, [100, 150, 180, 181, 181], [90, 140, 170, 171, 171], "p_max_w")),
+        C.fig6_both_improve(sweep(x, [100, 150, 180, 181, 181], [90, 140, 170, 160, 150], "p_max_w")),
+        C.fig7_hugs_cap(traces({45.0: np.full(n, 45.0), 50.0: np.full(n, 50.0)})),
+        C.fig7_hugs_cap(traces({45.0: np.full(n, 40.0), 50.0: np.full(n, 50.0)})),
+        C.fig7_varies_below_cap(traces({55.0: np.linspace(45.0, 54.0, n), 60.0: np.linspace(40.0, 58.0, n)})),
+        C.fig7_varies_below_cap(traces({55.0: np.full(n, 50.0), 60.0: np.full(n, 50.0)})),
+        C.fig9_bistatic_flat(fig9([100.0, 95.0, 92.0, 91.0], [1.0] * 4, ["optimal"] * 4, [1e-3] * 4, [0.1] * 4)),
+        C.fig9_bistatic_flat(fig9([100.0, 80.0, 70.0, 60.0], [1.0] * 4, ["optimal"] * 4, [1e-3] * 4, [0.1] * 4)),
+        C.fig9_bistatic_floor_far_below(fig9([1.0] * 4, [1.0] * 4, ["optimal"] * 4, [1e-3] * 4, [0.1] * 4)),
+        C.fig9_bistatic_floor_far_below(fig9([1.0] * 4, [1.0] * 4, ["optimal"] * 4, [0.5] * 4, [0.1] * 4)),
+    ]
+    verdicts = {c.verdict for c in cases}
+    assert verdicts == {C.REPRODUCED, C.NOT_REPRODUCED}
+    for c in cases:
+        assert np.isfinite(c.margin) and (c.margin > 0) == (c.verdict == C.REPRODUCED), c

@@ -17,42 +17,28 @@ import numpy as np
 import pandas as pd
 
 from ..core.status import NO_SOLUTION
-from .criteria import CLEAR, FAR, SMALL, quote_text
+from .criteria import (  # noqa: F401
+    ABOUT_FIVE,
+    ADVANTAGE_FRACTION,
+    ALTITUDE_VARIATION_M,
+    BINDS_TOL,
+    CAP_TOL,
+    DECLINE_FRACTION,
+    DEGRADE_FRACTION,
+    FAR_BELOW,
+    FLAT_FRACTION,
+    HUG_SHARE,
+    KNEE_FRACTION,
+    KNEE_P_MAX_W,
+    MARGINAL_FRACTION,
+    MONOTONE_RTOL,
+    SATURATION_FRACTION,
+    STABLE_CV,
+    VARIES_FRACTION,
+    quote_text,
+)
 
 REPRODUCED, NOT_REPRODUCED, NOT_TESTABLE = "reproduced", "not reproduced", "not testable"
-
-# Thresholds: every strength word of the paper maps to one value (reproisar.study.criteria.STRENGTH).
-#: "nondecreasing" up to solver noise: a step may drop by at most this fraction of the largest value
-MONOTONE_RTOL = 1e-6
-#: "approximately five iterations": converged within this many AO iterations (inclusive range)
-ABOUT_FIVE = (3, 8)
-#: "variations in the altitude dimension": max z − min z along a trajectory at least this [m]
-ALTITUDE_VARIATION_M = 10.0
-#: "negligible improvement": the last step of a sweep adds at most SMALL of the first step's gain
-SATURATION_FRACTION = SMALL
-#: "only marginal improvements" beyond 50 W: the gain above the knee at most SMALL of the gain up to it
-KNEE_FRACTION = SMALL
-KNEE_P_MAX_W = 50.0
-#: "almost always adheres closely to the ceiling": ≥ 1 − SMALL of the slots within CLEAR of P_max
-HUG_SHARE, CAP_TOL = 1 - SMALL, CLEAR
-#: "dynamically regulate": (max − min) / mean of the power at least CLEAR
-VARIES_FRACTION = CLEAR
-#: C9 "binds": |Σ P δ − E^s| / E^s at most this (the solver's tolerance, not a strength word)
-BINDS_TOL = 1e-6
-#: "decline–stabilization": first-20 % mean speed ≥ (1 + CLEAR) × the last-50 % mean, and the last
-#: 50 % with a coefficient of variation at most SMALL
-DECLINE_FRACTION, STABLE_CV = CLEAR, SMALL
-#: "only a marginal influence": RMS difference between traces / mean speed at most SMALL
-MARGINAL_FRACTION = SMALL
-#: "almost stable": (max − min) / max of the sum rate over the sweep at most SMALL
-FLAT_FRACTION = SMALL
-#: "clear rate degradation": the single-HAPs rate falls by at least CLEAR over its feasible points
-DEGRADE_FRACTION = CLEAR
-#: "clear advantage": ISARAC at least (1 + CLEAR) × communication-only
-ADVANTAGE_FRACTION = CLEAR
-#: "far below the budget": the bistatic floor at most FAR at every sweep point
-FAR_BELOW = FAR
-
 
 @dataclass(frozen=True)
 class Claim:
@@ -62,11 +48,14 @@ class Claim:
     evidence: str
     criterion: str
     verdict: str
+    margin: float = float("nan")  # signed distance past the threshold (see _c); NaN when not testable
     quote: str = ""  # the sentence(s) of Sec. IV it encodes, with their lines in the LaTeX source
 
 
-def _c(cid, fig, text, evidence, criterion, ok):
-    return Claim(cid, fig, text, evidence, criterion, REPRODUCED if ok else NOT_REPRODUCED)
+def _c(cid, fig, text, evidence, criterion, ok, margin):
+    """A judged claim; ``margin`` is how far past its threshold it is (> 0 reproduced, < 0 not), in units of the
+    threshold's own scale, so that a search over assumptions has a slope (it never decides the verdict)."""
+    return Claim(cid, fig, text, evidence, criterion, REPRODUCED if ok else NOT_REPRODUCED, float(margin))
 
 
 def _nt(cid, fig, text, criterion, reason):
@@ -84,7 +73,7 @@ def fig3_monotone(t: pd.DataFrame) -> Claim:
         return _nt("fig3_monotone", "Fig. 3", text, crit, "fewer than two iterates")
     d = np.diff(t.sum_rate_bps.to_numpy())
     return _c("fig3_monotone", "Fig. 3", text, f"min step {d.min():.6g} bit/s over {len(d)} steps", crit,
-              bool(np.all(d >= 0)))
+              bool(np.all(d >= 0)), min(d.min(), 0.0) / np.abs(t.sum_rate_bps).max() if d.min() < 0 else 1.0)
 
 
 def fig3_five_iterations(t: pd.DataFrame) -> Claim:
@@ -92,8 +81,9 @@ def fig3_five_iterations(t: pd.DataFrame) -> Claim:
     crit = f"status converged and {ABOUT_FIVE[0]} ≤ iterations ≤ {ABOUT_FIVE[1]}"
     its = len(t) - 1
     status = t.status.iloc[0] if len(t) else "none"
+    off = max(ABOUT_FIVE[0] - its, its - ABOUT_FIVE[1], 0)
     return _c("fig3_five_iterations", "Fig. 3", text, f"{status} after {its} iterations", crit,
-              status == "converged" and ABOUT_FIVE[0] <= its <= ABOUT_FIVE[1])
+              status == "converged" and off == 0, (1.0 if off == 0 else -off / 5) if status == "converged" else -1.0)
 
 
 # --------------------------------------------------------------------------- Fig. 4
@@ -111,7 +101,8 @@ def fig4_range(t: pd.DataFrame) -> Claim:
         return _nt("fig4_range", "Fig. 4", text, crit, "fewer than two feasible durations")
     ext = [_extent(ok_t[ok_t.duration_s == T]) for T in Ts]
     ev = ", ".join(f"T={T:g} s: {e:.0f} m" for T, e in zip(Ts, ext))
-    return _c("fig4_range", "Fig. 4", text, ev, crit, bool(np.all(np.diff(ext) > 0)))
+    return _c("fig4_range", "Fig. 4", text, ev, crit, bool(np.all(np.diff(ext) > 0)),
+              float(np.min(np.diff(ext)) / np.mean(ext)))
 
 
 def fig4_altitude_varies(t: pd.DataFrame) -> Claim:
@@ -122,7 +113,8 @@ def fig4_altitude_varies(t: pd.DataFrame) -> Claim:
         return _nt("fig4_altitude_varies", "Fig. 4", text, crit, "no feasible trajectory")
     spans = ok_t.groupby("duration_s").z_m.agg(lambda z: z.max() - z.min())
     ev = ", ".join(f"T={T:g} s: {s:.0f} m" for T, s in spans.items())
-    return _c("fig4_altitude_varies", "Fig. 4", text, ev, crit, bool((spans >= ALTITUDE_VARIATION_M).all()))
+    return _c("fig4_altitude_varies", "Fig. 4", text, ev, crit, bool((spans >= ALTITUDE_VARIATION_M).all()),
+              (spans.min() - ALTITUDE_VARIATION_M) / ALTITUDE_VARIATION_M)
 
 
 # --------------------------------------------------------------------------- Figs. 5, 6
@@ -138,7 +130,8 @@ def _beats(cid, fig, t, label, margin):
     ev = (f"gain {rel.min() * 100:.3f} %..{rel.max() * 100:.3f} % over {len(t)} points "
           f"({gain.min() / 1e6:.3f}..{gain.max() / 1e6:.3f} Mbit/s); {infeasible} infeasible")
     ok = (rel >= margin).all() if margin else (gain > 0).all()
-    return _c(cid, fig, text, ev, crit, bool(infeasible == 0 and ok))
+    return _c(cid, fig, text, ev, crit, bool(infeasible == 0 and ok),
+              -float(infeasible) if infeasible else float(rel.min() - margin))
 
 
 def fig5_beats_comm_only(t):
@@ -155,12 +148,13 @@ def fig6_both_improve(t: pd.DataFrame) -> Claim:
     f = _feasible(t).sort_values("p_max_w")
     if len(f) < 2:
         return _nt("fig6_both_improve", "Fig. 6", text, crit, "fewer than two feasible points")
-    ok, ev = True, []
+    ok, ev, m = True, [], np.inf
     for col, name in (("comm_only_sum_rate_bps", "comm-only"), ("isarac_sum_rate_bps", "ISARAC")):
         y = f[col].to_numpy()
         ok &= bool(np.all(np.diff(y) >= -MONOTONE_RTOL * y.max()) and y[-1] > y[0])
+        m = min(m, (y[-1] - y[0]) / y[0], np.min(np.diff(y)) / y.max() + MONOTONE_RTOL)
         ev.append(f"{name} {y[0] / 1e6:.3f} → {y[-1] / 1e6:.3f} Mbit/s")
-    return _c("fig6_both_improve", "Fig. 6", text, "; ".join(ev), crit, ok)
+    return _c("fig6_both_improve", "Fig. 6", text, "; ".join(ev), crit, ok, m)
 
 
 def fig5_rises_then_saturates(t: pd.DataFrame) -> Claim:
@@ -175,8 +169,9 @@ def fig5_rises_then_saturates(t: pd.DataFrame) -> Claim:
     ratio = slope[-1] / slope[0] if slope[0] > 0 else np.inf
     ev = (f"first step {slope[0] / 1e6:.3f} Mbit/s per s, last step {slope[-1] / 1e6:.3f} Mbit/s per s "
           f"(ratio {ratio:.2f})")
+    mono = float(np.min(np.diff(y)) / y.max() + MONOTONE_RTOL)
     return _c("fig5_rises_then_saturates", "Fig. 5", text, ev, crit,
-              bool(np.all(np.diff(y) >= -MONOTONE_RTOL * y.max()) and ratio < SATURATION_FRACTION))
+              bool(mono >= 0 and ratio < SATURATION_FRACTION), min(SATURATION_FRACTION - ratio, mono * 1e3))
 
 
 def fig6_rises_then_saturates(t: pd.DataFrame) -> Claim:
@@ -192,9 +187,10 @@ def fig6_rises_then_saturates(t: pd.DataFrame) -> Claim:
     below, above = y[KNEE_P_MAX_W] - y.iloc[0], y.iloc[-1] - y[KNEE_P_MAX_W]
     ev = (f"gain {y.index[0]:g}→{KNEE_P_MAX_W:g} W: {below / 1e6:.3f} Mbit/s; "
           f"{KNEE_P_MAX_W:g}→{y.index[-1]:g} W: {above:.3g} bit/s")
+    mono = float(np.min(np.diff(y.to_numpy())) / y.max() + MONOTONE_RTOL)
+    knee = KNEE_FRACTION - above / below if below > 0 else -1.0
     return _c("fig6_rises_then_saturates", "Fig. 6", text, ev, crit,
-              bool(np.all(np.diff(y.to_numpy()) >= -MONOTONE_RTOL * y.max()) and below > 0
-                   and above < KNEE_FRACTION * below))
+              bool(mono >= 0 and below > 0 and above < KNEE_FRACTION * below), min(knee, mono * 1e3))
 
 
 # --------------------------------------------------------------------------- Fig. 7
@@ -215,12 +211,13 @@ def fig7_hugs_cap(t: pd.DataFrame, p_values=(45.0, 50.0)) -> Claim:
     traces, missing = _traces_at(t, p_values)
     if traces is None:
         return _nt("fig7_hugs_cap", "Fig. 7", text, crit, f"no feasible trace at {missing:g} W")
-    ev, ok = [], True
+    ev, ok, m = [], True, np.inf
     for p, d in traces.items():
         share = float(np.mean(d.power_w >= p * (1 - CAP_TOL)))
         ev.append(f"{p:g} W: {share:.0%} of slots at the cap")
         ok &= share >= HUG_SHARE
-    return _c("fig7_hugs_cap", "Fig. 7", text, "; ".join(ev), crit, ok)
+        m = min(m, share - HUG_SHARE)
+    return _c("fig7_hugs_cap", "Fig. 7", text, "; ".join(ev), crit, ok, m)
 
 
 def fig7_c9_binds(t: pd.DataFrame, isarac_energy_j: float, p_values=(55.0, 60.0)) -> Claim:
@@ -229,13 +226,15 @@ def fig7_c9_binds(t: pd.DataFrame, isarac_energy_j: float, p_values=(55.0, 60.0)
     traces, missing = _traces_at(t, p_values, min_rows=2)
     if traces is None:
         return _nt("fig7_c9_binds", "Fig. 7", text, crit, f"no feasible trace at {missing:g} W")
-    ev, ok = [], True
+    ev, ok, worst = [], True, 0.0
     for p, d in traces.items():
         delta = float(np.median(np.diff(d.t_s)))
         e = float(d.power_w.sum() * delta)
         ev.append(f"{p:g} W: Σ P δ = {e:.3f} J of {isarac_energy_j:g} J")
         ok &= abs(e - isarac_energy_j) / isarac_energy_j <= BINDS_TOL
-    return _c("fig7_c9_binds", "Fig. 7", text, "; ".join(ev), crit, ok)
+        worst = max(worst, abs(e - isarac_energy_j) / isarac_energy_j)
+    return _c("fig7_c9_binds", "Fig. 7", text, "; ".join(ev), crit, ok, (BINDS_TOL - worst) / BINDS_TOL
+              if worst <= BINDS_TOL else -worst)
 
 
 def fig7_varies_below_cap(t: pd.DataFrame, p_values=(55.0, 60.0)) -> Claim:
@@ -245,14 +244,15 @@ def fig7_varies_below_cap(t: pd.DataFrame, p_values=(55.0, 60.0)) -> Claim:
     traces, missing = _traces_at(t, p_values)
     if traces is None:
         return _nt("fig7_varies_below_cap", "Fig. 7", text, crit, f"no feasible trace at {missing:g} W")
-    ev, ok = [], True
+    ev, ok, m = [], True, np.inf
     for p, d in traces.items():
         spread = float((d.power_w.max() - d.power_w.min()) / d.power_w.mean())
         share = float(np.mean(d.power_w >= p * (1 - CAP_TOL)))
+        m = min(m, HUG_SHARE - share, spread - VARIES_FRACTION)
         ev.append(f"{p:g} W: {d.power_w.min():.4f}..{d.power_w.max():.4f} W (spread {spread:.2e}, {share:.0%} at "
                   "the cap)")
         ok &= share < HUG_SHARE and spread >= VARIES_FRACTION
-    return _c("fig7_varies_below_cap", "Fig. 7", text, "; ".join(ev), crit, ok)
+    return _c("fig7_varies_below_cap", "Fig. 7", text, "; ".join(ev), crit, ok, m)
 
 
 # --------------------------------------------------------------------------- Fig. 8
@@ -260,7 +260,7 @@ def fig8_declines_then_stabilizes(t: pd.DataFrame) -> Claim:
     text = "the UAV speed declines and then stabilizes"
     crit = (f"for every trace: mean speed of the first 20 % of slots ≥ (1 + {DECLINE_FRACTION:g}) × mean of the "
             f"last 50 %, whose coefficient of variation ≤ {STABLE_CV:g}")
-    ev, ok = [], True
+    ev, ok, m = [], True, np.inf
     ok_t = t[~t.status.isin(NO_SOLUTION)]
     if ok_t.empty:
         return _nt("fig8_declines_then_stabilizes", "Fig. 8", text, crit, "no feasible trace")
@@ -270,7 +270,8 @@ def fig8_declines_then_stabilizes(t: pd.DataFrame) -> Claim:
         cv = float(last.std() / last.mean())
         ev.append(f"{p:g} W: {first.mean():.1f} → {last.mean():.1f} m/s (cv {cv:.3f})")
         ok &= first.mean() >= (1 + DECLINE_FRACTION) * last.mean() and cv <= STABLE_CV
-    return _c("fig8_declines_then_stabilizes", "Fig. 8", text, "; ".join(ev), crit, ok)
+        m = min(m, first.mean() / last.mean() - 1 - DECLINE_FRACTION, STABLE_CV - cv)
+    return _c("fig8_declines_then_stabilizes", "Fig. 8", text, "; ".join(ev), crit, ok, m)
 
 
 def fig8_pmax_marginal(t: pd.DataFrame) -> Claim:
@@ -284,7 +285,7 @@ def fig8_pmax_marginal(t: pd.DataFrame) -> Claim:
     worst = max(float(np.sqrt(np.mean((traces[a] - traces[b]) ** 2)) / np.mean(traces[a]))
                 for i, a in enumerate(keys) for b in keys[i + 1:])
     return _c("fig8_pmax_marginal", "Fig. 8", text, f"largest relative RMS difference {worst:.2e}", crit,
-              worst <= MARGINAL_FRACTION)
+              worst <= MARGINAL_FRACTION, MARGINAL_FRACTION - worst)
 
 
 # --------------------------------------------------------------------------- Fig. 9
@@ -298,7 +299,8 @@ def fig9_bistatic_flat(t: pd.DataFrame) -> Claim:
     spread = float((y.max() - y.min()) / y.max())
     return _c("fig9_bistatic_flat", "Fig. 9(a)", text,
               f"spread {spread:.2e} over {len(f)} of {len(t)} points feasible", crit,
-              len(f) == len(t) and spread <= FLAT_FRACTION)
+              len(f) == len(t) and spread <= FLAT_FRACTION,
+              FLAT_FRACTION - spread if len(f) == len(t) else -float(len(t) - len(f)))
 
 
 def fig9_single_degrades_then_infeasible(t: pd.DataFrame) -> Claim:
@@ -316,7 +318,8 @@ def fig9_single_degrades_then_infeasible(t: pd.DataFrame) -> Claim:
     ev = (f"falls by {drop:.2e} over the feasible points; infeasible from "
           + (f"{s.snr_min_db.iloc[first_bad]:g} dB" if not feas.all() else "nowhere"))
     return _c("fig9_single_degrades_then_infeasible", "Fig. 9(a)", text, ev, crit,
-              bool(drop >= DEGRADE_FRACTION and not feas.all() and clean))
+              bool(drop >= DEGRADE_FRACTION and not feas.all() and clean),
+              drop - DEGRADE_FRACTION if not feas.all() and clean else -1.0)
 
 
 def fig9_single_floor_rises(t: pd.DataFrame) -> Claim:
@@ -327,7 +330,7 @@ def fig9_single_floor_rises(t: pd.DataFrame) -> Claim:
     if len(r) < 2:
         return _nt("fig9_single_floor_rises", "Fig. 9(b)", text, crit, "fewer than two points")
     return _c("fig9_single_floor_rises", "Fig. 9(b)", text, f"{r[0]:.3g} → {r[-1]:.3g}", crit,
-              bool(np.all(np.diff(r) > 0)))
+              bool(np.all(np.diff(r) > 0)), float(np.min(np.diff(r)) / np.max(np.abs(r))))
 
 
 def fig9_single_floor_crosses(t: pd.DataFrame) -> Claim:
@@ -337,7 +340,7 @@ def fig9_single_floor_crosses(t: pd.DataFrame) -> Claim:
     lo, hi = float(s.single_haps_floor_ratio.iloc[0]), float(s.single_haps_floor_ratio.iloc[-1])
     return _c("fig9_single_floor_crosses", "Fig. 9(b)", text,
               f"{lo:.3g} at {s.snr_min_db.iloc[0]:g} dB, {hi:.3g} at {s.snr_min_db.iloc[-1]:g} dB", crit,
-              lo < 1 < hi)
+              lo < 1 < hi, min(-np.log10(lo), np.log10(hi)) if lo > 0 and hi > 0 else -1.0)
 
 
 def fig9_bistatic_floor_far_below(t: pd.DataFrame) -> Claim:
@@ -349,8 +352,9 @@ def fig9_bistatic_floor_far_below(t: pd.DataFrame) -> Claim:
     worst = f.loc[f.bistatic_floor_ratio.idxmax()]
     ev = (f"max {worst.bistatic_floor_ratio:.3g} at {worst.snr_min_db:g} dB; ≤ {FAR_BELOW:g} up to "
           f"{f[f.bistatic_floor_ratio <= FAR_BELOW].snr_min_db.max():g} dB")
-    return _c("fig9_bistatic_floor_far_below", "Fig. 9(b)", text, ev, crit,
-              len(f) == len(t) and float(f.bistatic_floor_ratio.max()) <= FAR_BELOW)
+    top = float(f.bistatic_floor_ratio.max())
+    return _c("fig9_bistatic_floor_far_below", "Fig. 9(b)", text, ev, crit, len(f) == len(t) and top <= FAR_BELOW,
+              np.log10(FAR_BELOW / top) if len(f) == len(t) and top > 0 else -float(len(t) - len(f) or 1))
 
 
 #: claim id -> (table it is judged on, figure label, check)
@@ -383,7 +387,7 @@ def evaluate(tables: Mapping[str, pd.DataFrame], isarac_energy_j: float) -> pd.D
     for cid, (table, label, fn) in CHECKS.items():
         if table not in tables:
             rows.append(Claim(cid, label, cid, f"not testable: table {table} missing", "", NOT_TESTABLE,
-                              quote_text(cid)))
+                              quote=quote_text(cid)))
             continue
         args = (tables[table], isarac_energy_j) if fn is fig7_c9_binds else (tables[table],)
         claim = fn(*args)

@@ -20,6 +20,38 @@ STRENGTH = {
 }
 SMALL, CLEAR, FAR = (STRENGTH[k][0] for k in ("small", "clear", "far"))
 
+# Thresholds: every strength word of the paper maps to one value (reproisar.study.criteria.STRENGTH).
+#: "nondecreasing" up to solver noise: a step may drop by at most this fraction of the largest value
+MONOTONE_RTOL = 1e-6
+#: "approximately five iterations": converged within this many AO iterations (inclusive range)
+ABOUT_FIVE = (3, 8)
+#: "variations in the altitude dimension": max z − min z along a trajectory at least this [m]
+ALTITUDE_VARIATION_M = 10.0
+#: "negligible improvement": the last step of a sweep adds at most SMALL of the first step's gain
+SATURATION_FRACTION = SMALL
+#: "only marginal improvements" beyond 50 W: the gain above the knee at most SMALL of the gain up to it
+KNEE_FRACTION = SMALL
+KNEE_P_MAX_W = 50.0
+#: "almost always adheres closely to the ceiling": ≥ 1 − SMALL of the slots within CLEAR of P_max
+HUG_SHARE, CAP_TOL = 1 - SMALL, CLEAR
+#: "dynamically regulate": (max − min) / mean of the power at least CLEAR
+VARIES_FRACTION = CLEAR
+#: C9 "binds": |Σ P δ − E^s| / E^s at most this (the solver's tolerance, not a strength word)
+BINDS_TOL = 1e-6
+#: "decline–stabilization": first-20 % mean speed ≥ (1 + CLEAR) × the last-50 % mean, and the last
+#: 50 % with a coefficient of variation at most SMALL
+DECLINE_FRACTION, STABLE_CV = CLEAR, SMALL
+#: "only a marginal influence": RMS difference between traces / mean speed at most SMALL
+MARGINAL_FRACTION = SMALL
+#: "almost stable": (max − min) / max of the sum rate over the sweep at most SMALL
+FLAT_FRACTION = SMALL
+#: "clear rate degradation": the single-HAPs rate falls by at least CLEAR over its feasible points
+DEGRADE_FRACTION = CLEAR
+#: "clear advantage": ISARAC at least (1 + CLEAR) × communication-only
+ADVANTAGE_FRACTION = CLEAR
+#: "far below the budget": the bistatic floor at most FAR at every sweep point
+FAR_BELOW = FAR
+
 #: the seed file's line numbers of Section IV, for the report
 SECTION_IV_LINES = (973, 1227)
 
