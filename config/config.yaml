@@ -54,3 +54,34 @@ beyond:
     haps_theta0_rad: {values: [1.5707963267948966, 3.141592653589793], reason: "other orbit phases"}
     uav_x0_m: {values: [-1000.0, 1000.0, 3000.0], reason: "UAV starts farther from / nearer to / past the arc"}
     comm_user_x_m: {values: [500.0, -1000.0], reason: "comm-only user nearer to / farther from the arc"}
+
+# The calibration search (snakemake -c2 calibrate): the assumptions the paper does not give, each over a
+# plausible range with its reason. The claims' criteria (reproisar.study.criteria) were fixed before it ran.
+calibration:
+  seed: 20261213
+  sobol_log2: 5        # 32 quasi-random candidates (scrambled Sobol), plus the link-budget set itself
+  refine: 16           # then 16 local perturbations of the best candidates
+  refine_centres: 4
+  refine_scale: 0.08   # standard deviation of a perturbation, in the unit cube
+  parameters:
+    rho0_db: {range: [-70.0, -50.0], reason: "channel gain at 1 m: free space at 10 GHz is -52.4 dB; UAV papers use -60 dB"}
+    extra_loss_db: {range: [0.0, 50.0], reason: "Sec. II Remark: rain/atmospheric attenuation at X band plus implementation and polarization losses; 50 dB is a deep fade"}
+    noise_power_dbm: {range: [-120.0, -100.0], reason: "kT0 B + F_n over 0.1-10 MHz"}
+    user_rx_gain_dbi: {range: [-3.0, 10.0], reason: "handset to a small directional terminal"}
+    comm_bandwidth_hz: {range: [2.0e+5, 2.0e+7], scale: log, reason: "narrowband to a wide communication channel"}
+    haps_radius_m: {range: [500.0, 10000.0], scale: log, reason: "HAPS station-keeping circles of 1-20 km diameter"}
+    haps_speed_mps: {range: [15.0, 60.0], reason: "solar HAPS to fast stratospheric platforms"}
+    haps_theta0_rad: {range: [0.0, 6.283185307179586], reason: "the orbit phase at the start (arbitrary)"}
+    uav_x0_m: {range: [-3000.0, 3000.0], reason: "UAV start within a few km of the orbit centre"}
+    uav_y0_m: {range: [-3000.0, 3000.0], reason: "see uav_x0_m"}
+    uav_z0_m: {range: [20.0, 480.0], reason: "inside [z_min, z_max] = [10, 500] m"}
+    comm_user_x_m: {range: [-3000.0, 3000.0], reason: "the communication-only user at the beam centre, near the orbit centre"}
+    comm_user_y_m: {range: [-3000.0, 3000.0], reason: "see comm_user_x_m"}
+    wavelength_m: {range: [0.0125, 0.1], scale: log, reason: "Ku (24 GHz) to S band (3 GHz)"}
+    processing_gain: {range: [1.5e+4, 1.5e+8], scale: log, reason: "100x fewer to 100x more integrated samples than 1.5e6"}
+    snr_min_db: {range: [0.0, 20.0], reason: "image-quality thresholds in use"}
+    signal_bandwidth_hz: {range: [5.0e+7, 3.0e+8], scale: log, reason: "SAR waveform bandwidths around B_r = 150 MHz"}
+    p_max_w: {range: [40.0, 60.0], reason: "the paper's Figs. 6-8 use 45-60 W"}
+    fig5_t_max_s: {range: [40.0, 90.0], reason: "Fig. 5's grid is not given: 9 durations from 10 s to this"}
+    fig6_p_max_max_w: {range: [60.0, 90.0], reason: "Fig. 6's grid is not given: 9 powers from 30 W to this (50 W included)"}
+    fig9_snr_max_db: {range: [10.0, 40.0], reason: "Fig. 9's grid is not given: 11 thresholds from -30 dB to this"}

@@ -5,7 +5,7 @@ description: >
   is checked after this by reproisar.study.config.validate_config.
 type: object
 additionalProperties: false
-required: [scenario, ao, figures, errata_variants, workflow, beyond]
+required: [scenario, ao, figures, errata_variants, workflow, beyond, calibration]
 properties:
   scenario:
     description: overrides of the library defaults (python -m reproisar --show-defaults), name -> number
@@ -76,6 +76,26 @@ properties:
           required: [values, reason]
           properties:
             values: {$ref: "#/$defs/grid"}
+            reason: {type: string, minLength: 1}
+  calibration:
+    type: object
+    additionalProperties: false
+    required: [seed, sobol_log2, refine, refine_centres, refine_scale, parameters]
+    properties:
+      seed: {type: integer}
+      sobol_log2: {type: integer, minimum: 1, maximum: 12}
+      refine: {type: integer, minimum: 0}
+      refine_centres: {type: integer, minimum: 1}
+      refine_scale: {type: number, exclusiveMinimum: 0}
+      parameters:
+        type: object
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [range, reason]
+          properties:
+            range: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+            scale: {enum: [linear, log]}
             reason: {type: string, minLength: 1}
 $defs:
   grid:

@@ -259,3 +259,20 @@ def beyond_sensitivity(points: pd.DataFrame, params: Sequence[str], outputs, def
             ax.set_ylabel(name)
         axes[0, 0].set_title("green: reproduced, red: not reproduced, yellow: not testable", fontsize=7)
         _save(fig, outputs)
+
+
+def calibration_map(candidates: pd.DataFrame, x: str, y: str, n_claims: int, outputs) -> None:
+    """Claims reproduced by every calibration candidate over the two most influential assumptions."""
+    plt.rcParams.update(STYLE)
+    fig, ax = plt.subplots(figsize=(COLUMN_IN * 1.3, COLUMN_IN * 1.0))
+    sc = ax.scatter(candidates[x], candidates[y], c=candidates.reproduced, cmap="viridis", vmin=0, vmax=n_claims,
+                    s=18, edgecolors="none")
+    base, best = candidates.iloc[0], candidates.sort_values(["reproduced", "margin_score", "departure"],
+                                                            ascending=[False, False, True]).iloc[0]
+    ax.plot(base[x], base[y], "s", mfc="none", mec="crimson", ms=9, label=f"link-budget set ({base.reproduced})")
+    ax.plot(best[x], best[y], "*", color="crimson", ms=11, label=f"best candidate ({best.reproduced})")
+    fig.colorbar(sc, ax=ax, label=f"claims reproduced (of {n_claims})")
+    ax.set_xlabel(x)
+    ax.set_ylabel(y)
+    ax.legend(loc="best")
+    _save(fig, outputs)

@@ -236,3 +236,40 @@ def criteria_audit_markdown(claims: pd.DataFrame) -> list[str]:
             _md_table(pd.DataFrame([{"claim": cid, "before": b, "after": a, "the sentence that motivated it": why}
                                     for cid, (b, a, why) in CHANGES.items()])), ""]
     return out
+
+
+def calibration_markdown(candidates: pd.DataFrame, compatibility: pd.DataFrame, dims, top: list[str],
+                         claim_ids: list[str]) -> str:
+    """CALIBRATION.md: the search, the best candidate beside the link-budget set, which claims hold together."""
+    ranked = candidates.sort_values(["reproduced", "margin_score", "departure"], ascending=[False, False, True])
+    best, base = ranked.iloc[0], candidates.iloc[0]
+    ok = pd.DataFrame({c: candidates[f"verdict_{c}"] == "reproduced" for c in claim_ids})
+    never = [(a, b) for i, a in enumerate(claim_ids) for b in claim_ids[i + 1:]
+             if ok[a].any() and ok[b].any() and not (ok[a] & ok[b]).any()]
+    out = ["# Calibration: the assumptions under which the paper's figures reappear", "",
+           "Written by `snakemake -c2 calibrate` from `results/calibration/candidates.csv`; do not edit.", "",
+           f"{len(candidates)} candidates ({(candidates.stage == 'sobol').sum()} from a scrambled Sobol design, "
+           "candidate 0 being the link-budget set itself, then "
+           f"{(candidates.stage == 'refine').sum()} local refinements of the best), each judged on the audited "
+           "criteria of REPRODUCTION.md, which the search never changes. Score: claims reproduced, then the sum of "
+           "the claims' margins past their thresholds (each clipped to ±1), then the departure from the "
+           "link-budget set (mean distance in the unit cube).", "",
+           f"**Best: candidate {int(best.candidate)}, {int(best.reproduced)} of {len(claim_ids)} claims reproduced** "
+           f"(the link-budget set: {int(base.reproduced)}). The most claims any candidate reproduced at once: "
+           f"{int(ok.sum(axis=1).max())}.", "", "![calibration](figures/calibration_map.png)", "",
+           "## The search space and the best candidate", ""]
+    out.append(_md_table(pd.DataFrame([{"assumption": d.name, "range": f"{d.lo:g}..{d.hi:g} ({d.scale})",
+                                        "link-budget value": f"{base[d.name]:.4g}", "best": f"{best[d.name]:.4g}",
+                                        "reason for the range": d.reason} for d in dims])))
+    out += ["", f"The two most influential (largest change of the mean claims reproduced across their quartiles): "
+            f"{top[0]}, {top[1]}.", "", "## Verdicts side by side", ""]
+    out.append(_md_table(pd.DataFrame([{"claim": c, "link-budget set": base[f"verdict_{c}"],
+                                        "margin": f"{base[f'margin_{c}']:+.3g}", "best candidate": best[f"verdict_{c}"],
+                                        "margin ": f"{best[f'margin_{c}']:+.3g}",
+                                        "share of candidates": f"{ok[c].mean():.0%}"} for c in claim_ids])))
+    out += ["", "## Which claims hold together", "",
+            "Share of candidates in which both claims of a pair are reproduced "
+            "(`results/calibration/compatibility.csv` has the full matrix). Pairs that never hold together "
+            "within the stated ranges:", ""]
+    out += [f"- {a} and {b}" for a, b in never] or ["- none: every pair holds together in some candidate"]
+    return "\n".join(out) + "\n"

@@ -45,11 +45,17 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     """Check every value of the workflow config that the schema cannot; returns it as plain dicts."""
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"{origin}: the config must be a mapping; got {type(cfg).__name__}")
-    known = {"scenario", "ao", "figures", "errata_variants", "workflow", "beyond"}
+    known = {"scenario", "ao", "figures", "errata_variants", "workflow", "beyond", "calibration"}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
     out = {k: (dict(cfg.get(k) or {}) if k != "errata_variants" else list(cfg.get(k) or [])) for k in known}
+    for name in (out["calibration"].get("parameters") or {}):
+        from .calibration import GRID_DIMENSIONS
+
+        if name not in SPECS and name not in GRID_DIMENSIONS:
+            raise ConfigError(f"{origin}: calibration.parameters: {name!r} is neither a scenario parameter nor one "
+                              f"of the grid ends {sorted(GRID_DIMENSIONS)}")
     base_scenario(out)
     opts = ao_options(out)
     bad = sorted(set(out["figures"]) ^ set(GRIDS))

@@ -1,0 +1,49 @@
+# The calibration search (not part of the default target): snakemake -c2 calibrate
+# Every candidate is judged in one process; the criteria (reproisar.study.criteria) were fixed before it ran.
+
+
+rule calibration_search:
+    """The seeded search over the assumptions: every candidate with every verdict and margin."""
+    input:
+        LIB["beyond"],
+    output:
+        candidates="results/calibration/candidates.csv",
+        compatibility="results/calibration/compatibility.csv",
+        calibrated="results/calibration/calibrated.yaml",
+    params:
+        scenario=CFG["scenario"],
+        ao=CFG["ao"],
+        figures=CFG["figures"],
+        calibration=CFG["calibration"],
+    threads: 2
+    log:
+        "logs/calibration_search.log",
+    benchmark:
+        "results/benchmarks/calibration_search.tsv"
+    script:
+        "../scripts/calibration_search.py"
+
+
+rule calibration_report:
+    input:
+        LIB["report"],
+        LIB["plotting"],
+        candidates="results/calibration/candidates.csv",
+        compatibility="results/calibration/compatibility.csv",
+    output:
+        figure=report("figures/calibration_map.png", category="Calibration"),
+        report="CALIBRATION.md",
+    log:
+        "logs/calibration_report.log",
+    script:
+        "../scripts/calibration_report.py"
+
+
+rule calibrate:
+    """Build the calibration and say whether it reproduces the committed config/calibrated.yaml."""
+    input:
+        generated="results/calibration/calibrated.yaml",
+        report="CALIBRATION.md",
+    shell:
+        "python -c 'import sys; from reproisar.jobs.calibration import main_check; "
+        "sys.exit(main_check(\"{input.generated}\", \"config/calibrated.yaml\"))'"
