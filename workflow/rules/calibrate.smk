@@ -44,6 +44,8 @@ rule calibrate:
     input:
         generated="results/calibration/calibrated.yaml",
         report="CALIBRATION.md",
+    params:
+        committed=Path(workflow.basedir) / "config" / "calibrated.yaml",
     shell:
         "python -c 'import sys; from reproisar.jobs.calibration import main_check; "
-        "sys.exit(main_check(\"{input.generated}\", \"config/calibrated.yaml\"))'"
+        "sys.exit(main_check(\"{input.generated}\", \"{params.committed}\"))'"
