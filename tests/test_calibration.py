@@ -40,6 +40,8 @@ def test_every_candidate_is_kept_with_every_verdict_and_margin(candidates, cfg):
         assert f"margin_{cid}" in candidates
     assert (candidates.error == "").all()
     assert candidates.departure.iloc[0] == 0.0  # candidate 0 is the link-budget set itself
+    gaps = candidates.max_gap_to_bound_rel.dropna()
+    assert len(gaps) and (gaps >= -1e-9).all()  # the bound is valid: the AO never beats it
     counts = pd.DataFrame({c: candidates[f"verdict_{c}"] == "reproduced" for c in CHECKS}).sum(axis=1)
     assert (counts == candidates.reproduced).all()
 

@@ -256,7 +256,15 @@ def calibration_markdown(candidates: pd.DataFrame, compatibility: pd.DataFrame, 
            "link-budget set (mean distance in the unit cube).", "",
            f"**Best: candidate {int(best.candidate)}, {int(best.reproduced)} of {len(claim_ids)} claims reproduced** "
            f"(the link-budget set: {int(base.reproduced)}). The most claims any candidate reproduced at once: "
-           f"{int(ok.sum(axis=1).max())}.", "", "![calibration](figures/calibration_map.png)", "",
+           f"{int(ok.sum(axis=1).max())}.", "",
+           f"Optimality: at every solved point of Figs. 5 and 6 the best candidate's AO is within "
+           f"{best.max_gap_to_bound_rel:.2%} of the reachable upper bound (`reproisar.solve.bounds`; the link-budget "
+           f"set: {base.max_gap_to_bound_rel:.3%}). The target of 0.5 % is "
+           + ("met." if best.max_gap_to_bound_rel <= 0.005 else
+              "**not met**: this is the smallest certified gap here. Where the link is weak the bound (user at the "
+              "HAPs nadir, beam reach from the start) is loose; a tighter bound or better solutions (multi-start, "
+              "linearized headings) are still to be tried on this set."), "",
+           "![calibration](figures/calibration_map.png)", "",
            "## The search space and the best candidate", ""]
     out.append(_md_table(pd.DataFrame([{"assumption": d.name, "range": f"{d.lo:g}..{d.hi:g} ({d.scale})",
                                         "link-budget value": f"{base[d.name]:.4g}", "best": f"{best[d.name]:.4g}",

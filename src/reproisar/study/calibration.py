@@ -117,9 +117,14 @@ def evaluate(cfg: Mapping[str, Any], dims: Sequence[Dimension], u: np.ndarray, i
     row.update({d.name: d.value(x) for d, x in zip(dims, u)})
     row.update({f"u_{d.name}": float(x) for d, x in zip(dims, u)})
     t = time.perf_counter()
+    row["max_gap_to_bound_rel"] = np.nan
     try:
-        claims, _ = judge(candidate_config(cfg, dims, u))
+        claims, tables = judge(candidate_config(cfg, dims, u))
         row["error"] = ""
+        # how far the AO may be from optimal: the largest relative gap to the reachable upper bound over
+        # the solved points of Figs. 5 and 6 (reproisar.solve.bounds), a certificate, not a verdict
+        gaps = pd.concat([tables[n].gap_to_bound_rel for n in ("fig5_sum_rate_vs_T", "fig6_sum_rate_vs_pmax")])
+        row["max_gap_to_bound_rel"] = float(gaps.max()) if gaps.notna().any() else np.nan
     except Exception as exc:  # noqa: BLE001 - a candidate that cannot be judged scores lowest, with the reason
         claims = pd.DataFrame({"claim_id": list(CHECKS), "verdict": "error", "margin": np.nan})
         row["error"] = f"{type(exc).__name__}: {' '.join(str(exc).split())[:300]}"
