@@ -173,8 +173,11 @@ def test_every_claim_quotes_the_paper_verbatim_at_its_line():
 
     from reproisar.study.criteria import CHANGES, QUOTES, SECTION_IV_LINES
 
-    seeds = Path(__file__).resolve().parents[2] / "shared" / "seeds"
-    (seed,) = seeds.glob("000_*.txt")  # the paper's LaTeX source, beside the repository
+    # the paper's LaTeX source lives in shared/seeds beside the repository (the session's and CI's layout)
+    repo = Path(__file__).resolve().parents[1]
+    found = [p for d in (repo.parent, repo.parent.parent) for p in (d / "shared" / "seeds").glob("000_*.txt")]
+    assert found, f"the paper's source shared/seeds/000_*.txt was not found beside {repo}"
+    seed = found[0]
     lines = seed.read_text(encoding="utf-8").splitlines()
     assert set(QUOTES) == set(C.CHECKS) and set(CHANGES) <= set(C.CHECKS)
     for cid, quotes in QUOTES.items():
