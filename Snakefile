@@ -23,12 +23,8 @@ report: "workflow/report/workflow.rst"
 
 rule all:
     input:
-        expand("figures/{fig}.{ext}", fig=FIGURES, ext=("png", "pdf")),
-        expand("results/tables/{table}.csv", table=TABLES),
-        expand("recordings/{run_id}.rrd", run_id=RUN_IDS),
-        "results/check.txt",
+        [f for s in SETS for f in set_targets(s)],
         "results/claims.csv",
-        expand("results/claims/{fig}.html", fig=FIGURES),
         "results/tables/errata_effects.csv",
         "REPRODUCTION.md",
     default_target: True

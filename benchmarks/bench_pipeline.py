@@ -1,6 +1,6 @@
 """`snakemake -c2` from clean against the in-process floor, measured side by side in one run.
 
-The floor: every AO run the pipeline makes (all figure runs and the errata runs), solved one after
+The floor: every AO run the pipeline makes (all figure runs of every scenario set and the errata runs), solved one after
 another in one Python process that has already imported the library -- the least any workflow could
 take. The ratio (pipeline wall / floor) is what the DAG costs beyond its solves (interpreter start-up,
 imports, files, figures, recordings, DAG building). Prints medians over ``--repeats`` alternating
@@ -23,6 +23,7 @@ from _machine import machine, today
 
 from reproisar.solve.ao import run_ao
 from reproisar.study import config as C
+from reproisar.study import scenario_sets as S
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -30,8 +31,10 @@ ROOT = Path(__file__).resolve().parents[1]
 def floor_s(cfg) -> float:
     t = time.perf_counter()
     opts = C.ao_options(cfg)
-    for rid in C.all_run_ids(cfg):
-        run_ao(C.scenario_for(cfg, rid), opts)
+    for s in S.set_names(cfg):  # every run of every scenario set
+        scfg = S.set_config(cfg, s, ROOT)
+        for rid in C.all_run_ids(scfg):
+            run_ao(C.scenario_for(scfg, rid), opts)
     for v in cfg["errata_variants"]:
         scn, o = C.errata_options(cfg, v)
         run_ao(scn, o)
@@ -62,7 +65,9 @@ def main() -> None:
         floors.append(floor_s(cfg))
     f, w = statistics.median(floors), statistics.median(walls)
     print(f"machine: {machine()}; date: {today()}; medians of {args.repeats}, alternating")
-    print(f"in-process floor ({len(C.all_run_ids(cfg))} figure runs + {len(cfg['errata_variants'])} errata runs): "
+    n = sum(len(C.all_run_ids(S.set_config(cfg, s, ROOT))) for s in S.set_names(cfg))
+    print(f"in-process floor ({n} figure runs of {len(S.set_names(cfg))} scenario sets + "
+          f"{len(cfg['errata_variants'])} errata runs): "
           f"{f:.1f} s [{', '.join(f'{x:.1f}' for x in floors)}]")
     print(f"snakemake -c{args.cores} from clean: {w:.1f} s [{', '.join(f'{x:.1f}' for x in walls)}]")
     print(f"ratio: {w / f:.2f}\n")

@@ -24,6 +24,13 @@ figures:
   # energy floor to cross the budget under the default scenario)
   fig9_snr_min_db: [-30, -25, -20, -15, -10, -5, 0, 5, 10, 15, 20]
 
+# The scenario sets the pipeline builds, side by side (reproisar.study.scenario_sets): each maps to its
+# overrides file on top of this config; link_budget is the documented defaults (outputs at the top level),
+# calibrated the calibration search's best (outputs under results/calibrated/, figures/calibrated/, ...)
+scenario_sets:
+  link_budget: null
+  calibrated: config/calibrated.yaml
+
 # The errata runs (results/errata/<variant>/): names from reproisar.study.errata.ERRATA_VARIANTS
 errata_variants: [reference, eq25_paper, eq28_paper, c5_reference_b20mhz, c5_paper_b20mhz, tol_paper, all_paper]
 

@@ -14,6 +14,7 @@ from reproisar.jobs import verify as R
 from reproisar.output import io
 from reproisar.output.figures import FIGURES
 from reproisar.study import config as C
+from reproisar.study import scenario_sets as S
 from reproisar.study.errata import ERRATA_VARIANTS
 from reproisar.study.tables import TABLES
 
@@ -69,15 +70,30 @@ def test_every_target_exists_and_is_valid(built):
         assert verify.returncode == 0, verify.stderr
     assert (built / "results" / "check.txt").read_text().startswith("run_id")
     claims = pd.read_csv(built / "results" / "claims.csv")
-    assert len(claims) >= 17 and set(claims.verdict) <= {"reproduced", "not reproduced", "not testable"}
+    assert set(claims.verdict) <= {"reproduced", "not reproduced", "not testable"}
+    assert set(claims.scenario_set) == {"link_budget", "calibrated"}
+    assert (claims.groupby("scenario_set").claim_id.apply(list).apply(len) == len(set(claims.claim_id))).all()
+    # the second scenario set: every figure, table, run and recording of its own, and the report beside
+    cal = built / "results" / "calibrated"
+    for fig in FIGURES:
+        assert (built / "figures" / "calibrated" / f"{fig}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert (cal / "claims" / f"{fig}.html").stat().st_size > 0
+    for table in TABLES:
+        assert len(pd.read_csv(cal / "tables" / f"{table}.csv")) > 0
+    cal_cfg = S.set_config(C.load_config(TINY), "calibrated", REPO)
+    runs = [cal / "runs" / r for r in C.all_run_ids(cal_cfg)]
+    assert not R.check_outputs(runs, {str(d): built / "recordings" / "calibrated" / f"{d.name}.rrd" for d in runs})
+    assert json.loads((runs[0] / "scenario.json").read_text())["parameters"]["extra_loss_db"]["value"] == 30.0
+    assert "## The scenario sets side by side" in (built / "REPRODUCTION.md").read_text()
     assert "## The paper's errata" in (built / "REPRODUCTION.md").read_text()
     errata = pd.read_csv(built / "results" / "tables" / "errata_effects.csv")
     assert set(errata.variant) == set(ERRATA_VARIANTS)
     for fig in FIGURES:
         assert (built / "results" / "claims" / f"{fig}.html").stat().st_size > 0
     bench, logs = built / "results" / "benchmarks", built / "logs"
-    assert any((bench / "ao_run").glob("batch_*.tsv")) and any((logs / "ao_run").glob("batch_*.log"))
-    for job in ("tables", "figures", "claims", "errata", "reproduction"):
+    assert any((bench / "ao_run").glob("*batch_*.tsv")) and any((logs / "ao_run").glob("*batch_*.log"))
+    for job in ("tables_link_budget", "tables_calibrated", "figures_link_budget", "claims_calibrated", "errata",
+                "reproduction"):
         assert (bench / f"{job}.tsv").is_file() and (logs / f"{job}.log").is_file(), job
 
 
@@ -187,8 +203,8 @@ def test_the_dag_runs_through_a_cluster_executor(tmp_path):
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-3000:]
     submitted = sorted(p.name for p in (tmp_path / "logs" / "cluster").glob("snakejob.*.sh.out"))
-    assert sum(n.startswith("snakejob.ao_batch_") for n in submitted) == 3  # 6 runs in batches of 2
-    assert any(n.startswith("snakejob.figures.") for n in submitted)
+    assert sum(n.startswith("snakejob.ao_batch_link_budget_") for n in submitted) == 3  # 6 runs in batches of 2
+    assert any(n.startswith("snakejob.figures_calibrated.") for n in submitted)
     runs = [tmp_path / "results" / "runs" / r for r in C.all_run_ids(C.load_config(cfg))]
     assert not R.check_outputs(runs, {str(d): tmp_path / "recordings" / f"{d.name}.rrd" for d in runs})
     assert (tmp_path / "REPRODUCTION.md").stat().st_size > 0

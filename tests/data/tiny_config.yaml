@@ -10,3 +10,6 @@ figures:
   fig6_p_max_w: [40, 50]
   fig7_p_max_w: [45, 50]
   fig9_snr_min_db: [-30, 20]
+scenario_sets:
+  link_budget: null
+  calibrated: tests/data/tiny_calibrated.yaml

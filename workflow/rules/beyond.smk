@@ -115,7 +115,7 @@ rule sensitivity_table:
     input:
         LIB["beyond"],
         points=expand("results/beyond/sensitivity/{parameter}.csv", parameter=SENSITIVITY_PARAMS),
-        default="results/claims.csv",
+        default="results/claims/link_budget.csv",
     output:
         "results/beyond/sensitivity.csv",
     log:
@@ -134,7 +134,7 @@ rule beyond_figures:
         long_apertures="results/beyond/long_apertures.csv",
         sensitivity="results/beyond/sensitivity.csv",
         points=expand("results/beyond/sensitivity/{parameter}.csv", parameter=SENSITIVITY_PARAMS),
-        default="results/claims.csv",
+        default="results/claims/link_budget.csv",
     output:
         multistart=report("figures/beyond_multistart.png", category="Beyond the paper"),
         long_apertures=report("figures/beyond_long_apertures.png", category="Beyond the paper"),

@@ -1,33 +1,51 @@
+for _s in SETS:
+
+    rule:
+        """Judge every claim of Sec. IV on one scenario set's tables, with the verdicts beside each figure."""
+        name:
+            f"claims_{_s}"
+        input:
+            LIB["claims"],
+            tables=[f"{ROOTS[_s]['tables']}/{t}.csv" for t in CLAIM_TABLES],
+            check=ROOTS[_s]["check"],
+        output:
+            claims=f"results/claims/{_s}.csv",
+            verdicts=[
+                report(
+                    f"{ROOTS[_s]['verdicts']}/{fig}.html",
+                    caption="../report/verdicts.rst",
+                    category=f"Figures ({_s})",
+                    subcategory=fig,
+                    labels={"figure": fig, "scenario set": _s, "item": "claims and verdicts"},
+                )
+                for fig in FIGURES
+            ],
+        params:
+            scenario_set=_s,
+            scenario=SET_CFG[_s]["scenario"],
+        log:
+            f"logs/claims_{_s}.log",
+        benchmark:
+            f"results/benchmarks/claims_{_s}.tsv"
+        script:
+            "../scripts/claims.py"
+
+
 rule claims:
-    """Judge every claim of Sec. IV on the tables, and write the verdicts shown beside each figure."""
+    """Every set's verdicts in one table, with a scenario_set column."""
     input:
         LIB["claims"],
-        tables=expand("results/tables/{table}.csv", table=CLAIM_TABLES),
-        check="results/check.txt",
+        sets=expand("results/claims/{s}.csv", s=SETS),
     output:
-        claims=report("results/claims.csv", caption="../report/claims.rst", category="Claims"),
-        verdicts=[
-            report(
-                f"results/claims/{fig}.html",
-                caption="../report/verdicts.rst",
-                category="Figures",
-                subcategory=fig,
-                labels={"figure": fig, "item": "claims and verdicts"},
-            )
-            for fig in FIGURES
-        ],
-    params:
-        scenario=CFG["scenario"],
+        report("results/claims.csv", caption="../report/claims.rst", category="Claims"),
     log:
         "logs/claims.log",
-    benchmark:
-        "results/benchmarks/claims.tsv"
     script:
-        "../scripts/claims.py"
+        "../scripts/claims_merge.py"
 
 
 rule reproduction:
-    """REPRODUCTION.md: figures, verdicts, parameters with provenance, errata and their measured effect."""
+    """REPRODUCTION.md: figures, both sets' verdicts side by side, parameters with provenance, errata."""
     input:
         LIB["report"],
         claims="results/claims.csv",
@@ -36,6 +54,7 @@ rule reproduction:
         "REPRODUCTION.md",
     params:
         scenario=CFG["scenario"],
+        sets={s: SET_CFG[s]["scenario"] for s in SETS},
     log:
         "logs/reproduction.log",
     benchmark:

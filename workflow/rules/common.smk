@@ -1,15 +1,17 @@
-# Config checks (once, before any job), the run ids and batches, library file lists and input functions.
+# Config checks (once, before any job), the scenario sets, their run ids and batches, library file lists
+# and input functions.
 import sys
 
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
+from reproisar.core.scenario import ScenarioError, load_yaml
 from reproisar.jobs import files as F
 from reproisar.jobs import verify as R
 from reproisar.jobs.figures import write_captions
 from reproisar.output.figures import FIGURES
-from reproisar.core.scenario import ScenarioError, load_yaml
 from reproisar.study import config as C
+from reproisar.study import scenario_sets as S
 from reproisar.study.errata import ERRATA_VARIANTS
 from reproisar.study.tables import CLAIM_TABLES, TABLES
 
@@ -25,13 +27,17 @@ try:
         load_yaml(_f)
     validate(config, "../schemas/config.schema.yaml")
     CFG = C.validate_config(config, "config")
+    SETS = S.set_names(CFG)
+    #: scenario set -> its validated config (each set's overrides on top of CFG)
+    SET_CFG = {s: S.set_config(CFG, s, workflow.basedir) for s in SETS}
 except (C.ConfigError, ScenarioError) as exc:
     _bad_config(exc)
 except WorkflowError:  # the schema refused it: name the key (Snakemake's message does not)
     _bad_config(C.schema_error(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"))
 
-RUN_IDS = C.all_run_ids(CFG)
-BATCHES = C.batches(RUN_IDS, CFG["workflow"]["batch"])
+ROOTS = {s: S.roots(s) for s in SETS}
+RUN_IDS = {s: C.all_run_ids(SET_CFG[s]) for s in SETS}
+BATCHES = {s: C.batches(RUN_IDS[s], CFG["workflow"]["batch"]) for s in SETS}
 ERRATA = CFG["errata_variants"]
 #: library files per kind of rule: editing a module reruns only the rules that use it
 LIB = {part: F.library_files(part) for part in F.PARTS}
@@ -42,21 +48,32 @@ CAPTIONS = write_captions(Path(".snakemake") / "report_captions")
 # A run folder whose files disagree with the checksums in its summary.json (truncated, edited) or whose
 # recording does not read back is invalidated here, so this invocation rebuilds it.
 if workflow.is_main_process:
-    R.invalidate_corrupt_runs([f"results/runs/{r}" for r in RUN_IDS],
-                              {f"results/runs/{r}": f"recordings/{r}.rrd" for r in RUN_IDS})
+    for _s in SETS:
+        R.invalidate_corrupt_runs([f"{ROOTS[_s]['runs']}/{r}" for r in RUN_IDS[_s]],
+                                  {f"{ROOTS[_s]['runs']}/{r}": f"{ROOTS[_s]['recordings']}/{r}.rrd" for r in RUN_IDS[_s]})
 
 
-def run_files(run_ids, root="results/runs"):
-    """Every file of the given runs."""
+def run_files(run_ids, root):
+    """Every file of the given runs under ``root``."""
     return [f"{root}/{r}/{f}" for r in run_ids for f in RUN_FILES]
 
 
-def table_runs():
-    """The runs the figure tables aggregate."""
-    return sorted({r for t in TABLES.values() for r in t.run_ids(CFG)})
+def table_runs(s):
+    """The runs the figure tables of scenario set ``s`` aggregate."""
+    return sorted({r for t in TABLES.values() for r in t.run_ids(SET_CFG[s])})
 
 
-def batch_mem_mb(run_ids):
+def set_targets(s):
+    """Every output of scenario set ``s``."""
+    r = ROOTS[s]
+    return (expand(f"{r['figures']}/{{fig}}.{{ext}}", fig=FIGURES, ext=("png", "pdf"))
+            + expand(f"{r['tables']}/{{table}}.csv", table=TABLES)
+            + expand(f"{r['recordings']}/{{run_id}}.rrd", run_id=RUN_IDS[s])
+            + [r["check"], f"results/claims/{s}.csv"]
+            + expand(f"{r['verdicts']}/{{fig}}.html", fig=FIGURES))
+
+
+def batch_mem_mb(cfg, run_ids):
     """Memory to request for one batch [MB]: the largest run's estimate (reproisar.solve.options)."""
-    opts = C.ao_options(CFG)
-    return max(1 + C.check_problem_size(C.scenario_for(CFG, r), opts) // 2**20 for r in run_ids)
+    opts = C.ao_options(cfg)
+    return max(1 + C.check_problem_size(C.scenario_for(cfg, r), opts) // 2**20 for r in run_ids)

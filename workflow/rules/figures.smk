@@ -1,23 +1,27 @@
-rule figures:
-    """Draw every figure (PNG and PDF), each from its table only, in one job."""
-    input:
-        LIB["plotting"],
-        tables=expand("results/tables/{table}.csv", table=sorted({f.table for f in FIGURES.values()})),
-    output:
-        png=[
-            report(
-                f"figures/{fig}.png",
-                caption=CAPTIONS[fig],
-                category="Figures",
-                subcategory=fig,
-                labels={"figure": fig, "item": "figure"},
-            )
-            for fig in FIGURES
-        ],
-        pdf=expand("figures/{fig}.pdf", fig=FIGURES),
-    log:
-        "logs/figures.log",
-    benchmark:
-        "results/benchmarks/figures.tsv"
-    script:
-        "../scripts/figures.py"
+for _s in SETS:
+
+    rule:
+        """Draw every figure of one scenario set (PNG and PDF), each from its table only, in one job."""
+        name:
+            f"figures_{_s}"
+        input:
+            LIB["plotting"],
+            tables=[f"{ROOTS[_s]['tables']}/{t}.csv" for t in sorted({f.table for f in FIGURES.values()})],
+        output:
+            png=[
+                report(
+                    f"{ROOTS[_s]['figures']}/{fig}.png",
+                    caption=CAPTIONS[fig],
+                    category=f"Figures ({_s})",
+                    subcategory=fig,
+                    labels={"figure": fig, "scenario set": _s, "item": "figure"},
+                )
+                for fig in FIGURES
+            ],
+            pdf=[f"{ROOTS[_s]['figures']}/{fig}.pdf" for fig in FIGURES],
+        log:
+            f"logs/figures_{_s}.log",
+        benchmark:
+            f"results/benchmarks/figures_{_s}.tsv"
+        script:
+            "../scripts/figures.py"

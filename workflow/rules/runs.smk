@@ -1,30 +1,35 @@
-# AO runs in batches of CFG["workflow"]["batch"] sweep points: one job per batch (batch: 1 for a cluster).
-for _i, _ids in enumerate(BATCHES):
+# AO runs in batches of CFG["workflow"]["batch"] sweep points: one job per batch (batch: 1 for a cluster),
+# for every scenario set.
+for _s in SETS:
+    for _i, _ids in enumerate(BATCHES[_s]):
 
-    rule:
-        name:
-            f"ao_batch_{_i}"
-        input:
-            LIB["runs"],
-        output:
-            files=run_files(_ids),
-            recordings=[f"recordings/{r}.rrd" for r in _ids],
-        params:
-            run_ids=_ids,
-            scenario=CFG["scenario"],
-            ao=CFG["ao"],
-        resources:
-            mem_mb=batch_mem_mb(_ids),
-        log:
-            f"logs/ao_run/batch_{_i}.log",
-        benchmark:
-            f"results/benchmarks/ao_run/batch_{_i}.tsv"
-        script:
-            "../scripts/ao_run.py"
+        rule:
+            name:
+                f"ao_batch_{_s}_{_i}"
+            input:
+                LIB["runs"],
+            output:
+                files=run_files(_ids, ROOTS[_s]["runs"]),
+                recordings=[f"{ROOTS[_s]['recordings']}/{r}.rrd" for r in _ids],
+            params:
+                scenario_set=_s,
+                run_ids=_ids,
+                roots=ROOTS[_s],
+                scenario=SET_CFG[_s]["scenario"],
+                figures=SET_CFG[_s]["figures"],
+                ao=CFG["ao"],
+            resources:
+                mem_mb=batch_mem_mb(SET_CFG[_s], _ids),
+            log:
+                f"logs/ao_run/{_s}_batch_{_i}.log",
+            benchmark:
+                f"results/benchmarks/ao_run/{_s}_batch_{_i}.tsv"
+            script:
+                "../scripts/ao_run.py"
 
 
 rule errata:
-    """Every errata variant (the default scenario with one printed form) and the table of their effects."""
+    """Every errata variant (the link-budget scenario with one printed form) and the table of their effects."""
     input:
         LIB["runs"],
     output:

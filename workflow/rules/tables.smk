@@ -1,17 +1,24 @@
-rule tables:
-    """Verify every run (files and recordings), then aggregate them into every figure table."""
-    input:
-        LIB["tables"],
-        runs=run_files(table_runs()),
-        recordings=expand("recordings/{run_id}.rrd", run_id=table_runs()),
-    output:
-        tables=expand("results/tables/{table}.csv", table=TABLES),
-        check="results/check.txt",
-    params:
-        scenario=CFG["scenario"],
-    log:
-        "logs/tables.log",
-    benchmark:
-        "results/benchmarks/tables.tsv"
-    script:
-        "../scripts/tables.py"
+for _s in SETS:
+
+    rule:
+        """Verify every run of one scenario set (files and recordings), then aggregate them into its tables."""
+        name:
+            f"tables_{_s}"
+        input:
+            LIB["tables"],
+            runs=run_files(table_runs(_s), ROOTS[_s]["runs"]),
+            recordings=[f"{ROOTS[_s]['recordings']}/{r}.rrd" for r in table_runs(_s)],
+        output:
+            tables=[f"{ROOTS[_s]['tables']}/{t}.csv" for t in TABLES],
+            check=ROOTS[_s]["check"],
+        params:
+            scenario_set=_s,
+            roots=ROOTS[_s],
+            scenario=SET_CFG[_s]["scenario"],
+            figures=SET_CFG[_s]["figures"],
+        log:
+            f"logs/tables_{_s}.log",
+        benchmark:
+            f"results/benchmarks/tables_{_s}.tsv"
+        script:
+            "../scripts/tables.py"

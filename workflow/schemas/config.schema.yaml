@@ -77,6 +77,11 @@ properties:
           properties:
             values: {$ref: "#/$defs/grid"}
             reason: {type: string, minLength: 1}
+  scenario_sets:
+    description: scenario set -> its overrides file (null for link_budget, the documented defaults)
+    type: object
+    required: [link_budget]
+    additionalProperties: {type: [string, "null"]}
   calibration:
     type: object
     additionalProperties: false

@@ -1,10 +1,12 @@
-"""Verify every run, then write every figure table (see reproisar.jobs.tables.make_tables)."""
+"""Verify every run of one scenario set, then write its figure tables (see reproisar.jobs.tables.make_tables)."""
 from pathlib import Path
 
-from reproisar.jobs import tables
+from reproisar.jobs import runs, tables
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-recs = {f"results/runs/{Path(r).stem}": r for r in sm.input.recordings}
+roots = sm.params.roots
+recs = {f"{roots['runs']}/{Path(r).stem}": r for r in sm.input.recordings}
 with open(sm.log[0], "w") as log:
-    out = tables.make_tables(sm.config, "results/runs", Path(sm.output.tables[0]).parent, sm.output.check, recs)
+    out = tables.make_tables(runs.set_cfg(sm.config, sm.params), roots["runs"], Path(sm.output.tables[0]).parent,
+                             sm.output.check, recs)
     print("\n".join(f"{name}: {len(df)} rows" for name, df in out.items()), file=log)

@@ -67,3 +67,9 @@ def run_errata(cfg: Mapping[str, Any], variants: Sequence[str], run_root, record
             run_scenario(scn, opts, Path(run_root) / v, Path(recording_root) / f"errata_{v}.rrd", f"errata_{v}", log,
                          extras=False)
         io.write_table(table_errata([io.read_run(Path(run_root) / v) for v in variants]), table_csv)
+
+
+def set_cfg(config: Mapping[str, Any], params) -> dict[str, Any]:
+    """A job's scenario-set config: the workflow config with the set's (already validated) scenario and grids,
+    which the rule passes as ``params`` so that a job reads no other file."""
+    return {**config, "scenario": dict(params.scenario), "figures": dict(params.figures)}

@@ -51,12 +51,14 @@ def verdicts_html(claims: pd.DataFrame, stem: str) -> str:
                f"<th>claim</th><th>evidence</th><th>criterion</th></tr>{rows}</table>") + "</body></html>")
 
 
-def make_claims(cfg: Mapping[str, Any], table_dir, out_csv, verdict_dir=None) -> pd.DataFrame:
+def make_claims(cfg: Mapping[str, Any], table_dir, out_csv, verdict_dir=None, scenario_set: str = "link_budget"
+                ) -> pd.DataFrame:
     """Every claim of Sec. IV judged on the tables in ``table_dir``; with ``verdict_dir``, also the
     verdicts of each figure as ``<verdict_dir>/<stem>.html``."""
     tables = {n: pd.read_csv(Path(table_dir) / f"{n}.csv") for n in CLAIM_TABLES
               if (Path(table_dir) / f"{n}.csv").is_file()}
     df = evaluate(tables, C.base_scenario(cfg).isarac_energy_j)
+    df.insert(0, "scenario_set", scenario_set)
     io.write_table(df, out_csv)
     if verdict_dir is not None:
         Path(verdict_dir).mkdir(parents=True, exist_ok=True)
@@ -65,7 +67,15 @@ def make_claims(cfg: Mapping[str, Any], table_dir, out_csv, verdict_dir=None) ->
     return df
 
 
-def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md) -> str:
+def merge_claims(set_csvs, out_csv) -> pd.DataFrame:
+    """Every scenario set's claims in one table (the ``scenario_set`` column tells them apart)."""
+    return io.write_table(pd.concat([pd.read_csv(p) for p in set_csvs], ignore_index=True), out_csv)
+
+
+def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md,
+                       set_scenarios: Mapping[str, Mapping] | None = None) -> str:
+    """REPRODUCTION.md; ``set_scenarios``: scenario set -> its scenario overrides (for the side-by-side part)."""
     from ..output.report import write_reproduction as _write
 
-    return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md)
+    scenarios = {s: C.base_scenario({"scenario": sc}) for s, sc in (set_scenarios or {}).items()}
+    return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md, scenarios)

@@ -143,10 +143,46 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
     return "\n".join(out)
 
 
-def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md) -> str:
-    text = reproduction_markdown(pd.read_csv(claims_csv), pd.read_csv(errata_csv), scn)
+def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios: dict | None = None) -> str:
+    """REPRODUCTION.md from the claims of every scenario set; the body is the link-budget set's, and a
+    section sets every other set beside it (``scenarios``: set -> its Scenario)."""
+    claims = pd.read_csv(claims_csv)
+    if "scenario_set" in claims:
+        link = claims[claims.scenario_set == "link_budget"].drop(columns=["scenario_set"])
+    else:
+        link = claims
+    text = reproduction_markdown(link, pd.read_csv(errata_csv), scn)
+    if scenarios and len(scenarios) > 1 and "scenario_set" in claims:
+        text += "\n".join(scenario_sets_markdown(claims, scenarios)) + "\n"
     Path(out_md).write_text(text)
     return text
+
+
+def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict) -> list[str]:
+    """The scenario sets side by side: verdicts per claim, and the parameters in which the sets differ."""
+    sets = list(scenarios)
+    wide = claims.pivot(index="claim_id", columns="scenario_set", values="verdict").reindex(
+        columns=sets).reindex(claims.claim_id.drop_duplicates())
+    counts = {s: int((claims[claims.scenario_set == s].verdict == "reproduced").sum()) for s in sets}
+    out = ["## The scenario sets side by side", "",
+           "The same figures under the link-budget assumptions and under each other set (see `config/config.yaml`, "
+           "`scenario_sets`; the calibrated set is the best candidate of `snakemake -c2 calibrate`, see "
+           "CALIBRATION.md; its figures are in `figures/<set>/`). Reproduced: "
+           + ", ".join(f"{s} {counts[s]} of {len(wide)}" for s in sets) + ".", "",
+           _md_table(wide.reset_index()), "", "### Where the sets differ", ""]
+    base = scenarios[sets[0]]
+    rows = []
+    for s in sets[1:]:
+        other = scenarios[s]
+        for name, spec in SPECS.items():
+            a, b = getattr(base, name), getattr(other, name)
+            if a != b:
+                rows.append({"set": s, "parameter": name, "unit": spec.unit, "link_budget": f"{a:.6g}",
+                             s if len(sets) == 2 else "value": f"{b:.6g}",
+                             "physical reading of its range": spec.valid.reason,
+                             "source": other.provenance[name].source})
+    out += [_md_table(pd.DataFrame(rows)) if rows else "The sets use the same scenario parameters.", ""]
+    return out
 
 
 def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: pd.DataFrame,

@@ -45,7 +45,7 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     """Check every value of the workflow config that the schema cannot; returns it as plain dicts."""
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"{origin}: the config must be a mapping; got {type(cfg).__name__}")
-    known = {"scenario", "ao", "figures", "errata_variants", "workflow", "beyond", "calibration"}
+    known = {"scenario", "ao", "figures", "errata_variants", "workflow", "beyond", "calibration", "scenario_sets"}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")

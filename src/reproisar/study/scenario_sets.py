@@ -1,0 +1,60 @@
+"""Scenario sets: the same figures under different assumptions, side by side (one registry).
+
+``link_budget`` is the library's documented defaults with the workflow config's overrides; every other set
+applies an overrides file (``scenario`` entries with their provenance, and sweep ``figures`` grids) on top
+of it. The config's ``scenario_sets`` maps each set to build to its overrides file (``null`` for the
+link-budget set), e.g. ``calibrated: config/calibrated.yaml`` (written by ``snakemake -c2 calibrate``).
+Each set's outputs live under its own roots (:func:`roots`).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Mapping
+
+from ..core.scenario import ScenarioError, load_yaml
+from .config import ConfigError, validate_config
+
+LINK_BUDGET = "link_budget"
+
+
+def roots(name: str) -> dict[str, str]:
+    """Where a set's outputs go: run folders, tables, figures, recordings, verdicts (link budget: the top)."""
+    if name == LINK_BUDGET:
+        return {"runs": "results/runs", "tables": "results/tables", "figures": "figures", "recordings": "recordings",
+                "verdicts": "results/claims", "check": "results/check.txt"}
+    return {"runs": f"results/{name}/runs", "tables": f"results/{name}/tables", "figures": f"figures/{name}",
+            "recordings": f"recordings/{name}", "verdicts": f"results/{name}/claims", "check": f"results/{name}/check.txt"}
+
+
+def set_names(cfg: Mapping[str, Any]) -> list[str]:
+    """The sets the config asks for, the link-budget set first."""
+    names = list((cfg.get("scenario_sets") or {LINK_BUDGET: None}))
+    if LINK_BUDGET not in names:
+        raise ConfigError(f"scenario_sets must include {LINK_BUDGET!r} (the documented defaults); got {names}")
+    return [LINK_BUDGET] + [n for n in names if n != LINK_BUDGET]
+
+
+def overrides_path(cfg: Mapping[str, Any], name: str, base_dir: str | Path) -> Path | None:
+    entry = (cfg.get("scenario_sets") or {}).get(name)
+    if name == LINK_BUDGET or entry is None:
+        return None
+    p = Path(entry)
+    return p if p.is_absolute() else Path(base_dir) / p
+
+
+def set_config(cfg: Mapping[str, Any], name: str, base_dir: str | Path) -> dict[str, Any]:
+    """The validated workflow config of scenario set ``name`` (its overrides applied to ``cfg``)."""
+    path = overrides_path(cfg, name, base_dir)
+    if path is None:
+        return validate_config(cfg)
+    try:
+        over = load_yaml(path) or {}
+    except ScenarioError as exc:
+        raise ConfigError(f"scenario_sets.{name}: {exc}") from None
+    bad = sorted(set(over) - {"description", "scenario", "figures"})
+    if bad:
+        raise ConfigError(f"{path}: unknown key(s) {bad}; a scenario set holds description, scenario and figures")
+    merged = {**cfg, "scenario": {**(cfg.get("scenario") or {}), **(over.get("scenario") or {})},
+              "figures": {**(cfg.get("figures") or {}), **(over.get("figures") or {})}}
+    return validate_config(merged, f"scenario set {name} ({path})")
