@@ -168,7 +168,9 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict) -> list[str]:
            "The same figures under the link-budget assumptions and under each other set (see `config/config.yaml`, "
            "`scenario_sets`; the calibrated set is the best candidate of `snakemake -c2 calibrate`, see "
            "CALIBRATION.md; its figures are in `figures/<set>/`). Reproduced: "
-           + ", ".join(f"{s} {counts[s]} of {len(wide)}" for s in sets) + ".", "",
+           + ", ".join(f"{s} {counts[s]} of {len(wide)}" for s in sets) + ". The calibrated set is the search's best "
+           "and reaches the most claims any candidate reproduced; which claims never hold together within the "
+           "searched ranges, and the AO's certified gap to the upper bound there, are in CALIBRATION.md.", "",
            _md_table(wide.reset_index()), "", "### Where the sets differ", ""]
     base = scenarios[sets[0]]
     rows = []
