@@ -55,6 +55,7 @@ rule reproduction:
     params:
         scenario=CFG["scenario"],
         sets={s: SET_CFG[s]["scenario"] for s in SETS},
+        findings={s: S.search_findings(CFG, s, workflow.basedir) for s in SETS},
     log:
         "logs/reproduction.log",
     benchmark:

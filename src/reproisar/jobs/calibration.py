@@ -29,13 +29,17 @@ def run_search(cfg: Mapping[str, Any], workers: int, candidates_csv, compatibili
         with ctx.Pool(max(1, workers)) as pool:
             df = K.search(cfg, pool.imap, progress)
     io.write_table(df, candidates_csv)
-    best, both, never = K.compatibility(df)
+    most, both, never = K.compatibility(df)
     io.write_table(both.reset_index(names="claim"), compatibility_csv)
-    write_calibrated(cfg, K.rank(df).iloc[0], calibrated_yaml)
+    findings = {"candidates": len(df), "most_claims_at_once": most,
+                "never_together": [f"{a} / {b}" for a, b in never],
+                "never_reproduced": [c for c in CHECKS if not (df[f"verdict_{c}"] == "reproduced").any()],
+                "link_budget_max_gap_to_bound_rel": float(f"{df.max_gap_to_bound_rel.iloc[0]:.4g}")}
+    write_calibrated(cfg, K.rank(df).iloc[0], calibrated_yaml, findings)
     return df
 
 
-def write_calibrated(cfg: Mapping[str, Any], row: pd.Series, path) -> dict:
+def write_calibrated(cfg: Mapping[str, Any], row: pd.Series, path, findings: Mapping[str, Any] | None = None) -> dict:
     """The best candidate as ``config/calibrated.yaml``: each departure with its value, the link-budget value
     and the reason of its range; the sweep grids it chose."""
     dims = K.dimensions(cfg)
@@ -53,7 +57,11 @@ def write_calibrated(cfg: Mapping[str, Any], row: pd.Series, path) -> dict:
                            "snakemake -c2 calibrate, do not edit by hand"),
            "scenario": scenario,
            "figures": {K.GRID_DIMENSIONS[d.name]: [float(f"{x:.6g}") for x in cand["figures"][K.GRID_DIMENSIONS[d.name]]]
-                       for d in dims if d.kind == "grid"}}
+                       for d in dims if d.kind == "grid"},
+           # what the search found beside this candidate (read by REPRODUCTION.md; not a setting)
+           "search_findings": {"best_candidate": int(row["candidate"]), "best_reproduced": int(row["reproduced"]),
+                               "best_max_gap_to_bound_rel": float(f"{row['max_gap_to_bound_rel']:.4g}"),
+                               **(findings or {})}}
     Path(path).write_text(yaml.safe_dump(out, sort_keys=False, allow_unicode=True, width=120))
     return out
 

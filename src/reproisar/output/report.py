@@ -143,7 +143,8 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
     return "\n".join(out)
 
 
-def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios: dict | None = None) -> str:
+def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios: dict | None = None,
+                       findings: dict | None = None) -> str:
     """REPRODUCTION.md from the claims of every scenario set; the body is the link-budget set's, and a
     section sets every other set beside it (``scenarios``: set -> its Scenario)."""
     claims = pd.read_csv(claims_csv)
@@ -153,12 +154,12 @@ def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios:
         link = claims
     text = reproduction_markdown(link, pd.read_csv(errata_csv), scn)
     if scenarios and len(scenarios) > 1 and "scenario_set" in claims:
-        text += "\n".join(scenario_sets_markdown(claims, scenarios)) + "\n"
+        text += "\n".join(scenario_sets_markdown(claims, scenarios, findings or {})) + "\n"
     Path(out_md).write_text(text)
     return text
 
 
-def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict) -> list[str]:
+def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict) -> list[str]:
     """The scenario sets side by side: verdicts per claim, and the parameters in which the sets differ."""
     sets = list(scenarios)
     wide = claims.pivot(index="claim_id", columns="scenario_set", values="verdict").reindex(
@@ -184,6 +185,22 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict) -> list[str]:
                              "physical reading of its range": spec.valid.reason,
                              "source": other.provenance[name].source})
     out += [_md_table(pd.DataFrame(rows)) if rows else "The sets use the same scenario parameters.", ""]
+    for s, f in findings.items():
+        if not f:
+            continue
+        gap = f.get("best_max_gap_to_bound_rel")
+        out += [f"### What the calibration search found ({s})", "",
+                f"- {f.get('candidates')} candidates; the most claims reproduced at once: "
+                f"{f.get('most_claims_at_once')} (this set, candidate {f.get('best_candidate')}: "
+                f"{f.get('best_reproduced')}).",
+                "- Never reproduced by any candidate: " + (", ".join(f.get("never_reproduced", [])) or "none") + ".",
+                "- Pairs of claims that never hold together within the searched ranges: "
+                + ("; ".join(f.get("never_together", [])) or "none") + " (full matrix: "
+                "`results/calibration/compatibility.csv`).",
+                f"- Certified optimality: the AO is within {gap:.2%} of the reachable upper bound at every solved "
+                f"point of Figs. 5–6 in this set (link-budget set: {f.get('link_budget_max_gap_to_bound_rel', 0):.3%}); "
+                "the 0.5 % target is " + ("met." if gap is not None and gap <= 0.005 else
+                                          "not met: the bound is loose where the link is weak."), ""]
     return out
 
 

@@ -52,9 +52,16 @@ def set_config(cfg: Mapping[str, Any], name: str, base_dir: str | Path) -> dict[
         over = load_yaml(path) or {}
     except ScenarioError as exc:
         raise ConfigError(f"scenario_sets.{name}: {exc}") from None
-    bad = sorted(set(over) - {"description", "scenario", "figures"})
+    bad = sorted(set(over) - {"description", "scenario", "figures", "search_findings"})
     if bad:
-        raise ConfigError(f"{path}: unknown key(s) {bad}; a scenario set holds description, scenario and figures")
+        raise ConfigError(f"{path}: unknown key(s) {bad}; a scenario set holds description, scenario, figures "
+                          "and (from the calibration) search_findings")
     merged = {**cfg, "scenario": {**(cfg.get("scenario") or {}), **(over.get("scenario") or {})},
               "figures": {**(cfg.get("figures") or {}), **(over.get("figures") or {})}}
     return validate_config(merged, f"scenario set {name} ({path})")
+
+
+def search_findings(cfg: Mapping[str, Any], name: str, base_dir: str | Path) -> dict[str, Any]:
+    """What the calibration search recorded in a set's overrides file (empty for hand-written sets)."""
+    path = overrides_path(cfg, name, base_dir)
+    return dict((load_yaml(path) or {}).get("search_findings") or {}) if path is not None else {}
