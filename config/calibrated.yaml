@@ -115,3 +115,16 @@ figures:
   - 2.0
   - 6.0
   - 10.0
+search_findings:
+  best_candidate: 37
+  best_reproduced: 17
+  best_max_gap_to_bound_rel: 0.01203
+  candidates: 49
+  most_claims_at_once: 17
+  never_together:
+  - fig5_rises_then_saturates / fig8_declines_then_stabilizes
+  - fig6_beats_comm_only / fig8_declines_then_stabilizes
+  - fig7_varies_below_cap / fig8_declines_then_stabilizes
+  never_reproduced:
+  - fig9_single_degrades_then_infeasible
+  link_budget_max_gap_to_bound_rel: 0.0001921
