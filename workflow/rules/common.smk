@@ -12,7 +12,6 @@ from reproisar.jobs.figures import write_captions
 from reproisar.output.figures import FIGURES
 from reproisar.study import config as C
 from reproisar.study import scenario_sets as S
-from reproisar.study.errata import ERRATA_VARIANTS
 from reproisar.study.tables import CLAIM_TABLES, TABLES
 
 

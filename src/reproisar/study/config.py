@@ -14,7 +14,6 @@ configured default maps to ``default``, so a point shared by several figures is 
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -32,9 +31,6 @@ from ..solve.options import AOOptions, Errata, ProblemTooLarge, check_problem_si
 #: in full; see config/config.yaml for the reasons of each range)
 GRIDS = {"fig4_durations_s": "duration_s", "fig5_durations_s": "duration_s", "fig6_p_max_w": "p_max_w",
          "fig7_p_max_w": "p_max_w", "fig9_snr_min_db": "snr_min_db"}
-
-#: a run id is a folder name: no path separator, no '..'
-RUN_ID_RE = re.compile(r"default|[a-z0-9_]+=-?[0-9.e+-]+")
 
 
 class ConfigError(ValueError):

@@ -19,7 +19,6 @@ import pandas as pd
 from .. import __version__
 from ..core import model
 from ..core.scenario import Scenario
-from ..core.status import SOLVED
 
 if TYPE_CHECKING:  # the solver is imported only by the jobs that run it
     from ..solve.ao import AOResult
@@ -146,10 +145,6 @@ class RunRecord:
     summary: dict[str, Any]
     slots: pd.DataFrame
     history: pd.DataFrame
-
-    @property
-    def solved(self) -> bool:
-        return self.summary["status"] in SOLVED
 
 
 def record_of(res: AOResult, run_id: str, extras: bool = True) -> RunRecord:
