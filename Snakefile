@@ -14,6 +14,7 @@ include: "workflow/rules/runs.smk"
 include: "workflow/rules/tables.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/claims.smk"
+include: "workflow/rules/certify.smk"
 include: "workflow/rules/beyond.smk"
 include: "workflow/rules/calibrate.smk"
 

@@ -50,6 +50,7 @@ rule reproduction:
         LIB["report"],
         claims="results/claims.csv",
         errata="results/tables/errata_effects.csv",
+        certificates=[ROOTS[s]["certificates"] for s in SETS],
     output:
         "REPRODUCTION.md",
     params:

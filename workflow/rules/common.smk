@@ -12,6 +12,7 @@ from reproisar.jobs.figures import write_captions
 from reproisar.output.figures import FIGURES
 from reproisar.study import config as C
 from reproisar.study import scenario_sets as S
+from reproisar.study.certify import certified_points
 from reproisar.study.tables import CLAIM_TABLES, TABLES
 
 
@@ -62,13 +63,18 @@ def table_runs(s):
     return sorted({r for t in TABLES.values() for r in t.run_ids(SET_CFG[s])})
 
 
+def certify_runs(s):
+    """The runs whose sweep points scenario set ``s`` certifies (Figs. 5-6)."""
+    return sorted({rid for _, rid in certified_points(SET_CFG[s])})
+
+
 def set_targets(s):
     """Every output of scenario set ``s``."""
     r = ROOTS[s]
     return (expand(f"{r['figures']}/{{fig}}.{{ext}}", fig=FIGURES, ext=("png", "pdf"))
             + expand(f"{r['tables']}/{{table}}.csv", table=TABLES)
             + expand(f"{r['recordings']}/{{run_id}}.rrd", run_id=RUN_IDS[s])
-            + [r["check"], f"results/claims/{s}.csv"]
+            + [r["check"], f"results/claims/{s}.csv", r["certificates"]]
             + expand(f"{r['verdicts']}/{{fig}}.html", fig=FIGURES))
 
 

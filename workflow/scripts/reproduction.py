@@ -4,5 +4,5 @@ from reproisar.jobs import tables
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
     tables.write_reproduction(sm.config, sm.input.claims, sm.input.errata, sm.output[0], dict(sm.params.sets),
-                             dict(sm.params.findings))
+                             dict(sm.params.findings), dict(zip(sm.params.sets, sm.input.certificates)))
     print("REPRODUCTION.md written", file=log)

@@ -73,10 +73,13 @@ def merge_claims(set_csvs, out_csv) -> pd.DataFrame:
 
 
 def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md,
-                       set_scenarios: Mapping[str, Mapping] | None = None, findings: Mapping | None = None) -> str:
+                       set_scenarios: Mapping[str, Mapping] | None = None, findings: Mapping | None = None,
+                       certificates: Mapping[str, str] | None = None) -> str:
     """REPRODUCTION.md; ``set_scenarios``: scenario set -> its scenario overrides (for the side-by-side part);
-    ``findings``: scenario set -> what the calibration search recorded for it."""
+    ``findings``: scenario set -> what the calibration search recorded for it; ``certificates``: scenario set ->
+    its certificates.csv."""
     from ..output.report import write_reproduction as _write
 
     scenarios = {s: C.base_scenario({"scenario": sc}) for s, sc in (set_scenarios or {}).items()}
-    return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md, scenarios, findings)
+    return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md, scenarios, findings,
+                  dict(certificates) if certificates else None)

@@ -19,12 +19,15 @@ LINK_BUDGET = "link_budget"
 
 
 def roots(name: str) -> dict[str, str]:
-    """Where a set's outputs go: run folders, tables, figures, recordings, verdicts (link budget: the top)."""
+    """Where a set's outputs go: run folders, tables, figures, recordings, verdicts, certified gaps (link budget:
+    the top)."""
     if name == LINK_BUDGET:
         return {"runs": "results/runs", "tables": "results/tables", "figures": "figures", "recordings": "recordings",
-                "verdicts": "results/claims", "check": "results/check.txt"}
+                "verdicts": "results/claims", "check": "results/check.txt",
+                "certificates": "results/certificates.csv"}
     return {"runs": f"results/{name}/runs", "tables": f"results/{name}/tables", "figures": f"figures/{name}",
-            "recordings": f"recordings/{name}", "verdicts": f"results/{name}/claims", "check": f"results/{name}/check.txt"}
+            "recordings": f"recordings/{name}", "verdicts": f"results/{name}/claims", "check": f"results/{name}/check.txt",
+            "certificates": f"results/{name}/certificates.csv"}
 
 
 def set_names(cfg: Mapping[str, Any]) -> list[str]:
