@@ -1,6 +1,7 @@
 """`snakemake -c2` from clean against the in-process floor, measured side by side in one run.
 
-The floor: every AO run the pipeline makes (all figure runs of every scenario set and the errata runs), solved one after
+The floor: every AO run the pipeline makes (all figure runs of every scenario set and the errata runs) and the
+certify jobs' solves (the linearized-heading AO and the relaxed bound at each point of Figs. 5-6), solved one after
 another in one Python process that has already imported the library -- the least any workflow could
 take. The ratio (pipeline wall / floor) is what the DAG costs beyond its solves (interpreter start-up,
 imports, files, figures, recordings, DAG building). Prints medians over ``--repeats`` alternating
@@ -24,6 +25,7 @@ from _machine import machine, today
 from reproisar.solve.ao import run_ao
 from reproisar.study import config as C
 from reproisar.study import scenario_sets as S
+from reproisar.study.certify import certificate, certified_points
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -33,8 +35,9 @@ def floor_s(cfg) -> float:
     opts = C.ao_options(cfg)
     for s in S.set_names(cfg):  # every run of every scenario set
         scfg = S.set_config(cfg, s, ROOT)
-        for rid in C.all_run_ids(scfg):
-            run_ao(C.scenario_for(scfg, rid), opts)
+        solved = {rid: run_ao(C.scenario_for(scfg, rid), opts) for rid in C.all_run_ids(scfg)}
+        for _, rid in certified_points(scfg):  # the certify job's solves: linearized AO and the relaxed bound
+            certificate(C.scenario_for(scfg, rid), solved[rid].status, solved[rid].sum_rate_bps, opts)
     for v in cfg["errata_variants"]:
         scn, o = C.errata_options(cfg, v)
         run_ao(scn, o)
@@ -67,7 +70,7 @@ def main() -> None:
     print(f"machine: {machine()}; date: {today()}; medians of {args.repeats}, alternating")
     n = sum(len(C.all_run_ids(S.set_config(cfg, s, ROOT))) for s in S.set_names(cfg))
     print(f"in-process floor ({n} figure runs of {len(S.set_names(cfg))} scenario sets + "
-          f"{len(cfg['errata_variants'])} errata runs): "
+          f"{len(cfg['errata_variants'])} errata runs + the certificates): "
           f"{f:.1f} s [{', '.join(f'{x:.1f}' for x in floors)}]")
     print(f"snakemake -c{args.cores} from clean: {w:.1f} s [{', '.join(f'{x:.1f}' for x in walls)}]")
     print(f"ratio: {w / f:.2f}\n")
