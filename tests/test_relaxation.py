@@ -79,3 +79,18 @@ def test_relaxation_is_tighter_than_the_closed_form_bound_on_a_weak_link():
     relaxed, reach = relaxed_upper_bound(s).sum_rate_bps, sum_rate_upper_bound(s, "reachable").sum_rate_bps
     ao = run_ao(s, AOOptions(heading_model="linearized")).sum_rate_bps
     assert ao <= relaxed < reach
+
+
+def test_certificate_brackets_the_optimum():
+    """The certificate's best answer is at least the paper's AO, and its bound lies above both answers."""
+    from reproisar.study.certify import certificate
+
+    s = Scenario(duration_s=5.0, rho0_db=-68.0, extra_loss_db=36.0, haps_radius_m=2000.0)
+    frozen = run_ao(s, AOOptions())
+    row = certificate(s, frozen.status, frozen.sum_rate_bps, AOOptions())
+    assert row["best_sum_rate_bps"] >= frozen.sum_rate_bps
+    assert row["upper_bound_bps"] == min(row["reachable_bound_bps"], row["relaxed_bound_bps"])
+    assert row["upper_bound_bps"] >= max(row["frozen_sum_rate_bps"], row["linearized_sum_rate_bps"])
+    assert 0 <= row["certified_gap_rel"] <= row["frozen_gap_rel"]
+    none = certificate(s, "infeasible", None, AOOptions(max_iter=1))
+    assert none["frozen_sum_rate_bps"] is None and none["best_from"] in (None, "linearized headings")

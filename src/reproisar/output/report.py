@@ -246,8 +246,10 @@ def certificates_markdown(certs: dict) -> list[str]:
             "is the AO's or the bound's is not settled here, but the bound gives away a known part: the relaxation lets the beam centre lie anywhere within z tan α of the "
             "UAV, so the beam can lead the UAV towards the HAPs while the UAV flies straight at it; the paper's "
             "beam looks to the right of the flight direction and cannot do both. That heading–progress coupling "
-            "is not convex. Where E^s binds over long apertures, the relaxation's dual treatment of C9 "
-            "(a multiplier on the ISARAC energy) leaves a duality gap and the closed-form bound is the tighter one.",
+            "is not convex. Over long apertures (T ≥ 46 s) the closed-form bound is the tighter one: the rate is far "
+            "from jointly concave in power and distance (nearly bilinear on a weak link), and the relaxation's "
+            "concave overestimate of it costs more than the coupled geometry gains (keeping the powers as variables "
+            "with tangent cuts, instead of a multiplier on C9, was measured to give the same values).",
             ""]
     return out
 

@@ -36,7 +36,12 @@ What the relaxation gives away, and so what limits the bound: the disc of
 eq (3) lets the beam lead the UAV towards the HAPs while the UAV flies
 straight at it. The paper's side-looking beam (right of the flight
 direction) cannot do both at once; that coupling of heading and progress is
-not convex, and it is the main part of the remaining gap.
+not convex, and it is the main part of the remaining gap. Second, the rate is
+not jointly concave in (P, ρ) (nearly bilinear on a weak link), so the lines
+above g overestimate it where the power and the distance trade against each
+other; over long apertures this costs more than the coupled geometry gains,
+and the closed-form bound is then the tighter one (keeping P_n as variables
+with tangent cuts in P, instead of one multiplier, gives the same values).
 """
 
 from __future__ import annotations
