@@ -34,9 +34,20 @@ def run_search(cfg: Mapping[str, Any], workers: int, candidates_csv, compatibili
     findings = {"candidates": len(df), "most_claims_at_once": most,
                 "never_together": [f"{a} / {b}" for a, b in never],
                 "never_reproduced": [c for c in CHECKS if not (df[f"verdict_{c}"] == "reproduced").any()],
-                "link_budget_max_gap_to_bound_rel": float(f"{df.max_gap_to_bound_rel.iloc[0]:.4g}")}
+                "link_budget_max_gap_to_bound_rel": float(f"{df.max_gap_to_bound_rel.iloc[0]:.4g}"),
+                # the compatibility table: for each claim, in how many candidates it holds together with each
+                # claim (in the order of CHECKS; the diagonal: how often it holds at all)
+                "held_together": {a: [int(round(both.loc[b, a] * len(df))) for b in CHECKS] for a in CHECKS}}
     write_calibrated(cfg, K.rank(df).iloc[0], calibrated_yaml, findings)
     return df
+
+
+class _Dumper(yaml.SafeDumper):
+    """Safe YAML with every list of numbers on one line (the grids and the compatibility table)."""
+
+
+_Dumper.add_representer(list, lambda d, xs: d.represent_sequence(
+    "tag:yaml.org,2002:seq", xs, flow_style=all(isinstance(x, (int, float)) for x in xs)))
 
 
 def write_calibrated(cfg: Mapping[str, Any], row: pd.Series, path, findings: Mapping[str, Any] | None = None) -> dict:
@@ -62,7 +73,7 @@ def write_calibrated(cfg: Mapping[str, Any], row: pd.Series, path, findings: Map
            "search_findings": {"best_candidate": int(row["candidate"]), "best_reproduced": int(row["reproduced"]),
                                "best_max_gap_to_bound_rel": float(f"{row['max_gap_to_bound_rel']:.4g}"),
                                **(findings or {})}}
-    Path(path).write_text(yaml.safe_dump(out, sort_keys=False, allow_unicode=True, width=120))
+    Path(path).write_text(yaml.dump(out, Dumper=_Dumper, sort_keys=False, allow_unicode=True, width=120))
     return out
 
 

@@ -157,6 +157,8 @@ def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios:
     if scenarios and len(scenarios) > 1 and "scenario_set" in claims:
         text += "\n".join(scenario_sets_markdown(claims, scenarios, findings or {})) + "\n"
     if certificates:
+        from .certificates import certificates_markdown, read_certificates
+
         text += "\n".join(certificates_markdown({s: read_certificates(p) for s, p in certificates.items()})) + "\n"
     Path(out_md).write_text(text)
     return text
@@ -203,55 +205,22 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict
                 f"- In the search, the AO was within {gap:.2%} of the closed-form reachable bound at every point of "
                 f"Figs. 5–6 of this set (link-budget set: {f.get('link_budget_max_gap_to_bound_rel', 0):.3%}); the "
                 "certified gaps with the tighter bound and the better solutions are in the next section.", ""]
+        out += compatibility_markdown(f.get("held_together") or {}, f.get("candidates"))
     return out
 
 
-CERTIFICATE_COLUMNS = ("table", "run_id", "frozen_sum_rate_bps", "linearized_sum_rate_bps", "reachable_bound_bps",
-                       "relaxed_bound_bps", "upper_bound_bps", "tighter_bound", "best_from", "frozen_gap_rel",
-                       "certified_gap_rel")
-
-
-def read_certificates(path) -> pd.DataFrame:
-    """A set's certificates.csv, checked before anything is built from it (columns, no missing bound)."""
-    df = pd.read_csv(path)
-    missing = [c for c in CERTIFICATE_COLUMNS if c not in df]
-    if missing or df.empty or df.upper_bound_bps.isna().any():
-        raise ValueError(f"{path}: not a complete certificates table (missing columns {missing}, "
-                         f"{len(df)} rows); rerun its certify rule")
-    return df
-
-
-def certificates_markdown(certs: dict) -> list[str]:
-    """The certified gap at every sweep point of Figs. 5–6, per scenario set (calibration issue, item 6)."""
-    out = ["## How far from optimal: certified gaps at the sweep points of Figs. 5–6", "",
-           "At every point, the optimum of (P1) lies between the best verified answer (the paper's AO with frozen "
-           "headings, or the AO with linearized headings from the same start) and the smaller of two valid upper "
-           "bounds: the closed-form reachable bound (each slot's best case on its own) and a convex relaxation "
-           "that keeps one trajectory and one energy budget for all slots (`reproisar.solve.relaxation`). The "
-           "certified gap is (bound − best) / best. Target: 0.5 % at every point of the calibrated set.", ""]
-    for s, df in certs.items():
-        worst = df.loc[df.certified_gap_rel.idxmax()]
-        met = bool((df.certified_gap_rel <= 0.005).all())
-        out += [f"### {s}", "",
-                f"Largest certified gap {worst.certified_gap_rel:.3%} (at {worst.run_id}); the paper's AO alone: "
-                f"{df.frozen_gap_rel.max():.3%}. The 0.5 % target is " + ("met." if met else "**not met**."), ""]
-        if s == "link_budget":
-            continue
-        out += [_md_table(pd.DataFrame({
-            "point": df.run_id, "AO frozen [Mbit/s]": df.frozen_sum_rate_bps.map(_fmt_rate),
-            "AO linearized [Mbit/s]": df.linearized_sum_rate_bps.map(_fmt_rate),
-            "reachable bound": df.reachable_bound_bps.map(_fmt_rate), "relaxed bound": df.relaxed_bound_bps.map(_fmt_rate),
-            "certified gap": df.certified_gap_rel.map(lambda x: f"{x:.3%}")})), ""]
-    out += ["What limits the gap. The linearized headings gain 0.2–0.3 % over the paper's AO. Whether the rest "
-            "is the AO's or the bound's is not settled here, but the bound gives away a known part: the relaxation lets the beam centre lie anywhere within z tan α of the "
-            "UAV, so the beam can lead the UAV towards the HAPs while the UAV flies straight at it; the paper's "
-            "beam looks to the right of the flight direction and cannot do both. That heading–progress coupling "
-            "is not convex. Over long apertures (T ≥ 46 s) the closed-form bound is the tighter one: the rate is far "
-            "from jointly concave in power and distance (nearly bilinear on a weak link), and the relaxation's "
-            "concave overestimate of it costs more than the coupled geometry gains (keeping the powers as variables "
-            "with tangent cuts, instead of a multiplier on C9, was measured to give the same values).",
-            ""]
-    return out
+def compatibility_markdown(held: dict, candidates) -> list[str]:
+    """The search's compatibility table: in how many candidates each pair of claims holds together."""
+    if not held:
+        return []
+    ids = list(held)
+    cols = {str(j + 1): [held[a][j] for a in ids] for j in range(len(ids))}
+    table = pd.DataFrame({"#": range(1, len(ids) + 1), "claim": ids, **cols})
+    return ["#### Which claims hold together", "",
+            f"In how many of the {candidates} candidates claim (row) and claim (column number) both reproduce; "
+            "the diagonal is how often a claim reproduces at all, and 0 off the diagonal means the two never "
+            "hold together within the searched ranges (a finding within these candidates, not a proof).", "",
+            _md_table(table), ""]
 
 
 def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: pd.DataFrame,
