@@ -55,7 +55,7 @@ from scipy.optimize import minimize_scalar
 
 from ..core import model
 from ..core.scenario import Scenario
-from .bounds import _propulsion_envelope, min_distance_sq
+from .bounds import _lower_convex_envelope, _propulsion_envelope, min_distance_sq, sum_rate_upper_bound
 
 KM = 1000.0
 #: relative allowance for Clarabel's duality-gap tolerance (1e-8) added to each Φ(μ)
@@ -96,20 +96,6 @@ def dual_rate(scn: Scenario, horizontal_distance_m, mu_per_j: float) -> np.ndarr
     return model.rate_bps(scn, p, a) - mu_per_j * dt * p
 
 
-def _upper_hull(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Vertices of the upper concave hull of the points (x, y), x non-decreasing."""
-    hull: list[int] = []
-    for i in range(len(x)):
-        while len(hull) >= 2:
-            a, b = hull[-2], hull[-1]
-            if (y[b] - y[a]) * (x[i] - x[a]) <= (y[i] - y[a]) * (x[b] - x[a]):  # b not above segment a-i
-                hull.pop()
-            else:
-                break
-        hull.append(i)
-    return x[hull], y[hull]
-
-
 def majorant_lines(scn: Scenario, mu_per_j: float, rho_max_m: float, n_grid: int = 4001):
     """Edges of a concave piecewise-linear majorant of g(·; μ) on [0, ρ_max].
 
@@ -122,7 +108,8 @@ def majorant_lines(scn: Scenario, mu_per_j: float, rho_max_m: float, n_grid: int
     grid = np.linspace(0.0, rho_max_m, n_grid)
     g = dual_rate(scn, grid, mu_per_j)
     xs, ys = np.repeat(grid, 2)[1:-1], np.repeat(g[:-1], 2)
-    hx, hy = _upper_hull(xs, ys)
+    hx, neg = _lower_convex_envelope(xs, -ys)  # the upper concave hull of (x, y)
+    hy = -neg
     keep = np.diff(hx) > 0
     slopes = (np.diff(hy) / np.where(keep, np.diff(hx), 1.0))[keep]
     intercepts = hy[:-1][keep] - slopes * hx[:-1][keep]
@@ -242,8 +229,6 @@ def relaxed_upper_bound(scn: Scenario, n_lines: int = 8, max_evals: int = 14) ->
 
 def _water_level_mu(scn: Scenario) -> float:
     """μ at the water level of the capped water-filling on the closed-form bound's distances [bit/s per J]."""
-    from .bounds import sum_rate_upper_bound
-
     ub = sum_rate_upper_bound(scn, "reachable")
     a = model.comm_gain_per_watt(scn, ub.min_distance_m ** 2)
     level = float(np.max(ub.power_w + 1.0 / a))
