@@ -80,3 +80,14 @@ def test_compatibility_counts_pairs(candidates):
     assert np.allclose(both.to_numpy(), both.to_numpy().T)
     for a, b in never:
         assert both.loc[a, b] == 0.0
+
+
+def test_calibration_report_names_the_best_and_the_pairs_that_never_hold(candidates, cfg):
+    from reproisar.output.report import calibration_markdown
+
+    most, both, never = K.compatibility(candidates)
+    dims = K.dimensions(cfg)
+    text = calibration_markdown(candidates, both.reset_index(names="claim"), dims, K.influence(candidates, dims),
+                                list(CHECKS))
+    assert f"The most claims any candidate reproduced at once: {most}." in text
+    assert all(f"- {a} and {b}" in text for a, b in never)

@@ -15,7 +15,7 @@ PARTS = {
                "jobs/verify.py", "jobs/tables.py"),
     "plotting": ("core/status.py", "output/plotting.py", "output/figures.py", "jobs/figures.py"),
     "claims": ("core/status.py", "study/claims.py", "study/config.py", "output/figures.py", "jobs/tables.py"),
-    "report": ("core/*.py", "study/claims.py", "study/errata.py", "output/report.py", "output/certificates.py",
+    "report": ("core/*.py", "solve/options.py", "study/*.py", "output/report.py", "output/certificates.py",
                "output/figures.py"),
     "certify": ("core/*.py", "solve/*.py", "study/*.py", "output/io.py", "jobs/runs.py", "jobs/certify.py"),
     "beyond": ("core/*.py", "solve/*.py", "study/*.py", "output/io.py", "jobs/beyond.py", "jobs/calibration.py"),

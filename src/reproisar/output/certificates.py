@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import pandas as pd
 
+from ..study.certify import TARGET_GAP_REL
 from .report import _fmt_rate, _md_table
 
 
@@ -30,13 +31,14 @@ def certificates_markdown(certs: dict) -> list[str]:
            "headings, or the AO with linearized headings from the same start) and the smaller of two valid upper "
            "bounds: the closed-form reachable bound (each slot's best case on its own) and a convex relaxation "
            "that keeps one trajectory and one energy budget for all slots (`reproisar.solve.relaxation`). The "
-           "certified gap is (bound − best) / best. Target: 0.5 % at every point of the calibrated set.", ""]
+           f"certified gap is (bound − best) / best. Target: {TARGET_GAP_REL:.1%} at every point of the calibrated "
+           "set.", ""]
     for s, df in certs.items():
         worst = df.loc[df.certified_gap_rel.idxmax()]
-        met = bool((df.certified_gap_rel <= 0.005).all())
+        met = bool((df.certified_gap_rel <= TARGET_GAP_REL).all())
         out += [f"### {s}", "",
                 f"Largest certified gap {worst.certified_gap_rel:.3%} (at {worst.run_id}); the paper's AO alone: "
-                f"{df.frozen_gap_rel.max():.3%}. The 0.5 % target is " + ("met." if met else "**not met**."), ""]
+                f"{df.frozen_gap_rel.max():.3%}. The {TARGET_GAP_REL:.1%} target is " + ("met." if met else "**not met**."), ""]
         if s == "link_budget":
             continue
         out += [_md_table(pd.DataFrame({

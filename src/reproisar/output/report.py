@@ -12,6 +12,8 @@ import pandas as pd
 
 from ..core.scenario import SPECS, Scenario
 from ..study.criteria import CHANGES, SECTION_IV_LINES, STRENGTH
+from ..study.calibration import compatibility as claim_compatibility
+from ..study.certify import TARGET_GAP_REL
 from ..study.errata import ERRATA
 from .figures import FIGURES, figures_of
 
@@ -318,8 +320,7 @@ def calibration_markdown(candidates: pd.DataFrame, compatibility: pd.DataFrame, 
     ranked = candidates.sort_values(["reproduced", "margin_score", "departure"], ascending=[False, False, True])
     best, base = ranked.iloc[0], candidates.iloc[0]
     ok = pd.DataFrame({c: candidates[f"verdict_{c}"] == "reproduced" for c in claim_ids})
-    never = [(a, b) for i, a in enumerate(claim_ids) for b in claim_ids[i + 1:]
-             if ok[a].any() and ok[b].any() and not (ok[a] & ok[b]).any()]
+    most, _, never = claim_compatibility(candidates)
     out = ["# Calibration: the assumptions under which the paper's figures reappear", "",
            "Written by `snakemake -c2 calibrate` from `results/calibration/candidates.csv`; do not edit.", "",
            f"{len(candidates)} candidates ({(candidates.stage == 'sobol').sum()} from a scrambled Sobol design, "
@@ -330,14 +331,12 @@ def calibration_markdown(candidates: pd.DataFrame, compatibility: pd.DataFrame, 
            "link-budget set (mean distance in the unit cube).", "",
            f"**Best: candidate {int(best.candidate)}, {int(best.reproduced)} of {len(claim_ids)} claims reproduced** "
            f"(the link-budget set: {int(base.reproduced)}). The most claims any candidate reproduced at once: "
-           f"{int(ok.sum(axis=1).max())}.", "",
+           f"{most}.", "",
            f"Optimality: at every solved point of Figs. 5 and 6 the best candidate's AO is within "
            f"{best.max_gap_to_bound_rel:.2%} of the reachable upper bound (`reproisar.solve.bounds`; the link-budget "
-           f"set: {base.max_gap_to_bound_rel:.3%}). The target of 0.5 % is "
-           + ("met." if best.max_gap_to_bound_rel <= 0.005 else
-              "**not met**: this is the smallest certified gap here. Where the link is weak the bound (user at the "
-              "HAPs nadir, beam reach from the start) is loose; a tighter bound or better solutions (multi-start, "
-              "linearized headings) are still to be tried on this set."), "",
+           f"set: {base.max_gap_to_bound_rel:.3%}). That is the search's measure; the certified gaps with the "
+           "convex-relaxation bound and the linearized-heading AO, against the target of "
+           f"{TARGET_GAP_REL:.1%}, are in REPRODUCTION.md (built by `snakemake -c2`).", "",
            "![calibration](figures/calibration_map.png)", "",
            "## The search space and the best candidate", ""]
     out.append(_md_table(pd.DataFrame([{"assumption": d.name, "range": f"{d.lo:g}..{d.hi:g} ({d.scale})",
