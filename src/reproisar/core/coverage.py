@@ -36,3 +36,19 @@ def cone_ground_footprint(apex_m, aim_m, half_angle_rad, n_points=181):
         raise ValueError("the cone does not intersect the ground everywhere (half angle too wide)")
     t = -apex[2] / dirs[:, 2]
     return (apex[None, :] + t[:, None] * dirs)[:, :2]
+
+
+def off_boresight_rad(apex_m, aim_m, points_m):
+    """Angle at ``apex_m`` between the boresight towards ground point ``aim_m`` and each of ``points_m`` [rad].
+
+    ``apex_m`` (N, 3) or (3,), ``aim_m`` (2,) or (3,) on the ground, ``points_m`` (N, 2) or (N, 3) on the
+    ground (z = 0). A point lies inside the half-power footprint of :func:`cone_ground_footprint` when
+    this angle is at most half of :func:`half_power_beamwidth_rad`.
+    """
+    apex = np.atleast_2d(np.asarray(apex_m, dtype=float))
+    aim = np.r_[np.asarray(aim_m, dtype=float)[:2], 0.0]
+    pts = np.atleast_2d(np.asarray(points_m, dtype=float))
+    pts = np.c_[pts[:, :2], np.zeros(len(pts))]
+    a, b = aim[None, :] - apex, pts - apex
+    cos = np.sum(a * b, axis=1) / (np.linalg.norm(a, axis=1) * np.linalg.norm(b, axis=1))
+    return np.arccos(np.clip(cos, -1.0, 1.0))

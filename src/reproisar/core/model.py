@@ -53,6 +53,20 @@ def propulsion_power(scn: Scenario, speed_mps) -> np.ndarray:
                                scn.air_density_kgpm3, scn.rotor_solidity, scn.rotor_disc_area_m2)
 
 
+def min_power_speed(scn: Scenario) -> float:
+    """argmin_V P(V) over [0, V_max] [m/s] (eq 4): the speed of least propulsion power."""
+    from scipy.optimize import minimize_scalar
+
+    v = np.linspace(0.0, scn.v_max_mps, 2001)
+    i = int(np.argmin(propulsion_power(scn, v)))
+    lo, hi = v[max(i - 1, 0)], v[min(i + 1, len(v) - 1)]
+    if hi <= lo:
+        return float(v[i])
+    res = minimize_scalar(lambda s: float(propulsion_power(scn, s)), bounds=(lo, hi), method="bounded",
+                          options={"xatol": 1e-9})
+    return float(res.x)
+
+
 def comm_gain_per_watt(scn: Scenario, haps_to_user_sq_m2) -> np.ndarray:
     """a_n = G_t G_r^c ρ0 / (‖p_n − user‖² σ̃0²) [1/W] (Prop. 1; Appendix B for a_H,n)."""
     return scn.comm_gain_constant / np.asarray(haps_to_user_sq_m2, dtype=float)

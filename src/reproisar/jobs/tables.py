@@ -57,7 +57,7 @@ def make_claims(cfg: Mapping[str, Any], table_dir, out_csv, verdict_dir=None, sc
     verdicts of each figure as ``<verdict_dir>/<stem>.html``."""
     tables = {n: pd.read_csv(Path(table_dir) / f"{n}.csv") for n in CLAIM_TABLES
               if (Path(table_dir) / f"{n}.csv").is_file()}
-    df = evaluate(tables, C.base_scenario(cfg).isarac_energy_j)
+    df = evaluate(tables)
     df.insert(0, "scenario_set", scenario_set)
     io.write_table(df, out_csv)
     if verdict_dir is not None:

@@ -11,7 +11,8 @@ Each iteration k:
    (q^(k−1), P^(k)). Otherwise the trust region shrinks (÷ ``trust_region_shrink``, 4) and P8 is
    solved again; it grows (× ``trust_region_grow``, 2) after an accepted step.
 
-So the objective history is nondecreasing by construction. The loop stops
+So the objective history is nondecreasing by construction (``AOOptions.monotone_safeguard``; with it
+off, every feasible optimal step is accepted, as Algorithm 1 is printed, outcome ``accepted_worse``). The loop stops
 when ξ = |R^(k) − R^(k−1)| / R^(k) ≤ ``tol`` (status ``converged``), when no
 improving step exists down to the smallest trust region (``converged``, with
 that stop reason), or at ``max_iter`` (``iteration_cap``).
@@ -57,7 +58,8 @@ class IterationRecord:
     accepted: bool
     trust_region_m: float
     note: str = ""
-    #: why: 'accepted', 'accepted_infeasible' (diagnostic runs only), 'rejected_solver',
+    #: why: 'accepted', 'accepted_worse' (without the monotone safeguard), 'accepted_infeasible' (diagnostic
+    #: runs only), 'rejected_solver',
     #: 'rejected_infeasible' or 'rejected_worse'
     outcome: str = "accepted"
 
@@ -208,11 +210,13 @@ def trajectory_step(scn: Scenario, options: AOOptions, prob: TrajectoryProblem, 
         rep = check_solution(scn, step.uav_m, step.speed_mps, P, g_new, options.feasibility_tol)
         if not rep.feasible and options.enforce_feasibility:
             note, outcome = "candidate " + rep.summary(), "rejected_infeasible"
-        elif cand_R < it.sum_rate_bps:
+        elif cand_R < it.sum_rate_bps and options.monotone_safeguard:
             note, outcome = f"true objective decreased by {it.sum_rate_bps - cand_R:.6g} bit/s", "rejected_worse"
         else:
             outcome = "accepted" if rep.feasible else "accepted_infeasible"
             note = "" if rep.feasible else "accepted although " + rep.summary()
+            if cand_R < it.sum_rate_bps:  # only without the safeguard
+                outcome, note = "accepted_worse", f"true objective decreased by {it.sum_rate_bps - cand_R:.6g} bit/s"
             new = Iterate(step.uav_m, step.speed_mps, g_new, geo_n, a_n, floor_n, it.alloc, cand_R)
     rate = new.sum_rate_bps if new is not None else it.sum_rate_bps
     rec = IterationRecord(iteration, attempt, rate, cand_R, step.surrogate_bps, step.status, step.compile_s,

@@ -81,6 +81,10 @@ class AOOptions:
     #: then accepted on the objective alone and a final violation gives status 'violates_constraints'
     #: (with the report) instead of an error. Never the default.
     enforce_feasibility: bool = True
+    #: True (the default): a step whose true sum rate is lower than the current one is rejected, so the
+    #: objective history is nondecreasing by construction. False: Algorithm 1 as printed, which accepts
+    #: every feasible optimal step (Fig. 3's monotonicity is then something the run can get wrong).
+    monotone_safeguard: bool = True
 
     #: the memory the trajectory step may use [GiB]; a larger problem is refused before it is built
     memory_limit_gib: float = 4.0
@@ -116,7 +120,7 @@ class AOOptions:
             raise ValueError(f"AOOptions.errata must be an Errata; got {self.errata!r}")
         if not isinstance(self.solver_options, dict):
             raise ValueError(f"AOOptions.solver_options must be a dict; got {self.solver_options!r}")
-        for name in ("keep_iterates", "enforce_feasibility"):
+        for name in ("keep_iterates", "enforce_feasibility", "monotone_safeguard"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"AOOptions.{name} must be true or false; got {getattr(self, name)!r}")
         if not self.trust_region_min_m <= self.trust_region_m <= self.trust_region_max_m:

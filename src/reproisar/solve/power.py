@@ -251,6 +251,8 @@ def capped_water_filling(a, lower_w, p_max_w, energy_j, slot_s):
     else:
         k = int(np.argmax(np.where(below, cand, -np.inf)))
         mu0, slope = float(cand[k]), int(i[k] - j[k])
+        if slope <= 0:  # round-off in the prefix sums put a flat piece below the target: bisect instead
+            return capped_water_filling_bisection(a, lower, p_max, energy_j, slot_s)
         mu = mu0 + (target - float(s_cand[k])) / slope
     return _finish(a, lower, p_max, energy_j, slot_s, float(mu))
 

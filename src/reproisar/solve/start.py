@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import minimize_scalar
 
 from ..core import model
+from ..core.model import min_power_speed  # noqa: F401 - re-exported
 from ..core.feasibility import check_solution
 from ..core.scenario import Scenario
 from .power import PowerCase, capped_water_filling
@@ -17,18 +17,6 @@ class ScenarioInfeasible(Exception):
     def __init__(self, constraint: str, message: str):
         self.constraint = constraint
         super().__init__(message)
-
-
-def min_power_speed(scn: Scenario) -> float:
-    """argmin_V P(V) over [0, V_max] [m/s] (eq 4)."""
-    v = np.linspace(0.0, scn.v_max_mps, 2001)
-    i = int(np.argmin(model.propulsion_power(scn, v)))
-    lo, hi = v[max(i - 1, 0)], v[min(i + 1, len(v) - 1)]
-    if hi <= lo:
-        return float(v[i])
-    res = minimize_scalar(lambda s: float(model.propulsion_power(scn, s)), bounds=(lo, hi), method="bounded",
-                          options={"xatol": 1e-9})
-    return float(res.x)
 
 
 def initial_trajectory(scn: Scenario, heading_rad: float | None = None, heading_offset_rad: float = 0.0,

@@ -2,8 +2,10 @@
 mapped to thresholds the same way everywhere, and every criterion that changed with its reason.
 
 The source is ``shared/seeds/000_a980665840a0d5f7.txt`` (the paper's LaTeX); Section IV spans lines
-973-1227. ``tests/test_claims.py`` checks that every quote stands verbatim on its line. These criteria
-were audited and committed before any calibration search ran; a search never changes them.
+973-1227 and the Conclusion follows. ``tests/test_claims.py`` checks that every quote stands verbatim on its
+line. These criteria were audited and committed before any calibration search ran; a search never
+changes them. The second audit (the verdicts issue) added the claims of the statements that had none and
+tightened the criteria that could not fail; :data:`CHANGES` lists each change with its sentence.
 """
 
 from __future__ import annotations
@@ -49,11 +51,29 @@ FLAT_FRACTION = SMALL
 DEGRADE_FRACTION = CLEAR
 #: "clear advantage": ISARAC at least (1 + CLEAR) × communication-only
 ADVANTAGE_FRACTION = CLEAR
-#: "far below the budget": the bistatic floor at most FAR at every sweep point
+#: "far below the budget": the bistatic floor at most FAR where the single-HAPs floor reaches the budget
 FAR_BELOW = FAR
+#: "the third dimension matters" (Fig. 4): holding the altitude fixed costs at least CLEAR of the sum rate
+ALTITUDE_MATTERS = CLEAR
+#: "distinct shapes ... rather than ... extending" (Fig. 4): the shorter path departs from the longer one's
+#: beginning by an RMS of at least CLEAR of its own extent
+DISTINCT_FRACTION = CLEAR
+#: "drives the ground user closer to the ground projection of the HAPs": at least CLEAR closer
+NEARER_FRACTION = CLEAR
+#: "small shifts in steady-state velocity": each shift at least this fraction of the plateau speed. Two
+#: solves of the same problem agree to ~2e-5 (the 55 and 60 W traces of the link-budget set, both at 50 W),
+#: so 1e-3 is 50x that reproducibility: a shift the AO computed, not noise
+NONZERO_SHIFT = 1e-3
+#: "convergence toward a steady value ... balance propulsion energy": the plateau within SMALL of the
+#: minimum-power speed of eq (4)
+PLATEAU_NEAR = SMALL
+#: "balance propulsion energy with mission endurance": the propulsion budget C3 used to within CLEAR
+C3_USED = CLEAR
 
 #: the seed file's line numbers of Section IV, for the report
 SECTION_IV_LINES = (973, 1227)
+#: the lines a claim may quote: Section IV and the Conclusion (Sec. V)
+QUOTED_LINES = (973, 1240)
 
 #: claim id -> ((line, verbatim quote), ...): the sentence(s) of Section IV the claim encodes
 QUOTES: dict[str, tuple[tuple[int, str], ...]] = {
@@ -62,7 +82,31 @@ QUOTES: dict[str, tuple[tuple[int, str], ...]] = {
     "fig3_five_iterations": ((1071, "converges after approximately five iterations"),),
     "fig4_range": ((1085, "as the sensing time increases from 20s to 40s, the UAV spans a larger horizontal "
                           "range"),),
-    "fig4_altitude_varies": ((1085, "the actual trajectory exhibits variations in the altitude dimension"),),
+    "fig4_projection_expands": ((1085, "Correspondingly, the ground projections (red curves) expand"),),
+    "fig4_distinct_shapes": ((1085, "the UAV trajectories corresponding to different sensing durations exhibit "
+                                    "distinct shapes"),
+                             (1085, "rather than by simply extending a previously optimized path")),
+    "fig4_altitude_matters": ((1085, "the actual trajectory exhibits variations in the altitude dimension. This "
+                                     "clearly demonstrates the correctness of the three-dimensional trajectory "
+                                     "planning"),),
+    "fig4_scene_in_beam": ((1061, "The shaded area on the ground represents the beam coverage region, within which "
+                                  "users can establish communication links with the HAPs, while the signals "
+                                  "reflected from targets can be received by the UAV"),),
+    "fig3_monotone_unguarded": ((1071, "the sum rate monotonically increases"),),
+    "fig5_user_nearer_nadir": ((1052, "not only adjusts the transmit power but also drives the ground user closer "
+                                      "to the ground projection of the HAPs"),),
+    "fig5_saturation_from_c9": ((1095, "This saturation effect is attributed to constraint $C9$"),),
+    "fig7_c4_governs": ((1121, "at lower maximum power levels, the transmit power is mainly governed by $C4$ (the "
+                               "SNR constraint) and $C8$"),),
+    "fig8_plateau_min_power": ((1136, "convergence toward a steady value as the flight enters a stable regime"),
+                               (1136, "regulates velocity to balance propulsion energy with mission endurance")),
+    "fig8_c3_binds": ((1136, "balance propulsion energy with mission endurance"),),
+    "fig8_ordered_shifts": ((1137, "higher values yield small shifts in steady-state velocity"),),
+    "fig9_less_sensitive": ((1225, "the communication sum rate of the proposed architecture is much less sensitive "
+                                   "to the sensing threshold"),),
+    "conclusion_monotone_decrease": ((1232, "tightening the imaging SNR threshold reduces the degrees of freedom for "
+                                            "communication-oriented power allocation, thereby causing the sum rate "
+                                            "to monotonically decrease and approach a lower performance floor"),),
     "fig5_beats_comm_only": ((1095, "the communication performance of the HAPs–UAV ISARAC system surpasses that "
                                     "of the communication-only case"),),
     "fig5_rises_then_saturates": ((1095, "the sum rate initially increases with the sensing duration. However, once "
@@ -119,6 +163,35 @@ CHANGES: dict[str, tuple[str, str, str]] = {
                           "the sum rate of both systems improves (l. 1105)"),
     "fig9_single_floor_rises": ("(no claim)", "single-HAPs floor ratio strictly increasing in SNR_min",
                                 "a rapidly increasing sensing-induced transmit-energy floor (l. 1223)"),
+}
+
+#: the second audit (the verdicts issue), committed before any new search: claim id -> (before, after, sentence)
+CHANGES_2 = {
+    "fig4_altitude_matters": (
+        "fig4_altitude_varies: max z − min z ≥ 10 m for every T (with C4 and C6 slack the altitude is not unique, "
+        "so any variation passed)",
+        "holding the altitude at z_0 lowers the sum rate by ≥ 1 % ('clearly demonstrates the correctness of the "
+        "three-dimensional trajectory planning')",
+        "the actual trajectory exhibits variations in the altitude dimension. This clearly demonstrates the "
+        "correctness of the three-dimensional trajectory planning (l. 1085)"),
+    "fig8_declines_then_stabilizes": (
+        "first-20 % mean ≥ 1.01 × last-50 % mean, plateau cv ≤ 0.1 (a 1 % drop passed)",
+        "the same, and the drop larger than the plateau's own peak-to-peak variation",
+        "a consistent decline–stabilization trend (l. 1136)"),
+    "fig9_bistatic_floor_far_below": (
+        "bistatic floor ratio ≤ 0.1 at every point of the grid (decided by where the grid ends)",
+        "grid-free: single-HAPs floor ≥ 10 × the bistatic floor at every point (both scale with SNR_min, eq 9), so "
+        "the bistatic floor is ≤ a tenth of the budget where the single-HAPs floor reaches it",
+        "remains far below the available energy budget (l. 1225)"),
+    "fig3_five_iterations": (
+        "converged in 3..8 iterations at the config's ξ",
+        "unchanged, with the iterations at the paper's ξ = 1e-10 reported beside the verdict",
+        "converges after approximately five iterations (l. 1071)"),
+    "fig3_monotone": (
+        "every step ≥ 0 (guaranteed by the AO's safeguard)",
+        "unchanged, kept as a structural claim with the number of rejected steps reported; the AO as printed "
+        "(no safeguard) is judged by fig3_monotone_unguarded",
+        "the sum rate monotonically increases (l. 1071)"),
 }
 
 

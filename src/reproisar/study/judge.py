@@ -40,4 +40,4 @@ def judge(cfg: Mapping[str, Any], progress: Callable[[str], None] | None = None
     runs = solve_runs(cfg, claim_runs(cfg), progress)
     base = base_scenario(cfg)
     tables = build_tables(base, cfg, runs, CLAIM_TABLES)
-    return evaluate(tables, base.isarac_energy_j), tables
+    return evaluate(tables), tables

@@ -115,10 +115,49 @@ def clean_tree(x: Any) -> Any:
     return _clean(x)
 
 
-def run_extras(res: AOResult) -> dict[str, Any]:
+#: the run whose job also solves the AO variants (:func:`ao_variants`): the paper's Fig. 3 run
+VARIANT_RUN = "default"
+
+#: the AO variants solved beside :data:`VARIANT_RUN`, from the same scenario and start: name -> what changes
+VARIANTS = {
+    "unguarded": "Algorithm 1 as printed: every feasible optimal step accepted (no monotone safeguard)",
+    "tol_paper": "the paper's stopping tolerance ξ = 1e-10 (the project's is the config's ao.tol)",
+    "fixed_altitude": "the altitude held at z_0 (C7 narrowed to z_0 ± 0.5 m): a planar trajectory",
+}
+
+
+def ao_variants(res: AOResult) -> dict[str, Any]:
+    """The AO on ``res``'s scenario under each of :data:`VARIANTS` (each verified against C1–C9 like every
+    run): status, iterations, sum rate, objective history and how many steps were rejected or accepted worse."""
+    from dataclasses import replace as _replace
+
+    from ..solve.ao import run_ao
+
+    scn, opts = res.scenario, res.options
+    z0 = scn.uav_z0_m
+    cases = {
+        "unguarded": (scn, _replace(opts, monotone_safeguard=False)),
+        "tol_paper": (scn, _replace(opts, tol=1e-10)),
+        "fixed_altitude": (scn.replace(z_min_m=max(scn.z_min_m, z0 - 0.5), z_max_m=min(scn.z_max_m, z0 + 0.5)),
+                           opts),
+    }
+    out = {}
+    for name, (s, o) in cases.items():
+        v = run_ao(s, o)
+        outcomes = [h.outcome for h in v.history]
+        out[name] = {"status": v.status, "iterations": v.iterations, "sum_rate_bps": v.sum_rate_bps,
+                     "objective_history_bps": list(v.objective_history_bps),
+                     "rejected_worse": outcomes.count("rejected_worse"),
+                     "accepted_worse": outcomes.count("accepted_worse"),
+                     "z_span_m": None if v.uav_m is None else float(np.ptp(v.uav_m[:, 2]))}
+    return out
+
+
+def run_extras(res: AOResult, variants: bool = False) -> dict[str, Any]:
     """What the figure tables need beside the AO answer, computed in the run's own job: the
     communication-only system (P9) and the single-HAPs system (P_H) on this run's beam centres
-    (Figs. 5, 6, 9), and the upper bounds on the sum rate (:mod:`reproisar.solve.bounds`)."""
+    (Figs. 5, 6, 9), the upper bounds on the sum rate (:mod:`reproisar.solve.bounds`) and, when
+    ``variants``, the AO variants of :func:`ao_variants` (Figs. 3-4)."""
     from ..solve.baselines import communication_only, single_haps_isarac
     from ..solve.bounds import sum_rate_upper_bound
 
@@ -126,7 +165,9 @@ def run_extras(res: AOResult) -> dict[str, Any]:
     comm = communication_only(scn)
     scene = res.beam_m[:, :2] if res.beam_m is not None else None
     single = single_haps_isarac(scn, scene)
+    extra = {"variants": ao_variants(res)} if variants else {}
     return {
+        **extra,
         "comm_only": {"status": comm.status, "sum_rate_bps": comm.sum_rate_bps},
         "single_haps": {"status": single.status, "sum_rate_bps": single.sum_rate_bps,
                         "floor_ratio": single.floor_energy_ratio, "reason": single.reason,
@@ -148,9 +189,10 @@ class RunRecord:
 
 
 def record_of(res: AOResult, run_id: str, extras: bool = True) -> RunRecord:
-    """The :class:`RunRecord` of an AO result (``extras``: add :func:`run_extras` to the summary)."""
+    """The :class:`RunRecord` of an AO result (``extras``: add :func:`run_extras` to the summary, with the
+    AO variants for :data:`VARIANT_RUN`)."""
     slots = slots_frame(res) if res.uav_m is not None else pd.DataFrame(columns=list(SLOT_COLUMNS))
     summary = summary_dict(res, run_id)
     if extras:
-        summary.update(clean_tree(run_extras(res)))
+        summary.update(clean_tree(run_extras(res, variants=run_id == VARIANT_RUN)))
     return RunRecord(run_id, res.scenario, summary, slots, history_frame(res))

@@ -1,0 +1,111 @@
+"""Each claim of Section IV (and the Conclusion), judged on the pipeline's tables by a written-down criterion.
+
+Every check returns a :class:`Claim` with the numbers it was judged on and a verdict: ``reproduced``,
+``not reproduced`` or ``not testable`` (with the reason). A claim that does not reproduce is a finding,
+not an error; nothing here raises because of a verdict. The thresholds live in
+:mod:`reproisar.study.criteria` with the paper's sentences, and each claim's kind (what the model
+guarantees, what it cannot reach, what it can get either way) in :mod:`reproisar.study.kinds`. Each
+check is tested on synthetic tables for both verdicts (tests/test_claims.py).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, replace
+from typing import Callable, Mapping
+
+import pandas as pd
+
+from ..criteria import quote_text
+from ..kinds import kind_of
+from .base import NOT_REPRODUCED, NOT_TESTABLE, REPRODUCED, Claim
+from .fig3_4 import (
+    fig3_five_iterations,
+    fig3_monotone,
+    fig3_monotone_unguarded,
+    fig4_altitude_matters,
+    fig4_distinct_shapes,
+    fig4_projection_expands,
+    fig4_range,
+    fig4_scene_in_beam,
+)
+from .fig5_6 import (
+    fig5_beats_comm_only,
+    fig5_rises_then_saturates,
+    fig5_saturation_from_c9,
+    fig5_user_nearer_nadir,
+    fig6_beats_comm_only,
+    fig6_both_improve,
+    fig6_rises_then_saturates,
+)
+from .fig7_8 import (
+    fig7_c4_governs,
+    fig7_c9_binds,
+    fig7_hugs_cap,
+    fig7_varies_below_cap,
+    fig8_c3_binds,
+    fig8_declines_then_stabilizes,
+    fig8_ordered_shifts,
+    fig8_plateau_min_power,
+    fig8_pmax_marginal,
+)
+from .fig9 import (
+    conclusion_monotone_decrease,
+    fig9_bistatic_flat,
+    fig9_bistatic_floor_far_below,
+    fig9_less_sensitive,
+    fig9_single_degrades_then_infeasible,
+    fig9_single_floor_crosses,
+    fig9_single_floor_rises,
+)
+
+__all__ = ["CHECKS", "Claim", "NOT_REPRODUCED", "NOT_TESTABLE", "REPRODUCED", "evaluate"]
+
+#: the registry of claims: claim id -> (table it is judged on, figure label, check)
+CHECKS: dict[str, tuple[str, str, Callable[[pd.DataFrame], Claim]]] = {
+    "fig3_monotone": ("fig3_convergence", "Fig. 3", fig3_monotone),
+    "fig3_monotone_unguarded": ("fig3_convergence", "Fig. 3", fig3_monotone_unguarded),
+    "fig3_five_iterations": ("fig3_convergence", "Fig. 3", fig3_five_iterations),
+    "fig4_range": ("fig4_trajectories", "Fig. 4", fig4_range),
+    "fig4_projection_expands": ("fig4_trajectories", "Fig. 4", fig4_projection_expands),
+    "fig4_distinct_shapes": ("fig4_trajectories", "Fig. 4", fig4_distinct_shapes),
+    "fig4_altitude_matters": ("fig3_convergence", "Fig. 4", fig4_altitude_matters),
+    "fig4_scene_in_beam": ("fig4_trajectories", "Fig. 4", fig4_scene_in_beam),
+    "fig5_beats_comm_only": ("fig5_sum_rate_vs_T", "Fig. 5", fig5_beats_comm_only),
+    "fig5_user_nearer_nadir": ("fig5_sum_rate_vs_T", "Fig. 5", fig5_user_nearer_nadir),
+    "fig5_rises_then_saturates": ("fig5_sum_rate_vs_T", "Fig. 5", fig5_rises_then_saturates),
+    "fig5_saturation_from_c9": ("fig5_sum_rate_vs_T", "Fig. 5", fig5_saturation_from_c9),
+    "fig6_beats_comm_only": ("fig6_sum_rate_vs_pmax", "Fig. 6", fig6_beats_comm_only),
+    "fig6_both_improve": ("fig6_sum_rate_vs_pmax", "Fig. 6", fig6_both_improve),
+    "fig6_rises_then_saturates": ("fig6_sum_rate_vs_pmax", "Fig. 6", fig6_rises_then_saturates),
+    "fig7_hugs_cap": ("fig7_8_traces", "Fig. 7", fig7_hugs_cap),
+    "fig7_c4_governs": ("fig7_8_traces", "Fig. 7", fig7_c4_governs),
+    "fig7_c9_binds": ("fig7_8_traces", "Fig. 7", fig7_c9_binds),
+    "fig7_varies_below_cap": ("fig7_8_traces", "Fig. 7", fig7_varies_below_cap),
+    "fig8_declines_then_stabilizes": ("fig7_8_traces", "Fig. 8", fig8_declines_then_stabilizes),
+    "fig8_plateau_min_power": ("fig7_8_traces", "Fig. 8", fig8_plateau_min_power),
+    "fig8_c3_binds": ("fig7_8_traces", "Fig. 8", fig8_c3_binds),
+    "fig8_pmax_marginal": ("fig7_8_traces", "Fig. 8", fig8_pmax_marginal),
+    "fig8_ordered_shifts": ("fig7_8_traces", "Fig. 8", fig8_ordered_shifts),
+    "fig9_bistatic_flat": ("fig9_single_haps", "Fig. 9(a)", fig9_bistatic_flat),
+    "fig9_single_degrades_then_infeasible": ("fig9_single_haps", "Fig. 9(a)", fig9_single_degrades_then_infeasible),
+    "fig9_less_sensitive": ("fig9_single_haps", "Fig. 9(a)", fig9_less_sensitive),
+    "fig9_single_floor_crosses": ("fig9_single_haps", "Fig. 9(b)", fig9_single_floor_crosses),
+    "fig9_single_floor_rises": ("fig9_single_haps", "Fig. 9(b)", fig9_single_floor_rises),
+    "fig9_bistatic_floor_far_below": ("fig9_single_haps", "Fig. 9(b)", fig9_bistatic_floor_far_below),
+    "conclusion_monotone_decrease": ("fig9_single_haps", "Fig. 9(a)", conclusion_monotone_decrease),
+}
+
+
+def evaluate(tables: Mapping[str, pd.DataFrame]) -> pd.DataFrame:
+    """Every claim on the given tables (name → DataFrame); a missing table makes its claims not testable.
+    Each row carries the claim's quote and kind."""
+    rows = []
+    for cid, (table, label, fn) in CHECKS.items():
+        if table not in tables:
+            claim = Claim(cid, label, cid, f"not testable: table {table} missing", "", NOT_TESTABLE)
+        else:
+            claim = fn(tables[table])
+            if claim.figure != label or claim.claim_id != cid:
+                raise AssertionError(f"claim {cid}: check returned id {claim.claim_id!r} / figure {claim.figure!r}")
+        rows.append(replace(claim, quote=quote_text(cid), kind=kind_of(cid)))
+    return pd.DataFrame([asdict(r) for r in rows])

@@ -1,0 +1,97 @@
+"""Judge one claim on one scenario, in this process: the runs of its table only, no files.
+
+A discriminating claim (:mod:`reproisar.study.kinds`) has two saved demonstration scenarios, one where it
+holds and one where it fails (:data:`DEMONSTRATIONS`), each inside the documented ranges; the property
+sample of the structural and unreachable claims draws scenarios with :func:`sample_overrides`.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+import numpy as np
+import pandas as pd
+
+from ..solve.ao import run_ao
+from .claims import CHECKS, Claim
+from .config import ao_options, base_scenario, scenario_for, validate_config
+from .record import record_of
+from .tables import TABLES
+
+#: the demonstration scenarios: name -> scenario overrides on the library defaults. "link_budget" is the
+#: pipeline's set; the others are members of the property sample (sample_overrides with PROPERTY_SEED and
+#: that index, rounded to 6 digits): inside the documented ranges, not physically calibrated.
+DEMO_SCENARIOS: dict[str, dict[str, float]] = {
+    "link_budget": {},
+    "sample_0": {"rho0_db": -57.4981, "extra_loss_db": 44.8607, "noise_power_dbm": -104.486, "user_rx_gain_dbi": -0.0723065, "comm_bandwidth_hz": 796824.0, "haps_radius_m": 6846.83, "haps_speed_mps": 15.2369, "haps_theta0_rad": 5.15993, "uav_x0_m": 1782.42, "uav_y0_m": -192.39, "uav_z0_m": 159.395, "comm_user_x_m": -1329.45, "comm_user_y_m": -1470.78, "wavelength_m": 0.0315394, "processing_gain": 1564170.0, "snr_min_db": 11.0699, "signal_bandwidth_hz": 297591000.0, "p_max_w": 47.9266},
+    "sample_1": {"rho0_db": -54.5972, "extra_loss_db": 5.59636, "noise_power_dbm": -116.218, "user_rx_gain_dbi": -0.920582, "comm_bandwidth_hz": 1462070.0, "haps_radius_m": 2247.68, "haps_speed_mps": 59.6772, "haps_theta0_rad": 1.92505, "uav_x0_m": -1044.88, "uav_y0_m": 147.563, "uav_z0_m": 133.581, "comm_user_x_m": -2786.56, "comm_user_y_m": 1693.77, "wavelength_m": 0.0824208, "processing_gain": 36270100.0, "snr_min_db": 6.84773, "signal_bandwidth_hz": 95767600.0, "p_max_w": 45.2138},
+    "sample_2": {"rho0_db": -64.4406, "extra_loss_db": 22.2577, "noise_power_dbm": -101.325, "user_rx_gain_dbi": 5.87694, "comm_bandwidth_hz": 631808.0, "haps_radius_m": 1154.63, "haps_speed_mps": 21.1607, "haps_theta0_rad": 2.51778, "uav_x0_m": -2657.85, "uav_y0_m": 1670.68, "uav_z0_m": 39.901, "comm_user_x_m": -1911.56, "comm_user_y_m": 171.72, "wavelength_m": 0.0837569, "processing_gain": 16994.8, "snr_min_db": 14.792, "signal_bandwidth_hz": 296317000.0, "p_max_w": 47.7516},
+    "sample_6": {"rho0_db": -60.2987, "extra_loss_db": 29.7061, "noise_power_dbm": -103.177, "user_rx_gain_dbi": 0.337359, "comm_bandwidth_hz": 1363570.0, "haps_radius_m": 7060.0, "haps_speed_mps": 32.0964, "haps_theta0_rad": 0.223967, "uav_x0_m": -2233.88, "uav_y0_m": -2719.24, "uav_z0_m": 78.8201, "comm_user_x_m": 1804.37, "comm_user_y_m": -54.528, "wavelength_m": 0.0148668, "processing_gain": 396281.0, "snr_min_db": 2.92012, "signal_bandwidth_hz": 194015000.0, "p_max_w": 46.5615},
+    "sample_8": {"rho0_db": -55.6878, "extra_loss_db": 28.9179, "noise_power_dbm": -118.934, "user_rx_gain_dbi": 5.03725, "comm_bandwidth_hz": 464068.0, "haps_radius_m": 500.306, "haps_speed_mps": 42.4012, "haps_theta0_rad": 0.492925, "uav_x0_m": 2144.47, "uav_y0_m": 2363.4, "uav_z0_m": 346.358, "comm_user_x_m": 2067.72, "comm_user_y_m": -2669.67, "wavelength_m": 0.0656735, "processing_gain": 19732.0, "snr_min_db": 2.1535, "signal_bandwidth_hz": 115263000.0, "p_max_w": 46.1732},
+    "sample_12": {"rho0_db": -66.7386, "extra_loss_db": 30.6699, "noise_power_dbm": -115.81, "user_rx_gain_dbi": 8.21967, "comm_bandwidth_hz": 4951460.0, "haps_radius_m": 1291.94, "haps_speed_mps": 17.4479, "haps_theta0_rad": 0.730293, "uav_x0_m": 1884.41, "uav_y0_m": 2526.86, "uav_z0_m": 348.805, "comm_user_x_m": -1451.08, "comm_user_y_m": -1333.74, "wavelength_m": 0.0340429, "processing_gain": 3524520.0, "snr_min_db": 11.5816, "signal_bandwidth_hz": 64042500.0, "p_max_w": 40.326},
+    "sample_58": {"rho0_db": -52.5446, "extra_loss_db": 43.2355, "noise_power_dbm": -119.168, "user_rx_gain_dbi": -2.01332, "comm_bandwidth_hz": 3066520.0, "haps_radius_m": 657.268, "haps_speed_mps": 50.8112, "haps_theta0_rad": 5.05838, "uav_x0_m": 2399.96, "uav_y0_m": 647.013, "uav_z0_m": 103.477, "comm_user_x_m": 1906.43, "comm_user_y_m": 1704.07, "wavelength_m": 0.024215, "processing_gain": 233394.0, "snr_min_db": 11.2192, "signal_bandwidth_hz": 284849000.0, "p_max_w": 49.5265},
+}
+
+#: discriminating claim id -> (the demonstration scenario where it holds, the one where it fails)
+DEMONSTRATIONS: dict[str, tuple[str, str]] = {
+    "fig3_monotone_unguarded": ("link_budget", "sample_1"),
+    "fig3_five_iterations": ("link_budget", "sample_12"),
+    "fig4_range": ("link_budget", "sample_1"),
+    "fig4_projection_expands": ("link_budget", "sample_8"),
+    "fig4_distinct_shapes": ("link_budget", "sample_58"),
+    "fig4_altitude_matters": ("sample_0", "link_budget"),
+    "fig4_scene_in_beam": ("sample_58", "sample_0"),
+    "fig5_beats_comm_only": ("link_budget", "sample_2"),
+    "fig5_user_nearer_nadir": ("link_budget", "sample_2"),
+    "fig5_rises_then_saturates": ("sample_0", "link_budget"),
+    "fig6_beats_comm_only": ("sample_0", "link_budget"),
+    "fig7_c4_governs": ("sample_58", "link_budget"),
+    "fig7_varies_below_cap": ("sample_0", "link_budget"),
+    "fig8_declines_then_stabilizes": ("link_budget", "sample_0"),
+    "fig8_plateau_min_power": ("link_budget", "sample_0"),
+    "fig8_c3_binds": ("link_budget", "sample_58"),
+    "fig8_pmax_marginal": ("link_budget", "sample_0"),
+    "fig9_bistatic_flat": ("link_budget", "sample_8"),
+    "fig9_single_floor_crosses": ("link_budget", "sample_6"),
+    "conclusion_monotone_decrease": ("sample_0", "link_budget"),
+}
+
+#: the seed of the property sample (tests/test_kinds.py draws its scenarios with sample_overrides)
+PROPERTY_SEED = 7
+
+
+def with_scenario(cfg: Mapping[str, Any], overrides: Mapping[str, float]) -> dict[str, Any]:
+    """The config with its ``scenario`` section replaced by ``overrides`` (validated)."""
+    return validate_config({**cfg, "scenario": dict(overrides)}, "demonstration")
+
+
+def judge_tables(cfg: Mapping[str, Any], table_names) -> dict[str, pd.DataFrame]:
+    """The named tables of ``cfg``, every run they need solved here (the default run once)."""
+    opts, base = ao_options(cfg), base_scenario(cfg)
+    rids = sorted({r for n in table_names for r in TABLES[n].run_ids(cfg)})
+    runs = {rid: record_of(run_ao(scenario_for(cfg, rid), opts), rid) for rid in rids}
+    return {n: TABLES[n].builder(base, [runs[r] for r in TABLES[n].run_ids(cfg)]) for n in table_names}
+
+
+def judge_claims(cfg: Mapping[str, Any], claim_ids) -> dict[str, Claim]:
+    """Each claim of ``claim_ids`` judged on ``cfg`` (already validated)."""
+    tables = judge_tables(cfg, sorted({CHECKS[c][0] for c in claim_ids}))
+    return {c: CHECKS[c][2](tables[CHECKS[c][0]]) for c in claim_ids}
+
+
+def sample_overrides(cfg: Mapping[str, Any], seed: int, index: int, p_max_hi_w: float | None = None
+                     ) -> dict[str, float]:
+    """One random scenario of the property sample: every scenario dimension of the config's ``calibration``
+    section drawn uniformly (log-uniformly where its scale is log) in its documented range, seeded by
+    (``seed``, ``index``); ``p_max_hi_w`` caps P_max (E^s/T: Table II's budget as printed)."""
+    rng = np.random.default_rng([seed, index])
+    out = {}
+    for name, e in cfg["calibration"]["parameters"].items():
+        if name.startswith("fig"):
+            continue  # a grid end: the property sample keeps the config's grids
+        lo, hi = (float(x) for x in e["range"])
+        if name == "p_max_w" and p_max_hi_w is not None:
+            hi = min(hi, p_max_hi_w)
+        u = rng.random()
+        out[name] = float(np.exp(np.log(lo) + u * np.log(hi / lo))) if e.get("scale") == "log" else lo + u * (hi - lo)
+    return out
