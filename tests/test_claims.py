@@ -32,13 +32,60 @@ def test_fig4_both_ways():
     assert C.fig4_range(traj({20: 100, 30: 200, 40: 300})).verdict == C.REPRODUCED
     assert C.fig4_range(traj({20: 100, 30: 300, 40: 200})).verdict == C.NOT_REPRODUCED
     assert C.fig4_range(traj({20: 100})).verdict == C.NOT_TESTABLE
-    assert C.fig4_altitude_varies(traj({20: 1, 30: 2}, zspan=50)).verdict == C.REPRODUCED
-    assert C.fig4_altitude_varies(traj({20: 1, 30: 2}, zspan=1)).verdict == C.NOT_REPRODUCED
+    # a longer path that starts like the shorter one is "simply extended"; a re-optimized one is not
+    short = pd.DataFrame({"duration_s": 20, "status": "converged", "slot": range(5), "x_m": np.linspace(0, 100, 5),
+                          "y_m": 0.0, "z_m": 100.0})
+    long_ = pd.DataFrame({"duration_s": 40, "status": "converged", "slot": range(9), "x_m": np.linspace(0, 200, 9),
+                          "y_m": 0.0, "z_m": 100.0})
+    ext = pd.concat([short, long_], ignore_index=True)  # the 40 s path begins with the 20 s path exactly
+    distinct = ext.copy()
+    distinct.loc[distinct.duration_s == 40, "y_m"] += 50.0
+    assert C.fig4_distinct_shapes(ext).verdict == C.NOT_REPRODUCED
+    assert C.fig4_distinct_shapes(distinct).verdict == C.REPRODUCED
+    beam = traj({20: 100, 30: 200}).assign(scene_off_boresight_rad=0.1, half_beamwidth_rad=0.15,
+                                           beam_x_m=lambda d: d.x_m, beam_y_m=lambda d: d.y_m)
+    assert C.fig4_scene_in_beam(beam).verdict == C.REPRODUCED
+    assert C.fig4_scene_in_beam(beam.assign(scene_off_boresight_rad=0.2)).verdict == C.NOT_REPRODUCED
+    assert C.fig4_projection_expands(beam).verdict == C.REPRODUCED
+
+
+def variants(free, fixed, unguarded, status="converged"):
+    """A Fig. 3 table with the safeguarded run and its variants (sum-rate histories)."""
+    rows = []
+    for name, h in (("safeguarded", free), ("fixed_altitude", fixed), ("unguarded", unguarded),
+                    ("tol_paper", free + [free[-1]] * 6)):
+        rows.append(pd.DataFrame({"variant": name, "iteration": range(len(h)), "sum_rate_bps": h, "status": status,
+                                  "iterations": len(h) - 1, "final_sum_rate_bps": h[-1], "rejected_worse": 0,
+                                  "accepted_worse": 0, "z_span_m": 50.0, "tol": 1e-6}))
+    return pd.concat(rows, ignore_index=True)
+
+
+def test_fig3_variants_both_ways():
+    t = variants([100.0, 110.0, 111.0, 111.0], [100.0, 105.0, 106.0], [100.0, 110.0, 109.0, 111.0])
+    assert C.fig3_monotone(t).verdict == C.REPRODUCED  # judged on the safeguarded run only
+    assert C.fig3_monotone_unguarded(t).verdict == C.NOT_REPRODUCED  # the unguarded run fell
+    assert C.fig4_altitude_matters(t).verdict == C.REPRODUCED  # 106 vs 111: 4.5 % lower
+    same = variants([100.0, 110.0, 111.0], [100.0, 110.0, 110.99], [100.0, 110.0, 111.0])
+    assert C.fig3_monotone_unguarded(same).verdict == C.REPRODUCED
+    assert C.fig4_altitude_matters(same).verdict == C.NOT_REPRODUCED  # 1e-4 lower: not needed
+    assert "1e-10" in C.fig3_five_iterations(t).evidence
 
 
 def sweep(x, isarac, comm, col, status=None):
     return pd.DataFrame({col: x, "isarac_status": status or ["converged"] * len(x), "isarac_sum_rate_bps": isarac,
                          "comm_only_status": "optimal", "comm_only_sum_rate_bps": comm})
+
+
+def test_fig5_mechanism_both_ways():
+    T = np.array([10.0, 20.0, 30.0, 40.0])
+    t = sweep(T, [1, 2, 3, 3], [1, 1, 1, 1], "duration_s").assign(
+        p_max_w=50.0, isarac_energy_budget_j=1500.0, isarac_energy_j=np.minimum(50.0 * T, 1500.0),
+        isarac_beam_to_nadir_m=200.0, comm_user_to_nadir_m=1000.0)
+    assert C.fig5_saturation_from_c9(t).verdict == C.REPRODUCED
+    assert C.fig5_saturation_from_c9(t.assign(isarac_energy_j=1400.0)).verdict == C.NOT_REPRODUCED  # C9 slack
+    assert C.fig5_saturation_from_c9(t[t.duration_s <= 30]).verdict == C.NOT_REPRODUCED  # never binds
+    assert C.fig5_user_nearer_nadir(t).verdict == C.REPRODUCED
+    assert C.fig5_user_nearer_nadir(t.assign(isarac_beam_to_nadir_m=995.0)).verdict == C.NOT_REPRODUCED
 
 
 def test_fig5_both_ways():
@@ -64,13 +111,15 @@ def test_fig6_both_ways():
     assert C.fig6_beats_comm_only(sat).verdict == C.REPRODUCED
 
 
-def traces(power_by_p, speed_by_p=None, dt=0.5):
+def traces(power_by_p, speed_by_p=None, dt=0.5, floor=1.0, propulsion=150.0, vstar=20.0):
     rows = []
     for p, power in power_by_p.items():
         n = len(power)
         speed = speed_by_p[p] if speed_by_p else np.full(n, 10.0)
         rows.append(pd.DataFrame({"p_max_w": p, "status": "converged", "t_s": dt * np.arange(1, n + 1),
-                                  "power_w": power, "speed_mps": speed}))
+                                  "power_w": power, "speed_mps": speed, "sensing_floor_w": floor,
+                                  "propulsion_w": propulsion, "isarac_energy_budget_j": 1500.0,
+                                  "uav_energy_budget_j": 150.0 * n * dt, "slot_s": dt, "min_power_speed_mps": vstar}))
     return pd.concat(rows, ignore_index=True)
 
 
@@ -84,9 +133,11 @@ def test_fig7_both_ways():
     flat = traces({55.0: np.full(n, 50.0), 60.0: np.full(n, 50.0)})
     assert C.fig7_varies_below_cap(vary).verdict == C.REPRODUCED
     assert C.fig7_varies_below_cap(flat).verdict == C.NOT_REPRODUCED
-    assert C.fig7_c9_binds(flat, 1500.0).verdict == C.REPRODUCED
-    assert C.fig7_c9_binds(traces({55.0: np.full(n, 40.0), 60.0: np.full(n, 40.0)}), 1500.0).verdict \
-        == C.NOT_REPRODUCED
+    assert C.fig7_c9_binds(flat).verdict == C.REPRODUCED
+    assert C.fig7_c9_binds(traces({55.0: np.full(n, 40.0), 60.0: np.full(n, 40.0)})).verdict == C.NOT_REPRODUCED
+    assert C.fig7_c4_governs(capped).verdict == C.NOT_REPRODUCED  # floors at 1 W never bind at 45-50 W
+    near = pd.concat([traces({45.0: np.full(n, 45.0)}, floor=44.8), traces({50.0: np.full(n, 50.0)}, floor=49.8)])
+    assert C.fig7_c4_governs(near).verdict == C.REPRODUCED
 
 
 def test_fig8_both_ways():
@@ -99,6 +150,19 @@ def test_fig8_both_ways():
                   {45.0: np.full(n, 20.0), 50.0: np.full(n, 40.0)})
     assert C.fig8_declines_then_stabilizes(flat).verdict == C.NOT_REPRODUCED
     assert C.fig8_pmax_marginal(flat).verdict == C.NOT_REPRODUCED
+    # a 2 % "decline" smaller than the plateau's own zig-zag does not stand out
+    zigzag = np.r_[np.full(12, 20.4), np.tile([19.0, 21.0], (n - 12) // 2)]
+    assert C.fig8_declines_then_stabilizes(traces({45.0: np.full(n, 45.0)}, {45.0: zigzag})).verdict \
+        == C.NOT_REPRODUCED
+    assert C.fig8_plateau_min_power(ok).verdict == C.REPRODUCED  # plateau 20 m/s, V* 20 m/s
+    assert C.fig8_plateau_min_power(flat).verdict == C.NOT_REPRODUCED  # 40 m/s
+    assert C.fig8_c3_binds(ok).verdict == C.REPRODUCED
+    assert C.fig8_c3_binds(traces({45.0: np.full(n, 45.0)}, propulsion=120.0)).verdict == C.NOT_REPRODUCED
+    ordered = traces({45.0: np.full(n, 45.0), 50.0: np.full(n, 50.0), 55.0: np.full(n, 50.0)},
+                     {45.0: np.full(n, 20.0), 50.0: np.full(n, 20.1), 55.0: np.full(n, 20.2)})
+    assert C.fig8_ordered_shifts(ordered).verdict == C.REPRODUCED
+    same = traces({50.0: np.full(n, 50.0), 55.0: np.full(n, 50.0)}, {50.0: np.full(n, 20.0), 55.0: np.full(n, 20.0)})
+    assert C.fig8_ordered_shifts(same).verdict == C.NOT_REPRODUCED
 
 
 def fig9(bi_rate, single_rate, single_status, bi_floor, single_floor):
@@ -122,15 +186,24 @@ def test_fig9_both_ways():
     assert C.fig9_single_floor_crosses(bad).verdict == C.NOT_REPRODUCED
     assert C.fig9_bistatic_floor_far_below(good).verdict == C.REPRODUCED
     assert C.fig9_bistatic_floor_far_below(bad).verdict == C.NOT_REPRODUCED
+    assert C.fig9_less_sensitive(good).verdict == C.REPRODUCED  # single falls 10 % where bistatic is flat
+    assert C.fig9_less_sensitive(fig9([100.0, 100.0, 99.9, 99.9], [100.0, 100.0, np.nan, np.nan],
+                                      ["optimal", "optimal", "infeasible", "infeasible"], [1e-4] * 4,
+                                      [0.1, 0.9, 3, 30])).verdict == C.NOT_REPRODUCED  # equal until the cliff
+    assert C.conclusion_monotone_decrease(bad).verdict == C.REPRODUCED  # 100 → 70, monotone
+    assert C.conclusion_monotone_decrease(good).verdict == C.NOT_REPRODUCED  # 0.1 % is not a 1 % decrease
 
 
 def test_evaluate_covers_every_claim_and_marks_missing_tables():
-    df = C.evaluate({"fig3_convergence": conv([1.0, 2.0])}, 1500.0)
+    df = C.evaluate({"fig3_convergence": conv([1.0, 2.0])})
     assert list(df.claim_id) == list(C.CHECKS)
     assert set(df.verdict) <= {C.REPRODUCED, C.NOT_REPRODUCED, C.NOT_TESTABLE}
     assert (df[df.claim_id.str.startswith("fig9")].verdict == C.NOT_TESTABLE).all()
-    for col in ("claim_id", "figure", "claim", "evidence", "criterion", "verdict"):
+    for col in ("claim_id", "figure", "claim", "evidence", "criterion", "verdict", "kind"):
         assert col in df.columns
+    from reproisar.study.kinds import KIND_NAMES
+
+    assert set(df.kind) <= set(KIND_NAMES)
 
 
 def test_new_claims_both_ways():
@@ -168,24 +241,41 @@ def test_audited_thresholds_sit_at_their_strength_words():
     assert C.fig9_bistatic_flat(flat9).verdict == C.REPRODUCED
 
 
-def test_every_claim_quotes_the_paper_verbatim_at_its_line():
+def paper_source():
+    """The paper's LaTeX source: $REPROISAR_PAPER, else shared/seeds/000_*.txt beside the repository (the layout
+    the README documents); None if neither exists."""
+    import os
     from pathlib import Path
 
-    from reproisar.study.criteria import CHANGES, QUOTES, SECTION_IV_LINES
-
-    # the paper's LaTeX source lives in shared/seeds beside the repository (the session's and CI's layout)
+    if os.environ.get("REPROISAR_PAPER"):
+        return Path(os.environ["REPROISAR_PAPER"])
     repo = Path(__file__).resolve().parents[1]
-    found = [p for d in (repo.parent, repo.parent.parent) for p in (d / "shared" / "seeds").glob("000_*.txt")]
-    assert found, f"the paper's source shared/seeds/000_*.txt was not found beside {repo}"
-    seed = found[0]
+    found = sorted(p for d in (repo.parent, repo.parent.parent) for p in (d / "shared" / "seeds").glob("000_*.txt"))
+    return found[0] if found else None
+
+
+def test_every_claim_quotes_the_paper_verbatim_at_its_line():
+    import os
+
+    import pytest
+
+    from reproisar.study.criteria import CHANGES, CHANGES_2, QUOTED_LINES, QUOTES
+
+    assert set(QUOTES) == set(C.CHECKS) and set(CHANGES) <= set(C.CHECKS) and set(CHANGES_2) <= set(C.CHECKS)
+    df = C.evaluate({})
+    assert all(q.startswith("l. ") for q in df.quote)
+    seed = paper_source()
+    if seed is None or not seed.is_file():
+        where = seed or "no $REPROISAR_PAPER and no shared/seeds/000_*.txt beside the repository"
+        why = f"the paper's LaTeX source was not found ({where}); the quotes were not checked against it"
+        if os.environ.get("REPROISAR_REQUIRE_PAPER"):  # .ci/run sets it: there the check must run
+            pytest.fail(why)
+        pytest.skip(why)
     lines = seed.read_text(encoding="utf-8").splitlines()
-    assert set(QUOTES) == set(C.CHECKS) and set(CHANGES) <= set(C.CHECKS)
     for cid, quotes in QUOTES.items():
         for line, quote in quotes:
-            assert SECTION_IV_LINES[0] <= line <= SECTION_IV_LINES[1], (cid, line)
+            assert QUOTED_LINES[0] <= line <= QUOTED_LINES[1], (cid, line)
             assert quote in lines[line - 1], (cid, line, quote)
-    df = C.evaluate({}, 1500.0)
-    assert all(q.startswith("l. ") for q in df.quote)
 
 
 def test_margins_agree_with_verdicts():

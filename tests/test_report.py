@@ -8,13 +8,13 @@ from reproisar.study.claims import CHECKS, evaluate
 
 
 def test_reproduction_markdown_holds_claims_errata_and_parameters():
-    claims = evaluate({}, 1500.0)
+    claims = evaluate({})
     errata = pd.DataFrame([{"variant": "eq25_paper", "erratum": "eq (25)", "what": "w", "status": "converged",
                             "sum_rate_bps": 1.0e9, "delta_vs_corrected_bps": 12.5, "iterations": 5, "p8_solves": 6,
                             "rejected_infeasible_candidates": 1, "rejected_worse_candidates": 2,
                             "accepted_infeasible_steps": 0, "final_violations": "none", "test": "tests/x.py::t"}])
     md = reproduction_markdown(claims, errata, Scenario())
-    assert f"of {len(CHECKS)} claims" in md
+    assert f"({len(CHECKS)} claims in all)" in md and "discriminating claims reproduced" in md
     for f in FIGURES.values():
         assert f"### {f.label}" in md and f"figures/{f.stem}.png" in md
     assert "+12.5 bit/s" in md and "tests/x.py::t" in md

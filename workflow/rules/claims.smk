@@ -51,9 +51,11 @@ rule reproduction:
         claims="results/claims.csv",
         errata="results/tables/errata_effects.csv",
         certificates=[ROOTS[s]["certificates"] for s in SETS],
+        derivation=[f"{ROOTS['link_budget']['tables']}/{t}.csv" for t in ("single_haps_drop", "fig9_single_haps")],
     output:
         "REPRODUCTION.md",
     params:
+        table_dir=ROOTS["link_budget"]["tables"],
         scenario=CFG["scenario"],
         sets={s: SET_CFG[s]["scenario"] for s in SETS},
         findings={s: S.search_findings(CFG, s, workflow.basedir) for s in SETS},

@@ -4,5 +4,6 @@ from reproisar.jobs import tables
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
     tables.write_reproduction(sm.config, sm.input.claims, sm.input.errata, sm.output[0], dict(sm.params.sets),
-                             dict(sm.params.findings), dict(zip(sm.params.sets, sm.input.certificates)))
+                             dict(sm.params.findings), dict(zip(sm.params.sets, sm.input.certificates)),
+                             table_dir=sm.params.table_dir)
     print("REPRODUCTION.md written", file=log)

@@ -95,7 +95,8 @@ def write_report(cfg: Mapping[str, Any], candidates_csv, compatibility_csv, figu
     df, comp = pd.read_csv(candidates_csv, keep_default_na=False, na_values=[""]), pd.read_csv(compatibility_csv)
     dims = K.dimensions(cfg)
     top = K.influence(df, dims)
-    calibration_map(df, top[0], top[1], len(CHECKS), [figure_png])
+    scale = {d.name: d.scale for d in dims}
+    calibration_map(df, top[0], top[1], len(CHECKS), [figure_png], log_axes=[n for n in top[:2] if scale[n] == "log"])
     text = calibration_markdown(df, comp, dims, top, list(CHECKS))
     Path(out_md).write_text(text)
     return text

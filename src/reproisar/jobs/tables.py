@@ -74,12 +74,14 @@ def merge_claims(set_csvs, out_csv) -> pd.DataFrame:
 
 def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md,
                        set_scenarios: Mapping[str, Mapping] | None = None, findings: Mapping | None = None,
-                       certificates: Mapping[str, str] | None = None) -> str:
-    """REPRODUCTION.md; ``set_scenarios``: scenario set -> its scenario overrides (for the side-by-side part);
+                       certificates: Mapping[str, str] | None = None, table_dir=None) -> str:
+    """REPRODUCTION.md (``table_dir``: the link-budget set's tables, for the single-HAPs derivation); ``set_scenarios``: scenario set -> its scenario overrides (for the side-by-side part);
     ``findings``: scenario set -> what the calibration search recorded for it; ``certificates``: scenario set ->
     its certificates.csv."""
     from ..output.report import write_reproduction as _write
 
     scenarios = {s: C.base_scenario({"scenario": sc}) for s, sc in (set_scenarios or {}).items()}
+    tables = {n: pd.read_csv(Path(table_dir) / f"{n}.csv") for n in ("single_haps_drop", "fig9_single_haps")} \
+        if table_dir is not None else None
     return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md, scenarios, findings,
-                  dict(certificates) if certificates else None)
+                  dict(certificates) if certificates else None, tables)

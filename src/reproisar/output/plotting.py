@@ -1,8 +1,10 @@
-"""Figures of Sec. IV, each drawn only from its saved table (see :mod:`reproisar.pipeline`).
+"""Figures of Sec. IV, each drawn only from its saved table (:mod:`reproisar.study.tables`).
 
 Figures are sized for one column of the paper (3.5 in wide) and saved as PNG
-and PDF. Infeasible sweep points are drawn as red crosses on the axis floor
-with the label "infeasible", never dropped.
+and PDF. Infeasible sweep points are drawn as red crosses (below the data axis
+where the axis is relative), with the label "infeasible", never dropped. Traces
+that coincide are drawn so that each stays visible and annotated with their
+largest difference; legends sit outside the data.
 """
 
 from __future__ import annotations
@@ -62,26 +64,48 @@ def fig2(table: pd.DataFrame, outputs) -> None:
         ax.set_xlabel("x [km]")
         ax.set_ylabel("y [km]")
         ax.set_zlabel("z [km]")
-        ax.legend(loc="upper left")
+        ax.legend(loc="upper left", bbox_to_anchor=(0.0, 1.12), fontsize=6, frameon=False, ncol=2)
         _save(fig, outputs)
 
 
 def fig3(table: pd.DataFrame, outputs) -> None:
+    """Relative improvement over the initial trajectory per AO iteration: the AO with its monotone safeguard
+    and Algorithm 1 as printed (no safeguard), with the total change stated (the axis is zoomed)."""
+    if "variant" not in table:
+        table = table.assign(variant="safeguarded")
+    styles = {"safeguarded": ("o-", "proposed AO (with the monotone safeguard)"),
+              "unguarded": ("^--", "Algorithm 1 as printed (no safeguard)"),
+              "tol_paper": ("s:", "with the paper's ξ = 1e-10")}
     with plt.rc_context(STYLE):
-        fig, ax = plt.subplots(figsize=(COLUMN_IN, 2.4))
-        ax.plot(table.iteration, table.sum_rate_bps / 1e6, "o-", label="proposed AO (true objective)")
+        fig, ax = plt.subplots(figsize=(COLUMN_IN, 2.6))
+        base = table[table.variant == "safeguarded"].sum_rate_bps.dropna()
+        r0 = float(base.iloc[0]) if len(base) else 1.0
+        notes = []
+        for v, (fmt, label) in styles.items():
+            d = table[table.variant == v].dropna(subset=["sum_rate_bps"])
+            if d.empty:
+                continue
+            rel = (d.sum_rate_bps.to_numpy(float) / r0 - 1) * 100
+            ax.plot(d.iteration, rel, fmt, ms=3 if v != "safeguarded" else 4, label=label, alpha=0.9)
+            notes.append(f"{v}: {d.iterations.iloc[0]:.0f} it., +{rel[-1]:.3g} %")
         ax.set_xlabel("AO iteration k (0 = initial trajectory)")
-        ax.set_ylabel("sum rate [Mbit/s]")
-        ax.ticklabel_format(axis="y", useOffset=False)
-        ax.legend()
+        ax.set_ylabel("sum rate − R(0)  [% of R(0)]")
+        ax.set_title(f"R(0) = {r0 / 1e6:.4f} Mbit/s; " + "; ".join(notes), fontsize=6)
+        ax.legend(loc="upper left", bbox_to_anchor=(0, -0.25), fontsize=6, ncol=1, frameon=False)
         _save(fig, outputs)
 
 
 def fig4(table: pd.DataFrame, outputs) -> None:
     """UAV 3D trajectory (dashed) and beam-centre ground projection (red) for each duration."""
     durations = sorted(table.duration_s.unique())
+    ok = table[~table.status.isin(NO_SOLUTION)]
+    lims = {}
+    if not ok.empty:  # one set of limits for every panel, so that ranges compare across durations
+        xs = pd.concat([ok.x_m, ok.beam_x_m.dropna()]) if "beam_x_m" in ok else ok.x_m
+        ys = pd.concat([ok.y_m, ok.beam_y_m.dropna()]) if "beam_y_m" in ok else ok.y_m
+        lims = {"x": (xs.min(), xs.max()), "y": (ys.min(), ys.max()), "z": (0.0, ok.z_m.max() * 1.05)}
     with plt.rc_context(STYLE):
-        fig = plt.figure(figsize=(COLUMN_IN * len(durations) * 0.75, 2.8))
+        fig = plt.figure(figsize=(COLUMN_IN * len(durations) * 0.75, 3.1))
         for i, T in enumerate(durations):
             d = table[table.duration_s == T]
             ax = fig.add_subplot(1, len(durations), i + 1, projection="3d")
@@ -98,8 +122,16 @@ def fig4(table: pd.DataFrame, outputs) -> None:
             ax.set_xlabel("x [m]")
             ax.set_ylabel("y [m]")
             ax.set_zlabel("z [m]")
-            if i == 0:
-                ax.legend(loc="upper left", fontsize=6)
+            if lims:
+                ax.set_xlim(*lims["x"])
+                ax.set_ylim(*lims["y"])
+                ax.set_zlim(*lims["z"])
+        handles, labels = next((a.get_legend_handles_labels() for a in fig.axes if a.get_legend_handles_labels()[0]),
+                               ([], []))
+        if handles:
+            fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=6, frameon=False,
+                       bbox_to_anchor=(0.5, -0.02))
+        fig.text(0.5, 0.97, "same axis limits in every panel", ha="center", fontsize=6)
         _save(fig, outputs)
 
 
@@ -116,7 +148,7 @@ def _sweep_plot(table, xcol, xlabel, outputs):
             ax.plot(table[xcol], table.upper_bound_bps / 1e6, ":", color="k", label="upper bound (reachable)")
         _mark_infeasible(ax, table[xcol][~ok].to_numpy())
         ax.set_ylabel("sum rate [Mbit/s]")
-        ax.legend()
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=6, frameon=False)
         both = ok & okc
         ax2.plot(table[xcol][both], (table.isarac_sum_rate_bps[both] - table.comm_only_sum_rate_bps[both]) / 1e6,
                  "o-", color="tab:blue", label="ISARAC (AO)")
@@ -138,47 +170,90 @@ def fig6(table: pd.DataFrame, outputs) -> None:
     _sweep_plot(table, "p_max_w", "maximum transmit power P_max [W]", outputs)
 
 
-def _traces(table, col, ylabel, outputs, cap=False):
+def coincidences(traces: dict, rtol: float = 1e-3) -> list[str]:
+    """Groups of traces (label -> array) that coincide: largest difference ≤ ``rtol`` of the larger trace's
+    magnitude, each with that difference (what a reader cannot see on the plot)."""
+    keys, out = list(traces), []
+    for i, a in enumerate(keys):
+        for b in keys[i + 1:]:
+            ya, yb = np.asarray(traces[a], float), np.asarray(traces[b], float)
+            if ya.shape != yb.shape:
+                continue
+            diff = float(np.max(np.abs(ya - yb)))
+            if diff <= rtol * max(float(np.max(np.abs(ya))), 1e-300):
+                out.append(f"{a} and {b} coincide (largest difference {diff:.2g})")
+    return out
+
+
+def _traces(table, col, ylabel, unit, outputs, cap=False):
     with plt.rc_context(STYLE):
-        fig, ax = plt.subplots(figsize=(COLUMN_IN, 2.5))
-        styles = ["-", "--", "-.", ":"]
+        fig, ax = plt.subplots(figsize=(COLUMN_IN, 2.7))
+        styles = [("-", None), ("--", None), ("-.", "^"), ("-", "o")]
+        shown = {}
         for i, (pm, d) in enumerate(table.groupby("p_max_w")):
             color = f"C{i}"
             if d.status.iloc[0] in NO_SOLUTION:
                 ax.plot([], [], "x", color="crimson", label=f"P_max = {pm:g} W: infeasible")
                 continue
-            # distinct line styles: curves that coincide stay visible
-            ax.plot(d.t_s, d[col], styles[i % 4], color=color, lw=1.6 - 0.25 * (i % 4), label=f"P_max = {pm:g} W")
-            if cap:
-                ax.axhline(pm, color=color, ls=":", lw=0.6)
+            ls, marker = styles[i % 4]
+            # distinct line styles and sparse markers: curves that coincide stay visible
+            ax.plot(d.t_s, d[col], ls=ls, marker=marker, markevery=max(1, len(d) // 8), color=color,
+                    lw=2.2 - 0.45 * (i % 4), label=f"P_max = {pm:g} W", zorder=3 + i)
+            shown[f"{pm:g} W"] = d[col].to_numpy()
+            if cap:  # the cap as a thin grey reference, not in the traces' styles
+                ax.axhline(pm, color="0.55", ls=(0, (1, 3)), lw=0.7, zorder=1)
+                ax.annotate(f"{pm:g} W cap", (1.0, pm), xycoords=("axes fraction", "data"), fontsize=5,
+                            color="0.4", ha="right", va="bottom")
         ax.set_xlabel("time [s]")
         ax.set_ylabel(ylabel)
-        ax.legend(ncol=2)
+        note = coincidences(shown)
+        if note:
+            ax.set_title("\n".join(n.replace(")", f" {unit})") for n in note), fontsize=5)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=6, frameon=False)
         _save(fig, outputs)
 
 
 def fig7(table: pd.DataFrame, outputs) -> None:
-    _traces(table, "power_w", "HAPs transmit power [W] (dotted: P_max)", outputs, cap=True)
+    _traces(table, "power_w", "HAPs transmit power [W]", "W", outputs, cap=True)
 
 
 def fig8(table: pd.DataFrame, outputs) -> None:
-    _traces(table, "speed_mps", "UAV speed V_n [m/s]", outputs)
+    _traces(table, "speed_mps", "UAV speed V_n [m/s]", "m/s", outputs)
 
 
 def fig9a(table: pd.DataFrame, outputs) -> None:
-    """Sum rate vs SNR_min, bistatic vs single HAPs; infeasible points marked."""
+    """Sum rate vs SNR_min as the change against the lowest SNR_min [%], bistatic vs single HAPs, with the AO's
+    stopping tolerance as a band; infeasible points in a strip below the data axis; coinciding traces noted."""
+    table = table.sort_values("snr_min_db")
     okb = ~table.bistatic_status.isin(NO_SOLUTION)
     oks = ~table.single_haps_status.isin(NO_SOLUTION)
+    ref = table.bistatic_sum_rate_bps[okb]
+    r0 = float(ref.iloc[0]) if len(ref) else 1.0
+    tol = float(table.ao_tol.iloc[0]) if "ao_tol" in table else None
     with plt.rc_context(STYLE):
-        fig, ax = plt.subplots(figsize=(COLUMN_IN, 2.5))
-        ax.plot(table.snr_min_db[okb], table.bistatic_sum_rate_bps[okb] / 1e6, "o-", label="HAPs-UAV bistatic (AO)")
-        ax.plot(table.snr_min_db[oks], table.single_haps_sum_rate_bps[oks] / 1e6, "s--", label="single HAPs")
-        ax.ticklabel_format(axis="y", useOffset=False)
-        infeasible = np.r_[table.snr_min_db[~okb].to_numpy(), table.snr_min_db[~oks].to_numpy()]
-        _mark_infeasible(ax, np.unique(infeasible))
-        ax.set_xlabel("SAR SNR threshold SNR_min [dB]")
-        ax.set_ylabel("sum rate [Mbit/s]")
-        ax.legend()
+        fig, (ax, strip) = plt.subplots(2, 1, figsize=(COLUMN_IN, 2.9), sharex=True,
+                                        gridspec_kw={"height_ratios": [5, 1], "hspace": 0.08})
+        x = table.snr_min_db
+        if tol is not None:
+            ax.axhspan(-tol * 100, tol * 100, color="0.85", zorder=0, label=f"AO stopping tolerance ±ξ = {tol:g}")
+        rb = (table.bistatic_sum_rate_bps[okb] / r0 - 1) * 100
+        rs = (table.single_haps_sum_rate_bps[oks] / r0 - 1) * 100
+        ax.plot(x[okb], rb, "o-", lw=2.2, ms=5, label="HAPs-UAV bistatic (AO)", zorder=3)
+        ax.plot(x[oks], rs, "s--", lw=1.0, ms=3, color="C1", label="single HAPs (same scene)", zorder=4)
+        both = okb & oks
+        if both.any():
+            d = float(np.max(np.abs(table.bistatic_sum_rate_bps[both] - table.single_haps_sum_rate_bps[both])))
+            ax.set_title(f"R at the lowest SNR_min = {r0 / 1e6:.4f} Mbit/s; where both are feasible the curves "
+                         f"differ by at most {d:.3g} bit/s", fontsize=5.5)
+        ax.set_ylabel("change vs lowest SNR_min [%]")
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=6, frameon=False)
+        strip.set_ylim(-0.5, 1.5)
+        strip.set_yticks([0, 1], ["single", "bistatic"], fontsize=6)
+        strip.grid(False)
+        for row, mask in ((1, ~okb), (0, ~oks)):
+            strip.plot(x[mask], np.full(int(mask.sum()), row), "x", color="crimson", ms=5, mew=1.3)
+        strip.set_ylabel("infeasible (×)", fontsize=6)
+        strip.set_xlabel("SAR SNR threshold SNR_min [dB]")
         _save(fig, outputs)
 
 
@@ -192,7 +267,7 @@ def fig9b(table: pd.DataFrame, outputs) -> None:
         ax.axhline(1.0, color="crimson", lw=1, label="budget E^s (above: infeasible)")
         ax.set_xlabel("SAR SNR threshold SNR_min [dB]")
         ax.set_ylabel("energy floor Σ L_n δ / E^s")
-        ax.legend()
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=6, frameon=False)
         _save(fig, outputs)
 
 
@@ -261,8 +336,9 @@ def beyond_sensitivity(points: pd.DataFrame, params: Sequence[str], outputs, def
         _save(fig, outputs)
 
 
-def calibration_map(candidates: pd.DataFrame, x: str, y: str, n_claims: int, outputs) -> None:
-    """Claims reproduced by every calibration candidate over the two most influential assumptions."""
+def calibration_map(candidates: pd.DataFrame, x: str, y: str, n_claims: int, outputs, log_axes=()) -> None:
+    """Claims reproduced by every calibration candidate over the two most influential assumptions
+    (``log_axes``: those of ``x``, ``y`` sampled log-uniformly, drawn on log axes)."""
     plt.rcParams.update(STYLE)
     fig, ax = plt.subplots(figsize=(COLUMN_IN * 1.3, COLUMN_IN * 1.0))
     sc = ax.scatter(candidates[x], candidates[y], c=candidates.reproduced, cmap="viridis", vmin=0, vmax=n_claims,
@@ -272,7 +348,11 @@ def calibration_map(candidates: pd.DataFrame, x: str, y: str, n_claims: int, out
     ax.plot(base[x], base[y], "s", mfc="none", mec="crimson", ms=9, label=f"link-budget set ({base.reproduced})")
     ax.plot(best[x], best[y], "*", color="crimson", ms=11, label=f"best candidate ({best.reproduced})")
     fig.colorbar(sc, ax=ax, label=f"claims reproduced (of {n_claims})")
-    ax.set_xlabel(x)
-    ax.set_ylabel(y)
-    ax.legend(loc="best")
+    if x in log_axes:
+        ax.set_xscale("log")
+    if y in log_axes:
+        ax.set_yscale("log")
+    ax.set_xlabel(x + (" (log)" if x in log_axes else ""))
+    ax.set_ylabel(y + (" (log)" if y in log_axes else ""))
+    ax.legend(loc="upper left", bbox_to_anchor=(0, -0.18), fontsize=6, frameon=False)
     _save(fig, outputs)

@@ -11,11 +11,12 @@ from pathlib import Path
 import pandas as pd
 
 from ..core.scenario import SPECS, Scenario
-from ..study.criteria import CHANGES, SECTION_IV_LINES, STRENGTH
+from ..study.criteria import CHANGES, CHANGES_2, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
 from ..study.calibration import compatibility as claim_compatibility
 from ..study.certify import TARGET_GAP_REL
 from ..study.errata import ERRATA
 from .figures import FIGURES, figures_of
+from .verdicts import headline, kinds_markdown, single_haps_markdown
 
 DEPENDENCIES = [
     ("wavelength_m (λ), processing_gain (A_p), snr_min_db", "SAR SNR and floors: Fig. 9 (both panels), C4 in "
@@ -45,19 +46,21 @@ def _fmt_rate(x) -> str:
     return "-" if pd.isna(x) else f"{x / 1e6:.6f}"
 
 
-def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scenario) -> str:
-    counts = claims.verdict.value_counts()
+def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scenario,
+                          tables: dict | None = None) -> str:
+    from ..study.demonstrations import DEMO_SCENARIOS, DEMONSTRATIONS
+
     out = [
         "# Reproduction report",
         "",
         "Written by the pipeline (`snakemake -c2`, rule `reproduction`) from `results/claims.csv`, "
-        "`results/tables/errata_effects.csv` and the default scenario; do not edit by hand (the prose is in "
-        "`src/reproisar/report.py`). Each claim of Section IV is judged by a criterion written down in "
-        "`src/reproisar/study/claims.py` and tested both ways in `tests/test_claims.py`. A claim that does not "
-        "reproduce is a finding about the paper under our documented assumptions, not a failure of the run.",
+        "`results/tables/errata_effects.csv`, the tables and the default scenario; do not edit by hand (the prose "
+        "is in `src/reproisar/output/report.py` and `src/reproisar/output/verdicts.py`). Each claim of Section IV "
+        "is judged by a criterion written down in `src/reproisar/study/claims/` and tested both ways in "
+        "`tests/test_claims.py`; its kind (below) says whether the model could have got it wrong. A claim that does "
+        "not reproduce is a finding about the paper under our documented assumptions, not a failure of the run.",
         "",
-        f"**Verdicts:** {counts.get('reproduced', 0)} reproduced, {counts.get('not reproduced', 0)} not "
-        f"reproduced, {counts.get('not testable', 0)} not testable, of {len(claims)} claims.",
+        "**Verdicts (link-budget set):** " + headline(claims),
         "",
         "## Figure by figure",
         "",
@@ -76,9 +79,13 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
         if sub.empty:
             out.append("No quantitative claim (a drawing of the geometry).")
         for _, c in sub.iterrows():
-            out.append(f"- **{c.verdict}** — {c.claim}. Evidence: {c.evidence}. Criterion: {c.criterion}.")
+            kind = f" ({c.kind})" if "kind" in c else ""
+            out.append(f"- **{c.verdict}**{kind} — {c.claim}. Evidence: {c.evidence}. Criterion: {c.criterion}.")
         out.append("")
     out += ["## All claims", "", _md_table(claims.drop(columns=["quote"], errors="ignore")), ""]
+    out += kinds_markdown(claims, DEMONSTRATIONS, DEMO_SCENARIOS)
+    if tables:
+        out += single_haps_markdown(tables.get("single_haps_drop"), tables.get("fig9_single_haps"))
     out += criteria_audit_markdown(claims)
 
     out += ["## The paper's errata", "",
@@ -127,7 +134,8 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
             f"{sum(1 for n in SPECS if scn.provenance[n].kind == 'assumed')} are assumed (with the reason), "
             "the rest are derived.", "", _md_table(pd.DataFrame(rows)), ""]
     out += ["## Which results depend on which assumed values", "",
-            "Structural dependence read off the model (a measured sensitivity sweep is future work):", "",
+            "Structural dependence read off the model; the measured one-at-a-time sensitivity of every verdict is "
+            "in BEYOND.md (section 4):", "",
             _md_table(pd.DataFrame(DEPENDENCIES, columns=["assumed values", "results that depend on them"])), ""]
     out += ["## Beyond the paper", "",
             "How far the AO's answer is from optimal (upper bound, multi-start, a second solver), how the AO "
@@ -146,7 +154,8 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
 
 
 def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios: dict | None = None,
-                       findings: dict | None = None, certificates: dict | None = None) -> str:
+                       findings: dict | None = None, certificates: dict | None = None,
+                       tables: dict | None = None) -> str:
     """REPRODUCTION.md from the claims of every scenario set; the body is the link-budget set's, and a
     section sets every other set beside it (``scenarios``: set -> its Scenario; ``certificates``: set -> its
     certificates.csv, see :mod:`reproisar.study.certify`)."""
@@ -155,7 +164,7 @@ def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios:
         link = claims[claims.scenario_set == "link_budget"].drop(columns=["scenario_set"])
     else:
         link = claims
-    text = reproduction_markdown(link, pd.read_csv(errata_csv), scn)
+    text = reproduction_markdown(link, pd.read_csv(errata_csv), scn, tables)
     if scenarios and len(scenarios) > 1 and "scenario_set" in claims:
         text += "\n".join(scenario_sets_markdown(claims, scenarios, findings or {})) + "\n"
     if certificates:
@@ -171,12 +180,11 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict
     sets = list(scenarios)
     wide = claims.pivot(index="claim_id", columns="scenario_set", values="verdict").reindex(
         columns=sets).reindex(claims.claim_id.drop_duplicates())
-    counts = {s: int((claims[claims.scenario_set == s].verdict == "reproduced").sum()) for s in sets}
     out = ["## The scenario sets side by side", "",
+           "Per set: " + " ".join(f"*{s}*: {headline(claims[claims.scenario_set == s])}" for s in sets), "",
            "The same figures under the link-budget assumptions and under each other set (see `config/config.yaml`, "
            "`scenario_sets`; the calibrated set is the best candidate of `snakemake -c2 calibrate`, see "
-           "CALIBRATION.md; its figures are in `figures/<set>/`). Reproduced: "
-           + ", ".join(f"{s} {counts[s]} of {len(wide)}" for s in sets) + ". The calibrated set is the search's best "
+           "CALIBRATION.md; its figures are in `figures/<set>/`). The calibrated set is the search's best "
            "and reaches the most claims any candidate reproduced; which claims never hold together within the "
            "searched ranges are below and in CALIBRATION.md; the certified optimality gaps are in the last section.", "",
            _md_table(wide.reset_index()), "", "### Where the sets differ", ""]
@@ -302,15 +310,21 @@ def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: 
 def criteria_audit_markdown(claims: pd.DataFrame) -> list[str]:
     """The criteria audit: the sentence each claim encodes, the strength words, and what changed."""
     out = ["## The criteria and the sentences they encode", "",
-           f"Each claim quotes the sentence(s) of Section IV it encodes, with their line in the paper's LaTeX source "
-           f"(Section IV is lines {SECTION_IV_LINES[0]}–{SECTION_IV_LINES[1]}; `tests/test_claims.py` checks every "
-           "quote verbatim). The criteria were audited and committed before any calibration search ran; a "
-           "search never changes them. The paper's strength words map to one threshold each, everywhere:", ""]
+           f"Each claim quotes the sentence(s) of Section IV (lines {SECTION_IV_LINES[0]}–{SECTION_IV_LINES[1]} of the "
+           f"paper's LaTeX source) or of the Conclusion (up to line {QUOTED_LINES[1]}) it encodes, with their line; "
+           "`tests/test_claims.py` checks every quote verbatim. The criteria were audited and committed before any "
+           "calibration search ran; a search never changes them. The paper's strength words map to one threshold "
+           "each, everywhere:", ""]
     out += [f"- **{k}** = {v:g}: {why}" for k, (v, why) in STRENGTH.items()]
     out += ["", _md_table(claims[["claim_id", "quote", "criterion"]]) if "quote" in claims else "", "",
             "### Criteria that changed in the audit", "",
             _md_table(pd.DataFrame([{"claim": cid, "before": b, "after": a, "the sentence that motivated it": why}
-                                    for cid, (b, a, why) in CHANGES.items()])), ""]
+                                    for cid, (b, a, why) in CHANGES.items()])), "",
+            "### Criteria that changed in the second audit", "",
+            "The verdicts issue: the criteria that could not fail, the grid-decided ones and the statements without a "
+            "claim (the new claims are in the table above, each with its quote). Committed before any new search.", "",
+            _md_table(pd.DataFrame([{"claim": cid, "before": b, "after": a, "the sentence that motivated it": why}
+                                    for cid, (b, a, why) in CHANGES_2.items()])), ""]
     return out
 
 

@@ -24,13 +24,14 @@ def headline(claims: pd.DataFrame) -> str:
     return "; ".join(parts) + (f"; {nt} not testable" if nt else "") + f" ({len(claims)} claims in all)."
 
 
-def kinds_markdown(claims: pd.DataFrame, demonstrations: dict) -> list[str]:
-    """Every claim's kind with its derivation, or its demonstration scenarios."""
+def kinds_markdown(claims: pd.DataFrame, demonstrations: dict, scenarios: dict) -> list[str]:
+    """Every claim's kind with its derivation, or its demonstration scenarios (``demonstrations``: claim ->
+    (scenario where it holds, where it fails); ``scenarios``: name -> overrides)."""
     rows = []
     for c in claims.itertuples():
         k = KINDS.get(c.claim_id)
         demo = demonstrations.get(c.claim_id)
-        shown = "" if not demo else "holds: " + _over(demo["holds"]) + "; fails: " + _over(demo["fails"])
+        shown = "" if not demo else f"holds in {demo[0]}, fails in {demo[1]}"
         rows.append({"claim": c.claim_id, "kind": k.kind if k else UNCLASSIFIED, "verdict here": c.verdict,
                      "why (derivation, or what decides it)": k.reason if k else "no derivation and no saved "
                      "demonstration: a finding", "demonstration scenarios (overrides)": shown})
@@ -41,11 +42,12 @@ def kinds_markdown(claims: pd.DataFrame, demonstrations: dict) -> list[str]:
             "scenarios inside the documented ranges, one where it holds and one where it fails "
             "(`reproisar.study.demonstrations`). `tests/test_kinds.py` checks the structural and unreachable claims "
             "on a seeded random sample of feasible scenarios and judges every demonstration.", "",
-            _table(pd.DataFrame(rows)), ""]
-
-
-def _over(o: dict) -> str:
-    return ", ".join(f"{k}={v:g}" for k, v in o.items()) or "the link-budget defaults"
+            _table(pd.DataFrame(rows)), "",
+            "The demonstration scenarios (overrides of the library defaults; `link_budget` is the defaults; the "
+            "others are members of the seeded property sample, inside the documented ranges of the config's "
+            "`calibration` section, not physically calibrated):", "",
+            _table(pd.DataFrame([{"scenario": n, **{k: f"{v:.4g}" for k, v in o.items()}}
+                                 for n, o in scenarios.items()]).fillna("default")), ""]
 
 
 def _table(df: pd.DataFrame) -> str:
@@ -54,3 +56,50 @@ def _table(df: pd.DataFrame) -> str:
     for _, r in df.iterrows():
         lines.append("| " + " | ".join(str(r[c]).replace("|", "\\|").replace("\n", " ") for c in cols) + " |")
     return "\n".join(lines)
+
+
+def single_haps_markdown(drop: pd.DataFrame | None, fig9: pd.DataFrame | None) -> list[str]:
+    """The single-HAPs derivation (:mod:`reproisar.study.single_haps`) with the pipeline's numbers."""
+    if drop is None or drop.empty:
+        return []
+    from ..study.single_haps import EDGE_SPAN_DB, EDGE_STEP_DB, PROFILES, USER_SNR_DB, bound_for
+
+    wide = drop.pivot(index="kappa", columns="spread", values="largest_drop")
+    shown = pd.DataFrame({"κ = P_max T / E^s": [f"{k:g}" for k in wide.index],
+                          **{f"spread {s:.0%}": [f"{v:.2%}" if v > 1e-9 else "0" for v in wide[s]] for s in wide.columns}})
+    need = []
+    for k, row in wide.iterrows():
+        ok = row[row >= 0.01]
+        need.append(f"κ = {k:g}: spread ≥ {ok.index.min():.0%}" if len(ok) else f"κ = {k:g}: never within the table")
+    out = ["## The single-HAPs rate of Fig. 9(a): a cliff, not a degradation", "",
+           "Why `fig9_single_degrades_then_infeasible` is unreachable in the model as printed (computed by "
+           "`reproisar.study.single_haps`, table `single_haps_drop.csv`):", "",
+           "1. **a_H,n = a_n.** The single-HAPs benchmark images the same scene as the bistatic run (l. 1216) and "
+           "serves its user there, so the HAPs-to-user distance and the gain per watt of eq (10) are the bistatic "
+           "ones; only the sensing floor differs, L^H_n = SNR_min d_H,n⁴/ζ (monostatic) against SNR_min d_H,n² "
+           "d_U,n²/ζ (bistatic).",
+           "2. **No loss while κ ≤ 1.** With P_max T ≤ E^s (κ ≤ 1; the default P_max = 50 W = E^s/T), Prop. 1 "
+           "puts every slot at P_max whatever the floors, as long as they are feasible (L^H_n ≤ P_max). The "
+           "single-HAPs rate then equals the bistatic rate at every feasible SNR_min and the curve ends in a cliff "
+           "when the largest floor passes P_max.",
+           "3. **A second-order loss when κ > 1.** C9 binds, and the floors (∝ d⁴) force power from the near slots "
+           "(large a_n) to the far ones. The water-filling point is stationary, so the loss is second order in that "
+           "displacement. It is largest at the feasibility edge and grows with κ and with the spread "
+           "(max − min)/mean of d_H,n over the aperture.", "",
+           f"Largest relative drop before infeasibility, on an SNR_min grid of {EDGE_STEP_DB:g} dB steps within "
+           f"{EDGE_SPAN_DB:g} dB of the edge. It is the worst over the user SNR at E^s/T in "
+           f"{min(USER_SNR_DB):g}..{max(USER_SNR_DB):g} dB and over the d_H,n profiles {', '.join(PROFILES)}; the "
+           "worst is in the linear (weak-link) regime, where it has converged at the grid's low end:", "",
+           _table(shown), "",
+           "A drop of 1 % or more (the 'clear' of l. 1221) needs: " + "; ".join(need) + ".", ""]
+    if fig9 is not None and not fig9.empty and "kappa" in fig9:
+        f = fig9.dropna(subset=["haps_scene_spread"])
+        if not f.empty:
+            k, s = float(f.kappa.max()), float(f.haps_scene_spread.max())
+            b = bound_for(drop, k, s)
+            out += [f"In this set κ = {k:.3g} and d_H,n spreads by at most {s:.2%} over the aperture, so the "
+                    "largest drop the model allows is "
+                    + ("exactly 0 (κ ≤ 1)" if k <= 1 + 1e-12 else
+                       (f"{b:.2%} (the table at the next grid point above)" if b is not None else
+                        "beyond the table")) + ".", ""]
+    return out

@@ -151,6 +151,7 @@ def fig9_single_haps(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
             spread = None
         rows.append({"snr_min_db": r.scenario.snr_min_db,
                      "kappa": scn_r.p_max_w * scn_r.duration_s / scn_r.isarac_energy_j, "haps_scene_spread": spread,
+                     "ao_tol": s["options"]["tol"],
                      "bistatic_status": s["status"], "bistatic_sum_rate_bps": s["sum_rate_bps"],
                      "bistatic_floor_ratio": s["floor_energy_ratio"],
                      "single_haps_status": single["status"], "single_haps_sum_rate_bps": single["sum_rate_bps"],
