@@ -76,3 +76,73 @@ def test_the_import_scan_sees_a_violation(tmp_path):
     bad.parent.mkdir(parents=True)
     bad.write_text("from ..output import io\n\ndef f():\n    from reproisar.jobs import runs\n")
     assert set(_imports(bad, tmp_path)) == {"reproisar.output", "reproisar.jobs"}
+
+
+def _module_name(path: Path, root: Path) -> str:
+    rel = path.relative_to(root).with_suffix("")
+    parts = list(rel.parts[:-1]) if rel.name == "__init__" else list(rel.parts)
+    return ".".join(parts)
+
+
+def import_graph(root: Path = SRC.parent) -> dict[str, set[str]]:
+    """module -> the package's modules it imports (lazy imports included; ``from pkg import name`` counts the
+    submodule ``pkg.name`` when it exists, else the package)."""
+    mods = {_module_name(p, root): p for p in sorted(root.rglob("*.py"))}
+    graph = {}
+    for name, path in mods.items():
+        out = set()
+        for m in _imports(path, root):
+            if m is None:
+                continue
+            while m and m not in mods:  # a name imported from a module: keep the module
+                m = m.rpartition(".")[0]
+            if m and m != name:
+                out.add(m)
+        graph[name] = out
+    return graph
+
+
+def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components with more than one module (Tarjan)."""
+    index, low, stack, on, out, counter = {}, {}, [], set(), [], [0]
+
+    def visit(v):
+        index[v] = low[v] = counter[0]
+        counter[0] += 1
+        stack.append(v)
+        on.add(v)
+        for w in graph.get(v, ()):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return out
+
+
+def test_no_import_cycles():
+    found = cycles(import_graph())
+    assert not found, f"import cycles (lazy imports count): {found}"
+
+
+def test_the_cycle_check_sees_a_planted_cycle(tmp_path):
+    pkg = tmp_path / "reproisar" / "study"
+    pkg.mkdir(parents=True)
+    (pkg / "a.py").write_text("def f():\n    from .b import g\n")
+    (pkg / "b.py").write_text("from .a import f\n")
+    (pkg / "c.py").write_text("from .a import f\n")
+    assert cycles(import_graph(tmp_path)) == [["reproisar.study.a", "reproisar.study.b"]]

@@ -6,7 +6,8 @@ from __future__ import annotations
 import pandas as pd
 
 from ..study.certify import TARGET_GAP_REL
-from .report import _fmt_rate, _md_table
+from .markdown import fmt_rate as _fmt_rate
+from .markdown import md_table as _md_table
 
 
 CERTIFICATE_COLUMNS = ("table", "run_id", "frozen_sum_rate_bps", "linearized_sum_rate_bps", "reachable_bound_bps",
@@ -46,11 +47,18 @@ def certificates_markdown(certs: dict) -> list[str]:
             "AO linearized [Mbit/s]": df.linearized_sum_rate_bps.map(_fmt_rate),
             "reachable bound": df.reachable_bound_bps.map(_fmt_rate), "relaxed bound": df.relaxed_bound_bps.map(_fmt_rate),
             "certified gap": df.certified_gap_rel.map(lambda x: f"{x:.3%}")})), ""]
-    out += ["What limits the gap. The linearized headings gain 0.2–0.3 % over the paper's AO. Whether the rest "
+    gains = pd.concat([(d.linearized_sum_rate_bps / d.frozen_sum_rate_bps - 1) for d in certs.values()])
+    closed = pd.concat([d[(d.tighter_bound == "reachable") & d.run_id.str.startswith("duration_s=")]
+                        for d in certs.values()])
+    t_closed = (closed.run_id.str.split("=").str[1].astype(float).min() if len(closed) else None)
+    long_ap = (f"Over long apertures (T ≥ {t_closed:g} s, the shortest where it is) the closed-form bound is the "
+               "tighter one" if t_closed is not None else "Where the closed-form bound is the tighter one")
+    out += [f"What limits the gap. The linearized headings change the AO's answer by {gains.min():+.2%} to "
+            f"{gains.max():+.2%} over the paper's AO. Whether the rest "
             "is the AO's or the bound's is not settled here, but the bound gives away a known part: the relaxation lets the beam centre lie anywhere within z tan α of the "
             "UAV, so the beam can lead the UAV towards the HAPs while the UAV flies straight at it; the paper's "
             "beam looks to the right of the flight direction and cannot do both. That heading–progress coupling "
-            "is not convex. Over long apertures (T ≥ 46 s) the closed-form bound is the tighter one: the rate is far "
+            "is not convex. " + long_ap + ": the rate is far "
             "from jointly concave in power and distance (nearly bilinear on a weak link), and the relaxation's "
             "concave overestimate of it costs more than the coupled geometry gains (keeping the powers as variables "
             "with tangent cuts, instead of a multiplier on C9, was measured to give the same values).",

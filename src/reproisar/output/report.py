@@ -16,34 +16,39 @@ from ..study.calibration import compatibility as claim_compatibility
 from ..study.certify import TARGET_GAP_REL
 from ..study.errata import ERRATA
 from .figures import FIGURES, figures_of
+from .markdown import fmt_rate, md_table
 from .verdicts import headline, kinds_markdown, single_haps_markdown
 
-DEPENDENCIES = [
-    ("wavelength_m (λ), processing_gain (A_p), snr_min_db", "SAR SNR and floors: Fig. 9 (both panels), C4 in "
-     "every run; λ also sets C6 (inactive at X band)"),
-    ("rho0_db, noise_power_dbm, user_rx_gain_dbi, comm_bandwidth_hz", "the absolute sum rate of every figure "
-     "(a_n ∝ G_r^c ρ0/σ̃0²); the SNR ≈ 37 dB regime is why Fig. 5 does not saturate and Fig. 7 is flat"),
-    ("haps_radius_m (r), comm_user_x_m/y_m", "the ISARAC − communication-only gap of Figs. 5-6 "
-     "(≈ log2(1 + r²/H²) per slot) and the single-HAPs floor (d_H⁴)"),
-    ("uav_x0_m, uav_y0_m, uav_z0_m, haps_theta0_rad, haps_speed_mps", "the trajectories of Fig. 4 and the "
-     "early dash and later plateau of the speed in Fig. 8"),
-    ("p_max_w (default 50 W)", "Figs. 3, 4, 5, 9: at 50 W = E^s/T the power sits at the cap for T ≤ 30 s"),
-    ("signal_bandwidth_hz", "C5: inactive at 150 MHz (κ < 0); binds below ~21 MHz"),
-    ("sweep grids (config/config.yaml)", "where Figs. 5, 6, 9 are sampled; the Fig. 9 range decides whether the "
-     "single-HAPs floor crosses 1 inside it"),
-]
+def dependencies(scn: Scenario) -> list[tuple[str, str]]:
+    """Which results depend on which assumed values, with the numbers computed from ``scn``."""
+    import math
+
+    from ..core import model
+    from ..core.constants import SPEED_OF_LIGHT_MPS
+
+    d2 = float(((model.haps_orbit(scn)[0] - model.comm_user(scn)) ** 2).sum())
+    user_snr_db = 10 * math.log10(scn.comm_gain_constant * scn.p_max_w / d2)
+    b_c5 = SPEED_OF_LIGHT_MPS / (scn.range_resolution_min_m * math.sin(scn.observation_angle_rad))
+    return [
+        ("wavelength_m (λ), processing_gain (A_p), snr_min_db", "SAR SNR and floors: Fig. 9 (both panels), C4 in "
+         "every run; λ also sets C6"),
+        ("rho0_db, extra_loss_db, noise_power_dbm, user_rx_gain_dbi, comm_bandwidth_hz", "the absolute sum rate of "
+         f"every figure (a_n ∝ G_r^c ρ0/σ̃0²); here the user SNR at P_max from the first HAPs position is "
+         f"{user_snr_db:.1f} dB, the regime that decides Fig. 5's saturation and Fig. 7's power variation"),
+        ("haps_radius_m (r), comm_user_x_m/y_m", "the ISARAC − communication-only gap of Figs. 5-6 "
+         "(≈ log2(1 + r²/H²) per slot) and the single-HAPs floor (d_H⁴)"),
+        ("uav_x0_m, uav_y0_m, uav_z0_m, haps_theta0_rad, haps_speed_mps", "the trajectories of Fig. 4 and the "
+         "early dash and later plateau of the speed in Fig. 8"),
+        (f"p_max_w (here {scn.p_max_w:g} W)", "Figs. 3, 4, 5, 9: with P_max T ≤ E^s "
+         f"(E^s/T = {scn.isarac_energy_j / scn.duration_s:g} W here) the power sits at the cap"),
+        ("signal_bandwidth_hz", f"C5: inactive while κ < 0, that is above c/(d_min^r sin α) = {b_c5 / 1e6:.1f} MHz "
+         f"(here {scn.signal_bandwidth_hz / 1e6:g} MHz)"),
+        ("sweep grids (config/config.yaml)", "where Figs. 5, 6, 9 are sampled; the Fig. 9 range decides whether the "
+         "single-HAPs floor crosses 1 inside it"),
+    ]
 
 
-def _md_table(df: pd.DataFrame) -> str:
-    cols = list(df.columns)
-    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
-    for _, r in df.iterrows():
-        lines.append("| " + " | ".join(str(r[c]).replace("|", "\\|").replace("\n", " ") for c in cols) + " |")
-    return "\n".join(lines)
-
-
-def _fmt_rate(x) -> str:
-    return "-" if pd.isna(x) else f"{x / 1e6:.6f}"
+_md_table, _fmt_rate = md_table, fmt_rate
 
 
 def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scenario,
@@ -93,8 +98,8 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
             "can run, and the pipeline runs it (`results/errata/`) to measure what it changes. Runs marked "
             "'no safeguard' accept candidates without the feasibility check (`AOOptions(enforce_feasibility="
             "False)`, diagnostics only), so the violations the printed form produces become visible. Differences "
-            "of a few hundred bit/s (≈ 1e-6 of the sum rate) are within the AO's stopping tolerance: the runs "
-            "stop at slightly different points of the same plateau (compare `tol_paper`).", ""]
+            "below the AO's stopping tolerance ξ (config `ao.tol`) times the sum rate are noise: the runs stop at "
+            "slightly different points of the same plateau (compare `tol_paper`).", ""]
     rows = []
     for where, wrong, does, variant in ((e.where, e.problem, e.fix, e.variant) for e in ERRATA):
         if variant is not None and variant in set(errata.variant):
@@ -136,7 +141,7 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
     out += ["## Which results depend on which assumed values", "",
             "Structural dependence read off the model; the measured one-at-a-time sensitivity of every verdict is "
             "in BEYOND.md (section 4):", "",
-            _md_table(pd.DataFrame(DEPENDENCIES, columns=["assumed values", "results that depend on them"])), ""]
+            _md_table(pd.DataFrame(dependencies(scn), columns=["assumed values", "results that depend on them"])), ""]
     out += ["## Beyond the paper", "",
             "How far the AO's answer is from optimal (upper bound, multi-start, a second solver), how the AO "
             "scales, and how each verdict above depends on the assumed values: [BEYOND.md](BEYOND.md), written "
@@ -204,7 +209,11 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict
         if not f:
             continue
         gap = f.get("best_max_gap_to_bound_rel")
+        judged = len(f.get("held_together") or {})
         out += [f"### What the calibration search found ({s})", "",
+                f"The search that produced this set judged the {judged} claims of its time (before the second "
+                "audit); its findings below are about those claims. The verdicts above are this build's, on "
+                "every current claim.", "",
                 f"- {f.get('candidates')} candidates; the most claims reproduced at once: "
                 f"{f.get('most_claims_at_once')} (this set, candidate {f.get('best_candidate')}: "
                 f"{f.get('best_reproduced')}).",
@@ -257,8 +266,8 @@ def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: 
         "",
         "## 2. Multi-start",
         "",
-        f"The AO from {int(multistart.starts.iloc[0])} initial trajectories (6 headings × level/descend/climb × "
-        "1 or 2 × the minimum-power speed; `reproisar.beyond.start_family`):",
+        f"The AO from {int(multistart.starts.iloc[0])} initial trajectories (headings × level/descend/climb × "
+        "multiples of the minimum-power speed; `reproisar.beyond.start_family`):",
         "",
         _md_table(pd.DataFrame({"T [s]": multistart.duration_s, "feasible starts": multistart.feasible_starts,
                                 "min [Mbit/s]": multistart.min_bps.map(_fmt_rate),

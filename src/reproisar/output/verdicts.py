@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import pandas as pd
 
+from .markdown import md_table as _table
+from ..study.criteria import CLEAR
 from ..study.kinds import DISCRIMINATING, KINDS, STRUCTURAL, UNCLASSIFIED, UNREACHABLE
 
 
@@ -50,14 +52,6 @@ def kinds_markdown(claims: pd.DataFrame, demonstrations: dict, scenarios: dict) 
                                  for n, o in scenarios.items()]).fillna("default")), ""]
 
 
-def _table(df: pd.DataFrame) -> str:
-    cols = list(df.columns)
-    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
-    for _, r in df.iterrows():
-        lines.append("| " + " | ".join(str(r[c]).replace("|", "\\|").replace("\n", " ") for c in cols) + " |")
-    return "\n".join(lines)
-
-
 def single_haps_markdown(drop: pd.DataFrame | None, fig9: pd.DataFrame | None) -> list[str]:
     """The single-HAPs derivation (:mod:`reproisar.study.single_haps`) with the pipeline's numbers."""
     if drop is None or drop.empty:
@@ -69,7 +63,7 @@ def single_haps_markdown(drop: pd.DataFrame | None, fig9: pd.DataFrame | None) -
                           **{f"spread {s:.0%}": [f"{v:.2%}" if v > 1e-9 else "0" for v in wide[s]] for s in wide.columns}})
     need = []
     for k, row in wide.iterrows():
-        ok = row[row >= 0.01]
+        ok = row[row >= CLEAR]
         need.append(f"κ = {k:g}: spread ≥ {ok.index.min():.0%}" if len(ok) else f"κ = {k:g}: never within the table")
     out = ["## The single-HAPs rate of Fig. 9(a): a cliff, not a degradation", "",
            "Why `fig9_single_degrades_then_infeasible` is unreachable in the model as printed (computed by "
@@ -78,7 +72,7 @@ def single_haps_markdown(drop: pd.DataFrame | None, fig9: pd.DataFrame | None) -
            "serves its user there, so the HAPs-to-user distance and the gain per watt of eq (10) are the bistatic "
            "ones; only the sensing floor differs, L^H_n = SNR_min d_H,n⁴/ζ (monostatic) against SNR_min d_H,n² "
            "d_U,n²/ζ (bistatic).",
-           "2. **No loss while κ ≤ 1.** With P_max T ≤ E^s (κ ≤ 1; the default P_max = 50 W = E^s/T), Prop. 1 "
+           "2. **No loss while κ ≤ 1.** With P_max T ≤ E^s (κ ≤ 1; the default P_max equals E^s/T), Prop. 1 "
            "puts every slot at P_max whatever the floors, as long as they are feasible (L^H_n ≤ P_max). The "
            "single-HAPs rate then equals the bistatic rate at every feasible SNR_min and the curve ends in a cliff "
            "when the largest floor passes P_max.",
@@ -88,10 +82,12 @@ def single_haps_markdown(drop: pd.DataFrame | None, fig9: pd.DataFrame | None) -
            "(max − min)/mean of d_H,n over the aperture.", "",
            f"Largest relative drop before infeasibility, on an SNR_min grid of {EDGE_STEP_DB:g} dB steps within "
            f"{EDGE_SPAN_DB:g} dB of the edge. It is the worst over the user SNR at E^s/T in "
-           f"{min(USER_SNR_DB):g}..{max(USER_SNR_DB):g} dB and over the d_H,n profiles {', '.join(PROFILES)}; the "
-           "worst is in the linear (weak-link) regime, where it has converged at the grid's low end:", "",
+           f"{min(USER_SNR_DB):g}..{max(USER_SNR_DB):g} dB and over the d_H,n profiles {', '.join(PROFILES)}. Where the "
+           "drop is not zero, the worst sits at a user SNR of "
+           + ", ".join(f"{v:g}" for v in sorted(drop[drop.largest_drop > 1e-9].at_user_snr_db.unique()))
+           + " dB (the weak-link, linear regime, where the rate is ∝ Σ a_n P_n):", "",
            _table(shown), "",
-           "A drop of 1 % or more (the 'clear' of l. 1221) needs: " + "; ".join(need) + ".", ""]
+           f"A drop of {CLEAR:.0%} or more (the 'clear' of l. 1221) needs: " + "; ".join(need) + ".", ""]
     if fig9 is not None and not fig9.empty and "kappa" in fig9:
         f = fig9.dropna(subset=["haps_scene_spread"])
         if not f.empty:

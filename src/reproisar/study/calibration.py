@@ -25,7 +25,7 @@ import pandas as pd
 
 from ..core.scenario import SPECS
 from .claims import CHECKS, REPRODUCED
-from .config import validate_config
+from .config import GRID_DIMENSIONS, validate_config  # noqa: F401 - re-exported
 
 
 @dataclass(frozen=True)
@@ -50,14 +50,6 @@ class Dimension:
         else:
             u = (v - self.lo) / (self.hi - self.lo)
         return float(min(max(u, 0.0), 1.0))
-
-
-#: sweep-grid dimensions: name -> (the grid it sets, how the grid follows from the searched end)
-GRID_DIMENSIONS = {
-    "fig5_t_max_s": "fig5_durations_s",  # 9 durations from 10 s to this, on the slot grid
-    "fig6_p_max_max_w": "fig6_p_max_w",  # 9 powers from 30 W to this, 50 W always among them
-    "fig9_snr_max_db": "fig9_snr_min_db",  # 11 thresholds from -30 dB to this
-}
 
 
 def dimensions(cfg: Mapping[str, Any]) -> list[Dimension]:

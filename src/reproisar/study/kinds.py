@@ -10,13 +10,16 @@
   the property sample): a finding, reported as such.
 
 The property sample draws the assumed parameters the calibration section of the config documents
-(ranges and reasons there), with P_max in [40 W, E^s/T] so that Table II's E^s = 1.5 kJ and T = 30 s
-hold as printed; the paper's given values stay fixed.
+(ranges and reasons there), with P_max capped at E^s/T so that Table II's E^s and the paper's T hold
+as printed (P_max T ≤ E^s); the paper's given values stay fixed.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
+
+from ..core.scenario import Scenario
 
 STRUCTURAL, UNREACHABLE, DISCRIMINATING, UNCLASSIFIED = "structural", "unreachable", "discriminating", "unclassified"
 KIND_NAMES = (DISCRIMINATING, STRUCTURAL, UNREACHABLE, UNCLASSIFIED)
@@ -28,6 +31,11 @@ class Kind:
     reason: str  # the derivation (structural, unreachable) or what decides it (discriminating)
 
 
+_S = Scenario()  # the paper's given values (Table II, Sec. IV text) and the documented defaults
+_KNEE_W = _S.isarac_energy_j / _S.duration_s  # E^s / T [W]
+_D_U_MAX_M = _S.z_max_m / math.cos(_S.observation_angle_rad)  # the farthest the UAV sits from its beam centre
+_FLOOR_GAP = (_S.haps_altitude_m / _D_U_MAX_M) ** 2  # the least single-HAPs / bistatic floor ratio
+
 _PROP1_CAP = ("Prop. 1: with P_max T ≤ E^s, N P_max δ ≤ E^s, so P ≡ P_max satisfies C9; the rate B log2(1 + a_n P_n) "
               "rises strictly in every P_n, so the water level lies above every cap and P_n = P_max in every slot "
               "(C4 needs L̃_n ≤ P_max, which feasibility already implies)")
@@ -35,7 +43,7 @@ _PROP1_C9 = ("Prop. 1: with P_max T > E^s, P ≡ P_max would break C9; an alloca
              "some P_n < P_max and gain rate, so the water-filling spends all of E^s (case ENERGY_ACTIVE, exact to "
              "round-off)")
 _CLIFF = ("the single-HAPs system serves the same scene as the bistatic run (l. 1216), so a_H,n = a_n; with P_max T ≤ "
-          "E^s (P_max ≤ 50 W in the sample) every slot sits at P_max whatever the floors while they are feasible "
+          f"E^s (P_max ≤ {_KNEE_W:g} W in the sample) every slot sits at P_max whatever the floors while they are feasible "
           "(Prop. 1), so its rate equals the bistatic rate until the largest floor passes P_max, then it is "
           "infeasible: the drop before infeasibility is exactly zero (REPRODUCTION.md, the single-HAPs derivation, "
           "gives the largest drop for P_max T > E^s)")
@@ -46,9 +54,10 @@ KINDS: dict[str, Kind] = {
                           "(AOOptions.monotone_safeguard), and keeps the old powers if water-filling would lower it: "
                           "the objective history is nondecreasing by construction; fig3_monotone_unguarded judges "
                           "Algorithm 1 as printed"),
-    "fig7_hugs_cap": Kind(STRUCTURAL, _PROP1_CAP + "; at T = 30 s and E^s = 1.5 kJ that is every P_max ≤ 50 W, so "
-                          "45 and 50 W"),
-    "fig7_c9_binds": Kind(STRUCTURAL, _PROP1_C9 + "; at T = 30 s that is every P_max > 50 W, so 55 and 60 W"),
+    "fig7_hugs_cap": Kind(STRUCTURAL, _PROP1_CAP + f"; at T = {_S.duration_s:g} s and E^s = {_S.isarac_energy_j:g} J "
+                          f"that is every P_max ≤ {_KNEE_W:g} W, so the lower traced values"),
+    "fig7_c9_binds": Kind(STRUCTURAL, _PROP1_C9 + f"; at T = {_S.duration_s:g} s that is every P_max > {_KNEE_W:g} W, "
+                          "so the higher traced values"),
     "fig5_saturation_from_c9": Kind(STRUCTURAL, "both halves of Prop. 1 across T: Σ P δ = P_max T below T = E^s/P_max "
                                     "(" + _PROP1_CAP.split(": ", 1)[1] + ") and Σ P δ = E^s above it (" +
                                     _PROP1_C9.split(": ", 1)[1] + ")"),
@@ -58,37 +67,38 @@ KINDS: dict[str, Kind] = {
                               "rate at any trajectory rises strictly with P_max, above it the feasible set still "
                               "grows; the AO is a local method from the same start, so nondecreasing is not proven "
                               "for it: it held in every feasible scenario of the property sample"),
-    "fig6_rises_then_saturates": Kind(STRUCTURAL, "the knee is placed by E^s/T = 1.5 kJ / 30 s = 50 W, the paper's "
-                                      "own values: below it P ≡ P_max (Prop. 1), above it C9 fixes the energy and a "
+    "fig6_rises_then_saturates": Kind(STRUCTURAL, f"the knee is placed by E^s/T = {_S.isarac_energy_j:g} J / "
+                                      f"{_S.duration_s:g} s = {_KNEE_W:g} W, the paper's own values: below it P ≡ P_max (Prop. 1), above it C9 fixes the energy and a "
                                       "larger cap only lets the water-filling move E^s between slots whose a_n differ "
                                       "by the spread of d_H,n (a second-order gain, the water-filling being "
-                                      "stationary); that this gain stays under 10 % of the gain up to 50 W is not "
-                                      "proven: it held in every feasible scenario of the property sample"),
+                                      "stationary); that this gain stays under the 'small' threshold of the gain up to "
+                                      "the knee is not proven: it held in every feasible scenario of the property sample"),
     "fig9_single_floor_rises": Kind(STRUCTURAL, "L^H_n = SNR_min d_H,n⁴ / ζ_H (eq 9, monostatic) is linear in "
                                     "SNR_min on a fixed scene; the scene (the bistatic beam centres) moves little "
                                     "between sweep points, far less than the grid's factor of 10^(5/10) per step"),
     "fig9_bistatic_floor_far_below": Kind(STRUCTURAL, "both floors are linear in SNR_min, so their ratio is the "
                                           "geometry's: L^H_n / L̃_n = d_H,n⁴ / (d_H,n² d_U,n²) = (d_H,n / d_U,n)² "
-                                          "with G^r_H = G_r (Sec. IV-B); d_H,n ≥ H = 10 km and d_U,n = z_n / cos α "
-                                          "≤ z_max / cos α = 707 m (C7, Table II), so the ratio is at least "
-                                          "(10 km / 707 m)² = 200 (23 dB) ≥ 10 in every feasible run"),
+                                          f"with G^r_H = G_r (Sec. IV-B); d_H,n ≥ H = {_S.haps_altitude_m:g} m and "
+                                          f"d_U,n = z_n / cos α ≤ z_max / cos α = {_D_U_MAX_M:.0f} m (C7, Table II), "
+                                          f"so the ratio is at least {_FLOOR_GAP:.0f} "
+                                          f"({10 * math.log10(_FLOOR_GAP):.1f} dB), above 1/FAR, in every feasible run"),
     # ---------------------------------------------------------------- unreachable
     "fig9_single_degrades_then_infeasible": Kind(UNREACHABLE, _CLIFF),
     "fig9_less_sensitive": Kind(UNREACHABLE, _CLIFF + "; where both are feasible the two rates are equal, so the "
-                                "single-HAPs rate cannot fall by 1 % there"),
+                                "single-HAPs rate cannot fall by the 'clear' threshold there"),
     # ---------------------------------------------------------------- unclassified
     "fig8_ordered_shifts": Kind(UNCLASSIFIED, "no derivation, and it failed in every feasible scenario of the "
                                 "property sample and of a targeted weak-link scan: at 45 and 50 W the power is "
                                 "P ≡ P_max (Prop. 1), and the trajectory step's objective Σ log(1 + a_n P_max) has "
                                 "a P_max-independent maximizer in both limits (log a_n at high SNR, P_max a_n at "
-                                "low SNR), so the 45→50 W shift is at most a few 1e-4 of the plateau and not "
-                                "ordered with the 55→60 W one"),
+                                "low SNR), so the shift between the lower traced values stays below the threshold "
+                                "and is not ordered with the shift between the higher ones"),
 }
 
 #: what decides each discriminating claim (its demonstration scenarios are in reproisar.study.demonstrations)
 _DECIDES = {
     "fig3_monotone_unguarded": "whether (P8)'s surrogate ever proposes a step the true objective rejects",
-    "fig3_five_iterations": "the stopping tolerance ξ and the start; at the paper's ξ = 1e-10 the count differs",
+    "fig3_five_iterations": "the stopping tolerance ξ and the start; at the paper's ξ the count differs (evidence)",
     "fig4_range": "the start and the orbit: a longer T need not leave a larger bounding box",
     "fig4_projection_expands": "as fig4_range, for the beam centres",
     "fig4_distinct_shapes": "whether the optimum for T1 is the beginning of the optimum for T2",
@@ -98,7 +108,7 @@ _DECIDES = {
     "fig5_user_nearer_nadir": "the communication-only user's placement and the UAV's reach",
     "fig5_rises_then_saturates": "the user SNR at P_max: the closed form (T/δ) B log2(1 + a E^s/T) saturates only on a "
                                  "weak link",
-    "fig6_beats_comm_only": "as fig5_beats_comm_only, with a 1 % threshold",
+    "fig6_beats_comm_only": "as fig5_beats_comm_only, with the 'clear' threshold",
     "fig7_c4_governs": "whether a sensing floor reaches P_max at 45 or 50 W (near the C4 feasibility edge)",
     "fig7_varies_below_cap": "the spread of 1/a_n: the water-filled power varies only on a weak link",
     "fig8_declines_then_stabilizes": "the start: a far start gives a dash, a near one a flat profile",
