@@ -23,9 +23,9 @@ report: "workflow/report/workflow.rst"
 
 
 rule all:
+    default_target: True
     input:
         [f for s in SETS for f in set_targets(s)],
         "results/claims.csv",
         "results/tables/errata_effects.csv",
         "REPRODUCTION.md",
-    default_target: True

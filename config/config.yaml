@@ -3,7 +3,7 @@
 #           each override is recorded with provenance "assumed: set in the workflow config".
 scenario: {}
 
-# Algorithm 1 settings (see reproisar.ao.AOOptions); errata: corrected | paper per erratum;
+# Algorithm 1 settings (see reproisar.solve.options.AOOptions); errata: corrected | paper per erratum;
 # heading_model: frozen (the paper: γ_n fixed inside a step) | linearized (our extension)
 ao:
   tol: 1.0e-6

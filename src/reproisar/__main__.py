@@ -8,7 +8,7 @@
 Prints the parameter table with provenance and one progress line per (P8)
 solve, then writes results/runs/<run_id>/{slots.csv, history.csv,
 scenario.json, summary.json} and recordings/<run_id>.rrd -- the same files
-the workflow writes, through the same function (reproisar.pipeline.run_scenario).
+the workflow writes, through the same function (reproisar.jobs.runs.run_scenario).
 
 Exit codes (one meaning each):
   0  a solution, verified against the original constraints C1-C9 (converged or iteration_cap)

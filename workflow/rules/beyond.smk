@@ -26,14 +26,14 @@ for _i, _ids in enumerate(MULTISTART_BATCHES):
         output:
             starts=[f"results/beyond/multistart/{r}.csv" for r in _ids],
             trajectories=[f"results/beyond/multistart/{r}_trajectories.csv" for r in _ids],
-        params:
-            run_ids=_ids,
-            scenario=CFG["scenario"],
-            ao=CFG["ao"],
         log:
             f"logs/multistart/batch_{_i}.log",
         benchmark:
             f"results/benchmarks/multistart/batch_{_i}.tsv"
+        params:
+            run_ids=_ids,
+            scenario=CFG["scenario"],
+            ao=CFG["ao"],
         script:
             "../scripts/multistart_point.py"
 
@@ -59,14 +59,14 @@ rule crosscheck:
         LIB["beyond"],
     output:
         "results/beyond/crosscheck.csv",
-    params:
-        scenario=CFG["scenario"],
-        ao=CFG["ao"],
-        duration_s=CFG["beyond"]["crosscheck_duration_s"],
     log:
         "logs/crosscheck.log",
     benchmark:
         "results/benchmarks/crosscheck.tsv"
+    params:
+        scenario=CFG["scenario"],
+        ao=CFG["ao"],
+        duration_s=CFG["beyond"]["crosscheck_duration_s"],
     script:
         "../scripts/crosscheck.py"
 
@@ -77,15 +77,15 @@ rule long_apertures:
         LIB["beyond"],
     output:
         "results/beyond/long_apertures.csv",
-    params:
-        scenario=CFG["scenario"],
-        ao=CFG["ao"],
-        slots=CFG["beyond"]["long_aperture_slots_s"],
-    threads: 128  # more than any machine: Snakemake lowers it to the cores given, so this job runs alone
     log:
         "logs/long_apertures.log",
     benchmark:
         "results/benchmarks/long_apertures.tsv"
+    threads: 128  # more than any machine: Snakemake lowers it to the cores given, so this job runs alone
+    params:
+        scenario=CFG["scenario"],
+        ao=CFG["ao"],
+        slots=CFG["beyond"]["long_aperture_slots_s"],
     script:
         "../scripts/long_apertures.py"
 
@@ -97,16 +97,16 @@ rule sensitivity_parameter:
         LIB["beyond"],
     output:
         "results/beyond/sensitivity/{parameter}.csv",
-    params:
-        scenario=CFG["scenario"],
-        ao=CFG["ao"],
-        values=lambda wc: CFG["beyond"]["sensitivity"][wc.parameter]["values"],
-    wildcard_constraints:
-        parameter="|".join(SENSITIVITY_PARAMS),
     log:
         "logs/sensitivity/{parameter}.log",
     benchmark:
         "results/benchmarks/sensitivity/{parameter}.tsv"
+    wildcard_constraints:
+        parameter="|".join(SENSITIVITY_PARAMS),
+    params:
+        scenario=CFG["scenario"],
+        ao=CFG["ao"],
+        values=lambda wc: CFG["beyond"]["sensitivity"][wc.parameter]["values"],
     script:
         "../scripts/sensitivity_point.py"
 
@@ -155,8 +155,7 @@ rule beyond_report:
         crosscheck="results/beyond/crosscheck.csv",
         long_apertures="results/beyond/long_apertures.csv",
         sensitivity="results/beyond/sensitivity.csv",
-        figures=["figures/beyond_multistart.png", "figures/beyond_long_apertures.png",
-                 "figures/beyond_sensitivity.png"],
+        figures=["figures/beyond_multistart.png", "figures/beyond_long_apertures.png", "figures/beyond_sensitivity.png"],
     output:
         "BEYOND.md",
     log:

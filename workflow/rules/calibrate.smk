@@ -10,16 +10,16 @@ rule calibration_search:
         candidates="results/calibration/candidates.csv",
         compatibility="results/calibration/compatibility.csv",
         calibrated="results/calibration/calibrated.yaml",
+    log:
+        "logs/calibration_search.log",
+    benchmark:
+        "results/benchmarks/calibration_search.tsv"
+    threads: 2
     params:
         scenario=CFG["scenario"],
         ao=CFG["ao"],
         figures=CFG["figures"],
         calibration=CFG["calibration"],
-    threads: 2
-    log:
-        "logs/calibration_search.log",
-    benchmark:
-        "results/benchmarks/calibration_search.tsv"
     script:
         "../scripts/calibration_search.py"
 
@@ -44,8 +44,9 @@ rule calibrate:
     input:
         generated="results/calibration/calibrated.yaml",
         report="CALIBRATION.md",
+    log:
+        "logs/calibrate.log",
     params:
         committed=Path(workflow.basedir) / "config" / "calibrated.yaml",
-    shell:
-        "python -c 'import sys; from reproisar.jobs.calibration import main_check; "
-        "sys.exit(main_check(\"{input.generated}\", \"{params.committed}\"))'"
+    script:
+        "../scripts/calibration_check.py"

@@ -11,13 +11,13 @@ for _s in SETS:
             runs=run_files(certify_runs(_s), ROOTS[_s]["runs"]),
         output:
             ROOTS[_s]["certificates"],
-        params:
-            roots=ROOTS[_s],
-            scenario=SET_CFG[_s]["scenario"],
-            figures=SET_CFG[_s]["figures"],
         log:
             f"logs/certify_{_s}.log",
         benchmark:
             f"results/benchmarks/certify_{_s}.tsv"
+        params:
+            roots=ROOTS[_s],
+            scenario=SET_CFG[_s]["scenario"],
+            figures=SET_CFG[_s]["figures"],
         script:
             "../scripts/certify.py"

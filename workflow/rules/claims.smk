@@ -20,13 +20,13 @@ for _s in SETS:
                 )
                 for fig in FIGURES
             ],
-        params:
-            scenario_set=_s,
-            scenario=SET_CFG[_s]["scenario"],
         log:
             f"logs/claims_{_s}.log",
         benchmark:
             f"results/benchmarks/claims_{_s}.tsv"
+        params:
+            scenario_set=_s,
+            scenario=SET_CFG[_s]["scenario"],
         script:
             "../scripts/claims.py"
 
@@ -51,17 +51,17 @@ rule reproduction:
         claims="results/claims.csv",
         errata="results/tables/errata_effects.csv",
         certificates=[ROOTS[s]["certificates"] for s in SETS],
-        derivation=[f"{ROOTS['link_budget']['tables']}/{t}.csv" for t in ("single_haps_drop", "fig9_single_haps")],
+        derivation=[f"{ROOTS[s]['tables']}/{t}.csv" for s in SETS for t in ("single_haps_drop", "fig9_single_haps")],
     output:
         "REPRODUCTION.md",
-    params:
-        table_dir=ROOTS["link_budget"]["tables"],
-        scenario=CFG["scenario"],
-        sets={s: SET_CFG[s]["scenario"] for s in SETS},
-        findings={s: S.search_findings(CFG, s, workflow.basedir) for s in SETS},
     log:
         "logs/reproduction.log",
     benchmark:
         "results/benchmarks/reproduction.tsv"
+    params:
+        table_dirs={s: ROOTS[s]["tables"] for s in SETS},
+        scenario=CFG["scenario"],
+        sets={s: SET_CFG[s]["scenario"] for s in SETS},
+        findings={s: S.search_findings(CFG, s, workflow.basedir) for s in SETS},
     script:
         "../scripts/reproduction.py"

@@ -49,8 +49,10 @@ CAPTIONS = write_captions(Path(".snakemake") / "report_captions")
 # recording does not read back is invalidated here, so this invocation rebuilds it.
 if workflow.is_main_process:
     for _s in SETS:
-        R.invalidate_corrupt_runs([f"{ROOTS[_s]['runs']}/{r}" for r in RUN_IDS[_s]],
-                                  {f"{ROOTS[_s]['runs']}/{r}": f"{ROOTS[_s]['recordings']}/{r}.rrd" for r in RUN_IDS[_s]})
+        R.invalidate_corrupt_runs(
+            [f"{ROOTS[_s]['runs']}/{r}" for r in RUN_IDS[_s]],
+            {f"{ROOTS[_s]['runs']}/{r}": f"{ROOTS[_s]['recordings']}/{r}.rrd" for r in RUN_IDS[_s]},
+        )
 
 
 def run_files(run_ids, root):
@@ -71,11 +73,13 @@ def certify_runs(s):
 def set_targets(s):
     """Every output of scenario set ``s``."""
     r = ROOTS[s]
-    return (expand(f"{r['figures']}/{{fig}}.{{ext}}", fig=FIGURES, ext=("png", "pdf"))
-            + expand(f"{r['tables']}/{{table}}.csv", table=TABLES)
-            + expand(f"{r['recordings']}/{{run_id}}.rrd", run_id=RUN_IDS[s])
-            + [r["check"], f"results/claims/{s}.csv", r["certificates"]]
-            + expand(f"{r['verdicts']}/{{fig}}.html", fig=FIGURES))
+    return (
+        expand(f"{r['figures']}/{{fig}}.{{ext}}", fig=FIGURES, ext=("png", "pdf"))
+        + expand(f"{r['tables']}/{{table}}.csv", table=TABLES)
+        + expand(f"{r['recordings']}/{{run_id}}.rrd", run_id=RUN_IDS[s])
+        + [r["check"], f"results/claims/{s}.csv", r["certificates"]]
+        + expand(f"{r['verdicts']}/{{fig}}.html", fig=FIGURES)
+    )
 
 
 def batch_mem_mb(cfg, run_ids):

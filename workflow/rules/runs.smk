@@ -11,6 +11,12 @@ for _s in SETS:
             output:
                 files=run_files(_ids, ROOTS[_s]["runs"]),
                 recordings=[f"{ROOTS[_s]['recordings']}/{r}.rrd" for r in _ids],
+            log:
+                f"logs/ao_run/{_s}_batch_{_i}.log",
+            benchmark:
+                f"results/benchmarks/ao_run/{_s}_batch_{_i}.tsv"
+            resources:
+                mem_mb=batch_mem_mb(SET_CFG[_s], _ids),
             params:
                 scenario_set=_s,
                 run_ids=_ids,
@@ -18,12 +24,6 @@ for _s in SETS:
                 scenario=SET_CFG[_s]["scenario"],
                 figures=SET_CFG[_s]["figures"],
                 ao=CFG["ao"],
-            resources:
-                mem_mb=batch_mem_mb(SET_CFG[_s], _ids),
-            log:
-                f"logs/ao_run/{_s}_batch_{_i}.log",
-            benchmark:
-                f"results/benchmarks/ao_run/{_s}_batch_{_i}.tsv"
             script:
                 "../scripts/ao_run.py"
 
@@ -36,13 +36,13 @@ rule errata:
         files=run_files(ERRATA, "results/errata"),
         recordings=expand("recordings/errata_{variant}.rrd", variant=ERRATA),
         table="results/tables/errata_effects.csv",
-    params:
-        scenario=CFG["scenario"],
-        ao=CFG["ao"],
-        variants=ERRATA,
     log:
         "logs/errata.log",
     benchmark:
         "results/benchmarks/errata.tsv"
+    params:
+        scenario=CFG["scenario"],
+        ao=CFG["ao"],
+        variants=ERRATA,
     script:
         "../scripts/errata_run.py"

@@ -11,14 +11,14 @@ for _s in SETS:
         output:
             tables=[f"{ROOTS[_s]['tables']}/{t}.csv" for t in TABLES],
             check=ROOTS[_s]["check"],
+        log:
+            f"logs/tables_{_s}.log",
+        benchmark:
+            f"results/benchmarks/tables_{_s}.tsv"
         params:
             scenario_set=_s,
             roots=ROOTS[_s],
             scenario=SET_CFG[_s]["scenario"],
             figures=SET_CFG[_s]["figures"],
-        log:
-            f"logs/tables_{_s}.log",
-        benchmark:
-            f"results/benchmarks/tables_{_s}.tsv"
         script:
             "../scripts/tables.py"

@@ -1,6 +1,6 @@
 """The system model of Sec. II evaluated for one scenario and one trajectory.
 
-These functions tie :mod:`reproisar.physics` to a :class:`~reproisar.scenario.Scenario`:
+These functions tie :mod:`reproisar.core.physics` to a :class:`~reproisar.core.scenario.Scenario`:
 they are what the power step, the trajectory step, the benchmarks and the
 feasibility check all use, so every part of the library computes a quantity
 the same way.

@@ -89,13 +89,15 @@ _T2 = "Table II"
 PARAMETERS: tuple[ParamSpec, ...] = (
     # --- timing and geometry -------------------------------------------------
     ParamSpec("duration_s", "T", "s", "synthetic aperture (sensing) duration",
-              Range(0.0, 3600.0, "o]", "an aperture up to one hour; N = T/δ is further capped by the memory the trajectory step needs"), 30.0,
+              Range(0.0, 3600.0, "o]", "an aperture up to one hour; N = T/δ is further capped by the memory the "
+                    "trajectory step needs"), 30.0,
               _paper("Sec. IV text: 'total sensing duration is set to 30 s'")),
     ParamSpec("slot_s", "δ", "s", "slot length (azimuth sampling interval)",
               Range(0.001, 10.0, "[]", "azimuth sampling from 1 ms (a PRF-scale slot) to 10 s"), 0.5,
               _paper("Sec. IV text: 'sampling interval of 0.5 s'")),
     ParamSpec("haps_altitude_m", "H", "m", "HAPs altitude",
-              Range(1000.0, 50000.0, "[]", "aerial platforms from 1 km to the top of the stratosphere (50 km)"), 10_000.0,
+              Range(1000.0, 50000.0, "[]", "aerial platforms from 1 km to the top of the stratosphere (50 km)"),
+              10_000.0,
               _paper("Sec. IV text: 'HAPs operates at an altitude of 10 km'")),
     ParamSpec("haps_radius_m", "r", "m", "HAPs circular-orbit radius",
               Range(1.0, 100000.0, "[]", "station-keeping circles from 1 m to 100 km"), 1_000.0,
@@ -115,7 +117,8 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               Range(-100000.0, 100000.0, "[]", "see uav_x0_m"), 0.0,
               _assumed("not given; see uav_x0_m")),
     ParamSpec("uav_z0_m", "z0", "m", "UAV start altitude (q0)",
-              Range(0.0, 20000.0, "o]", "a flying altitude; also inside [z_min_m, z_max_m] (checked across parameters)"), 100.0,
+              Range(0.0, 20000.0, "o]", "a flying altitude; also inside [z_min_m, z_max_m] (checked across "
+                    "parameters)"), 100.0,
               _assumed("not given; a low altitude inside [z_min, z_max] = [10, 500] m")),
     ParamSpec("comm_user_x_m", "u_x", "m", "communication-only user position x",
               Range(-100000.0, 100000.0, "[]", "see uav_x0_m"), 0.0,
@@ -126,7 +129,8 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               _assumed("see comm_user_x_m")),
     # --- SAR link (eq 9, Table I/II) -----------------------------------------
     ParamSpec("g_t_dbi", "G_t", "dBi", "HAPs transmit antenna gain",
-              Range(-10.0, 60.0, "[]", "antenna gains of real apertures, from a lossy whip to a large dish"), 20.0, _paper(_T2)),
+              Range(-10.0, 60.0, "[]", "antenna gains of real apertures, from a lossy whip to a large dish"), 20.0,
+              _paper(_T2)),
     ParamSpec("g_r_dbi", "G_r", "dBi", "UAV (and single-HAPs) SAR receive gain",
               Range(-10.0, 60.0, "[]", "see g_t_dbi"), 20.0,
               _paper(_T2 + "; Sec. IV-B sets G_H^r = G_r")),

@@ -11,15 +11,18 @@ _ROOT = Path(__file__).resolve().parents[1]
 PARTS = {
     "runs": ("__init__.py", "core/*.py", "solve/*.py", "study/config.py", "study/errata.py", "study/record.py",
              "output/io.py", "output/recording.py", "jobs/runs.py"),
-    "tables": ("core/*.py", "solve/power.py", "study/*.py", "study/claims/*.py", "output/io.py", "output/recording.py", "output/figures.py",
+    "tables": ("core/*.py", "solve/power.py", "study/*.py", "study/claims/*.py", "output/io.py", "output/recording.py",
+               "output/figures.py",
                "jobs/verify.py", "jobs/tables.py"),
     "plotting": ("core/status.py", "output/plotting.py", "output/figures.py", "jobs/figures.py"),
     "claims": ("core/status.py", "study/claims/*.py", "study/criteria.py", "study/kinds.py", "study/config.py",
                "output/figures.py", "jobs/tables.py"),
     "report": ("core/*.py", "solve/options.py", "study/*.py", "study/claims/*.py", "output/report.py",
                "output/certificates.py", "output/verdicts.py", "output/figures.py"),
-    "certify": ("core/*.py", "solve/*.py", "study/*.py", "study/claims/*.py", "output/io.py", "jobs/runs.py", "jobs/certify.py"),
-    "beyond": ("core/*.py", "solve/*.py", "study/*.py", "study/claims/*.py", "output/io.py", "jobs/beyond.py", "jobs/calibration.py"),
+    "certify": ("core/*.py", "solve/*.py", "study/*.py", "study/claims/*.py", "output/io.py", "jobs/runs.py",
+                "jobs/certify.py"),
+    "beyond": ("core/*.py", "solve/*.py", "study/*.py", "study/claims/*.py", "output/io.py", "jobs/beyond.py",
+               "jobs/calibration.py"),
 }
 
 

@@ -9,7 +9,6 @@ from ..study.certify import TARGET_GAP_REL
 from .markdown import fmt_rate as _fmt_rate
 from .markdown import md_table as _md_table
 
-
 CERTIFICATE_COLUMNS = ("table", "run_id", "frozen_sum_rate_bps", "linearized_sum_rate_bps", "reachable_bound_bps",
                        "relaxed_bound_bps", "upper_bound_bps", "tighter_bound", "best_from", "frozen_gap_rel",
                        "certified_gap_rel")
@@ -39,13 +38,15 @@ def certificates_markdown(certs: dict) -> list[str]:
         met = bool((df.certified_gap_rel <= TARGET_GAP_REL).all())
         out += [f"### {s}", "",
                 f"Largest certified gap {worst.certified_gap_rel:.3%} (at {worst.run_id}); the paper's AO alone: "
-                f"{df.frozen_gap_rel.max():.3%}. The {TARGET_GAP_REL:.1%} target is " + ("met." if met else "**not met**."), ""]
+                f"{df.frozen_gap_rel.max():.3%}. The {TARGET_GAP_REL:.1%} target is "
+                + ("met." if met else "**not met**."), ""]
         if s == "link_budget":
             continue
         out += [_md_table(pd.DataFrame({
             "point": df.run_id, "AO frozen [Mbit/s]": df.frozen_sum_rate_bps.map(_fmt_rate),
             "AO linearized [Mbit/s]": df.linearized_sum_rate_bps.map(_fmt_rate),
-            "reachable bound": df.reachable_bound_bps.map(_fmt_rate), "relaxed bound": df.relaxed_bound_bps.map(_fmt_rate),
+            "reachable bound": df.reachable_bound_bps.map(_fmt_rate),
+            "relaxed bound": df.relaxed_bound_bps.map(_fmt_rate),
             "certified gap": df.certified_gap_rel.map(lambda x: f"{x:.3%}")})), ""]
     gains = pd.concat([(d.linearized_sum_rate_bps / d.frozen_sum_rate_bps - 1) for d in certs.values()])
     closed = pd.concat([d[(d.tighter_bound == "reachable") & d.run_id.str.startswith("duration_s=")]
@@ -55,7 +56,8 @@ def certificates_markdown(certs: dict) -> list[str]:
                "tighter one" if t_closed is not None else "Where the closed-form bound is the tighter one")
     out += [f"What limits the gap. The linearized headings change the AO's answer by {gains.min():+.2%} to "
             f"{gains.max():+.2%} over the paper's AO. Whether the rest "
-            "is the AO's or the bound's is not settled here, but the bound gives away a known part: the relaxation lets the beam centre lie anywhere within z tan α of the "
+            "is the AO's or the bound's is not settled here, but the bound gives away a known part: the relaxation "
+            "lets the beam centre lie anywhere within z tan α of the "
             "UAV, so the beam can lead the UAV towards the HAPs while the UAV flies straight at it; the paper's "
             "beam looks to the right of the flight direction and cannot do both. That heading–progress coupling "
             "is not convex. " + long_ap + ": the rate is far "

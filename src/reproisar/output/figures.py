@@ -33,16 +33,20 @@ class FigureSpec:
 
 FIGURES: dict[str, FigureSpec] = {f.stem: f for f in (
     FigureSpec('fig2_haps_orbit', 'Fig. 2',
-               'HAPs orbit (red), the arc flown during the sensing duration (blue) and the half-power ground coverage of its beam aimed at the orbit centre (shaded).',
-               'the HAPs circles at 10 km; a blue arc marks the sensing duration; the shaded ground area is the beam coverage',
+               'HAPs orbit (red), the arc flown during the sensing duration (blue) and the half-power ground '
+               'coverage of its beam aimed at the orbit centre (shaded).',
+               'the HAPs circles at 10 km; a blue arc marks the sensing duration; the shaded ground area is the beam '
+               'coverage',
                'fig2_haps_orbit', 'fig2'),
     FigureSpec('fig3_convergence', 'Fig. 3',
                'True sum rate of (P1) at each accepted AO iterate, default scenario.',
                'the sum rate increases monotonically and converges after about five iterations',
                'fig3_convergence', 'fig3'),
     FigureSpec('fig4_trajectories', 'Fig. 4',
-               'UAV 3D trajectory (dashed) and beam-centre ground projection (red) for T = 20, 30, 40 s; start (green) and end (purple) marked.',
-               'the beam-centre projection is roughly semicircular while the altitude varies; longer T spans a larger horizontal range, and each T gives a differently shaped path',
+               'UAV 3D trajectory (dashed) and beam-centre ground projection (red) for T = 20, 30, 40 s; start '
+               '(green) and end (purple) marked.',
+               'the beam-centre projection is roughly semicircular while the altitude varies; longer T spans a '
+               'larger horizontal range, and each T gives a differently shaped path',
                'fig4_trajectories', 'fig4'),
     FigureSpec('fig5_sum_rate_vs_T', 'Fig. 5',
                'Sum rate vs synthetic aperture time, ISARAC (AO) vs communication-only; lower panel: the difference.',
@@ -50,7 +54,8 @@ FIGURES: dict[str, FigureSpec] = {f.stem: f for f in (
                'fig5_sum_rate_vs_T', 'fig5'),
     FigureSpec('fig6_sum_rate_vs_pmax', 'Fig. 6',
                'Sum rate vs maximum transmit power, ISARAC (AO) vs communication-only; lower panel: the difference.',
-               'both systems improve with P_max, ISARAC keeps a clear advantage, and the gain saturates beyond about 50 W',
+               'both systems improve with P_max, ISARAC keeps a clear advantage, and the gain saturates beyond about '
+               '50 W',
                'fig6_sum_rate_vs_pmax', 'fig6'),
     FigureSpec('fig7_power_traces', 'Fig. 7',
                'HAPs transmit power over time for P_max = 45, 50, 55, 60 W (dotted: caps).',
@@ -61,11 +66,14 @@ FIGURES: dict[str, FigureSpec] = {f.stem: f for f in (
                'the speed declines and then stabilizes; P_max changes it only marginally',
                'fig7_8_traces', 'fig8'),
     FigureSpec('fig9a_sum_rate_vs_snrmin', 'Fig. 9(a)',
-               'Sum rate vs SAR SNR threshold: HAPs-UAV bistatic (AO) vs single-HAPs ISARAC on the same scene; crosses mark infeasible points.',
-               'the bistatic sum rate is almost flat over SNR_min; the single-HAPs rate degrades and then becomes infeasible',
+               'Sum rate vs SAR SNR threshold: HAPs-UAV bistatic (AO) vs single-HAPs ISARAC on the same scene; '
+               'crosses mark infeasible points.',
+               'the bistatic sum rate is almost flat over SNR_min; the single-HAPs rate degrades and then becomes '
+               'infeasible',
                'fig9_single_haps', 'fig9a'),
     FigureSpec('fig9b_energy_floor', 'Fig. 9(b)',
-               'Normalized sensing energy floor Σ L_n δ / E^s vs SNR threshold; above the red line the budget cannot meet the SNR constraint.',
+               'Normalized sensing energy floor Σ L_n δ / E^s vs SNR threshold; above the red line the budget cannot '
+               'meet the SNR constraint.',
                'the single-HAPs energy floor rises past the budget while the bistatic floor stays far below it',
                'fig9_single_haps', 'fig9b'),
 )}

@@ -1,8 +1,8 @@
 """Files: the per-run contract (slots.csv, history.csv, scenario.json, summary.json) and the tables.
 
 This is the only module of the library that writes files (with
-:mod:`reproisar.recording` for the rerun recordings and
-:mod:`reproisar.plotting` for figures). See the README, "Outputs", for the
+:mod:`reproisar.output.recording` for the rerun recordings and
+:mod:`reproisar.output.plotting` for figures). See the README, "Outputs", for the
 column contract.
 """
 

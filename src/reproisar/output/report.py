@@ -11,13 +11,14 @@ from pathlib import Path
 import pandas as pd
 
 from ..core.scenario import SPECS, Scenario
-from ..study.criteria import CHANGES, CHANGES_2, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
 from ..study.calibration import compatibility as claim_compatibility
 from ..study.certify import TARGET_GAP_REL
+from ..study.criteria import CHANGES, CHANGES_2, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
 from ..study.errata import ERRATA
 from .figures import FIGURES, figures_of
 from .markdown import fmt_rate, md_table
 from .verdicts import headline, kinds_markdown, single_haps_markdown
+
 
 def dependencies(scn: Scenario) -> list[tuple[str, str]]:
     """Which results depend on which assumed values, with the numbers computed from ``scn``."""
@@ -90,7 +91,7 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
     out += ["## All claims", "", _md_table(claims.drop(columns=["quote"], errors="ignore")), ""]
     out += kinds_markdown(claims, DEMONSTRATIONS, DEMO_SCENARIOS)
     if tables:
-        out += single_haps_markdown(tables.get("single_haps_drop"), tables.get("fig9_single_haps"))
+        out += single_haps_markdown(tables.get("single_haps_drop"), tables.get("fig9_by_set"))
     out += criteria_audit_markdown(claims)
 
     out += ["## The paper's errata", "",
@@ -191,7 +192,8 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict
            "`scenario_sets`; the calibrated set is the best candidate of `snakemake -c2 calibrate`, see "
            "CALIBRATION.md; its figures are in `figures/<set>/`). The calibrated set is the search's best "
            "and reaches the most claims any candidate reproduced; which claims never hold together within the "
-           "searched ranges are below and in CALIBRATION.md; the certified optimality gaps are in the last section.", "",
+           "searched ranges are below and in CALIBRATION.md; the certified optimality gaps are in the last "
+           "section.", "",
            _md_table(wide.reset_index()), "", "### Where the sets differ", ""]
     base = scenarios[sets[0]]
     rows = []
@@ -256,7 +258,7 @@ def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: 
         "",
         "## 1. How far from optimal: upper bound and gap",
         "",
-        "The bound of `reproisar.bounds` (user no closer than the HAPs nadir, and no closer than the UAV's beam "
+        "The bound of `reproisar.solve.bounds` (user no closer than the HAPs nadir, and no closer than the UAV's beam "
         "can reach from its start with the propulsion budget; power by water-filling, sensing relaxed) is "
         "valid for every feasible point. Per sweep point of Fig. 5 (it is also drawn in Figs. 5 and 6):",
         "",
@@ -267,7 +269,7 @@ def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: 
         "## 2. Multi-start",
         "",
         f"The AO from {int(multistart.starts.iloc[0])} initial trajectories (headings × level/descend/climb × "
-        "multiples of the minimum-power speed; `reproisar.beyond.start_family`):",
+        "multiples of the minimum-power speed; `reproisar.study.beyond.start_family`):",
         "",
         _md_table(pd.DataFrame({"T [s]": multistart.duration_s, "feasible starts": multistart.feasible_starts,
                                 "min [Mbit/s]": multistart.min_bps.map(_fmt_rate),
@@ -282,7 +284,7 @@ def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: 
         "## 3. A second solver on the trajectory subproblem",
         "",
         "(P3) with the true objective and the original constraints C1–C7 (headings = flight direction), at the "
-        "AO's powers, solved by scipy's SLSQP (finite-difference gradients, `reproisar.beyond.crosscheck_p3`). "
+        "AO's powers, solved by scipy's SLSQP (finite-difference gradients, `reproisar.study.beyond.crosscheck_p3`). "
         "Criterion: the AO's answer is stationary for (P3) if SLSQP started there cannot improve it by more "
         "than 1e-6 (relative) at a point feasible to 1e-6. The paper's AO freezes the headings inside a step, "
         "so its fixed point need not be stationary for (P3); `AOOptions(heading_model='linearized')` adds the "

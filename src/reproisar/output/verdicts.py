@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pandas as pd
 
-from .markdown import md_table as _table
 from ..study.criteria import CLEAR
 from ..study.kinds import DISCRIMINATING, KINDS, STRUCTURAL, UNCLASSIFIED, UNREACHABLE
+from .markdown import md_table as _table
 
 
 def headline(claims: pd.DataFrame) -> str:
@@ -52,15 +52,17 @@ def kinds_markdown(claims: pd.DataFrame, demonstrations: dict, scenarios: dict) 
                                  for n, o in scenarios.items()]).fillna("default")), ""]
 
 
-def single_haps_markdown(drop: pd.DataFrame | None, fig9: pd.DataFrame | None) -> list[str]:
-    """The single-HAPs derivation (:mod:`reproisar.study.single_haps`) with the pipeline's numbers."""
+def single_haps_markdown(drop: pd.DataFrame | None, fig9_by_set: dict | None) -> list[str]:
+    """The single-HAPs derivation (:mod:`reproisar.study.single_haps`) with the pipeline's numbers
+    (``fig9_by_set``: scenario set -> its Fig. 9 table, for the bound that applies to each set)."""
     if drop is None or drop.empty:
         return []
     from ..study.single_haps import EDGE_SPAN_DB, EDGE_STEP_DB, PROFILES, USER_SNR_DB, bound_for
 
     wide = drop.pivot(index="kappa", columns="spread", values="largest_drop")
     shown = pd.DataFrame({"κ = P_max T / E^s": [f"{k:g}" for k in wide.index],
-                          **{f"spread {s:.0%}": [f"{v:.2%}" if v > 1e-9 else "0" for v in wide[s]] for s in wide.columns}})
+                          **{f"spread {s:.0%}": [f"{v:.2%}" if v > 1e-9 else "0" for v in wide[s]]
+                             for s in wide.columns}})
     need = []
     for k, row in wide.iterrows():
         ok = row[row >= CLEAR]
@@ -82,20 +84,28 @@ def single_haps_markdown(drop: pd.DataFrame | None, fig9: pd.DataFrame | None) -
            "(max − min)/mean of d_H,n over the aperture.", "",
            f"Largest relative drop before infeasibility, on an SNR_min grid of {EDGE_STEP_DB:g} dB steps within "
            f"{EDGE_SPAN_DB:g} dB of the edge. It is the worst over the user SNR at E^s/T in "
-           f"{min(USER_SNR_DB):g}..{max(USER_SNR_DB):g} dB and over the d_H,n profiles {', '.join(PROFILES)}. Where the "
+           f"{min(USER_SNR_DB):g}..{max(USER_SNR_DB):g} dB and over the d_H,n profiles {', '.join(PROFILES)}. "
+           "Where the "
            "drop is not zero, the worst sits at a user SNR of "
            + ", ".join(f"{v:g}" for v in sorted(drop[drop.largest_drop > 1e-9].at_user_snr_db.unique()))
            + " dB (the weak-link, linear regime, where the rate is ∝ Σ a_n P_n):", "",
            _table(shown), "",
            f"A drop of {CLEAR:.0%} or more (the 'clear' of l. 1221) needs: " + "; ".join(need) + ".", ""]
-    if fig9 is not None and not fig9.empty and "kappa" in fig9:
+    out += ["What applies to each scenario set (its largest κ and spread of d_H,n over the Fig. 9 runs):", ""]
+    for name, fig9 in (fig9_by_set or {}).items():
+        if fig9 is None or fig9.empty or "kappa" not in fig9:
+            continue
         f = fig9.dropna(subset=["haps_scene_spread"])
-        if not f.empty:
-            k, s = float(f.kappa.max()), float(f.haps_scene_spread.max())
-            b = bound_for(drop, k, s)
-            out += [f"In this set κ = {k:.3g} and d_H,n spreads by at most {s:.2%} over the aperture, so the "
-                    "largest drop the model allows is "
-                    + ("exactly 0 (κ ≤ 1)" if k <= 1 + 1e-12 else
-                       (f"{b:.2%} (the table at the next grid point above)" if b is not None else
-                        "beyond the table")) + ".", ""]
-    return out
+        if f.empty:
+            continue
+        k, s = float(f.kappa.max()), float(f.haps_scene_spread.max())
+        b = bound_for(drop, k, s)
+        ok = ~f.single_haps_status.isin(("infeasible", "no_feasible_start"))
+        y = f.single_haps_sum_rate_bps[ok]
+        seen = float((y.iloc[0] - y.iloc[-1]) / y.iloc[0]) if len(y) > 1 else float("nan")
+        out += [f"- *{name}*: κ = {k:.3g} and d_H,n spreads by at most {s:.2%} over the aperture, so the largest "
+                "drop the model allows is "
+                + ("exactly 0 (κ ≤ 1)" if k <= 1 + 1e-12 else
+                   (f"{b:.2%} (the table at the next grid point at or above)" if b is not None else "beyond the table"))
+                + f"; the sweep of Fig. 9(a) shows {seen:.2e}."]
+    return out + [""]

@@ -10,7 +10,7 @@
   monostatic SNR (d_H⁴), user at the scene centre.
 
 Both return a :class:`BaselineResult` whose powers have passed
-:func:`~reproisar.feasibility.check_power_only`.
+:func:`~reproisar.core.feasibility.check_power_only`.
 """
 
 from __future__ import annotations

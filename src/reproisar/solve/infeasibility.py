@@ -2,7 +2,7 @@
 
 A run is reported ``infeasible`` only with a certificate: a bound that no trajectory can beat.
 When no certificate applies and the documented start heuristic
-(:func:`reproisar.ao.initial_trajectory`) finds no feasible point, :func:`phase_one` searches
+(:func:`reproisar.solve.start.initial_trajectory`) finds no feasible point, :func:`phase_one` searches
 for one; if it fails too, the run is reported ``no_feasible_start`` with the smallest worst
 normalized violation it reached (the number a reader needs to judge how close it came), never
 ``infeasible``.
@@ -22,7 +22,7 @@ Certificates (each a lower bound over every trajectory allowed by C1, C2 and C7)
 Phase I minimizes, over (q, V) inside the bounds of C2 and C7, the largest violation of C1, C3,
 C5, C6 and, with the powers set to their floor L̃_n (so C4 holds), of C8 and C9 in log form. It
 runs scipy's SLSQP from the start family of :data:`PHASE_ONE_STARTS` and keeps the best point,
-judged by :func:`reproisar.feasibility.check_solution` on the original constraints.
+judged by :func:`reproisar.core.feasibility.check_solution` on the original constraints.
 """
 
 from __future__ import annotations
@@ -114,7 +114,7 @@ def _floor_powers(scn: Scenario, q, gamma=None):
 
 
 def _start(scn: Scenario, heading_offset_deg: float, profile: str, speed_factor: float):
-    """The straight start of :func:`reproisar.ao.initial_trajectory`, without its feasibility check."""
+    """The straight start of :func:`reproisar.solve.start.initial_trajectory`, without its feasibility check."""
     from .start import min_power_speed  # the one definition of the minimum-power speed
 
     q0 = model.uav_start(scn)
@@ -172,7 +172,7 @@ def _worst(scn: Scenario, q, v, tol: float):
 def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter: int = 100) -> Evidence:
     """Search for a feasible (q, V): every start of :data:`PHASE_ONE_STARTS`, then SLSQP from the best.
 
-    Every start is judged by :func:`~reproisar.feasibility.check_solution` at the floor powers; the
+    Every start is judged by :func:`~reproisar.core.feasibility.check_solution` at the floor powers; the
     ``refine`` starts with the smallest worst violation are then refined by SLSQP on the Phase-I
     merit (``maxiter`` iterations each). Returns an :class:`Evidence` of kind 'phase_one': with
     ``start_point`` set (worst violation ≤ ``tol``) when a feasible point was found, else with the

@@ -138,7 +138,7 @@ def check_problem_size(scn: Scenario, options: "AOOptions") -> int:
 
     Returns the estimated peak memory [bytes]; raises :class:`ProblemTooLarge` naming N, the estimate
     and the limit (``AOOptions.memory_limit_gib``). The estimate is
-    :func:`reproisar.trajectory.memory_estimate_bytes`.
+    :func:`reproisar.solve.options.memory_estimate_bytes`.
     """
     use_dpp = options.dpp == "always" or (options.dpp == "auto" and scn.n_slots <= DPP_MAX_SLOTS)
     need = memory_estimate_bytes(scn.n_slots, use_dpp)

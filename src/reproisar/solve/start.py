@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..core import model
-from ..core.model import min_power_speed  # noqa: F401 - re-exported
 from ..core.feasibility import check_solution
+from ..core.model import min_power_speed  # noqa: F401 - re-exported
 from ..core.scenario import Scenario
 from .power import PowerCase, capped_water_filling
 

@@ -186,7 +186,8 @@ class TrajectoryProblem:
         if label in self.cone_columns:
             return [self.constraints["cones"]]
         if label not in self.constraints:
-            raise KeyError(f"no constraint {label!r} in (P8); labels: {sorted(self.constraints) + sorted(self.cone_columns)}")
+            labels = sorted(self.constraints) + sorted(self.cone_columns)
+            raise KeyError(f"no constraint {label!r} in (P8); labels: {labels}")
         c = self.constraints[label]
         return c if isinstance(c, list) else [c]
 

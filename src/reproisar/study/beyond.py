@@ -7,7 +7,7 @@
   AO's answer and from its start, at the AO's powers;
 * :func:`aperture_timing` -- AO wall time versus the number of slots.
 
-Upper bounds on the sum rate are in :mod:`reproisar.bounds`. Nothing here
+Upper bounds on the sum rate are in :mod:`reproisar.solve.bounds`. Nothing here
 writes files.
 """
 

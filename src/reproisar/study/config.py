@@ -33,7 +33,8 @@ GRIDS = {"fig4_durations_s": "duration_s", "fig5_durations_s": "duration_s", "fi
          "fig7_p_max_w": "p_max_w", "fig9_snr_min_db": "snr_min_db"}
 
 
-#: the calibration search's sweep-grid dimensions (reproisar.study.calibration): name -> (the grid it sets, how the grid follows from the searched end)
+#: the calibration search's sweep-grid dimensions (reproisar.study.calibration): name -> the grid it sets
+#: (how the grid follows from the searched end is in the comment)
 GRID_DIMENSIONS = {
     "fig5_t_max_s": "fig5_durations_s",  # 9 durations from 10 s to this, on the slot grid
     "fig6_p_max_max_w": "fig6_p_max_w",  # 9 powers from 30 W to this, 50 W always among them
@@ -82,7 +83,8 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
         errata_options(out, name)
     batch = out["workflow"].get("batch", 1)
     if isinstance(batch, bool) or not isinstance(batch, int) or not 1 <= batch <= 10_000:
-        raise ConfigError(f"{origin}: workflow.batch = {batch!r} must be an integer in [1, 10000] (sweep points per job)")
+        raise ConfigError(f"{origin}: workflow.batch = {batch!r} must be an integer in [1, 10000] "
+                          "(sweep points per job)")
     for name, entry in (out["beyond"].get("sensitivity") or {}).items():
         if name not in SPECS:
             raise ConfigError(f"{origin}: beyond.sensitivity: unknown scenario parameter {name!r}")

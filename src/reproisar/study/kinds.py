@@ -43,7 +43,8 @@ _PROP1_C9 = ("Prop. 1: with P_max T > E^s, P ≡ P_max would break C9; an alloca
              "some P_n < P_max and gain rate, so the water-filling spends all of E^s (case ENERGY_ACTIVE, exact to "
              "round-off)")
 _CLIFF = ("the single-HAPs system serves the same scene as the bistatic run (l. 1216), so a_H,n = a_n; with P_max T ≤ "
-          f"E^s (P_max ≤ {_KNEE_W:g} W in the sample) every slot sits at P_max whatever the floors while they are feasible "
+          f"E^s (P_max ≤ {_KNEE_W:g} W in the sample) every slot sits at P_max whatever the floors while they are "
+          "feasible "
           "(Prop. 1), so its rate equals the bistatic rate until the largest floor passes P_max, then it is "
           "infeasible: the drop before infeasibility is exactly zero (REPRODUCTION.md, the single-HAPs derivation, "
           "gives the largest drop for P_max T > E^s)")
@@ -68,11 +69,13 @@ KINDS: dict[str, Kind] = {
                               "grows; the AO is a local method from the same start, so nondecreasing is not proven "
                               "for it: it held in every feasible scenario of the property sample"),
     "fig6_rises_then_saturates": Kind(STRUCTURAL, f"the knee is placed by E^s/T = {_S.isarac_energy_j:g} J / "
-                                      f"{_S.duration_s:g} s = {_KNEE_W:g} W, the paper's own values: below it P ≡ P_max (Prop. 1), above it C9 fixes the energy and a "
+                                      f"{_S.duration_s:g} s = {_KNEE_W:g} W, the paper's own values: below it "
+                                      "P ≡ P_max (Prop. 1), above it C9 fixes the energy and a "
                                       "larger cap only lets the water-filling move E^s between slots whose a_n differ "
                                       "by the spread of d_H,n (a second-order gain, the water-filling being "
                                       "stationary); that this gain stays under the 'small' threshold of the gain up to "
-                                      "the knee is not proven: it held in every feasible scenario of the property sample"),
+                                      "the knee is not proven: it held in every feasible scenario of the property "
+                                      "sample"),
     "fig9_single_floor_rises": Kind(STRUCTURAL, "L^H_n = SNR_min d_H,n⁴ / ζ_H (eq 9, monostatic) is linear in "
                                     "SNR_min on a fixed scene; the scene (the bistatic beam centres) moves little "
                                     "between sweep points, far less than the grid's factor of 10^(5/10) per step"),
@@ -81,7 +84,8 @@ KINDS: dict[str, Kind] = {
                                           f"with G^r_H = G_r (Sec. IV-B); d_H,n ≥ H = {_S.haps_altitude_m:g} m and "
                                           f"d_U,n = z_n / cos α ≤ z_max / cos α = {_D_U_MAX_M:.0f} m (C7, Table II), "
                                           f"so the ratio is at least {_FLOOR_GAP:.0f} "
-                                          f"({10 * math.log10(_FLOOR_GAP):.1f} dB), above 1/FAR, in every feasible run"),
+                                          f"({10 * math.log10(_FLOOR_GAP):.1f} dB), above 1/FAR, in every feasible "
+                                          "run"),
     # ---------------------------------------------------------------- unreachable
     "fig9_single_degrades_then_infeasible": Kind(UNREACHABLE, _CLIFF),
     "fig9_less_sensitive": Kind(UNREACHABLE, _CLIFF + "; where both are feasible the two rates are equal, so the "

@@ -26,7 +26,8 @@ def roots(name: str) -> dict[str, str]:
                 "verdicts": "results/claims", "check": "results/check.txt",
                 "certificates": "results/certificates.csv"}
     return {"runs": f"results/{name}/runs", "tables": f"results/{name}/tables", "figures": f"figures/{name}",
-            "recordings": f"recordings/{name}", "verdicts": f"results/{name}/claims", "check": f"results/{name}/check.txt",
+            "recordings": f"recordings/{name}", "verdicts": f"results/{name}/claims",
+            "check": f"results/{name}/check.txt",
             "certificates": f"results/{name}/certificates.csv"}
 
 

@@ -88,7 +88,8 @@ def largest_drop(spread: float, kappa: float, user_snr_db: float, profile: str =
     return float(np.nanmax(drops)) if np.isfinite(drops).any() else 0.0
 
 
-def drop_table(kappas=KAPPAS, spreads=SPREADS, user_snr_db=USER_SNR_DB, profiles=PROFILES, n_slots: int = 60) -> pd.DataFrame:
+def drop_table(kappas=KAPPAS, spreads=SPREADS, user_snr_db=USER_SNR_DB, profiles=PROFILES,
+               n_slots: int = 60) -> pd.DataFrame:
     """The largest drop per (κ, spread), the worst over ``user_snr_db`` and ``profiles``, and where it sits."""
     rows = []
     for k in kappas:

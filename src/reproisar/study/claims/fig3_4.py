@@ -92,7 +92,8 @@ def fig4_range(t: pd.DataFrame) -> Claim:
 
 def fig4_projection_expands(t: pd.DataFrame) -> Claim:
     return _grows("fig4_projection_expands", "the ground projections of the beam centre expand with T",
-                  "the diagonal of the beam centres' bounding box increases strictly with T", t, ("beam_x_m", "beam_y_m"))
+                  "the diagonal of the beam centres' bounding box increases strictly with T", t,
+                  ("beam_x_m", "beam_y_m"))
 
 
 def fig4_distinct_shapes(t: pd.DataFrame) -> Claim:

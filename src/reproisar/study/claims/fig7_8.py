@@ -129,7 +129,8 @@ def fig8_declines_then_stabilizes(t: pd.DataFrame) -> Claim:
 
 def fig8_plateau_min_power(t: pd.DataFrame) -> Claim:
     text = "the speed converges to a steady value that balances propulsion energy (near the minimum-power speed)"
-    crit = f"for every trace, the mean speed of the last 50 % of slots within {PLATEAU_NEAR:.0%} of argmin_V P(V) (eq 4)"
+    crit = (f"for every trace, the mean speed of the last 50 % of slots within {PLATEAU_NEAR:.0%} of argmin_V P(V) "
+            "(eq 4)")
     traces = _all_traces(t)
     if not traces or "min_power_speed_mps" not in t:
         return _nt("fig8_plateau_min_power", "Fig. 8", text, crit, "no feasible trace")

@@ -109,7 +109,8 @@ def fig9_single_floor_crosses(t: pd.DataFrame) -> Claim:
 
 def fig9_bistatic_floor_far_below(t: pd.DataFrame) -> Claim:
     text = "the bistatic energy floor stays far below the budget"
-    crit = (f"grid-free: at every point the single-HAPs floor is ≥ {1 / FAR_BELOW:g} × the bistatic floor, so where the "
+    crit = (f"grid-free: at every point the single-HAPs floor is ≥ {1 / FAR_BELOW:g} × the bistatic floor, so where "
+            "the "
             f"single-HAPs floor reaches the budget the bistatic floor is ≤ {FAR_BELOW:g} of it")
     s = t.sort_values("snr_min_db")
     ok_rows = s[(s.bistatic_floor_ratio > 0) & np.isfinite(s.bistatic_floor_ratio.astype(float))]
