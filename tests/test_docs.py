@@ -14,7 +14,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 RESULT = re.compile(r"(?<![\w.^/-])[−-]?\d+(?:[.,·]\d+)?(?:\s?(?:%|Mbit/s|kbit/s|bit/s|×|dB\b)|\s+of\s+\d+\s+"
                     r"(?:claims|discriminating|structural))")
-PROSE = [ROOT / "README.md", *sorted(p for p in (ROOT / "docs").glob("*.md") if p.name != "benchmarks.md")]
+PROSE = [ROOT / "README.md", ROOT / "CONTRIBUTING.md",
+         *sorted(p for p in (ROOT / "docs").glob("*.md") if p.name != "benchmarks.md")]
 REPORT_CODE = [ROOT / "src/reproisar/output" / f for f in ("report.py", "verdicts.py", "certificates.py")] + \
     [ROOT / "src/reproisar/study/kinds.py"]
 

@@ -10,7 +10,9 @@ DOTTED = re.compile(r"(?<![\w/])reproisar(?:\.[A-Za-z_][A-Za-z0-9_]*)+")
 PATH = re.compile(r"(?<![\w./-])((?:src|tests|workflow|config|benchmarks|docs|requirements)/[\w./-]*\w)")
 #: outputs of the pipeline (not in a clone) and placeholders are not references to check
 OUTPUT_PREFIXES = ("results/", "recordings/", "figures/", "logs/")
-SOURCES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), ROOT / "REPRODUCTION.md", ROOT / "BEYOND.md",
+SOURCES = [ROOT / "README.md", ROOT / "CONTRIBUTING.md", *sorted((ROOT / "docs").glob("*.md")),
+           ROOT / "REPRODUCTION.md",
+           ROOT / "BEYOND.md",
            ROOT / "CALIBRATION.md", *sorted((ROOT / "config").glob("*.yaml")),
            *sorted((ROOT / "src" / "reproisar").rglob("*.py")), *sorted((ROOT / "workflow").rglob("*.smk")),
            *sorted((ROOT / "workflow" / "scripts").glob("*.py")), ROOT / "Snakefile"]

@@ -22,7 +22,7 @@ for _i, _ids in enumerate(MULTISTART_BATCHES):
         name:
             f"multistart_batch_{_i}"
         input:
-            LIB["beyond"],
+            lib("multistart_point.py"),
         output:
             starts=[f"results/beyond/multistart/{r}.csv" for r in _ids],
             trajectories=[f"results/beyond/multistart/{r}_trajectories.csv" for r in _ids],
@@ -40,7 +40,7 @@ for _i, _ids in enumerate(MULTISTART_BATCHES):
 
 rule multistart_table:
     input:
-        LIB["beyond"],
+        lib("multistart_table.py"),
         points=expand("results/beyond/multistart/{run_id}.csv", run_id=MULTISTART_IDS),
         summaries=expand("results/runs/{run_id}/summary.json", run_id=MULTISTART_IDS),
     output:
@@ -56,7 +56,7 @@ rule multistart_table:
 rule crosscheck:
     """(P3) by SLSQP from the AO's answer and from its start, on a short aperture."""
     input:
-        LIB["beyond"],
+        lib("crosscheck.py"),
     output:
         "results/beyond/crosscheck.csv",
     log:
@@ -74,7 +74,7 @@ rule crosscheck:
 rule long_apertures:
     """AO time vs N; runs alone (all cores reserved) so that the timings are not shared."""
     input:
-        LIB["beyond"],
+        lib("long_apertures.py"),
     output:
         "results/beyond/long_apertures.csv",
     log:
@@ -94,7 +94,7 @@ rule sensitivity_parameter:
     """Every claim with one assumed parameter changed, for each of its values (runs, tables and claims in
     one process, no run files)."""
     input:
-        LIB["beyond"],
+        lib("sensitivity_point.py"),
     output:
         "results/beyond/sensitivity/{parameter}.csv",
     log:
@@ -113,7 +113,7 @@ rule sensitivity_parameter:
 
 rule sensitivity_table:
     input:
-        LIB["beyond"],
+        lib("sensitivity_table.py"),
         points=expand("results/beyond/sensitivity/{parameter}.csv", parameter=SENSITIVITY_PARAMS),
         default="results/claims/link_budget.csv",
     output:
@@ -128,7 +128,7 @@ rule sensitivity_table:
 
 rule beyond_figures:
     input:
-        LIB["plotting"],
+        lib("beyond_figure.py"),
         multistart="results/beyond/multistart.csv",
         trajectories="results/beyond/multistart/default_trajectories.csv",
         long_apertures="results/beyond/long_apertures.csv",
@@ -149,7 +149,7 @@ rule beyond_figures:
 
 rule beyond_report:
     input:
-        LIB["report"],
+        lib("beyond_report.py"),
         bounds="results/tables/fig5_sum_rate_vs_T.csv",
         multistart="results/beyond/multistart.csv",
         crosscheck="results/beyond/crosscheck.csv",

@@ -5,7 +5,7 @@
 rule calibration_search:
     """The seeded search over the assumptions: every candidate with every verdict and margin."""
     input:
-        LIB["beyond"],
+        lib("calibration_search.py"),
     output:
         candidates="results/calibration/candidates.csv",
         compatibility="results/calibration/compatibility.csv",
@@ -26,8 +26,8 @@ rule calibration_search:
 
 rule calibration_report:
     input:
-        LIB["report"],
-        LIB["plotting"],
+        lib("calibration_report.py"),
+        lib("calibration_report.py"),
         candidates="results/calibration/candidates.csv",
         compatibility="results/calibration/compatibility.csv",
     output:

@@ -7,7 +7,7 @@ for _s in SETS:
         name:
             f"certify_{_s}"
         input:
-            LIB["certify"],
+            lib("certify.py"),
             runs=run_files(certify_runs(_s), ROOTS[_s]["runs"]),
         output:
             ROOTS[_s]["certificates"],

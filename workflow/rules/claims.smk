@@ -5,7 +5,7 @@ for _s in SETS:
         name:
             f"claims_{_s}"
         input:
-            LIB["claims"],
+            lib("claims.py"),
             tables=[f"{ROOTS[_s]['tables']}/{t}.csv" for t in CLAIM_TABLES],
             check=ROOTS[_s]["check"],
         output:
@@ -34,7 +34,7 @@ for _s in SETS:
 rule claims:
     """Every set's verdicts in one table, with a scenario_set column."""
     input:
-        LIB["claims"],
+        lib("claims_merge.py"),
         sets=expand("results/claims/{s}.csv", s=SETS),
     output:
         report("results/claims.csv", caption="../report/claims.rst", category="Claims"),
@@ -47,7 +47,7 @@ rule claims:
 rule reproduction:
     """REPRODUCTION.md: figures, both sets' verdicts side by side, parameters with provenance, errata."""
     input:
-        LIB["report"],
+        lib("reproduction.py"),
         claims="results/claims.csv",
         errata="results/tables/errata_effects.csv",
         certificates=[ROOTS[s]["certificates"] for s in SETS],

@@ -39,8 +39,15 @@ ROOTS = {s: S.roots(s) for s in SETS}
 RUN_IDS = {s: C.all_run_ids(SET_CFG[s]) for s in SETS}
 BATCHES = {s: C.batches(RUN_IDS[s], CFG["workflow"]["batch"]) for s in SETS}
 ERRATA = CFG["errata_variants"]
-#: library files per kind of rule: editing a module reruns only the rules that use it
-LIB = {part: F.library_files(part) for part in F.PARTS}
+SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
+
+
+def lib(script):
+    """The library modules ``workflow/scripts/<script>`` can execute (its import closure, reproisar.jobs.files):
+    a rule's first input, so that editing a module reruns exactly the rules that can run it."""
+    return F.script_files(SCRIPTS / script)
+
+
 RUN_FILES = ("summary.json", "slots.csv", "history.csv", "scenario.json")
 #: the report caption of each figure, written from its FigureSpec (the one home of captions)
 CAPTIONS = write_captions(Path(".snakemake") / "report_captions")

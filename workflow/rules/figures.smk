@@ -5,7 +5,7 @@ for _s in SETS:
         name:
             f"figures_{_s}"
         input:
-            LIB["plotting"],
+            lib("figures.py"),
             tables=[f"{ROOTS[_s]['tables']}/{t}.csv" for t in sorted({f.table for f in FIGURES.values()})],
         output:
             png=[

@@ -7,7 +7,7 @@ for _s in SETS:
             name:
                 f"ao_batch_{_s}_{_i}"
             input:
-                LIB["runs"],
+                lib("ao_run.py"),
             output:
                 files=run_files(_ids, ROOTS[_s]["runs"]),
                 recordings=[f"{ROOTS[_s]['recordings']}/{r}.rrd" for r in _ids],
@@ -31,7 +31,7 @@ for _s in SETS:
 rule errata:
     """Every errata variant (the link-budget scenario with one printed form) and the table of their effects."""
     input:
-        LIB["runs"],
+        lib("errata_run.py"),
     output:
         files=run_files(ERRATA, "results/errata"),
         recordings=expand("recordings/errata_{variant}.rrd", variant=ERRATA),

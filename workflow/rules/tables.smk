@@ -5,7 +5,7 @@ for _s in SETS:
         name:
             f"tables_{_s}"
         input:
-            LIB["tables"],
+            lib("tables.py"),
             runs=run_files(table_runs(_s), ROOTS[_s]["runs"]),
             recordings=[f"{ROOTS[_s]['recordings']}/{r}.rrd" for r in table_runs(_s)],
         output:

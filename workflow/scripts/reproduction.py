@@ -1,9 +1,9 @@
 """Write REPRODUCTION.md (see reproisar.output.report)."""
-from reproisar.jobs import tables
+from reproisar.jobs import report
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    tables.write_reproduction(sm.config, sm.input.claims, sm.input.errata, sm.output[0], dict(sm.params.sets),
+    report.write_reproduction(sm.config, sm.input.claims, sm.input.errata, sm.output[0], dict(sm.params.sets),
                              dict(sm.params.findings), dict(zip(sm.params.sets, sm.input.certificates)),
                              table_dirs=dict(sm.params.table_dirs))
     print("REPRODUCTION.md written", file=log)

@@ -15,8 +15,10 @@ def make_figures(table_dir, figure_dir, stems: Sequence[str] | None = None) -> l
     drawn = []
     for stem in stems or FIGURES:
         f = FIGURES[stem]
-        f.render(pd.read_csv(Path(table_dir) / f"{f.table}.csv"),
-                 [Path(figure_dir) / f"{stem}.png", Path(figure_dir) / f"{stem}.pdf"])
+        from ..output import plotting
+
+        getattr(plotting, f.draw)(pd.read_csv(Path(table_dir) / f"{f.table}.csv"),
+                                  [Path(figure_dir) / f"{stem}.png", Path(figure_dir) / f"{stem}.pdf"])
         drawn.append(stem)
     return drawn
 

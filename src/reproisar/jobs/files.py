@@ -1,33 +1,77 @@
-"""Which library files each kind of rule depends on (globbed per package), so that Snakemake reruns a
-rule when a file it uses changes, and only then: restyling a plot does not re-solve, editing the
-report reruns only the report."""
+"""Which library files each rule depends on, derived from the code: the import closure of the workflow
+script the rule runs, so that Snakemake reruns a rule when a module it can execute changes, and only then.
+
+A script's closure is every ``reproisar`` module it imports, and every module those import, lazy imports
+inside functions included (read with :mod:`ast`, nothing is executed). Nothing here is kept by hand: a new
+import can never be missed.
+"""
 
 from __future__ import annotations
 
+import ast
+from functools import lru_cache
 from pathlib import Path
 
-_ROOT = Path(__file__).resolve().parents[1]
-
-PARTS = {
-    "runs": ("__init__.py", "core/*.py", "solve/*.py", "study/config.py", "study/errata.py", "study/record.py",
-             "output/io.py", "output/recording.py", "jobs/runs.py"),
-    "tables": ("core/*.py", "solve/power.py", "study/*.py", "study/claims/*.py", "output/io.py", "output/recording.py",
-               "output/figures.py",
-               "jobs/verify.py", "jobs/tables.py"),
-    "plotting": ("core/status.py", "output/plotting.py", "output/figures.py", "jobs/figures.py"),
-    "claims": ("core/status.py", "study/claims/*.py", "study/criteria.py", "study/kinds.py", "study/config.py",
-               "output/figures.py", "jobs/tables.py"),
-    "report": ("core/*.py", "solve/options.py", "study/*.py", "study/claims/*.py", "output/report.py",
-               "output/certificates.py", "output/verdicts.py", "output/figures.py"),
-    "certify": ("core/*.py", "solve/*.py", "study/*.py", "study/claims/*.py", "output/io.py", "jobs/runs.py",
-                "jobs/certify.py"),
-    "beyond": ("core/*.py", "solve/*.py", "study/*.py", "study/claims/*.py", "output/io.py", "jobs/beyond.py",
-               "jobs/calibration.py"),
-}
+_PKG = Path(__file__).resolve().parents[1]  # src/reproisar
+_SRC = _PKG.parent
 
 
-def library_files(part: str) -> list[str]:
-    """Absolute paths of the library source files a rule of kind ``part`` depends on."""
-    if part not in PARTS:
-        raise ValueError(f"unknown part {part!r}; expected one of {sorted(PARTS)}")
-    return sorted({str(f) for pattern in PARTS[part] for f in _ROOT.glob(pattern)})
+def _module_path(name: str) -> Path | None:
+    """The source file of the dotted module ``name``, or None if it is not one of the package's."""
+    rel = Path(*name.split("."))
+    for p in (_SRC / rel.with_suffix(".py"), _SRC / rel / "__init__.py"):
+        if p.is_file():
+            return p
+    return None
+
+
+def _imported(path: Path, package: str) -> set[str]:
+    """The ``reproisar`` modules ``path`` imports (``from m import x`` counts ``m.x`` when it is a module)."""
+    out: set[str] = set()
+    base = package.split(".") if package else []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            names = [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                root = base[: len(base) - node.level + 1]
+                mod = ".".join(root + ([node.module] if node.module else []))
+            else:
+                mod = node.module or ""
+            names = [mod] + [f"{mod}.{a.name}" for a in node.names]
+        else:
+            continue
+        for n in names:
+            while n and _module_path(n) is None:
+                n = n.rpartition(".")[0]
+            if n.startswith("reproisar"):
+                out.add(n)
+    return out
+
+
+@lru_cache(maxsize=None)
+def _closure(module: str) -> frozenset[str]:
+    seen, todo = set(), [module]
+    while todo:
+        m = todo.pop()
+        if m in seen:
+            continue
+        seen.add(m)
+        path = _module_path(m)
+        if path is None:
+            continue
+        package = m if path.name == "__init__.py" else m.rpartition(".")[0]
+        todo.extend(_imported(path, package) - seen)
+        parent = m.rpartition(".")[0]  # importing a submodule runs its packages' __init__ too
+        while parent:
+            todo.append(parent)
+            parent = parent.rpartition(".")[0]
+    return frozenset(seen)
+
+
+def script_files(script: str | Path) -> list[str]:
+    """Absolute paths of the library modules a workflow script can execute (its import closure)."""
+    mods: set[str] = set()
+    for m in _imported(Path(script), ""):
+        mods |= _closure(m)
+    return sorted(str(_module_path(m)) for m in mods if _module_path(m) is not None)

@@ -70,23 +70,3 @@ def make_claims(cfg: Mapping[str, Any], table_dir, out_csv, verdict_dir=None, sc
 def merge_claims(set_csvs, out_csv) -> pd.DataFrame:
     """Every scenario set's claims in one table (the ``scenario_set`` column tells them apart)."""
     return io.write_table(pd.concat([pd.read_csv(p) for p in set_csvs], ignore_index=True), out_csv)
-
-
-def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md,
-                       set_scenarios: Mapping[str, Mapping] | None = None, findings: Mapping | None = None,
-                       certificates: Mapping[str, str] | None = None,
-                       table_dirs: Mapping[str, str] | None = None) -> str:
-    """REPRODUCTION.md (``table_dirs``: scenario set -> its tables folder, the first set's first, for the
-    single-HAPs derivation); ``set_scenarios``: scenario set -> its scenario overrides (for the side-by-side part);
-    ``findings``: scenario set -> what the calibration search recorded for it; ``certificates``: scenario set ->
-    its certificates.csv."""
-    from ..output.report import write_reproduction as _write
-
-    scenarios = {s: C.base_scenario({"scenario": sc}) for s, sc in (set_scenarios or {}).items()}
-    tables = None
-    if table_dirs:
-        first = next(iter(table_dirs.values()))
-        tables = {"single_haps_drop": pd.read_csv(Path(first) / "single_haps_drop.csv"),
-                  "fig9_by_set": {s: pd.read_csv(Path(d) / "fig9_single_haps.csv") for s, d in table_dirs.items()}}
-    return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md, scenarios, findings,
-                  dict(certificates) if certificates else None, tables)

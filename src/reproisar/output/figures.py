@@ -1,16 +1,13 @@
 """The figures of Sec. IV: one :class:`FigureSpec` each (the one home of their metadata).
 
 The Snakemake wildcards, the captions in the HTML report, the per-figure text of REPRODUCTION.md and
-the verdicts shown beside each figure all derive from :data:`FIGURES`. Drawing imports matplotlib only
-when a figure is drawn.
+the verdicts shown beside each figure all derive from :data:`FIGURES`. Drawing lives in
+:mod:`reproisar.output.plotting` (called by :mod:`reproisar.jobs.figures`), so that metadata never imports it.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Sequence
-
-import pandas as pd
 
 
 @dataclass(frozen=True)
@@ -23,12 +20,6 @@ class FigureSpec:
     paper_says: str
     table: str  # the name of the :data:`reproisar.study.tables.TABLES` entry it is drawn from
     draw: str  # the name of the function of :mod:`reproisar.output.plotting` that draws it
-
-    def render(self, table: pd.DataFrame, outputs: Sequence) -> None:
-        """Draw this figure from its table into ``outputs`` (PNG/PDF paths)."""
-        from . import plotting
-
-        getattr(plotting, self.draw)(table, list(outputs))
 
 
 FIGURES: dict[str, FigureSpec] = {f.stem: f for f in (

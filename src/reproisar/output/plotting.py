@@ -171,9 +171,11 @@ def fig6(table: pd.DataFrame, outputs) -> None:
 
 
 def coincidences(traces: dict, rtol: float = 1e-3) -> list[str]:
-    """Groups of traces (label -> array) that coincide: largest difference ≤ ``rtol`` of the larger trace's
-    magnitude, each with that difference (what a reader cannot see on the plot)."""
-    keys, out = list(traces), []
+    """Groups of traces (label -> array) that coincide, each pair within ``rtol`` of the larger magnitude,
+    with the group's largest pairwise difference (what a reader cannot see on the plot)."""
+    keys = list(traces)
+    group = {k: {k} for k in keys}
+    worst: dict = {}
     for i, a in enumerate(keys):
         for b in keys[i + 1:]:
             ya, yb = np.asarray(traces[a], float), np.asarray(traces[b], float)
@@ -181,7 +183,18 @@ def coincidences(traces: dict, rtol: float = 1e-3) -> list[str]:
                 continue
             diff = float(np.max(np.abs(ya - yb)))
             if diff <= rtol * max(float(np.max(np.abs(ya))), 1e-300):
-                out.append(f"{a} and {b} coincide (largest difference {diff:.2g})")
+                merged = group[a] | group[b]
+                for k in merged:
+                    group[k] = merged
+                worst[frozenset(merged)] = max(diff, *(v for g, v in worst.items() if g <= merged), 0.0)
+    out, seen = [], set()
+    for k in keys:
+        g = frozenset(group[k])
+        if len(g) > 1 and g not in seen:
+            seen.add(g)
+            names = [n for n in keys if n in g]
+            label = ", ".join(names[:-1]) + f" and {names[-1]}"
+            out.append(f"{label} coincide (largest difference {worst.get(g, 0.0):.2g})")
     return out
 
 

@@ -212,15 +212,18 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict
             continue
         gap = f.get("best_max_gap_to_bound_rel")
         judged = len(f.get("held_together") or {})
-        out += [f"### What the calibration search found ({s})", "",
-                f"The search that produced this set judged the {judged} claims of its time (before the second "
-                "audit); its findings below are about those claims. The verdicts above are this build's, on "
-                "every current claim.", "",
+        out += [f"### What the calibration search found ({s})", ""]
+        if judged != int(claims.claim_id.nunique()):
+            out += [f"The search that produced this set judged the {judged} claims of its time (an earlier audit); "
+                    "its findings below are about those claims. The verdicts above are this build's, on every "
+                    "current claim.", ""]
+        out += [
                 f"- {f.get('candidates')} candidates; the most claims reproduced at once: "
                 f"{f.get('most_claims_at_once')} (this set, candidate {f.get('best_candidate')}: "
                 f"{f.get('best_reproduced')}).",
                 "- Never reproduced by any candidate: " + (", ".join(f.get("never_reproduced", [])) or "none") + ".",
-                "- Pairs of claims that never hold together within the searched ranges: "
+                f"- Pairs of claims that held together in none of the {f.get('candidates')} candidates (a finding "
+                "of this sample, not a proof): "
                 + ("; ".join(f.get("never_together", [])) or "none") + " (full matrix: "
                 "`results/calibration/compatibility.csv`).",
                 f"- In the search, the AO was within {gap:.2%} of the closed-form reachable bound at every point of "
@@ -375,7 +378,7 @@ def calibration_markdown(candidates: pd.DataFrame, compatibility: pd.DataFrame, 
                                         "share of candidates": f"{ok[c].mean():.0%}"} for c in claim_ids])))
     out += ["", "## Which claims hold together", "",
             "Share of candidates in which both claims of a pair are reproduced "
-            "(`results/calibration/compatibility.csv` has the full matrix). Pairs that never hold together "
-            "within the stated ranges:", ""]
+            "(`results/calibration/compatibility.csv` has the full matrix). Pairs that held together in none of "
+            f"the {len(candidates)} candidates (a finding of this sample, not a proof):", ""]
     out += [f"- {a} and {b}" for a, b in never] or ["- none: every pair holds together in some candidate"]
     return "\n".join(out) + "\n"

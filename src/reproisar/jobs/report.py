@@ -1,0 +1,29 @@
+"""REPRODUCTION.md as a workflow job (its own module, so that editing the report reruns only the report)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Mapping
+
+import pandas as pd
+
+from ..output.report import write_reproduction as _write
+from ..study import config as C
+
+
+def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md,
+                       set_scenarios: Mapping[str, Mapping] | None = None, findings: Mapping | None = None,
+                       certificates: Mapping[str, str] | None = None,
+                       table_dirs: Mapping[str, str] | None = None) -> str:
+    """REPRODUCTION.md (``table_dirs``: scenario set -> its tables folder, the first set's first, for the
+    single-HAPs derivation); ``set_scenarios``: scenario set -> its scenario overrides (for the side-by-side part);
+    ``findings``: scenario set -> what the calibration search recorded for it; ``certificates``: scenario set ->
+    its certificates.csv."""
+    scenarios = {s: C.base_scenario({"scenario": sc}) for s, sc in (set_scenarios or {}).items()}
+    tables = None
+    if table_dirs:
+        first = next(iter(table_dirs.values()))
+        tables = {"single_haps_drop": pd.read_csv(Path(first) / "single_haps_drop.csv"),
+                  "fig9_by_set": {s: pd.read_csv(Path(d) / "fig9_single_haps.csv") for s, d in table_dirs.items()}}
+    return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md, scenarios, findings,
+                  dict(certificates) if certificates else None, tables)

@@ -1,0 +1,46 @@
+"""Each rule's library inputs are its script's import closure (reproisar.jobs.files): editing a report module
+reruns only the report, restyling a plot only the figures, and a claim never reruns a solve."""
+
+from pathlib import Path
+
+from reproisar.jobs.files import script_files
+
+ROOT = Path(__file__).resolve().parents[1]
+SCRIPTS = ROOT / "workflow" / "scripts"
+PKG = ROOT / "src" / "reproisar"
+DEFAULT_TARGET = ("ao_run.py", "errata_run.py", "tables.py", "claims.py", "claims_merge.py", "figures.py",
+                  "certify.py", "reproduction.py")
+
+
+def closure(script):
+    return {str(Path(p).relative_to(PKG)) for p in script_files(SCRIPTS / script)}
+
+
+def users(module):
+    return {s for s in DEFAULT_TARGET if module in closure(s)}
+
+
+def test_report_code_reruns_only_the_report():
+    for m in ("output/report.py", "output/verdicts.py", "output/certificates.py", "output/markdown.py",
+              "jobs/report.py"):
+        assert users(m) == {"reproduction.py"}, (m, users(m))
+
+
+def test_plot_code_reruns_only_the_figures():
+    assert users("output/plotting.py") == {"figures.py"}
+
+
+def test_claims_and_criteria_never_rerun_a_solve():
+    for m in ("study/claims/fig9.py", "study/criteria.py", "study/kinds.py", "study/demonstrations.py"):
+        assert not users(m) & {"ao_run.py", "errata_run.py"}, (m, users(m))
+    # but the solver reruns everything that reads its runs
+    assert {"ao_run.py", "errata_run.py", "certify.py"} <= users("solve/trajectory.py")
+
+
+def test_every_script_depends_on_what_it_imports_lazily(tmp_path):
+    # a new import, even one inside a function, can never be missed
+    script = tmp_path / "probe.py"
+    script.write_text("def main():\n    from reproisar.output.report import reproduction_markdown\n")
+    got = {str(Path(p).relative_to(PKG)) for p in script_files(script)}
+    assert {"output/report.py", "output/verdicts.py", "output/__init__.py", "__init__.py"} <= got
+    assert "output/plotting.py" not in got
