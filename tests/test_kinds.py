@@ -2,6 +2,8 @@
 feasible scenarios inside the documented ranges; each discriminating claim holds in one saved demonstration
 scenario and fails in the other; the single-HAPs bound holds on random instances of the water-filling."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from hypothesis import given
@@ -20,7 +22,7 @@ from reproisar.study.demonstrations import (
 )
 from reproisar.study.kinds import DISCRIMINATING, KINDS, STRUCTURAL, UNCLASSIFIED, UNREACHABLE
 
-CFG = C.load_config("config/config.yaml")
+CFG = C.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
 #: the first members of the property sample (PROPERTY_SEED, indices 0, 1, ...) whose default run is feasible;
 #: a member that turns infeasible fails the test below, so the sample never shrinks silently
 FEASIBLE_SAMPLE = (0, 1, 2, 3, 5, 6, 8, 10)

@@ -181,6 +181,12 @@ def _finish(a, lower, p_max, energy_j, slot_s, mu):
         case = PowerCase.ALL_AT_PMAX
     else:
         P = np.clip(mu - 1.0 / a, lower, p_max)
+        # μ − 1/a_n cancels when 1/a_n ≫ P_n (a weak link): put the round-off back on the slots strictly
+        # inside their bounds, so that Σ P δ = E^s holds to the last bits rather than to ulp(1/a)/P
+        inside = (P > lower) & (P < p_max)
+        if inside.any():
+            P[inside] += (energy_j / slot_s - float(P.sum())) / int(inside.sum())
+            P = np.clip(P, lower, p_max)
         lam = 1.0 / mu
         case = PowerCase.ENERGY_ACTIVE
     return PowerAllocation(case, P, float(mu), lam, None, float(lower.sum()) * slot_s / energy_j,
