@@ -187,3 +187,48 @@ def test_config_file_errors_name_the_file(tmp_path):
 def test_config_accepts_numpy_numbers():
     cfg = _with(("figures", "fig6_p_max_w"), [np.int64(40), np.float32(50.0)])
     assert pipeline.validate_config(cfg)
+
+
+def test_closed_form_certificates_cover_c5_and_the_exact_minimum_power():
+    """κ > 1 is a certificate on its own (no phase-I search), and the C3 certificate uses the exact minimum of
+    eq (4): a scenario whose level flight at the true minimum-power speed just fits the budget is not refused."""
+    import math
+
+    from reproisar.core import model
+    from reproisar.core.scenario import Scenario
+    from reproisar.solve.infeasibility import certificate
+
+    c5 = Scenario(signal_bandwidth_hz=1000.0)
+    assert c5.range_cos_beta_min > 1
+    ev = certificate(c5)
+    assert ev is not None and ev.constraint == "C5" and "κ" in ev.message
+    base = Scenario()
+    e_exact = base.n_slots * base.slot_s * float(model.propulsion_power(base, model.min_power_speed(base)))
+    fits = base.replace(uav_energy_j=e_exact * (1 + 2e-6))
+    assert certificate(fits) is None or certificate(fits).constraint != "C3 with C6"
+    short = base.replace(uav_energy_j=e_exact * (1 - 1e-3))
+    ev = certificate(short)
+    assert ev is not None and ev.constraint == "C3 with C6" and math.isfinite(ev.worst_violation)
+
+
+def test_rates_do_not_underflow_on_a_very_weak_link():
+    import numpy as np
+
+    from reproisar.core.physics import achievable_rate
+
+    r = achievable_rate(np.array([1e-20, 1e-17, 1.0]), 1e6)
+    assert r[0] > 0 and r[1] > 0
+    np.testing.assert_allclose(r[:2], 1e6 * np.array([1e-20, 1e-17]) / np.log(2), rtol=1e-12)
+    assert r[2] == 1e6
+
+
+def test_scenario_set_names_that_would_escape_or_clash_are_refused():
+    import pytest
+
+    from reproisar.study.config import ConfigError
+    from reproisar.study.scenario_sets import set_names
+
+    for bad in ("../../x", "", "a b", "{x}", "x" * 65, "1abc"):
+        with pytest.raises(ConfigError, match="scenario_sets: name"):
+            set_names({"scenario_sets": {"link_budget": None, bad: "config/calibrated.yaml"}})
+    assert set_names({"scenario_sets": {"link_budget": None, "physical-1": "p.yaml"}}) == ["link_budget", "physical-1"]

@@ -380,4 +380,5 @@ def achievable_rate(snr, bandwidth_hz):
 
     ``snr`` ψ_n, linear [1]; ``bandwidth_hz`` B [Hz]; returns [bit/s].
     """
-    return bandwidth_hz * np.log2(1.0 + np.asarray(snr, dtype=float))
+    # log1p: exact for ψ below the double epsilon, where log2(1 + ψ) would round to 0 (a very weak link)
+    return bandwidth_hz * np.log1p(np.asarray(snr, dtype=float)) / np.log(2.0)

@@ -79,12 +79,21 @@ def certificate(scn: Scenario) -> Evidence | None:
         return Evidence("certificate", "C6 with C2",
                         f"C6 (azimuth resolution) needs V ≥ {v_c6:.6g} m/s even at z_min = {scn.z_min_m:g} m, above "
                         f"the speed limit V = {scn.v_max_mps:g} m/s (C2)", (v_c6 - scn.v_max_mps) / scn.v_max_mps)
-    v = np.linspace(v_c6, scn.v_max_mps, 4001)
-    e_min = float(scn.n_slots * scn.slot_s * np.min(model.propulsion_power(scn, v)))
+    # eq (4) has one minimum (V*), so its least value over [v_c6, V] is at V* clipped to the interval: exact,
+    # not the smallest value of a grid (which overestimates it and could call a feasible scenario infeasible)
+    v_best = min(max(model.min_power_speed(scn), v_c6), scn.v_max_mps)
+    e_min = float(scn.n_slots * scn.slot_s * model.propulsion_power(scn, v_best))
     if e_min > scn.uav_energy_j * (1 + DEFAULT_TOL):
         return Evidence("certificate", "C3 with C6",
                         f"C3: the least propulsion energy of any trajectory meeting C6, N δ min P(V) = {e_min:.6g} J, "
                         f"exceeds E = {scn.uav_energy_j:.6g} J", (e_min - scn.uav_energy_j) / scn.uav_energy_j)
+    kappa = scn.range_cos_beta_min
+    if kappa > 1 + DEFAULT_TOL:
+        return Evidence("certificate", "C5",
+                        f"C5 (range resolution) needs cos β_n ≥ κ = c/(B d_min^r) − sin α = {kappa:.6g} > 1, which no "
+                        f"geometry meets (B = {scn.signal_bandwidth_hz:g} Hz, "
+                        f"d_min^r = {scn.range_resolution_min_m:g} m)",
+                        kappa - 1)
     floor = power_floor_lower_bound_w(scn)
     if floor.max() > scn.p_max_w * (1 + DEFAULT_TOL):
         n = int(np.argmax(floor))

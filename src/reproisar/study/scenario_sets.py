@@ -9,6 +9,7 @@ Each set's outputs live under its own roots (:func:`roots`).
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -34,6 +35,10 @@ def roots(name: str) -> dict[str, str]:
 def set_names(cfg: Mapping[str, Any]) -> list[str]:
     """The sets the config asks for, the link-budget set first."""
     names = list((cfg.get("scenario_sets") or {LINK_BUDGET: None}))
+    for n in names:  # a set's name becomes a folder name: letters, digits, '_' and '-', not a path
+        if not isinstance(n, str) or not re.fullmatch(r"[A-Za-z][A-Za-z0-9_-]{0,63}", n):
+            raise ConfigError(f"scenario_sets: name {n!r} must start with a letter and hold only letters, digits, '_' "
+                              "or '-' (at most 64 characters): it names the set's output folders")
     if LINK_BUDGET not in names:
         raise ConfigError(f"scenario_sets must include {LINK_BUDGET!r} (the documented defaults); got {names}")
     return [LINK_BUDGET] + [n for n in names if n != LINK_BUDGET]
