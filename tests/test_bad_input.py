@@ -232,3 +232,16 @@ def test_scenario_set_names_that_would_escape_or_clash_are_refused():
         with pytest.raises(ConfigError, match="scenario_sets: name"):
             set_names({"scenario_sets": {"link_budget": None, bad: "config/calibrated.yaml"}})
     assert set_names({"scenario_sets": {"link_budget": None, "physical-1": "p.yaml"}}) == ["link_budget", "physical-1"]
+
+
+def test_run_ids_keep_close_grid_points_apart_and_refuse_empty_or_huge_names():
+    from reproisar.study import config as C
+
+    cfg = C.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
+    a, b = C.run_id(cfg, "p_max_w", 45.1234567), C.run_id(cfg, "p_max_w", 45.1234987)
+    assert a != b and C.scenario_for(cfg, a).p_max_w == 45.1234567
+    for rid in ("", "x" * 201):
+        r = subprocess.run([sys.executable, "-m", "reproisar", "--run-id", rid, "--out", "/nonexistent-out"],
+                           capture_output=True, text=True, timeout=120)
+        assert r.returncode == 2, r.stderr
+        assert "--run-id" in r.stderr and "Traceback" not in r.stderr

@@ -32,8 +32,8 @@ from .core.status import EXIT_BAD_INPUT, EXIT_FAILURE, EXIT_OK, exit_code
 from .solve.ao import AOOptions, check_problem_size
 from .solve.trajectory import Errata
 
-#: a run id names one folder: no path separator and no '..'
-RUN_ID_RE = re.compile(r"[A-Za-z0-9_.=+-]+")
+#: a run id names one folder: no path separator and no '..', and it fits a file name with its suffixes
+RUN_ID_RE = re.compile(r"[A-Za-z0-9_.=+-]{1,200}")
 
 
 def _parse_set(items: list[str]) -> dict[str, float]:
@@ -42,8 +42,8 @@ def _parse_set(items: list[str]) -> dict[str, float]:
 
 def _check_run_id(rid: str) -> str:
     if not RUN_ID_RE.fullmatch(rid) or rid in (".", ".."):
-        raise ValueError(f"--run-id {rid!r} must be a plain name of letters, digits and . _ = + - (no path "
-                         "separator, no '..')")
+        raise ValueError(f"--run-id {rid[:80]!r}{'...' if len(rid) > 80 else ''} must be a plain name of 1 to 200 "
+                         "letters, digits and . _ = + - (no path separator, no '..')")
     return rid
 
 
@@ -83,7 +83,8 @@ def main(argv: list[str] | None = None) -> int:
             print(scn.table())
             return EXIT_OK
         check_problem_size(scn, options)
-        rid = _check_run_id(args.run_id or (Path(args.scenario).stem if args.scenario else "default"))
+        rid = _check_run_id(args.run_id if args.run_id is not None else
+                            (Path(args.scenario).stem if args.scenario else "default"))
     except (ScenarioError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT

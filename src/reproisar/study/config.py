@@ -135,7 +135,8 @@ def ao_options(cfg: Mapping[str, Any], **changes: Any) -> AOOptions:
 
 
 def _fmt(v: float) -> str:
-    return f"{float(v):g}"
+    """A sweep value in a run id: 12 significant digits, so that close grid points keep distinct ids."""
+    return f"{float(v):.12g}"
 
 
 def run_id(cfg: Mapping[str, Any], param: str, value: float) -> str:
