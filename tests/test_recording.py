@@ -63,3 +63,29 @@ def test_rerun_rrd_verify_passes(recorded):
     assert cli is not None, "the rerun CLI ships with rerun-sdk; it must be on the venv's PATH"
     out = subprocess.run([cli, "rrd", "verify", str(d / "tiny.rrd")], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
+
+
+def test_an_edited_or_malformed_summary_is_caught(tmp_path):
+    """summary.json carries its own checksum: a hand-edited sum rate (or a broken record) is refused by name."""
+    import json
+
+    import pytest
+
+    from reproisar.core.scenario import Scenario
+    from reproisar.output import io
+    from reproisar.solve.ao import run_ao
+    from reproisar.study.record import record_of
+
+    d = tmp_path / "run"
+    io.write_run(record_of(run_ao(Scenario(duration_s=3.0)), "probe", extras=False), d)
+    s = io.verify_run(d)
+    p = d / "summary.json"
+    edited = {**s, "sum_rate_bps": s["sum_rate_bps"] * 19}
+    p.write_text(json.dumps(edited))
+    with pytest.raises(io.RunOutputError, match="own checksum"):
+        io.verify_run(d)
+    broken = {**s, "files": {**s["files"], "slots.csv": {"bytes": "x"}}}
+    broken[io.SELF_KEY] = io.summary_checksum(broken)
+    p.write_text(json.dumps(broken))
+    with pytest.raises(io.RunOutputError, match="slots.csv"):
+        io.verify_run(d)

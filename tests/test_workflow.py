@@ -208,3 +208,52 @@ def test_the_dag_runs_through_a_cluster_executor(tmp_path):
     runs = [tmp_path / "results" / "runs" / r for r in C.all_run_ids(C.load_config(cfg))]
     assert not R.check_outputs(runs, {str(d): tmp_path / "recordings" / f"{d.name}.rrd" for d in runs})
     assert (tmp_path / "REPRODUCTION.md").stat().st_size > 0
+
+
+def test_a_dry_run_changes_no_file(copy_of_built):
+    """`snakemake -n` on a built tree, even one with an edited run, writes and deletes nothing: it names the run
+    a real invocation would rebuild."""
+    import os
+
+    work = copy_of_built
+    slots = work / "results" / "runs" / "default" / "slots.csv"
+    st = slots.stat()
+    data = slots.read_bytes()
+    slots.write_bytes(data[:-2] + (b"9" if data[-2:-1] != b"9" else b"8") + data[-1:])  # edited, mtime kept
+    os.utime(slots, ns=(st.st_atime_ns, st.st_mtime_ns))
+
+    def ours(p):  # every file but Snakemake's own bookkeeping (.snakemake/, except the captions we write there)
+        rel = p.relative_to(work).parts
+        return p.is_file() and (rel[0] != ".snakemake" or rel[1] == "report_captions")
+
+    def state():
+        return {str(p.relative_to(work)): (p.stat().st_mtime_ns, p.stat().st_size) for p in work.rglob("*")
+                if ours(p)}
+
+    before = state()
+    out = snakemake(work, "-n")
+    assert out.returncode == 0, (out.stdout + out.stderr)[-2000:]
+    assert "would rebuild results/runs/default" in out.stdout + out.stderr
+    assert state() == before
+
+
+def test_a_deleted_or_silently_edited_run_is_rebuilt(copy_of_built):
+    """Snakemake alone does not rebuild a missing intermediate file while its consumers are up to date, nor an
+    edited one whose modification time was kept: the guard makes both rerun."""
+    import os
+
+    work = copy_of_built
+    cfg = C.load_config(TINY)
+    gone, edited = [r for r in C.all_run_ids(cfg) if r != "default"][:1][0], "default"
+    (work / "results" / "runs" / gone / "summary.json").unlink()
+    slots = work / "results" / "runs" / edited / "slots.csv"
+    st, data = slots.stat(), slots.read_bytes()
+    slots.write_bytes(data[:-2] + (b"9" if data[-2:-1] != b"9" else b"8") + data[-1:])
+    os.utime(slots, ns=(st.st_atime_ns, st.st_mtime_ns))
+    out = snakemake(work, "-c2")
+    text = out.stdout + out.stderr
+    assert out.returncode == 0, text[-3000:]
+    assert f"rebuilding results/runs/{gone}" in text and f"rebuilding results/runs/{edited}" in text
+    for rid in (gone, edited):
+        io.verify_run(work / "results" / "runs" / rid)
+    assert "Nothing to be done" in (lambda o: o.stdout + o.stderr)(snakemake(work, "-n"))

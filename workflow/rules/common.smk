@@ -49,16 +49,20 @@ def lib(script):
 
 
 RUN_FILES = ("summary.json", "slots.csv", "history.csv", "scenario.json")
-#: the report caption of each figure, written from its FigureSpec (the one home of captions)
-CAPTIONS = write_captions(Path(".snakemake") / "report_captions")
+#: True under `snakemake -n`: then parsing the workflow changes no file (it only says what a real run would do)
+DRYRUN = bool(getattr(getattr(workflow, "output_settings", None), "dryrun", False))
+#: the report caption of each figure, written from its FigureSpec (the one home of captions); not under -n
+CAPTIONS = write_captions(Path(".snakemake") / "report_captions", write=not DRYRUN)
 
 # A run folder whose files disagree with the checksums in its summary.json (truncated, edited) or whose
-# recording does not read back is invalidated here, so this invocation rebuilds it.
+# recording does not read back is invalidated here, so this invocation rebuilds it; under -n it is only named.
 if workflow.is_main_process:
     for _s in SETS:
         R.invalidate_corrupt_runs(
             [f"{ROOTS[_s]['runs']}/{r}" for r in RUN_IDS[_s]],
             {f"{ROOTS[_s]['runs']}/{r}": f"{ROOTS[_s]['recordings']}/{r}.rrd" for r in RUN_IDS[_s]},
+            dry_run=DRYRUN,
+            downstream=ROOTS[_s]["check"],
         )
 
 

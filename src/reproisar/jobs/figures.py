@@ -23,17 +23,19 @@ def make_figures(table_dir, figure_dir, stems: Sequence[str] | None = None) -> l
     return drawn
 
 
-def write_captions(folder) -> dict[str, str]:
+def write_captions(folder, write: bool = True) -> dict[str, str]:
     """One caption file per figure for Snakemake's HTML report, written from :data:`FIGURES` (the one
     home of the captions); returns stem -> path. Snakemake renders a caption per report item, and
-    one job draws all figures, so each figure's caption is its own file."""
+    one job draws all figures, so each figure's caption is its own file. ``write=False`` (a dry run): the
+    paths only, no file written."""
     out = {}
-    Path(folder).mkdir(parents=True, exist_ok=True)
+    if write:
+        Path(folder).mkdir(parents=True, exist_ok=True)
     for stem, f in FIGURES.items():
         p = Path(folder) / f"{stem}.rst"
         text = (f"**{f.label}** -- {f.caption}\n\nDrawn only from ``results/tables/{f.table}.csv``. The claims "
                 "about this figure and their verdicts are the other item of this subcategory.\n")
-        if not p.is_file() or p.read_text() != text:
+        if write and (not p.is_file() or p.read_text() != text):
             p.write_text(text)
         out[stem] = str(p.resolve())
     return out

@@ -45,19 +45,32 @@ def check_outputs(run_dirs: Iterable, recordings: Mapping[str, Any] | None = Non
     return problems
 
 
-def invalidate_corrupt_runs(run_dirs: Iterable, recordings: Mapping[str, Any] | None = None, out=None) -> list[str]:
-    """Delete the summary.json of every existing run folder whose files or recording fail verification,
-    so that this ``snakemake`` invocation reruns it; one line per run invalidated. Missing runs are left
-    alone (Snakemake builds them anyway)."""
+def invalidate_corrupt_runs(run_dirs: Iterable, recordings: Mapping[str, Any] | None = None, out=None,
+                            dry_run: bool = False, downstream: str | Path | None = None) -> list[str]:
+    """Make this ``snakemake`` invocation rebuild every run folder that is missing, partial, edited, or whose
+    recording fails verification; one line per run.
+
+    A corrupt run's summary.json is deleted. Snakemake does not rebuild a missing intermediate file while
+    what was built from it is up to date, so when any run needs rebuilding and ``downstream`` (the file the
+    runs' first consumer writes, e.g. the set's check.txt) exists, it is deleted too: the chain from the runs
+    reruns. ``dry_run`` (``snakemake -n``): delete nothing, only name them."""
     lines = []
+    built = downstream is not None and Path(downstream).exists()
     for d in map(Path, run_dirs):
         if not (d / "summary.json").exists():
+            if built:  # deleted or partial after the tables were built: Snakemake alone would not notice
+                lines.append(f"{'would rebuild' if dry_run else 'rebuilding'} {d}: summary.json or the folder is "
+                             "missing")
             continue
         rec = (recordings or {}).get(str(d))
         _, bad = _file_problems(d, rec if rec is not None and Path(rec).exists() else None)
-        if bad:
+        if bad and dry_run:
+            lines.append(f"would rebuild {d} (not invalidated under -n, which changes no file): {bad[0]}")
+        elif bad:
             (d / "summary.json").unlink()
             lines.append(f"rebuilding {d}: {bad[0]}")
+    if lines and built and not dry_run:
+        Path(downstream).unlink()
     for line in lines:
         print(line, file=out if out is not None else sys.stderr)
     return lines

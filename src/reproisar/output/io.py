@@ -47,6 +47,16 @@ class RunOutputError(ValueError):
     """A run folder is incomplete or does not match what its summary.json records."""
 
 
+#: summary.json's own checksum: the SHA-256 of its other keys (canonical JSON), so an edited value is caught
+SELF_KEY = "summary_sha256"
+
+
+def summary_checksum(summary: dict[str, Any]) -> str:
+    """SHA-256 of ``summary`` without :data:`SELF_KEY`, as sorted-key JSON (floats round-trip exactly)."""
+    body = {k: v for k, v in summary.items() if k != SELF_KEY}
+    return hashlib.sha256(json.dumps(body, sort_keys=True, ensure_ascii=False).encode()).hexdigest()
+
+
 def write_run(record: RunRecord, outdir: str | Path) -> dict[str, Path]:
     """Write scenario.json, history.csv, slots.csv and, last, summary.json into ``outdir``, each atomically.
 
@@ -66,6 +76,7 @@ def write_run(record: RunRecord, outdir: str | Path) -> dict[str, Path]:
         _atomic_write(paths[name], data)
         files[paths[name].name] = file_record(data, len(df))
     summary = {**clean_tree(record.summary), "files": files}
+    summary[SELF_KEY] = summary_checksum(summary)
     _atomic_write(paths["summary"], json.dumps(summary, indent=2, ensure_ascii=False).encode())
     return paths
 
@@ -84,11 +95,19 @@ def verify_run(run_dir: str | Path) -> dict[str, Any]:
     if not isinstance(files, dict) or set(files) != set(RECORDED_FILES):
         raise RunOutputError(f"{d / 'summary.json'}: has no checksums of {', '.join(RECORDED_FILES)} "
                              "(written by an older version, or edited; rerun the run)")
+    if summary.get(SELF_KEY) != summary_checksum(summary):
+        raise RunOutputError(f"{d / 'summary.json'}: its values do not match its own checksum ({SELF_KEY}): "
+                             "edited, or written by an older version; rerun the run")
     for name, rec in files.items():
         data = (d / name).read_bytes()
-        if len(data) != rec["bytes"] or hashlib.sha256(data).hexdigest() != rec["sha256"]:
-            raise RunOutputError(f"{d / name}: {len(data)} bytes whose SHA-256 differs from the {rec['bytes']} "
-                                 f"bytes ({rec['rows']} rows) recorded in summary.json: truncated or edited")
+        try:
+            ok = len(data) == rec["bytes"] and hashlib.sha256(data).hexdigest() == rec["sha256"]
+            expected = f"{rec['bytes']} bytes ({rec['rows']} rows)"
+        except (KeyError, TypeError):
+            raise RunOutputError(f"{d / 'summary.json'}: malformed record of {name}; rerun the run") from None
+        if not ok:
+            raise RunOutputError(f"{d / name}: {len(data)} bytes whose SHA-256 differs from the {expected} "
+                                 "recorded in summary.json: truncated or edited")
     try:
         read_scenario(d / "scenario.json")
     except (ValueError, UnicodeDecodeError) as exc:
