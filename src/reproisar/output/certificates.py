@@ -6,8 +6,7 @@ from __future__ import annotations
 import pandas as pd
 
 from ..study.certify import TARGET_GAP_REL
-from .markdown import fmt_rate as _fmt_rate
-from .markdown import md_table as _md_table
+from .markdown import fmt_rate, md_table
 
 CERTIFICATE_COLUMNS = ("table", "run_id", "frozen_sum_rate_bps", "linearized_sum_rate_bps", "reachable_bound_bps",
                        "relaxed_bound_bps", "upper_bound_bps", "tighter_bound", "best_from", "frozen_gap_rel",
@@ -42,11 +41,11 @@ def certificates_markdown(certs: dict) -> list[str]:
                 + ("met." if met else "**not met**."), ""]
         if s == "link_budget":
             continue
-        out += [_md_table(pd.DataFrame({
-            "point": df.run_id, "AO frozen [Mbit/s]": df.frozen_sum_rate_bps.map(_fmt_rate),
-            "AO linearized [Mbit/s]": df.linearized_sum_rate_bps.map(_fmt_rate),
-            "reachable bound": df.reachable_bound_bps.map(_fmt_rate),
-            "relaxed bound": df.relaxed_bound_bps.map(_fmt_rate),
+        out += [md_table(pd.DataFrame({
+            "point": df.run_id, "AO frozen [Mbit/s]": df.frozen_sum_rate_bps.map(fmt_rate),
+            "AO linearized [Mbit/s]": df.linearized_sum_rate_bps.map(fmt_rate),
+            "reachable bound": df.reachable_bound_bps.map(fmt_rate),
+            "relaxed bound": df.relaxed_bound_bps.map(fmt_rate),
             "certified gap": df.certified_gap_rel.map(lambda x: f"{x:.3%}")})), ""]
     gains = pd.concat([(d.linearized_sum_rate_bps / d.frozen_sum_rate_bps - 1) for d in certs.values()])
     closed = pd.concat([d[(d.tighter_bound == "reachable") & d.run_id.str.startswith("duration_s=")]

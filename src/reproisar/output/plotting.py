@@ -174,8 +174,14 @@ def coincidences(traces: dict, rtol: float = 1e-3) -> list[str]:
     """Groups of traces (label -> array) that coincide, each pair within ``rtol`` of the larger magnitude,
     with the group's largest pairwise difference (what a reader cannot see on the plot)."""
     keys = list(traces)
-    group = {k: {k} for k in keys}
-    worst: dict = {}
+    group = {k: k for k in keys}  # union-find: each label points towards its group's first label
+    pairs = []
+
+    def root(k):
+        while group[k] != k:
+            k = group[k]
+        return k
+
     for i, a in enumerate(keys):
         for b in keys[i + 1:]:
             ya, yb = np.asarray(traces[a], float), np.asarray(traces[b], float)
@@ -183,18 +189,14 @@ def coincidences(traces: dict, rtol: float = 1e-3) -> list[str]:
                 continue
             diff = float(np.max(np.abs(ya - yb)))
             if diff <= rtol * max(float(np.max(np.abs(ya))), 1e-300):
-                merged = group[a] | group[b]
-                for k in merged:
-                    group[k] = merged
-                worst[frozenset(merged)] = max(diff, *(v for g, v in worst.items() if g <= merged), 0.0)
-    out, seen = [], set()
-    for k in keys:
-        g = frozenset(group[k])
-        if len(g) > 1 and g not in seen:
-            seen.add(g)
-            names = [n for n in keys if n in g]
-            label = ", ".join(names[:-1]) + f" and {names[-1]}"
-            out.append(f"{label} coincide (largest difference {worst.get(g, 0.0):.2g})")
+                pairs.append((a, diff))
+                group[root(b)] = root(a)
+    out = []
+    for r in dict.fromkeys(root(k) for k in keys):
+        names = [k for k in keys if root(k) == r]
+        if len(names) > 1:
+            worst = max(d for a, d in pairs if root(a) == r)
+            out.append(", ".join(names[:-1]) + f" and {names[-1]} coincide (largest difference {worst:.2g})")
     return out
 
 

@@ -49,9 +49,6 @@ def dependencies(scn: Scenario) -> list[tuple[str, str]]:
     ]
 
 
-_md_table, _fmt_rate = md_table, fmt_rate
-
-
 def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scenario,
                           tables: dict | None = None) -> str:
     from ..study.demonstrations import DEMO_SCENARIOS, DEMONSTRATIONS
@@ -88,7 +85,7 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
             kind = f" ({c.kind})" if "kind" in c else ""
             out.append(f"- **{c.verdict}**{kind} — {c.claim}. Evidence: {c.evidence}. Criterion: {c.criterion}.")
         out.append("")
-    out += ["## All claims", "", _md_table(claims.drop(columns=["quote"], errors="ignore")), ""]
+    out += ["## All claims", "", md_table(claims.drop(columns=["quote"], errors="ignore")), ""]
     out += kinds_markdown(claims, DEMONSTRATIONS, DEMO_SCENARIOS)
     if tables:
         out += single_haps_markdown(tables.get("single_haps_drop"), tables.get("fig9_by_set"))
@@ -106,7 +103,7 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
         if variant is not None and variant in set(errata.variant):
             e = errata[errata.variant == variant].iloc[0]
             delta = "-" if pd.isna(e.delta_vs_corrected_bps) else f"{e.delta_vs_corrected_bps:+.1f} bit/s"
-            effect = (f"{e.status}; sum rate {_fmt_rate(e.sum_rate_bps)} Mbit/s ({delta} vs corrected); "
+            effect = (f"{e.status}; sum rate {fmt_rate(e.sum_rate_bps)} Mbit/s ({delta} vs corrected); "
                       f"{e.iterations} iterations; rejected candidates: {e.rejected_infeasible_candidates} "
                       f"infeasible, {e.rejected_worse_candidates} worse; final violations: {e.final_violations}")
             test = e.test
@@ -114,11 +111,11 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
             effect, test = "-", "-"
         rows.append({"where": where, "what is wrong": wrong, "what the code does": does,
                      "test": test, "measured effect of the printed form": effect})
-    out += [_md_table(pd.DataFrame(rows)), "",
+    out += [md_table(pd.DataFrame(rows)), "",
             "The errata runs in full:", "",
-            _md_table(pd.DataFrame({
+            md_table(pd.DataFrame({
                 "variant": errata.variant, "what": errata.what, "status": errata.status,
-                "sum rate [Mbit/s]": errata.sum_rate_bps.map(_fmt_rate),
+                "sum rate [Mbit/s]": errata.sum_rate_bps.map(fmt_rate),
                 "Δ vs corrected [bit/s]": errata.delta_vs_corrected_bps.map(
                     lambda x: "-" if pd.isna(x) else f"{x:+.1f}"),
                 "iterations": errata.iterations, "P8 solves": errata.p8_solves,
@@ -138,11 +135,11 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
     out += ["## Parameters and their provenance", "",
             f"{sum(1 for n in SPECS if scn.provenance[n].kind == 'paper')} values come from the paper, "
             f"{sum(1 for n in SPECS if scn.provenance[n].kind == 'assumed')} are assumed (with the reason), "
-            "the rest are derived.", "", _md_table(pd.DataFrame(rows)), ""]
+            "the rest are derived.", "", md_table(pd.DataFrame(rows)), ""]
     out += ["## Which results depend on which assumed values", "",
             "Structural dependence read off the model; the measured one-at-a-time sensitivity of every verdict is "
             "in BEYOND.md (section 4):", "",
-            _md_table(pd.DataFrame(dependencies(scn), columns=["assumed values", "results that depend on them"])), ""]
+            md_table(pd.DataFrame(dependencies(scn), columns=["assumed values", "results that depend on them"])), ""]
     out += ["## Beyond the paper", "",
             "How far the AO's answer is from optimal (upper bound, multi-start, a second solver), how the AO "
             "scales, and how each verdict above depends on the assumed values: [BEYOND.md](BEYOND.md), written "
@@ -194,7 +191,7 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict
            "and reaches the most claims any candidate reproduced; which claims never hold together within the "
            "searched ranges are below and in CALIBRATION.md; the certified optimality gaps are in the last "
            "section.", "",
-           _md_table(wide.reset_index()), "", "### Where the sets differ", ""]
+           md_table(wide.reset_index()), "", "### Where the sets differ", ""]
     base = scenarios[sets[0]]
     rows = []
     for s in sets[1:]:
@@ -206,7 +203,7 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict
                              s if len(sets) == 2 else "value": f"{b:.6g}",
                              "physical reading of its range": spec.valid.reason,
                              "source": other.provenance[name].source})
-    out += [_md_table(pd.DataFrame(rows)) if rows else "The sets use the same scenario parameters.", ""]
+    out += [md_table(pd.DataFrame(rows)) if rows else "The sets use the same scenario parameters.", ""]
     for s, f in findings.items():
         if not f:
             continue
@@ -244,7 +241,7 @@ def compatibility_markdown(held: dict, candidates) -> list[str]:
             f"In how many of the {candidates} candidates claim (row) and claim (column number) both reproduce; "
             "the diagonal is how often a claim reproduces at all, and 0 off the diagonal means the two never "
             "hold together within the searched ranges (a finding within these candidates, not a proof).", "",
-            _md_table(table), ""]
+            md_table(table), ""]
 
 
 def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: pd.DataFrame,
@@ -265,8 +262,8 @@ def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: 
         "can reach from its start with the propulsion budget; power by water-filling, sensing relaxed) is "
         "valid for every feasible point. Per sweep point of Fig. 5 (it is also drawn in Figs. 5 and 6):",
         "",
-        _md_table(pd.DataFrame({"T [s]": bounds.duration_s, "AO [Mbit/s]": bounds.isarac_sum_rate_bps.map(_fmt_rate),
-                                "upper bound [Mbit/s]": bounds.upper_bound_bps.map(_fmt_rate),
+        md_table(pd.DataFrame({"T [s]": bounds.duration_s, "AO [Mbit/s]": bounds.isarac_sum_rate_bps.map(fmt_rate),
+                                "upper bound [Mbit/s]": bounds.upper_bound_bps.map(fmt_rate),
                                 "gap to bound": bounds.gap_to_bound_rel.map(lambda x: f"{x:.2e}")})),
         "",
         "## 2. Multi-start",
@@ -274,9 +271,9 @@ def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: 
         f"The AO from {int(multistart.starts.iloc[0])} initial trajectories (headings × level/descend/climb × "
         "multiples of the minimum-power speed; `reproisar.study.beyond.start_family`):",
         "",
-        _md_table(pd.DataFrame({"T [s]": multistart.duration_s, "feasible starts": multistart.feasible_starts,
-                                "min [Mbit/s]": multistart.min_bps.map(_fmt_rate),
-                                "max [Mbit/s]": multistart.max_bps.map(_fmt_rate),
+        md_table(pd.DataFrame({"T [s]": multistart.duration_s, "feasible starts": multistart.feasible_starts,
+                                "min [Mbit/s]": multistart.min_bps.map(fmt_rate),
+                                "max [Mbit/s]": multistart.max_bps.map(fmt_rate),
                                 "spread": multistart.spread_rel.map(lambda x: f"{x:.2e}"),
                                 "best start": multistart.best_start,
                                 "best vs default start": multistart.best_gain_over_default_rel.map(
@@ -293,7 +290,7 @@ def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: 
         "so its fixed point need not be stationary for (P3); `AOOptions(heading_model='linearized')` adds the "
         "first-order dependence of the beam centre on the heading (an extension of ours).",
         "",
-        _md_table(crosscheck[["n_slots", "ao_variant", "start", "ao_iterations", "slsqp_message",
+        md_table(crosscheck[["n_slots", "ao_variant", "start", "ao_iterations", "slsqp_message",
                               "ao_sum_rate_bps", "slsqp_sum_rate_bps", "slsqp_minus_ao_rel",
                               "slsqp_worst_violation", "slsqp_violated"]]),
         "",
@@ -302,7 +299,7 @@ def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: 
         "Every claim re-judged with one assumed parameter changed (all figure runs redone); a cell says whether "
         "the default verdict holds at every value tried, and where it flips. Sorted by the number of flips.",
         "",
-        _md_table(sensitivity),
+        md_table(sensitivity),
         "",
         f"The two assumptions that matter most here: {', '.join(top)}.",
         "",
@@ -313,7 +310,7 @@ def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: 
         f"AO time vs N (T = 30 s, δ down to {long_apertures.slot_s.min():g} s): fitted ∝ N^{k:.2f}, against the "
         "N³ per solve of the paper's complexity analysis.",
         "",
-        _md_table(long_apertures),
+        md_table(long_apertures),
         "",
         "![long apertures](figures/beyond_long_apertures.png)",
         "",
@@ -330,14 +327,14 @@ def criteria_audit_markdown(claims: pd.DataFrame) -> list[str]:
            "calibration search ran; a search never changes them. The paper's strength words map to one threshold "
            "each, everywhere:", ""]
     out += [f"- **{k}** = {v:g}: {why}" for k, (v, why) in STRENGTH.items()]
-    out += ["", _md_table(claims[["claim_id", "quote", "criterion"]]) if "quote" in claims else "", "",
+    out += ["", md_table(claims[["claim_id", "quote", "criterion"]]) if "quote" in claims else "", "",
             "### Criteria that changed in the audit", "",
-            _md_table(pd.DataFrame([{"claim": cid, "before": b, "after": a, "the sentence that motivated it": why}
+            md_table(pd.DataFrame([{"claim": cid, "before": b, "after": a, "the sentence that motivated it": why}
                                     for cid, (b, a, why) in CHANGES.items()])), "",
             "### Criteria that changed in the second audit", "",
             "The verdicts issue: the criteria that could not fail, the grid-decided ones and the statements without a "
             "claim (the new claims are in the table above, each with its quote). Committed before any new search.", "",
-            _md_table(pd.DataFrame([{"claim": cid, "before": b, "after": a, "the sentence that motivated it": why}
+            md_table(pd.DataFrame([{"claim": cid, "before": b, "after": a, "the sentence that motivated it": why}
                                     for cid, (b, a, why) in CHANGES_2.items()])), ""]
     return out
 
@@ -367,12 +364,12 @@ def calibration_markdown(candidates: pd.DataFrame, compatibility: pd.DataFrame, 
            f"{TARGET_GAP_REL:.1%}, are in REPRODUCTION.md (built by `snakemake -c2`).", "",
            "![calibration](figures/calibration_map.png)", "",
            "## The search space and the best candidate", ""]
-    out.append(_md_table(pd.DataFrame([{"assumption": d.name, "range": f"{d.lo:g}..{d.hi:g} ({d.scale})",
+    out.append(md_table(pd.DataFrame([{"assumption": d.name, "range": f"{d.lo:g}..{d.hi:g} ({d.scale})",
                                         "link-budget value": f"{base[d.name]:.4g}", "best": f"{best[d.name]:.4g}",
                                         "reason for the range": d.reason} for d in dims])))
     out += ["", f"The two most influential (largest change of the mean claims reproduced across their quartiles): "
             f"{top[0]}, {top[1]}.", "", "## Verdicts side by side", ""]
-    out.append(_md_table(pd.DataFrame([{"claim": c, "link-budget set": base[f"verdict_{c}"],
+    out.append(md_table(pd.DataFrame([{"claim": c, "link-budget set": base[f"verdict_{c}"],
                                         "margin": f"{base[f'margin_{c}']:+.3g}", "best candidate": best[f"verdict_{c}"],
                                         "margin ": f"{best[f'margin_{c}']:+.3g}",
                                         "share of candidates": f"{ok[c].mean():.0%}"} for c in claim_ids])))

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pandas as pd
 
+from ..core.status import NO_SOLUTION
 from ..study.criteria import CLEAR
 from ..study.kinds import DISCRIMINATING, KINDS, STRUCTURAL, UNCLASSIFIED, UNREACHABLE
 from .markdown import md_table as _table
@@ -100,7 +101,7 @@ def single_haps_markdown(drop: pd.DataFrame | None, fig9_by_set: dict | None) ->
             continue
         k, s = float(f.kappa.max()), float(f.haps_scene_spread.max())
         b = bound_for(drop, k, s)
-        ok = ~f.single_haps_status.isin(("infeasible", "no_feasible_start"))
+        ok = ~f.single_haps_status.isin(NO_SOLUTION)
         y = f.single_haps_sum_rate_bps[ok]
         seen = float((y.iloc[0] - y.iloc[-1]) / y.iloc[0]) if len(y) > 1 else float("nan")
         out += [f"- *{name}*: κ = {k:.3g} and d_H,n spreads by at most {s:.2%} over the aperture, so the largest "

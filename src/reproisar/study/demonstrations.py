@@ -12,11 +12,10 @@ from typing import Any, Mapping
 import numpy as np
 import pandas as pd
 
-from ..solve.ao import run_ao
 from .claims import CHECKS, Claim
-from .config import ao_options, base_scenario, scenario_for, validate_config
-from .record import record_of
-from .tables import TABLES
+from .config import base_scenario, validate_config
+from .judge import solve_runs
+from .tables import TABLES, build_tables
 
 #: the demonstration scenarios: name -> scenario overrides on the library defaults. "link_budget" is the
 #: pipeline's set; the others are members of the property sample (sample_overrides with PROPERTY_SEED and
@@ -199,11 +198,9 @@ def with_scenario(cfg: Mapping[str, Any], overrides: Mapping[str, float]) -> dic
 
 
 def judge_tables(cfg: Mapping[str, Any], table_names) -> dict[str, pd.DataFrame]:
-    """The named tables of ``cfg``, every run they need solved here (the default run once)."""
-    opts, base = ao_options(cfg), base_scenario(cfg)
+    """The named tables of ``cfg``, only the runs they need solved here (each once)."""
     rids = sorted({r for n in table_names for r in TABLES[n].run_ids(cfg)})
-    runs = {rid: record_of(run_ao(scenario_for(cfg, rid), opts), rid) for rid in rids}
-    return {n: TABLES[n].builder(base, [runs[r] for r in TABLES[n].run_ids(cfg)]) for n in table_names}
+    return build_tables(base_scenario(cfg), cfg, solve_runs(cfg, rids), table_names)
 
 
 def judge_claims(cfg: Mapping[str, Any], claim_ids) -> dict[str, Claim]:

@@ -36,12 +36,13 @@ _KNEE_W = _S.isarac_energy_j / _S.duration_s  # E^s / T [W]
 _D_U_MAX_M = _S.z_max_m / math.cos(_S.observation_angle_rad)  # the farthest the UAV sits from its beam centre
 _FLOOR_GAP = (_S.haps_altitude_m / _D_U_MAX_M) ** 2  # the least single-HAPs / bistatic floor ratio
 
-_PROP1_CAP = ("Prop. 1: with P_max T ≤ E^s, N P_max δ ≤ E^s, so P ≡ P_max satisfies C9; the rate B log2(1 + a_n P_n) "
-              "rises strictly in every P_n, so the water level lies above every cap and P_n = P_max in every slot "
-              "(C4 needs L̃_n ≤ P_max, which feasibility already implies)")
-_PROP1_C9 = ("Prop. 1: with P_max T > E^s, P ≡ P_max would break C9; an allocation leaving energy unused could raise "
-             "some P_n < P_max and gain rate, so the water-filling spends all of E^s (case ENERGY_ACTIVE, exact to "
-             "round-off)")
+_CAP = ("with P_max T ≤ E^s, N P_max δ ≤ E^s, so P ≡ P_max satisfies C9; the rate B log2(1 + a_n P_n) "
+        "rises strictly in every P_n, so the water level lies above every cap and P_n = P_max in every slot "
+        "(C4 needs L̃_n ≤ P_max, which feasibility already implies)")
+_C9 = ("with P_max T > E^s, P ≡ P_max would break C9; an allocation leaving energy unused could raise "
+       "some P_n < P_max and gain rate, so the water-filling spends all of E^s (case ENERGY_ACTIVE, exact to "
+       "round-off)")
+_PROP1_CAP, _PROP1_C9 = "Prop. 1: " + _CAP, "Prop. 1: " + _C9
 _CLIFF = ("the single-HAPs system serves the same scene as the bistatic run (l. 1216), so a_H,n = a_n; with P_max T ≤ "
           f"E^s (P_max ≤ {_KNEE_W:g} W in the sample) every slot sits at P_max whatever the floors while they are "
           "feasible "
@@ -60,8 +61,7 @@ KINDS: dict[str, Kind] = {
     "fig7_c9_binds": Kind(STRUCTURAL, _PROP1_C9 + f"; at T = {_S.duration_s:g} s that is every P_max > {_KNEE_W:g} W, "
                           "so the higher traced values"),
     "fig5_saturation_from_c9": Kind(STRUCTURAL, "both halves of Prop. 1 across T: Σ P δ = P_max T below T = E^s/P_max "
-                                    "(" + _PROP1_CAP.split(": ", 1)[1] + ") and Σ P δ = E^s above it (" +
-                                    _PROP1_C9.split(": ", 1)[1] + ")"),
+                                    f"({_CAP}) and Σ P δ = E^s above it ({_C9})"),
     "fig6_both_improve": Kind(STRUCTURAL, "communication-only: (P9) at a fixed user is solved exactly by water-"
                               "filling, and a larger P_max only enlarges its feasible set, so its optimum is "
                               "nondecreasing; it rises strictly below E^s/T where P ≡ P_max. ISARAC: below E^s/T the "

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from dataclasses import replace as _replace
 from typing import TYPE_CHECKING, Any, Mapping
 
 import numpy as np
@@ -129,8 +130,6 @@ VARIANTS = {
 def ao_variants(res: AOResult) -> dict[str, Any]:
     """The AO on ``res``'s scenario under each of :data:`VARIANTS` (each verified against C1–C9 like every
     run): status, iterations, sum rate, objective history and how many steps were rejected or accepted worse."""
-    from dataclasses import replace as _replace
-
     from ..solve.ao import run_ao
 
     scn, opts = res.scenario, res.options
@@ -149,7 +148,7 @@ def ao_variants(res: AOResult) -> dict[str, Any]:
                      "objective_history_bps": list(v.objective_history_bps),
                      "rejected_worse": outcomes.count("rejected_worse"),
                      "accepted_worse": outcomes.count("accepted_worse"),
-                     "z_span_m": None if v.uav_m is None else float(np.ptp(v.uav_m[:, 2]))}
+                     "z_span_m": None if v.uav_m is None else float(np.ptp(v.uav_m[:, 2])), "tol": o.tol}
     return out
 
 

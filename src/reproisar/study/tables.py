@@ -50,7 +50,7 @@ def fig3_convergence(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
                              "rejected_worse": outcomes.count("rejected_worse"),
                              "accepted_worse": outcomes.count("accepted_worse"),
                              "z_span_m": float(np.ptp(r.slots.z_m)) if len(r.slots) else None,
-                             "sum_rate_bps": s["sum_rate_bps"]}}
+                             "sum_rate_bps": s["sum_rate_bps"], "tol": s["options"]["tol"]}}
     cases.update(s.get("variants") or {})
     frames = []
     for name, v in cases.items():
@@ -59,7 +59,7 @@ def fig3_convergence(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
             "variant": name, "iteration": np.arange(len(h)), "sum_rate_bps": h, "status": v["status"],
             "iterations": v["iterations"], "final_sum_rate_bps": v["sum_rate_bps"],
             "rejected_worse": v["rejected_worse"], "accepted_worse": v["accepted_worse"], "z_span_m": v["z_span_m"],
-            "tol": r.summary["options"]["tol"] if name != "tol_paper" else 1e-10}))
+            "tol": v["tol"]}))
     return pd.concat(frames, ignore_index=True)
 
 

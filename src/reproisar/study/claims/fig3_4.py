@@ -17,9 +17,8 @@ def _variant(t: pd.DataFrame, name: str) -> pd.DataFrame:
     return t[t.variant == name]
 
 
-def _monotone(cid, text, crit, t, rtol):
-    if len(t) < 2:
-        return None
+def _monotone(t):
+    """(the worst step relative to the largest rate, its evidence) of a history of at least two iterates."""
     y = t.sum_rate_bps.to_numpy(dtype=float)
     d = np.diff(y)
     worst = float(d.min() / np.abs(y).max())
@@ -31,7 +30,7 @@ def fig3_monotone(t: pd.DataFrame) -> Claim:
     s = _variant(t, "safeguarded")
     if len(s) < 2:
         return _nt("fig3_monotone", "Fig. 3", text, crit, "fewer than two iterates")
-    worst, ev = _monotone("fig3_monotone", text, crit, s, 0.0)
+    worst, ev = _monotone(s)
     if "rejected_worse" in s.columns:
         ev += f"; the safeguard rejected {int(s.rejected_worse.iloc[0])} worse step(s)"
     return _c("fig3_monotone", "Fig. 3", text, ev, crit, worst >= 0, worst if worst < 0 else 1.0)
@@ -43,7 +42,7 @@ def fig3_monotone_unguarded(t: pd.DataFrame) -> Claim:
     u = _variant(t, "unguarded")
     if len(u) < 2:
         return _nt("fig3_monotone_unguarded", "Fig. 3", text, crit, "no unguarded AO run with two iterates")
-    worst, ev = _monotone("fig3_monotone_unguarded", text, crit, u, MONOTONE_RTOL)
+    worst, ev = _monotone(u)
     ev += f"; {int(u.accepted_worse.iloc[0])} worse step(s) accepted; {u.status.iloc[0]}"
     return _c("fig3_monotone_unguarded", "Fig. 3", text, ev, crit, worst >= -MONOTONE_RTOL,
               (worst + MONOTONE_RTOL) / MONOTONE_RTOL if worst < -MONOTONE_RTOL else 1.0)
