@@ -1,5 +1,5 @@
 # reproisar: regenerate every figure of Huang & Alouini, Sec. IV.
-#   snakemake -c2            build everything (results/, recordings/, figures/)
+#   snakemake -c2            build everything (results/<set>/, recordings/<set>/, figures/<set>/)
 #   snakemake -n             list the jobs
 #   snakemake -c2 beyond     the studies beyond the paper (BEYOND.md)
 # Config: config/config.yaml, its structure checked by workflow/schemas/config.schema.yaml and its meaning
@@ -27,5 +27,6 @@ rule all:
     input:
         [f for s in SETS for f in set_targets(s)],
         "results/claims.csv",
-        "results/tables/errata_effects.csv",
+        "results/single_haps_drop.csv",
+        "results/errata/errata_effects.csv",
         "REPRODUCTION.md",

@@ -25,19 +25,14 @@ figures:
   fig9_snr_min_db: [-30, -25, -20, -15, -10, -5, 0, 5, 10, 15, 20]
 
 # The scenario sets the pipeline builds, side by side (reproisar.study.scenario_sets): each maps to its
-# overrides file on top of this config; link_budget is the documented defaults (outputs at the top level),
-# calibrated the calibration search's best (outputs under results/calibrated/, figures/calibrated/, ...)
+# overrides file on top of this config; link_budget is the documented defaults, calibrated the calibration
+# search's best. Every set's outputs: results/<set>/, figures/<set>/, recordings/<set>/
 scenario_sets:
   link_budget: null
   calibrated: config/calibrated.yaml
 
-# The errata runs (results/errata/<variant>/): names from reproisar.study.errata.ERRATA_VARIANTS
+# The errata runs (results/errata/runs/<variant>/): names from reproisar.study.errata.ERRATA_VARIANTS
 errata_variants: [reference, eq25_paper, eq28_paper, c5_reference_b20mhz, c5_paper_b20mhz, tol_paper, all_paper]
-
-workflow:
-  # sweep points per AO job: 14 gives two jobs for the 27 runs (one per core); 1 gives one job per point,
-  # for a cluster (see the README, "Running a large sweep on a cluster")
-  batch: 14
 
 # Beyond the paper (snakemake -c2 beyond)
 beyond:

@@ -1,7 +1,7 @@
 import pandas as pd
 
 from reproisar.core.scenario import Scenario
-from reproisar.jobs.tables import verdicts_html
+from reproisar.jobs.judging import verdicts_html
 from reproisar.output.figures import FIGURES
 from reproisar.output.report import reproduction_markdown
 from reproisar.study.claims import CHECKS, evaluate
@@ -16,7 +16,7 @@ def test_reproduction_markdown_holds_claims_errata_and_parameters():
     md = reproduction_markdown(claims, errata, Scenario())
     assert f"({len(CHECKS)} claims in all)" in md and "discriminating claims reproduced" in md
     for f in FIGURES.values():
-        assert f"### {f.label}" in md and f"figures/{f.stem}.png" in md
+        assert f"### {f.label}" in md and f"figures/link_budget/{f.stem}.png" in md
     assert "+12.5 bit/s" in md and "tests/x.py::t" in md
     assert "isarac_energy_j" in md and "1.5 kJ" in md and "assumed" in md and "derived" in md
 

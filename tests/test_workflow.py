@@ -1,6 +1,9 @@
 """The whole Snakemake DAG on a tiny config (6 slots, two AO iterations) in a temporary directory."""
 
+import contextlib
+import fcntl
 import json
+import os
 import shutil
 import subprocess
 import sys
@@ -15,44 +18,97 @@ from reproisar.output import io
 from reproisar.output.figures import FIGURES
 from reproisar.study import config as C
 from reproisar.study import scenario_sets as S
+from reproisar.study.claims import CHECKS
 from reproisar.study.errata import ERRATA_VARIANTS
 from reproisar.study.tables import TABLES
 
 REPO = Path(__file__).resolve().parents[1]
 TINY = REPO / "tests" / "data" / "tiny_config.yaml"
+#: where the link-budget set's run folders and recordings go (the layout of reproisar.study.scenario_sets.roots)
+RUNS, RECS = Path(S.roots("link_budget")["runs"]), Path(S.roots("link_budget")["recordings"])
 
 
-def snakemake(workdir, *args, config=TINY):
+@pytest.fixture(scope="session")
+def shared(tmp_path_factory, worker_id):
+    """A folder shared by every xdist worker of this test run, a copy of the package there (every Snakemake
+    call of this file imports it through PYTHONPATH, so that a test may edit a library file without touching
+    the repository) and a lock: held shared by each Snakemake call, exclusively by a test that edits the copy."""
+    root = tmp_path_factory.getbasetemp()
+    root = root.parent if worker_id != "master" else root
+    with open(root / "workflow-tests.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (root / "pkg" / "reproisar" / "__init__.py").is_file():
+            shutil.copytree(REPO / "src" / "reproisar", root / "pkg" / "reproisar",
+                            ignore=shutil.ignore_patterns("__pycache__"))
+    _SHARED[:] = [root]
+    return root
+
+
+@contextlib.contextmanager
+def _locked(shared, mode=fcntl.LOCK_SH):
+    with open(shared / "workflow-tests.lock", "w") as lock:
+        fcntl.flock(lock, mode)
+        yield
+
+
+_SHARED: list[Path] = []  # the shared folder of this worker (set by the fixture)
+
+
+def snakemake(workdir, *args, config=TINY, lock=True):
+    """Snakemake on ``workdir`` with the package copy; under the shared lock unless ``lock`` is False (the
+    caller holds the lock already)."""
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe) if exe.exists() else "snakemake", "-s", str(REPO / "Snakefile"), "--directory", str(workdir),
            "--configfile", str(config), *args]
-    return subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+    env = {**os.environ, "PYTHONPATH": str(_SHARED[0] / "pkg")}
+    with _locked(_SHARED[0]) if lock else contextlib.nullcontext():
+        return subprocess.run(cmd, capture_output=True, text=True, timeout=900, env=env)
 
 
-@pytest.fixture(scope="module")
-def built(tmp_path_factory):
-    work = tmp_path_factory.mktemp("wf")
-    out = snakemake(work, "-c2")
-    assert out.returncode == 0, out.stderr[-4000:]
+@pytest.fixture(autouse=True)
+def _package_copy(shared):
+    """Every test of this file runs Snakemake with the shared package copy."""
+
+
+def job_counts(text):
+    """The "Job stats" table of a Snakemake run as {rule: count} (without the total)."""
+    lines = text[text.index("Job stats:"):].splitlines()[3:]
+    rows = [ln.split() for ln in lines[: next(i for i, ln in enumerate(lines) if ln.startswith("total"))]]
+    return {r[0]: int(r[1]) for r in rows}
+
+
+@pytest.fixture(scope="session")
+def built(shared):
+    """The tiny DAG, built once per test run (the first worker to ask builds it, the others wait for it).
+    Tests only read it; a test that damages a tree works on :func:`copy_of_built`."""
+    work, done = shared / "tiny-dag", shared / "tiny-dag.rc"
+    with _locked(shared, fcntl.LOCK_EX):
+        if not done.is_file():
+            shutil.rmtree(work, ignore_errors=True)
+            work.mkdir()
+            out = snakemake(work, "-c2", lock=False)
+            (shared / "tiny-dag.log").write_text(out.stdout + out.stderr)
+            done.write_text(str(out.returncode))
+    assert done.read_text() == "0", (shared / "tiny-dag.log").read_text()[-4000:]
     return work
 
 
 def test_every_target_exists_and_is_valid(built):
     cfg = C.load_config(TINY)
     for fig in FIGURES:
-        png, pdf = built / "figures" / f"{fig}.png", built / "figures" / f"{fig}.pdf"
+        png, pdf = built / "figures" / "link_budget" / f"{fig}.png", built / "figures" / "link_budget" / f"{fig}.pdf"
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", png
         assert pdf.read_bytes()[:5] == b"%PDF-", pdf
     for table in TABLES:
-        df = pd.read_csv(built / "results" / "tables" / f"{table}.csv")
+        df = pd.read_csv(built / "results" / "link_budget" / "tables" / f"{table}.csv")
         assert len(df) > 0, table
     for rid in C.all_run_ids(cfg) + [f"errata_{v}" for v in ERRATA_VARIANTS]:
         if rid.startswith("errata_"):
-            rec = built / "recordings" / f"{rid}.rrd"
+            rec = built / "recordings" / "errata" / f"{rid.removeprefix('errata_')}.rrd"
             assert subprocess.run([str(Path(sys.executable).with_name("rerun")), "rrd", "verify", str(rec)],
                                   capture_output=True, timeout=120).returncode == 0
             continue
-        run = built / "results" / "runs" / rid
+        run = built / RUNS / rid
         s = json.loads((run / "summary.json").read_text())
         assert s["status"] in ("converged", "iteration_cap"), (rid, s["stop_reason"])
         assert s["iterations"] <= 2
@@ -63,12 +119,12 @@ def test_every_target_exists_and_is_valid(built):
             assert col in slots.columns and slots[col].notna().all(), (rid, col)
         scn = json.loads((run / "scenario.json").read_text())
         assert all({"value", "unit", "provenance"} <= set(v) for v in scn["parameters"].values())
-        rec = built / "recordings" / f"{rid}.rrd"
+        rec = built / RECS / f"{rid}.rrd"
         assert rec.stat().st_size > 0
         verify = subprocess.run([str(Path(sys.executable).with_name("rerun")), "rrd", "verify", str(rec)],
                                 capture_output=True, text=True, timeout=120)
         assert verify.returncode == 0, verify.stderr
-    assert (built / "results" / "check.txt").read_text().startswith("run_id")
+    assert (built / "results" / "link_budget" / "check.txt").read_text().startswith("run_id")
     claims = pd.read_csv(built / "results" / "claims.csv")
     assert set(claims.verdict) <= {"reproduced", "not reproduced", "not testable"}
     assert set(claims.scenario_set) == {"link_budget", "calibrated"}
@@ -77,7 +133,7 @@ def test_every_target_exists_and_is_valid(built):
     cal = built / "results" / "calibrated"
     for fig in FIGURES:
         assert (built / "figures" / "calibrated" / f"{fig}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-        assert (cal / "claims" / f"{fig}.html").stat().st_size > 0
+        assert (cal / "verdicts" / f"{fig}.html").stat().st_size > 0
     for table in TABLES:
         assert len(pd.read_csv(cal / "tables" / f"{table}.csv")) > 0
     cal_cfg = S.set_config(C.load_config(TINY), "calibrated", REPO)
@@ -86,26 +142,28 @@ def test_every_target_exists_and_is_valid(built):
     assert json.loads((runs[0] / "scenario.json").read_text())["parameters"]["extra_loss_db"]["value"] == 30.0
     assert "## The scenario sets side by side" in (built / "REPRODUCTION.md").read_text()
     assert "## The paper's errata" in (built / "REPRODUCTION.md").read_text()
-    errata = pd.read_csv(built / "results" / "tables" / "errata_effects.csv")
+    errata = pd.read_csv(built / "results" / "errata" / "errata_effects.csv")
     assert set(errata.variant) == set(ERRATA_VARIANTS)
     for fig in FIGURES:
-        assert (built / "results" / "claims" / f"{fig}.html").stat().st_size > 0
+        assert (built / "results" / "link_budget" / "verdicts" / f"{fig}.html").stat().st_size > 0
     bench, logs = built / "results" / "benchmarks", built / "logs"
-    assert any((bench / "ao_run").glob("*batch_*.tsv")) and any((logs / "ao_run").glob("*batch_*.log"))
-    for job in ("tables_link_budget", "tables_calibrated", "figures_link_budget", "claims_calibrated", "errata",
+    n_runs = len(C.all_run_ids(cfg))
+    assert len(list((bench / "ao_run" / "link_budget").glob("*.tsv"))) == n_runs
+    assert len(list((logs / "ao_run" / "link_budget").glob("*.log"))) == n_runs
+    for job in ("tables/link_budget", "tables/calibrated", "figures/link_budget", "verdicts/calibrated", "errata",
                 "reproduction"):
         assert (bench / f"{job}.tsv").is_file() and (logs / f"{job}.log").is_file(), job
 
 
 def test_html_report_is_self_contained(built, tmp_path):
-    out = snakemake(built, "--report", str(tmp_path / "report.html"))
+    out = snakemake(built, "--nolock", "--report", str(tmp_path / "report.html"))
     assert out.returncode == 0, (out.stdout + out.stderr)[-2000:]
     html = (tmp_path / "report.html").read_text(errors="replace")
     assert len(html) > 100_000 and "fig5_sum_rate_vs_T" in html
 
 
 def test_second_run_does_nothing(built):
-    out = snakemake(built, "-n")
+    out = snakemake(built, "-n", "--nolock")
     assert out.returncode == 0
     assert "Nothing to be done" in out.stdout + out.stderr
 
@@ -113,10 +171,10 @@ def test_second_run_does_nothing(built):
 def test_changing_a_config_value_reruns_what_depends_on_it(built, tmp_path):
     changed = tmp_path / "changed.yaml"
     changed.write_text(TINY.read_text().replace("duration_s: 3.0", "duration_s: 3.0\n  snr_min_db: 9.0"))
-    out = snakemake(built, "-n", config=changed)
+    out = snakemake(built, "-n", "--nolock", config=changed)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-2000:]
-    assert "ao_batch" in text and "Nothing to be done" not in text
+    assert "ao_run" in text and "Nothing to be done" not in text
 
 
 @pytest.mark.parametrize("old,new,name", [
@@ -145,13 +203,17 @@ def copy_of_built(built, tmp_path):
     return work
 
 
+#: the target the rebuild tests ask for: every run of the link-budget set verified (not the whole DAG)
+CHECK = "results/link_budget/check.txt"
+
+
 def _rerun_log(work):
-    return snakemake(work, "-c2")
+    return snakemake(work, "-c2", CHECK)
 
 
 def test_a_truncated_run_output_is_detected_and_rebuilt(copy_of_built):
     work = copy_of_built
-    slots = work / "results" / "runs" / "default" / "slots.csv"
+    slots = work / RUNS / "default" / "slots.csv"
     good = slots.read_bytes()
     slots.write_bytes(good[: len(good) // 2])  # cut short, newer than everything downstream
     with pytest.raises(io.RunOutputError, match="slots.csv.*truncated or edited"):
@@ -159,35 +221,35 @@ def test_a_truncated_run_output_is_detected_and_rebuilt(copy_of_built):
     out = _rerun_log(work)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-3000:]
-    assert "rebuilding results/runs/default" in text and "ao_batch" in text
+    assert "rebuilding results/link_budget/runs/default" in text and "ao_run" in text
     assert io.verify_run(slots.parent)["files"]["slots.csv"]["rows"] == len(pd.read_csv(slots)) > 0
-    assert "Nothing to be done" in (lambda o: o.stdout + o.stderr)(snakemake(work, "-n"))
+    assert "Nothing to be done" in (lambda o: o.stdout + o.stderr)(snakemake(work, "-n", CHECK))
 
 
 def test_deleted_outputs_and_an_empty_recording_are_rebuilt(copy_of_built):
     work = copy_of_built
     cfg = C.load_config(TINY)
     rid = [r for r in C.all_run_ids(cfg) if r != "default"][0]
-    (work / "results" / "runs" / rid / "history.csv").unlink()
-    (work / "recordings" / "default.rrd").write_bytes(b"")  # 0 bytes: `rerun rrd verify` would accept it
+    (work / RUNS / rid / "history.csv").unlink()
+    (work / RECS / "default.rrd").write_bytes(b"")  # 0 bytes: `rerun rrd verify` would accept it
     out = _rerun_log(work)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-3000:]
-    assert "rebuilding results/runs/default" in text
+    assert "rebuilding results/link_budget/runs/default" in text
     assert not R.check_outputs(
-        [work / "results" / "runs" / r for r in C.all_run_ids(cfg)],
-        {str(work / "results" / "runs" / r): work / "recordings" / f"{r}.rrd" for r in C.all_run_ids(cfg)})
+        [work / RUNS / r for r in C.all_run_ids(cfg)],
+        {str(work / RUNS / r): work / RECS / f"{r}.rrd" for r in C.all_run_ids(cfg)})
 
 
 def test_table_builders_refuse_a_partial_run(copy_of_built, tmp_path):
     work = copy_of_built
-    run = work / "results" / "runs" / "default"
+    run = work / RUNS / "default"
     (run / "slots.csv").write_text((run / "slots.csv").read_text().splitlines()[0] + "\n")
     with pytest.raises(io.RunOutputError, match="slots.csv"):
         io.read_run(run)
     cfg = C.validate_config({**C.load_config(REPO / "config" / "config.yaml"), **C.load_config(TINY)})
     with pytest.raises(SystemExit, match="slots.csv"):
-        J.make_tables(cfg, work / "results" / "runs", tmp_path, tmp_path / "check.txt")
+        J.make_tables(cfg, work / RUNS, tmp_path, tmp_path / "check.txt")
     assert not list(tmp_path.glob("*.csv"))
     assert any("slots.csv" in p for p in R.check_outputs([run]))
 
@@ -196,18 +258,22 @@ def test_the_dag_runs_through_a_cluster_executor(tmp_path):
     """Every job in its own process via snakemake-executor-plugin-cluster-generic and a local submit script
     (workflow/profiles/local-cluster): the DAG needs no state shared in memory between jobs."""
     cfg = tmp_path / "cluster.yaml"
-    cfg.write_text(TINY.read_text() + "workflow:\n  batch: 2\n")
+    cfg.write_text(TINY.read_text())
     submit = REPO / "workflow" / "profiles" / "local-cluster" / "submit.sh"
+    # one scenario set's runs, tables, figures, verdicts and certified gaps
+    targets = [S.roots("link_budget")[k] for k in ("claims", "certificates")] + [f"{RECS}/default.rrd",
+                                                                                "figures/link_budget/fig2_haps_orbit.png"]
     out = snakemake(tmp_path, "--executor", "cluster-generic", "--cluster-generic-submit-cmd", str(submit),
-                    "--jobs", "4", "--latency-wait", "5", config=cfg)
+                    "--jobs", "4", "--latency-wait", "5", "--seconds-between-status-checks", "1", *targets,
+                    config=cfg)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-3000:]
     submitted = sorted(p.name for p in (tmp_path / "logs" / "cluster").glob("snakejob.*.sh.out"))
-    assert sum(n.startswith("snakejob.ao_batch_link_budget_") for n in submitted) == 3  # 6 runs in batches of 2
-    assert any(n.startswith("snakejob.figures_calibrated.") for n in submitted)
-    runs = [tmp_path / "results" / "runs" / r for r in C.all_run_ids(C.load_config(cfg))]
-    assert not R.check_outputs(runs, {str(d): tmp_path / "recordings" / f"{d.name}.rrd" for d in runs})
-    assert (tmp_path / "REPRODUCTION.md").stat().st_size > 0
+    assert sum(n.startswith("snakejob.ao_run.") for n in submitted) == len(C.all_run_ids(C.load_config(cfg)))
+    assert sum(n.startswith("snakejob.figures.") for n in submitted) == 1
+    runs = [tmp_path / RUNS / r for r in C.all_run_ids(C.load_config(cfg))]
+    assert not R.check_outputs(runs, {str(d): tmp_path / RECS / f"{d.name}.rrd" for d in runs})
+    assert len(pd.read_csv(tmp_path / targets[0])) == len(CHECKS)  # every claim judged
 
 
 def test_a_dry_run_changes_no_file(copy_of_built):
@@ -216,7 +282,7 @@ def test_a_dry_run_changes_no_file(copy_of_built):
     import os
 
     work = copy_of_built
-    slots = work / "results" / "runs" / "default" / "slots.csv"
+    slots = work / RUNS / "default" / "slots.csv"
     st = slots.stat()
     data = slots.read_bytes()
     slots.write_bytes(data[:-2] + (b"9" if data[-2:-1] != b"9" else b"8") + data[-1:])  # edited, mtime kept
@@ -233,7 +299,7 @@ def test_a_dry_run_changes_no_file(copy_of_built):
     before = state()
     out = snakemake(work, "-n")
     assert out.returncode == 0, (out.stdout + out.stderr)[-2000:]
-    assert "would rebuild results/runs/default" in out.stdout + out.stderr
+    assert "would rebuild results/link_budget/runs/default" in out.stdout + out.stderr
     assert state() == before
 
 
@@ -245,15 +311,36 @@ def test_a_deleted_or_silently_edited_run_is_rebuilt(copy_of_built):
     work = copy_of_built
     cfg = C.load_config(TINY)
     gone, edited = [r for r in C.all_run_ids(cfg) if r != "default"][:1][0], "default"
-    (work / "results" / "runs" / gone / "summary.json").unlink()
-    slots = work / "results" / "runs" / edited / "slots.csv"
+    (work / RUNS / gone / "summary.json").unlink()
+    slots = work / RUNS / edited / "slots.csv"
     st, data = slots.stat(), slots.read_bytes()
     slots.write_bytes(data[:-2] + (b"9" if data[-2:-1] != b"9" else b"8") + data[-1:])
     os.utime(slots, ns=(st.st_atime_ns, st.st_mtime_ns))
-    out = snakemake(work, "-c2")
+    out = snakemake(work, "-c2", CHECK)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-3000:]
-    assert f"rebuilding results/runs/{gone}" in text and f"rebuilding results/runs/{edited}" in text
+    assert all(f"rebuilding results/link_budget/runs/{r}" in text for r in (gone, edited))
     for rid in (gone, edited):
-        io.verify_run(work / "results" / "runs" / rid)
-    assert "Nothing to be done" in (lambda o: o.stdout + o.stderr)(snakemake(work, "-n"))
+        io.verify_run(work / RUNS / rid)
+    assert "Nothing to be done" in (lambda o: o.stdout + o.stderr)(snakemake(work, "-n", CHECK))
+
+
+@pytest.mark.parametrize("module,expected", [
+    ("output/markdown.py", {"reproduction": 1, "all": 1}),  # report code reruns the report only
+    ("output/plotting.py", {"figures": 2, "all": 1}),  # plot code the figures of each set only
+    ("study/claims/fig9.py", {"verdicts": 2, "claims": 1, "reproduction": 1, "all": 1}),  # a criterion: no solve
+])
+def test_editing_a_library_module_reruns_exactly_what_can_run_it(copy_of_built, shared, module, expected):
+    """A comment appended to one module of the package (the shared copy, under the exclusive lock, restored
+    with its modification time afterwards): `snakemake -n` lists exactly the jobs whose scripts import it."""
+    path = shared / "pkg" / "reproisar" / module
+    text, st = path.read_text(), path.stat()
+    with _locked(shared, fcntl.LOCK_EX):
+        try:
+            path.write_text(text + "\n# an edit\n")
+            out = snakemake(copy_of_built, "-n", lock=False)
+        finally:
+            path.write_text(text)
+            os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))
+    assert out.returncode == 0, (out.stdout + out.stderr)[-2000:]
+    assert job_counts(out.stdout + out.stderr) == expected

@@ -1,48 +1,43 @@
 # Beyond the paper: how good is the AO's answer, and how much do the conclusions depend on the
 # assumptions. Not part of the default target: `snakemake -c2 beyond`, or one of its parts:
-#   upper bound:     part of the default target (results/tables/fig5_*.csv, fig6_*.csv, Figs. 5-6)
-#   multi-start:     snakemake -c2 figures/beyond_multistart.png
+#   upper bound:     part of the default target (results/link_budget/tables/fig5_*.csv, fig6_*.csv, Figs. 5-6)
+#   multi-start:     snakemake -c2 figures/beyond/multistart.png
 #   second solver:   snakemake -c2 results/beyond/crosscheck.csv
-#   sensitivity:     snakemake -c2 figures/beyond_sensitivity.png
-#   long apertures:  snakemake -c2 figures/beyond_long_apertures.png
+#   sensitivity:     snakemake -c2 figures/beyond/sensitivity.png
+#   long apertures:  snakemake -c2 figures/beyond/long_apertures.png
 # Every setting (grid, slots, cross-check size, sensitivity ranges) is in config/config.yaml, "beyond".
 import re
 
-from reproisar.jobs import beyond as BJ
-
 MULTISTART_IDS = C.grid_run_ids(CFG, CFG["beyond"]["multistart_grid"])
-#: the multi-start family in two jobs (one per core); sensitivity: one job per parameter (all its values)
-MULTISTART_BATCHES = C.batches(MULTISTART_IDS, -(-len(MULTISTART_IDS) // 2))
 SENSITIVITY_PARAMS = list(CFG["beyond"]["sensitivity"])
+LB = ROOTS[S.LINK_BUDGET]
 
 
-for _i, _ids in enumerate(MULTISTART_BATCHES):
-
-    rule:
-        name:
-            f"multistart_batch_{_i}"
-        input:
-            lib("multistart_point.py"),
-        output:
-            starts=[f"results/beyond/multistart/{r}.csv" for r in _ids],
-            trajectories=[f"results/beyond/multistart/{r}_trajectories.csv" for r in _ids],
-        log:
-            f"logs/multistart/batch_{_i}.log",
-        benchmark:
-            f"results/benchmarks/multistart/batch_{_i}.tsv"
-        params:
-            run_ids=_ids,
-            scenario=CFG["scenario"],
-            ao=CFG["ao"],
-        script:
-            "../scripts/multistart_point.py"
+rule multistart_point:
+    """The AO from several starts at one sweep point of the link-budget set."""
+    input:
+        lib("multistart_point.py"),
+    output:
+        starts="results/beyond/multistart/{run_id}.csv",
+        trajectories="results/beyond/multistart/{run_id}_trajectories.csv",
+    log:
+        "logs/multistart/{run_id}.log",
+    benchmark:
+        "results/benchmarks/multistart/{run_id}.tsv"
+    wildcard_constraints:
+        run_id="|".join(map(re.escape, MULTISTART_IDS)),
+    params:
+        scenario=CFG["scenario"],
+        ao=CFG["ao"],
+    script:
+        "../scripts/multistart_point.py"
 
 
 rule multistart_table:
     input:
         lib("multistart_table.py"),
         points=expand("results/beyond/multistart/{run_id}.csv", run_id=MULTISTART_IDS),
-        summaries=expand("results/runs/{run_id}/summary.json", run_id=MULTISTART_IDS),
+        summaries=expand(f"{LB['runs']}/{{run_id}}/summary.json", run_id=MULTISTART_IDS),
     output:
         "results/beyond/multistart.csv",
     log:
@@ -115,7 +110,7 @@ rule sensitivity_table:
     input:
         lib("sensitivity_table.py"),
         points=expand("results/beyond/sensitivity/{parameter}.csv", parameter=SENSITIVITY_PARAMS),
-        default="results/claims/link_budget.csv",
+        default=LB["claims"],
     output:
         "results/beyond/sensitivity.csv",
     log:
@@ -134,11 +129,11 @@ rule beyond_figures:
         long_apertures="results/beyond/long_apertures.csv",
         sensitivity="results/beyond/sensitivity.csv",
         points=expand("results/beyond/sensitivity/{parameter}.csv", parameter=SENSITIVITY_PARAMS),
-        default="results/claims/link_budget.csv",
+        default=LB["claims"],
     output:
-        multistart=report("figures/beyond_multistart.png", category="Beyond the paper"),
-        long_apertures=report("figures/beyond_long_apertures.png", category="Beyond the paper"),
-        sensitivity=report("figures/beyond_sensitivity.png", category="Beyond the paper"),
+        multistart=report("figures/beyond/multistart.png", category="Beyond the paper"),
+        long_apertures=report("figures/beyond/long_apertures.png", category="Beyond the paper"),
+        sensitivity=report("figures/beyond/sensitivity.png", category="Beyond the paper"),
     log:
         "logs/beyond_figures.log",
     benchmark:
@@ -150,12 +145,12 @@ rule beyond_figures:
 rule beyond_report:
     input:
         lib("beyond_report.py"),
-        bounds="results/tables/fig5_sum_rate_vs_T.csv",
+        bounds=f"{LB['tables']}/fig5_sum_rate_vs_T.csv",
         multistart="results/beyond/multistart.csv",
         crosscheck="results/beyond/crosscheck.csv",
         long_apertures="results/beyond/long_apertures.csv",
         sensitivity="results/beyond/sensitivity.csv",
-        figures=["figures/beyond_multistart.png", "figures/beyond_long_apertures.png", "figures/beyond_sensitivity.png"],
+        figures=[f"figures/beyond/{k}.png" for k in ("multistart", "long_apertures", "sensitivity")],
     output:
         "BEYOND.md",
     log:

@@ -27,11 +27,10 @@ rule calibration_search:
 rule calibration_report:
     input:
         lib("calibration_report.py"),
-        lib("calibration_report.py"),
         candidates="results/calibration/candidates.csv",
         compatibility="results/calibration/compatibility.csv",
     output:
-        figure=report("figures/calibration_map.png", category="Calibration"),
+        figure=report("figures/calibration/map.png", category="Calibration"),
         report="CALIBRATION.md",
     log:
         "logs/calibration_report.log",

@@ -1,41 +1,36 @@
-for _s in SETS:
-
-    rule:
-        """Judge every claim of Sec. IV on one scenario set's tables, with the verdicts beside each figure."""
-        name:
-            f"claims_{_s}"
-        input:
-            lib("claims.py"),
-            tables=[f"{ROOTS[_s]['tables']}/{t}.csv" for t in CLAIM_TABLES],
-            check=ROOTS[_s]["check"],
-        output:
-            claims=f"results/claims/{_s}.csv",
-            verdicts=[
-                report(
-                    f"{ROOTS[_s]['verdicts']}/{fig}.html",
-                    caption="../report/verdicts.rst",
-                    category=f"Figures ({_s})",
-                    subcategory=fig,
-                    labels={"figure": fig, "scenario set": _s, "item": "claims and verdicts"},
-                )
-                for fig in FIGURES
-            ],
-        log:
-            f"logs/claims_{_s}.log",
-        benchmark:
-            f"results/benchmarks/claims_{_s}.tsv"
-        params:
-            scenario_set=_s,
-            scenario=SET_CFG[_s]["scenario"],
-        script:
-            "../scripts/claims.py"
+rule verdicts:
+    """Judge every claim of Sec. IV on one scenario set's tables, with the verdicts beside each figure."""
+    input:
+        lib("claims.py"),
+        tables=[f"{P['tables']}/{t}.csv" for t in CLAIM_TABLES],
+        check=P["check"],
+    output:
+        claims=P["claims"],
+        verdicts=[
+            report(
+                f"{P['verdicts']}/{fig}.html",
+                caption="../report/verdicts.rst",
+                category="Figures ({scenario_set})",
+                subcategory=fig,
+                labels={"figure": fig, "scenario set": "{scenario_set}", "item": "claims and verdicts"},
+            )
+            for fig in FIGURES
+        ],
+    log:
+        "logs/verdicts/{scenario_set}.log",
+    benchmark:
+        "results/benchmarks/verdicts/{scenario_set}.tsv"
+    params:
+        assumptions=set_params,
+    script:
+        "../scripts/claims.py"
 
 
 rule claims:
     """Every set's verdicts in one table, with a scenario_set column."""
     input:
         lib("claims_merge.py"),
-        sets=expand("results/claims/{s}.csv", s=SETS),
+        sets=[ROOTS[s]["claims"] for s in SETS],
     output:
         report("results/claims.csv", caption="../report/claims.rst", category="Claims"),
     log:
@@ -49,9 +44,10 @@ rule reproduction:
     input:
         lib("reproduction.py"),
         claims="results/claims.csv",
-        errata="results/tables/errata_effects.csv",
+        errata="results/errata/errata_effects.csv",
         certificates=[ROOTS[s]["certificates"] for s in SETS],
-        derivation=[f"{ROOTS[s]['tables']}/{t}.csv" for s in SETS for t in ("single_haps_drop", "fig9_single_haps")],
+        drop="results/single_haps_drop.csv",
+        fig9=[f"{ROOTS[s]['tables']}/fig9_single_haps.csv" for s in SETS],
     output:
         "REPRODUCTION.md",
     log:

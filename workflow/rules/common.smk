@@ -1,4 +1,5 @@
-# Config checks (once, before any job), the scenario sets, their run ids and batches, library file lists
+# Config checks (once, before any job), the scenario sets and their run ids, the path patterns every rule
+# writes (one layout for every set: results/<set>/, figures/<set>/, recordings/<set>/), library file lists
 # and input functions.
 import sys
 
@@ -13,7 +14,8 @@ from reproisar.output.figures import FIGURES
 from reproisar.study import config as C
 from reproisar.study import scenario_sets as S
 from reproisar.study.certify import certified_points
-from reproisar.study.tables import CLAIM_TABLES, TABLES
+from reproisar.study.claims import CLAIM_TABLES
+from reproisar.study.tables import TABLES
 
 
 def _bad_config(message):
@@ -36,9 +38,17 @@ except WorkflowError:  # the schema refused it: name the key (Snakemake's messag
     _bad_config(C.schema_error(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"))
 
 ROOTS = {s: S.roots(s) for s in SETS}
+#: the same layout as path patterns over the {scenario_set} wildcard (the rules' inputs and outputs)
+P = S.roots("{scenario_set}")
 RUN_IDS = {s: C.all_run_ids(SET_CFG[s]) for s in SETS}
-BATCHES = {s: C.batches(RUN_IDS[s], CFG["workflow"]["batch"]) for s in SETS}
 ERRATA = CFG["errata_variants"]
+
+
+wildcard_constraints:
+    scenario_set="|".join(SETS),
+    run_id=r"[^/]+",
+
+
 SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
 
 
@@ -71,14 +81,38 @@ def run_files(run_ids, root):
     return [f"{root}/{r}/{f}" for r in run_ids for f in RUN_FILES]
 
 
+def set_params(wildcards):
+    """The scenario and grids of the rule's scenario set, passed as a param: a change to them reruns the job
+    (the scripts read them from there, not from the config)."""
+    cfg = SET_CFG[wildcards.scenario_set]
+    return {"scenario": cfg["scenario"], "figures": cfg["figures"]}
+
+
+def run_params(wildcards):
+    """:func:`set_params` of one run; refuses a run id the set does not have."""
+    if wildcards.run_id not in RUN_IDS[wildcards.scenario_set]:
+        raise WorkflowError(f"{wildcards.run_id!r} is not a run of scenario set {wildcards.scenario_set!r}")
+    return set_params(wildcards)
+
+
 def table_runs(s):
     """The runs the figure tables of scenario set ``s`` aggregate."""
     return sorted({r for t in TABLES.values() for r in t.run_ids(SET_CFG[s])})
 
 
-def certify_runs(s):
-    """The runs whose sweep points scenario set ``s`` certifies (Figs. 5-6)."""
-    return sorted({rid for _, rid in certified_points(SET_CFG[s])})
+def table_inputs(wildcards):
+    """The run files and recordings the tables of one set aggregate."""
+    s, r = wildcards.scenario_set, ROOTS[wildcards.scenario_set]
+    return {
+        "runs": run_files(table_runs(s), r["runs"]),
+        "recordings": [f"{r['recordings']}/{rid}.rrd" for rid in table_runs(s)],
+    }
+
+
+def certify_inputs(wildcards):
+    """The run files of the sweep points one set certifies (Figs. 5-6)."""
+    s = wildcards.scenario_set
+    return run_files(sorted({rid for _, rid in certified_points(SET_CFG[s])}), ROOTS[s]["runs"])
 
 
 def set_targets(s):
@@ -88,12 +122,12 @@ def set_targets(s):
         expand(f"{r['figures']}/{{fig}}.{{ext}}", fig=FIGURES, ext=("png", "pdf"))
         + expand(f"{r['tables']}/{{table}}.csv", table=TABLES)
         + expand(f"{r['recordings']}/{{run_id}}.rrd", run_id=RUN_IDS[s])
-        + [r["check"], f"results/claims/{s}.csv", r["certificates"]]
+        + [r["check"], r["claims"], r["certificates"]]
         + expand(f"{r['verdicts']}/{{fig}}.html", fig=FIGURES)
     )
 
 
-def batch_mem_mb(cfg, run_ids):
-    """Memory to request for one batch [MB]: the largest run's estimate (reproisar.solve.options)."""
-    opts = C.ao_options(cfg)
-    return max(1 + C.check_problem_size(C.scenario_for(cfg, r), opts) // 2**20 for r in run_ids)
+def run_mem_mb(wildcards):
+    """Memory to request for one AO run [MB]: its estimate (reproisar.solve.options)."""
+    cfg = SET_CFG[wildcards.scenario_set]
+    return 1 + C.check_problem_size(C.scenario_for(cfg, wildcards.run_id), C.ao_options(cfg)) // 2**20

@@ -1,31 +1,24 @@
-# AO runs in batches of CFG["workflow"]["batch"] sweep points: one job per batch (batch: 1 for a cluster),
-# for every scenario set.
-for _s in SETS:
-    for _i, _ids in enumerate(BATCHES[_s]):
+# AO runs: one job per run of a scenario set (a cluster profile spreads them over machines), and the errata runs.
 
-        rule:
-            name:
-                f"ao_batch_{_s}_{_i}"
-            input:
-                lib("ao_run.py"),
-            output:
-                files=run_files(_ids, ROOTS[_s]["runs"]),
-                recordings=[f"{ROOTS[_s]['recordings']}/{r}.rrd" for r in _ids],
-            log:
-                f"logs/ao_run/{_s}_batch_{_i}.log",
-            benchmark:
-                f"results/benchmarks/ao_run/{_s}_batch_{_i}.tsv"
-            resources:
-                mem_mb=batch_mem_mb(SET_CFG[_s], _ids),
-            params:
-                scenario_set=_s,
-                run_ids=_ids,
-                roots=ROOTS[_s],
-                scenario=SET_CFG[_s]["scenario"],
-                figures=SET_CFG[_s]["figures"],
-                ao=CFG["ao"],
-            script:
-                "../scripts/ao_run.py"
+
+rule ao_run:
+    """One AO run of one scenario set: its folder (slots, history, scenario, summary) and its rerun recording."""
+    input:
+        lib("ao_run.py"),
+    output:
+        files=[f"{P['runs']}/{{run_id}}/{f}" for f in RUN_FILES],
+        recording=f"{P['recordings']}/{{run_id}}.rrd",
+    log:
+        "logs/ao_run/{scenario_set}/{run_id}.log",
+    benchmark:
+        "results/benchmarks/ao_run/{scenario_set}/{run_id}.tsv"
+    resources:
+        mem_mb=run_mem_mb,
+    params:
+        assumptions=run_params,
+        ao=CFG["ao"],
+    script:
+        "../scripts/ao_run.py"
 
 
 rule errata:
@@ -33,9 +26,9 @@ rule errata:
     input:
         lib("errata_run.py"),
     output:
-        files=run_files(ERRATA, "results/errata"),
-        recordings=expand("recordings/errata_{variant}.rrd", variant=ERRATA),
-        table="results/tables/errata_effects.csv",
+        files=run_files(ERRATA, "results/errata/runs"),
+        recordings=expand("recordings/errata/{variant}.rrd", variant=ERRATA),
+        table="results/errata/errata_effects.csv",
     log:
         "logs/errata.log",
     benchmark:

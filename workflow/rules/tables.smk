@@ -1,24 +1,30 @@
-for _s in SETS:
+rule tables:
+    """Verify every run of one scenario set (files and recordings), then aggregate them into its tables."""
+    input:
+        lib("tables.py"),
+        unpack(table_inputs),
+    output:
+        tables=[f"{P['tables']}/{t}.csv" for t in TABLES],
+        check=P["check"],
+    log:
+        "logs/tables/{scenario_set}.log",
+    benchmark:
+        "results/benchmarks/tables/{scenario_set}.tsv"
+    params:
+        assumptions=set_params,
+    script:
+        "../scripts/tables.py"
 
-    rule:
-        """Verify every run of one scenario set (files and recordings), then aggregate them into its tables."""
-        name:
-            f"tables_{_s}"
-        input:
-            lib("tables.py"),
-            runs=run_files(table_runs(_s), ROOTS[_s]["runs"]),
-            recordings=[f"{ROOTS[_s]['recordings']}/{r}.rrd" for r in table_runs(_s)],
-        output:
-            tables=[f"{ROOTS[_s]['tables']}/{t}.csv" for t in TABLES],
-            check=ROOTS[_s]["check"],
-        log:
-            f"logs/tables_{_s}.log",
-        benchmark:
-            f"results/benchmarks/tables_{_s}.tsv"
-        params:
-            scenario_set=_s,
-            roots=ROOTS[_s],
-            scenario=SET_CFG[_s]["scenario"],
-            figures=SET_CFG[_s]["figures"],
-        script:
-            "../scripts/tables.py"
+
+rule single_haps_drop:
+    """The largest single-HAPs rate drop before infeasibility per (kappa, spread): scale-free, one for all sets."""
+    input:
+        lib("single_haps_drop.py"),
+    output:
+        "results/single_haps_drop.csv",
+    log:
+        "logs/single_haps_drop.log",
+    benchmark:
+        "results/benchmarks/single_haps_drop.tsv"
+    script:
+        "../scripts/single_haps_drop.py"

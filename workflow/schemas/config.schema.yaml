@@ -5,7 +5,7 @@ description: >
   is checked after this by reproisar.study.config.validate_config.
 type: object
 additionalProperties: false
-required: [scenario, ao, figures, errata_variants, workflow, beyond, calibration]
+required: [scenario, ao, figures, errata_variants, beyond, calibration]
 properties:
   scenario:
     description: overrides of the library defaults (python -m reproisar --show-defaults), name -> number
@@ -54,12 +54,6 @@ properties:
     type: array
     items: {type: string}
     uniqueItems: true
-  workflow:
-    type: object
-    additionalProperties: false
-    required: [batch]
-    properties:
-      batch: {type: integer, minimum: 1}
   beyond:
     type: object
     additionalProperties: false

@@ -1,6 +1,9 @@
-"""One batch of AO runs of one scenario set (see reproisar.jobs.runs.run_batch)."""
+"""One AO run of one scenario set (see reproisar.jobs.runs.run_one)."""
+from pathlib import Path
+
 from reproisar.jobs import runs
+from reproisar.study import config as C
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-runs.run_batch(runs.set_cfg(sm.config, sm.params), sm.params.run_ids, sm.params.roots["runs"],
-               sm.params.roots["recordings"], sm.log[0])
+runs.run_one(C.set_cfg(sm.config, sm.params.assumptions), sm.wildcards.run_id, Path(sm.output.files[0]).parent,
+             sm.output.recording, sm.log[0])

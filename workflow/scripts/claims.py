@@ -1,12 +1,12 @@
 """Judge the claims of one scenario set and write the verdicts beside each figure (see
-reproisar.jobs.tables.make_claims)."""
+reproisar.jobs.judging.make_claims)."""
 from pathlib import Path
 
-from reproisar.jobs import tables
+from reproisar.jobs import judging
+from reproisar.study import config as C
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-cfg = {**sm.config, "scenario": dict(sm.params.scenario)}
 with open(sm.log[0], "w") as log:
-    df = tables.make_claims(cfg, Path(sm.input.tables[0]).parent, sm.output.claims,
-                            Path(sm.output.verdicts[0]).parent, sm.params.scenario_set)
+    df = judging.make_claims(C.set_cfg(sm.config, sm.params.assumptions), Path(sm.input.tables[0]).parent,
+                             sm.output.claims, Path(sm.output.verdicts[0]).parent, sm.wildcards.scenario_set)
     print(df[["claim_id", "verdict", "evidence"]].to_string(), file=log)

@@ -1,7 +1,7 @@
-"""Every scenario set's verdicts in one table (see reproisar.jobs.tables.merge_claims)."""
-from reproisar.jobs import tables
+"""Every scenario set's verdicts in one table (see reproisar.jobs.judging.merge_claims)."""
+from reproisar.jobs import judging
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    df = tables.merge_claims(sm.input.sets, sm.output[0])
+    df = judging.merge_claims(sm.input.sets, sm.output[0])
     print(df.groupby("scenario_set").verdict.value_counts().to_string(), file=log)

@@ -1,9 +1,7 @@
-"""Multi-start AO on the scenarios of one job (see reproisar.jobs.beyond.multistart_batch)."""
-from pathlib import Path
-
+"""Multi-start AO at one sweep point (see reproisar.jobs.beyond.multistart_point)."""
 from reproisar.jobs import beyond
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    for df in beyond.multistart_batch(sm.config, sm.params.run_ids, Path(sm.output.starts[0]).parent):
-        print(df.to_string(), file=log)
+    df = beyond.multistart_point(sm.config, sm.wildcards.run_id, sm.output.starts, sm.output.trajectories)
+    print(df.to_string(), file=log)

@@ -1,9 +1,10 @@
 """Workflow entry points: each reads files, calls the library, writes files; every Snakemake script is one
 call into this package. No math here (the study layer computes; the output layer writes).
 
-* :mod:`.runs` -- AO runs in batches (and the errata runs);
+* :mod:`.runs` -- one AO run per job (and the errata runs);
 * :mod:`.verify` -- the check of every run folder and recording before anything is built from it;
-* :mod:`.tables` -- the figure tables, the claims with their verdicts;
+* :mod:`.tables` -- the figure tables;
+* :mod:`.judging` -- the claims with their verdicts (apart, so that a criterion never reruns a table);
 * :mod:`.figures` -- every figure drawn from its table, and the report captions;
 * :mod:`.report` -- REPRODUCTION.md;
 * :mod:`.certify` -- the certified optimality gaps of Figs. 5-6;

@@ -52,11 +52,6 @@ def sensitivity_parameter(cfg: Mapping[str, Any], name: str, out_csv, log_path) 
     return io.write_table(pd.concat(frames, ignore_index=True), out_csv)
 
 
-def multistart_batch(cfg: Mapping[str, Any], run_ids, out_dir) -> list[pd.DataFrame]:
-    """:func:`multistart_point` for each run of one workflow job."""
-    return [multistart_point(cfg, r, f"{out_dir}/{r}.csv", f"{out_dir}/{r}_trajectories.csv") for r in run_ids]
-
-
 def sensitivity_table(cfg: Mapping[str, Any], point_csvs: Iterable, default_claims_csv, out_csv) -> pd.DataFrame:
     points = pd.concat([pd.read_csv(p) for p in point_csvs], ignore_index=True)
     reasons = {p: e["reason"] for p, e in cfg["beyond"]["sensitivity"].items()}

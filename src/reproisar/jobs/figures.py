@@ -33,8 +33,8 @@ def write_captions(folder, write: bool = True) -> dict[str, str]:
         Path(folder).mkdir(parents=True, exist_ok=True)
     for stem, f in FIGURES.items():
         p = Path(folder) / f"{stem}.rst"
-        text = (f"**{f.label}** -- {f.caption}\n\nDrawn only from ``results/tables/{f.table}.csv``. The claims "
-                "about this figure and their verdicts are the other item of this subcategory.\n")
+        text = (f"**{f.label}** -- {f.caption}\n\nDrawn only from ``results/<scenario set>/tables/{f.table}.csv``. "
+                "The claims about this figure and their verdicts are the other item of this subcategory.\n")
         if write and (not p.is_file() or p.read_text() != text):
             p.write_text(text)
         out[stem] = str(p.resolve())

@@ -14,16 +14,15 @@ from ..study import config as C
 def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md,
                        set_scenarios: Mapping[str, Mapping] | None = None, findings: Mapping | None = None,
                        certificates: Mapping[str, str] | None = None,
-                       table_dirs: Mapping[str, str] | None = None) -> str:
-    """REPRODUCTION.md (``table_dirs``: scenario set -> its tables folder, the first set's first, for the
+                       table_dirs: Mapping[str, str] | None = None, single_haps_drop_csv=None) -> str:
+    """REPRODUCTION.md (``table_dirs``: scenario set -> its tables folder, and ``single_haps_drop_csv``, for the
     single-HAPs derivation); ``set_scenarios``: scenario set -> its scenario overrides (for the side-by-side part);
     ``findings``: scenario set -> what the calibration search recorded for it; ``certificates``: scenario set ->
     its certificates.csv."""
     scenarios = {s: C.base_scenario({"scenario": sc}) for s, sc in (set_scenarios or {}).items()}
     tables = None
     if table_dirs:
-        first = next(iter(table_dirs.values()))
-        tables = {"single_haps_drop": pd.read_csv(Path(first) / "single_haps_drop.csv"),
+        tables = {"single_haps_drop": pd.read_csv(single_haps_drop_csv) if single_haps_drop_csv else None,
                   "fig9_by_set": {s: pd.read_csv(Path(d) / "fig9_single_haps.csv") for s, d in table_dirs.items()}}
     return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md, scenarios, findings,
                   dict(certificates) if certificates else None, tables)

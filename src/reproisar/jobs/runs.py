@@ -1,4 +1,4 @@
-"""AO runs as workflow jobs: one batch of sweep points per job, each run written and verified."""
+"""AO runs as workflow jobs: one run per job (a sweep point of one scenario set), written and verified."""
 
 from __future__ import annotations
 
@@ -48,28 +48,21 @@ def run_scenario(scn: Scenario, options: AOOptions, outdir: str | Path, recordin
     return res
 
 
-def run_batch(cfg: Mapping[str, Any], run_ids: Sequence[str], run_root, recording_root, log_path) -> None:
-    """The runs of one workflow job, in order, into ``run_root/<id>/`` and ``recording_root/<id>.rrd``."""
-    opts = C.ao_options(cfg)
+def run_one(cfg: Mapping[str, Any], rid: str, run_dir, recording_path, log_path) -> None:
+    """Run ``rid`` of a scenario set's config into ``run_dir`` (its four files) and ``recording_path``."""
+    if rid not in C.all_run_ids(cfg):
+        raise ValueError(f"run id {rid!r} is not a run of this scenario set; expected one of {C.all_run_ids(cfg)}")
     with open(log_path, "w") as log:
-        for k, rid in enumerate(run_ids, start=1):
-            print(f"== run {k} of {len(run_ids)}: {rid}", file=log, flush=True)
-            run_scenario(C.scenario_for(cfg, rid), opts, Path(run_root) / rid,
-                         Path(recording_root) / f"{rid}.rrd", rid, log)
+        run_scenario(C.scenario_for(cfg, rid), C.ao_options(cfg), run_dir, recording_path, rid, log)
 
 
 def run_errata(cfg: Mapping[str, Any], variants: Sequence[str], run_root, recording_root, table_csv,
                log_path) -> None:
-    """Every errata variant (results/errata/<variant>/), then the table of what each printed form changes."""
+    """Every errata variant (``run_root/<variant>/``, ``recording_root/<variant>.rrd``), then the table of what
+    each printed form changes."""
     with open(log_path, "w") as log:
         for v in variants:
             scn, opts = C.errata_options(cfg, v)
-            run_scenario(scn, opts, Path(run_root) / v, Path(recording_root) / f"errata_{v}.rrd", f"errata_{v}", log,
+            run_scenario(scn, opts, Path(run_root) / v, Path(recording_root) / f"{v}.rrd", f"errata_{v}", log,
                          extras=False)
         io.write_table(table_errata([io.read_run(Path(run_root) / v) for v in variants]), table_csv)
-
-
-def set_cfg(config: Mapping[str, Any], params) -> dict[str, Any]:
-    """A job's scenario-set config: the workflow config with the set's (already validated) scenario and grids,
-    which the rule passes as ``params`` so that a job reads no other file."""
-    return {**config, "scenario": dict(params.scenario), "figures": dict(params.figures)}

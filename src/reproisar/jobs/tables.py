@@ -1,18 +1,17 @@
-"""Tables, figures, claims and REPRODUCTION.md as workflow jobs (one job each, every item inside)."""
+"""The figure tables as workflow jobs: per scenario set, every run verified, then every table built; once for
+all sets, the scale-free single-HAPs drop table."""
 
 from __future__ import annotations
 
-import html
 from pathlib import Path
 from typing import Any, Mapping
 
 import pandas as pd
 
 from ..output import io
-from ..output.figures import FIGURES
 from ..study import config as C
-from ..study.claims import evaluate
-from ..study.tables import CLAIM_TABLES, TABLES, build_tables
+from ..study.single_haps import drop_table
+from ..study.tables import TABLES, build_tables
 from .verify import check_outputs, run_status_report
 
 
@@ -36,37 +35,7 @@ def make_tables(cfg: Mapping[str, Any], run_root, table_dir, check_txt, recordin
     return tables
 
 
-def verdicts_html(claims: pd.DataFrame, stem: str) -> str:
-    """The claims about one figure as a small HTML table (a report item beside the figure)."""
-    label = FIGURES[stem].label
-    sub = claims[claims.figure == label]
-    colors = {"reproduced": "#1a7f37", "not reproduced": "#cf222e", "not testable": "#9a6700"}
-    rows = "".join(
-        f"<tr><td><b style='color:{colors.get(r.verdict, '#000')}'>{html.escape(r.verdict)}</b></td>"
-        f"<td>{html.escape(r.claim)}</td><td>{html.escape(r.evidence)}</td><td>{html.escape(r.criterion)}</td></tr>"
-        for r in sub.itertuples())
-    return (f"<html><body style='font-family:sans-serif'><h3>{html.escape(label)}: claims and verdicts</h3>"
-            + ("<p>No quantitative claim.</p>" if sub.empty else
-               "<table border='1' cellpadding='4' style='border-collapse:collapse'><tr><th>verdict</th>"
-               f"<th>claim</th><th>evidence</th><th>criterion</th></tr>{rows}</table>") + "</body></html>")
-
-
-def make_claims(cfg: Mapping[str, Any], table_dir, out_csv, verdict_dir=None, scenario_set: str = "link_budget"
-                ) -> pd.DataFrame:
-    """Every claim of Sec. IV judged on the tables in ``table_dir``; with ``verdict_dir``, also the
-    verdicts of each figure as ``<verdict_dir>/<stem>.html``."""
-    tables = {n: pd.read_csv(Path(table_dir) / f"{n}.csv") for n in CLAIM_TABLES
-              if (Path(table_dir) / f"{n}.csv").is_file()}
-    df = evaluate(tables)
-    df.insert(0, "scenario_set", scenario_set)
-    io.write_table(df, out_csv)
-    if verdict_dir is not None:
-        Path(verdict_dir).mkdir(parents=True, exist_ok=True)
-        for stem in FIGURES:
-            (Path(verdict_dir) / f"{stem}.html").write_text(verdicts_html(df, stem))
-    return df
-
-
-def merge_claims(set_csvs, out_csv) -> pd.DataFrame:
-    """Every scenario set's claims in one table (the ``scenario_set`` column tells them apart)."""
-    return io.write_table(pd.concat([pd.read_csv(p) for p in set_csvs], ignore_index=True), out_csv)
+def make_single_haps_drop(out_csv) -> pd.DataFrame:
+    """The largest single-HAPs rate drop before infeasibility per (κ = P_max T / E^s, spread of d_H,n)
+    (:func:`reproisar.study.single_haps.drop_table`): scale-free and free of runs, so one table for every set."""
+    return io.write_table(drop_table(), out_csv)

@@ -136,6 +136,6 @@ def read_scenario(path: str | Path) -> Scenario:
 
 
 def write_table(df: pd.DataFrame, path: str | Path) -> pd.DataFrame:
-    """Write one aggregate table atomically (the one writer of results/tables and results/beyond)."""
+    """Write one aggregate table atomically (the one writer of results/<set>/tables and results/beyond)."""
     _atomic_write(Path(path), _csv_bytes(df))
     return df

@@ -57,7 +57,7 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
         "# Reproduction report",
         "",
         "Written by the pipeline (`snakemake -c2`, rule `reproduction`) from `results/claims.csv`, "
-        "`results/tables/errata_effects.csv`, the tables and the default scenario; do not edit by hand (the prose "
+        "`results/errata/errata_effects.csv`, the tables and the default scenario; do not edit by hand (the prose "
         "is in `src/reproisar/output/report.py` and `src/reproisar/output/verdicts.py`). Each claim of Section IV "
         "is judged by a criterion written down in `src/reproisar/study/claims/` and tested both ways in "
         "`tests/test_claims.py`; its kind (below) says whether the model could have got it wrong. A claim that does "
@@ -76,7 +76,7 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
         out.append(f"*The paper:* {'; '.join(dict.fromkeys(f.paper_says for f in specs))}.")
         out.append("")
         for f in specs:
-            out.append(f"![{fig}](figures/{f.stem}.png)")
+            out.append(f"![{fig}](figures/link_budget/{f.stem}.png)")
         out.append("")
         sub = claims[claims.figure == fig]
         if sub.empty:
@@ -279,7 +279,7 @@ def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: 
                                 "best vs default start": multistart.best_gain_over_default_rel.map(
                                     lambda x: f"{x:+.2e}")})),
         "",
-        "![multi-start](figures/beyond_multistart.png)",
+        "![multi-start](figures/beyond/multistart.png)",
         "",
         "## 3. A second solver on the trajectory subproblem",
         "",
@@ -303,7 +303,7 @@ def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: 
         "",
         f"The two assumptions that matter most here: {', '.join(top)}.",
         "",
-        "![sensitivity](figures/beyond_sensitivity.png)",
+        "![sensitivity](figures/beyond/sensitivity.png)",
         "",
         "## 5. Long apertures",
         "",
@@ -312,7 +312,7 @@ def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: 
         "",
         md_table(long_apertures),
         "",
-        "![long apertures](figures/beyond_long_apertures.png)",
+        "![long apertures](figures/beyond/long_apertures.png)",
         "",
     ]
     return "\n".join(out)
@@ -362,7 +362,7 @@ def calibration_markdown(candidates: pd.DataFrame, compatibility: pd.DataFrame, 
            f"set: {base.max_gap_to_bound_rel:.3%}). That is the search's measure; the certified gaps with the "
            "convex-relaxation bound and the linearized-heading AO, against the target of "
            f"{TARGET_GAP_REL:.1%}, are in REPRODUCTION.md (built by `snakemake -c2`).", "",
-           "![calibration](figures/calibration_map.png)", "",
+           "![calibration](figures/calibration/map.png)", "",
            "## The search space and the best candidate", ""]
     out.append(md_table(pd.DataFrame([{"assumption": d.name, "range": f"{d.lo:g}..{d.hi:g} ({d.scale})",
                                         "link-budget value": f"{base[d.name]:.4g}", "best": f"{best[d.name]:.4g}",

@@ -51,7 +51,7 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     """Check every value of the workflow config that the schema cannot; returns it as plain dicts."""
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"{origin}: the config must be a mapping; got {type(cfg).__name__}")
-    known = {"scenario", "ao", "figures", "errata_variants", "workflow", "beyond", "calibration", "scenario_sets"}
+    known = {"scenario", "ao", "figures", "errata_variants", "beyond", "calibration", "scenario_sets"}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
@@ -81,10 +81,6 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
             raise ConfigError(f"{origin}: errata_variants: unknown variant {name!r}; expected some of "
                               f"{sorted(ERRATA_VARIANTS)}")
         errata_options(out, name)
-    batch = out["workflow"].get("batch", 1)
-    if isinstance(batch, bool) or not isinstance(batch, int) or not 1 <= batch <= 10_000:
-        raise ConfigError(f"{origin}: workflow.batch = {batch!r} must be an integer in [1, 10000] "
-                          "(sweep points per job)")
     for name, entry in (out["beyond"].get("sensitivity") or {}).items():
         if name not in SPECS:
             raise ConfigError(f"{origin}: beyond.sensitivity: unknown scenario parameter {name!r}")
@@ -169,17 +165,19 @@ def grid_run_ids(cfg: Mapping[str, Any], key: str) -> list[str]:
     return [run_id(cfg, GRIDS[key], v) for v in cfg["figures"][key]]
 
 
+def set_cfg(config: Mapping[str, Any], assumptions: Mapping[str, Any]) -> dict[str, Any]:
+    """A workflow job's scenario-set config: the workflow config with the set's (already validated) ``scenario``
+    and ``figures`` grids, which the rule passes as a param (so that a change to them reruns the job and the
+    job reads no other file)."""
+    return {**config, "scenario": dict(assumptions["scenario"]), "figures": dict(assumptions["figures"])}
+
+
 def all_run_ids(cfg: Mapping[str, Any]) -> list[str]:
     """Every run the figures need, each once (``default`` first)."""
     ids = ["default"]
     for key in sorted(GRIDS):
         ids += grid_run_ids(cfg, key)
     return sorted(set(ids), key=ids.index)
-
-
-def batches(run_ids: list[str], size: int) -> list[list[str]]:
-    """``run_ids`` in consecutive batches of at most ``size`` (one workflow job each)."""
-    return [run_ids[i:i + size] for i in range(0, len(run_ids), size)]
 
 
 def scenario_for(cfg: Mapping[str, Any], rid: str) -> Scenario:

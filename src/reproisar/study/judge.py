@@ -11,10 +11,10 @@ from typing import Any, Callable, Mapping
 import pandas as pd
 
 from ..solve.ao import run_ao
-from .claims import evaluate
+from .claims import CLAIM_TABLES, evaluate
 from .config import ao_options, base_scenario, scenario_for
 from .record import RunRecord, record_of
-from .tables import CLAIM_TABLES, TABLES, build_tables
+from .tables import TABLES, build_tables
 
 
 def claim_runs(cfg: Mapping[str, Any]) -> list[str]:

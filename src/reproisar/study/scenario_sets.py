@@ -4,7 +4,7 @@
 applies an overrides file (``scenario`` entries with their provenance, and sweep ``figures`` grids) on top
 of it. The config's ``scenario_sets`` maps each set to build to its overrides file (``null`` for the
 link-budget set), e.g. ``calibrated: config/calibrated.yaml`` (written by ``snakemake -c2 calibrate``).
-Each set's outputs live under its own roots (:func:`roots`).
+Each set's outputs live under its own roots, one layout for all sets (:func:`roots`).
 """
 
 from __future__ import annotations
@@ -17,19 +17,18 @@ from ..core.scenario import ScenarioError, load_yaml
 from .config import ConfigError, validate_config
 
 LINK_BUDGET = "link_budget"
+#: folders of results/ and figures/ that are not scenario sets (results/runs/: python -m reproisar)
+RESERVED = frozenset({"beyond", "calibration", "errata", "benchmarks", "runs"})
 
 
 def roots(name: str) -> dict[str, str]:
-    """Where a set's outputs go: run folders, tables, figures, recordings, verdicts, certified gaps (link budget:
-    the top)."""
-    if name == LINK_BUDGET:
-        return {"runs": "results/runs", "tables": "results/tables", "figures": "figures", "recordings": "recordings",
-                "verdicts": "results/claims", "check": "results/check.txt",
-                "certificates": "results/certificates.csv"}
-    return {"runs": f"results/{name}/runs", "tables": f"results/{name}/tables", "figures": f"figures/{name}",
-            "recordings": f"recordings/{name}", "verdicts": f"results/{name}/claims",
-            "check": f"results/{name}/check.txt",
-            "certificates": f"results/{name}/certificates.csv"}
+    """Where a set's outputs go, the same layout for every set: ``results/<set>/`` (run folders, tables,
+    verdicts, check, certified gaps), ``figures/<set>/`` and ``recordings/<set>/``. With ``name =
+    "{scenario_set}"`` these are the workflow's path patterns."""
+    base = f"results/{name}"
+    return {"runs": f"{base}/runs", "tables": f"{base}/tables", "figures": f"figures/{name}",
+            "recordings": f"recordings/{name}", "verdicts": f"{base}/verdicts", "claims": f"{base}/claims.csv",
+            "check": f"{base}/check.txt", "certificates": f"{base}/certificates.csv"}
 
 
 def set_names(cfg: Mapping[str, Any]) -> list[str]:
@@ -39,6 +38,10 @@ def set_names(cfg: Mapping[str, Any]) -> list[str]:
         if not isinstance(n, str) or not re.fullmatch(r"[A-Za-z][A-Za-z0-9_-]{0,63}", n):
             raise ConfigError(f"scenario_sets: name {n!r} must start with a letter and hold only letters, digits, '_' "
                               "or '-' (at most 64 characters): it names the set's output folders")
+    clash = sorted(set(names) & RESERVED)
+    if clash:
+        raise ConfigError(f"scenario_sets: name(s) {clash} are taken by other outputs (results/<name>/ holds "
+                          f"them); a set may not be named any of {sorted(RESERVED)}")
     if LINK_BUDGET not in names:
         raise ConfigError(f"scenario_sets must include {LINK_BUDGET!r} (the documented defaults); got {names}")
     return [LINK_BUDGET] + [n for n in names if n != LINK_BUDGET]

@@ -16,10 +16,8 @@ import pandas as pd
 
 from ..core import coverage, model
 from ..core.scenario import Scenario
-from .claims import CHECKS
 from .config import grid_run_ids
 from .record import RunRecord
-from .single_haps import drop_table
 
 
 def fig2_haps_orbit(scn: Scenario, runs: Sequence[RunRecord] = ()) -> pd.DataFrame:
@@ -160,12 +158,6 @@ def fig9_single_haps(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
     return pd.DataFrame(rows).sort_values("snr_min_db", ignore_index=True)
 
 
-def single_haps_drop(scn: Scenario, runs: Sequence[RunRecord] = ()) -> pd.DataFrame:
-    """The largest single-HAPs rate drop before infeasibility per (κ = P_max T / E^s, spread of d_H,n)
-    (:func:`reproisar.study.single_haps.drop_table`; scale-free, no runs)."""
-    return drop_table()
-
-
 @dataclass(frozen=True)
 class TableSpec:
     """One figure table: its name (file stem), the config grid its runs come from, and its builder."""
@@ -173,11 +165,6 @@ class TableSpec:
     name: str
     grid: str | None  # a key of config 'figures', 'default' for the default run only, or None (no runs)
     builder: Callable[[Scenario, Sequence[RunRecord]], pd.DataFrame]
-
-    @property
-    def claim_ids(self) -> tuple[str, ...]:
-        """The claims judged on this table (the registry of claims is :data:`reproisar.study.claims.CHECKS`)."""
-        return tuple(cid for cid, (table, _, _) in CHECKS.items() if table == self.name)
 
     def run_ids(self, cfg: Mapping) -> list[str]:
         if self.grid is None:
@@ -193,11 +180,7 @@ TABLES: dict[str, TableSpec] = {t.name: t for t in (
     TableSpec("fig6_sum_rate_vs_pmax", "fig6_p_max_w", fig6_sum_rate_vs_pmax),
     TableSpec("fig7_8_traces", "fig7_p_max_w", fig7_8_traces),
     TableSpec("fig9_single_haps", "fig9_snr_min_db", fig9_single_haps),
-    TableSpec("single_haps_drop", None, single_haps_drop),
 )}
-
-#: the tables some claim is judged on
-CLAIM_TABLES = tuple(name for name, t in TABLES.items() if t.claim_ids)
 
 
 def build_tables(scn: Scenario, cfg: Mapping, runs: Mapping[str, RunRecord],

@@ -1,5 +1,5 @@
 # snakemake --profile workflow/profiles/slurm (after: pip install snakemake-executor-plugin-slurm)
-# with config "workflow: {batch: 1}" for one job per sweep point; adjust the account and partition.
+# (one job per AO run, as locally); adjust the account and partition.
 executor: slurm
 jobs: 100
 latency-wait: 60

@@ -96,6 +96,10 @@ CHECKS: dict[str, tuple[str, str, Callable[[pd.DataFrame], Claim]]] = {
 }
 
 
+#: the tables some claim is judged on, in the order of the claims
+CLAIM_TABLES = tuple(dict.fromkeys(table for table, _, _ in CHECKS.values()))
+
+
 def evaluate(tables: Mapping[str, pd.DataFrame]) -> pd.DataFrame:
     """Every claim on the given tables (name → DataFrame); a missing table makes its claims not testable.
     Each row carries the claim's quote and kind."""
