@@ -25,11 +25,12 @@ figures:
   fig9_snr_min_db: [-30, -25, -20, -15, -10, -5, 0, 5, 10, 15, 20]
 
 # The scenario sets the pipeline builds, side by side (reproisar.study.scenario_sets): each maps to its
-# overrides file on top of this config; link_budget is the documented defaults, calibrated the calibration
-# search's best. Every set's outputs: results/<set>/, figures/<set>/, recordings/<set>/
+# overrides file on top of this config; link_budget is the documented defaults, physical the calibration
+# search's best in the physically consistent space. Every set's outputs: results/<set>/, figures/<set>/,
+# recordings/<set>/
 scenario_sets:
   link_budget: null
-  calibrated: config/calibrated.yaml
+  physical: config/physical.yaml
 
 # The errata runs (results/errata/runs/<variant>/): names from reproisar.study.errata.ERRATA_VARIANTS
 errata_variants: [reference, eq25_paper, eq28_paper, c5_reference_b20mhz, c5_paper_b20mhz, tol_paper, all_paper]
@@ -47,43 +48,38 @@ beyond:
     wavelength_m: {values: [0.0125, 0.06, 0.1], reason: "Ku (24 GHz) to S band (3 GHz)"}
     processing_gain: {values: [1.5e+4, 1.5e+5, 1.5e+7], reason: "100× fewer to 10× more integrated samples"}
     snr_min_db: {values: [0.0, 5.0, 15.0], reason: "image-quality thresholds in use"}
-    rho0_db: {values: [-40.0, -50.0, -70.0], reason: "free space at 2.4 GHz to heavy extra loss"}
-    noise_power_dbm: {values: [-120.0, -100.0, -90.0], reason: "quieter to much noisier receivers"}
+    extra_loss_db: {values: [5.0, 10.0, 20.0], reason: "moderate to heavy rain fades, inside the attenuation budget"}
+    user_noise_figure_db: {values: [0.0, 8.0, 12.0], reason: "an ideal receiver to a poor handset"}
     user_rx_gain_dbi: {values: [-3.0, 6.0, 12.0], reason: "handset to directional terminal"}
-    comm_bandwidth_hz: {values: [2.0e+5, 1.0e+7, 1.5e+8], reason: "narrowband to the full SAR bandwidth"}
+    signal_bandwidth_hz: {values: [2.0e+7, 5.0e+7, 3.0e+8], reason: "the one B of C5 and the rate, narrow to wide"}
     haps_radius_m: {values: [300.0, 3000.0, 6000.0], reason: "tight to wide station-keeping circles"}
     haps_speed_mps: {values: [15.0, 45.0], reason: "slow to fast HAPS"}
     haps_theta0_rad: {values: [1.5707963267948966, 3.141592653589793], reason: "other orbit phases"}
     uav_x0_m: {values: [-1000.0, 1000.0, 3000.0], reason: "UAV starts farther from / nearer to / past the arc"}
-    comm_user_x_m: {values: [500.0, -1000.0], reason: "comm-only user nearer to / farther from the arc"}
 
-# The calibration search (snakemake -c2 calibrate): the assumptions the paper does not give, each over a
-# plausible range with its reason. The claims' criteria (reproisar.study.criteria) were fixed before it ran.
+# The calibration search (snakemake -c2 calibrate) in the physically consistent space: the assumptions the
+# paper does not give that physics leaves free, each over a range with its reason (the derived quantities --
+# rho0 from the wavelength, the user's noise from k T0 B F_u, one bandwidth B, the communication-only user at
+# the HAPs beam centre -- are not searched; reproisar.core.scenario). The sweep grids are fixed (above), not
+# searched. The claims' criteria (reproisar.study.criteria) were fixed before it ran.
 calibration:
-  seed: 20261213
-  sobol_log2: 5        # 32 quasi-random candidates (scrambled Sobol), plus the link-budget set itself
-  refine: 16           # then 16 local perturbations of the best candidates
-  refine_centres: 4
-  refine_scale: 0.08   # standard deviation of a perturbation, in the unit cube
+  seed: 20261215
+  # scipy.optimize.differential_evolution (seeded, deferred updating: one generation evaluated in parallel)
+  popsize: 2           # candidates per generation = popsize x dimensions
+  generations: 15      # generations after the initial population: 16 x 26 = 416 candidates
+  # then the best candidate's robustness: seeded neighbours in a cube of this half-width in the unit cube
+  robustness: {neighbours: 12, radius: 0.02}
   parameters:
-    rho0_db: {range: [-70.0, -50.0], reason: "channel gain at 1 m: free space at 10 GHz is -52.4 dB; UAV papers use -60 dB"}
-    extra_loss_db: {range: [0.0, 50.0], reason: "Sec. II Remark: rain/atmospheric attenuation at X band plus implementation and polarization losses; 50 dB is a deep fade"}
-    noise_power_dbm: {range: [-120.0, -100.0], reason: "kT0 B + F_n over 0.1-10 MHz"}
+    extra_loss_db: {range: [0.0, 20.0], reason: "Sec. II Remark: rain and atmospheric loss beyond free space, inside the attenuation budget (23.7 dB at 10 GHz here; reproisar.core.atmosphere)"}
+    user_noise_figure_db: {range: [0.0, 10.0], reason: "an ideal receiver (0 dB) to a poor handset"}
     user_rx_gain_dbi: {range: [-3.0, 10.0], reason: "handset to a small directional terminal"}
-    comm_bandwidth_hz: {range: [2.0e+5, 2.0e+7], scale: log, reason: "narrowband to a wide communication channel"}
-    haps_radius_m: {range: [500.0, 10000.0], scale: log, reason: "HAPS station-keeping circles of 1-20 km diameter"}
+    signal_bandwidth_hz: {range: [2.0e+7, 3.0e+8], scale: log, reason: "the one B of C5 and the rate: narrow SAR waveforms to twice B_r"}
+    haps_radius_m: {range: [500.0, 5000.0], scale: log, reason: "HAPS station-keeping circles of 1-10 km diameter"}
     haps_speed_mps: {range: [15.0, 60.0], reason: "solar HAPS to fast stratospheric platforms"}
     haps_theta0_rad: {range: [0.0, 6.283185307179586], reason: "the orbit phase at the start (arbitrary)"}
-    uav_x0_m: {range: [-3000.0, 3000.0], reason: "UAV start within a few km of the orbit centre"}
+    uav_x0_m: {range: [-3000.0, 3000.0], reason: "UAV start within a few km of the orbit centre, around the HAPs nadir"}
     uav_y0_m: {range: [-3000.0, 3000.0], reason: "see uav_x0_m"}
     uav_z0_m: {range: [20.0, 480.0], reason: "inside [z_min, z_max] = [10, 500] m"}
-    comm_user_x_m: {range: [-3000.0, 3000.0], reason: "the communication-only user at the beam centre, near the orbit centre"}
-    comm_user_y_m: {range: [-3000.0, 3000.0], reason: "see comm_user_x_m"}
-    wavelength_m: {range: [0.0125, 0.1], scale: log, reason: "Ku (24 GHz) to S band (3 GHz)"}
-    processing_gain: {range: [1.5e+4, 1.5e+8], scale: log, reason: "100x fewer to 100x more integrated samples than 1.5e6"}
+    processing_gain: {range: [1.5e+4, 1.5e+8], scale: log, reason: "100x fewer to 100x more integrated samples than 1.5e6 (with SNR_min: the floor scale)"}
     snr_min_db: {range: [0.0, 20.0], reason: "image-quality thresholds in use"}
-    signal_bandwidth_hz: {range: [5.0e+7, 3.0e+8], scale: log, reason: "SAR waveform bandwidths around B_r = 150 MHz"}
-    p_max_w: {range: [40.0, 60.0], reason: "the paper's Figs. 6-8 use 45-60 W"}
-    fig5_t_max_s: {range: [40.0, 90.0], reason: "Fig. 5's grid is not given: 9 durations from 10 s to this"}
-    fig6_p_max_max_w: {range: [60.0, 90.0], reason: "Fig. 6's grid is not given: 9 powers from 30 W to this (50 W included)"}
-    fig9_snr_max_db: {range: [10.0, 40.0], reason: "Fig. 9's grid is not given: 11 thresholds from -30 dB to this"}
+    p_max_w: {range: [40.0, 60.0], reason: "P_max against E^s/T = 50 W: the paper's Figs. 6-8 use 45-60 W"}

@@ -12,10 +12,12 @@ def test_communication_only_by_hand():
     assert r.status == "optimal" and r.feasibility.feasible
     # the user sits at the orbit centre: every slot has the same gain, so the power is flat
     d2 = s.haps_radius_m ** 2 + s.haps_altitude_m ** 2
-    a = 100 * 1 * 1e-6 / (d2 * 1e-14)
+    # G_t G_r^c (λ/4π)² / (k T0 B F_u d²): the free-space gain and the thermal noise the scenario derives
+    noise_w = 1.380649e-23 * 290.0 * 150e6 * 10 ** 0.4
+    a = 100 * 1 * (0.03 / (4 * np.pi)) ** 2 / (d2 * noise_w)
     p = min(s.p_max_w, s.isarac_energy_j / s.duration_s)
     assert np.allclose(r.power_w, p)
-    assert r.sum_rate_bps == pytest.approx(s.n_slots * 1e6 * np.log2(1 + a * p), rel=1e-12)
+    assert r.sum_rate_bps == pytest.approx(s.n_slots * 150e6 * np.log2(1 + a * p), rel=1e-12)
     assert r.floor_energy_ratio == 0.0
 
 

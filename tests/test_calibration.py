@@ -1,5 +1,6 @@
-"""The calibration search on a tiny configuration: seeded, every candidate kept, the best written as a
-scenario set that loads, and the compatibility of the claims read off the candidates."""
+"""The calibration search on a tiny configuration: differential evolution, seeded (the same search gives the
+same candidates), every candidate kept and physical, the best written as a scenario set that loads, the best's
+neighbourhood judged, and the compatibility of the claims read off the candidates."""
 
 from pathlib import Path
 
@@ -9,7 +10,7 @@ import pytest
 import yaml
 
 from reproisar.core.scenario import Scenario
-from reproisar.jobs.calibration import write_calibrated
+from reproisar.jobs.calibration import write_set
 from reproisar.study import calibration as K
 from reproisar.study import config as C
 from reproisar.study.claims import CHECKS
@@ -21,8 +22,8 @@ REPO = Path(__file__).resolve().parents[1]
 def cfg():
     full = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
     tiny = yaml.safe_load((REPO / "tests" / "data" / "tiny_config.yaml").read_text())
-    keep = ("rho0_db", "haps_radius_m", "processing_gain", "fig9_snr_max_db")
-    cal = {**full["calibration"], "sobol_log2": 1, "refine": 1, "refine_centres": 1,
+    keep = ("extra_loss_db", "haps_radius_m", "processing_gain")
+    cal = {**full["calibration"], "popsize": 2, "generations": 1, "robustness": {"neighbours": 2, "radius": 0.02},
            "parameters": {k: full["calibration"]["parameters"][k] for k in keep}}
     return C.validate_config({**full, **tiny, "calibration": cal})
 
@@ -33,8 +34,10 @@ def candidates(cfg):
 
 
 def test_every_candidate_is_kept_with_every_verdict_and_margin(candidates, cfg):
-    assert list(candidates.stage) == ["sobol"] * 3 + ["refine"]
-    assert candidates.candidate.tolist() == [0, 1, 2, 3]
+    per_generation = 2 * 3  # popsize x dimensions
+    assert list(candidates.stage) == (["generation 0"] * per_generation + ["generation 1"] * per_generation
+                                      + ["neighbourhood"] * 2)
+    assert candidates.candidate.tolist() == list(range(2 * per_generation + 2))
     for cid in CHECKS:
         assert candidates[f"verdict_{cid}"].isin(["reproduced", "not reproduced", "not testable"]).all()
         assert f"margin_{cid}" in candidates
@@ -46,31 +49,49 @@ def test_every_candidate_is_kept_with_every_verdict_and_margin(candidates, cfg):
     assert (counts == candidates.reproduced).all()
 
 
-def test_the_design_is_seeded(cfg):
-    from scipy.stats import qmc
+def test_the_best_neighbourhood_lies_in_its_cube(candidates, cfg):
+    best = K.rank(K.searched(candidates)).iloc[0]
+    nb = candidates[candidates.stage == "neighbourhood"]
+    u = [f"u_{d.name}" for d in K.dimensions(cfg)]
+    assert len(nb) == 2 and (np.abs(nb[u].to_numpy() - best[u].to_numpy(float)) <= 0.02 + 1e-12).all()
+    r = K.robustness(candidates)
+    assert r["neighbours"] == 2 and 0 <= r["keep_every_verdict"] <= r["same_count"] <= 2
 
+
+def test_the_search_is_seeded(cfg, candidates):
+    again = K.search(cfg)
+    cols = [c for c in candidates if c != "wall_s"]
+    pd.testing.assert_frame_equal(candidates[cols], again[cols])
+
+
+def test_every_candidate_is_physical(candidates, cfg):
     dims = K.dimensions(cfg)
-    a = qmc.Sobol(len(dims), scramble=True, seed=cfg["calibration"]["seed"]).random_base2(1)
-    b = qmc.Sobol(len(dims), scramble=True, seed=cfg["calibration"]["seed"]).random_base2(1)
-    assert np.array_equal(a, b)
+    for row in candidates.itertuples():
+        scn = C.base_scenario(K.candidate_config(cfg, dims, np.array([getattr(row, f"u_{d.name}") for d in dims])))
+        assert not scn.allow_unphysical and scn.extra_loss_db <= scn.attenuation_budget_db
+        assert scn.noise_power_dbm >= scn.thermal_noise_dbm and scn.rho0_db == scn.free_space_rho0_db
 
 
-def test_units_round_trip_and_grids_follow_their_end(cfg):
+def test_derived_parameters_cannot_be_searched(cfg):
+    bad = {**cfg["calibration"], "parameters": {"rho0_db": {"range": [-70.0, -50.0], "reason": "x"}}}
+    with pytest.raises(C.ConfigError, match="rho0_db.*derived"):
+        C.validate_config({**cfg, "calibration": bad})
+
+
+def test_units_round_trip(cfg):
     for d in K.dimensions(cfg):
         for u in (0.0, 0.3, 1.0):
             assert d.unit(d.value(u)) == pytest.approx(u, abs=1e-12)
-    dims = K.dimensions(cfg)
-    c = K.candidate_config(cfg, dims, np.full(len(dims), 1.0))
-    assert max(c["figures"]["fig9_snr_min_db"]) == pytest.approx(40.0) and len(c["figures"]["fig9_snr_min_db"]) == 11
 
 
 def test_best_is_written_as_a_scenario_set_that_loads(candidates, cfg, tmp_path):
-    best = K.rank(candidates).iloc[0]
-    assert best.reproduced == candidates.reproduced.max()
-    out = write_calibrated(cfg, best, tmp_path / "calibrated.yaml")
+    best = K.rank(K.searched(candidates)).iloc[0]
+    assert best.reproduced == K.searched(candidates).reproduced.max()
+    out = write_set(cfg, best, tmp_path / "physical.yaml")
     s = Scenario.from_dict(out["scenario"])
-    assert s.provenance["rho0_db"].kind == "assumed" and "calibration candidate" in s.provenance["rho0_db"].source
-    assert yaml.safe_load((tmp_path / "calibrated.yaml").read_text())["figures"]["fig9_snr_min_db"]
+    assert s.provenance["haps_radius_m"].kind == "assumed"
+    assert "calibration candidate" in s.provenance["haps_radius_m"].source
+    assert "figures" not in yaml.safe_load((tmp_path / "physical.yaml").read_text())  # the grids are fixed
 
 
 def test_compatibility_counts_pairs(candidates):
@@ -83,7 +104,7 @@ def test_compatibility_counts_pairs(candidates):
 
 
 def test_calibration_report_names_the_best_and_the_pairs_that_never_hold(candidates, cfg):
-    from reproisar.output.report import calibration_markdown
+    from reproisar.output.search_report import calibration_markdown
 
     most, both, never = K.compatibility(candidates)
     dims = K.dimensions(cfg)

@@ -37,8 +37,8 @@ scenarios = st.fixed_dictionaries(
 @settings(max_examples=30)
 @given(scenarios)
 def test_every_scenario_in_range_is_solved_or_refused_with_evidence(kw):
-    try:
-        s = Scenario(**kw)
+    try:  # the whole documented ranges, derived parameters included: a solver test, outside physics on purpose
+        s = Scenario(allow_unphysical=True, **kw)
     except ScenarioError as exc:  # only a cross-parameter rule may refuse a combination of in-range values
         assert any(w in str(exc) for w in ("uav_z0_m", "haps_altitude_m")), exc
         return
@@ -93,7 +93,8 @@ def test_a_start_the_heuristic_misses_is_found_by_phase_one():
     # the reproducer: the straight level start fails, a descending start at 3x speed is feasible
     s = Scenario(duration_s=5, slot_s=1, p_max_w=70.67, snr_min_db=19.16, haps_radius_m=2337.5, haps_speed_mps=47.8,
                  haps_theta0_rad=1.963, rho0_db=-40.6, uav_x0_m=-1815.6, uav_y0_m=-137, uav_z0_m=199,
-                 isarac_energy_j=1919, uav_energy_j=5754, comm_user_x_m=-799)
+                 isarac_energy_j=1919, uav_energy_j=5754, comm_user_x_m=-799, noise_power_dbm=-110.0,
+                 comm_bandwidth_hz=1e6, allow_unphysical=True)  # the link-budget values of its time
     r = run_ao(s)
     assert r.status in SOLVED and r.evidence is not None and r.evidence.kind == "phase_one"
     assert check_solution(s, r.uav_m, r.speed_mps, r.power_w, r.heading_rad).feasible

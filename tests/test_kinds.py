@@ -25,7 +25,7 @@ from reproisar.study.kinds import DISCRIMINATING, KINDS, STRUCTURAL, UNCLASSIFIE
 CFG = C.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
 #: the first members of the property sample (PROPERTY_SEED, indices 0, 1, ...) whose default run is feasible;
 #: a member that turns infeasible fails the test below, so the sample never shrinks silently
-FEASIBLE_SAMPLE = (0, 1, 2, 3, 5, 6, 8, 10)
+FEASIBLE_SAMPLE = (0, 1, 4, 5, 6, 7, 8, 9)
 GUARANTEED = [c for c, k in KINDS.items() if k.kind in (STRUCTURAL, UNREACHABLE)]
 
 

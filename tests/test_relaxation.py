@@ -13,6 +13,10 @@ from reproisar.solve.bounds import sum_rate_upper_bound
 from reproisar.solve.power import capped_water_filling
 from reproisar.solve.relaxation import dual_rate, majorant_lines, relaxed_upper_bound
 
+#: the weak user link of these solver tests (set apart from physics on purpose: ρ0 below free space, a loss beyond
+#: the attenuation budget and a separate 1 MHz channel, the link-budget values of 2026-12-14 plus 44 dB of loss)
+WEAK_LINK = {"noise_power_dbm": -110.0, "comm_bandwidth_hz": 1e6, "allow_unphysical": True}
+
 
 @settings(max_examples=25)
 @given(scenarios, st.floats(-3.0, 2.0), st.booleans())
@@ -75,7 +79,7 @@ def test_relaxation_is_tighter_than_the_closed_form_bound_on_a_weak_link():
     """Where the trajectory matters (a weak link, a wide orbit) the relaxation beats the closed-form bound
     and still lies above the AO."""
     s = Scenario(duration_s=10.0, rho0_db=-68.0, extra_loss_db=36.0, haps_radius_m=2000.0,
-                 uav_x0_m=-800.0, uav_y0_m=-450.0)
+                 uav_x0_m=-800.0, uav_y0_m=-450.0, **WEAK_LINK)
     relaxed, reach = relaxed_upper_bound(s).sum_rate_bps, sum_rate_upper_bound(s, "reachable").sum_rate_bps
     ao = run_ao(s, AOOptions(heading_model="linearized")).sum_rate_bps
     assert ao <= relaxed < reach
@@ -85,7 +89,7 @@ def test_certificate_brackets_the_optimum():
     """The certificate's best answer is at least the paper's AO, and its bound lies above both answers."""
     from reproisar.study.certify import certificate
 
-    s = Scenario(duration_s=5.0, rho0_db=-68.0, extra_loss_db=36.0, haps_radius_m=2000.0)
+    s = Scenario(duration_s=5.0, rho0_db=-68.0, extra_loss_db=36.0, haps_radius_m=2000.0, **WEAK_LINK)
     frozen = run_ao(s, AOOptions())
     row = certificate(s, frozen.status, frozen.sum_rate_bps, AOOptions())
     assert row["best_sum_rate_bps"] >= frozen.sum_rate_bps

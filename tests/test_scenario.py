@@ -111,8 +111,8 @@ def test_every_value_inside_the_ranges_gives_finite_linear_forms(data):
         lo = p.valid.lo if p.valid.brackets[0] == "[" else math.nextafter(p.valid.lo, math.inf)
         hi = p.valid.hi if p.valid.brackets[1] == "]" else math.nextafter(p.valid.hi, -math.inf)
         values[p.name] = data.draw(st.sampled_from([lo, hi, p.default]), label=p.name)
-    try:
-        s = Scenario(**values)
+    try:  # the derived parameters too, so the study override is needed (and the extremes of the budget)
+        s = Scenario(allow_unphysical=True, **values)
     except ScenarioError as exc:  # only the cross-parameter checks may refuse a combination of extremes
         assert any(w in str(exc) for w in ("z_min_m", "uav_z0_m", "integer multiple", "haps_altitude_m",
                                            "slots")), exc
@@ -196,10 +196,43 @@ def test_parameter_names_carry_units():
 
 def test_extra_loss_is_the_remarks_generalized_channel():
     # L_atm + L_add of Sec. II's Remark scales the user link exactly as a lower ρ0 would, and only it
-    s, lossy, low_rho = Scenario(), Scenario(extra_loss_db=12.5), Scenario(rho0_db=-72.5)
+    s, lossy = Scenario(), Scenario(extra_loss_db=12.5)
+    low_rho = Scenario(rho0_db=s.rho0_db - 12.5, allow_unphysical=True)
     assert lossy.comm_gain_constant == pytest.approx(low_rho.comm_gain_constant, rel=1e-12)
     assert lossy.comm_gain_constant == pytest.approx(s.comm_gain_constant * 10 ** -1.25, rel=1e-12)
     assert lossy.sar_link_constant == s.sar_link_constant  # the SAR echo path is not the user's link
     assert SPECS["extra_loss_db"].default == 0.0 and SPECS["extra_loss_db"].provenance.kind == "assumed"
     with pytest.raises(ScenarioError, match="extra_loss_db"):
         Scenario(extra_loss_db=-1.0)
+
+
+def test_physics_ties_rho0_noise_bandwidth_and_the_user_to_other_parameters(tmp_path):
+    s = Scenario()
+    assert s.rho0_db == pytest.approx(20 * math.log10(0.03 / (4 * math.pi)), abs=1e-12)  # (λ/4π)², free space
+    assert s.comm_bandwidth_hz == s.signal_bandwidth_hz  # one B (l. 372, l. 427)
+    kt0b_dbm = 10 * math.log10(1.380649e-23 * 290.0 * s.comm_bandwidth_hz * 1e3)
+    assert s.noise_power_dbm == pytest.approx(kt0b_dbm + s.user_noise_figure_db, abs=1e-12)  # k T0 B F_u
+    assert (s.comm_user_x_m, s.comm_user_y_m) == (0.0, 0.0)  # the HAPs beam centre
+    t = s.replace(wavelength_m=0.06, signal_bandwidth_hz=20e6, user_noise_figure_db=7.0)
+    assert t.rho0_db == pytest.approx(s.rho0_db + 20 * math.log10(2), abs=1e-12)  # derived again
+    assert t.noise_power_dbm == pytest.approx(kt0b_dbm + 10 * math.log10(20 / 150) + 7.0, abs=1e-12)
+    s.to_json(tmp_path / "s.json")
+    assert Scenario.from_json(tmp_path / "s.json") == s  # a record read back derives the same values
+
+
+@pytest.mark.parametrize("name,value", [("rho0_db", -40.0), ("noise_power_dbm", -120.0),
+                                        ("comm_bandwidth_hz", 1e6), ("comm_user_x_m", 500.0)])
+def test_a_derived_parameter_is_refused_unless_the_study_override_is_set(name, value):
+    with pytest.raises(ScenarioError, match=f"'{name}'.*derived, not set.*allow_unphysical"):
+        Scenario(**{name: value})
+    assert getattr(Scenario(allow_unphysical=True, **{name: value}), name) == value
+
+
+def test_noise_below_thermal_and_loss_beyond_the_budget_are_refused():
+    with pytest.raises(ScenarioError, match="user_noise_figure_db.*outside its allowed range"):
+        Scenario(user_noise_figure_db=-6.5)  # the calibrated set of 2026-12-13 implied this
+    s = Scenario()
+    assert 20.0 < s.attenuation_budget_db < 30.0  # ITU-R P.838-3 at 10 GHz: about 4 dB/km of heavy rain
+    with pytest.raises(ScenarioError, match="extra_loss_db.*exceeds the attenuation budget"):
+        Scenario(extra_loss_db=35.8)
+    Scenario(extra_loss_db=s.attenuation_budget_db)  # at the budget: allowed

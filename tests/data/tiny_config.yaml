@@ -12,4 +12,4 @@ figures:
   fig9_snr_min_db: [-30, 20]
 scenario_sets:
   link_budget: null
-  calibrated: tests/data/tiny_calibrated.yaml
+  physical: tests/data/tiny_physical.yaml

@@ -9,7 +9,7 @@ rule calibration_search:
     output:
         candidates="results/calibration/candidates.csv",
         compatibility="results/calibration/compatibility.csv",
-        calibrated="results/calibration/calibrated.yaml",
+        physical="results/calibration/physical.yaml",
     log:
         "logs/calibration_search.log",
     benchmark:
@@ -39,13 +39,13 @@ rule calibration_report:
 
 
 rule calibrate:
-    """Build the calibration and say whether it reproduces the committed config/calibrated.yaml."""
+    """Build the calibration and say whether it reproduces the committed config/physical.yaml."""
     input:
-        generated="results/calibration/calibrated.yaml",
+        generated="results/calibration/physical.yaml",
         report="CALIBRATION.md",
     log:
         "logs/calibrate.log",
     params:
-        committed=Path(workflow.basedir) / "config" / "calibrated.yaml",
+        committed=Path(workflow.basedir) / "config" / "physical.yaml",
     script:
         "../scripts/calibration_check.py"

@@ -79,13 +79,18 @@ properties:
   calibration:
     type: object
     additionalProperties: false
-    required: [seed, sobol_log2, refine, refine_centres, refine_scale, parameters]
+    required: [seed, popsize, generations, parameters]
     properties:
       seed: {type: integer}
-      sobol_log2: {type: integer, minimum: 1, maximum: 12}
-      refine: {type: integer, minimum: 0}
-      refine_centres: {type: integer, minimum: 1}
-      refine_scale: {type: number, exclusiveMinimum: 0}
+      popsize: {type: integer, minimum: 1, maximum: 100}
+      generations: {type: integer, minimum: 0, maximum: 1000}
+      robustness:
+        type: object
+        additionalProperties: false
+        required: [neighbours, radius]
+        properties:
+          neighbours: {type: integer, minimum: 0}
+          radius: {type: number, exclusiveMinimum: 0, maximum: 0.5}
       parameters:
         type: object
         additionalProperties:

@@ -1,4 +1,4 @@
-"""Say whether the search reproduced the committed config/calibrated.yaml (see reproisar.jobs.calibration)."""
+"""Say whether the search reproduced the committed config/physical.yaml (see reproisar.jobs.calibration)."""
 import contextlib
 import sys
 

@@ -42,8 +42,15 @@ def previous_positions(scn: Scenario, uav_m) -> np.ndarray:
     return ph.previous_positions(uav_m, uav_start(scn))
 
 
+def haps_beam_centre(scn: Scenario) -> np.ndarray:
+    """The HAPs beam centre on the ground [m], shape (3,): the orbit centre, where a station-keeping HAPs
+    steers its beam (the centre of the coverage of Fig. 2)."""
+    return np.zeros(3)
+
+
 def comm_user(scn: Scenario) -> np.ndarray:
-    """Ground position of the communication-only user [m], shape (3,)."""
+    """Ground position of the communication-only user [m], shape (3,): the HAPs beam centre (l. 1052), derived
+    (:data:`reproisar.core.scenario.DERIVED`) unless a study outside physics moved it."""
     return np.array([scn.comm_user_x_m, scn.comm_user_y_m, 0.0])
 
 

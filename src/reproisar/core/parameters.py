@@ -13,9 +13,11 @@ and a :class:`Range`: the physical range it may take, with the reason.
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
-from typing import Literal, Mapping
+from typing import Any, Literal, Mapping
 
+from . import atmosphere as atm
 from .errors import ScenarioError
 
 ProvenanceKind = Literal["paper", "assumed", "derived"]
@@ -43,6 +45,10 @@ def _paper(where: str) -> Provenance:
 
 def _assumed(reason: str) -> Provenance:
     return Provenance("assumed", reason)
+
+
+def _derived(formula: str) -> Provenance:
+    return Provenance("derived", formula)
 
 
 @dataclass(frozen=True)
@@ -122,11 +128,12 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               _assumed("not given; a low altitude inside [z_min, z_max] = [10, 500] m")),
     ParamSpec("comm_user_x_m", "u_x", "m", "communication-only user position x",
               Range(-100000.0, 100000.0, "[]", "see uav_x0_m"), 0.0,
-              _assumed("'beam center of the HAPs' (Sec. IV, P9) is not located; we read it as the "
-                       "ground point the HAPs beam is steered to while station-keeping: the orbit centre")),
+              _derived("the HAPs beam centre (l. 1052: 'the ground user is always located at the beam center of "
+                       "the HAPs transmission'): the ground point a station-keeping HAPs steers its beam to, the "
+                       "orbit centre (0, 0); setting it needs allow_unphysical")),
     ParamSpec("comm_user_y_m", "u_y", "m", "communication-only user position y",
               Range(-100000.0, 100000.0, "[]", "see uav_x0_m"), 0.0,
-              _assumed("see comm_user_x_m")),
+              _derived("see comm_user_x_m")),
     # --- SAR link (eq 9, Table I/II) -----------------------------------------
     ParamSpec("g_t_dbi", "G_t", "dBi", "HAPs transmit antenna gain",
               Range(-10.0, 60.0, "[]", "antenna gains of real apertures, from a lossy whip to a large dish"), 20.0,
@@ -172,26 +179,36 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               math.pi / 4, _paper(_T2)),
     # --- communication link ---------------------------------------------------
     ParamSpec("rho0_db", "ρ0", "dB", "channel power gain at 1 m",
-              Range(-200.0, 0.0, "[]", "a channel gain at 1 m is a loss; below -200 dB no link exists"), -60.0,
-              _assumed("not given; -60 dB as in UAV-communication papers (e.g. Zeng et al.); free space "
-                       "(λ/4π)^2 at 10 GHz is -52.4 dB, the rest covers atmospheric/implementation loss")),
+              Range(-200.0, 0.0, "[]", "a channel gain at 1 m is a loss; below -200 dB no link exists"),
+              -52.441772186048684,
+              _derived("free space (λ/4π)², the paper's model (l. 383–385) at wavelength_m; a departure from free "
+                       "space goes in extra_loss_db; setting ρ0 needs allow_unphysical")),
     ParamSpec("extra_loss_db", "L_atm + L_add", "dB", "extra attenuation of the HAPs–user link (Sec. II Remark)",
               Range(0.0, 100.0, "[]", "a loss; 100 dB is far beyond any rain or atmospheric attenuation"), 0.0,
               _assumed("the Remark of Sec. II generalizes eq (10) by 10^(−(L_atm + L_add)/10) (atmospheric or rain "
                        "attenuation and other deterministic losses, constant over the aperture here, no small-scale "
-                       "fading); 0 dB is the free-space model the paper simulates")),
+                       "fading); 0 dB is the free-space model the paper simulates. At most the attenuation budget "
+                       "of reproisar.core.atmosphere (ITU-R P.838-3 rain at 100 mm/h below a 5.5 km rain height, "
+                       "plus gases and clouds) on the lowest-elevation path of the scenario (checked across "
+                       "parameters)")),
     ParamSpec("user_rx_gain_dbi", "G_r^c", "dBi", "ground user receive gain",
               Range(-30.0, 60.0, "[]", "from a shielded handset to a large dish"), 0.0,
               _assumed("not given; omnidirectional user terminal")),
+    ParamSpec("user_noise_figure_db", "F_u", "dB", "ground user receiver noise figure",
+              Range(0.0, 20.0, "[]", "a noise figure: 0 dB is an ideal receiver at T0 = 290 K (below it the "
+                    "noise would be sub-thermal); 20 dB is a poor receiver"), 4.0,
+              _assumed("not given; the Table II noise figure F_n = 4 dB of the SAR receiver, taken for the user")),
     ParamSpec("noise_power_dbm", "σ̃0²", "dBm", "user receiver noise power",
-              Range(-200.0, 0.0, "[]", "thermal noise over 1 Hz is -174 dBm; 0 dBm would be 1 mW of noise"), -110.0,
-              _assumed("not given; kT0 B + F_n = -174 dBm/Hz + 60 dB (1 MHz) + 4 dB = -110 dBm, also the "
-                       "usual value in UAV-communication papers")),
+              Range(-200.0, 0.0, "[]", "thermal noise over 1 Hz is -174 dBm; 0 dBm would be 1 mW of noise"),
+              -88.21427460367131,
+              _derived("k T0 B F_u over the communication bandwidth B (T0 = 290 K): thermal noise, never below it; "
+                       "setting it needs allow_unphysical")),
     ParamSpec("comm_bandwidth_hz", "B", "Hz", "communication bandwidth in the rate B log2(1+ψ)",
               Range(1000.0, 10000000000.0, "[]", "1 kHz to 10 GHz"),
-              1e6,
-              _assumed("not given (B is overloaded in the paper); 1 MHz, consistent with the -110 dBm noise "
-                       "power; rates are in bit/s with log base 2 (the paper's N has log e)")),
+              150e6,
+              _derived("= signal_bandwidth_hz: the paper writes one symbol B for the bandwidth of the HAPs signal "
+                       "(l. 372) and of the communication link (l. 427), one ISARAC waveform; setting it apart "
+                       "needs allow_unphysical. Rates are in bit/s with log base 2 (the paper's N has log e)")),
     ParamSpec("p_max_w", "P_max", "W", "HAPs peak transmit power (C8)",
               Range(0.001, 1000000.0, "[]", "1 mW to 1 MW"), 50.0,
               _assumed("default not given; Figs. 6-8 use 45-60 W; 50 W is the middle and equals E^s/T")),
@@ -235,3 +252,51 @@ PAPER_VALUES = {
     "trajectory_durations_s": ((20.0, 30.0, 40.0), _paper("Fig. 4 caption")),
     "traced_p_max_w": ((45.0, 50.0, 55.0, 60.0), _paper("Figs. 7-8 text")),
 }
+
+
+def _db_to_linear(db: float) -> float:
+    return 10.0 ** (db / 10.0)
+
+
+def _looks_numeric(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
+def _check_value(spec: ParamSpec, value: Any) -> float:
+    if isinstance(value, str) and _looks_numeric(value):
+        raise ScenarioError(
+            f"parameter {spec.name!r} ({spec.symbol}) must be a real number in {spec.unit}, not the string "
+            f"{value!r} (YAML 1.1 reads 1.5e7, without a dot, as text: write {float(value)!r})"
+        )
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ScenarioError(
+            f"parameter {spec.name!r} ({spec.symbol}) must be a real number in {spec.unit}; "
+            f"got {value!r} of type {type(value).__name__}"
+        )
+    v = float(value)
+    if not math.isfinite(v) or not spec.valid.contains(v):
+        raise ScenarioError(
+            f"parameter {spec.name!r} ({spec.symbol}) = {value!r} {spec.unit} is outside its allowed range "
+            f"{spec.valid.text()} {spec.unit} ({spec.valid.reason})"
+        )
+    return v
+
+
+def _derive(name: str, v: Mapping[str, float]) -> float:
+    """The physically tied value of derived parameter ``name`` from the other values ``v``."""
+    if name == "comm_bandwidth_hz":
+        return v["signal_bandwidth_hz"]
+    if name == "noise_power_dbm":
+        noise_w = atm.thermal_noise_power_w(v["comm_bandwidth_hz"], _db_to_linear(v["user_noise_figure_db"]))
+        return float(10.0 * math.log10(noise_w * 1e3))
+    if name == "rho0_db":
+        return float(10.0 * math.log10(atm.free_space_gain_at_1m(v["wavelength_m"])))
+    return 0.0  # comm_user_x_m, comm_user_y_m: the HAPs beam centre, the orbit centre
+
+
+#: the parameters physics ties to others, in the order they are derived (see the module docstring)
+DERIVED = ("comm_bandwidth_hz", "noise_power_dbm", "rho0_db", "comm_user_x_m", "comm_user_y_m")

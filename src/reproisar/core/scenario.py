@@ -10,6 +10,14 @@ linear/SI forms used by the physics are exposed as properties
 
 Every bad value raises :class:`ScenarioError` naming the parameter, the value
 and what was expected. Nothing is clamped.
+
+Physics ties some parameters to others, so they are derived, not set (:data:`DERIVED`): the gain at 1 m is
+free space at the carrier, (λ/4π)²; the user's noise is k T0 B F_u; the communication bandwidth is the one
+B of the paper; the communication-only user stands at the HAPs beam centre. Any loss beyond free space goes
+in ``extra_loss_db``, at most the attenuation budget of :mod:`reproisar.core.atmosphere`. Setting a derived
+parameter, or an extra loss beyond the budget, is refused unless ``allow_unphysical=True`` — an explicit,
+recorded override for studies of what the model can do outside physics (the demonstrations of
+:mod:`reproisar.study.demonstrations`); no scenario set of the pipeline uses it.
 """
 
 from __future__ import annotations
@@ -17,19 +25,21 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-import numbers
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
 import yaml
 
+from . import atmosphere as atm
+from . import coverage
 from . import physics as ph
 from .constants import SPEED_OF_LIGHT_MPS
 from .errors import ScenarioError
 
 # the parameter table and the YAML reader are part of this module's interface
 from .parameters import (  # noqa: F401
+    DERIVED,
     PAPER_VALUES,
     PARAMETERS,
     SPECS,
@@ -37,6 +47,9 @@ from .parameters import (  # noqa: F401
     Provenance,
     Range,
     _assumed,
+    _check_value,
+    _db_to_linear,
+    _derive,
 )
 from .yamlfile import _read_text, load_yaml  # noqa: F401
 
@@ -54,38 +67,6 @@ def parse_assignment(text: str) -> tuple[str, float]:
         raise ScenarioError(f"{name}: {value!r} is not a number") from None
 
 
-def _db_to_linear(db: float) -> float:
-    return 10.0 ** (db / 10.0)
-
-
-def _looks_numeric(text: str) -> bool:
-    try:
-        float(text)
-    except ValueError:
-        return False
-    return True
-
-
-def _check_value(spec: ParamSpec, value: Any) -> float:
-    if isinstance(value, str) and _looks_numeric(value):
-        raise ScenarioError(
-            f"parameter {spec.name!r} ({spec.symbol}) must be a real number in {spec.unit}, not the string "
-            f"{value!r} (YAML 1.1 reads 1.5e7, without a dot, as text: write {float(value)!r})"
-        )
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ScenarioError(
-            f"parameter {spec.name!r} ({spec.symbol}) must be a real number in {spec.unit}; "
-            f"got {value!r} of type {type(value).__name__}"
-        )
-    v = float(value)
-    if not math.isfinite(v) or not spec.valid.contains(v):
-        raise ScenarioError(
-            f"parameter {spec.name!r} ({spec.symbol}) = {value!r} {spec.unit} is outside its allowed range "
-            f"{spec.valid.text()} {spec.unit} ({spec.valid.reason})"
-        )
-    return v
-
-
 def _fields() -> list[tuple[str, type, Any]]:
     return [(p.name, float, field(default=p.default)) for p in PARAMETERS]
 
@@ -97,6 +78,7 @@ def _default_provenance() -> dict[str, Provenance]:
 @dataclass(frozen=True)
 class _ScenarioBase:
     provenance: Mapping[str, Provenance] = field(default_factory=_default_provenance, compare=False)
+    allow_unphysical: bool = False
 
 
 _ScenarioFields = dataclasses.make_dataclass("_ScenarioFields", _fields(), bases=(_ScenarioBase,), frozen=True)
@@ -112,7 +94,10 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
     source}`` entries to record your own reason.
     """
 
-    def __init__(self, provenance: Mapping[str, Provenance] | None = None, **values: Any) -> None:
+    def __init__(self, provenance: Mapping[str, Provenance] | None = None, allow_unphysical: bool = False,
+                 **values: Any) -> None:
+        if not isinstance(allow_unphysical, bool):
+            raise ScenarioError(f"allow_unphysical must be true or false; got {allow_unphysical!r}")
         unknown = sorted(set(values) - set(SPECS))
         if unknown:
             raise ScenarioError(
@@ -129,8 +114,23 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
                 if not isinstance(p, Provenance):
                     raise ScenarioError(f"provenance of {name!r} must be a Provenance; got {p!r}")
                 prov[name] = p
+        # a derived parameter passed with provenance "derived" (a record read back) is derived again
+        values = {k: v for k, v in values.items() if not (k in DERIVED and prov[k].kind == "derived")}
         checked = {name: _check_value(SPECS[name], v) for name, v in values.items()}
-        super().__init__(provenance=prov, **checked)
+        set_apart = [n for n in DERIVED if n in checked]
+        if set_apart and not allow_unphysical:
+            full = {**{p.name: p.default for p in PARAMETERS}, **checked}
+            n = set_apart[0]
+            raise ScenarioError(
+                f"parameter {n!r} = {checked[n]!r} {SPECS[n].unit} is derived, not set: {SPECS[n].provenance.source} "
+                f"(here {_derive(n, full):.6g} {SPECS[n].unit}); set the parameters it derives from, or "
+                "allow_unphysical: true for a study outside physics")
+        full = {**{p.name: p.default for p in PARAMETERS}, **checked}
+        for n in DERIVED:
+            if n not in checked:
+                full[n] = checked[n] = _check_value(SPECS[n], _derive(n, full))
+                prov[n] = SPECS[n].provenance
+        super().__init__(provenance=prov, allow_unphysical=allow_unphysical, **checked)
         for name in SPECS:
             if name not in checked:
                 _check_value(SPECS[name], getattr(self, name))
@@ -158,17 +158,26 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
             raise ScenarioError(
                 f"haps_altitude_m must exceed z_max_m = {self.z_max_m} m; got {self.haps_altitude_m!r}"
             )
+        if not self.allow_unphysical and self.extra_loss_db > self.attenuation_budget_db:
+            raise ScenarioError(
+                f"extra_loss_db = {self.extra_loss_db!r} dB exceeds the attenuation budget "
+                f"{self.attenuation_budget_db:.2f} dB the atmosphere allows at wavelength_m = {self.wavelength_m} m "
+                f"on the scenario's lowest-elevation path ({math.degrees(self.budget_elevation_rad):.1f} deg; "
+                "reproisar.core.atmosphere: ITU-R P.838-3 rain at 100 mm/h below 5.5 km, plus gases and clouds); "
+                "allowed range [0, budget], or allow_unphysical: true for a study outside physics")
 
     # -- construction helpers ----------------------------------------------------------
     def replace(self, **changes: Any) -> "Scenario":
-        """A new scenario with ``changes`` applied (marked ``assumed: set by the caller``)."""
-        values = self.values()
-        prov = dict(self.provenance)
+        """A new scenario with ``changes`` applied (marked ``assumed: set by the caller``); derived parameters
+        are derived again from the new values."""
+        allow = changes.pop("allow_unphysical", self.allow_unphysical)
+        values = {k: v for k, v in self.values().items() if self.provenance[k].kind != "derived" or k in changes}
+        prov = {k: p for k, p in self.provenance.items() if k in values}
         for k in changes:
             if k in SPECS:
                 prov[k] = _assumed("set by the caller")
         values.update(changes)
-        return Scenario(provenance=prov, **values)
+        return Scenario(provenance=prov, allow_unphysical=allow, **values)
 
     def values(self) -> dict[str, float]:
         """Plain ``{name: value}`` of every parameter, in the units of the names."""
@@ -185,6 +194,10 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
             raise ScenarioError(f"a scenario must be a mapping of parameter names; got {type(data).__name__}")
         values: dict[str, Any] = {}
         prov: dict[str, Provenance] = {}
+        data = dict(data)
+        allow = data.pop("allow_unphysical", False)
+        if not isinstance(allow, bool):
+            raise ScenarioError(f"allow_unphysical in {origin} must be true or false; got {allow!r}")
         for name, entry in data.items():
             if name not in SPECS:
                 raise ScenarioError(
@@ -209,7 +222,7 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
             else:
                 values[name] = entry
                 prov[name] = _assumed(f"set in {origin}")
-        return cls(provenance=prov, **values)
+        return cls(provenance=prov, allow_unphysical=allow, **values)
 
     def to_dict(self) -> dict[str, dict[str, Any]]:
         """``{name: {value, unit, symbol, provenance, source}}`` for every parameter."""
@@ -225,8 +238,8 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
         }
 
     def to_full_dict(self) -> dict[str, Any]:
-        """:meth:`to_dict` plus the derived quantities (for ``scenario.json``)."""
-        return {"parameters": self.to_dict(), "derived": self.derived()}
+        """:meth:`to_dict` plus the derived quantities and the override flag (for ``scenario.json``)."""
+        return {"parameters": self.to_dict(), "derived": self.derived(), "allow_unphysical": self.allow_unphysical}
 
     @classmethod
     def from_yaml(cls, path: str | Path) -> "Scenario":
@@ -252,7 +265,7 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
         except ValueError as exc:
             raise ScenarioError(f"{path}: not valid JSON ({exc})") from None
         if isinstance(data, Mapping) and "parameters" in data:
-            data = data["parameters"]
+            data = {**data["parameters"], "allow_unphysical": bool(data.get("allow_unphysical", False))}
         return cls.from_dict(data, origin=str(path))
 
     def to_json(self, path: str | Path | None = None) -> str:
@@ -325,6 +338,32 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
                            self.noise_power_w)
 
     @property
+    def free_space_rho0_db(self) -> float:
+        """(λ/4π)² [dB]: the gain at 1 m of the paper's free-space model at this carrier."""
+        return _derive("rho0_db", self.values())
+
+    @property
+    def thermal_noise_dbm(self) -> float:
+        """k T0 B [dBm] over the communication bandwidth: the least noise a receiver can have."""
+        return float(10.0 * math.log10(atm.thermal_noise_power_w(self.comm_bandwidth_hz, 1.0) * 1e3))
+
+    @property
+    def beam_footprint_radius_m(self) -> float:
+        """Radius of the HAPs half-power footprint around the beam centre, H tan(θ_3dB/2) [m] (the beamwidth from
+        G_t, :func:`reproisar.core.coverage.half_power_beamwidth_rad`)."""
+        return float(self.haps_altitude_m * math.tan(coverage.half_power_beamwidth_rad(self.g_t) / 2))
+
+    @property
+    def budget_elevation_rad(self) -> float:
+        """The lowest elevation of the HAPs seen from its footprint: from the far edge, atan(H / (r + R_fp)) [rad]."""
+        return math.atan2(self.haps_altitude_m, self.haps_radius_m + self.beam_footprint_radius_m)
+
+    @property
+    def attenuation_budget_db(self) -> float:
+        """The largest loss beyond free space the atmosphere allows here [dB] (cap of extra_loss_db)."""
+        return float(atm.attenuation_budget_db(self.wavelength_m, self.budget_elevation_rad))
+
+    @property
     def range_cos_beta_min(self) -> float:
         """κ = c / (B d_min^r) − sin α: C5 reads cos β_n ≥ κ (vacuous when κ ≤ 0)."""
         return SPEED_OF_LIGHT_MPS / (self.signal_bandwidth_hz * self.range_resolution_min_m) - math.sin(
@@ -339,43 +378,17 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
         )
 
     def derived(self) -> dict[str, dict[str, Any]]:
-        """Quantities derived from the parameters, with formula and unit."""
-        return {
-            "n_slots": {"value": self.n_slots, "unit": "1", "symbol": "N", "formula": "T / δ"},
-            "sar_noise_power_w": {"value": self.sar_noise_power_w, "unit": "W", "symbol": "K T_b F_n B_r L_s",
-                                  "formula": "Boltzmann · T_b · F_n · B_r · L_s"},
-            "sar_link_constant_m4pw": {"value": self.sar_link_constant, "unit": "m^4/W", "symbol": "ζ·SNR_min",
-                                       "formula": "G_t G_r λ³ σ0 A_p / ((4π)³ K T_b F_n B_r L_s)"},
-            "zeta_m4pw": {"value": self.zeta, "unit": "m^4/W", "symbol": "ζ",
-                          "formula": "G_t G_r λ³ σ0 A_p / ((4π)³ SNR_min K T_b F_n B_r L_s)"},
-            "comm_gain_constant_m2pw": {"value": self.comm_gain_constant, "unit": "m^2/W",
-                                        "symbol": "G_t G_r^c ρ0 / σ̃0²",
-                                        "formula": "G_t G_r^c ρ0 10^(−(L_atm+L_add)/10) / σ̃0²"},
-            "range_cos_beta_min": {"value": self.range_cos_beta_min, "unit": "1", "symbol": "κ",
-                                   "formula": "c / (B d_min^r) − sin α  (C5: cos β_n ≥ κ)"},
-            "azimuth_min_speed_per_altitude_1ps": {"value": self.min_speed_for_azimuth_per_m, "unit": "1/s",
-                                                   "symbol": "λ/(d_min^a T_w cos α)",
-                                                   "formula": "C6: V_n ≥ this · z_n"},
-            "hover_power_w": {"value": self.p0_w + self.p1_w, "unit": "W", "symbol": "P_0 + P_1",
-                              "formula": "eq (4) at V = 0"},
-        }
+        """Quantities derived from the parameters, with formula and unit (:func:`reproisar.core.derived.quantities`)."""
+        from .derived import quantities
+
+        return quantities(self)
 
     # -- display -----------------------------------------------------------------------
     def table(self) -> str:
-        """The parameter table with provenance, as fixed-width text."""
-        rows = [("parameter", "symbol", "value", "unit", "provenance", "source / reason / formula")]
-        for name, spec in SPECS.items():
-            p = self.provenance[name]
-            rows.append((name, spec.symbol, f"{getattr(self, name):.6g}", spec.unit, p.kind, p.source))
-        for name, d in self.derived().items():
-            rows.append((name, d["symbol"], f"{d['value']:.6g}", d["unit"], "derived", d["formula"]))
-        widths = [max(len(r[i]) for r in rows) for i in range(5)]
-        lines = []
-        for i, r in enumerate(rows):
-            lines.append("  ".join(c.ljust(w) for c, w in zip(r[:5], widths)) + "  " + r[5])
-            if i == 0:
-                lines.append("  ".join("-" * w for w in widths) + "  " + "-" * 24)
-        return "\n".join(lines)
+        """The parameter table with provenance, as fixed-width text (:func:`reproisar.core.derived.table`)."""
+        from .derived import table
+
+        return table(self)
 
     def __repr__(self) -> str:  # compact: only values that differ from the defaults
         diff = {k: v for k, v in self.values().items() if v != SPECS[k].default}

@@ -15,10 +15,9 @@ from ..study import calibration as K
 from ..study.claims import CHECKS
 
 
-def run_search(cfg: Mapping[str, Any], workers: int, candidates_csv, compatibility_csv, calibrated_yaml,
+def run_search(cfg: Mapping[str, Any], workers: int, candidates_csv, compatibility_csv, set_yaml,
                log_path) -> pd.DataFrame:
-    """Search (see :mod:`reproisar.study.calibration`), then write every candidate, the pairwise
-    compatibility of the claims, and the best candidate as a scenario-set file with its reasons."""
+    """Search (see :mod:`reproisar.study.calibration`), then :func:`write_outputs`."""
     with open(log_path, "w") as log:
         def progress(row):
             print(f"candidate {row['candidate']:3d} ({row['stage']}): {row['reproduced']} of {len(CHECKS)} claims, "
@@ -28,18 +27,35 @@ def run_search(cfg: Mapping[str, Any], workers: int, candidates_csv, compatibili
         ctx = multiprocessing.get_context("spawn")  # no state shared with the parent beyond the arguments
         with ctx.Pool(max(1, workers)) as pool:
             df = K.search(cfg, pool.imap, progress)
+    write_outputs(cfg, df, candidates_csv, compatibility_csv, set_yaml)
+    return df
+
+
+def write_outputs(cfg: Mapping[str, Any], df: pd.DataFrame, candidates_csv, compatibility_csv, set_yaml) -> None:
+    """Every candidate, the pairwise compatibility of the claims, and the best candidate as a scenario-set
+    file with its reasons and what the search found beside it (the required departures included)."""
     io.write_table(df, candidates_csv)
+    robust = K.robustness(df)
+    df = K.searched(df)
     most, both, never = K.compatibility(df)
     io.write_table(both.reset_index(names="claim"), compatibility_csv)
+    need = K.required_departures(df, cfg)
     findings = {"candidates": len(df), "most_claims_at_once": most,
                 "never_together": [f"{a} / {b}" for a, b in never],
                 "never_reproduced": [c for c in CHECKS if not (df[f"verdict_{c}"] == "reproduced").any()],
                 "link_budget_max_gap_to_bound_rel": float(f"{df.max_gap_to_bound_rel.iloc[0]:.4g}"),
+                # how many seeded neighbours of the best (config calibration.robustness) keep every verdict
+                "robustness": {**robust, "radius": float(cfg["calibration"].get("robustness", {}).get("radius", 0))},
                 # the compatibility table: for each claim, in how many candidates it holds together with each
                 # claim (in the order of CHECKS; the diagonal: how often it holds at all)
-                "held_together": {a: [int(round(both.loc[b, a] * len(df))) for b in CHECKS] for a in CHECKS}}
-    write_calibrated(cfg, K.rank(df).iloc[0], calibrated_yaml, findings)
-    return df
+                "held_together": {a: [int(round(both.loc[b, a] * len(df))) for b in CHECKS] for a in CHECKS},
+                # for each claim the best does not reproduce: the nearest candidate where it holds
+                "required_departures": [
+                    {"claim_id": r.claim_id, "holds_in": int(r.holds_in), "changes": r.changes,
+                     "user_snr_best_db": float(f"{r.user_snr_best_db:.4g}"),
+                     "user_snr_there_db": None if pd.isna(r.user_snr_there_db) else float(f"{r.user_snr_there_db:.4g}")}
+                    for r in need.itertuples()]}
+    write_set(cfg, K.rank(df).iloc[0], set_yaml, findings)
 
 
 class _Dumper(yaml.SafeDumper):
@@ -50,26 +66,22 @@ _Dumper.add_representer(list, lambda d, xs: d.represent_sequence(
     "tag:yaml.org,2002:seq", xs, flow_style=all(isinstance(x, (int, float)) for x in xs)))
 
 
-def write_calibrated(cfg: Mapping[str, Any], row: pd.Series, path, findings: Mapping[str, Any] | None = None) -> dict:
-    """The best candidate as ``config/calibrated.yaml``: each departure with its value, the link-budget value
-    and the reason of its range; the sweep grids it chose."""
+def write_set(cfg: Mapping[str, Any], row: pd.Series, path, findings: Mapping[str, Any] | None = None) -> dict:
+    """The best candidate as the ``physical`` scenario set (``config/physical.yaml``): each departure with its
+    value, the link-budget value and the reason of its range (and the sweep grids, if any were searched)."""
     dims = K.dimensions(cfg)
-    cand = K.candidate_config(cfg, dims, row[[f"u_{d.name}" for d in dims]].to_numpy(float))
     scenario = {}
     for d in dims:
-        if d.kind == "scenario":
-            v = float(row[d.name])
-            scenario[d.name] = {"value": float(f"{v:.6g}"), "provenance": "assumed",
-                                "source": f"calibration candidate {int(row['candidate'])} (link-budget value "
-                                          f"{cfg['scenario'].get(d.name, 'default')!s}); range {d.lo:g}..{d.hi:g}: "
-                                          f"{d.reason}"}
-    out = {"description": (f"calibrated scenario set: the search's best candidate ({int(row['reproduced'])} of "
+        v = float(row[d.name])
+        scenario[d.name] = {"value": float(f"{v:.6g}"), "provenance": "assumed",
+                            "source": f"calibration candidate {int(row['candidate'])} (link-budget value "
+                                      f"{cfg['scenario'].get(d.name, 'default')!s}); range {d.lo:g}..{d.hi:g}: "
+                                      f"{d.reason}"}
+    out = {"description": (f"physical scenario set: the search's best candidate in the physically consistent space "
+                           f"({int(row['reproduced'])} of "
                            f"{len(CHECKS)} claims reproduced; seed {cfg['calibration']['seed']}); generated by "
                            "snakemake -c2 calibrate, do not edit by hand"),
            "scenario": scenario,
-           "figures": {K.GRID_DIMENSIONS[d.name]: [float(f"{x:.6g}")
-                                                   for x in cand["figures"][K.GRID_DIMENSIONS[d.name]]]
-                       for d in dims if d.kind == "grid"},
            # what the search found beside this candidate (read by REPRODUCTION.md; not a setting)
            "search_findings": {"best_candidate": int(row["candidate"]), "best_reproduced": int(row["reproduced"]),
                                "best_max_gap_to_bound_rel": float(f"{row['max_gap_to_bound_rel']:.4g}"),
@@ -79,7 +91,7 @@ def write_calibrated(cfg: Mapping[str, Any], row: pd.Series, path, findings: Map
 
 
 def main_check(generated, committed) -> int:
-    """0 if the search reproduced the committed ``config/calibrated.yaml``, else 1 with the difference."""
+    """0 if the search reproduced the committed ``config/physical.yaml``, else 1 with the difference."""
     a, b = Path(generated).read_text(), Path(committed).read_text() if Path(committed).is_file() else ""
     if a == b:
         print(f"{committed} reproduced from its seed")
@@ -91,13 +103,15 @@ def main_check(generated, committed) -> int:
 def write_report(cfg: Mapping[str, Any], candidates_csv, compatibility_csv, figure_png, out_md) -> str:
     """The calibration figure and CALIBRATION.md, from the saved candidates only."""
     from ..output.plotting import calibration_map
-    from ..output.report import calibration_markdown
+    from ..output.search_report import calibration_markdown
 
-    df, comp = pd.read_csv(candidates_csv, keep_default_na=False, na_values=[""]), pd.read_csv(compatibility_csv)
+    full, comp = pd.read_csv(candidates_csv, keep_default_na=False, na_values=[""]), pd.read_csv(compatibility_csv)
+    df = K.searched(full)
     dims = K.dimensions(cfg)
     top = K.influence(df, dims)
     scale = {d.name: d.scale for d in dims}
     calibration_map(df, top[0], top[1], len(CHECKS), [figure_png], log_axes=[n for n in top[:2] if scale[n] == "log"])
-    text = calibration_markdown(df, comp, dims, top, list(CHECKS))
+    robust = {**K.robustness(full), "radius": cfg["calibration"].get("robustness", {}).get("radius")}
+    text = calibration_markdown(df, comp, dims, top, list(CHECKS), K.required_departures(df, cfg), robust)
     Path(out_md).write_text(text)
     return text

@@ -30,7 +30,7 @@ def certificates_markdown(certs: dict) -> list[str]:
            "headings, or the AO with linearized headings from the same start) and the smaller of two valid upper "
            "bounds: the closed-form reachable bound (each slot's best case on its own) and a convex relaxation "
            "that keeps one trajectory and one energy budget for all slots (`reproisar.solve.relaxation`). The "
-           f"certified gap is (bound − best) / best. Target: {TARGET_GAP_REL:.1%} at every point of the calibrated "
+           f"certified gap is (bound − best) / best. Target: {TARGET_GAP_REL:.1%} at every point of the physical "
            "set.", ""]
     for s, df in certs.items():
         worst = df.loc[df.certified_gap_rel.idxmax()]

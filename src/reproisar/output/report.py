@@ -11,8 +11,6 @@ from pathlib import Path
 import pandas as pd
 
 from ..core.scenario import SPECS, Scenario
-from ..study.calibration import compatibility as claim_compatibility
-from ..study.certify import TARGET_GAP_REL
 from ..study.criteria import CHANGES, CHANGES_2, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
 from ..study.errata import ERRATA
 from .figures import FIGURES, figures_of
@@ -33,17 +31,19 @@ def dependencies(scn: Scenario) -> list[tuple[str, str]]:
     return [
         ("wavelength_m (λ), processing_gain (A_p), snr_min_db", "SAR SNR and floors: Fig. 9 (both panels), C4 in "
          "every run; λ also sets C6"),
-        ("rho0_db, extra_loss_db, noise_power_dbm, user_rx_gain_dbi, comm_bandwidth_hz", "the absolute sum rate of "
-         f"every figure (a_n ∝ G_r^c ρ0/σ̃0²); here the user SNR at P_max from the first HAPs position is "
-         f"{user_snr_db:.1f} dB, the regime that decides Fig. 5's saturation and Fig. 7's power variation"),
-        ("haps_radius_m (r), comm_user_x_m/y_m", "the ISARAC − communication-only gap of Figs. 5-6 "
-         "(≈ log2(1 + r²/H²) per slot) and the single-HAPs floor (d_H⁴)"),
+        ("extra_loss_db, user_noise_figure_db, user_rx_gain_dbi, signal_bandwidth_hz (B), wavelength_m",
+         "the absolute sum rate of every figure (a_n ∝ G_r^c ρ0 / (k T0 B F_u) with ρ0 = (λ/4π)², derived); here "
+         f"the user SNR at P_max from the first HAPs position is {user_snr_db:.1f} dB, the regime that decides "
+         "Fig. 5's saturation and Fig. 7's power variation"),
+        ("haps_radius_m (r)", "the ISARAC − communication-only gap of Figs. 5-6 (the user at the HAPs beam "
+         "centre, derived, against a scene the UAV can bring under the HAPs: ≤ 10 log10(1 + r²/H²) dB of user "
+         "SNR) and the single-HAPs floor (d_H⁴)"),
         ("uav_x0_m, uav_y0_m, uav_z0_m, haps_theta0_rad, haps_speed_mps", "the trajectories of Fig. 4 and the "
          "early dash and later plateau of the speed in Fig. 8"),
         (f"p_max_w (here {scn.p_max_w:g} W)", "Figs. 3, 4, 5, 9: with P_max T ≤ E^s "
          f"(E^s/T = {scn.isarac_energy_j / scn.duration_s:g} W here) the power sits at the cap"),
         ("signal_bandwidth_hz", f"C5: inactive while κ < 0, that is above c/(d_min^r sin α) = {b_c5 / 1e6:.1f} MHz "
-         f"(here {scn.signal_bandwidth_hz / 1e6:g} MHz)"),
+         f"(here {scn.signal_bandwidth_hz / 1e6:g} MHz); the same B sets the rate and the user's noise"),
         ("sweep grids (config/config.yaml)", "where Figs. 5, 6, 9 are sampled; the Fig. 9 range decides whether the "
          "single-HAPs floor crosses 1 inside it"),
     ]
@@ -144,14 +144,21 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
             "How far the AO's answer is from optimal (upper bound, multi-start, a second solver), how the AO "
             "scales, and how each verdict above depends on the assumed values: [BEYOND.md](BEYOND.md), written "
             "by `snakemake -c2 beyond`.", ""]
+    import math
+
+    h = scn.haps_altitude_m
+    nadir_db = {r: 10 * math.log10(1 + (r / h) ** 2) for r in (scn.haps_radius_m, 5 * scn.haps_radius_m)}
     out += ["## Other modelling notes", "",
             "- C1 is an inequality in (P1), so the speed variable V_n may exceed the ground speed "
             "‖q_n − q_{n−1}‖/δ: below the minimum-power speed the UAV can 'loiter' at lower power. `slots.csv` "
             "reports both (`speed_mps`, `ground_speed_mps`); Fig. 8 plots V_n as the paper does.",
             "- The objective depends on q_n only through the beam centre, so with C4 and C6 slack the altitude "
             "is not unique; the altitude profile of Fig. 4 is the one the solver lands on.",
-            "- The communication-only user stands at the orbit centre and the HAPs beam of Fig. 2 is aimed there; "
-            "the single-HAPs benchmark of Fig. 9 is solved on the bistatic run's beam centres (same scene).",
+            "- The communication-only user stands at the HAPs beam centre (l. 1052), derived: the orbit centre, "
+            "where the station-keeping HAPs aims its beam (Fig. 2). Were the beam instead nadir-pointing, the "
+            "user would be at distance H, not √(H² + r²): at most 10 log10(1 + r²/H²) dB of user SNR apart ("
+            + ", ".join(f"{v:.2f} dB at r = {r:g} m" for r, v in nadir_db.items())
+            + "). The single-HAPs benchmark of Fig. 9 is solved on the bistatic run's beam centres (same scene).",
             ""]
     return "\n".join(out)
 
@@ -170,6 +177,8 @@ def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios:
     text = reproduction_markdown(link, pd.read_csv(errata_csv), scn, tables)
     if scenarios and len(scenarios) > 1 and "scenario_set" in claims:
         text += "\n".join(scenario_sets_markdown(claims, scenarios, findings or {})) + "\n"
+    if tables and tables.get("consistency_by_set"):
+        text += "\n".join(consistency_markdown(tables["consistency_by_set"])) + "\n"
     if certificates:
         from .certificates import certificates_markdown, read_certificates
 
@@ -186,11 +195,12 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict
     out = ["## The scenario sets side by side", "",
            "Per set: " + " ".join(f"*{s}*: {headline(claims[claims.scenario_set == s])}" for s in sets), "",
            "The same figures under the link-budget assumptions and under each other set (see `config/config.yaml`, "
-           "`scenario_sets`; the calibrated set is the best candidate of `snakemake -c2 calibrate`, see "
-           "CALIBRATION.md; its figures are in `figures/<set>/`). The calibrated set is the search's best "
-           "and reaches the most claims any candidate reproduced; which claims never hold together within the "
-           "searched ranges are below and in CALIBRATION.md; the certified optimality gaps are in the last "
-           "section.", "",
+           "`scenario_sets`; the physical set is the best candidate of `snakemake -c2 calibrate` in the "
+           "physically consistent space, see CALIBRATION.md; its figures are in `figures/<set>/`). Both sets are "
+           "physical: noise at or above thermal, no gain beyond free space, any extra loss inside the "
+           "attenuation budget, the communication-only user at the HAPs beam centre (the consistency section "
+           "checks every run). Which claims held together within the search's evaluations is below and in "
+           "CALIBRATION.md; the certified optimality gaps are in the last section.", "",
            md_table(wide.reset_index()), "", "### Where the sets differ", ""]
     base = scenarios[sets[0]]
     rows = []
@@ -219,15 +229,55 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict
                 f"{f.get('most_claims_at_once')} (this set, candidate {f.get('best_candidate')}: "
                 f"{f.get('best_reproduced')}).",
                 "- Never reproduced by any candidate: " + (", ".join(f.get("never_reproduced", [])) or "none") + ".",
-                f"- Pairs of claims that held together in none of the {f.get('candidates')} candidates (a finding "
-                "of this sample, not a proof): "
+                f"- Pairs of claims that held together in none of the {f.get('candidates')} evaluations of the "
+                "search (a finding within these evaluations, not a proof): "
                 + ("; ".join(f.get("never_together", [])) or "none") + " (full matrix: "
                 "`results/calibration/compatibility.csv`).",
                 f"- In the search, the AO was within {gap:.2%} of the closed-form reachable bound at every point of "
                 f"Figs. 5–6 of this set (link-budget set: {f.get('link_budget_max_gap_to_bound_rel', 0):.3%}); the "
                 "certified gaps with the tighter bound and the better solutions are in the next section.", ""]
+        need = f.get("required_departures") or []
+        if need:
+            out += ["#### What each claim this set does not reproduce would need", "",
+                    "The nearest candidate of the search in which it holds (full table: CALIBRATION.md):", ""]
+            out += [f"- `{r['claim_id']}`: " + r["changes"]
+                    + ("" if r.get("user_snr_there_db") is None else
+                       f" (user SNR at P_max {r['user_snr_best_db']:.1f} → {r['user_snr_there_db']:.1f} dB; holds in "
+                       f"{r['holds_in']} candidates)") for r in need]
+            out.append("")
         out += compatibility_markdown(f.get("held_together") or {}, f.get("candidates"))
     return out
+
+
+def _span(x: pd.Series) -> str:
+    return f"{x.min():.2f}..{x.max():.2f}"
+
+
+def consistency_markdown(by_set: dict) -> list[str]:
+    """Every run's physical-consistency report (:mod:`reproisar.study.consistency`), counted per set."""
+    rows = []
+    for s, df in by_set.items():
+        solved = df[df.n_slots.notna()] if "n_slots" in df else df.iloc[0:0]
+        outside = solved[solved.scene_in_haps_footprint_slots < solved.n_slots] if len(solved) else solved
+        rows.append({
+            "set": s, "runs": len(df), "physical scenario": f"{int(df.physical.sum())} of {len(df)}",
+            "noise above thermal [dB]": _span(df.noise_above_thermal_db),
+            "loss beyond free space [dB]": _span(df.loss_beyond_free_space_db),
+            "attenuation budget [dB]": _span(df.attenuation_budget_db),
+            "user at beam centre": f"{int(df.comm_user_at_beam_centre.sum())} of {len(df)}",
+            "scene inside the HAPs footprint at every slot": f"{len(solved) - len(outside)} of {len(solved)} solved",
+            "largest off-boresight of the scene [deg]": (f"{solved.scene_max_off_boresight_deg.max():.1f} (half "
+                                                          f"beamwidth {solved.haps_half_beamwidth_deg.max():.1f})"
+                                                          if len(solved) else "-"),
+            "C9 binds / C3 binds": (f"{int(solved.c9_binds.sum())} / {int(solved.c3_binds.sum())} runs"
+                                    if len(solved) else "-"),
+        })
+    return ["## Physical consistency of every run", "",
+            "Each run's `summary.json` carries a `consistency` report and each set's `consistency.csv` collects "
+            "them: is the scenario physical (noise at or above k T0 B, the loss beyond free space inside "
+            "[0, the attenuation budget of `reproisar.core.atmosphere`], the communication-only user at the HAPs "
+            "beam centre), does the UAV's scene stay inside the HAPs half-power footprint (l. 1061), and which "
+            "constraints bind.", "", md_table(pd.DataFrame(rows)), ""]
 
 
 def compatibility_markdown(held: dict, candidates) -> list[str]:
@@ -337,45 +387,3 @@ def criteria_audit_markdown(claims: pd.DataFrame) -> list[str]:
             md_table(pd.DataFrame([{"claim": cid, "before": b, "after": a, "the sentence that motivated it": why}
                                     for cid, (b, a, why) in CHANGES_2.items()])), ""]
     return out
-
-
-def calibration_markdown(candidates: pd.DataFrame, compatibility: pd.DataFrame, dims, top: list[str],
-                         claim_ids: list[str]) -> str:
-    """CALIBRATION.md: the search, the best candidate beside the link-budget set, which claims hold together."""
-    ranked = candidates.sort_values(["reproduced", "margin_score", "departure"], ascending=[False, False, True])
-    best, base = ranked.iloc[0], candidates.iloc[0]
-    ok = pd.DataFrame({c: candidates[f"verdict_{c}"] == "reproduced" for c in claim_ids})
-    most, _, never = claim_compatibility(candidates)
-    out = ["# Calibration: the assumptions under which the paper's figures reappear", "",
-           "Written by `snakemake -c2 calibrate` from `results/calibration/candidates.csv`; do not edit.", "",
-           f"{len(candidates)} candidates ({(candidates.stage == 'sobol').sum()} from a scrambled Sobol design, "
-           "candidate 0 being the link-budget set itself, then "
-           f"{(candidates.stage == 'refine').sum()} local refinements of the best), each judged on the audited "
-           "criteria of REPRODUCTION.md, which the search never changes. Score: claims reproduced, then the sum of "
-           "the claims' margins past their thresholds (each clipped to ±1), then the departure from the "
-           "link-budget set (mean distance in the unit cube).", "",
-           f"**Best: candidate {int(best.candidate)}, {int(best.reproduced)} of {len(claim_ids)} claims reproduced** "
-           f"(the link-budget set: {int(base.reproduced)}). The most claims any candidate reproduced at once: "
-           f"{most}.", "",
-           f"Optimality: at every solved point of Figs. 5 and 6 the best candidate's AO is within "
-           f"{best.max_gap_to_bound_rel:.2%} of the reachable upper bound (`reproisar.solve.bounds`; the link-budget "
-           f"set: {base.max_gap_to_bound_rel:.3%}). That is the search's measure; the certified gaps with the "
-           "convex-relaxation bound and the linearized-heading AO, against the target of "
-           f"{TARGET_GAP_REL:.1%}, are in REPRODUCTION.md (built by `snakemake -c2`).", "",
-           "![calibration](figures/calibration/map.png)", "",
-           "## The search space and the best candidate", ""]
-    out.append(md_table(pd.DataFrame([{"assumption": d.name, "range": f"{d.lo:g}..{d.hi:g} ({d.scale})",
-                                        "link-budget value": f"{base[d.name]:.4g}", "best": f"{best[d.name]:.4g}",
-                                        "reason for the range": d.reason} for d in dims])))
-    out += ["", f"The two most influential (largest change of the mean claims reproduced across their quartiles): "
-            f"{top[0]}, {top[1]}.", "", "## Verdicts side by side", ""]
-    out.append(md_table(pd.DataFrame([{"claim": c, "link-budget set": base[f"verdict_{c}"],
-                                        "margin": f"{base[f'margin_{c}']:+.3g}", "best candidate": best[f"verdict_{c}"],
-                                        "margin ": f"{best[f'margin_{c}']:+.3g}",
-                                        "share of candidates": f"{ok[c].mean():.0%}"} for c in claim_ids])))
-    out += ["", "## Which claims hold together", "",
-            "Share of candidates in which both claims of a pair are reproduced "
-            "(`results/calibration/compatibility.csv` has the full matrix). Pairs that held together in none of "
-            f"the {len(candidates)} candidates (a finding of this sample, not a proof):", ""]
-    out += [f"- {a} and {b}" for a, b in never] or ["- none: every pair holds together in some candidate"]
-    return "\n".join(out) + "\n"

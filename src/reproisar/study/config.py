@@ -33,15 +33,6 @@ GRIDS = {"fig4_durations_s": "duration_s", "fig5_durations_s": "duration_s", "fi
          "fig7_p_max_w": "p_max_w", "fig9_snr_min_db": "snr_min_db"}
 
 
-#: the calibration search's sweep-grid dimensions (reproisar.study.calibration): name -> the grid it sets
-#: (how the grid follows from the searched end is in the comment)
-GRID_DIMENSIONS = {
-    "fig5_t_max_s": "fig5_durations_s",  # 9 durations from 10 s to this, on the slot grid
-    "fig6_p_max_max_w": "fig6_p_max_w",  # 9 powers from 30 W to this, 50 W always among them
-    "fig9_snr_max_db": "fig9_snr_min_db",  # 11 thresholds from -30 dB to this
-}
-
-
 
 class ConfigError(ValueError):
     """A workflow configuration value is invalid (the message names it and says what is allowed)."""
@@ -57,9 +48,12 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
     out = {k: (dict(cfg.get(k) or {}) if k != "errata_variants" else list(cfg.get(k) or [])) for k in known}
     for name in (out["calibration"].get("parameters") or {}):
-        if name not in SPECS and name not in GRID_DIMENSIONS:
-            raise ConfigError(f"{origin}: calibration.parameters: {name!r} is neither a scenario parameter nor one "
-                              f"of the grid ends {sorted(GRID_DIMENSIONS)}")
+        if name not in SPECS:
+            raise ConfigError(f"{origin}: calibration.parameters: {name!r} is not a scenario parameter (the sweep "
+                              "grids are fixed before the search, not searched)")
+        if SPECS[name].provenance.kind == "derived":
+            raise ConfigError(f"{origin}: calibration.parameters: {name!r} is derived "
+                              f"({SPECS[name].provenance.source}), not searched")
     base_scenario(out)
     opts = ao_options(out)
     bad = sorted(set(out["figures"]) ^ set(GRIDS))

@@ -20,6 +20,7 @@ import pandas as pd
 from .. import __version__
 from ..core import model
 from ..core.scenario import Scenario
+from .consistency import consistency
 
 if TYPE_CHECKING:  # the solver is imported only by the jobs that run it
     from ..solve.ao import AOResult
@@ -104,6 +105,8 @@ def summary_dict(res: AOResult, run_id: str) -> dict[str, Any]:
                     "errata": vars(o.errata).copy(),
                     "enforce_feasibility": o.enforce_feasibility},
         "history": [{k: _clean(v) for k, v in row.items()} for row in history_frame(res).to_dict("records")],
+        # is the scenario physical, and where does the solution sit (reproisar.study.consistency)
+        "consistency": clean_tree(consistency(res.scenario, slots_frame(res) if res.uav_m is not None else None)),
     }
 
 

@@ -3,7 +3,7 @@
 ``link_budget`` is the library's documented defaults with the workflow config's overrides; every other set
 applies an overrides file (``scenario`` entries with their provenance, and sweep ``figures`` grids) on top
 of it. The config's ``scenario_sets`` maps each set to build to its overrides file (``null`` for the
-link-budget set), e.g. ``calibrated: config/calibrated.yaml`` (written by ``snakemake -c2 calibrate``).
+link-budget set), e.g. ``physical: config/physical.yaml`` (written by ``snakemake -c2 calibrate``).
 Each set's outputs live under its own roots, one layout for all sets (:func:`roots`).
 """
 
@@ -68,6 +68,9 @@ def set_config(cfg: Mapping[str, Any], name: str, base_dir: str | Path) -> dict[
     if bad:
         raise ConfigError(f"{path}: unknown key(s) {bad}; a scenario set holds description, scenario, figures "
                           "and (from the calibration) search_findings")
+    if "allow_unphysical" in (over.get("scenario") or {}):
+        raise ConfigError(f"{path}: scenario.allow_unphysical: a scenario set of the pipeline must be physically "
+                          "consistent; the override is for studies outside physics only")
     merged = {**cfg, "scenario": {**(cfg.get("scenario") or {}), **(over.get("scenario") or {})},
               "figures": {**(cfg.get("figures") or {}), **(over.get("figures") or {})}}
     return validate_config(merged, f"scenario set {name} ({path})")

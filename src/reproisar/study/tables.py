@@ -16,7 +16,7 @@ import pandas as pd
 
 from ..core import coverage, model
 from ..core.scenario import Scenario
-from .config import grid_run_ids
+from .config import all_run_ids, grid_run_ids
 from .record import RunRecord
 
 
@@ -158,17 +158,27 @@ def fig9_single_haps(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
     return pd.DataFrame(rows).sort_values("snr_min_db", ignore_index=True)
 
 
+def consistency(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
+    """One row per run of the set: its status and its physical-consistency report
+    (:mod:`reproisar.study.consistency`: the scenario's noise, loss and user; the scene against the HAPs
+    footprint and the constraints' regimes, for runs with a solution)."""
+    return pd.DataFrame([{"run_id": r.summary["run_id"], "status": r.summary["status"],
+                          **r.summary.get("consistency", {})} for r in runs])
+
+
 @dataclass(frozen=True)
 class TableSpec:
     """One figure table: its name (file stem), the config grid its runs come from, and its builder."""
 
     name: str
-    grid: str | None  # a key of config 'figures', 'default' for the default run only, or None (no runs)
+    grid: str | None  # a key of config 'figures', 'default' (the default run), 'all' (every run) or None (no runs)
     builder: Callable[[Scenario, Sequence[RunRecord]], pd.DataFrame]
 
     def run_ids(self, cfg: Mapping) -> list[str]:
         if self.grid is None:
             return []
+        if self.grid == "all":
+            return all_run_ids(cfg)
         return ["default"] if self.grid == "default" else grid_run_ids(cfg, self.grid)
 
 
@@ -180,6 +190,7 @@ TABLES: dict[str, TableSpec] = {t.name: t for t in (
     TableSpec("fig6_sum_rate_vs_pmax", "fig6_p_max_w", fig6_sum_rate_vs_pmax),
     TableSpec("fig7_8_traces", "fig7_p_max_w", fig7_8_traces),
     TableSpec("fig9_single_haps", "fig9_snr_min_db", fig9_single_haps),
+    TableSpec("consistency", "all", consistency),
 )}
 
 
