@@ -127,19 +127,19 @@ def test_every_target_exists_and_is_valid(built):
     assert (built / "results" / "link_budget" / "check.txt").read_text().startswith("run_id")
     claims = pd.read_csv(built / "results" / "claims.csv")
     assert set(claims.verdict) <= {"reproduced", "not reproduced", "not testable"}
-    assert set(claims.scenario_set) == {"link_budget", "calibrated"}
+    assert set(claims.scenario_set) == {"link_budget", "physical"}
     assert (claims.groupby("scenario_set").claim_id.apply(list).apply(len) == len(set(claims.claim_id))).all()
     # the second scenario set: every figure, table, run and recording of its own, and the report beside
-    cal = built / "results" / "calibrated"
+    cal = built / "results" / "physical"
     for fig in FIGURES:
-        assert (built / "figures" / "calibrated" / f"{fig}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert (built / "figures" / "physical" / f"{fig}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert (cal / "verdicts" / f"{fig}.html").stat().st_size > 0
     for table in TABLES:
         assert len(pd.read_csv(cal / "tables" / f"{table}.csv")) > 0
-    cal_cfg = S.set_config(C.load_config(TINY), "calibrated", REPO)
+    cal_cfg = S.set_config(C.load_config(TINY), "physical", REPO)
     runs = [cal / "runs" / r for r in C.all_run_ids(cal_cfg)]
-    assert not R.check_outputs(runs, {str(d): built / "recordings" / "calibrated" / f"{d.name}.rrd" for d in runs})
-    assert json.loads((runs[0] / "scenario.json").read_text())["parameters"]["extra_loss_db"]["value"] == 30.0
+    assert not R.check_outputs(runs, {str(d): built / "recordings" / "physical" / f"{d.name}.rrd" for d in runs})
+    assert json.loads((runs[0] / "scenario.json").read_text())["parameters"]["extra_loss_db"]["value"] == 15.0
     assert "## The scenario sets side by side" in (built / "REPRODUCTION.md").read_text()
     assert "## The paper's errata" in (built / "REPRODUCTION.md").read_text()
     errata = pd.read_csv(built / "results" / "errata" / "errata_effects.csv")
@@ -150,7 +150,7 @@ def test_every_target_exists_and_is_valid(built):
     n_runs = len(C.all_run_ids(cfg))
     assert len(list((bench / "ao_run" / "link_budget").glob("*.tsv"))) == n_runs
     assert len(list((logs / "ao_run" / "link_budget").glob("*.log"))) == n_runs
-    for job in ("tables/link_budget", "tables/calibrated", "figures/link_budget", "verdicts/calibrated", "errata",
+    for job in ("tables/link_budget", "tables/physical", "figures/link_budget", "verdicts/physical", "errata",
                 "reproduction"):
         assert (bench / f"{job}.tsv").is_file() and (logs / f"{job}.log").is_file(), job
 

@@ -1,5 +1,6 @@
 # The calibration search (not part of the default target): snakemake -c2 calibrate
 # Every candidate is judged in one process; the criteria (reproisar.study.criteria) were fixed before it ran.
+# snakemake -c2 calibration_replay: the search's first generation again, against the committed candidates.
 
 
 rule calibration_search:
@@ -49,3 +50,21 @@ rule calibrate:
         committed=Path(workflow.basedir) / "config" / "physical.yaml",
     script:
         "../scripts/calibration_check.py"
+
+
+rule calibration_replay:
+    """The search's first generation from its seed, compared with the committed candidates (a quick check)."""
+    input:
+        lib("calibration_replay.py"),
+        committed="config/physical_candidates.csv",
+    output:
+        "results/calibration/replay/candidates.csv",
+    log:
+        "logs/calibration_replay.log",
+    threads: 2
+    params:
+        scenario=CFG["scenario"],
+        ao=CFG["ao"],
+        calibration=CFG["calibration"],
+    script:
+        "../scripts/calibration_replay.py"

@@ -90,13 +90,44 @@ def write_set(cfg: Mapping[str, Any], row: pd.Series, path, findings: Mapping[st
     return out
 
 
+def replay(cfg: Mapping[str, Any], workers: int, committed_csv, out_csv, log_path) -> int:
+    """The search's first generation again (``generations: 0``, no neighbourhood), written to ``out_csv`` and
+    compared with the first rows of the committed candidates: 0 if every candidate point, verdict and margin
+    agrees (margins to 1e-9 relative), else 1 naming the first difference. A quick reproducibility check of
+    the committed search (CI runs it; the full search is ``snakemake -c2 calibrate``)."""
+    import numpy as np
+
+    short = {**cfg, "calibration": {**cfg["calibration"], "generations": 0, "robustness": {"neighbours": 0,
+                                                                                            "radius": 0.01}}}
+    df = run_search(short, workers, out_csv, Path(out_csv).with_suffix(".compat.csv"),
+                    Path(out_csv).with_suffix(".yaml"), log_path)
+    ref = pd.read_csv(committed_csv, keep_default_na=False, na_values=[""]).head(len(df))
+    problems = []
+    for col in [c for c in df if c.startswith(("u_", "verdict_", "margin_")) or c in ("candidate", "stage")]:
+        a, b = df[col].to_numpy(), ref[col].to_numpy() if col in ref else None
+        if b is None:
+            problems.append(f"{col}: not in {committed_csv}")
+        elif col.startswith(("u_", "margin_")):
+            same = np.isclose(a.astype(float), b.astype(float), rtol=1e-9, atol=1e-12, equal_nan=True)
+            if not same.all():
+                problems.append(f"{col}: differs (first at candidate {int(np.argmax(~same))})")
+        elif not (a.astype(str) == b.astype(str)).all():
+            problems.append(f"{col}: differs")
+    with open(log_path, "a") as log:
+        print("\n".join(problems) or f"the first {len(df)} candidates of {committed_csv} reproduced", file=log)
+    print("\n".join(problems) or f"the first {len(df)} candidates of {committed_csv} reproduced from the seed",
+          file=sys.stderr if problems else sys.stdout)
+    return 1 if problems else 0
+
+
 def main_check(generated, committed) -> int:
     """0 if the search reproduced the committed ``config/physical.yaml``, else 1 with the difference."""
     a, b = Path(generated).read_text(), Path(committed).read_text() if Path(committed).is_file() else ""
     if a == b:
         print(f"{committed} reproduced from its seed")
         return 0
-    print(f"{committed} differs from what the search found ({generated}); copy it over to adopt it", file=sys.stderr)
+    print(f"{committed} differs from what the search found ({generated}); copy it over to adopt it (and "
+          "results/calibration/candidates.csv to config/physical_candidates.csv)", file=sys.stderr)
     return 1
 
 

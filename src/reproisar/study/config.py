@@ -183,7 +183,7 @@ def scenario_for(cfg: Mapping[str, Any], rid: str) -> Scenario:
     (name, value), = over.items()
     prov = dict(base.provenance)
     prov[name] = Provenance("assumed", f"sweep point of run {rid}")
-    return Scenario(provenance=prov, **{**base.values(), name: value})
+    return Scenario(provenance=prov, allow_unphysical=base.allow_unphysical, **{**base.values(), name: value})
 
 
 def errata_options(cfg: Mapping[str, Any], variant: str) -> tuple[Scenario, AOOptions]:

@@ -72,7 +72,9 @@ def set_config(cfg: Mapping[str, Any], name: str, base_dir: str | Path) -> dict[
         raise ConfigError(f"{path}: scenario.allow_unphysical: a scenario set of the pipeline must be physically "
                           "consistent; the override is for studies outside physics only")
     merged = {**cfg, "scenario": {**(cfg.get("scenario") or {}), **(over.get("scenario") or {})},
-              "figures": {**(cfg.get("figures") or {}), **(over.get("figures") or {})}}
+              "figures": {**(cfg.get("figures") or {}), **(over.get("figures") or {})},
+              # the beyond-the-paper sensitivity study runs on the link-budget set only
+              "beyond": {**(cfg.get("beyond") or {}), "sensitivity": {}}}
     return validate_config(merged, f"scenario set {name} ({path})")
 
 
