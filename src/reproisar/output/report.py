@@ -236,6 +236,11 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict
                 f"- In the search, the AO was within {gap:.2%} of the closed-form reachable bound at every point of "
                 f"Figs. 5–6 of this set (link-budget set: {f.get('link_budget_max_gap_to_bound_rel', 0):.3%}); the "
                 "certified gaps with the tighter bound and the better solutions are in the next section.", ""]
+        rb = f.get("robustness") or {}
+        if rb.get("neighbours"):
+            out += [f"- Robustness: {rb['keep_every_verdict']} of {rb['neighbours']} seeded neighbours of this set (a "
+                    f"cube of half-width {rb['radius']:g} in the unit cube of the search space) keep every verdict; "
+                    f"{rb['same_count']} reproduce as many claims.", ""]
         need = f.get("required_departures") or []
         if need:
             out += ["#### What each claim this set does not reproduce would need", "",
