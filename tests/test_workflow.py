@@ -144,6 +144,9 @@ def test_every_target_exists_and_is_valid(built):
     assert "## The paper's errata" in (built / "REPRODUCTION.md").read_text()
     errata = pd.read_csv(built / "results" / "errata" / "errata_effects.csv")
     assert set(errata.variant) == set(ERRATA_VARIANTS)
+    # the errata runs pass the check CI applies (a diagnostic run's options allow its violations)
+    ed = [built / "results" / "errata" / "runs" / v for v in ERRATA_VARIANTS]
+    assert not R.check_outputs(ed, {str(d): built / "recordings" / "errata" / f"{d.name}.rrd" for d in ed})
     for fig in FIGURES:
         assert (built / "results" / "link_budget" / "verdicts" / f"{fig}.html").stat().st_size > 0
     bench, logs = built / "results" / "benchmarks", built / "logs"

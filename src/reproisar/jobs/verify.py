@@ -36,8 +36,8 @@ def check_outputs(run_dirs: Iterable, recordings: Mapping[str, Any] | None = Non
         if s is None:
             continue
         allowed = SOLVED + NO_SOLUTION
-        if d.parent.name == "errata":  # diagnostic runs may end with violations, by design
-            allowed += ("violates_constraints",)
+        if s.get("options", {}).get("enforce_feasibility") is False:  # a diagnostic run (the errata's printed
+            allowed += ("violates_constraints",)  # forms) may end with violations, by design: its options say so
         if s["status"] not in allowed:
             problems.append(f"{d}: status {s['status']!r}: {s['stop_reason']}")
         if s["status"] in NO_SOLUTION and not (s.get("infeasible_constraint") and s.get("evidence")):
