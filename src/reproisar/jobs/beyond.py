@@ -38,9 +38,7 @@ def long_aperture_table(cfg: Mapping[str, Any], out_csv) -> pd.DataFrame:
 
 def sensitivity_point(cfg: Mapping[str, Any], name: str, value: float, log) -> pd.DataFrame:
     """Every claim with one assumed parameter changed, judged in this process (no run files)."""
-    # one parameter changed on the link-budget set (the other sensitivity values are not part of this point)
-    changed = C.validate_config({**cfg, "scenario": {**cfg["scenario"], name: value},
-                                 "beyond": {**cfg["beyond"], "sensitivity": {}}})
+    changed = C.validate_config({**C.without_sensitivity(cfg), "scenario": {**cfg["scenario"], name: value}})
     df, _ = judge(changed, progress=lambda rid: print(f"{name}={value:g}: run {rid} done", file=log, flush=True))
     df.insert(0, "parameter", name)
     df.insert(1, "value", value)

@@ -28,7 +28,7 @@ import pandas as pd
 
 from ..core.scenario import SPECS
 from .claims import CHECKS, REPRODUCED
-from .config import validate_config
+from .config import validate_config, without_sensitivity
 
 
 @dataclass(frozen=True)
@@ -71,9 +71,7 @@ def dimensions(cfg: Mapping[str, Any]) -> list[Dimension]:
 def candidate_config(cfg: Mapping[str, Any], dims: Sequence[Dimension], u: np.ndarray) -> dict[str, Any]:
     """The workflow config of the candidate at unit-cube point ``u`` (validated; the grids are the config's)."""
     scenario = {**cfg["scenario"], **{d.name: d.value(x) for d, x in zip(dims, u)}}
-    # the beyond-the-paper sensitivity values are not part of a candidate (they are checked on the link-budget set)
-    beyond = {**cfg.get("beyond", {}), "sensitivity": {}}
-    return validate_config({**cfg, "scenario": scenario, "beyond": beyond})
+    return validate_config({**without_sensitivity(cfg), "scenario": scenario})
 
 
 def link_budget_point(cfg: Mapping[str, Any], dims: Sequence[Dimension]) -> np.ndarray:

@@ -159,6 +159,13 @@ def grid_run_ids(cfg: Mapping[str, Any], key: str) -> list[str]:
     return [run_id(cfg, GRIDS[key], v) for v in cfg["figures"][key]]
 
 
+def without_sensitivity(cfg: Mapping[str, Any]) -> dict[str, Any]:
+    """``cfg`` without the beyond-the-paper sensitivity values: they are one-at-a-time changes of the link-budget
+    set, checked there, and no part of a config built on another scenario (a set, a candidate, a demonstration,
+    a sensitivity point)."""
+    return {**cfg, "beyond": {**(cfg.get("beyond") or {}), "sensitivity": {}}}
+
+
 def set_cfg(config: Mapping[str, Any], assumptions: Mapping[str, Any]) -> dict[str, Any]:
     """A workflow job's scenario-set config: the workflow config with the set's (already validated) ``scenario``
     and ``figures`` grids, which the rule passes as a param (so that a change to them reruns the job and the

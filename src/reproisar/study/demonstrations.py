@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 
 from .claims import CHECKS, Claim
-from .config import base_scenario, validate_config
+from .config import base_scenario, validate_config, without_sensitivity
 from .judge import solve_runs
 from .tables import TABLES, build_tables
 
@@ -211,8 +211,7 @@ PROPERTY_SEED = 7
 
 def with_scenario(cfg: Mapping[str, Any], overrides: Mapping[str, float]) -> dict[str, Any]:
     """The config with its ``scenario`` section replaced by ``overrides`` (validated)."""
-    beyond = {**cfg.get("beyond", {}), "sensitivity": {}}  # the sensitivity study belongs to the link-budget set
-    return validate_config({**cfg, "scenario": dict(overrides), "beyond": beyond}, "demonstration")
+    return validate_config({**without_sensitivity(cfg), "scenario": dict(overrides)}, "demonstration")
 
 
 def judge_tables(cfg: Mapping[str, Any], table_names) -> dict[str, pd.DataFrame]:

@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from ..core.scenario import ScenarioError, load_yaml
-from .config import ConfigError, validate_config
+from .config import ConfigError, validate_config, without_sensitivity
 
 LINK_BUDGET = "link_budget"
 #: folders of results/ and figures/ that are not scenario sets (results/runs/: python -m reproisar)
@@ -71,10 +71,8 @@ def set_config(cfg: Mapping[str, Any], name: str, base_dir: str | Path) -> dict[
     if "allow_unphysical" in (over.get("scenario") or {}):
         raise ConfigError(f"{path}: scenario.allow_unphysical: a scenario set of the pipeline must be physically "
                           "consistent; the override is for studies outside physics only")
-    merged = {**cfg, "scenario": {**(cfg.get("scenario") or {}), **(over.get("scenario") or {})},
-              "figures": {**(cfg.get("figures") or {}), **(over.get("figures") or {})},
-              # the beyond-the-paper sensitivity study runs on the link-budget set only
-              "beyond": {**(cfg.get("beyond") or {}), "sensitivity": {}}}
+    merged = {**without_sensitivity(cfg), "scenario": {**(cfg.get("scenario") or {}), **(over.get("scenario") or {})},
+              "figures": {**(cfg.get("figures") or {}), **(over.get("figures") or {})}}
     return validate_config(merged, f"scenario set {name} ({path})")
 
 
