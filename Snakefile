@@ -6,6 +6,17 @@
 # by reproisar.study.config.validate_config (both in workflow/rules/common.smk, before any job runs).
 
 
+import sys
+
+from reproisar.core.yamlfile import ScenarioError, load_yaml
+
+try:  # Snakemake's own loader gives a traceback (or expands an alias bomb): read it safely first
+    load_yaml(Path(workflow.basedir) / "config" / "config.yaml")
+except ScenarioError as exc:
+    print(f"error: bad config: {' '.join(str(exc).split())}", file=sys.stderr)
+    sys.exit(2)
+
+
 configfile: Path(workflow.basedir) / "config" / "config.yaml"
 
 
@@ -15,6 +26,7 @@ include: "workflow/rules/tables.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/certify.smk"
+include: "workflow/rules/imaging.smk"
 include: "workflow/rules/beyond.smk"
 include: "workflow/rules/calibrate.smk"
 

@@ -24,6 +24,19 @@ figures:
   # energy floor to cross the budget under the default scenario)
   fig9_snr_min_db: [-30, -25, -20, -15, -10, -5, 0, 5, 10, 15, 20]
 
+# The bistatic SAR images of the default run and of Fig. 4's trajectories (reproisar.study.imaging; the ranges
+# and reasons of each setting are in reproisar.study.imaging.SETTING_RANGES): how finely the point-spread function
+# is sampled and measured, not what it is. The PSF of a matched-filtered LFM depends on B, not on T_p, once
+# T_p B >> 1; T_p B = 300 keeps the echoes short (the processing-gain assumption's 10 us would give the same PSF
+# at five times the samples).
+imaging:
+  time_bandwidth: 300
+  pixels: 128
+  pixel_fraction: 0.25
+  grid_spacing_cells: 8
+  azimuth_oversampling: 1.25
+  range_oversampling: 1.25
+
 # The scenario sets the pipeline builds, side by side (reproisar.study.scenario_sets): each maps to its
 # overrides file on top of this config; link_budget is the documented defaults, physical the calibration
 # search's best in the physically consistent space. Every set's outputs: results/<set>/, figures/<set>/,

@@ -66,6 +66,14 @@ def _argparse_exit(args, tmp_path):
     (b"p_max_w: [1\n", "not valid YAML"),
     (b"processing_gain: 1.5e7\n", "processing_gain"),
     (b"- 1\n- 2\n", "mapping"),
+    (b"? [a, b]\n: 1\n", "a key must be a name or a number"),
+    (b"p_max_w: " + b"9" * 400 + b"\n", "400 digits"),
+    (b"a: &a [x,x,x,x,x,x,x,x,x]\nb: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a]\nc: &c [*b,*b,*b,*b,*b,*b,*b,*b,*b]\n"
+     b"d: &d [*c,*c,*c,*c,*c,*c,*c,*c,*c]\ne: &e [*d,*d,*d,*d,*d,*d,*d,*d,*d]\nf: &f [*e,*e,*e,*e,*e,*e,*e,*e,*e]\n",
+     "alias bomb"),
+    (b"a: &a [*a]\n", "alias bomb"),
+    (b"a: " + b"[" * 5000 + b"]" * 5000 + b"\n", "nested too deeply"),
+    (b"# " + b"x" * (1 << 20) + b"\n", "more than the 1048576"),
 ])
 def test_cli_rejects_bad_files_naming_the_file(tmp_path, capsys, content, needle):
     f = tmp_path / "s.yaml"
@@ -73,6 +81,57 @@ def test_cli_rejects_bad_files_naming_the_file(tmp_path, capsys, content, needle
     assert main([str(f), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and needle in err, err
+
+
+def test_cli_refuses_special_files_without_reading_them(tmp_path, capsys):
+    import os
+
+    fifo = tmp_path / "fifo.yaml"
+    os.mkfifo(fifo)  # reading it would block forever
+    for f in (fifo, Path("/dev/zero")):  # and /dev/zero never ends
+        assert main([str(f), "--out", str(tmp_path / "out")]) == 2
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) == 1 and "not a regular file" in err, err
+
+
+def _tree(root):
+    return sorted(str(p.relative_to(root)) for p in Path(root).rglob("*"))
+
+
+@pytest.mark.parametrize("fault", ["out_is_a_file", "name_too_long", "recordings_is_a_file"])
+def test_cli_output_faults_exit_3_with_one_line_before_solving(tmp_path, capsys, fault, monkeypatch):
+    import reproisar.jobs.runs as p
+
+    monkeypatch.setattr(p, "run_scenario", lambda *a, **k: pytest.fail("solved although the outputs are unwritable"))
+    (tmp_path / "file").write_text("x")
+    args = {"out_is_a_file": ["--out", str(tmp_path / "file")],
+            "name_too_long": ["--out", str(tmp_path / ("d" * 300))],
+            "recordings_is_a_file": ["--out", str(tmp_path / "out"), "--recordings", str(tmp_path / "file")]}[fault]
+    before = _tree(tmp_path)
+    assert main(args + ["--run-id", "x"]) == 3
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and err.startswith("error: cannot write") and "Traceback" not in err, err
+    assert [f for f in _tree(tmp_path) if f not in before and not f.startswith("out")] == []
+
+
+def test_a_full_disk_while_writing_is_exit_3_and_leaves_no_temporary_file(tmp_path, capsys, monkeypatch):
+    import errno
+    import os
+
+    real = os.fsync
+    calls = {"n": 0}
+
+    def full(fd):  # the probe passes; the first file of the run finds the disk full
+        calls["n"] += 1
+        if calls["n"] > 2:
+            raise OSError(errno.ENOSPC, "No space left on device")
+        return real(fd)
+
+    monkeypatch.setattr(os, "fsync", full)
+    code = main(["--set", "duration_s=5", "--out", str(tmp_path / "out"), "--run-id", "x", "--no-recording"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 3 and len(err) == 1 and "No space left on device" in err[0] and "Traceback" not in err[0], err
+    assert not [f for f in (tmp_path / "out").rglob("*") if ".tmp" in f.name]
 
 
 def test_cli_missing_file_and_folder(tmp_path, capsys):

@@ -22,6 +22,7 @@ Exit codes (one meaning each):
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import sys
 import traceback
@@ -45,6 +46,37 @@ def _check_run_id(rid: str) -> str:
         raise ValueError(f"--run-id {rid[:80]!r}{'...' if len(rid) > 80 else ''} must be a plain name of 1 to 200 "
                          "letters, digits and . _ = + - (no path separator, no '..')")
     return rid
+
+
+def _io_message(exc: OSError) -> str:
+    """One line for a file-system fault: the file and the system's reason."""
+    name = exc.filename if exc.filename is not None else "an output file"
+    return f"cannot write {name}: {exc.strerror or type(exc).__name__}"
+
+
+def _check_writable(folder: Path) -> None:
+    """Create ``folder`` and write a probe file in it (OSError if it is a file, read-only, full, ...)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    if not folder.is_dir():
+        raise NotADirectoryError(20, "not a folder", str(folder))
+    probe = folder / f".write-probe-{os.getpid()}"
+    try:
+        with open(probe, "wb") as fh:
+            fh.write(b"0" * 4096)
+            fh.flush()
+            os.fsync(fh.fileno())
+    finally:
+        probe.unlink(missing_ok=True)
+
+
+def _write_log(path: Path, text: str) -> str:
+    """Write the traceback log; say where it went, or that it could not be written."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text)
+        return f"traceback in {path}"
+    except OSError as exc:
+        return f"the traceback could not be written: {_io_message(exc)}"
 
 
 class _Parser(argparse.ArgumentParser):
@@ -88,17 +120,25 @@ def main(argv: list[str] | None = None) -> int:
     except (ScenarioError, ValueError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    from .jobs.runs import run_scenario
-
     rec = None if args.no_recording else Path(args.recordings) / f"{rid}.rrd"
     outdir = Path(args.out) / rid
+    try:  # before any solve: an output folder that cannot be written is one line, not a lost run
+        _check_writable(outdir)
+        if rec is not None:
+            _check_writable(rec.parent)
+    except OSError as exc:
+        print(f"error: {_io_message(exc)}", file=sys.stderr)
+        return EXIT_FAILURE
+    from .jobs.runs import run_scenario
+
     try:
         res = run_scenario(scn, options, outdir, rec, rid)
+    except OSError as exc:  # a file-system fault while writing (disk full, ...): one line, exit 3
+        print(f"error: {_io_message(exc)}; the run's outputs are incomplete", file=sys.stderr)
+        return EXIT_FAILURE
     except Exception as exc:  # noqa: BLE001 - an unexpected error: one line here, the traceback in the log
-        outdir.mkdir(parents=True, exist_ok=True)
-        log = outdir / "error.log"
-        log.write_text(traceback.format_exc())
-        print(f"error: unexpected {type(exc).__name__}: {' '.join(str(exc).split())[:300]} (traceback in {log})",
+        where = _write_log(outdir / "error.log", traceback.format_exc())
+        print(f"error: unexpected {type(exc).__name__}: {' '.join(str(exc).split())[:300]} ({where})",
               file=sys.stderr)
         return EXIT_FAILURE
     print(f"wrote {outdir}/" + ("" if rec is None else f" and {rec} (open with: rerun {rec})"))

@@ -47,7 +47,7 @@ rule reproduction:
         errata="results/errata/errata_effects.csv",
         certificates=[ROOTS[s]["certificates"] for s in SETS],
         drop="results/single_haps_drop.csv",
-        fig9=[f"{ROOTS[s]['tables']}/{t}.csv" for s in SETS for t in ("fig9_single_haps", "consistency")],
+        fig9=[f"{ROOTS[s]['tables']}/{t}.csv" for s in SETS for t in ("fig9_single_haps", "consistency", "imaging")],
     output:
         "REPRODUCTION.md",
     log:

@@ -41,6 +41,8 @@ ROOTS = {s: S.roots(s) for s in SETS}
 #: the same layout as path patterns over the {scenario_set} wildcard (the rules' inputs and outputs)
 P = S.roots("{scenario_set}")
 RUN_IDS = {s: C.all_run_ids(SET_CFG[s]) for s in SETS}
+#: scenario set -> the runs whose bistatic SAR images are formed (the default run and Fig. 4's)
+IMAGED = {s: C.imaged_run_ids(SET_CFG[s]) for s in SETS}
 ERRATA = CFG["errata_variants"]
 
 
@@ -115,6 +117,26 @@ def certify_inputs(wildcards):
     return run_files(sorted({rid for _, rid in certified_points(SET_CFG[s])}), ROOTS[s]["runs"])
 
 
+def imaging_inputs(wildcards):
+    """Every imaged run's rows, images and imaging recording of one set."""
+    s, r = wildcards.scenario_set, ROOTS[wildcards.scenario_set]
+    return {
+        "tables": [f"{r['imaging']}/{rid}.csv" for rid in IMAGED[s]],
+        "images": [f"{r['imaging']}/{rid}.npz" for rid in IMAGED[s]],
+        "recordings": [f"{r['recordings']}/imaging/{rid}.rrd" for rid in IMAGED[s]],
+    }
+
+
+def imaging_images(wildcards):
+    """The image files of one set's imaged runs (the figure's input)."""
+    return imaging_inputs(wildcards)["images"]
+
+
+def imaged_runs(wildcards):
+    """The imaged run ids of one set, in order (a param: the scripts pair them with the inputs)."""
+    return IMAGED[wildcards.scenario_set]
+
+
 def set_targets(s):
     """Every output of scenario set ``s``."""
     r = ROOTS[s]
@@ -122,7 +144,9 @@ def set_targets(s):
         expand(f"{r['figures']}/{{fig}}.{{ext}}", fig=FIGURES, ext=("png", "pdf"))
         + expand(f"{r['tables']}/{{table}}.csv", table=TABLES)
         + expand(f"{r['recordings']}/{{run_id}}.rrd", run_id=RUN_IDS[s])
-        + [r["check"], r["claims"], r["certificates"]]
+        + [r["check"], r["claims"], r["certificates"], f"{r['tables']}/imaging.csv"]
+        + expand(f"{r['figures']}/imaging.{{ext}}", ext=("png", "pdf"))
+        + expand(f"{r['recordings']}/imaging/{{run_id}}.rrd", run_id=IMAGED[s])
         + expand(f"{r['verdicts']}/{{fig}}.html", fig=FIGURES)
     )
 

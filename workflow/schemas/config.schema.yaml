@@ -71,6 +71,20 @@ properties:
           properties:
             values: {$ref: "#/$defs/grid"}
             reason: {type: string, minLength: 1}
+  imaging:
+    description: how the bistatic SAR images are simulated and measured (reproisar.study.imaging.ImagingSettings)
+    type: object
+    additionalProperties: false
+    properties:
+      time_bandwidth: {type: number}
+      pixels: {type: integer}
+      pixel_fraction: {type: number}
+      grid_spacing_cells: {type: number}
+      azimuth_oversampling: {type: number}
+      range_oversampling: {type: number}
+      cut_fraction: {type: number}
+      cut_half_cells: {type: number}
+      max_pulses: {type: integer}
   scenario_sets:
     description: scenario set -> its overrides file (null for link_budget, the documented defaults)
     type: object

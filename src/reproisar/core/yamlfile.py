@@ -2,19 +2,33 @@
 
 from __future__ import annotations
 
+import stat
 from pathlib import Path
 
 import yaml
 
 from .errors import ScenarioError
 
+#: the largest YAML file read [bytes]: every config and scenario file of the project is a few kB
+MAX_BYTES = 1 << 20
+#: the most nodes a document may expand to, aliases counted at every use (a nested-alias bomb of a few
+#: hundred bytes expands to billions)
+MAX_NODES = 100_000
+#: the largest integer magnitude accepted (a float's range; a 400-digit integer is no physical value)
+MAX_INT = 2**1023
+
 
 class _UniqueKeyLoader(yaml.SafeLoader):
-    """YAML's safe loader, refusing a key given twice in one mapping (YAML keeps the last silently)."""
+    """YAML's safe loader, refusing a key given twice in one mapping (YAML keeps the last silently), a key
+    that is not a scalar, and integers beyond a float's range."""
 
     def construct_mapping(self, node, deep=False):
         seen = set()
         for key_node, _ in node.value:
+            if not isinstance(key_node, yaml.ScalarNode):
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"a key must be a name or a number, not a {key_node.id} (line "
+                    f"{key_node.start_mark.line + 1})", key_node.start_mark)
             key = self.construct_object(key_node, deep=deep)
             if key in seen:
                 raise yaml.constructor.ConstructorError(
@@ -22,10 +36,52 @@ class _UniqueKeyLoader(yaml.SafeLoader):
             seen.add(key)
         return super().construct_mapping(node, deep)
 
+    def construct_yaml_int(self, node):
+        value = super().construct_yaml_int(node)
+        if abs(value) > MAX_INT:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"integer of {len(str(abs(value)))} digits is beyond a float's range (line "
+                f"{node.start_mark.line + 1})", node.start_mark)
+        return value
+
+
+_UniqueKeyLoader.add_constructor("tag:yaml.org,2002:int", _UniqueKeyLoader.construct_yaml_int)
+
+
+def _expanded_nodes(node, memo=None) -> int:
+    """How many nodes ``node`` stands for with every alias expanded (memoized: linear in the document)."""
+    memo = {} if memo is None else memo
+    key = id(node)
+    if key in memo:
+        return memo[key]
+    memo[key] = MAX_NODES + 1  # a node reached again while it is being counted: a recursive document
+    if isinstance(node, yaml.SequenceNode):
+        n = 1 + sum(_expanded_nodes(c, memo) for c in node.value)
+    elif isinstance(node, yaml.MappingNode):
+        n = 1 + sum(_expanded_nodes(k, memo) + _expanded_nodes(v, memo) for k, v in node.value)
+    else:
+        n = 1
+    memo[key] = min(n, 10 * MAX_NODES)
+    return memo[key]
+
 
 def _read_text(path: Path) -> str:
+    """The file's text: a regular file of at most :data:`MAX_BYTES`, UTF-8 (a FIFO, a device such as
+    /dev/zero or a huge file is refused before it is read)."""
     try:
-        return path.read_text(encoding="utf-8")
+        st = path.stat()
+        if path.is_dir():
+            raise IsADirectoryError
+        if not stat.S_ISREG(st.st_mode):
+            raise ScenarioError(f"{path}: not a regular file (a FIFO, a device or a socket): not read")
+        if st.st_size > MAX_BYTES:
+            raise ScenarioError(f"{path}: {st.st_size} bytes, more than the {MAX_BYTES} a config or scenario "
+                                "file may have: not read")
+        with open(path, "rb") as fh:
+            data = fh.read(MAX_BYTES + 1)
+        if len(data) > MAX_BYTES:
+            raise ScenarioError(f"{path}: more than {MAX_BYTES} bytes: not read")
+        return data.decode("utf-8")
     except FileNotFoundError:
         raise ScenarioError(f"{path}: no such file") from None
     except IsADirectoryError:
@@ -47,7 +103,20 @@ def load_yaml(path: str | Path):
     path = Path(path)
     text = _read_text(path)
     try:
-        return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
+        loader = _UniqueKeyLoader(text)
+        try:
+            node = loader.get_single_node()
+            if node is None:
+                return None
+            size = _expanded_nodes(node)
+            if size > MAX_NODES:
+                raise ScenarioError(f"{path}: expands to more than {MAX_NODES} YAML nodes (aliases counted at each "
+                                    "use, or a recursive alias): refused as an alias bomb")
+            return loader.construct_document(node)
+        finally:
+            loader.dispose()
+    except RecursionError:
+        raise ScenarioError(f"{path}: nested too deeply to read") from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
         where = f" at line {mark.line + 1}" if mark is not None else ""

@@ -10,5 +10,6 @@ call into this package. No math here (the study layer computes; the output layer
 * :mod:`.certify` -- the certified optimality gaps of Figs. 5-6;
 * :mod:`.beyond` -- multi-start, the SLSQP cross-check, long apertures, sensitivity, BEYOND.md;
 * :mod:`.calibration` -- the calibration search, its report and its reproducibility check;
+* :mod:`.imaging` -- the bistatic SAR images of a run, a set's imaging table and figure;
 * :mod:`.files` -- each rule's library inputs, derived from its script's import closure.
 """

@@ -24,6 +24,7 @@ def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md,
     if table_dirs:
         tables = {"single_haps_drop": pd.read_csv(single_haps_drop_csv) if single_haps_drop_csv else None,
                   "fig9_by_set": {s: pd.read_csv(Path(d) / "fig9_single_haps.csv") for s, d in table_dirs.items()},
-                  "consistency_by_set": {s: pd.read_csv(Path(d) / "consistency.csv") for s, d in table_dirs.items()}}
+                  "consistency_by_set": {s: pd.read_csv(Path(d) / "consistency.csv") for s, d in table_dirs.items()},
+                  "imaging_by_set": {s: pd.read_csv(Path(d) / "imaging.csv") for s, d in table_dirs.items()}}
     return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md, scenarios, findings,
                   dict(certificates) if certificates else None, tables)

@@ -23,11 +23,15 @@ from ..study.record import RunRecord, clean_tree
 def _atomic_write(path: Path, data: bytes) -> None:
     """Write ``data`` to ``path`` through a temporary name in the same folder, then rename."""
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    with open(tmp, "wb") as fh:
-        fh.write(data)
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "wb") as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:  # a full disk, a read-only folder: no temporary file left behind
+        tmp.unlink(missing_ok=True)
+        raise
 
 
 def _csv_bytes(df: pd.DataFrame) -> bytes:

@@ -179,6 +179,10 @@ def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios:
         text += "\n".join(scenario_sets_markdown(claims, scenarios, findings or {})) + "\n"
     if tables and tables.get("consistency_by_set"):
         text += "\n".join(consistency_markdown(tables["consistency_by_set"])) + "\n"
+    if tables and tables.get("imaging_by_set"):
+        from .imaging_report import imaging_markdown
+
+        text += "\n".join(imaging_markdown(tables["imaging_by_set"])) + "\n"
     if certificates:
         from .certificates import certificates_markdown, read_certificates
 

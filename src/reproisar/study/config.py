@@ -42,7 +42,7 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     """Check every value of the workflow config that the schema cannot; returns it as plain dicts."""
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"{origin}: the config must be a mapping; got {type(cfg).__name__}")
-    known = {"scenario", "ao", "figures", "errata_variants", "beyond", "calibration", "scenario_sets"}
+    known = {"scenario", "ao", "figures", "errata_variants", "beyond", "calibration", "scenario_sets", "imaging"}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
@@ -54,6 +54,12 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
         if SPECS[name].provenance.kind == "derived":
             raise ConfigError(f"{origin}: calibration.parameters: {name!r} is derived "
                               f"({SPECS[name].provenance.source}), not searched")
+    from .imaging_settings import ImagingSettings
+
+    try:
+        ImagingSettings.from_mapping(out["imaging"], f"{origin}: imaging")
+    except ValueError as exc:
+        raise ConfigError(str(exc)) from None
     base_scenario(out)
     opts = ao_options(out)
     bad = sorted(set(out["figures"]) ^ set(GRIDS))
@@ -178,6 +184,12 @@ def all_run_ids(cfg: Mapping[str, Any]) -> list[str]:
     ids = ["default"]
     for key in sorted(GRIDS):
         ids += grid_run_ids(cfg, key)
+    return sorted(set(ids), key=ids.index)
+
+
+def imaged_run_ids(cfg: Mapping[str, Any]) -> list[str]:
+    """The runs whose images are formed (reproisar.study.imaging): the default run and Fig. 4's trajectories."""
+    ids = ["default"] + grid_run_ids(cfg, "fig4_durations_s")
     return sorted(set(ids), key=ids.index)
 
 

@@ -28,7 +28,8 @@ def roots(name: str) -> dict[str, str]:
     base = f"results/{name}"
     return {"runs": f"{base}/runs", "tables": f"{base}/tables", "figures": f"figures/{name}",
             "recordings": f"recordings/{name}", "verdicts": f"{base}/verdicts", "claims": f"{base}/claims.csv",
-            "check": f"{base}/check.txt", "certificates": f"{base}/certificates.csv"}
+            "check": f"{base}/check.txt", "certificates": f"{base}/certificates.csv",
+            "imaging": f"{base}/imaging"}
 
 
 def set_names(cfg: Mapping[str, Any]) -> list[str]:

@@ -1,0 +1,68 @@
+"""The bistatic SAR images as workflow jobs: per run, its images, table rows and imaging recording; per
+scenario set, the imaging table (every run's output checked first) and the figure drawn from it."""
+
+from __future__ import annotations
+
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+import pandas as pd
+
+from ..output import imaging as out
+from ..output import io
+from ..output.imaging_figure import imaging_figure
+from ..study import imaging as si
+
+
+def image_one_run(run_dir, settings: Mapping[str, Any] | None, table_csv, images_npz, recording, log) -> pd.DataFrame:
+    """Image the first, middle and last CPI of the verified run in ``run_dir``; write its rows, its images
+    and its imaging recording. A run without a trajectory is an error naming it (nothing to image)."""
+    rec = io.read_run(run_dir)
+    if len(rec.slots) == 0:
+        raise SystemExit(f"{run_dir}: the run is {rec.summary['status']} ({rec.summary.get('stop_reason', '')}): "
+                         "it has no trajectory to image")
+    cfg = si.ImagingSettings.from_mapping(settings)
+    images = si.image_run(rec.scenario, rec.slots, cfg)
+    table = out.check_table(si.run_table(rec.run_id, images), f"{table_csv} (computed)", 9 * len(si.CPIS))
+    for w in si.CPIS:
+        r = images[w].rows[0]
+        print(f"[{rec.run_id}] {w} CPI, slot {r['slot']}: {r['n_pulses']} pulses at {r['prf_hz']:.0f} Hz; "
+              f"range {r['range_rayleigh_m']:.3g} m (paper {r['range_res_paper_m']:.3g} m), azimuth "
+              f"{r['azimuth_rayleigh_m']:.3g} m (paper {r['azimuth_res_paper_m']:.3g} m)", file=log, flush=True)
+    io.write_table(table, table_csv)
+    out.write_images(images, images_npz)
+    start = np.array([[rec.scenario.uav_x0_m, rec.scenario.uav_y0_m, rec.scenario.uav_z0_m]])
+    out.write_imaging_recording(recording, rec.run_id, np.vstack([start, rec.slots[["x_m", "y_m", "z_m"]].to_numpy()]),
+                                images)
+    return table
+
+
+def make_imaging_table(run_ids: Sequence[str], tables: Sequence, images: Sequence, recordings: Sequence,
+                       settings: Mapping[str, Any] | None, out_csv) -> pd.DataFrame:
+    """Check every run's imaging outputs (its rows, its images, its recording read back), then write the
+    set's imaging table; ``SystemExit`` naming each problem, and nothing written, if any is wrong."""
+    pixels = si.ImagingSettings.from_mapping(settings).pixels
+    frames, problems = [], []
+    for rid, t, npz, rrd in zip(run_ids, tables, images, recordings):
+        try:
+            df = out.check_table(pd.read_csv(t), str(t), 9 * len(si.CPIS))
+            if set(df.run_id) != {rid}:
+                raise out.ImagingOutputError(f"{t}: holds runs {sorted(set(df.run_id))}, expected {rid!r}")
+            imgs = out.read_images(npz, pixels)
+            back = out.verify_imaging_recording(rrd, {w: imgs[w]["image_db"].shape for w in si.CPIS})
+            for w in si.CPIS:  # a recording swapped for another run's, or an edited image file
+                if not np.array_equal(back[w], imgs[w]["image_db"]):
+                    raise out.ImagingOutputError(f"{rrd}: its {w} image differs from {npz}'s (another run's "
+                                                 "recording, or an edited file); rerun the imaging of this run")
+            frames.append(df)
+        except (out.ImagingOutputError, OSError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
+            problems.append(str(exc))
+    if problems:
+        raise SystemExit("imaging check failed:\n" + "\n".join(problems))
+    return io.write_table(pd.concat(frames, ignore_index=True), out_csv)
+
+
+def draw_imaging_figure(table_csv, run_ids: Sequence[str], images: Sequence, out_png) -> None:
+    """The figure of one set's images, from its imaging table and the images it checked."""
+    table = out.check_table(pd.read_csv(table_csv), str(table_csv))
+    imaging_figure(table, {rid: out.read_images(p) for rid, p in zip(run_ids, images)}, out_png)

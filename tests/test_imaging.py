@@ -1,0 +1,132 @@
+"""The bistatic SAR simulator (reproisar.core.imaging) against textbook cases, and its use on a run
+(reproisar.study.imaging)."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from reproisar.core import imaging as im
+from reproisar.core.constants import SPEED_OF_LIGHT_MPS as C
+from reproisar.study import imaging as si
+
+LAM = 0.03
+
+
+def _monostatic(bandwidth_hz=150e6, cpi_s=1.0, speed_mps=100.0, slant_m=5000.0, altitude_m=3000.0, tb=300.0):
+    """A monostatic radar flying a straight line along x, a target at broadside in the middle of the CPI;
+    returns the target, the slant-range and along-track unit vectors, the data and what back-projects."""
+    target = np.array([0.0, math.sqrt(slant_m**2 - altitude_m**2), 0.0])
+
+    def track(t):
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        return np.c_[speed_mps * (t - cpi_s / 2), np.zeros_like(t), np.full_like(t, altitude_m)]
+
+    u_r = target - track(cpi_s / 2)[0]
+    u_r /= np.linalg.norm(u_r)
+    u_a = np.array([1.0, 0.0, 0.0])
+    dr, da = C / (2 * bandwidth_hz), LAM * slant_m / (2 * speed_mps * cpi_s)
+    scene = np.array([target + a * 20 * dr * u_r + b * 20 * da * u_a for a in (-1, 1) for b in (-1, 1)])
+    smp = im.choose_sampling(scene, track, track, 0.0, cpi_s, LAM, bandwidth_hz, tb / bandwidth_hz)
+    p = track(smp.pulse_times_s)
+    start, n, keep = im.fast_time_window(scene, p, p, smp)
+    data = im.range_compress(im.simulate_echoes(target, p, p, smp, start, n), smp, keep)
+
+    def image(points):
+        return im.backproject(data, smp, start, p, p, points)
+
+    return target, u_r, u_a, dr, da, image
+
+
+def _cut(image, target, direction, cell, frac=1 / 16, half=12):
+    k = np.arange(-int(half / frac), int(half / frac) + 1)
+    return im.cut_metrics(image(target + (k * frac * cell)[:, None] * direction), frac * cell)
+
+
+def test_monostatic_resolutions_are_the_textbook_ones():
+    target, u_r, u_a, dr, da, image = _monostatic()
+    r, a = _cut(image, target, u_r, dr), _cut(image, target, u_a, da)
+    # peak to first null: c/(2B) and λR/(2L); the −3 dB width of an unweighted response is 0.886 of it
+    assert r.rayleigh_m == pytest.approx(dr, rel=0.05)
+    assert a.rayleigh_m == pytest.approx(da, rel=0.05)
+    assert r.width_3db_m == pytest.approx(im.SINC_3DB_OVER_RAYLEIGH * dr, rel=0.05)
+    assert a.width_3db_m == pytest.approx(im.SINC_3DB_OVER_RAYLEIGH * da, rel=0.05)
+
+
+def test_unweighted_lfm_range_cut_has_the_sinc_sidelobes():
+    target, u_r, _, dr, _, image = _monostatic()
+    r = _cut(image, target, u_r, dr)
+    assert r.pslr_db == pytest.approx(-13.26, abs=0.4)
+    assert r.islr_db == pytest.approx(-9.9, abs=0.6)  # −9.7 dB over all sidelobes; the cut holds ±12 cells
+
+
+def test_psf_peak_lands_on_the_target_within_one_pixel():
+    target, u_r, u_a, dr, da, image = _monostatic()
+    g = np.arange(64) - 32
+    frac = 0.25
+    pix = target + (g[:, None, None] * frac * dr * u_r + g[None, :, None] * frac * da * u_a).reshape(-1, 3)
+    power = np.abs(image(pix)).reshape(64, 64) ** 2
+    i, j = np.unravel_index(int(np.argmax(power)), power.shape)
+    assert abs(g[i]) <= 1 and abs(g[j]) <= 1
+    assert power.max() == pytest.approx(1.0, rel=0.05)  # unit peak: every pulse adds in phase
+
+
+@settings(max_examples=4)
+@given(st.floats(50e6, 300e6))
+def test_range_resolution_scales_as_one_over_b(bandwidth_hz):
+    target, u_r, _, dr, _, image = _monostatic(bandwidth_hz=bandwidth_hz)
+    r = _cut(image, target, u_r, dr)
+    assert r.rayleigh_m * bandwidth_hz == pytest.approx(C / 2, rel=0.05)
+
+
+@settings(max_examples=4)
+@given(st.floats(0.5, 2.0))
+def test_azimuth_resolution_scales_as_one_over_the_cpi(cpi_s):
+    target, _, u_a, _, da, image = _monostatic(cpi_s=cpi_s)
+    a = _cut(image, target, u_a, da)
+    assert a.rayleigh_m * cpi_s == pytest.approx(LAM * 5000.0 / (2 * 100.0), rel=0.05)
+
+
+def test_cut_metrics_of_an_analytic_sinc():
+    x = np.linspace(-12, 12, 2401)
+    m = im.cut_metrics(np.sinc(x), x[1] - x[0])
+    assert m.rayleigh_m == pytest.approx(1.0, rel=1e-3)
+    assert m.width_3db_m == pytest.approx(im.SINC_3DB_OVER_RAYLEIGH, rel=1e-3)
+    assert m.pslr_db == pytest.approx(-13.26, abs=0.02)
+    assert abs(m.peak_offset_m) < 1e-9
+    with pytest.raises(ValueError, match="main lobe reaches the end"):
+        im.cut_metrics(np.sinc(np.linspace(-0.5, 0.5, 11)), 0.1)
+    with pytest.raises(ValueError, match="no energy"):
+        im.cut_metrics(np.zeros(11), 0.1)
+
+
+def test_lfm_pulse_sweeps_its_band_inside_its_length():
+    t = np.arange(-10, 310) / 100e6
+    s = im.lfm_pulse(t, 100e6, 300 / 100e6 * 1.0 - 1e-12)
+    assert np.all(s[t < 0] == 0) and np.all(s[t >= 3e-6] == 0)
+    f = np.diff(np.unwrap(np.angle(s[(t >= 0) & (t < 3e-6)]))) * 100e6 / (2 * np.pi)
+    assert f.min() == pytest.approx(-50e6, rel=0.02) and f.max() == pytest.approx(50e6, rel=0.02)
+
+
+def test_too_many_pulses_is_refused_with_the_numbers():
+    def track(t):
+        t = np.atleast_1d(np.asarray(t, dtype=float))
+        return np.c_[100 * t, np.zeros_like(t), np.full_like(t, 100.0)]
+
+    scene = np.array([[a, 200 + b, 0.0] for a in (-500, 500) for b in (-5, 5)])
+    with pytest.raises(ValueError, match="more than max_pulses = 100"):
+        im.choose_sampling(scene, track, track, 0.0, 1.0, LAM, 1e8, 3e-6, max_pulses=100)
+
+
+def test_settings_are_checked_with_the_key_value_and_range():
+    assert si.ImagingSettings.from_mapping({"pixels": 64}).pixels == 64
+    with pytest.raises(ValueError, match=r"imaging\.pixel_fraction = 0\.9: must be a number in \[0\.05, 0\.5\]"):
+        si.ImagingSettings.from_mapping({"pixel_fraction": 0.9})
+    with pytest.raises(ValueError, match="unknown key"):
+        si.ImagingSettings.from_mapping({"pixel": 64})
+    with pytest.raises(ValueError, match="integer"):
+        si.ImagingSettings.from_mapping({"pixels": 64.5})
+    with pytest.raises(ValueError, match="must be a number"):
+        si.ImagingSettings.from_mapping({"pixels": True})
