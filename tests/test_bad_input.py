@@ -223,6 +223,16 @@ def _with(path, value):
     (("scenario", "rho0_db"), 1e4, "rho0_db"),
     (("scenario", "processing_gain"), "1.5e7", "processing_gain"),
     (("scenario", "slot_s"), 0.001, "memory limit"),
+    (("beyond", "long_aperture_slots_s"), [0.0], "beyond.long_aperture_slots_s"),
+    (("beyond", "crosscheck_duration_s"), 1e9, "beyond.crosscheck_duration_s"),
+    (("beyond", "multistart_grid"), "fig10", "beyond.multistart_grid"),
+    (("calibration", "parameters"), {"uav_z0_m": {"range": [480.0, 20.0], "reason": "r"}}, "reversed"),
+    (("calibration", "parameters"), {"uav_z0_m": {"range": [0.0, 5e4], "reason": "r"}}, "documented range"),
+    (("calibration", "parameters"), {"snr_min_db": {"range": [-10.0, 10.0], "scale": "log", "reason": "r"}},
+     "log scale"),
+    (("errata_variants",), [], "errata_variants is empty"),
+    (("imaging", "pixels"), 4, "imaging.pixels"),
+    (("ao", "max_solves"), 0, "max_solves"),
 ])
 def test_config_check_rejects_each_bad_value_naming_it(path, value, name):
     cfg = _with(path, value)
@@ -304,3 +314,37 @@ def test_run_ids_keep_close_grid_points_apart_and_refuse_empty_or_huge_names():
                            capture_output=True, text=True, timeout=120)
         assert r.returncode == 2, r.stderr
         assert "--run-id" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_phase_one_stops_at_its_work_bound_and_says_so(monkeypatch):
+    import reproisar.solve.infeasibility as inf
+
+    real = inf._worst
+
+    def never_feasible(scn, q, v, tol):  # every start and every SLSQP point reported infeasible
+        rep, worst = real(scn, q, v, tol)
+        rep.violation[worst] = max(rep.violation[worst], 1.0)
+        return rep, worst
+
+    monkeypatch.setattr(inf, "_worst", never_feasible)
+    lines = []
+    ev = inf.phase_one(Scenario(duration_s=10.0), max_s=1e-6, progress=lines.append)
+    assert ev.start_point is None and "stopped at its work bound of 1e-06 s" in ev.message
+    assert lines and lines[0].startswith("phase I: 24 starts infeasible")
+
+
+@pytest.mark.parametrize("kw", [dict(max_solves=0), dict(max_solves=2.5), dict(max_solves=True),
+                                dict(phase_one_max_s=0.0), dict(phase_one_max_s=float("inf"))])
+def test_work_bounds_are_validated(kw):
+    with pytest.raises(ValueError, match=next(iter(kw))):
+        AOOptions(**kw)
+
+
+def test_a_trust_region_that_barely_shrinks_stops_at_the_solve_bound():
+    from reproisar.solve.ao import run_ao
+
+    res = run_ao(Scenario(duration_s=5.0), AOOptions(trust_region_shrink=1.0001, tol=1e-15, max_solves=6))
+    assert len(res.history) <= 6
+    assert res.status in ("iteration_cap", "converged")
+    if res.status == "iteration_cap":
+        assert "max_solves = 6" in res.stop_reason

@@ -36,7 +36,8 @@ def run_scenario(scn: Scenario, options: AOOptions, outdir: str | Path, recordin
 
     out = log if log is not None else sys.stdout
     print(f"[{rid}] scenario (N = {scn.n_slots} slots):\n{scn.table()}\n", file=out, flush=True)
-    res = run_ao(scn, options, progress=progress_printer(out, f"[{rid}] "))
+    res = run_ao(scn, options, progress=progress_printer(out, f"[{rid}] "),
+                 phase_progress=lambda line: print(f"[{rid}] {line}", file=out, flush=True))
     rate = "-" if res.sum_rate_bps is None else f"{res.sum_rate_bps / 1e6:.6f} Mbit/s"
     print(f"[{rid}] {res.status}: {res.stop_reason}; sum rate {rate}; {res.iterations} iterations, "
           f"{len(res.history)} P8 solves, {res.wall_s:.3f} s", file=out, flush=True)

@@ -148,7 +148,8 @@ def _heading_rule(scn: Scenario, options: AOOptions) -> Callable[[np.ndarray], n
     return lambda q: ph.flight_heading(q, model.uav_start(scn))
 
 
-def _start(scn: Scenario, options: AOOptions, initial, heading_of) -> tuple[Iterate | None, Evidence | None, str]:
+def _start(scn: Scenario, options: AOOptions, initial, heading_of, phase_progress=None
+           ) -> tuple[Iterate | None, Evidence | None, str]:
     """The first iterate, or (None, evidence, reason) when there is none (see the module docstring)."""
     evidence = None
     if initial is None:
@@ -160,7 +161,7 @@ def _start(scn: Scenario, options: AOOptions, initial, heading_of) -> tuple[Iter
         except ScenarioInfeasible as exc:
             if options.heading_rad is not None:  # phase I steers the heading freely; a fixed one is reported
                 return None, Evidence("phase_one", exc.constraint, str(exc), math.inf), str(exc)
-            evidence = phase_one(scn, options.feasibility_tol)
+            evidence = phase_one(scn, options.feasibility_tol, max_s=options.phase_one_max_s, progress=phase_progress)
             if evidence.start_point is None:
                 return None, evidence, f"start heuristic: {exc}; {evidence.message}"
             q, V = evidence.start_point
@@ -248,10 +249,13 @@ def _finalize(scn: Scenario, options: AOOptions, it: Iterate, status: str, reaso
 def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
            progress: Callable[[IterationRecord], None] | None = None,
            initial: tuple[np.ndarray, np.ndarray] | None = None,
-           problem: TrajectoryProblem | None = None) -> AOResult:
+           problem: TrajectoryProblem | None = None,
+           phase_progress: Callable[[str], None] | None = None) -> AOResult:
     """Run Algorithm 1 on ``scn``; see the module docstring.
 
-    ``progress`` is called with each :class:`IterationRecord` as it happens.
+    ``progress`` is called with each :class:`IterationRecord` as it happens, ``phase_progress`` with a line
+    of text as phase I goes (it runs only when the start heuristic fails, for at most
+    ``options.phase_one_max_s``). At most ``options.max_solves`` (P8) solves are made in all.
     ``initial`` overrides the initial (q, V) (it is checked like any iterate).
     ``problem`` reuses an already built :class:`TrajectoryProblem` for ``scn``.
     The returned solution has passed :func:`~reproisar.core.feasibility.check_solution`;
@@ -260,7 +264,7 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
     check_problem_size(scn, options)
     t_start = time.perf_counter()
     heading_of = _heading_rule(scn, options)
-    it, evidence, why = _start(scn, options, initial, heading_of)
+    it, evidence, why = _start(scn, options, initial, heading_of, phase_progress)
     if it is None:
         status = "infeasible" if evidence.kind == "certificate" else "no_feasible_start"
         return AOResult(scn, options, status, why, 0, (), (), (), time.perf_counter() - t_start,
@@ -275,6 +279,8 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
         it = power_step(scn, it)
         new, attempt = None, 0
         while new is None:
+            if len(history) >= options.max_solves:
+                break
             attempt += 1
             rec, new = trajectory_step(scn, options, prob, it, k, attempt, tr, heading_of)
             history.append(rec)
@@ -287,6 +293,13 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
             if tr < options.trust_region_min_m:
                 tr = options.trust_region_min_m
                 break
+        if new is None and len(history) >= options.max_solves:
+            if it.sum_rate_bps > objective[-1]:
+                objective.append(it.sum_rate_bps)
+                iterates.append(it.uav_m.copy())
+            status, reason = "iteration_cap", (f"reached max_solves = {options.max_solves} (P8) solves in iteration "
+                                               f"{k} (the AO's work bound, AOOptions.max_solves)")
+            break
         if new is None:
             if it.sum_rate_bps > objective[-1]:  # the power step alone still improved the objective
                 objective.append(it.sum_rate_bps)

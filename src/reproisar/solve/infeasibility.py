@@ -28,6 +28,7 @@ judged by :func:`reproisar.core.feasibility.check_solution` on the original cons
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -178,7 +179,8 @@ def _worst(scn: Scenario, q, v, tol: float):
     return rep, worst
 
 
-def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter: int = 100) -> Evidence:
+def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter: int = 100, max_s: float = 60.0,
+              progress=None) -> Evidence:
     """Search for a feasible (q, V): every start of :data:`PHASE_ONE_STARTS`, then SLSQP from the best.
 
     Every start is judged by :func:`~reproisar.core.feasibility.check_solution` at the floor powers; the
@@ -186,7 +188,14 @@ def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter:
     merit (``maxiter`` iterations each). Returns an :class:`Evidence` of kind 'phase_one': with
     ``start_point`` set (worst violation ≤ ``tol``) when a feasible point was found, else with the
     smallest worst normalized violation reached and its constraint.
+
+    Work bound: ``max_s`` seconds; SLSQP is stopped (its callback) when they are spent and the evidence
+    says so. ``progress`` (a callable taking one line of text) hears of each stage, and of each SLSQP run
+    every 5 s.
     """
+    say = progress if progress is not None else (lambda _msg: None)
+    t0 = time.perf_counter()
+    deadline = t0 + max_s
     unpack, violations, constraints, bounds = _merit_functions(scn)
     n_starts = len(PHASE_ONE_STARTS)
     best = (math.inf, "", None)
@@ -201,14 +210,30 @@ def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter:
         scored.append((rep.violation[worst], worst, q, v))
         best = min(best, (rep.violation[worst], worst, (q, v)), key=lambda b: b[0])
     scored.sort(key=lambda r: r[0])
-    for _, _, q, v in scored[:refine]:
+    say(f"phase I: {n_starts} starts infeasible (best worst violation {best[0]:.3e} in {best[1]}); SLSQP from the "
+        f"best {refine} ({4 * scn.n_slots + 1} variables, at most {max_s:g} s)")
+    stopped = False
+    for j, (_, _, q, v) in enumerate(scored[:refine], start=1):
+        if time.perf_counter() >= deadline:
+            stopped = True
+            break
+        last = [time.perf_counter()]
+
+        def tick(*_args, j=j, last=last):
+            now = time.perf_counter()
+            if now >= deadline:
+                raise StopIteration  # scipy ≥ 1.11: ends the minimization with the current point
+            if now - last[0] >= 5.0:
+                last[0] = now
+                say(f"phase I: SLSQP {j} of {refine}, {now - t0:.0f} s of at most {max_s:g} s")
         x0 = np.concatenate([q.ravel() / 1000.0, v / scn.v_max_mps, [0.0]])
         with np.errstate(all="ignore"):
             x0[-1] = float(np.nanmax(violations(x0)))
             if not math.isfinite(x0[-1]):
                 continue
-            res = minimize(lambda x: x[-1], x0, method="SLSQP", bounds=bounds,
+            res = minimize(lambda x: x[-1], x0, method="SLSQP", bounds=bounds, callback=tick,
                            constraints=[{"type": "ineq", "fun": constraints}], options={"maxiter": maxiter})
+            stopped = stopped or time.perf_counter() >= deadline
             qq, vv, _ = unpack(res.x)
             if not np.all(np.isfinite(qq)):
                 continue
@@ -219,7 +244,9 @@ def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter:
         if best[0] <= tol:
             return Evidence("phase_one", "", f"phase I: SLSQP from the {n_starts} starts' best found a feasible "
                             "start", best[0], n_starts, best[2])
+    bound = f", stopped at its work bound of {max_s:g} s" if stopped else ""
     return Evidence("phase_one", best[1] or "initial trajectory",
-                    f"phase I ({n_starts} starts, SLSQP from the best {refine}) reached a worst normalized violation "
+                    f"phase I ({n_starts} starts, SLSQP from the best {refine}{bound}) reached a worst normalized "
+                    "violation "
                     f"of {best[0]:.3e} in {best[1] or '?'} (tol {tol:g}); no certificate of infeasibility applies, "
                     "so the scenario may still be feasible", best[0], n_starts)

@@ -88,6 +88,13 @@ class AOOptions:
 
     #: the memory the trajectory step may use [GiB]; a larger problem is refused before it is built
     memory_limit_gib: float = 4.0
+    #: work bound of the AO: at most this many (P8) solves over all iterations and trust-region attempts (a
+    #: shrink factor near 1 with a small tol could otherwise try thousands per iteration); reached, the run
+    #: stops with status iteration_cap and says so
+    max_solves: int = 2000
+    #: work bound of phase I [s]: its starts and SLSQP refinements stop when it is spent, with the best
+    #: violation reached as evidence (no_feasible_start, "may still be feasible")
+    phase_one_max_s: float = 60.0
 
     def __post_init__(self) -> None:
         def real(name, lo, hi, lo_open=True):
@@ -110,6 +117,11 @@ class AOOptions:
         real("trust_region_shrink", 1.0, 100.0)
         real("feasibility_tol", 0.0, 1e-2)
         real("memory_limit_gib", 0.0, 1e4)
+        real("phase_one_max_s", 0.0, 86400.0)
+        if not (isinstance(self.max_solves, numbers.Integral) and not isinstance(self.max_solves, bool)
+                and 1 <= self.max_solves <= 1_000_000):
+            raise ValueError(f"AOOptions.max_solves = {self.max_solves!r} must be an integer in [1, 1000000]")
+        object.__setattr__(self, "max_solves", int(self.max_solves))
         if self.heading_rad is not None:
             real("heading_rad", -4 * math.pi, 4 * math.pi, lo_open=False)
         if self.heading_model not in ("frozen", "linearized"):

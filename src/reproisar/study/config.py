@@ -47,6 +47,7 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
     out = {k: (dict(cfg.get(k) or {}) if k != "errata_variants" else list(cfg.get(k) or [])) for k in known}
+    _check_calibration_ranges(out["calibration"].get("parameters") or {}, origin)
     for name in (out["calibration"].get("parameters") or {}):
         if name not in SPECS:
             raise ConfigError(f"{origin}: calibration.parameters: {name!r} is not a scenario parameter (the sweep "
@@ -76,17 +77,63 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
                 raise ConfigError(f"{origin}: figures.{key} point {v!r}: {exc}") from None
     from .errata import ERRATA_VARIANTS  # the registry of variants
 
+    if "errata_variants" in cfg and not out["errata_variants"]:  # given, but empty (the workflow's rule needs one)
+        raise ConfigError(f"{origin}: errata_variants is empty; name at least one of {sorted(ERRATA_VARIANTS)} "
+                          "(the errata runs are part of REPRODUCTION.md)")
     for name in out["errata_variants"]:
         if name not in ERRATA_VARIANTS:
             raise ConfigError(f"{origin}: errata_variants: unknown variant {name!r}; expected some of "
                               f"{sorted(ERRATA_VARIANTS)}")
         errata_options(out, name)
+    _check_beyond(out, opts, origin)
     for name, entry in (out["beyond"].get("sensitivity") or {}).items():
         if name not in SPECS:
             raise ConfigError(f"{origin}: beyond.sensitivity: unknown scenario parameter {name!r}")
         for v in entry["values"]:
             run_id(out, name, v)
     return out
+
+
+def _check_calibration_ranges(params: Mapping[str, Any], origin: str) -> None:
+    """Each searched range: two numbers, low below high, inside the parameter's documented range (a log
+    scale needs a positive low end)."""
+    for name, entry in params.items():
+        if name not in SPECS or not isinstance(entry, Mapping):
+            continue  # named by the caller's next check (or the schema)
+        rng = entry.get("range")
+        if (not isinstance(rng, (list, tuple)) or len(rng) != 2
+                or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in rng)):
+            raise ConfigError(f"{origin}: calibration.parameters.{name}.range = {rng!r} must be [low, high]")
+        lo, hi = float(rng[0]), float(rng[1])
+        doc = SPECS[name].valid
+        if not lo < hi:
+            raise ConfigError(f"{origin}: calibration.parameters.{name}.range = [{lo:g}, {hi:g}] is reversed or "
+                              "empty (low must be below high)")
+        if not (doc.contains(lo) and doc.contains(hi)):
+            raise ConfigError(f"{origin}: calibration.parameters.{name}.range = [{lo:g}, {hi:g}] leaves the "
+                              f"parameter's documented range {doc.text()} {SPECS[name].unit} ({doc.reason})")
+        if entry.get("scale") == "log" and lo <= 0:
+            raise ConfigError(f"{origin}: calibration.parameters.{name}: a log scale needs a positive low end; "
+                              f"got {lo:g}")
+
+
+def _check_beyond(cfg: Mapping[str, Any], opts: AOOptions, origin: str) -> None:
+    """The beyond-the-paper settings: each value a valid scenario that fits in memory."""
+    beyond = cfg["beyond"]
+    grid = beyond.get("multistart_grid")
+    if grid is not None and grid not in GRIDS:
+        raise ConfigError(f"{origin}: beyond.multistart_grid = {grid!r} must be one of {sorted(GRIDS)}")
+    base = base_scenario(cfg)
+    checks = [("crosscheck_duration_s", "duration_s", [beyond["crosscheck_duration_s"]])
+              if "crosscheck_duration_s" in beyond else None,
+              ("long_aperture_slots_s", "slot_s", list(beyond.get("long_aperture_slots_s") or []))]
+    for key, param, values in filter(None, checks):
+        for v in values:
+            try:
+                scn = base.replace(**{param: v})
+                check_problem_size(scn, opts)
+            except (ScenarioError, ValueError, TypeError) as exc:
+                raise ConfigError(f"{origin}: beyond.{key} value {v!r}: {' '.join(str(exc).split())}") from None
 
 
 def schema_error(cfg: Mapping[str, Any], schema_path: str | Path) -> str:
