@@ -1,6 +1,6 @@
 import numpy as np
 import pytest
-from hypothesis import assume, given
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from reproisar.solve.power import (
@@ -182,3 +182,41 @@ def test_bad_inputs_are_rejected(bad):
     args.update(bad)
     with pytest.raises(ValueError):
         capped_water_filling(np.array(args["a"]), np.array(args["L"]), args["p_max"], args["E"], args["d"])
+
+
+def _decimal_oracle(a, lower, p_max, energy_j, slot_s, digits=60):
+    """Capped water-filling in 60-digit decimal arithmetic, by bisection on the water level μ: an oracle that
+    shares no code with the library and has no cancellation in μ − 1/a_n."""
+    from decimal import Decimal, getcontext
+
+    getcontext().prec = digits
+    inv = [1 / Decimal(float(x)) for x in a]
+    lo_w = [Decimal(float(x)) for x in lower]
+    pm, target = Decimal(float(p_max)), Decimal(float(energy_j)) / Decimal(float(slot_s))
+
+    def powers(mu):
+        return [min(max(mu - i, lo), pm) for i, lo in zip(inv, lo_w)]
+
+    lo_mu, hi_mu = min(i + lo for i, lo in zip(inv, lo_w)), max(i + pm for i in inv)
+    for _ in range(400):
+        mid = (lo_mu + hi_mu) / 2
+        if sum(powers(mid)) < target:
+            lo_mu = mid
+        else:
+            hi_mu = mid
+    return np.array([float(p) for p in powers((lo_mu + hi_mu) / 2)])
+
+
+@settings(max_examples=40)
+@given(st.lists(st.floats(-20.0, 6.0), min_size=2, max_size=12), st.floats(0.05, 0.95), st.floats(0.0, 0.3))
+def test_water_filling_is_exact_against_a_decimal_oracle_for_a_from_1e_minus_20_to_1e6(log_a, fill, floor_frac):
+    """a_n = 10^log_a spans the documented weak-link regime (1e-20 /W: 1/a_n = 1e20 W ≫ P_n) to strong links."""
+    a = 10.0 ** np.asarray(log_a)
+    n, slot_s, p_max = len(a), 0.5, 60.0
+    lower = np.full(n, floor_frac * p_max)
+    energy = (lower.sum() + fill * (n * p_max - lower.sum())) * slot_s  # strictly between the floors and N P_max
+    res = capped_water_filling(a, lower, p_max, energy, slot_s)
+    assert res.feasible and res.case is PowerCase.ENERGY_ACTIVE
+    want = _decimal_oracle(a, lower, p_max, energy, slot_s)
+    np.testing.assert_allclose(res.power_w, want, rtol=0, atol=1e-9 * p_max)
+    assert abs(res.power_w.sum() * slot_s - energy) <= 1e-12 * energy

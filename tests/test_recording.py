@@ -89,3 +89,33 @@ def test_an_edited_or_malformed_summary_is_caught(tmp_path):
     p.write_text(json.dumps(broken))
     with pytest.raises(io.RunOutputError, match="slots.csv"):
         io.verify_run(d)
+
+
+def test_a_recording_carries_its_run_checksum_and_a_swapped_one_is_caught(recorded, tmp_path):
+    from reproisar.output.recording import RecordingError, verify_recording
+
+    res, _ = recorded
+    rec = write_recording(res, tmp_path / "a.rrd", "a", run_checksum="a" * 64)
+    verify_recording(rec, res.scenario.n_slots, "a" * 64)
+    with pytest.raises(RecordingError, match="another run's recording"):
+        verify_recording(rec, res.scenario.n_slots, "b" * 64)  # same slots, another run's checksum
+    old = write_recording(res, tmp_path / "old.rrd", "old")  # written without one (an older version)
+    with pytest.raises(RecordingError, match="carries run checksum none"):
+        verify_recording(old, res.scenario.n_slots, "a" * 64)
+
+
+def test_an_edited_table_is_refused_and_rebuilt(tmp_path):
+    from reproisar.jobs.verify import invalidate_edited_tables
+
+    t = tmp_path / "t.csv"
+    io.write_table(pd.DataFrame({"x": [1.0, 2.0]}), t)
+    assert io.read_table(t).x.tolist() == [1.0, 2.0] and invalidate_edited_tables([tmp_path]) == []
+    t.write_text("x\n1.0\n20.0\n")  # a hand edit
+    with pytest.raises(io.RunOutputError, match="edited"):
+        io.read_table(t)
+    assert invalidate_edited_tables([tmp_path], dry_run=True)[0].startswith("would rebuild") and t.exists()
+    assert invalidate_edited_tables([tmp_path])[0].startswith("rebuilding") and not t.exists()
+    io.write_table(pd.DataFrame({"x": [1.0]}), t)
+    io.checksum_path(t).unlink()  # a table without its checksum is not trusted either
+    with pytest.raises(io.RunOutputError, match="checksum file"):
+        io.read_table(t)

@@ -76,6 +76,24 @@ if workflow.is_main_process:
             dry_run=DRYRUN,
             downstream=ROOTS[_s]["check"],
         )
+    # a run's images: an edited or partial image file or a swapped recording reruns that run's imaging
+    R.invalidate_corrupt_images(
+        [
+            (
+                f"{ROOTS[_s]['imaging']}/{r}.csv",
+                f"{ROOTS[_s]['imaging']}/{r}.npz",
+                f"{ROOTS[_s]['recordings']}/imaging/{r}.rrd",
+            )
+            for _s in SETS
+            for r in C.imaged_run_ids(SET_CFG[_s])
+        ],
+        dry_run=DRYRUN,
+    )
+    # an edited table (its checksum, written beside it, differs) is deleted so that its job reruns
+    R.invalidate_edited_tables(
+        [ROOTS[_s][k] for _s in SETS for k in ("tables", "imaging")] + ["results", "results/errata", "results/beyond"],
+        dry_run=DRYRUN,
+    )
 
 
 def run_files(run_ids, root):

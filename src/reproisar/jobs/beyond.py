@@ -21,7 +21,7 @@ def multistart_point(cfg: Mapping[str, Any], rid: str, out_csv, out_traj_csv) ->
 
 
 def multistart_table(point_csvs: Iterable, run_dirs: Iterable, out_csv) -> pd.DataFrame:
-    points = [pd.read_csv(p) for p in point_csvs]
+    points = [io.read_table(p) for p in point_csvs]
     return io.write_table(B.multistart_summary(points, [io.verify_run(d)["sum_rate_bps"] for d in run_dirs]),
                           out_csv)
 
@@ -53,19 +53,19 @@ def sensitivity_parameter(cfg: Mapping[str, Any], name: str, out_csv, log_path) 
 
 
 def sensitivity_table(cfg: Mapping[str, Any], point_csvs: Iterable, default_claims_csv, out_csv) -> pd.DataFrame:
-    points = pd.concat([pd.read_csv(p) for p in point_csvs], ignore_index=True)
+    points = pd.concat([io.read_table(p) for p in point_csvs], ignore_index=True)
     reasons = {p: e["reason"] for p, e in cfg["beyond"]["sensitivity"].items()}
-    return io.write_table(B.sensitivity_summary(points, pd.read_csv(default_claims_csv), reasons), out_csv)
+    return io.write_table(B.sensitivity_summary(points, io.read_table(default_claims_csv), reasons), out_csv)
 
 
 def write_beyond(bounds_csv, multistart_csv, crosscheck_csv, long_csv, sensitivity_csv, out_md) -> str:
     from ..output.report import beyond_markdown
 
-    text = beyond_markdown(pd.read_csv(bounds_csv), pd.read_csv(multistart_csv), pd.read_csv(crosscheck_csv),
-                           pd.read_csv(long_csv), pd.read_csv(sensitivity_csv))
+    text = beyond_markdown(io.read_table(bounds_csv), io.read_table(multistart_csv), io.read_table(crosscheck_csv),
+                           io.read_table(long_csv), io.read_table(sensitivity_csv))
     Path(out_md).write_text(text)
     return text
 
 
 def top_sensitive_parameters(sensitivity_csv, k: int = 2) -> list[str]:
-    return pd.read_csv(sensitivity_csv).head(k).parameter.tolist()
+    return io.read_table(sensitivity_csv).head(k).parameter.tolist()

@@ -34,11 +34,11 @@ def run_search(cfg: Mapping[str, Any], workers: int, candidates_csv, compatibili
 def write_outputs(cfg: Mapping[str, Any], df: pd.DataFrame, candidates_csv, compatibility_csv, set_yaml) -> None:
     """Every candidate, the pairwise compatibility of the claims, and the best candidate as a scenario-set
     file with its reasons and what the search found beside it (the required departures included)."""
-    io.write_table(df, candidates_csv)
+    io.write_table(df, candidates_csv, checksum=False)  # committed to config/: the replay checks it instead
     robust = K.robustness(df)
     df = K.searched(df)
     most, both, never = K.compatibility(df)
-    io.write_table(both.reset_index(names="claim"), compatibility_csv)
+    io.write_table(both.reset_index(names="claim"), compatibility_csv, checksum=False)
     need = K.required_departures(df, cfg)
     findings = {"candidates": len(df), "most_claims_at_once": most,
                 "never_together": [f"{a} / {b}" for a, b in never],

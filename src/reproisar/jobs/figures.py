@@ -5,8 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Sequence
 
-import pandas as pd
-
+from ..output import io
 from ..output.figures import FIGURES
 
 
@@ -17,7 +16,7 @@ def make_figures(table_dir, figure_dir, stems: Sequence[str] | None = None) -> l
         f = FIGURES[stem]
         from ..output import plotting
 
-        getattr(plotting, f.draw)(pd.read_csv(Path(table_dir) / f"{f.table}.csv"),
+        getattr(plotting, f.draw)(io.read_table(Path(table_dir) / f"{f.table}.csv"),
                                   [Path(figure_dir) / f"{stem}.png", Path(figure_dir) / f"{stem}.pdf"])
         drawn.append(stem)
     return drawn

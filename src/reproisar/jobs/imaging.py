@@ -45,7 +45,7 @@ def make_imaging_table(run_ids: Sequence[str], tables: Sequence, images: Sequenc
     frames, problems = [], []
     for rid, t, npz, rrd in zip(run_ids, tables, images, recordings):
         try:
-            df = out.check_table(pd.read_csv(t), str(t), 9 * len(si.CPIS))
+            df = out.check_table(io.read_table(t), str(t), 9 * len(si.CPIS))
             if set(df.run_id) != {rid}:
                 raise out.ImagingOutputError(f"{t}: holds runs {sorted(set(df.run_id))}, expected {rid!r}")
             imgs = out.read_images(npz, pixels)
@@ -64,5 +64,5 @@ def make_imaging_table(run_ids: Sequence[str], tables: Sequence, images: Sequenc
 
 def draw_imaging_figure(table_csv, run_ids: Sequence[str], images: Sequence, out_png) -> None:
     """The figure of one set's images, from its imaging table and the images it checked."""
-    table = out.check_table(pd.read_csv(table_csv), str(table_csv))
+    table = out.check_table(io.read_table(table_csv), str(table_csv))
     imaging_figure(table, {rid: out.read_images(p) for rid, p in zip(run_ids, images)}, out_png)

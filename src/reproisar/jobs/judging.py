@@ -34,7 +34,7 @@ def make_claims(cfg: Mapping[str, Any], table_dir, out_csv, verdict_dir=None, sc
                 ) -> pd.DataFrame:
     """Every claim of Sec. IV judged on the tables in ``table_dir``; with ``verdict_dir``, also the
     verdicts of each figure as ``<verdict_dir>/<stem>.html``."""
-    tables = {n: pd.read_csv(Path(table_dir) / f"{n}.csv") for n in CLAIM_TABLES
+    tables = {n: io.read_table(Path(table_dir) / f"{n}.csv") for n in CLAIM_TABLES
               if (Path(table_dir) / f"{n}.csv").is_file()}
     df = evaluate(tables)
     df.insert(0, "scenario_set", scenario_set)
@@ -48,4 +48,4 @@ def make_claims(cfg: Mapping[str, Any], table_dir, out_csv, verdict_dir=None, sc
 
 def merge_claims(set_csvs, out_csv) -> pd.DataFrame:
     """Every scenario set's claims in one table (the ``scenario_set`` column tells them apart)."""
-    return io.write_table(pd.concat([pd.read_csv(p) for p in set_csvs], ignore_index=True), out_csv)
+    return io.write_table(pd.concat([io.read_table(p) for p in set_csvs], ignore_index=True), out_csv)

@@ -5,8 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Mapping
 
-import pandas as pd
-
+from ..output import io
 from ..output.report import write_reproduction as _write
 from ..study import config as C
 
@@ -22,9 +21,9 @@ def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md,
     scenarios = {s: C.base_scenario({"scenario": sc}) for s, sc in (set_scenarios or {}).items()}
     tables = None
     if table_dirs:
-        tables = {"single_haps_drop": pd.read_csv(single_haps_drop_csv) if single_haps_drop_csv else None,
-                  "fig9_by_set": {s: pd.read_csv(Path(d) / "fig9_single_haps.csv") for s, d in table_dirs.items()},
-                  "consistency_by_set": {s: pd.read_csv(Path(d) / "consistency.csv") for s, d in table_dirs.items()},
-                  "imaging_by_set": {s: pd.read_csv(Path(d) / "imaging.csv") for s, d in table_dirs.items()}}
+        tables = {"single_haps_drop": io.read_table(single_haps_drop_csv) if single_haps_drop_csv else None,
+                  "fig9_by_set": {s: io.read_table(Path(d) / "fig9_single_haps.csv") for s, d in table_dirs.items()},
+                  "consistency_by_set": {s: io.read_table(Path(d) / "consistency.csv") for s, d in table_dirs.items()},
+                  "imaging_by_set": {s: io.read_table(Path(d) / "imaging.csv") for s, d in table_dirs.items()}}
     return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md, scenarios, findings,
                   dict(certificates) if certificates else None, tables)

@@ -45,7 +45,7 @@ def run_scenario(scn: Scenario, options: AOOptions, outdir: str | Path, recordin
         print(f"[{rid}] feasibility check: {res.feasibility.summary()}", file=out, flush=True)
     io.write_run(record_of(res, rid, extras), outdir)
     if recording_path is not None:
-        write_recording(res, recording_path, rid)
+        write_recording(res, recording_path, rid, io.read_summary(Path(outdir) / "summary.json")[io.SELF_KEY])
     return res
 
 

@@ -6,6 +6,8 @@ import sys
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
+import numpy as np
+
 from ..core.status import NO_SOLUTION, SOLVED
 from ..output import io
 
@@ -20,7 +22,8 @@ def _file_problems(d: Path, recording) -> tuple[dict | None, list[str]]:
         from ..output.recording import RecordingError, verify_recording
 
         try:
-            verify_recording(recording, s["files"]["slots.csv"]["rows"] if s["status"] in SOLVED else 0)
+            verify_recording(recording, s["files"]["slots.csv"]["rows"] if s["status"] in SOLVED else 0,
+                             s[io.SELF_KEY])
         except RecordingError as exc:
             return s, [str(exc)]
     return s, []
@@ -71,6 +74,69 @@ def invalidate_corrupt_runs(run_dirs: Iterable, recordings: Mapping[str, Any] | 
             lines.append(f"rebuilding {d}: {bad[0]}")
     if lines and built and not dry_run:
         Path(downstream).unlink()
+    for line in lines:
+        print(line, file=out if out is not None else sys.stderr)
+    return lines
+
+
+def invalidate_edited_tables(folders: Iterable, out=None, dry_run: bool = False) -> list[str]:
+    """Make this ``snakemake`` invocation rebuild every table in ``folders`` whose content no longer matches the
+    checksum :func:`reproisar.output.io.write_table` wrote beside it (or that has none): the table and its
+    checksum are deleted, so the job that writes it reruns, and everything built from it. One line each;
+    under ``dry_run`` only named."""
+    lines = []
+    for folder in map(Path, folders):
+        for table in sorted(folder.glob("*.csv")) if folder.is_dir() else ():
+            bad = io.table_problem(table)
+            if bad is None:
+                continue
+            if dry_run:
+                lines.append(f"would rebuild {table} (not deleted under -n): {bad}")
+                continue
+            table.unlink(missing_ok=True)
+            io.checksum_path(table).unlink(missing_ok=True)
+            lines.append(f"rebuilding {table}: {bad}")
+    for line in lines:
+        print(line, file=out if out is not None else sys.stderr)
+    return lines
+
+
+def image_problem(table_csv, images_npz, recording) -> str | None:
+    """Why one run's imaging outputs cannot be used (a missing, edited or partial file, a recording whose images
+    differ from the image file's), or None."""
+    from ..output import imaging as out
+
+    bad = io.table_problem(table_csv)
+    if bad:
+        return bad
+    try:
+        imgs = out.read_images(images_npz)
+        back = out.verify_imaging_recording(recording, {w: d["image_db"].shape for w, d in imgs.items()})
+    except out.ImagingOutputError as exc:
+        return str(exc)
+    for w, d in imgs.items():
+        if not np.array_equal(back[w], d["image_db"]):
+            return f"{recording}: its {w} image differs from {images_npz}'s (another run's recording, or edited)"
+    return None
+
+
+def invalidate_corrupt_images(entries: Iterable, out=None, dry_run: bool = False) -> list[str]:
+    """Rebuild every run's imaging outputs (``entries``: (table, images, recording) paths) of which one is edited,
+    partial or swapped: its table is deleted, so the imaging job reruns. Missing outputs Snakemake rebuilds by
+    itself. One line each; under ``dry_run`` only named."""
+    lines = []
+    for table, images, recording in entries:
+        if not all(Path(p).exists() for p in (table, images, recording)):
+            continue
+        bad = image_problem(table, images, recording)
+        if bad is None:
+            continue
+        if dry_run:
+            lines.append(f"would rebuild the imaging of {table} (not deleted under -n): {bad}")
+            continue
+        Path(table).unlink(missing_ok=True)
+        io.checksum_path(table).unlink(missing_ok=True)
+        lines.append(f"rebuilding the imaging of {table}: {bad}")
     for line in lines:
         print(line, file=out if out is not None else sys.stderr)
     return lines

@@ -6,6 +6,7 @@ from __future__ import annotations
 import pandas as pd
 
 from ..study.certify import TARGET_GAP_REL
+from . import io
 from .markdown import fmt_rate, md_table
 
 CERTIFICATE_COLUMNS = ("table", "run_id", "frozen_sum_rate_bps", "linearized_sum_rate_bps", "reachable_bound_bps",
@@ -15,7 +16,7 @@ CERTIFICATE_COLUMNS = ("table", "run_id", "frozen_sum_rate_bps", "linearized_sum
 
 def read_certificates(path) -> pd.DataFrame:
     """A set's certificates.csv, checked before anything is built from it (columns, no missing bound)."""
-    df = pd.read_csv(path)
+    df = io.read_table(path)
     missing = [c for c in CERTIFICATE_COLUMNS if c not in df]
     if missing or df.empty or df.upper_bound_bps.isna().any():
         raise ValueError(f"{path}: not a complete certificates table (missing columns {missing}, "

@@ -139,7 +139,41 @@ def read_scenario(path: str | Path) -> Scenario:
     return Scenario.from_json(path)
 
 
-def write_table(df: pd.DataFrame, path: str | Path) -> pd.DataFrame:
-    """Write one aggregate table atomically (the one writer of results/<set>/tables and results/beyond)."""
-    _atomic_write(Path(path), _csv_bytes(df))
+def checksum_path(path: str | Path) -> Path:
+    """Where a table's checksum lives: ``<table>.csv.sha256`` beside it."""
+    return Path(f"{path}.sha256")
+
+
+def write_table(df: pd.DataFrame, path: str | Path, checksum: bool = True) -> pd.DataFrame:
+    """Write one aggregate table atomically (the one writer of results/<set>/tables and results/beyond), with
+    its SHA-256 beside it (:func:`checksum_path`) so that an edit is caught by :func:`read_table` and by the
+    workflow's guard (``checksum=False`` for a file committed to the repository, e.g. the calibration's
+    candidates)."""
+    data = _csv_bytes(df)
+    _atomic_write(Path(path), data)
+    if checksum:
+        _atomic_write(checksum_path(path), f"{hashlib.sha256(data).hexdigest()}  {len(data)}\n".encode())
     return df
+
+
+def table_problem(path: str | Path) -> str | None:
+    """Why a table written by :func:`write_table` cannot be used (missing, edited), or None."""
+    path, side = Path(path), checksum_path(path)
+    if not path.is_file():
+        return f"{path}: missing"
+    try:
+        digest, size = side.read_text(encoding="utf-8").split()
+    except (OSError, ValueError, UnicodeDecodeError):
+        return f"{path}: its checksum file {side.name} is missing or malformed (edited, or an older version)"
+    data = path.read_bytes()
+    if len(data) != int(size) or hashlib.sha256(data).hexdigest() != digest:
+        return f"{path}: {len(data)} bytes whose SHA-256 differs from the {size} bytes recorded in {side.name}: edited"
+    return None
+
+
+def read_table(path: str | Path) -> pd.DataFrame:
+    """A table written by :func:`write_table`, after checking its checksum (:class:`RunOutputError` names it)."""
+    bad = table_problem(path)
+    if bad:
+        raise RunOutputError(f"{bad}; rerun the job that writes it")
+    return pd.read_csv(path)

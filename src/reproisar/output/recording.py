@@ -57,8 +57,11 @@ def _blueprint():
     )
 
 
-def write_recording(res: AOResult, path: str | Path, run_id: str) -> Path:
-    """Write the recording of a feasible run to ``path`` (an infeasible run logs its reason only)."""
+def write_recording(res: AOResult, path: str | Path, run_id: str, run_checksum: str | None = None) -> Path:
+    """Write the recording of a feasible run to ``path`` (an infeasible run logs its reason only).
+
+    ``run_checksum``: the run folder's ``summary_sha256``, logged at ``/run/summary_sha256`` so that a
+    recording swapped for another run's (even one with as many slots) is caught by :func:`verify_recording`."""
     import rerun as rr
 
     final = Path(path)
@@ -69,6 +72,8 @@ def write_recording(res: AOResult, path: str | Path, run_id: str) -> Path:
     rec.send_blueprint(_blueprint(), make_active=True, make_default=True)
     rec.log("/world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
     rec.log("/status", rr.TextDocument(f"run {run_id}: {res.status} -- {res.stop_reason}"), static=True)
+    if run_checksum is not None:
+        rec.log("/run/summary_sha256", rr.TextDocument(run_checksum), static=True)
     if res.uav_m is None:
         return _finish(rec, path, final, 0)
     scn = res.scenario
@@ -120,9 +125,10 @@ def _finish(rec, tmp: Path, final: Path, n_slots: int) -> Path:
     return final
 
 
-def verify_recording(path: str | Path, n_slots: int) -> None:
+def verify_recording(path: str | Path, n_slots: int, summary_sha256: str | None = None) -> None:
     """Read ``path`` back: it must hold the run status and, for a solved run, ``n_slots`` slots of
-    every per-slot series. ``rerun rrd verify`` alone accepts a 0-byte file; this does not."""
+    every per-slot series; with ``summary_sha256``, it must carry that run checksum (it is that run's
+    recording). ``rerun rrd verify`` alone accepts a 0-byte file; this does not."""
     path = Path(path)
     if not path.is_file() or path.stat().st_size == 0:
         raise RecordingError(f"{path}: missing or empty recording")
@@ -131,14 +137,31 @@ def verify_recording(path: str | Path, n_slots: int) -> None:
             warnings.simplefilter("error")  # e.g. 'no footer/manifest': a file cut short
             series = read_series(path)
             entities = _entities(path)
+            carried = _text(path, "/run/summary_sha256") if summary_sha256 is not None else None
     except Exception as exc:  # noqa: BLE001 - any decoding failure means a corrupt file
         raise RecordingError(f"{path}: does not decode as a rerun recording ({type(exc).__name__}: {exc})") from None
     if "/status" not in entities:
         raise RecordingError(f"{path}: has no /status entry (truncated?)")
+    if summary_sha256 is not None and carried != summary_sha256:
+        got = f"{carried[:12]}..." if carried else "none"
+        raise RecordingError(f"{path}: carries run checksum {got}, its run folder's summary.json "
+                             f"{summary_sha256[:12]}...: another run's recording, or one from an older run")
     for name in ("power_w", "speed_mps", "altitude_m", "sar_snr_db", "rate_mbps") if n_slots else ():
         got = len(series.get(f"/series/{name}", ()))
         if got != n_slots:
             raise RecordingError(f"{path}: /series/{name} has {got} slots, expected {n_slots} (truncated?)")
+
+
+def _text(path: str | Path, entity: str) -> str | None:
+    """The text of a TextDocument entity, or None."""
+    from rerun.chunk import RrdReader
+
+    for chunk in RrdReader(str(path)).store().stream().to_chunks():
+        if str(chunk.entity_path) == entity:
+            for col, vals in chunk.to_record_batch().to_pydict().items():
+                if col.endswith(":text"):
+                    return str(vals[0][0])
+    return None
 
 
 def _entities(path: str | Path) -> set[str]:

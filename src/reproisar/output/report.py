@@ -13,6 +13,7 @@ import pandas as pd
 from ..core.scenario import SPECS, Scenario
 from ..study.criteria import CHANGES, CHANGES_2, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
 from ..study.errata import ERRATA
+from . import io
 from .figures import FIGURES, figures_of
 from .markdown import fmt_rate, md_table
 from .verdicts import headline, kinds_markdown, single_haps_markdown
@@ -169,12 +170,12 @@ def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios:
     """REPRODUCTION.md from the claims of every scenario set; the body is the link-budget set's, and a
     section sets every other set beside it (``scenarios``: set -> its Scenario; ``certificates``: set -> its
     certificates.csv, see :mod:`reproisar.study.certify`)."""
-    claims = pd.read_csv(claims_csv)
+    claims = io.read_table(claims_csv)
     if "scenario_set" in claims:
         link = claims[claims.scenario_set == "link_budget"].drop(columns=["scenario_set"])
     else:
         link = claims
-    text = reproduction_markdown(link, pd.read_csv(errata_csv), scn, tables)
+    text = reproduction_markdown(link, io.read_table(errata_csv), scn, tables)
     if scenarios and len(scenarios) > 1 and "scenario_set" in claims:
         text += "\n".join(scenario_sets_markdown(claims, scenarios, findings or {})) + "\n"
     if tables and tables.get("consistency_by_set"):
