@@ -230,7 +230,6 @@ def _with(path, value):
     (("calibration", "parameters"), {"uav_z0_m": {"range": [0.0, 5e4], "reason": "r"}}, "documented range"),
     (("calibration", "parameters"), {"snr_min_db": {"range": [-10.0, 10.0], "scale": "log", "reason": "r"}},
      "log scale"),
-    (("errata_variants",), [], "errata_variants is empty"),
     (("imaging", "pixels"), 4, "imaging.pixels"),
     (("ao", "max_solves"), 0, "max_solves"),
 ])
@@ -242,6 +241,12 @@ def test_config_check_rejects_each_bad_value_naming_it(path, value, name):
     with pytest.raises((pipeline.ConfigError, ScenarioError)) as e:
         pipeline.validate_config(cfg)
     assert name in str(e.value) and "\n" not in str(e.value)
+
+
+def test_the_workflow_needs_an_errata_variant():
+    cfg = pipeline.validate_config({**TINY, "errata_variants": []})  # a valid config for the library
+    with pytest.raises(pipeline.ConfigError, match="errata_variants is empty"):
+        pipeline.check_workflow_config(cfg)
 
 
 def test_config_file_errors_name_the_file(tmp_path):

@@ -29,6 +29,7 @@ try:
         load_yaml(_f)
     validate(config, "../schemas/config.schema.yaml")
     CFG = C.validate_config(config, "config")
+    C.check_workflow_config(CFG, "config")
     SETS = S.set_names(CFG)
     #: scenario set -> its validated config (each set's overrides on top of CFG)
     SET_CFG = {s: S.set_config(CFG, s, workflow.basedir) for s in SETS}

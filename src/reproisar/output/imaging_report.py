@@ -23,8 +23,11 @@ def _findings(s: str, df: pd.DataFrame) -> str:
     meets = "every" if df.meets_d_min.all() else f"{int(df.meets_d_min.sum())} of {len(df)}"
     margin = min((df.d_min_range_m / df.range_width_3db_m).min(), (df.d_min_azimuth_m / df.azimuth_width_3db_m).min())
     paper_vs_gradient = (df.range_res_gradient_m / df.range_res_paper_m - 1) * 100
+    centre, grid = df[df.target == "centre"], df[df.target != "centre"]
     text = (f"- *{s}*: {meets} imaged target meets d_min, the tightest by a factor {margin:.1f}. Azimuth: "
-            f"measured/predicted {_span(df.azimuth_ratio)}. Range: the true range gradient makes c/(B|∇R_b|) "
+            f"measured/predicted {_span(centre.azimuth_ratio)} at the scene centres, {_span(grid.azimuth_ratio)} on "
+            "the grid around them (the slot's formula is the centre's; a target some cells away sees another range "
+            "and squint). Range: the true range gradient makes c/(B|∇R_b|) "
             f"{_span(paper_vs_gradient, '{:+.1f}')} % from the paper's c/(B(sin α + cos β_n)) (the HAPs' and the "
             f"UAV's ground look directions differ by the bistatic geometry);")
     if len(narrow):
@@ -72,9 +75,10 @@ def imaging_markdown(by_set: Mapping[str, pd.DataFrame]) -> list[str]:
                            "pulses": int(r.n_pulses)})
     return ["## Do the optimized trajectories form the images C5–C6 promise?", "",
             "Each set's Fig. 4 trajectories and default run are imaged (`reproisar.core.imaging`, "
-            "`reproisar.study.imaging`): the HAPs transmits a linear-FM pulse (T_p B = 300), the UAV receives, "
+            "`reproisar.study.imaging`): the HAPs transmits a linear-FM pulse (its time-bandwidth product is "
+            "`imaging.time_bandwidth` of config/config.yaml), the UAV receives, "
             "matched filtering and time-domain back-projection form the image of a point target at the slot's "
-            "beam centre and of a 3 × 3 grid around it, on the first, middle and last CPI of T_w = 1 s "
+            "beam centre and of a 3 × 3 grid around it, on the first, middle and last CPI of T_w (`cpi_s`, Table II) "
             "(`results/<set>/tables/imaging.csv`, `figures/<set>/imaging.png`, "
             "`recordings/<set>/imaging/<run>.rrd`). The measured resolution is the −3 dB width of the formed "
             "point-spread function; the paper's c/(B(sin α + cos β)) and λz/(T_w V cos α) are peak-to-first-null "

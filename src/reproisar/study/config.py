@@ -77,9 +77,6 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
                 raise ConfigError(f"{origin}: figures.{key} point {v!r}: {exc}") from None
     from .errata import ERRATA_VARIANTS  # the registry of variants
 
-    if "errata_variants" in cfg and not out["errata_variants"]:  # given, but empty (the workflow's rule needs one)
-        raise ConfigError(f"{origin}: errata_variants is empty; name at least one of {sorted(ERRATA_VARIANTS)} "
-                          "(the errata runs are part of REPRODUCTION.md)")
     for name in out["errata_variants"]:
         if name not in ERRATA_VARIANTS:
             raise ConfigError(f"{origin}: errata_variants: unknown variant {name!r}; expected some of "
@@ -92,6 +89,16 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
         for v in entry["values"]:
             run_id(out, name, v)
     return out
+
+
+def check_workflow_config(cfg: Mapping[str, Any], origin: str = "config") -> None:
+    """What the workflow needs beyond a valid config (a library caller may leave these out): at least one
+    errata variant, since the errata runs are part of REPRODUCTION.md."""
+    from .errata import ERRATA_VARIANTS
+
+    if not cfg.get("errata_variants"):
+        raise ConfigError(f"{origin}: errata_variants is empty; name at least one of {sorted(ERRATA_VARIANTS)} "
+                          "(the errata runs are part of REPRODUCTION.md)")
 
 
 def _check_calibration_ranges(params: Mapping[str, Any], origin: str) -> None:
