@@ -22,6 +22,8 @@ from functools import cached_property
 
 import numpy as np
 
+from .water_level import anchored_level, solve_in_frame, water_level
+
 
 class PowerCase(str, Enum):
     """Which case of Proposition 1 holds."""
@@ -239,103 +241,14 @@ def capped_water_filling(a, lower_w, p_max_w, energy_j, slot_s):
         return done
     target = energy_j / slot_s  # E_cap
     inv = 1.0 / a
-    mu = _water_level(inv, lower, p_max, target)  # fast, but cancels when the 1/a_n span many magnitudes
+    mu = water_level(inv, lower, p_max, target)  # fast, but cancels when the 1/a_n span many magnitudes
     r = int(np.argmin(np.abs(inv + 0.5 * (lower + p_max) - mu)))
     eps = 8.0 * a.size * float(np.spacing(float(np.max(np.abs(inv))) + p_max))
-    frame = _solve_in_frame(a, r, lower, p_max, target, eps) or _anchored_level(a, inv, lower, p_max, target)
+    frame = solve_in_frame(a, r, lower, p_max, target, eps) or anchored_level(a, inv, lower, p_max, target)
     if frame is None:  # no frame held up (round-off at a breakpoint): the direct search, round-off put back
         return _finish(a, lower, p_max, energy_j, slot_s, mu)
     r, shifted, mu_r = frame
     return _finish(a, lower, p_max, energy_j, slot_s, float(inv[r]) + mu_r, shifted, mu_r)
-
-
-def _anchored_level(a, inv, lower, p_max, target):
-    """The water level in the frame of a slot r at the water line: (r, d, μ') with d_n = 1/a_n − 1/a_r.
-
-    P_n depends on μ − 1/a_n only, so any frame 1/a_n − c gives the same powers. With 1/a_n ≫ P_n (a weak
-    link) and 1/a_n of many magnitudes, μ − 1/a_n and prefix sums over the breakpoints cancel
-    catastrophically. Here (1) the breakpoint bracketing the level is found by bisection over the sorted
-    breakpoints, S at each evaluated slot by slot in the frame of the breakpoint's own slot (O(N log N));
-    (2) r is that breakpoint's slot, so the level lies within P_max of 1/a_r; (3) in r's frame, d_n =
-    (a_r − a_n)/(a_n a_r) is formed without the large terms, every slot with d_n > W (W = 2 P_max + max L plus
-    the round-off of step 1) sits on its floor, every slot with d_n < −W at P_max, and the rest, all of one
-    magnitude, are solved by the breakpoint search. None when a check of that split fails."""
-    n = a.size
-    owner = np.concatenate([np.arange(n), np.arange(n)])
-    offset = np.concatenate([lower, np.full(n, p_max)])  # breakpoint = 1/a_owner + offset
-    order = np.argsort(np.concatenate([lower + inv, p_max + inv]), kind="stable")
-    cand, owner, offset = np.concatenate([lower + inv, p_max + inv])[order], owner[order], offset[order]
-
-    def frame(r):
-        return ((a[r] - a) / a) / a[r]  # 1/a_n − 1/a_r without forming 1/a_n: exact where a_n is close to a_r
-
-    def s_at(k):  # S at breakpoint k, in the frame of its slot: Σ [offset_k − (1/a_n − 1/a_r)]
-        return float(np.sum(np.clip(offset[k] - frame(owner[k]), lower, p_max)))
-
-    k = 0
-    if s_at(0) < target:  # the largest breakpoint index k with S(cand_k) < target
-        lo_k, hi_k = 0, cand.size - 1
-        while hi_k - lo_k > 1:
-            mid = (lo_k + hi_k) // 2
-            if s_at(mid) < target:
-                lo_k = mid
-            else:
-                hi_k = mid
-        k = lo_k
-    eps = 8.0 * n * float(np.spacing(float(np.max(np.abs(cand[max(k - 1, 0):k + 2]))) + p_max))
-    return _solve_in_frame(a, int(owner[k]), lower, p_max, target, eps)
-
-
-def _solve_in_frame(a, r, lower, p_max, target, eps):
-    """(r, d, μ') solved in slot r's frame d_n = 1/a_n − 1/a_r (see :func:`_anchored_level`), or None when the
-    split into floor, cap and near slots does not hold up (r is not at the water line). ``eps`` bounds how far
-    the level may be from r's band beyond 2 P_max."""
-    d = ((a[r] - a) / a) / a[r]  # 1/a_n − 1/a_r without forming 1/a_n: exact where a_n is close to a_r
-    w = 2.0 * p_max + float(np.max(lower)) + 4.0 * eps
-    at_floor, at_cap = d > w, d < -w
-    near = ~(at_floor | at_cap)
-    t = target - float(lower[at_floor].sum()) - p_max * int(at_cap.sum())
-    if not near.any() or not float(lower[near].sum()) <= t <= p_max * int(near.sum()):
-        return None
-    mu_r = _water_level(d[near], lower[near], p_max, t)
-    if np.any(mu_r - d[at_floor] > lower[at_floor]) or np.any(mu_r - d[at_cap] < p_max):
-        return None
-    return r, d, mu_r
-
-
-def _water_level(inv, lower, p_max, target) -> float:
-    """The water level μ with Σ_n [μ − inv_n]_{L_n}^{P_max} = target, by the breakpoint search (see
-    :func:`capped_water_filling`), in the frame of ``inv`` (any shift of 1/a_n)."""
-    lo = np.sort(lower + inv)  # breakpoints where a slot leaves its floor (slope +1)
-    hi = np.sort(inv + p_max)  # breakpoints where a slot reaches P_max (slope -1)
-    n = lo.size
-    c_lo = np.empty(n + 1)
-    c_lo[0] = 0.0
-    np.cumsum(lo, out=c_lo[1:])
-    c_hi = np.empty(n + 1)
-    c_hi[0] = 0.0
-    np.cumsum(hi, out=c_hi[1:])
-    base = float(lower.sum())  # S(μ) for μ below every breakpoint
-    cand = np.concatenate([lo, hi])
-    i = np.searchsorted(lo, cand, side="right")
-    j = np.searchsorted(hi, cand, side="right")
-    s_cand = base + (i - j) * cand - c_lo[i] + c_hi[j]  # S at every breakpoint
-    below = s_cand < target
-    if not below.any():  # target = Σ L_n: every slot sits on its floor
-        return float(lo[0])
-    k = int(np.argmax(np.where(below, cand, -np.inf)))
-    mu0, slope = float(cand[k]), int(i[k] - j[k])
-    if slope > 0:
-        return mu0 + (target - float(s_cand[k])) / slope
-    # round-off in the prefix sums put a flat piece below the target: bisect on S instead
-    lo_mu, hi_mu = float(lo[0]), float(hi[-1])
-    for _ in range(200):
-        mid = 0.5 * (lo_mu + hi_mu)
-        if float(np.sum(np.clip(mid - inv, lower, p_max))) < target:
-            lo_mu = mid
-        else:
-            hi_mu = mid
-    return 0.5 * (lo_mu + hi_mu)
 
 
 def capped_water_filling_bisection(a, lower_w, p_max_w, energy_j, slot_s, rtol=1e-13, max_iter=200):

@@ -179,6 +179,17 @@ DEMO_SCENARIOS: dict[str, dict[str, Any]] = {
         "signal_bandwidth_hz": 284849000.0,
         "p_max_w": 49.5265,
     },
+    # member 6 of the property sample (PROPERTY_SEED): physical (no study override); above the knee of Fig. 6 two
+    # sweep points end at local optima further apart than the claims' monotone tolerance (found when the exact
+    # water-filling of mixed magnitudes moved the AO's last digits; a tighter AO tolerance keeps the drop)
+    "property_6": {
+        "extra_loss_db": 9.701307313129439, "user_noise_figure_db": 5.941223054613705,
+        "user_rx_gain_dbi": 7.935109535319697, "signal_bandwidth_hz": 40082611.938976996,
+        "haps_radius_m": 1305.5499263889576, "haps_speed_mps": 54.770470103537725,
+        "haps_theta0_rad": 2.387101970840528, "uav_x0_m": -2786.1270166805703, "uav_y0_m": -2233.88359876394,
+        "uav_z0_m": 41.52517030499257, "processing_gain": 48704.64882079525, "snr_min_db": 16.014566199617352,
+        "p_max_w": 44.90911996648844,
+    },
 }
 
 #: discriminating claim id -> (the demonstration scenario where it holds, the one where it fails)
@@ -194,6 +205,8 @@ DEMONSTRATIONS: dict[str, tuple[str, str]] = {
     "fig5_user_nearer_nadir": ("link_budget_v1", "sample_2"),
     "fig5_rises_then_saturates": ("sample_0", "link_budget_v1"),
     "fig6_beats_comm_only": ("sample_0", "link_budget_v1"),
+    "fig6_both_improve": ("link_budget_v1", "property_6"),
+    "fig6_rises_then_saturates": ("link_budget_v1", "property_6"),
     "fig7_c4_governs": ("sample_58", "link_budget_v1"),
     "fig7_varies_below_cap": ("sample_0", "link_budget_v1"),
     "fig8_declines_then_stabilizes": ("link_budget_v1", "sample_0"),

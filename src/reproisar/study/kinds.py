@@ -62,20 +62,23 @@ KINDS: dict[str, Kind] = {
                           "so the higher traced values"),
     "fig5_saturation_from_c9": Kind(STRUCTURAL, "both halves of Prop. 1 across T: Σ P δ = P_max T below T = E^s/P_max "
                                     f"({_CAP}) and Σ P δ = E^s above it ({_C9})"),
-    "fig6_both_improve": Kind(STRUCTURAL, "communication-only: (P9) at a fixed user is solved exactly by water-"
+    "fig6_both_improve": Kind(DISCRIMINATING, "communication-only: (P9) at a fixed user is solved exactly by water-"
                               "filling, and a larger P_max only enlarges its feasible set, so its optimum is "
-                              "nondecreasing; it rises strictly below E^s/T where P ≡ P_max. ISARAC: below E^s/T the "
-                              "rate at any trajectory rises strictly with P_max, above it the feasible set still "
-                              "grows; the AO is a local method from the same start, so nondecreasing is not proven "
-                              "for it: it held in every feasible scenario of the property sample"),
-    "fig6_rises_then_saturates": Kind(STRUCTURAL, f"the knee is placed by E^s/T = {_S.isarac_energy_j:g} J / "
+                              "nondecreasing; it rises strictly below E^s/T where P ≡ P_max. ISARAC: the AO is a "
+                              "local method, so nondecreasing is not proven for it; above the knee the rate is flat "
+                              "and two sweep points can end at local optima that differ by more than the claim's "
+                              "tolerance, as in property_6 (member 6 of the property sample): the model gets it "
+                              "either way"),
+    "fig6_rises_then_saturates": Kind(DISCRIMINATING, f"the knee is placed by E^s/T = {_S.isarac_energy_j:g} J / "
                                       f"{_S.duration_s:g} s = {_KNEE_W:g} W, the paper's own values: below it "
                                       "P ≡ P_max (Prop. 1), above it C9 fixes the energy and a "
                                       "larger cap only lets the water-filling move E^s between slots whose a_n differ "
                                       "by the spread of d_H,n (a second-order gain, the water-filling being "
                                       "stationary); that this gain stays under the 'small' threshold of the gain up to "
-                                      "the knee is not proven: it held in every feasible scenario of the property "
-                                      "sample"),
+                                      "the knee is not proven, and neither is 'nondecreasing' for the AO, a local "
+                                      "method: above the knee, where the rate is flat, property_6 (member 6 of the "
+                                      "property sample) ends two sweep points at local optima further apart than the "
+                                      "claim's tolerance, so the model gets it either way"),
     "fig9_single_floor_rises": Kind(STRUCTURAL, "L^H_n = SNR_min d_H,n⁴ / ζ_H (eq 9, monostatic) is linear in "
                                     "SNR_min on a fixed scene; the scene (the bistatic beam centres) moves little "
                                     "between sweep points, far less than the grid's factor of 10^(5/10) per step"),

@@ -1,0 +1,99 @@
+"""The water level of capped water-filling (Prop. 1) without cancellation, for any a_n in the documented ranges.
+
+P_n = [μ − 1/a_n]_{L_n}^{P_max} depends on μ − 1/a_n only, so the level may be found in any frame 1/a_n − c;
+:func:`anchored_level` picks the frame of a slot at the water line. Used by
+:func:`reproisar.solve.power.capped_water_filling`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def anchored_level(a, inv, lower, p_max, target):
+    """The water level in the frame of a slot r at the water line: (r, d, μ') with d_n = 1/a_n − 1/a_r.
+
+    P_n depends on μ − 1/a_n only, so any frame 1/a_n − c gives the same powers. With 1/a_n ≫ P_n (a weak
+    link) and 1/a_n of many magnitudes, μ − 1/a_n and prefix sums over the breakpoints cancel
+    catastrophically. Here (1) the breakpoint bracketing the level is found by bisection over the sorted
+    breakpoints, S at each evaluated slot by slot in the frame of the breakpoint's own slot (O(N log N));
+    (2) r is that breakpoint's slot, so the level lies within P_max of 1/a_r; (3) in r's frame, d_n =
+    (a_r − a_n)/(a_n a_r) is formed without the large terms, every slot with d_n > W (W = 2 P_max + max L plus
+    the round-off of step 1) sits on its floor, every slot with d_n < −W at P_max, and the rest, all of one
+    magnitude, are solved by the breakpoint search. None when a check of that split fails."""
+    n = a.size
+    owner = np.concatenate([np.arange(n), np.arange(n)])
+    offset = np.concatenate([lower, np.full(n, p_max)])  # breakpoint = 1/a_owner + offset
+    order = np.argsort(np.concatenate([lower + inv, p_max + inv]), kind="stable")
+    cand, owner, offset = np.concatenate([lower + inv, p_max + inv])[order], owner[order], offset[order]
+
+    def frame(r):
+        return ((a[r] - a) / a) / a[r]  # 1/a_n − 1/a_r without forming 1/a_n: exact where a_n is close to a_r
+
+    def s_at(k):  # S at breakpoint k, in the frame of its slot: Σ [offset_k − (1/a_n − 1/a_r)]
+        return float(np.sum(np.clip(offset[k] - frame(owner[k]), lower, p_max)))
+
+    k = 0
+    if s_at(0) < target:  # the largest breakpoint index k with S(cand_k) < target
+        lo_k, hi_k = 0, cand.size - 1
+        while hi_k - lo_k > 1:
+            mid = (lo_k + hi_k) // 2
+            if s_at(mid) < target:
+                lo_k = mid
+            else:
+                hi_k = mid
+        k = lo_k
+    eps = 8.0 * n * float(np.spacing(float(np.max(np.abs(cand[max(k - 1, 0):k + 2]))) + p_max))
+    return solve_in_frame(a, int(owner[k]), lower, p_max, target, eps)
+
+
+def solve_in_frame(a, r, lower, p_max, target, eps):
+    """(r, d, μ') solved in slot r's frame d_n = 1/a_n − 1/a_r (see :func:`anchored_level`), or None when the
+    split into floor, cap and near slots does not hold up (r is not at the water line). ``eps`` bounds how far
+    the level may be from r's band beyond 2 P_max."""
+    d = ((a[r] - a) / a) / a[r]  # 1/a_n − 1/a_r without forming 1/a_n: exact where a_n is close to a_r
+    w = 2.0 * p_max + float(np.max(lower)) + 4.0 * eps
+    at_floor, at_cap = d > w, d < -w
+    near = ~(at_floor | at_cap)
+    t = target - float(lower[at_floor].sum()) - p_max * int(at_cap.sum())
+    if not near.any() or not float(lower[near].sum()) <= t <= p_max * int(near.sum()):
+        return None
+    mu_r = water_level(d[near], lower[near], p_max, t)
+    if np.any(mu_r - d[at_floor] > lower[at_floor]) or np.any(mu_r - d[at_cap] < p_max):
+        return None
+    return r, d, mu_r
+
+
+def water_level(inv, lower, p_max, target) -> float:
+    """The water level μ with Σ_n [μ − inv_n]_{L_n}^{P_max} = target, by the breakpoint search (see
+    :func:`capped_water_filling`), in the frame of ``inv`` (any shift of 1/a_n)."""
+    lo = np.sort(lower + inv)  # breakpoints where a slot leaves its floor (slope +1)
+    hi = np.sort(inv + p_max)  # breakpoints where a slot reaches P_max (slope -1)
+    n = lo.size
+    c_lo = np.empty(n + 1)
+    c_lo[0] = 0.0
+    np.cumsum(lo, out=c_lo[1:])
+    c_hi = np.empty(n + 1)
+    c_hi[0] = 0.0
+    np.cumsum(hi, out=c_hi[1:])
+    base = float(lower.sum())  # S(μ) for μ below every breakpoint
+    cand = np.concatenate([lo, hi])
+    i = np.searchsorted(lo, cand, side="right")
+    j = np.searchsorted(hi, cand, side="right")
+    s_cand = base + (i - j) * cand - c_lo[i] + c_hi[j]  # S at every breakpoint
+    below = s_cand < target
+    if not below.any():  # target = Σ L_n: every slot sits on its floor
+        return float(lo[0])
+    k = int(np.argmax(np.where(below, cand, -np.inf)))
+    mu0, slope = float(cand[k]), int(i[k] - j[k])
+    if slope > 0:
+        return mu0 + (target - float(s_cand[k])) / slope
+    # round-off in the prefix sums put a flat piece below the target: bisect on S instead
+    lo_mu, hi_mu = float(lo[0]), float(hi[-1])
+    for _ in range(200):
+        mid = 0.5 * (lo_mu + hi_mu)
+        if float(np.sum(np.clip(mid - inv, lower, p_max))) < target:
+            lo_mu = mid
+        else:
+            hi_mu = mid
+    return 0.5 * (lo_mu + hi_mu)
