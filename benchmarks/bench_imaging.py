@@ -23,6 +23,7 @@ from reproisar.output import io
 from reproisar.study import imaging as si
 
 LAM, B, V, Z = 0.03, 150e6, 100.0, 110.0
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def one_image(pulses=512, pixels=128):
@@ -61,7 +62,7 @@ def one_image(pulses=512, pixels=128):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeats", type=int, default=7)
-    ap.add_argument("--run", default="results/link_budget/runs/default")
+    ap.add_argument("--run", default=str(ROOT / "results" / "link_budget" / "runs" / "default"))
     a = ap.parse_args()
     rec = io.read_run(Path(a.run))
     img, run = [], []
