@@ -8,10 +8,12 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
+from ..core import model
 from ..output import imaging as out
 from ..output import io
 from ..output.imaging_figure import imaging_figure
 from ..study import imaging as si
+from .verify import image_problem
 
 
 def image_one_run(run_dir, settings: Mapping[str, Any] | None, table_csv, images_npz, recording, log) -> pd.DataFrame:
@@ -31,9 +33,8 @@ def image_one_run(run_dir, settings: Mapping[str, Any] | None, table_csv, images
               f"{r['azimuth_rayleigh_m']:.3g} m (paper {r['azimuth_res_paper_m']:.3g} m)", file=log, flush=True)
     io.write_table(table, table_csv)
     out.write_images(images, images_npz)
-    start = np.array([[rec.scenario.uav_x0_m, rec.scenario.uav_y0_m, rec.scenario.uav_z0_m]])
-    out.write_imaging_recording(recording, rec.run_id, np.vstack([start, rec.slots[["x_m", "y_m", "z_m"]].to_numpy()]),
-                                images)
+    track = np.vstack([model.uav_start(rec.scenario), rec.slots[["x_m", "y_m", "z_m"]].to_numpy()])
+    out.write_imaging_recording(recording, rec.run_id, track, images)
     return table
 
 
@@ -44,16 +45,14 @@ def make_imaging_table(run_ids: Sequence[str], tables: Sequence, images: Sequenc
     pixels = si.ImagingSettings.from_mapping(settings).pixels
     frames, problems = [], []
     for rid, t, npz, rrd in zip(run_ids, tables, images, recordings):
+        bad = image_problem(t, npz, rrd, pixels)  # the files, and the recording's images against the .npz
+        if bad:
+            problems.append(f"{bad}; rerun the imaging of this run")
+            continue
         try:
             df = out.check_table(io.read_table(t), str(t), 9 * len(si.CPIS))
             if set(df.run_id) != {rid}:
                 raise out.ImagingOutputError(f"{t}: holds runs {sorted(set(df.run_id))}, expected {rid!r}")
-            imgs = out.read_images(npz, pixels)
-            back = out.verify_imaging_recording(rrd, {w: imgs[w]["image_db"].shape for w in si.CPIS})
-            for w in si.CPIS:  # a recording swapped for another run's, or an edited image file
-                if not np.array_equal(back[w], imgs[w]["image_db"]):
-                    raise out.ImagingOutputError(f"{rrd}: its {w} image differs from {npz}'s (another run's "
-                                                 "recording, or an edited file); rerun the imaging of this run")
             frames.append(df)
         except (out.ImagingOutputError, OSError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
             problems.append(str(exc))

@@ -101,16 +101,16 @@ def invalidate_edited_tables(folders: Iterable, out=None, dry_run: bool = False)
     return lines
 
 
-def image_problem(table_csv, images_npz, recording) -> str | None:
-    """Why one run's imaging outputs cannot be used (a missing, edited or partial file, a recording whose images
-    differ from the image file's), or None."""
+def image_problem(table_csv, images_npz, recording, pixels: int | None = None) -> str | None:
+    """Why one run's imaging outputs cannot be used (a missing, edited or partial file, images of another size
+    than ``pixels``, a recording whose images differ from the image file's), or None."""
     from ..output import imaging as out
 
     bad = io.table_problem(table_csv)
     if bad:
         return bad
     try:
-        imgs = out.read_images(images_npz)
+        imgs = out.read_images(images_npz, pixels)
         back = out.verify_imaging_recording(recording, {w: d["image_db"].shape for w, d in imgs.items()})
     except out.ImagingOutputError as exc:
         return str(exc)

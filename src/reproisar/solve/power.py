@@ -22,7 +22,7 @@ from functools import cached_property
 
 import numpy as np
 
-from .water_level import anchored_level, solve_in_frame, water_level
+from .water_level import anchored_level, bisect_level, solve_in_frame, water_level
 
 
 class PowerCase(str, Enum):
@@ -256,18 +256,8 @@ def capped_water_filling_bisection(a, lower_w, p_max_w, energy_j, slot_s, rtol=1
     (a, lower, p_max, energy_j, slot_s), done = _precheck(a, lower_w, p_max_w, energy_j, slot_s)
     if done is not None:
         return done
-    target = energy_j / slot_s
-    inv = 1.0 / a
-    lo_mu, hi_mu = float(np.min(lower + inv)), float(np.max(p_max + inv))
-    for _ in range(max_iter):
-        mid = 0.5 * (lo_mu + hi_mu)
-        if water_level_sum(mid, a, lower, p_max) < target:
-            lo_mu = mid
-        else:
-            hi_mu = mid
-        if hi_mu - lo_mu <= rtol * hi_mu:
-            break
-    return _finish(a, lower, p_max, energy_j, slot_s, 0.5 * (lo_mu + hi_mu))
+    mu = bisect_level(1.0 / a, lower, p_max, energy_j / slot_s, rtol, max_iter)
+    return _finish(a, lower, p_max, energy_j, slot_s, mu)
 
 
 class ReferenceSolverError(RuntimeError):

@@ -88,12 +88,19 @@ def water_level(inv, lower, p_max, target) -> float:
     mu0, slope = float(cand[k]), int(i[k] - j[k])
     if slope > 0:
         return mu0 + (target - float(s_cand[k])) / slope
-    # round-off in the prefix sums put a flat piece below the target: bisect on S instead
-    lo_mu, hi_mu = float(lo[0]), float(hi[-1])
-    for _ in range(200):
+    return bisect_level(inv, lower, p_max, target)  # round-off in the prefix sums put a flat piece below the target
+
+
+def bisect_level(inv, lower, p_max, target, rtol=0.0, max_iter=200) -> float:
+    """The water level by bisection on S(μ) = Σ_n [μ − inv_n]_{L_n}^{P_max} = target (the paper's footnote to
+    Prop. 1), in the frame of ``inv``; stops after ``max_iter`` halvings or at a relative width ``rtol``."""
+    lo_mu, hi_mu = float(np.min(lower + inv)), float(np.max(p_max + inv))
+    for _ in range(max_iter):
         mid = 0.5 * (lo_mu + hi_mu)
         if float(np.sum(np.clip(mid - inv, lower, p_max))) < target:
             lo_mu = mid
         else:
             hi_mu = mid
+        if hi_mu - lo_mu <= rtol * hi_mu:
+            break
     return 0.5 * (lo_mu + hi_mu)
