@@ -98,3 +98,36 @@ def test_a_start_the_heuristic_misses_is_found_by_phase_one():
     r = run_ao(s)
     assert r.status in SOLVED and r.evidence is not None and r.evidence.kind == "phase_one"
     assert check_solution(s, r.uav_m, r.speed_mps, r.power_w, r.heading_rad).feasible
+
+
+@settings(max_examples=20, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), heading=st.sampled_from((0, 90, 180, 270)),
+       profile=st.sampled_from(("level", "descend", "climb")), stop=st.booleans())
+def test_phase_one_jacobian_equals_the_one_variable_at_a_time_differences(seed, heading, profile, stop):
+    """Phase I's grouped forward differences (eight evaluations) give the Jacobian that stepping one variable at a
+    time gives, also at the bounds and with a hovering slot (whose heading reaches further back: the fallback)."""
+    import reproisar.solve.infeasibility as inf
+
+    scn = Scenario(duration_s=6.0)
+    N = scn.n_slots
+    unpack, violations, constraints, constraints_jac, bounds = inf._merit_functions(scn)
+    q, v = inf._start(scn, heading, profile, 1.0)
+    rng = np.random.default_rng(seed)
+    q = q + rng.normal(0.0, 5.0, q.shape)
+    if stop:
+        q[N // 2] = q[N // 2 - 1]  # hovering in one slot: no flight direction of its own
+    q[:, 2] = np.clip(q[:, 2], scn.z_min_m, scn.z_max_m)
+    x = np.concatenate([q.ravel() / 1000.0, np.clip(v / scn.v_max_mps + rng.normal(0, 0.1, N), 0.0, 1.0), [0.1]])
+    jac = constraints_jac(x)
+    h = np.sqrt(np.finfo(float).eps) * np.where(x >= 0, 1.0, -1.0) * np.maximum(1.0, np.abs(x))
+    lo = np.array([-np.inf if b[0] is None else b[0] for b in bounds])
+    hi = np.array([np.inf if b[1] is None else b[1] for b in bounds])
+    h = np.where((x + h > hi) | (x + h < lo), -h, h)
+    f0 = constraints(x)
+    dense = np.empty_like(jac)
+    for j in range(x.size):
+        xj = x.copy()
+        xj[j] += h[j]
+        dense[:, j] = (constraints(xj) - f0) / h[j]
+    # the same differences, up to the C8/C9 rows' log taken after (not before) the difference: O(h) relative
+    np.testing.assert_allclose(jac, dense, rtol=1e-5, atol=1e-6 * np.abs(dense).max())

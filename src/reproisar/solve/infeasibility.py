@@ -22,7 +22,10 @@ Certificates (each a lower bound over every trajectory allowed by C1, C2 and C7)
 Phase I minimizes, over (q, V) inside the bounds of C2 and C7, the largest violation of C1, C3,
 C5, C6 and, with the powers set to their floor L̃_n (so C4 holds), of C8 and C9 in log form. It
 runs scipy's SLSQP from the start family of :data:`PHASE_ONE_STARTS` and keeps the best point,
-judged by :func:`reproisar.core.feasibility.check_solution` on the original constraints.
+judged by :func:`reproisar.core.feasibility.check_solution` on the original constraints. SLSQP gets the
+merit's Jacobian from grouped forward differences: each violation of slot n depends on slots n and n − 1
+only, so stepping one kind of variable in every other slot at once gives the whole Jacobian in eight
+evaluations at any N (the same numbers as stepping one variable at a time; 4N + 1 evaluations before).
 """
 
 from __future__ import annotations
@@ -143,34 +146,101 @@ def _start(scn: Scenario, heading_offset_deg: float, profile: str, speed_factor:
 
 
 def _merit_functions(scn: Scenario):
+    """Phase I's merit: ``unpack``, ``violations`` (the vector bounded by t), ``constraints`` (t − violations ≥ 0),
+    its Jacobian ``constraints_jac`` and the ``bounds``, over x = (q [km], V/V_max, t)."""
     N = scn.n_slots
     KM = 1000.0
     q0 = model.uav_start(scn)
     vd = scn.v_max_mps * scn.slot_s
+    lo = np.r_[np.tile([-np.inf, -np.inf, scn.z_min_m / KM], N), np.zeros(N), -np.inf]
+    hi = np.r_[np.tile([np.inf, np.inf, scn.z_max_m / KM], N), np.ones(N), np.inf]
 
     def unpack(x):
         return x[: 3 * N].reshape(N, 3) * KM, x[3 * N: 4 * N] * scn.v_max_mps, x[-1]
 
-    def violations(x):
+    def slot_terms(x):
+        """Every per-slot term of the violations: row n depends on slots n and n − 1 only (their positions
+        through C1 and the flight heading, its own speed), as long as every horizontal step is longer than the
+        heading's ε (``ph.flight_heading``)."""
         q, v, _ = unpack(x)
         prev = ph.previous_positions(q, q0)
         c1 = (np.linalg.norm(q - prev, axis=1) - v * scn.slot_s) / vd
-        c3 = float(np.sum(model.propulsion_power(scn, np.maximum(v, 0.0))) * scn.slot_s) / scn.uav_energy_j - 1
+        prop = model.propulsion_power(scn, np.maximum(v, 0.0)) * scn.slot_s / scn.uav_energy_j
         geo = model.geometry(scn, q)
         c5 = model.range_resolution_m(scn, geo) / scn.range_resolution_min_m - 1
         c6 = (scn.wavelength_m * q[:, 2] - scn.azimuth_resolution_min_m * scn.cpi_s
               * math.cos(scn.observation_angle_rad) * v) / (scn.azimuth_resolution_min_m * scn.v_max_mps)
         floor = model.bistatic_power_floor(scn, geo)
+        return np.stack([c1, prop, c5, c6, floor]), float(np.hypot(*(q - prev)[:, :2].T).min())
+
+    def assemble(terms):
+        c1, prop, c5, c6, floor = terms
+        c3 = float(np.sum(prop)) - 1
         c8 = np.log(floor / scn.p_max_w)
         c9 = math.log(float(np.sum(floor)) * scn.slot_s / scn.isarac_energy_j)
         return np.concatenate([c1, [c3], c5, c6, c8, [c9]])
 
+    def violations(x):
+        return assemble(slot_terms(x)[0])
+
     def constraints(x):  # t − violation ≥ 0
         return x[-1] - violations(x)
 
+    def step(x):
+        """scipy's 2-point step (√ε · max(1, |x|), with the sign of x), reversed where it would leave the bounds."""
+        h = math.sqrt(np.finfo(float).eps) * np.where(x >= 0, 1.0, -1.0) * np.maximum(1.0, np.abs(x))
+        return np.where((x + h > hi) | (x + h < lo), -h, h)
+
+    def constraints_jac(x):
+        """∂(t − violations)/∂x by forward differences, eight evaluations at any N: the variables of one kind
+        (x, y, z or V) in every other slot are stepped together, since row n sees slots n and n − 1 only;
+        C3 and C9, the sums over slots, follow from the per-slot terms. A horizontal step too short for a
+        flight heading (which then reaches further back) falls back to one variable at a time."""
+        x = np.asarray(x, dtype=float)
+        f0, shortest = slot_terms(x)
+        n_rows = 4 * N + 2
+        h = step(x)
+        jac = np.zeros((n_rows, x.size))
+        jac[:, -1] = 1.0
+        if shortest <= 1e-9 + 2.0 * abs(h[: 3 * N]).max() * KM:  # a stop within reach of the step: dense
+            v0 = assemble(f0)
+            for j in range(x.size - 1):
+                xj = x.copy()
+                xj[j] += h[j]
+                jac[:, j] = -(assemble(slot_terms(xj)[0]) - v0) / h[j]
+            return jac
+        slots = np.arange(N)
+        floor0 = f0[4]
+        for kind in range(4):
+            for parity in (0, 1):
+                group = slots[slots % 2 == parity]
+                cols = 3 * group + kind if kind < 3 else 3 * N + group
+                xj = x.copy()
+                xj[cols] += h[cols]
+                d = (slot_terms(xj)[0] - f0)  # (5, N)
+                for rows_of, owner in ((slots, slots), (slots[1:], slots[:-1])):  # row m from slot m and m − 1
+                    sel = owner % 2 == parity
+                    m, s = rows_of[sel], owner[sel]
+                    col = 3 * s + kind if kind < 3 else 3 * N + s
+                    dd = d[:, m] / h[col]
+                    jac[m, col] = -dd[0]  # C1
+                    jac[N, col] -= dd[1]  # C3: Σ of the per-slot propulsion terms
+                    jac[N + 1 + m, col] = -dd[2]  # C5
+                    jac[2 * N + 1 + m, col] = -dd[3]  # C6
+                    jac[3 * N + 1 + m, col] = -dd[4] / floor0[m]  # C8 = log(L_n / P_max)
+                    jac[-1, col] -= dd[4] / floor0.sum()  # C9 = log(Σ L_n δ / E^s)
+        return jac
+
     bounds = ([(None, None), (None, None), (scn.z_min_m / KM, scn.z_max_m / KM)] * N + [(0.0, 1.0)] * N
               + [(None, None)])
-    return unpack, violations, constraints, bounds
+    return unpack, violations, constraints, constraints_jac, bounds
+
+
+def _last_unit(x):
+    """The gradient of Phase I's objective t (the last variable)."""
+    g = np.zeros_like(x)
+    g[-1] = 1.0
+    return g
 
 
 def _worst(scn: Scenario, q, v, tol: float):
@@ -196,7 +266,7 @@ def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter:
     say = progress if progress is not None else (lambda _msg: None)
     t0 = time.perf_counter()
     deadline = t0 + max_s
-    unpack, violations, constraints, bounds = _merit_functions(scn)
+    unpack, violations, constraints, constraints_jac, bounds = _merit_functions(scn)
     n_starts = len(PHASE_ONE_STARTS)
     best = (math.inf, "", None)
     scored = []
@@ -231,8 +301,9 @@ def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter:
             x0[-1] = float(np.nanmax(violations(x0)))
             if not math.isfinite(x0[-1]):
                 continue
-            res = minimize(lambda x: x[-1], x0, method="SLSQP", bounds=bounds, callback=tick,
-                           constraints=[{"type": "ineq", "fun": constraints}], options={"maxiter": maxiter})
+            res = minimize(lambda x: x[-1], x0, jac=_last_unit, method="SLSQP", bounds=bounds, callback=tick,
+                           constraints=[{"type": "ineq", "fun": constraints, "jac": constraints_jac}],
+                           options={"maxiter": maxiter})
             stopped = stopped or time.perf_counter() >= deadline
             qq, vv, _ = unpack(res.x)
             if not np.all(np.isfinite(qq)):
