@@ -1,7 +1,9 @@
 """Each claim is the kind it says: structural claims hold and unreachable claims fail on a seeded random sample of
 feasible scenarios inside the documented ranges; each discriminating claim holds in one saved demonstration
-scenario and fails in the other; the single-HAPs bound holds on random instances of the water-filling."""
+scenario and fails in the other; the single-HAPs drop is zero for any profile while κ ≤ 1, and its table is the
+worst case of its family (not a bound: a profile outside the family drops further)."""
 
+import functools
 from pathlib import Path
 
 import numpy as np
@@ -78,10 +80,16 @@ def test_discriminating_claims_go_both_ways_in_their_demonstrations(scenario):
 
 
 # ----------------------------------------------------------------------------- the single-HAPs derivation
-DROP = H.drop_table()
+@functools.lru_cache(maxsize=1)
+def drop_table():
+    """The scale-free drop table, computed once per worker and only where a test asks for it (about 35 s; the
+    tests that use it share an xdist group, so one worker computes it)."""
+    return H.drop_table()
 
 
+@pytest.mark.xdist_group("drop_table")
 def test_no_drop_when_the_energy_budget_cannot_bind():
+    DROP = drop_table()
     assert (DROP[DROP.kappa <= 1.0].largest_drop == 0.0).all()
     assert (DROP[DROP.spread == 0.0].largest_drop < 1e-9).all()
     # and the drop grows with κ and with the spread
@@ -89,15 +97,31 @@ def test_no_drop_when_the_energy_budget_cannot_bind():
     assert (np.diff(wide.to_numpy(), axis=0) >= -1e-12).all() and (np.diff(wide.to_numpy(), axis=1) >= -1e-12).all()
 
 
-@given(kappa=st.sampled_from(H.KAPPAS), spread=st.sampled_from(H.SPREADS), snr_db=st.floats(-40.0, 40.0),
-       u=st.lists(st.floats(0.0, 1.0), min_size=3, max_size=60))
-def test_the_bound_holds_for_any_distance_profile(kappa, spread, snr_db, u):
-    """Random profiles of d_H,n with the table's spread and any user SNR in its range never drop further."""
+@given(kappa=st.floats(0.2, 1.0), snr_db=st.floats(-40.0, 40.0), u=st.lists(st.floats(0.0, 1.0), min_size=1,
+                                                                                  max_size=60),
+       spread=st.floats(0.0, 0.5))
+def test_no_drop_at_all_for_any_profile_while_kappa_is_at_most_one(kappa, snr_db, u, spread):
+    """κ ≤ 1 (P_max T ≤ E^s): every feasible SNR_min gives the single-HAPs rate of no floors, for any profile."""
     u = np.r_[0.0, u, 1.0]
     d = 1.0 + spread * (u - u.mean())
     edge = H.feasibility_edge(d, kappa)
-    x = np.arange(0.0, H.EDGE_SPAN_DB + H.EDGE_STEP_DB / 2, H.EDGE_STEP_DB)
+    x = np.arange(0.0, H.EDGE_SPAN_DB + H.EDGE_STEP_DB / 2, 10 * H.EDGE_STEP_DB)
     drops = H.rate_drop(d, kappa, snr_db, edge * 10 ** (-x / 10) * (1 - 1e-12))
     assert np.isfinite(drops).all()  # every point of the grid is feasible: the edge is computed right
-    bound = H.bound_for(DROP, kappa, float((d.max() - d.min()) / d.mean()) * (1 - 1e-9))
-    assert drops.max() <= bound * (1 + 1e-6) + 1e-12, (drops.max(), bound)
+    assert np.abs(drops).max() <= 1e-9, drops.max()
+
+
+@pytest.mark.xdist_group("drop_table")
+def test_the_table_is_a_worst_case_of_its_family_not_a_bound():
+    """At its grid points the table is the largest drop of its family; a profile outside the family drops further,
+    as REPRODUCTION.md says (H.OUTSIDE_THE_FAMILY, found by an earlier form of this test that claimed a bound)."""
+    table = drop_table()
+    row = table.iloc[int(np.argmax(table.largest_drop.to_numpy()))]
+    assert row.largest_drop == pytest.approx(H.largest_drop(row.spread, row.kappa, row.at_user_snr_db, row.profile))
+    o = H.OUTSIDE_THE_FAMILY
+    u = np.asarray(o["u"])
+    d = 1.0 + o["spread"] * (u - u.mean())
+    x = np.arange(0.0, H.EDGE_SPAN_DB + H.EDGE_STEP_DB / 2, H.EDGE_STEP_DB)
+    drops = H.rate_drop(d, o["kappa"], o["user_snr_db"], H.feasibility_edge(d, o["kappa"]) * 10 ** (-x / 10)
+                        * (1 - 1e-12))
+    assert np.nanmax(drops) > H.table_drop_at(table, o["kappa"], o["spread"] * (1 - 1e-9)) * 1.02

@@ -58,7 +58,7 @@ def single_haps_markdown(drop: pd.DataFrame | None, fig9_by_set: dict | None) ->
     (``fig9_by_set``: scenario set -> its Fig. 9 table, for the bound that applies to each set)."""
     if drop is None or drop.empty:
         return []
-    from ..study.single_haps import EDGE_SPAN_DB, EDGE_STEP_DB, PROFILES, USER_SNR_DB, bound_for
+    from ..study.single_haps import EDGE_SPAN_DB, EDGE_STEP_DB, OUTSIDE_THE_FAMILY, PROFILES, USER_SNR_DB, table_drop_at
 
     wide = drop.pivot(index="kappa", columns="spread", values="largest_drop")
     shown = pd.DataFrame({"κ = P_max T / E^s": [f"{k:g}" for k in wide.index],
@@ -91,6 +91,11 @@ def single_haps_markdown(drop: pd.DataFrame | None, fig9_by_set: dict | None) ->
            + ", ".join(f"{v:g}" for v in sorted(drop[drop.largest_drop > 1e-9].at_user_snr_db.unique()))
            + " dB (the weak-link, linear regime, where the rate is ∝ Σ a_n P_n):", "",
            _table(shown), "",
+           "For κ > 1 the table is the worst case over that family, not a bound over every profile: a profile "
+           f"outside it ({len(OUTSIDE_THE_FAMILY['u'])} slots, one at the far end, user SNR "
+           f"{OUTSIDE_THE_FAMILY['user_snr_db']:g} dB, κ = {OUTSIDE_THE_FAMILY['kappa']:g}, spread "
+           f"{OUTSIDE_THE_FAMILY['spread']:.0%}) drops further than the table's entry (tested in "
+           "tests/test_kinds.py). The κ ≤ 1 row is exact for every profile.", "",
            f"A drop of {CLEAR:.0%} or more (the 'clear' of l. 1221) needs: " + "; ".join(need) + ".", ""]
     out += ["What applies to each scenario set (its largest κ and spread of d_H,n over the Fig. 9 runs):", ""]
     for name, fig9 in (fig9_by_set or {}).items():
@@ -100,13 +105,13 @@ def single_haps_markdown(drop: pd.DataFrame | None, fig9_by_set: dict | None) ->
         if f.empty:
             continue
         k, s = float(f.kappa.max()), float(f.haps_scene_spread.max())
-        b = bound_for(drop, k, s)
+        b = table_drop_at(drop, k, s)
         ok = ~f.single_haps_status.isin(NO_SOLUTION)
         y = f.single_haps_sum_rate_bps[ok]
         seen = float((y.iloc[0] - y.iloc[-1]) / y.iloc[0]) if len(y) > 1 else float("nan")
         out += [f"- *{name}*: κ = {k:.3g} and d_H,n spreads by at most {s:.2%} over the aperture, so the largest "
-                "drop the model allows is "
+                "drop is "
                 + ("exactly 0 (κ ≤ 1)" if k <= 1 + 1e-12 else
-                   (f"{b:.2%} (the table at the next grid point at or above)" if b is not None else "beyond the table"))
+                   (f"{b:.2%} in the table's family (at the next grid point at or above; not a bound)" if b is not None else "beyond the table"))
                 + f"; the sweep of Fig. 9(a) shows {seen:.2e}."]
     return out + [""]

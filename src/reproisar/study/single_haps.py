@@ -16,7 +16,9 @@ power is the capped water-filling of Prop. 1 with floors, P_n = clip(μ − 1/a_
   spread of d_H,n over the aperture.
 
 :func:`largest_drop` computes that loss, for a profile of d_H,n and a user SNR, on a fine grid of SNR_min up to
-the feasibility edge; :func:`drop_table` takes the worst over profiles and user SNRs. Both are scale-free
+the feasibility edge; :func:`drop_table` takes the worst over a family of profiles and user SNRs. For κ > 1 that
+is a sampled worst case, not a bound: a profile outside the family can drop further
+(:data:`OUTSIDE_THE_FAMILY`). The κ ≤ 1 result (exactly zero) holds for every profile. Both are scale-free
 (P̄ = E^s/T = 1 W, δ = 1 s), so they hold for any E^s, T and link constant.
 """
 
@@ -34,6 +36,12 @@ USER_SNR_DB = (-40.0, -20.0, -10.0, 0.0, 10.0, 20.0, 30.0, 40.0)
 PROFILES = ("linear", "two_point_0.1", "two_point_0.5", "two_point_0.9")
 KAPPAS = (1.0, 1.1, 1.2, 1.5, 2.0)
 SPREADS = (0.0, 0.05, 0.1, 0.15, 0.2, 0.3)
+
+
+#: a profile outside the table's family that drops further than the table says (found by the hypothesis test
+#: of tests/test_kinds.py): 5 slots, one of them at the far end, a user SNR of −15 dB between the table's grid
+#: points; κ = 1.2 and spread 0.05 drop 1.54 % where the table's family gives 1.48 %
+OUTSIDE_THE_FAMILY = {"kappa": 1.2, "spread": 0.05, "user_snr_db": -15.0, "u": (0.0, 0.0, 0.0, 0.0, 1.0)}
 
 
 def distance_profile(spread: float, n_slots: int = 60, profile: str = "linear") -> np.ndarray:
@@ -100,9 +108,13 @@ def drop_table(kappas=KAPPAS, spreads=SPREADS, user_snr_db=USER_SNR_DB, profiles
     return pd.DataFrame(rows)
 
 
-def bound_for(table: pd.DataFrame, kappa: float, spread: float) -> float | None:
+def table_drop_at(table: pd.DataFrame, kappa: float, spread: float) -> float | None:
     """The table's largest drop at the nearest grid point at or above (κ, spread) (the drop grows with both),
-    or None when (κ, spread) lies beyond the table."""
+    or None when (κ, spread) lies beyond the table.
+
+    For κ > 1 this is the worst case over the table's family of profiles and user SNRs, not a bound over every
+    profile: profiles outside the family drop further (:data:`OUTSIDE_THE_FAMILY`). For κ ≤ 1 it is exactly 0,
+    for any profile."""
     k = table[(table.kappa >= kappa - 1e-12) & (table.spread >= spread - 1e-12)]
     if k.empty:
         return None
