@@ -112,3 +112,36 @@ def test_calibration_report_names_the_best_and_the_pairs_that_never_hold(candida
                                 list(CHECKS))
     assert f"The most claims any candidate reproduced at once: {most}." in text
     assert all(f"- {a} and {b}" in text for a, b in never)
+
+
+def test_the_chain_of_stage_jobs_gives_the_search_of_one_process(cfg, candidates, tmp_path):
+    """The workflow's chain (a population job per stage from the saved batches before it, batch jobs, a gather)
+    asks for the same points and keeps the same candidates as :func:`K.search` in one process; a batch file
+    whose points were edited stops the next stage with a one-line reason."""
+    from reproisar.jobs import calibration as J
+    from reproisar.output import io
+
+    cfg = {**cfg, "calibration": {**cfg["calibration"], "batch_size": 4}}
+    batches = J.stage_batches(cfg, tmp_path)
+    assert [len(b) for b in batches] == [2, 2, 1]  # 6, 6 and 2 candidates in batches of at most 4
+    u = [f"u_{d.name}" for d in K.dimensions(cfg)]
+    first = 0
+    for k, files in enumerate(batches):
+        pop = J.write_population(cfg, k, [p for b in batches[:k] for p in b], tmp_path / f"pop_{k}.csv")
+        n = K.stages(cfg)[k][1]
+        np.testing.assert_array_equal(pop[u].to_numpy(), candidates[u].iloc[first:first + n].to_numpy())
+        for b, path in enumerate(files):  # the saved batches, as the batch jobs write them
+            Path(path).parent.mkdir(parents=True, exist_ok=True)
+            io.write_table(candidates.iloc[first + 4 * b: first + min(4 * (b + 1), n)], path)
+        first += n
+    one = J.run_batch(cfg, tmp_path / "pop_2.csv", 0, tmp_path / "again.csv", tmp_path / "again.log")
+    verdicts = [f"verdict_{c}" for c in CHECKS]
+    assert (one[verdicts].to_numpy() == candidates[verdicts].tail(2).to_numpy()).all()
+    out = J.gather(cfg, [p for b in batches for p in b], tmp_path / "c.csv", tmp_path / "m.csv", tmp_path / "s.yaml")
+    cols = [c for c in candidates if c != "wall_s"]
+    pd.testing.assert_frame_equal(out[cols], candidates[cols], check_dtype=False)
+    edited = io.read_table(batches[0][0])
+    edited.loc[0, u[0]] = 0.5
+    io.write_table(edited, batches[0][0])
+    with pytest.raises(ValueError, match="generation 0 are not the points"):
+        J.write_population(cfg, 1, batches[0], tmp_path / "pop.csv")

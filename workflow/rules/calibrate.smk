@@ -1,25 +1,61 @@
 # The calibration search (not part of the default target): snakemake -c2 calibrate
-# Every candidate is judged in one process; the criteria (reproisar.study.criteria) were fixed before it ran.
+# A chain of stages (differential evolution's generations, then the best's neighbourhood): each stage's points
+# come from the candidates of the stages before it (calibration_population), and are judged in batch jobs
+# (calibration_batch) that a cluster profile spreads over machines. The criteria (reproisar.study.criteria)
+# were fixed before it ran.
 # snakemake -c2 calibration_replay: the search's first generation again, against the committed candidates.
 
 
+rule calibration_population:
+    """One stage's points, from the seed and the saved candidates of the stages before it."""
+    input:
+        lib("calibration_population.py"),
+        batches=calibration_batches_before,
+    output:
+        f"{SEARCH}/stage_{{stage}}/population.csv",
+    log:
+        "logs/calibration/stage_{stage}/population.log",
+    params:
+        scenario=CFG["scenario"],
+        figures=CFG["figures"],
+        calibration=CFG["calibration"],
+    script:
+        "../scripts/calibration_population.py"
+
+
+rule calibration_batch:
+    """One batch of a stage's candidates, every verdict and margin."""
+    input:
+        lib("calibration_batch.py"),
+        population=f"{SEARCH}/stage_{{stage}}/population.csv",
+    output:
+        f"{SEARCH}/stage_{{stage}}/batch_{{batch}}.csv",
+    log:
+        "logs/calibration/stage_{stage}/batch_{batch}.log",
+    benchmark:
+        "results/benchmarks/calibration/stage_{stage}/batch_{batch}.tsv"
+    params:
+        scenario=CFG["scenario"],
+        ao=CFG["ao"],
+        figures=CFG["figures"],
+        calibration=CFG["calibration"],
+    script:
+        "../scripts/calibration_batch.py"
+
+
 rule calibration_search:
-    """The seeded search over the assumptions: every candidate with every verdict and margin."""
+    """Every candidate with every verdict and margin, the compatibility of the claims and the best as a set."""
     input:
         lib("calibration_search.py"),
+        batches=calibration_all_batches,
     output:
         candidates="results/calibration/candidates.csv",
         compatibility="results/calibration/compatibility.csv",
         physical="results/calibration/physical.yaml",
     log:
         "logs/calibration_search.log",
-    benchmark:
-        "results/benchmarks/calibration_search.tsv"
-    threads: 2
     params:
         scenario=CFG["scenario"],
-        ao=CFG["ao"],
-        figures=CFG["figures"],
         calibration=CFG["calibration"],
     script:
         "../scripts/calibration_search.py"

@@ -7,6 +7,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from reproisar.core.scenario import ScenarioError, load_yaml
+from reproisar.jobs import calibration as CJ
 from reproisar.jobs import files as F
 from reproisar.jobs import verify as R
 from reproisar.jobs.figures import write_captions
@@ -50,6 +51,8 @@ ERRATA = CFG["errata_variants"]
 wildcard_constraints:
     scenario_set="|".join(SETS),
     run_id=r"[^/]+",
+    stage=r"\d+",
+    batch=r"\d+",
 
 
 SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
@@ -174,3 +177,18 @@ def run_mem_mb(wildcards):
     """Memory to request for one AO run [MB]: its estimate (reproisar.solve.options)."""
     cfg = SET_CFG[wildcards.scenario_set]
     return 1 + C.check_problem_size(C.scenario_for(cfg, wildcards.run_id), C.ao_options(cfg)) // 2**20
+
+
+#: the calibration search's chain (reproisar.jobs.calibration.stage_batches): stage -> its batch files
+SEARCH = "results/calibration/search"
+SEARCH_BATCHES = CJ.stage_batches(CFG, SEARCH)
+
+
+def calibration_batches_before(wildcards):
+    """Every batch file of the stages before ``wildcards.stage`` (what its points are computed from)."""
+    return [p for k in range(int(wildcards.stage)) for p in SEARCH_BATCHES[k]]
+
+
+def calibration_all_batches(wildcards):
+    """Every batch file of every stage of the search."""
+    return [p for batches in SEARCH_BATCHES for p in batches]

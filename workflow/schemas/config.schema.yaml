@@ -100,6 +100,7 @@ properties:
       seed: {type: integer}
       popsize: {type: integer, minimum: 1, maximum: 100}
       generations: {type: integer, minimum: 0, maximum: 1000}
+      batch_size: {type: integer, minimum: 1, maximum: 10000}
       robustness:
         type: object
         additionalProperties: false

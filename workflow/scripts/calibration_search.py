@@ -1,7 +1,6 @@
-"""The calibration search (see reproisar.jobs.calibration.run_search)."""
+"""Every stage's candidates gathered, with the best as a scenario set (see reproisar.jobs.calibration.gather)."""
 from reproisar.jobs import calibration
 
-if __name__ == "__main__":  # the search's worker processes re-import this file: only the parent runs it
-    sm = snakemake  # noqa: F821 - injected by Snakemake
-    calibration.run_search(sm.config, sm.threads, sm.output.candidates, sm.output.compatibility,
-                           sm.output.physical, sm.log[0])
+sm = snakemake  # noqa: F821 - injected by Snakemake
+calibration.gather(sm.config, list(sm.input.batches), sm.output.candidates, sm.output.compatibility,
+                   sm.output.physical)

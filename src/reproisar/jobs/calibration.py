@@ -1,4 +1,5 @@
-"""The calibration search as one workflow job (its candidates judged in parallel processes), and its outputs."""
+"""The calibration search as workflow jobs (a chain of stages, each a population job and batch jobs), in one job
+(its candidates judged in parallel processes: the replay), and its outputs."""
 
 from __future__ import annotations
 
@@ -19,14 +20,69 @@ def run_search(cfg: Mapping[str, Any], workers: int, candidates_csv, compatibili
                log_path) -> pd.DataFrame:
     """Search (see :mod:`reproisar.study.calibration`), then :func:`write_outputs`."""
     with open(log_path, "w") as log:
-        def progress(row):
-            print(f"candidate {row['candidate']:3d} ({row['stage']}): {row['reproduced']} of {len(CHECKS)} claims, "
-                  f"margin score {row['margin_score']:+.3f}, departure {row['departure']:.3f}, {row['wall_s']:.1f} s"
-                  + (f"; {row['error']}" if row["error"] else ""), file=log, flush=True)
-
+        progress = _progress(log)
         ctx = multiprocessing.get_context("spawn")  # no state shared with the parent beyond the arguments
         with ctx.Pool(max(1, workers)) as pool:
             df = K.search(cfg, pool.imap, progress)
+    write_outputs(cfg, df, candidates_csv, compatibility_csv, set_yaml)
+    return df
+
+
+def stage_batches(cfg: Mapping[str, Any], folder) -> list[list[str]]:
+    """Each stage's batch files under ``folder`` (``stage_<k>/batch_<b>.csv``, ``calibration.batch_size``
+    candidates each): the workflow's chain of search jobs."""
+    size = int(cfg["calibration"].get("batch_size", 13))
+    return [[f"{folder}/stage_{k}/batch_{b}.csv" for b in range(-(-n // size))]
+            for k, (_, n) in enumerate(K.stages(cfg))]
+
+
+def read_candidates(batch_csvs) -> pd.DataFrame:
+    """The candidates of ``batch_csvs`` in order (each file's checksum checked first)."""
+    if not batch_csvs:
+        return pd.DataFrame()
+    frames = [io.read_table(p) for p in batch_csvs]
+    df = pd.concat(frames, ignore_index=True)
+    df["error"] = df["error"].astype(object).where(df["error"].notna(), "")
+    return df
+
+
+def write_population(cfg: Mapping[str, Any], stage: int, batch_csvs, out_csv) -> pd.DataFrame:
+    """The points of stage ``stage`` from the candidates of the stages before it (:func:`K.population`)."""
+    before = read_candidates(batch_csvs)
+    points = K.population(cfg, stage, before)
+    df = pd.DataFrame(points, columns=[f"u_{d.name}" for d in K.dimensions(cfg)])
+    df.insert(0, "stage", K.stages(cfg)[stage][0])
+    df.insert(0, "candidate", range(len(before), len(before) + len(points)))
+    return io.write_table(df, out_csv)
+
+
+def run_batch(cfg: Mapping[str, Any], population_csv, batch: int, out_csv, log_path) -> pd.DataFrame:
+    """Judge batch ``batch`` of a stage's points (``calibration.batch_size`` of them), in this process."""
+    pop = io.read_table(population_csv)
+    size = int(cfg["calibration"].get("batch_size", 13))
+    part = pop.iloc[batch * size:(batch + 1) * size]
+    if part.empty:
+        raise ValueError(f"calibration: {population_csv} has no batch {batch} of {size} points")
+    cols = [f"u_{d.name}" for d in K.dimensions(cfg)]
+    with open(log_path, "w") as log:
+        rows = K.evaluate_points(cfg, part[cols].to_numpy(float), int(part.candidate.iloc[0]),
+                                 str(part.stage.iloc[0]), progress=_progress(log))
+    return io.write_table(pd.DataFrame(rows), out_csv)
+
+
+def _progress(log):
+    def say(row):
+        print(f"candidate {row['candidate']:3d} ({row['stage']}): {row['reproduced']} of {len(CHECKS)} claims, "
+              f"margin score {row['margin_score']:+.3f}, departure {row['departure']:.3f}, {row['wall_s']:.1f} s"
+              + (f"; {row['error']}" if row["error"] else ""), file=log, flush=True)
+    return say
+
+
+def gather(cfg: Mapping[str, Any], batch_csvs, candidates_csv, compatibility_csv, set_yaml) -> pd.DataFrame:
+    """Every stage's candidates, then :func:`write_outputs`."""
+    df = read_candidates(batch_csvs)
+    if df.candidate.tolist() != list(range(len(df))):
+        raise ValueError("calibration: the batch files do not hold candidates 0, 1, ... in order")
     write_outputs(cfg, df, candidates_csv, compatibility_csv, set_yaml)
     return df
 

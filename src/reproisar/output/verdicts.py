@@ -112,6 +112,7 @@ def single_haps_markdown(drop: pd.DataFrame | None, fig9_by_set: dict | None) ->
         out += [f"- *{name}*: κ = {k:.3g} and d_H,n spreads by at most {s:.2%} over the aperture, so the largest "
                 "drop is "
                 + ("exactly 0 (κ ≤ 1)" if k <= 1 + 1e-12 else
-                   (f"{b:.2%} in the table's family (at the next grid point at or above; not a bound)" if b is not None else "beyond the table"))
+                   (f"{b:.2%} in the table's family (at the next grid point at or above; not a bound)"
+                    if b is not None else "beyond the table"))
                 + f"; the sweep of Fig. 9(a) shows {seen:.2e}."]
     return out + [""]

@@ -4,7 +4,8 @@ The search space is the assumed scenario parameters that physics leaves free (th
 user's noise, the one bandwidth, the communication-only user -- are not searched: reproisar.core.scenario),
 each with a documented range in ``config/config.yaml`` (``calibration``); the sweep grids are fixed. The
 optimizer is scipy's differential evolution (a maintained library, seeded; deferred updating, so each
-generation is evaluated in parallel), started from a Latin hypercube that includes the link-budget set
+generation is evaluated in parallel; replayed from the saved candidates, so that each generation can be a job
+of its own: :func:`population`), started from a Latin hypercube that includes the link-budget set
 itself as candidate 0. Each candidate is judged in one process by :func:`reproisar.study.judge.judge` on the
 criteria of :mod:`reproisar.study.criteria` (which the search never changes), and scored by
 
@@ -121,47 +122,109 @@ def score(row: Mapping[str, Any]) -> float:
     return float(row["reproduced"]) + 0.98 * (float(row["margin_score"]) / len(CHECKS) + 1.0) / 2.0
 
 
-def search(cfg: Mapping[str, Any], pool_map: Callable = map, progress: Callable[[dict], None] | None = None
-           ) -> pd.DataFrame:
-    """Every candidate differential evolution evaluates (see the module docstring): ``popsize`` × dimensions
-    candidates per generation, the initial population and ``generations`` more."""
+def stages(cfg: Mapping[str, Any]) -> list[tuple[str, int]]:
+    """The search's stages in order, each (name, number of candidates): differential evolution's initial
+    population (``generation 0``) and ``generations`` more, each ``popsize`` × dimensions candidates, then the
+    best candidate's neighbourhood (``robustness.neighbours``, if any)."""
+    c = cfg["calibration"]
+    size = int(c["popsize"]) * len(dimensions(cfg))
+    out = [(f"generation {g}", size) for g in range(int(c["generations"]) + 1)]
+    n = int((c.get("robustness") or {}).get("neighbours", 0))
+    return out + ([(NEIGHBOURHOOD, n)] if n else [])
+
+
+class _Asked(Exception):
+    """Raised inside DE's map to hand the population of the stage asked for back to :func:`population`."""
+
+    def __init__(self, points):
+        super().__init__("population asked for")
+        self.points = points
+
+
+class _Mismatch(Exception):
+    """Raised inside DE's map when the saved candidates are not the points asked for (scipy would wrap a
+    ValueError raised there in a RuntimeError about the map's signature)."""
+
+
+def population(cfg: Mapping[str, Any], stage: int, before: pd.DataFrame) -> np.ndarray:
+    """The unit-cube points of stage ``stage`` (:func:`stages`), given every candidate of the stages before it
+    (``before``, in order, as :func:`evaluate` returned or a file kept them).
+
+    A generation comes from differential evolution replayed from the seed: its map is answered with the saved
+    energies of the generations before (after checking that DE asks for exactly the saved points) and stops
+    DE when it asks for this one. The state of the search is therefore its saved candidates, and a stage can be
+    computed by a job of its own (the workflow's chain of stages). The neighbourhood is a seeded cube around
+    the best candidate of the generations.
+    """
     from scipy.optimize import differential_evolution
 
+    names = stages(cfg)
+    if not 0 <= stage < len(names):
+        raise ValueError(f"calibration: stage {stage} is not one of the {len(names)} stages of the config")
+    expected = sum(n for _, n in names[:stage])
+    if len(before) != expected:
+        raise ValueError(f"calibration: stage {stage} needs the {expected} candidates of the stages before it; "
+                         f"got {len(before)}")
     c = cfg["calibration"]
     dims = dimensions(cfg)
-    origin = link_budget_point(cfg, dims)
-    rows: list[dict[str, Any]] = []
-
-    def evaluate_generation(_func, population):
-        """DE's map: judge a whole generation through ``pool_map``, keep every row, return the energies."""
-        jobs = [(cfg, dims, np.asarray(u, dtype=float), len(rows) + i, f"generation {generation[0]}", origin)
-                for i, u in enumerate(population)]
-        out = []
-        for row in pool_map(_evaluate_star, jobs):
-            rows.append(row)
-            out.append(-score(row))
-            if progress is not None:
-                progress(row)
-        generation[0] += 1
-        return out
-
-    generation = [0]
-    differential_evolution(_never_called, [(0.0, 1.0)] * len(dims), x0=origin, popsize=int(c["popsize"]),
-                           maxiter=int(c["generations"]), init="latinhypercube", seed=int(c["seed"]),
-                           polish=False, tol=0.0, atol=0.0, updating="deferred", workers=evaluate_generation)
-    # the best candidate's robustness: seeded points of its neighbourhood (a cube of half-width ``radius`` in
-    # the unit cube), judged like any candidate but never ranked
-    rb = c.get("robustness") or {}
-    if int(rb.get("neighbours", 0)):
-        best = rank(pd.DataFrame(rows)).iloc[0][[f"u_{d.name}" for d in dims]].to_numpy(float)
+    cols = [f"u_{d.name}" for d in dims]
+    if names[stage][0] == NEIGHBOURHOOD:
+        best = rank(before).iloc[0][cols].to_numpy(float)
+        rb = c["robustness"]
         rng = np.random.default_rng([int(c["seed"]), 1])
-        points = np.clip(best + rng.uniform(-1, 1, (int(rb["neighbours"]), len(dims))) * float(rb["radius"]), 0, 1)
-        jobs = [(cfg, dims, u, len(rows) + i, NEIGHBOURHOOD, origin) for i, u in enumerate(points)]
-        for row in pool_map(_evaluate_star, jobs):
-            rows.append(row)
-            if progress is not None:
-                progress(row)
-    return pd.DataFrame(rows)
+        return np.clip(best + rng.uniform(-1, 1, (int(rb["neighbours"]), len(dims))) * float(rb["radius"]), 0, 1)
+    asked = [0]
+
+    def answer(_func, points):
+        """DE's map: the saved energies of a generation before ``stage``, or stop DE at ``stage``."""
+        k = asked[0]
+        asked[0] += 1
+        points = np.asarray(points, dtype=float)
+        if k == stage:
+            raise _Asked(points)
+        saved = before[before.stage == f"generation {k}"]
+        if len(saved) != len(points) or not np.allclose(saved[cols].to_numpy(float), points, rtol=0, atol=1e-12):
+            raise _Mismatch(f"calibration: the saved candidates of generation {k} are not the points the seeded "
+                             "search asks for (a different config or an edited file); delete results/calibration/"
+                             "search to start the search again")
+        return [-score(r) for r in saved.to_dict("records")]
+
+    try:
+        differential_evolution(_never_called, [(0.0, 1.0)] * len(dims), x0=link_budget_point(cfg, dims),
+                               popsize=int(c["popsize"]), maxiter=int(c["generations"]), init="latinhypercube",
+                               seed=int(c["seed"]), polish=False, tol=0.0, atol=0.0, updating="deferred",
+                               workers=answer)
+    except _Asked as got:
+        return got.points
+    except _Mismatch as bad:
+        raise ValueError(str(bad)) from None
+    raise ValueError(f"calibration: differential evolution stopped after generation {asked[0] - 1} (every "
+                     f"candidate scored alike), before generation {stage}")
+
+
+def evaluate_points(cfg: Mapping[str, Any], points, first: int, stage: str, pool_map: Callable = map,
+                    progress: Callable[[dict], None] | None = None) -> list[dict[str, Any]]:
+    """:func:`evaluate` on each point, numbered from ``first``, through ``pool_map``."""
+    dims = dimensions(cfg)
+    origin = link_budget_point(cfg, dims)
+    jobs = [(cfg, dims, np.asarray(u, dtype=float), first + i, stage, origin) for i, u in enumerate(points)]
+    rows = []
+    for row in pool_map(_evaluate_star, jobs):
+        rows.append(row)
+        if progress is not None:
+            progress(row)
+    return rows
+
+
+def search(cfg: Mapping[str, Any], pool_map: Callable = map, progress: Callable[[dict], None] | None = None
+           ) -> pd.DataFrame:
+    """Every candidate of every stage (:func:`stages`), in one process (the workflow runs the same stages as
+    a chain of jobs: :func:`population`, then batches of :func:`evaluate_points`)."""
+    rows = pd.DataFrame()
+    for k, (name, _) in enumerate(stages(cfg)):
+        new = evaluate_points(cfg, population(cfg, k, rows), len(rows), name, pool_map, progress)
+        rows = pd.concat([rows, pd.DataFrame(new)], ignore_index=True)
+    return rows
 
 
 #: the stage of the best candidate's neighbours (robustness), never ranked
