@@ -80,7 +80,7 @@ calibration:
   # scipy.optimize.differential_evolution (seeded, deferred updating: one generation evaluated in parallel)
   popsize: 2           # candidates per generation = popsize x dimensions
   generations: 15      # generations after the initial population: 16 x 26 = 416 candidates
-  batch_size: 13       # candidates per evaluation job (snakemake -c2 calibrate runs two at a time)
+  batch_size: 7        # candidates per evaluation job (snakemake -c2 calibrate runs two at a time)
   # then the best candidate's robustness: seeded neighbours in a cube of this half-width in the unit cube
   robustness: {neighbours: 12, radius: 0.02}
   parameters:

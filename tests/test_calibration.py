@@ -145,3 +145,19 @@ def test_the_chain_of_stage_jobs_gives_the_search_of_one_process(cfg, candidates
     io.write_table(edited, batches[0][0])
     with pytest.raises(ValueError, match="generation 0 are not the points"):
         J.write_population(cfg, 1, batches[0], tmp_path / "pop.csv")
+
+
+def test_departures_that_change_no_verdict_are_reset(cfg, candidates, tmp_path):
+    """The best's departures are reset to the link-budget value one at a time (smallest first); a reset is kept
+    exactly when no verdict changed, and the set written departs only in the dimensions left."""
+    best = K.rank(K.searched(candidates)).iloc[0]
+    kept, steps = K.prune(cfg, best)
+    dims = K.dimensions(cfg)
+    origin = K.link_budget_point(cfg, dims)
+    dep = {d.name: abs(float(best[f"u_{d.name}"]) - o) for d, o in zip(dims, origin)}
+    assert list(steps.dimension) == sorted(dep, key=lambda n: (dep[n], [d.name for d in dims].index(n)))
+    assert (steps.reset == (steps.verdicts_changed == "")).all()
+    assert set(kept) == set(steps.dimension[~steps.reset])
+    out = write_set(cfg, best, tmp_path / "set.yaml", kept=kept)
+    assert set(out["scenario"]) == set(kept)
+    Scenario(**{k: v["value"] for k, v in out["scenario"].items()})

@@ -44,7 +44,8 @@ rule calibration_batch:
 
 
 rule calibration_search:
-    """Every candidate with every verdict and margin, the compatibility of the claims and the best as a set."""
+    """Every candidate with every verdict and margin, the compatibility of the claims, the best's departures that
+    change no verdict reset (pruning.csv) and the best as a set."""
     input:
         lib("calibration_search.py"),
         batches=calibration_all_batches,
@@ -52,10 +53,15 @@ rule calibration_search:
         candidates="results/calibration/candidates.csv",
         compatibility="results/calibration/compatibility.csv",
         physical="results/calibration/physical.yaml",
+        pruning="results/calibration/pruning.csv",
     log:
         "logs/calibration_search.log",
+    benchmark:
+        "results/benchmarks/calibration_search.tsv"
     params:
         scenario=CFG["scenario"],
+        ao=CFG["ao"],
+        figures=CFG["figures"],
         calibration=CFG["calibration"],
     script:
         "../scripts/calibration_search.py"
@@ -66,6 +72,7 @@ rule calibration_report:
         lib("calibration_report.py"),
         candidates="results/calibration/candidates.csv",
         compatibility="results/calibration/compatibility.csv",
+        pruning="results/calibration/pruning.csv",
     output:
         figure=report("figures/calibration/map.png", category="Calibration"),
         report="CALIBRATION.md",

@@ -4,5 +4,5 @@ from reproisar.jobs import calibration
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
     calibration.write_report(sm.config, sm.input.candidates, sm.input.compatibility, sm.output.figure,
-                             sm.output.report)
+                             sm.output.report, sm.input.pruning)
     print("CALIBRATION.md written", file=log)

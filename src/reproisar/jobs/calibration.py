@@ -78,18 +78,31 @@ def _progress(log):
     return say
 
 
-def gather(cfg: Mapping[str, Any], batch_csvs, candidates_csv, compatibility_csv, set_yaml) -> pd.DataFrame:
-    """Every stage's candidates, then :func:`write_outputs`."""
+def gather(cfg: Mapping[str, Any], batch_csvs, candidates_csv, compatibility_csv, set_yaml,
+           pruning_csv=None, log_path=None) -> pd.DataFrame:
+    """Every stage's candidates, the best's departures pruned (:func:`K.prune`, when ``pruning_csv`` is
+    given), then :func:`write_outputs`."""
     df = read_candidates(batch_csvs)
     if df.candidate.tolist() != list(range(len(df))):
         raise ValueError("calibration: the batch files do not hold candidates 0, 1, ... in order")
-    write_outputs(cfg, df, candidates_csv, compatibility_csv, set_yaml)
+    kept = steps = None
+    if pruning_csv is not None:
+        with open(log_path or "/dev/null", "w") as log:
+            def say(step):
+                print(f"reset {step['dimension']} ({step['best_value']:.6g} -> {step['link_budget_value']:.6g}): "
+                      + ("kept reset" if step["reset"] else f"changes {step['verdicts_changed']}")
+                      + f", {step['wall_s']:.1f} s", file=log, flush=True)
+            kept, steps = K.prune(cfg, K.rank(K.searched(df)).iloc[0], say)
+        io.write_table(steps, pruning_csv, checksum=False)
+    write_outputs(cfg, df, candidates_csv, compatibility_csv, set_yaml, kept, steps)
     return df
 
 
-def write_outputs(cfg: Mapping[str, Any], df: pd.DataFrame, candidates_csv, compatibility_csv, set_yaml) -> None:
+def write_outputs(cfg: Mapping[str, Any], df: pd.DataFrame, candidates_csv, compatibility_csv, set_yaml,
+                  kept: list[str] | None = None, pruning: pd.DataFrame | None = None) -> None:
     """Every candidate, the pairwise compatibility of the claims, and the best candidate as a scenario-set
-    file with its reasons and what the search found beside it (the required departures included)."""
+    file with its reasons and what the search found beside it (the required departures included); with
+    ``kept`` (:func:`K.prune`), the set departs only in those dimensions, and ``pruning`` says why."""
     io.write_table(df, candidates_csv, checksum=False)  # committed to config/: the replay checks it instead
     robust = K.robustness(df)
     df = K.searched(df)
@@ -111,7 +124,11 @@ def write_outputs(cfg: Mapping[str, Any], df: pd.DataFrame, candidates_csv, comp
                      "user_snr_best_db": float(f"{r.user_snr_best_db:.4g}"),
                      "user_snr_there_db": None if pd.isna(r.user_snr_there_db) else float(f"{r.user_snr_there_db:.4g}")}
                     for r in need.itertuples()]}
-    write_set(cfg, K.rank(df).iloc[0], set_yaml, findings)
+    if pruning is not None:
+        # each departure of the best reset to the link-budget value in turn, kept reset if no verdict changed
+        findings["pruned"] = [{"dimension": r.dimension, "reset": bool(r.reset),
+                               "verdicts_changed": r.verdicts_changed or "none"} for r in pruning.itertuples()]
+    write_set(cfg, K.rank(df).iloc[0], set_yaml, findings, kept)
 
 
 class _Dumper(yaml.SafeDumper):
@@ -122,10 +139,11 @@ _Dumper.add_representer(list, lambda d, xs: d.represent_sequence(
     "tag:yaml.org,2002:seq", xs, flow_style=all(isinstance(x, (int, float)) for x in xs)))
 
 
-def write_set(cfg: Mapping[str, Any], row: pd.Series, path, findings: Mapping[str, Any] | None = None) -> dict:
+def write_set(cfg: Mapping[str, Any], row: pd.Series, path, findings: Mapping[str, Any] | None = None,
+              kept: list[str] | None = None) -> dict:
     """The best candidate as the ``physical`` scenario set (``config/physical.yaml``): each departure with its
-    value, the link-budget value and the reason of its range (and the sweep grids, if any were searched)."""
-    dims = K.dimensions(cfg)
+    value, the link-budget value and the reason of its range (only the ``kept`` ones, if given)."""
+    dims = [d for d in K.dimensions(cfg) if kept is None or d.name in kept]
     scenario = {}
     for d in dims:
         v = float(row[d.name])
@@ -183,11 +201,13 @@ def main_check(generated, committed) -> int:
         print(f"{committed} reproduced from its seed")
         return 0
     print(f"{committed} differs from what the search found ({generated}); copy it over to adopt it (and "
-          "results/calibration/candidates.csv to config/physical_candidates.csv)", file=sys.stderr)
+          "results/calibration/candidates.csv to config/physical_candidates.csv, pruning.csv to "
+          "config/physical_pruning.csv)", file=sys.stderr)
     return 1
 
 
-def write_report(cfg: Mapping[str, Any], candidates_csv, compatibility_csv, figure_png, out_md) -> str:
+def write_report(cfg: Mapping[str, Any], candidates_csv, compatibility_csv, figure_png, out_md,
+                 pruning_csv=None) -> str:
     """The calibration figure and CALIBRATION.md, from the saved candidates only."""
     from ..output.plotting import calibration_map
     from ..output.search_report import calibration_markdown
@@ -199,6 +219,7 @@ def write_report(cfg: Mapping[str, Any], candidates_csv, compatibility_csv, figu
     scale = {d.name: d.scale for d in dims}
     calibration_map(df, top[0], top[1], len(CHECKS), [figure_png], log_axes=[n for n in top[:2] if scale[n] == "log"])
     robust = {**K.robustness(full), "radius": cfg["calibration"].get("robustness", {}).get("radius")}
-    text = calibration_markdown(df, comp, dims, top, list(CHECKS), K.required_departures(df, cfg), robust)
+    pruning = pd.read_csv(pruning_csv, keep_default_na=False, na_values=[""]) if pruning_csv else None
+    text = calibration_markdown(df, comp, dims, top, list(CHECKS), K.required_departures(df, cfg), robust, pruning)
     Path(out_md).write_text(text)
     return text

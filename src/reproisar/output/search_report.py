@@ -12,7 +12,7 @@ from .markdown import md_table
 
 def calibration_markdown(candidates: pd.DataFrame, compatibility: pd.DataFrame, dims, top: list[str],
                          claim_ids: list[str], required: pd.DataFrame | None = None,
-                         robust: dict | None = None) -> str:
+                         robust: dict | None = None, pruning: pd.DataFrame | None = None) -> str:
     """CALIBRATION.md: the search, the best candidate beside the link-budget set, which claims hold together."""
     ranked = candidates.sort_values(["reproduced", "margin_score", "departure"], ascending=[False, False, True])
     best, base = ranked.iloc[0], candidates.iloc[0]
@@ -46,7 +46,21 @@ def calibration_markdown(candidates: pd.DataFrame, compatibility: pd.DataFrame, 
                                         "link-budget value": f"{base[d.name]:.4g}", "best": f"{best[d.name]:.4g}",
                                         "reason for the range": d.reason} for d in dims])))
     out += ["", f"The two most influential (largest change of the mean claims reproduced across their quartiles): "
-            f"{top[0]}, {top[1]}.", "", "## Verdicts side by side", ""]
+            f"{top[0]}, {top[1]}.", ""]
+    if pruning is not None and len(pruning):
+        kept = pruning[~pruning.reset.astype(bool)]
+        out += ["## Departures that change no verdict are dropped", "",
+                "Each departure of the best was reset in turn to its link-budget value (the smallest departure in "
+                "the unit cube first, with the resets kept so far) and the candidate judged again; the reset was "
+                "kept when no verdict changed (`results/calibration/pruning.csv`). The `physical` set departs "
+                f"only in the {len(kept)} dimensions left: {', '.join(kept.dimension) or 'none'}.", ""]
+        out.append(md_table(pd.DataFrame([{
+            "step": int(r.step), "reset": r.dimension, "best → link-budget value":
+                f"{r.best_value:.4g} → {r.link_budget_value:.4g}",
+            "verdicts that changed": r.verdicts_changed if isinstance(r.verdicts_changed, str) and r.verdicts_changed
+            else "none: reset kept", "claims reproduced": int(r.reproduced)} for r in pruning.itertuples()])))
+        out.append("")
+    out += ["## Verdicts side by side", ""]
     out.append(md_table(pd.DataFrame([{"claim": c, "link-budget set": base[f"verdict_{c}"],
                                         "margin": f"{base[f'margin_{c}']:+.3g}", "best candidate": best[f"verdict_{c}"],
                                         "margin ": f"{best[f'margin_{c}']:+.3g}",

@@ -106,7 +106,7 @@ def evaluate(cfg: Mapping[str, Any], dims: Sequence[Dimension], u: np.ndarray, i
         row[f"margin_{c.claim_id}"] = float(c.margin)
     row["reproduced"] = int((claims.verdict == REPRODUCED).sum())
     row["margin_score"] = float(np.sum(np.clip(np.nan_to_num(claims.margin.to_numpy(float), nan=-1.0), -1, 1)))
-    row["departure"] = float(np.mean(np.abs(np.asarray(u) - origin)))
+    row["departure"] = float(np.mean(np.abs(np.asarray(u) - origin))) if len(dims) else 0.0
     return row
 
 
@@ -225,6 +225,43 @@ def search(cfg: Mapping[str, Any], pool_map: Callable = map, progress: Callable[
         new = evaluate_points(cfg, population(cfg, k, rows), len(rows), name, pool_map, progress)
         rows = pd.concat([rows, pd.DataFrame(new)], ignore_index=True)
     return rows
+
+
+def prune(cfg: Mapping[str, Any], best: Mapping[str, Any], progress: Callable[[dict], None] | None = None
+          ) -> tuple[list[str], pd.DataFrame]:
+    """The dimensions in which the best candidate ``best`` departs and that change a verdict.
+
+    Each departure is reset in turn to the link-budget value (the config's), the smallest departure in the
+    unit cube first, with the resets kept so far, and the candidate judged again; the reset is kept when every
+    verdict stays what it was at ``best``. So the set that results departs from the link-budget set only in
+    dimensions each of which changed a verdict when it was reset (with the resets kept before it); that is a
+    greedy order, not the smallest such set. Returns the names kept and one
+    row per step (the dimension, both values, the verdicts that changed, the claims reproduced)."""
+    dims = dimensions(cfg)
+    origin = link_budget_point(cfg, dims)
+    u = np.array([float(best[f"u_{d.name}"]) for d in dims])
+    kept = set(range(len(dims)))
+    steps = []
+    for i in sorted(range(len(dims)), key=lambda j: (abs(u[j] - origin[j]), j)):
+        name = dims[i].name
+        value, base = float(best[name]), float(cfg["scenario"].get(name, SPECS[name].default))
+        if math.isclose(value, base, rel_tol=1e-12, abs_tol=1e-12):  # no departure: nothing to judge
+            kept.remove(i)
+            row = {"reproduced": int(best["reproduced"]), "error": "", "wall_s": 0.0}
+            changed = []
+        else:
+            trial = sorted(kept - {i})
+            row = evaluate(cfg, [dims[j] for j in trial], u[trial], len(steps), f"reset {name}", origin[trial])
+            changed = [c for c in CHECKS if row.get(f"verdict_{c}") != best[f"verdict_{c}"]]
+            if not changed:
+                kept.remove(i)
+        step = {"step": len(steps), "dimension": name, "best_value": value, "link_budget_value": base,
+                "reset": not changed, "verdicts_changed": "; ".join(changed), "reproduced": row["reproduced"],
+                "error": row["error"], "wall_s": row["wall_s"]}
+        steps.append(step)
+        if progress is not None:
+            progress(step)
+    return [dims[j].name for j in sorted(kept)], pd.DataFrame(steps)
 
 
 #: the stage of the best candidate's neighbours (robustness), never ranked
