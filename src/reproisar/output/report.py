@@ -11,10 +11,13 @@ from pathlib import Path
 import pandas as pd
 
 from ..core.scenario import SPECS, Scenario
+from ..study.continuation import user_snr_at_pmax_db
 from ..study.criteria import CHANGES, CHANGES_2, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
 from ..study.errata import ERRATA
 from . import io
+from .continuation_report import continuation_markdown
 from .figures import FIGURES, figures_of
+from .imaging_report import imaging_markdown
 from .markdown import fmt_rate, md_table
 from .verdicts import headline, kinds_markdown, single_haps_markdown
 
@@ -23,11 +26,9 @@ def dependencies(scn: Scenario) -> list[tuple[str, str]]:
     """Which results depend on which assumed values, with the numbers computed from ``scn``."""
     import math
 
-    from ..core import model
     from ..core.constants import SPEED_OF_LIGHT_MPS
 
-    d2 = float(((model.haps_orbit(scn)[0] - model.comm_user(scn)) ** 2).sum())
-    user_snr_db = 10 * math.log10(scn.comm_gain_constant * scn.p_max_w / d2)
+    user_snr_db = user_snr_at_pmax_db(scn)
     b_c5 = SPEED_OF_LIGHT_MPS / (scn.range_resolution_min_m * math.sin(scn.observation_angle_rad))
     return [
         ("wavelength_m (λ), processing_gain (A_p), snr_min_db", "SAR SNR and floors: Fig. 9 (both panels), C4 in "
@@ -181,9 +182,9 @@ def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios:
     if tables and tables.get("consistency_by_set"):
         text += "\n".join(consistency_markdown(tables["consistency_by_set"])) + "\n"
     if tables and tables.get("imaging_by_set"):
-        from .imaging_report import imaging_markdown
-
         text += "\n".join(imaging_markdown(tables["imaging_by_set"])) + "\n"
+    if tables and tables.get("continuation_by_set"):
+        text += "\n".join(continuation_markdown(tables["continuation_by_set"])) + "\n"
     if certificates:
         from .certificates import certificates_markdown, read_certificates
 

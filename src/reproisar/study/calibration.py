@@ -315,14 +315,12 @@ def influence(df: pd.DataFrame, dims: Sequence[Dimension]) -> list[str]:
 
 
 def user_snr_at_pmax_db(cfg: Mapping[str, Any], dims: Sequence[Dimension], u: np.ndarray) -> float:
-    """The communication-only user's SNR at P_max from the first HAPs position [dB]: the one number the link
-    parameters collapse into (G_t G_r^c ρ0 10^(−L/10) P_max / (k T0 B F_u (H² + r²)))."""
-    from ..core import model
+    """The communication-only user's SNR at P_max of the candidate at ``u`` [dB]
+    (:func:`reproisar.study.continuation.user_snr_at_pmax_db`)."""
     from .config import base_scenario
+    from .continuation import user_snr_at_pmax_db as snr_db
 
-    scn = base_scenario(candidate_config(cfg, dims, u))
-    d2 = float(((model.haps_orbit(scn)[0] - model.comm_user(scn)) ** 2).sum())
-    return float(10 * np.log10(scn.comm_gain_constant * scn.p_max_w / d2))
+    return snr_db(base_scenario(candidate_config(cfg, dims, u)))
 
 
 def required_departures(df: pd.DataFrame, cfg: Mapping[str, Any], k: int = 3) -> pd.DataFrame:

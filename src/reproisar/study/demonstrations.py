@@ -14,7 +14,7 @@ import pandas as pd
 
 from .claims import CHECKS, Claim
 from .config import base_scenario, validate_config, without_sensitivity
-from .judge import solve_runs
+from .solving import solve_runs
 from .tables import TABLES, build_tables
 
 #: the demonstration scenarios: name -> scenario overrides on the library defaults. They show what the model can

@@ -10,10 +10,9 @@ from typing import Any, Callable, Mapping
 
 import pandas as pd
 
-from ..solve.ao import run_ao
 from .claims import CLAIM_TABLES, evaluate
-from .config import ao_options, base_scenario, scenario_for
-from .record import RunRecord, record_of
+from .config import base_scenario
+from .solving import solve_runs
 from .tables import TABLES, build_tables
 
 
@@ -22,22 +21,15 @@ def claim_runs(cfg: Mapping[str, Any]) -> list[str]:
     return sorted({r for n in CLAIM_TABLES for r in TABLES[n].run_ids(cfg)})
 
 
-def solve_runs(cfg: Mapping[str, Any], run_ids, progress: Callable[[str], None] | None = None
-               ) -> dict[str, RunRecord]:
-    """Every run of ``run_ids`` solved in this process, as records (with the per-run extras)."""
-    opts = ao_options(cfg)
-    out = {}
-    for rid in run_ids:
-        out[rid] = record_of(run_ao(scenario_for(cfg, rid), opts), rid)
-        if progress is not None:
-            progress(rid)
-    return out
+def claim_tables(cfg: Mapping[str, Any], progress: Callable[[str], None] | None = None
+                 ) -> dict[str, pd.DataFrame]:
+    """The claims' tables of configuration ``cfg`` (already validated), all computed in this process."""
+    runs = solve_runs(cfg, claim_runs(cfg), progress)
+    return build_tables(base_scenario(cfg), cfg, runs, CLAIM_TABLES)
 
 
 def judge(cfg: Mapping[str, Any], progress: Callable[[str], None] | None = None
           ) -> tuple[pd.DataFrame, dict[str, pd.DataFrame]]:
     """(claims, tables) of configuration ``cfg`` (already validated), all computed in this process."""
-    runs = solve_runs(cfg, claim_runs(cfg), progress)
-    base = base_scenario(cfg)
-    tables = build_tables(base, cfg, runs, CLAIM_TABLES)
+    tables = claim_tables(cfg, progress)
     return evaluate(tables), tables

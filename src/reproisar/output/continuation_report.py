@@ -1,0 +1,53 @@
+"""The REPRODUCTION.md section of the continuation along the user SNR (:mod:`reproisar.study.continuation`),
+every number from each set's ``continuation.csv``."""
+
+from __future__ import annotations
+
+import pandas as pd
+
+from ..study.continuation_claims import needs
+from .markdown import md_table
+
+
+def continuation_markdown(by_set: dict[str, pd.DataFrame]) -> list[str]:
+    """For each set and each claim it does not reproduce: the first extra loss on the walk at which the claim
+    holds, with the user SNR at P_max there and how far beyond the attenuation budget that is."""
+    out = ["## What each claim not reproduced would need along the user SNR", "",
+           "Each set's loss beyond free space (`extra_loss_db`) walked upwards from its own value "
+           "(`results/<set>/continuation.csv`, config `continuation`; `reproisar.study.continuation`), every claim "
+           "judged at each point. Along this line the user SNR at P_max falls by the loss; the first point at "
+           "which a claim holds is the smallest departure along it, at the walk's resolution. A point beyond the "
+           "ITU-R attenuation budget (`reproisar.core.atmosphere`) is outside physics: what the claim would take, "
+           "not an assumption of any set. A claim that holds nowhere on the walk needs something other than a "
+           "weaker link (or more than the walk's largest loss).", ""]
+    for s, walk in by_set.items():
+        if walk is None or walk.empty:
+            continue
+        need = needs(walk)
+        step = float(walk.extra_loss_db.diff().median()) if len(walk) > 1 else 0.0
+        out += [f"### {s}", "",
+                f"{len(walk)} points, extra loss {walk.extra_loss_db.min():g}..{walk.extra_loss_db.max():g} dB in "
+                f"{step:g} dB steps; user SNR at P_max {walk.user_snr_at_pmax_db.max():.1f} → "
+                f"{walk.user_snr_at_pmax_db.min():.1f} dB; the attenuation budget is passed beyond "
+                f"{walk.extra_loss_db[walk.beyond_budget_db <= 0].max():g} dB of loss.", ""]
+        errors = walk[walk.error.fillna("") != ""]
+        if len(errors):
+            out += [f"{len(errors)} points could not be judged: " + "; ".join(
+                f"{r.extra_loss_db:g} dB: {r.error}" for r in errors.itertuples()), ""]
+        if need.empty:
+            out += ["Every claim holds at the set itself.", ""]
+            continue
+        rows = []
+        for r in need.itertuples():
+            if pd.isna(r.first_extra_loss_db):
+                first = "nowhere on the walk"
+                reading = "-"
+            else:
+                first = f"{r.first_extra_loss_db:g} dB ({r.holds_at_points} of {r.points} points)"
+                reading = (f"user SNR at P_max ≤ {r.user_snr_at_pmax_db:.1f} dB (set: {r.set_user_snr_db:.1f} dB), "
+                           + (f"{r.beyond_budget_db:.1f} dB beyond the attenuation budget" if r.beyond_budget_db > 0
+                              else "inside the attenuation budget"))
+            rows.append({"claim": r.claim_id, "at the set": r.verdict_at_set, "first extra loss where it holds": first,
+                         "physical reading": reading})
+        out += [md_table(pd.DataFrame(rows)), ""]
+    return out
