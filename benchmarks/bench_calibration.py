@@ -1,4 +1,5 @@
-"""What the calibration search costs, read off a finished `snakemake -c2 calibrate` (nothing is rerun here):
+"""What the calibration search costs, read off `snakemake -c2 calibrate`'s files, finished or not (nothing is
+rerun here):
 the core-seconds per candidate (each candidate's own judging time, one process), per stage, and the jobs'
 wall and CPU time from Snakemake's benchmark files, beside the whole search's wall time if given.
 
@@ -20,7 +21,13 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--wall-s", type=float, default=None)
     args = ap.parse_args()
-    df = pd.read_csv(ROOT / "results" / "calibration" / "candidates.csv", keep_default_na=False, na_values=[""])
+    done = ROOT / "results" / "calibration" / "candidates.csv"
+    if done.is_file():
+        df = pd.read_csv(done, keep_default_na=False, na_values=[""])
+    else:  # a search still running or stopped: the batches saved so far
+        batches = sorted((ROOT / "results" / "calibration" / "search").glob("stage_*/batch_*.csv"))
+        df = pd.concat([pd.read_csv(p, keep_default_na=False, na_values=[""]) for p in batches], ignore_index=True)
+        print(f"(search not finished: {len(batches)} batch files so far)")
     jobs = [pd.read_csv(p, sep="\t") for p in sorted((ROOT / "results" / "benchmarks" / "calibration").rglob("*.tsv"))]
     job_s = sum(float(j.s.iloc[0]) for j in jobs)
     cpu_s = sum(float(j.cpu_time.iloc[0]) for j in jobs)

@@ -25,11 +25,14 @@ def continuation_markdown(by_set: dict[str, pd.DataFrame]) -> list[str]:
             continue
         need = needs(walk)
         step = float(walk.extra_loss_db.diff().median()) if len(walk) > 1 else 0.0
+        outside = walk[walk.beyond_budget_db > 0]
+        budget = (f"the points above {float(outside.extra_loss_db.iloc[0] - outside.beyond_budget_db.iloc[0]):.1f} dB "
+                  "(the attenuation budget) are outside physics" if len(outside) else "every point is inside the "
+                  "attenuation budget")
         out += [f"### {s}", "",
-                f"{len(walk)} points, extra loss {walk.extra_loss_db.min():g}..{walk.extra_loss_db.max():g} dB in "
+                f"{len(walk)} points, extra loss {walk.extra_loss_db.min():.1f}..{walk.extra_loss_db.max():.1f} dB in "
                 f"{step:g} dB steps; user SNR at P_max {walk.user_snr_at_pmax_db.max():.1f} → "
-                f"{walk.user_snr_at_pmax_db.min():.1f} dB; the attenuation budget is passed beyond "
-                f"{walk.extra_loss_db[walk.beyond_budget_db <= 0].max():g} dB of loss.", ""]
+                f"{walk.user_snr_at_pmax_db.min():.1f} dB; {budget}.", ""]
         errors = walk[walk.error.fillna("") != ""]
         if len(errors):
             out += [f"{len(errors)} points could not be judged: " + "; ".join(
@@ -43,7 +46,7 @@ def continuation_markdown(by_set: dict[str, pd.DataFrame]) -> list[str]:
                 first = "nowhere on the walk"
                 reading = "-"
             else:
-                first = f"{r.first_extra_loss_db:g} dB ({r.holds_at_points} of {r.points} points)"
+                first = f"{r.first_extra_loss_db:.1f} dB (holds at {r.holds_at_points} of {r.points} points)"
                 reading = (f"user SNR at P_max ≤ {r.user_snr_at_pmax_db:.1f} dB (set: {r.set_user_snr_db:.1f} dB), "
                            + (f"{r.beyond_budget_db:.1f} dB beyond the attenuation budget" if r.beyond_budget_db > 0
                               else "inside the attenuation budget"))
