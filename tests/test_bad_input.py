@@ -333,13 +333,14 @@ def test_phase_one_stops_at_its_work_bound_and_says_so(monkeypatch):
 
     monkeypatch.setattr(inf, "_worst", never_feasible)
     lines = []
-    ev = inf.phase_one(Scenario(duration_s=10.0), max_s=1e-6, progress=lines.append)
-    assert ev.start_point is None and "stopped at its work bound of 1e-06 s" in ev.message
+    ev = inf.phase_one(Scenario(duration_s=10.0), maxiter=1, progress=lines.append)
+    assert ev.start_point is None and "3 of them stopped at the iteration bound of 1" in ev.message
     assert lines and lines[0].startswith("phase I: 24 starts infeasible")
 
 
 @pytest.mark.parametrize("kw", [dict(max_solves=0), dict(max_solves=2.5), dict(max_solves=True),
-                                dict(phase_one_max_s=0.0), dict(phase_one_max_s=float("inf"))])
+                                dict(phase_one_max_iter=0), dict(phase_one_max_iter=2.5),
+                                dict(phase_one_max_iter=True)])
 def test_work_bounds_are_validated(kw):
     with pytest.raises(ValueError, match=next(iter(kw))):
         AOOptions(**kw)

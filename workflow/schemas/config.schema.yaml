@@ -31,7 +31,7 @@ properties:
       feasibility_tol: {type: number, exclusiveMinimum: 0}
       memory_limit_gib: {type: number, exclusiveMinimum: 0}
       max_solves: {type: integer, minimum: 1}
-      phase_one_max_s: {type: number, exclusiveMinimum: 0}
+      phase_one_max_iter: {type: integer, minimum: 1}
       heading_rad: {type: [number, "null"]}
       heading_model: {enum: [frozen, linearized]}
       dpp: {enum: [auto, always, never]}

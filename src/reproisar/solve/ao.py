@@ -161,7 +161,8 @@ def _start(scn: Scenario, options: AOOptions, initial, heading_of, phase_progres
         except ScenarioInfeasible as exc:
             if options.heading_rad is not None:  # phase I steers the heading freely; a fixed one is reported
                 return None, Evidence("phase_one", exc.constraint, str(exc), math.inf), str(exc)
-            evidence = phase_one(scn, options.feasibility_tol, max_s=options.phase_one_max_s, progress=phase_progress)
+            evidence = phase_one(scn, options.feasibility_tol, maxiter=options.phase_one_max_iter,
+                                 progress=phase_progress)
             if evidence.start_point is None:
                 return None, evidence, f"start heuristic: {exc}; {evidence.message}"
             q, V = evidence.start_point
@@ -254,8 +255,8 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
     """Run Algorithm 1 on ``scn``; see the module docstring.
 
     ``progress`` is called with each :class:`IterationRecord` as it happens, ``phase_progress`` with a line
-    of text as phase I goes (it runs only when the start heuristic fails, for at most
-    ``options.phase_one_max_s``). At most ``options.max_solves`` (P8) solves are made in all.
+    of text as phase I goes (it runs only when the start heuristic fails, for at most 3 ×
+    ``options.phase_one_max_iter`` SLSQP iterations). At most ``options.max_solves`` (P8) solves are made in all.
     ``initial`` overrides the initial (q, V) (it is checked like any iterate).
     ``problem`` reuses an already built :class:`TrajectoryProblem` for ``scn``.
     The returned solution has passed :func:`~reproisar.core.feasibility.check_solution`;

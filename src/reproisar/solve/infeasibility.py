@@ -249,7 +249,7 @@ def _worst(scn: Scenario, q, v, tol: float):
     return rep, worst
 
 
-def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter: int = 100, max_s: float = 60.0,
+def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter: int = 100,
               progress=None) -> Evidence:
     """Search for a feasible (q, V): every start of :data:`PHASE_ONE_STARTS`, then SLSQP from the best.
 
@@ -259,13 +259,13 @@ def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter:
     ``start_point`` set (worst violation ≤ ``tol``) when a feasible point was found, else with the
     smallest worst normalized violation reached and its constraint.
 
-    Work bound: ``max_s`` seconds; SLSQP is stopped (its callback) when they are spent and the evidence
-    says so. ``progress`` (a callable taking one line of text) hears of each stage, and of each SLSQP run
-    every 5 s.
+    Work bound: ``refine`` × ``maxiter`` SLSQP iterations, a count and not a time, so that the evidence
+    (and every result built on it) is the same on every machine; a refinement that reaches ``maxiter``
+    is said to in the evidence. ``progress`` (a callable taking one line of text) hears of each stage, and
+    of each SLSQP run every 5 s (the only use of the clock).
     """
     say = progress if progress is not None else (lambda _msg: None)
     t0 = time.perf_counter()
-    deadline = t0 + max_s
     unpack, violations, constraints, constraints_jac, bounds = _merit_functions(scn)
     n_starts = len(PHASE_ONE_STARTS)
     best = (math.inf, "", None)
@@ -281,21 +281,18 @@ def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter:
         best = min(best, (rep.violation[worst], worst, (q, v)), key=lambda b: b[0])
     scored.sort(key=lambda r: r[0])
     say(f"phase I: {n_starts} starts infeasible (best worst violation {best[0]:.3e} in {best[1]}); SLSQP from the "
-        f"best {refine} ({4 * scn.n_slots + 1} variables, at most {max_s:g} s)")
-    stopped = False
+        f"best {refine} ({4 * scn.n_slots + 1} variables, at most {maxiter} iterations each)")
+    at_bound = 0
     for j, (_, _, q, v) in enumerate(scored[:refine], start=1):
-        if time.perf_counter() >= deadline:
-            stopped = True
-            break
-        last = [time.perf_counter()]
+        last = [time.perf_counter(), 0]
 
         def tick(*_args, j=j, last=last):
+            last[1] += 1
             now = time.perf_counter()
-            if now >= deadline:
-                raise StopIteration  # scipy ≥ 1.11: ends the minimization with the current point
             if now - last[0] >= 5.0:
                 last[0] = now
-                say(f"phase I: SLSQP {j} of {refine}, {now - t0:.0f} s of at most {max_s:g} s")
+                say(f"phase I: SLSQP {j} of {refine}, iteration {last[1]} of at most {maxiter}, "
+                    f"{now - t0:.0f} s")
         x0 = np.concatenate([q.ravel() / 1000.0, v / scn.v_max_mps, [0.0]])
         with np.errstate(all="ignore"):
             x0[-1] = float(np.nanmax(violations(x0)))
@@ -304,7 +301,7 @@ def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter:
             res = minimize(lambda x: x[-1], x0, jac=_last_unit, method="SLSQP", bounds=bounds, callback=tick,
                            constraints=[{"type": "ineq", "fun": constraints, "jac": constraints_jac}],
                            options={"maxiter": maxiter})
-            stopped = stopped or time.perf_counter() >= deadline
+            at_bound += int(res.nit >= maxiter)
             qq, vv, _ = unpack(res.x)
             if not np.all(np.isfinite(qq)):
                 continue
@@ -315,7 +312,7 @@ def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter:
         if best[0] <= tol:
             return Evidence("phase_one", "", f"phase I: SLSQP from the {n_starts} starts' best found a feasible "
                             "start", best[0], n_starts, best[2])
-    bound = f", stopped at its work bound of {max_s:g} s" if stopped else ""
+    bound = f", {at_bound} of them stopped at the iteration bound of {maxiter}" if at_bound else ""
     return Evidence("phase_one", best[1] or "initial trajectory",
                     f"phase I ({n_starts} starts, SLSQP from the best {refine}{bound}) reached a worst normalized "
                     "violation "

@@ -92,9 +92,10 @@ class AOOptions:
     #: shrink factor near 1 with a small tol could otherwise try thousands per iteration); reached, the run
     #: stops with status iteration_cap and says so
     max_solves: int = 2000
-    #: work bound of phase I [s]: its starts and SLSQP refinements stop when it is spent, with the best
-    #: violation reached as evidence (no_feasible_start, "may still be feasible")
-    phase_one_max_s: float = 60.0
+    #: work bound of phase I: SLSQP iterations of each of its 3 refinements, a count rather than seconds so
+    #: that the same scenario gives the same evidence on every machine; spent, the best violation reached
+    #: is the evidence (no_feasible_start, "may still be feasible")
+    phase_one_max_iter: int = 100
 
     def __post_init__(self) -> None:
         def real(name, lo, hi, lo_open=True):
@@ -117,11 +118,15 @@ class AOOptions:
         real("trust_region_shrink", 1.0, 100.0)
         real("feasibility_tol", 0.0, 1e-2)
         real("memory_limit_gib", 0.0, 1e4)
-        real("phase_one_max_s", 0.0, 86400.0)
         if not (isinstance(self.max_solves, numbers.Integral) and not isinstance(self.max_solves, bool)
                 and 1 <= self.max_solves <= 1_000_000):
             raise ValueError(f"AOOptions.max_solves = {self.max_solves!r} must be an integer in [1, 1000000]")
         object.__setattr__(self, "max_solves", int(self.max_solves))
+        if not (isinstance(self.phase_one_max_iter, numbers.Integral) and not isinstance(self.phase_one_max_iter, bool)
+                and 1 <= self.phase_one_max_iter <= 100_000):
+            raise ValueError(f"AOOptions.phase_one_max_iter = {self.phase_one_max_iter!r} must be an integer in "
+                             "[1, 100000]")
+        object.__setattr__(self, "phase_one_max_iter", int(self.phase_one_max_iter))
         if self.heading_rad is not None:
             real("heading_rad", -4 * math.pi, 4 * math.pi, lo_open=False)
         if self.heading_model not in ("frozen", "linearized"):
