@@ -28,6 +28,7 @@ import sys
 import traceback
 from pathlib import Path
 
+from .core.errors import one_line
 from .core.scenario import Scenario, ScenarioError, parse_assignment
 from .core.status import EXIT_BAD_INPUT, EXIT_FAILURE, EXIT_OK, exit_code
 from .solve.ao import AOOptions, check_problem_size
@@ -138,7 +139,7 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_FAILURE
     except Exception as exc:  # noqa: BLE001 - an unexpected error: one line here, the traceback in the log
         where = _write_log(outdir / "error.log", traceback.format_exc())
-        print(f"error: unexpected {type(exc).__name__}: {' '.join(str(exc).split())[:300]} ({where})",
+        print(f"error: unexpected {one_line(exc)} ({where})",
               file=sys.stderr)
         return EXIT_FAILURE
     print(f"wrote {outdir}/" + ("" if rec is None else f" and {rec} (open with: rerun {rec})"))

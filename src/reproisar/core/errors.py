@@ -4,3 +4,9 @@ and what is allowed."""
 
 class ScenarioError(ValueError):
     """A scenario value is invalid; the message names parameter, value and expectation."""
+
+
+def one_line(exc: BaseException, limit: int = 300) -> str:
+    """``exc`` as one line for a table cell or a terminal: its type, then its message with whitespace folded,
+    cut at ``limit`` characters."""
+    return f"{type(exc).__name__}: {' '.join(str(exc).split())[:limit]}"

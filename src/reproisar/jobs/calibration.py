@@ -28,10 +28,15 @@ def run_search(cfg: Mapping[str, Any], workers: int, candidates_csv, compatibili
     return df
 
 
+def batch_size(cfg: Mapping[str, Any]) -> int:
+    """Candidates per evaluation job: ``calibration.batch_size``, 7 when the config does not say."""
+    return int(cfg["calibration"].get("batch_size", 7))
+
+
 def stage_batches(cfg: Mapping[str, Any], folder) -> list[list[str]]:
     """Each stage's batch files under ``folder`` (``stage_<k>/batch_<b>.csv``, ``calibration.batch_size``
     candidates each): the workflow's chain of search jobs."""
-    size = int(cfg["calibration"].get("batch_size", 13))
+    size = batch_size(cfg)
     return [[f"{folder}/stage_{k}/batch_{b}.csv" for b in range(-(-n // size))]
             for k, (_, n) in enumerate(K.stages(cfg))]
 
@@ -59,7 +64,7 @@ def write_population(cfg: Mapping[str, Any], stage: int, batch_csvs, out_csv) ->
 def run_batch(cfg: Mapping[str, Any], population_csv, batch: int, out_csv, log_path) -> pd.DataFrame:
     """Judge batch ``batch`` of a stage's points (``calibration.batch_size`` of them), in this process."""
     pop = io.read_table(population_csv)
-    size = int(cfg["calibration"].get("batch_size", 13))
+    size = batch_size(cfg)
     part = pop.iloc[batch * size:(batch + 1) * size]
     if part.empty:
         raise ValueError(f"calibration: {population_csv} has no batch {batch} of {size} points")

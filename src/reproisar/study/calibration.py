@@ -27,8 +27,9 @@ from typing import Any, Callable, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
+from ..core.errors import one_line
 from ..core.scenario import SPECS
-from .claims import CHECKS, REPRODUCED
+from .claims import CHECKS, REPRODUCED, verdict_columns
 from .config import validate_config, without_sensitivity
 
 
@@ -98,14 +99,14 @@ def evaluate(cfg: Mapping[str, Any], dims: Sequence[Dimension], u: np.ndarray, i
         gaps = pd.concat([tables[n].gap_to_bound_rel for n in ("fig5_sum_rate_vs_T", "fig6_sum_rate_vs_pmax")])
         row["max_gap_to_bound_rel"] = float(gaps.max()) if gaps.notna().any() else np.nan
     except Exception as exc:  # noqa: BLE001 - a candidate that cannot be judged scores lowest, with the reason
-        claims = pd.DataFrame({"claim_id": list(CHECKS), "verdict": "error", "margin": np.nan})
-        row["error"] = f"{type(exc).__name__}: {' '.join(str(exc).split())[:300]}"
+        claims = None
+        row["error"] = one_line(exc)
     row["wall_s"] = time.perf_counter() - t
-    for c in claims.itertuples():
-        row[f"verdict_{c.claim_id}"] = c.verdict
-        row[f"margin_{c.claim_id}"] = float(c.margin)
-    row["reproduced"] = int((claims.verdict == REPRODUCED).sum())
-    row["margin_score"] = float(np.sum(np.clip(np.nan_to_num(claims.margin.to_numpy(float), nan=-1.0), -1, 1)))
+    cols = verdict_columns(claims)
+    row.update(cols)
+    margins = np.array([cols[f"margin_{c}"] for c in CHECKS], float)
+    row["reproduced"] = sum(cols[f"verdict_{c}"] == REPRODUCED for c in CHECKS)
+    row["margin_score"] = float(np.sum(np.clip(np.nan_to_num(margins, nan=-1.0), -1, 1)))
     row["departure"] = float(np.mean(np.abs(np.asarray(u) - origin))) if len(dims) else 0.0
     return row
 

@@ -3,8 +3,9 @@ link-budget claims: the user SNR at P_max, moved by the loss beyond free space.
 
 With the Table II gains and a free-space link the user SNR at P_max is high; Figs. 5 and 7 look like a weak
 link (see docs/calibration.md). This study walks the set's ``extra_loss_db`` upwards from its own value in
-fixed steps (the config's ``continuation`` section), judges every claim at each point, and reports, for each
-claim the set does not reproduce, the first loss at which it holds: the smallest departure along this line,
+fixed steps (the config's ``continuation`` section) and solves the claims' tables at each point;
+:mod:`reproisar.study.continuation_claims` judges them and gives, for each claim the set does not
+reproduce, the first loss at which it holds: the smallest departure along this line,
 with its physical reading (the user SNR at P_max there, and how far beyond the ITU-R attenuation budget of
 :mod:`reproisar.core.atmosphere` it lies). Points beyond the budget are outside physics by construction: each
 is built with ``allow_unphysical`` and says so (``beyond_budget_db`` > 0); they answer "what would it take",
@@ -20,9 +21,9 @@ from typing import Any, Mapping
 import numpy as np
 import pandas as pd
 
+from ..core.errors import one_line
 from .config import base_scenario, validate_config, without_sensitivity
-from .solving import solve_runs
-from .tables import TABLES, build_tables
+from .solving import solve_tables
 
 
 def losses_db(cfg: Mapping[str, Any]) -> list[float]:
@@ -69,10 +70,9 @@ def solve_point(cfg: Mapping[str, Any], step: int, table_names) -> tuple[dict[st
                              "user_snr_at_pmax_db": user_snr_at_pmax_db(scn), "error": ""}
     t = time.perf_counter()
     try:
-        rids = sorted({r for n in table_names for r in TABLES[n].run_ids(pc)})
-        tables = build_tables(scn, pc, solve_runs(pc, rids), list(table_names))
+        tables = solve_tables(pc, table_names)
     except Exception as exc:  # noqa: BLE001 - a point that cannot be solved is reported, with the reason
         tables = None
-        point["error"] = f"{type(exc).__name__}: {' '.join(str(exc).split())[:300]}"
+        point["error"] = one_line(exc)
     point["wall_s"] = time.perf_counter() - t
     return point, tables

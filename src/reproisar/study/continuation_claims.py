@@ -5,24 +5,15 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
-import numpy as np
 import pandas as pd
 
-from .claims import CHECKS, REPRODUCED, evaluate
+from .claims import CHECKS, REPRODUCED, evaluate, verdict_columns
 
 
 def judge_point(point: Mapping[str, Any], tables: Mapping[str, pd.DataFrame] | None) -> dict[str, Any]:
     """Every claim judged on one point's tables (:func:`solve_point`): the point with a verdict and a margin
     per claim ('error' where its runs could not be solved)."""
-    row = dict(point)
-    if tables is None:
-        claims = pd.DataFrame({"claim_id": list(CHECKS), "verdict": "error", "margin": np.nan})
-    else:
-        claims = evaluate(tables)
-    for c in claims.itertuples():
-        row[f"verdict_{c.claim_id}"] = c.verdict
-        row[f"margin_{c.claim_id}"] = float(c.margin)
-    return row
+    return {**point, **verdict_columns(None if tables is None else evaluate(tables))}
 
 
 def needs(walk: pd.DataFrame) -> pd.DataFrame:

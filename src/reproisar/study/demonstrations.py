@@ -10,12 +10,10 @@ from __future__ import annotations
 from typing import Any, Mapping
 
 import numpy as np
-import pandas as pd
 
 from .claims import CHECKS, Claim
-from .config import base_scenario, validate_config, without_sensitivity
-from .solving import solve_runs
-from .tables import TABLES, build_tables
+from .config import validate_config, without_sensitivity
+from .solving import solve_tables
 
 #: the demonstration scenarios: name -> scenario overrides on the library defaults. They show what the model can
 #: do, inside the documented ranges but outside physics, so each sets the override allow_unphysical and every
@@ -227,15 +225,9 @@ def with_scenario(cfg: Mapping[str, Any], overrides: Mapping[str, float]) -> dic
     return validate_config({**without_sensitivity(cfg), "scenario": dict(overrides)}, "demonstration")
 
 
-def judge_tables(cfg: Mapping[str, Any], table_names) -> dict[str, pd.DataFrame]:
-    """The named tables of ``cfg``, only the runs they need solved here (each once)."""
-    rids = sorted({r for n in table_names for r in TABLES[n].run_ids(cfg)})
-    return build_tables(base_scenario(cfg), cfg, solve_runs(cfg, rids), table_names)
-
-
 def judge_claims(cfg: Mapping[str, Any], claim_ids) -> dict[str, Claim]:
     """Each claim of ``claim_ids`` judged on ``cfg`` (already validated)."""
-    tables = judge_tables(cfg, sorted({CHECKS[c][0] for c in claim_ids}))
+    tables = solve_tables(cfg, sorted({CHECKS[c][0] for c in claim_ids}))
     return {c: CHECKS[c][2](tables[CHECKS[c][0]]) for c in claim_ids}
 
 

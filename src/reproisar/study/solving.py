@@ -1,13 +1,17 @@
-"""Solve runs of a configuration in this process, as records (no files): the loop the in-process judges share
-(:mod:`reproisar.study.judge`, :mod:`reproisar.study.continuation`)."""
+"""Solve runs of a configuration in this process, as records and tables (no files): the loop the in-process
+judges share (:mod:`reproisar.study.judge`, :mod:`reproisar.study.continuation`,
+:mod:`reproisar.study.demonstrations`)."""
 
 from __future__ import annotations
 
-from typing import Any, Callable, Mapping
+from typing import Any, Callable, Mapping, Sequence
+
+import pandas as pd
 
 from ..solve.ao import run_ao
-from .config import ao_options, scenario_for
+from .config import ao_options, base_scenario, scenario_for
 from .record import RunRecord, record_of
+from .tables import TABLES, build_tables
 
 
 def solve_runs(cfg: Mapping[str, Any], run_ids, progress: Callable[[str], None] | None = None
@@ -20,3 +24,16 @@ def solve_runs(cfg: Mapping[str, Any], run_ids, progress: Callable[[str], None] 
         if progress is not None:
             progress(rid)
     return out
+
+
+def table_runs(cfg: Mapping[str, Any], table_names: Sequence[str]) -> list[str]:
+    """The run ids the tables ``table_names`` of ``cfg`` are built from, each once."""
+    return sorted({r for n in table_names for r in TABLES[n].run_ids(cfg)})
+
+
+def solve_tables(cfg: Mapping[str, Any], table_names: Sequence[str],
+                 progress: Callable[[str], None] | None = None) -> dict[str, pd.DataFrame]:
+    """The tables ``table_names`` of ``cfg`` (already validated), only the runs they need solved, in this
+    process."""
+    runs = solve_runs(cfg, table_runs(cfg, table_names), progress)
+    return build_tables(base_scenario(cfg), cfg, runs, list(table_names))

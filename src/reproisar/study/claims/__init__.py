@@ -58,7 +58,7 @@ from .fig9 import (
     fig9_single_floor_rises,
 )
 
-__all__ = ["CHECKS", "Claim", "NOT_REPRODUCED", "NOT_TESTABLE", "REPRODUCED", "evaluate"]
+__all__ = ["CHECKS", "Claim", "NOT_REPRODUCED", "NOT_TESTABLE", "REPRODUCED", "evaluate", "verdict_columns"]
 
 #: the registry of claims: claim id -> (table it is judged on, figure label, check)
 CHECKS: dict[str, tuple[str, str, Callable[[pd.DataFrame], Claim]]] = {
@@ -113,3 +113,15 @@ def evaluate(tables: Mapping[str, pd.DataFrame]) -> pd.DataFrame:
                 raise AssertionError(f"claim {cid}: check returned id {claim.claim_id!r} / figure {claim.figure!r}")
         rows.append(replace(claim, quote=quote_text(cid), kind=kind_of(cid)))
     return pd.DataFrame([asdict(r) for r in rows])
+
+
+def verdict_columns(claims: pd.DataFrame | None) -> dict[str, object]:
+    """``verdict_<claim>`` and ``margin_<claim>`` of every claim of :func:`evaluate`'s ``claims``, for one row
+    of a table of candidates or points; ``None`` (the runs could not be solved) gives 'error' and no margin."""
+    if claims is None:
+        claims = pd.DataFrame({"claim_id": list(CHECKS), "verdict": "error", "margin": float("nan")})
+    out: dict[str, object] = {}
+    for c in claims.itertuples():
+        out[f"verdict_{c.claim_id}"] = c.verdict
+        out[f"margin_{c.claim_id}"] = float(c.margin)
+    return out
