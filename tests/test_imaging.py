@@ -130,3 +130,27 @@ def test_settings_are_checked_with_the_key_value_and_range():
         si.ImagingSettings.from_mapping({"pixels": 64.5})
     with pytest.raises(ValueError, match="must be a number"):
         si.ImagingSettings.from_mapping({"pixels": True})
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.floats(-3000, 3000), st.floats(-3000, 3000), st.floats(0.0, 2 * math.pi), st.floats(20.0, 80.0))
+def test_doppler_gradient_direction_is_the_numerical_gradient_of_the_range_rate(x_m, y_m, heading_rad, speed_mps):
+    # a HAPs on a straight line at 20 km and a UAV at 300 m flying at `heading_rad`: the direction is the
+    # ground gradient of dR_b/dt (up to sign, since f_D = −(1/λ) dR_b/dt), by central differences in x
+    def tx_of(t):
+        return np.stack([-5000.0 + 30.0 * t, 2000.0 + 0 * t, 20000.0 + 0 * t], axis=-1)
+
+    def rx_of(t):
+        return np.stack([speed_mps * np.cos(heading_rad) * t, speed_mps * np.sin(heading_rad) * t,
+                         300.0 + 0 * t], axis=-1)
+
+    def rate(x, t=0.5, dt=1e-3):
+        r = lambda tt: sum(np.linalg.norm(x - f(np.array([tt]))[0]) for f in (tx_of, rx_of))  # noqa: E731
+        return (r(t + dt) - r(t - dt)) / (2 * dt)
+
+    x = np.array([x_m, y_m, 0.0])
+    h = 0.5
+    g = np.array([(rate(x + h * e) - rate(x - h * e)) / (2 * h) for e in np.eye(3)[:2]] + [0.0])
+    u = im.doppler_gradient_direction(tx_of, rx_of, x, 0.5)
+    assert abs(np.linalg.norm(u) - 1.0) < 1e-12
+    assert abs(abs(float(np.dot(u, g / np.linalg.norm(g)))) - 1.0) < 1e-4

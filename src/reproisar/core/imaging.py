@@ -73,6 +73,27 @@ class Sampling:
     upsample: int = 8
 
 
+def unit_vector(v):
+    """``v`` scaled to unit length along its last axis."""
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def doppler_gradient_direction(tx_of, rx_of, x, t, dt=1e-3):
+    """Unit ground direction of ∇_x f_D at point ``x`` [m] and time ``t`` [s]: f_D = −(1/λ) dR_b/dt, and for
+    R = ‖x − p‖, ∇_x dR/dt = −(ṗ − (ṗ·u) u)/R with u = (x − p)/R, summed over the transmitter and the
+    receiver, whose positions [m] ``tx_of`` and ``rx_of`` give for an array of times [s] (their velocities
+    by central differences over ``dt`` [s]). The azimuth axis of a bistatic image."""
+    g = np.zeros(3)
+    for track in (tx_of, rx_of):
+        p = track(np.array([t]))[0]
+        pdot = (track(np.array([t + dt]))[0] - track(np.array([t - dt]))[0]) / (2 * dt)
+        r = np.linalg.norm(x - p)
+        u = (x - p) / r
+        g += (pdot - np.dot(pdot, u) * u) / r  # the gradient of f_D up to the factor 1/λ
+    g[2] = 0.0
+    return g / np.linalg.norm(g)
+
+
 def lfm_pulse(t_s, bandwidth_hz, pulse_s):
     """Baseband linear-FM pulse exp(jπK(t − T_p/2)²) on 0 ≤ t < T_p, K = B/T_p, zero elsewhere.
 

@@ -78,10 +78,6 @@ def platform_tracks(scn: Scenario, uav_m: np.ndarray):
     return tx, rx
 
 
-def _unit(v):
-    return v / np.linalg.norm(v, axis=-1, keepdims=True)
-
-
 @dataclass
 class CpiImage:
     """One CPI: a row per target and the centre target's image."""
@@ -109,7 +105,7 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
     t0 = tc - scn.cpi_s / 2
     centre = np.array([row["beam_x_m"], row["beam_y_m"], 0.0])
     p_tx, p_rx = tx_of(np.array([tc]))[0], rx_of(np.array([tc]))[0]
-    grad = _unit(centre - p_tx) + _unit(centre - p_rx)
+    grad = im.unit_vector(centre - p_tx) + im.unit_vector(centre - p_rx)
     g_h = math.hypot(grad[0], grad[1])
     u_r = np.array([grad[0] / g_h, grad[1] / g_h, 0.0])
     u_a = np.array([-u_r[1], u_r[0], 0.0])
@@ -145,7 +141,7 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
     # bistatic geometry they need not be perpendicular to each other (skew ε). The range response is measured
     # along an iso-Doppler line e_r (where the azimuth response is constant) and reported along u_r (× cos ε,
     # the distance between the iso-range contours); the azimuth response along the iso-range line u_a.
-    u_d = _doppler_gradient_direction(tx_of, rx_of, centre, tc)
+    u_d = im.doppler_gradient_direction(tx_of, rx_of, centre, tc)
     e_r = np.array([-u_d[1], u_d[0], 0.0])
     e_r = e_r if np.dot(e_r, u_r) >= 0 else -e_r
     cos_skew = float(np.dot(e_r, u_r))
@@ -227,20 +223,6 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
     return CpiImage(rows, image_db, axis_r, axis_a, aperture, targets)
 
 
-def _doppler_gradient_direction(tx_of, rx_of, x, t, dt=1e-3):
-    """Unit ground direction of ∇_x f_D at x, time t: f_D = −(1/λ) dR_b/dt, and for R = ‖x − p‖,
-    ∇_x dR/dt = −(ṗ − (ṗ·u) u)/R with u = (x − p)/R (summed over the transmitter and the receiver)."""
-    g = np.zeros(3)
-    for track in (tx_of, rx_of):
-        p = track(np.array([t]))[0]
-        pdot = (track(np.array([t + dt]))[0] - track(np.array([t - dt]))[0]) / (2 * dt)
-        r = np.linalg.norm(x - p)
-        u = (x - p) / r
-        g += (pdot - np.dot(pdot, u) * u) / r  # the gradient of f_D up to the factor 1/λ
-    g[2] = 0.0
-    return g / np.linalg.norm(g)
-
-
 def _tx_at(scn: Scenario, t):
     return ph.haps_position(np.asarray(t, dtype=float) / scn.slot_s, scn.haps_radius_m, scn.haps_speed_mps,
                             scn.haps_theta0_rad, scn.haps_altitude_m, scn.slot_s)
@@ -248,7 +230,7 @@ def _tx_at(scn: Scenario, t):
 
 def _cpi_columns(scn, which, n, t0, smp, centre, p_tx, p_rx, g_h, dr, da, settings, rx_of):
     """The columns every target of one CPI shares: where, the paper's prediction, the sampling."""
-    cos_bistatic = float(np.dot(_unit(p_tx - centre), _unit(p_rx - centre)))
+    cos_bistatic = float(np.dot(im.unit_vector(p_tx - centre), im.unit_vector(p_rx - centre)))
     t = smp.pulse_times_s
     q = rx_of(t)
     vel = np.diff(q, axis=0) / np.diff(t)[:, None]
@@ -257,7 +239,7 @@ def _cpi_columns(scn, which, n, t0, smp, centre, p_tx, p_rx, g_h, dr, da, settin
     tx = _tx_at(scn, t)
 
     def swept_deg(p):  # the angle the line of sight to the scene centre sweeps over the CPI
-        u0, u1 = _unit(p[0] - centre), _unit(p[-1] - centre)
+        u0, u1 = im.unit_vector(p[0] - centre), im.unit_vector(p[-1] - centre)
         return math.degrees(math.acos(max(-1.0, min(1.0, float(np.dot(u0, u1))))))
 
     rx_deg = swept_deg(q)

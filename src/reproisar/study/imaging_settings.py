@@ -4,7 +4,7 @@ simulator reruns the imaging jobs, not the AO runs."""
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from typing import Any, Mapping
 
 
@@ -38,9 +38,6 @@ class ImagingSettings:
                 raise ValueError(f"{origin}.{k} = {v!r}: must be an integer in [{lo:g}, {hi:g}]")
         values = {k: (int(v) if k in ("pixels", "max_pulses") else float(v)) for k, v in values.items()}
         return cls(**values)
-
-    def as_dict(self) -> dict[str, Any]:
-        return asdict(self)
 
 
 #: the allowed range of each imaging setting, with its reason
