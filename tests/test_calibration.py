@@ -2,6 +2,7 @@
 same candidates), every candidate kept and physical, the best written as a scenario set that loads, the best's
 neighbourhood judged, and the compatibility of the claims read off the candidates."""
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -161,3 +162,21 @@ def test_departures_that_change_no_verdict_are_reset(cfg, candidates, tmp_path):
     out = write_set(cfg, best, tmp_path / "set.yaml", kept=kept)
     assert set(out["scenario"]) == set(kept)
     Scenario(**{k: v["value"] for k, v in out["scenario"].items()})
+
+
+def _blas_threads(_):
+    import os
+
+    return os.environ.get("OPENBLAS_NUM_THREADS")
+
+
+def test_the_replay_workers_run_with_one_blas_thread_as_the_batch_jobs(monkeypatch):
+    # the AO's numbers depend on the BLAS thread count, and Snakemake gives the replay job 2 threads
+    import multiprocessing
+
+    from reproisar.jobs.calibration import one_blas_thread
+
+    monkeypatch.setenv("OPENBLAS_NUM_THREADS", "2")
+    with one_blas_thread(), multiprocessing.get_context("spawn").Pool(1) as pool:
+        assert pool.map(_blas_threads, [0]) == ["1"]
+    assert os.environ["OPENBLAS_NUM_THREADS"] == "2"

@@ -3,7 +3,9 @@
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
+import os
 import sys
 from pathlib import Path
 from typing import Any, Mapping
@@ -15,14 +17,36 @@ from ..output import io
 from ..study import calibration as K
 from ..study.claims import CHECKS
 
+#: the BLAS thread counts Snakemake sets to a job's ``threads`` (snakemake.shell). The AO's numbers depend on
+#: them (a summation order; a candidate's margins moved by 1e-4 between 1 and 2 threads), and the search's
+#: batch jobs run with one thread, so the replay's worker processes get one too.
+BLAS_THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "GOTO_NUM_THREADS",
+                         "VECLIB_MAXIMUM_THREADS", "NUMEXPR_NUM_THREADS")
+
+
+@contextlib.contextmanager
+def one_blas_thread():
+    """Within it, processes started (``spawn``) see one BLAS thread, as a batch job does; restored after."""
+    old = {k: os.environ.get(k) for k in BLAS_THREAD_VARIABLES}
+    os.environ.update({k: "1" for k in BLAS_THREAD_VARIABLES})
+    try:
+        yield
+    finally:
+        for k, v in old.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
 
 def run_search(cfg: Mapping[str, Any], workers: int, candidates_csv, compatibility_csv, set_yaml,
                log_path) -> pd.DataFrame:
-    """Search (see :mod:`reproisar.study.calibration`), then :func:`write_outputs`."""
+    """Search (see :mod:`reproisar.study.calibration`) in ``workers`` processes of one BLAS thread each (as the
+    chain's batch jobs), then :func:`write_outputs`."""
     with open(log_path, "w") as log:
         progress = _progress(log)
         ctx = multiprocessing.get_context("spawn")  # no state shared with the parent beyond the arguments
-        with ctx.Pool(max(1, workers)) as pool:
+        with one_blas_thread(), ctx.Pool(max(1, workers)) as pool:
             df = K.search(cfg, pool.imap, progress)
     write_outputs(cfg, df, candidates_csv, compatibility_csv, set_yaml)
     return df
