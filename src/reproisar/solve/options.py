@@ -107,26 +107,22 @@ class AOOptions:
                                  f"{'(' if lo_open else '['}{lo:g}, {hi:g}]")
             object.__setattr__(self, name, float(v))
 
+        def integer(name, lo, hi):
+            v = getattr(self, name)
+            if not (isinstance(v, numbers.Integral) and not isinstance(v, bool) and lo <= v <= hi):
+                raise ValueError(f"AOOptions.{name} = {v!r} must be an integer in [{lo}, {hi}]")
+            object.__setattr__(self, name, int(v))
+
         real("tol", 0.0, 0.1)
-        if not (isinstance(self.max_iter, numbers.Integral) and not isinstance(self.max_iter, bool)
-                and 1 <= self.max_iter <= 10_000):
-            raise ValueError(f"AOOptions.max_iter = {self.max_iter!r} must be an integer in [1, 10000]")
-        object.__setattr__(self, "max_iter", int(self.max_iter))
+        integer("max_iter", 1, 10000)
         for name in ("trust_region_m", "trust_region_min_m", "trust_region_max_m"):
             real(name, 0.0, 1e6)
         real("trust_region_grow", 1.0, 100.0, lo_open=False)
         real("trust_region_shrink", 1.0, 100.0)
         real("feasibility_tol", 0.0, 1e-2)
         real("memory_limit_gib", 0.0, 1e4)
-        if not (isinstance(self.max_solves, numbers.Integral) and not isinstance(self.max_solves, bool)
-                and 1 <= self.max_solves <= 1_000_000):
-            raise ValueError(f"AOOptions.max_solves = {self.max_solves!r} must be an integer in [1, 1000000]")
-        object.__setattr__(self, "max_solves", int(self.max_solves))
-        if not (isinstance(self.phase_one_max_iter, numbers.Integral) and not isinstance(self.phase_one_max_iter, bool)
-                and 1 <= self.phase_one_max_iter <= 100_000):
-            raise ValueError(f"AOOptions.phase_one_max_iter = {self.phase_one_max_iter!r} must be an integer in "
-                             "[1, 100000]")
-        object.__setattr__(self, "phase_one_max_iter", int(self.phase_one_max_iter))
+        integer("max_solves", 1, 1000000)
+        integer("phase_one_max_iter", 1, 100000)
         if self.heading_rad is not None:
             real("heading_rad", -4 * math.pi, 4 * math.pi, lo_open=False)
         if self.heading_model not in ("frozen", "linearized"):
