@@ -230,8 +230,8 @@ def main_check(generated, committed) -> int:
         print(f"{committed} reproduced from its seed")
         return 0
     print(f"{committed} differs from what the search found ({generated}); copy it over to adopt it (and "
-          "results/calibration/candidates.csv to config/physical_candidates.csv, and pruning.csv beside it "
-          "as physical_pruning.csv)", file=sys.stderr)
+          "results/calibration/candidates.csv to config/physical_candidates.csv and "
+          "results/calibration/pruning.csv to config/physical_pruning.csv)", file=sys.stderr)
     return 1
 
 
