@@ -231,26 +231,26 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict
                     "its findings below are about those claims. The verdicts above are this build's, on every "
                     "current claim.", ""]
         out += [
-                f"- {f.get('candidates')} candidates; the most claims reproduced at once: "
-                f"{f.get('most_claims_at_once')} (this set, candidate {f.get('best_candidate')}: "
-                f"{f.get('best_reproduced')}).",
+                f"- {f.get('candidates')} candidates; most claims reproduced at once: {f.get('most_claims_at_once')}"
+                f" (the best, candidate {f.get('best_candidate')}: {f.get('best_reproduced')}; this set is it less the "
+                "departures whose reset to the link-budget value changed no verdict: CALIBRATION.md).",
                 "- Never reproduced by any candidate: " + (", ".join(f.get("never_reproduced", [])) or "none") + ".",
                 f"- Pairs of claims that held together in none of the {f.get('candidates')} evaluations of the "
                 "search (a finding within these evaluations, not a proof): "
                 + ("; ".join(f.get("never_together", [])) or "none") + " (full matrix: "
                 "`results/calibration/compatibility.csv`).",
                 f"- In the search, the AO was within {gap:.2%} of the closed-form reachable bound at every point of "
-                f"Figs. 5–6 of this set (link-budget set: {f.get('link_budget_max_gap_to_bound_rel', 0):.3%}); the "
+                f"Figs. 5–6 of the best (link-budget set: {f.get('link_budget_max_gap_to_bound_rel', 0):.3%}); the "
                 "certified gaps with the tighter bound and the better solutions are in the next section.", ""]
         rb = f.get("robustness") or {}
         if rb.get("neighbours"):
-            out += [f"- Robustness: {rb['keep_every_verdict']} of {rb['neighbours']} seeded neighbours of this set (a "
+            out += [f"- Robustness: {rb['keep_every_verdict']} of {rb['neighbours']} seeded neighbours of the best (a "
                     f"cube of half-width {rb['radius']:g} in the unit cube of the search space) keep every verdict; "
                     f"{rb['same_count']} reproduce as many claims.", ""]
         need = f.get("required_departures") or []
         if need:
             out += ["#### What each claim this set does not reproduce would need", "",
-                    "The nearest candidate of the search in which it holds (full table: CALIBRATION.md):", ""]
+                    "The nearest candidate in which it holds, from the best (full table: CALIBRATION.md):", ""]
             out += [f"- `{r['claim_id']}`: " + r["changes"]
                     + ("" if r.get("user_snr_there_db") is None else
                        f" (user SNR at P_max {r['user_snr_best_db']:.1f} → {r['user_snr_there_db']:.1f} dB; holds in "
