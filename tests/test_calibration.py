@@ -165,8 +165,6 @@ def test_departures_that_change_no_verdict_are_reset(cfg, candidates, tmp_path):
 
 
 def _blas_threads(_):
-    import os
-
     return os.environ.get("OPENBLAS_NUM_THREADS")
 
 
