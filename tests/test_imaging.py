@@ -154,3 +154,22 @@ def test_doppler_gradient_direction_is_the_numerical_gradient_of_the_range_rate(
     u = im.doppler_gradient_direction(tx_of, rx_of, x, 0.5)
     assert abs(np.linalg.norm(u) - 1.0) < 1e-12
     assert abs(abs(float(np.dot(u, g / np.linalg.norm(g)))) - 1.0) < 1e-4
+
+
+def test_the_imaging_figure_carries_no_timestamp(tmp_path):
+    # the same table and images must give the same bytes (as the other figures): no CreationDate in the PDF
+    import pandas as pd
+
+    from reproisar.output.imaging_figure import imaging_figure
+    from reproisar.study.imaging import CPIS
+
+    axis = np.linspace(-3.0, 3.0, 13)
+    db = -3.0 * (axis[:, None] ** 2 + axis[None, :] ** 2)
+    images = {"default": {w: {"azimuth_axis_m": axis, "range_axis_m": axis, "image_db": db} for w in CPIS}}
+    table = pd.DataFrame([{"run_id": "default", "cpi": w, "target": "centre", "slot": i, "range_res_paper_m": 1.0,
+                           "azimuth_res_paper_m": 1.0, "range_ratio": 1.0, "azimuth_ratio": 1.0}
+                          for i, w in enumerate(CPIS)])
+    imaging_figure(table, images, tmp_path / "imaging.png")
+    pdf = (tmp_path / "imaging.pdf").read_bytes()
+    assert pdf[:5] == b"%PDF-"
+    assert b"CreationDate" not in pdf

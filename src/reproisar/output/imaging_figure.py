@@ -47,5 +47,6 @@ def imaging_figure(table: pd.DataFrame, images: Mapping[str, Mapping[str, Mappin
     fig.suptitle("Bistatic SAR images of the centre target (white: −3 dB; red dashed: the paper's cell)", fontsize=8)
     out_png = Path(out_png)
     fig.savefig(out_png, dpi=150)
-    fig.savefig(out_png.with_suffix(".pdf"))
+    # no timestamp in the PDF: the same table and images give the same bytes (as the other figures)
+    fig.savefig(out_png.with_suffix(".pdf"), metadata={"CreationDate": None})
     plt.close(fig)
