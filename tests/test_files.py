@@ -26,6 +26,15 @@ def test_report_code_reruns_only_the_report():
         assert users(m) == {"reproduction.py"}, (m, users(m))
 
 
+def test_report_code_reruns_no_beyond_point():
+    # the beyond-the-paper jobs (`snakemake -c2 beyond`) too: a wording edit reruns BEYOND.md, not its 27 points
+    beyond = {"multistart_point.py", "multistart_table.py", "crosscheck.py", "long_apertures.py",
+              "sensitivity_point.py", "sensitivity_table.py", "beyond_figure.py", "beyond_report.py"}
+    assert beyond <= {p.name for p in SCRIPTS.glob("*.py")}
+    for m in ("output/report.py", "output/verdicts.py", "output/certificates.py", "jobs/report.py"):
+        assert {s for s in beyond if m in closure(s)} == {"beyond_report.py"}, m
+
+
 def test_plot_code_reruns_only_the_figures():
     assert users("output/plotting.py") == {"figures.py"}
 

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any, Iterable, Mapping
 
 import pandas as pd
@@ -56,15 +55,6 @@ def sensitivity_table(cfg: Mapping[str, Any], point_csvs: Iterable, default_clai
     points = pd.concat([io.read_table(p) for p in point_csvs], ignore_index=True)
     reasons = {p: e["reason"] for p, e in cfg["beyond"]["sensitivity"].items()}
     return io.write_table(B.sensitivity_summary(points, io.read_table(default_claims_csv), reasons), out_csv)
-
-
-def write_beyond(bounds_csv, multistart_csv, crosscheck_csv, long_csv, sensitivity_csv, out_md) -> str:
-    from ..output.report import beyond_markdown
-
-    text = beyond_markdown(io.read_table(bounds_csv), io.read_table(multistart_csv), io.read_table(crosscheck_csv),
-                           io.read_table(long_csv), io.read_table(sensitivity_csv))
-    Path(out_md).write_text(text)
-    return text
 
 
 def top_sensitive_parameters(sensitivity_csv, k: int = 2) -> list[str]:

@@ -1,4 +1,5 @@
-"""REPRODUCTION.md as a workflow job (its own module, so that editing the report reruns only the report)."""
+"""REPRODUCTION.md and BEYOND.md as workflow jobs (their own module, so that editing the report reruns only the
+reports, never a solve or a beyond-the-paper point)."""
 
 from __future__ import annotations
 
@@ -6,6 +7,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from ..output import io
+from ..output.report import beyond_markdown
 from ..output.report import write_reproduction as _write
 from ..study import config as C
 
@@ -29,3 +31,11 @@ def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md,
                   "continuation_by_set": {s: io.read_table(p) for s, p in (continuation or {}).items()}}
     return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md, scenarios, findings,
                   dict(certificates) if certificates else None, tables)
+
+
+def write_beyond(bounds_csv, multistart_csv, crosscheck_csv, long_csv, sensitivity_csv, out_md) -> str:
+    """BEYOND.md from the beyond-the-paper tables."""
+    text = beyond_markdown(io.read_table(bounds_csv), io.read_table(multistart_csv), io.read_table(crosscheck_csv),
+                           io.read_table(long_csv), io.read_table(sensitivity_csv))
+    Path(out_md).write_text(text)
+    return text
