@@ -7,7 +7,7 @@ from reproisar.core import model
 from reproisar.core.feasibility import FeasibilityError, check_solution
 from reproisar.core.scenario import Scenario
 from reproisar.solve.ao import AOOptions, initial_trajectory, run_ao
-from reproisar.solve.trajectory import Errata, ProblemPool, TrajectoryProblem
+from reproisar.solve.trajectory import Errata
 
 
 @pytest.fixture(scope="module")
@@ -155,39 +155,3 @@ def test_bad_options_are_rejected():
         AOOptions(tol=0)
     with pytest.raises(ValueError, match="max_iter"):
         AOOptions(max_iter=0)
-
-
-def _same_result(a, b):
-    """Every array and number of two AO results, bit for bit (timings aside)."""
-    for name in ("uav_m", "speed_mps", "power_w", "sar_snr", "rate_bps"):
-        assert np.array_equal(getattr(a, name), getattr(b, name)), name
-    assert a.objective_history_bps == b.objective_history_bps
-    assert (a.status, a.iterations, a.sum_rate_bps) == (b.status, b.iterations, b.sum_rate_bps)
-    assert [h.outcome for h in a.history] == [h.outcome for h in b.history]
-
-
-def test_a_pooled_problem_solves_each_sweep_point_exactly_as_a_fresh_one():
-    # a P_max and an SNR_min sweep (what an in-process judge solves): one compile, the same bits as fresh
-    base = Scenario(duration_s=8.0)
-    sweep = [base.replace(p_max_w=p) for p in (40.0, 55.0)] + [base.replace(snr_min_db=5.0), base]
-    pool = ProblemPool()
-    for s in sweep:
-        _same_result(run_ao(s, pool=pool), run_ao(s))
-    assert (pool.built, pool.reused) == (1, len(sweep) - 1)
-
-
-def test_a_problem_is_shared_only_where_it_reads_the_same_scenario():
-    base = Scenario(duration_s=8.0)
-    prob = TrajectoryProblem(base)
-    # what the parameters carry is not held as a constant ...
-    assert {"p_max_w", "snr_min_db"}.isdisjoint(prob.structure)
-    assert prob.fits(base.replace(p_max_w=42.0))
-    # ... what the build reads is: another start, another slot count, other options do not fit
-    for other in (base.replace(uav_x0_m=base.uav_x0_m + 1.0), base.replace(duration_s=9.0),
-                  base.replace(z_max_m=400.0)):
-        assert not prob.fits(other)
-    assert not prob.fits(base, Errata(c4_form="paper"))
-    with pytest.raises(ValueError, match="uav_x0_m"):
-        prob.rebind(base.replace(uav_x0_m=25.0))
-    with pytest.raises(ValueError, match="TrajectoryProblem.fits"):
-        run_ao(base.replace(duration_s=9.0), problem=prob)

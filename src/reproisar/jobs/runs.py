@@ -9,7 +9,6 @@ from typing import Any, Callable, Mapping, Sequence
 from ..core.scenario import Scenario
 from ..output import io
 from ..solve.ao import AOOptions, AOResult, IterationRecord, run_ao
-from ..solve.trajectory import ProblemPool
 from ..study import config as C
 from ..study.errata import table_errata
 from ..study.record import record_of
@@ -37,15 +36,14 @@ def run_scenario(scn: Scenario, options: AOOptions, outdir: str | Path, recordin
 
     out = log if log is not None else sys.stdout
     print(f"[{rid}] scenario (N = {scn.n_slots} slots):\n{scn.table()}\n", file=out, flush=True)
-    pool = ProblemPool()  # the AO variants of the Fig. 3 run share its (P8)
     res = run_ao(scn, options, progress=progress_printer(out, f"[{rid}] "),
-                 phase_progress=lambda line: print(f"[{rid}] {line}", file=out, flush=True), pool=pool)
+                 phase_progress=lambda line: print(f"[{rid}] {line}", file=out, flush=True))
     rate = "-" if res.sum_rate_bps is None else f"{res.sum_rate_bps / 1e6:.6f} Mbit/s"
     print(f"[{rid}] {res.status}: {res.stop_reason}; sum rate {rate}; {res.iterations} iterations, "
           f"{len(res.history)} P8 solves, {res.wall_s:.3f} s", file=out, flush=True)
     if res.feasibility is not None:
         print(f"[{rid}] feasibility check: {res.feasibility.summary()}", file=out, flush=True)
-    io.write_run(record_of(res, rid, extras, pool=pool), outdir)
+    io.write_run(record_of(res, rid, extras), outdir)
     if recording_path is not None:
         write_recording(res, recording_path, rid, io.read_summary(Path(outdir) / "summary.json")[io.SELF_KEY])
     return res

@@ -40,7 +40,7 @@ from .infeasibility import Evidence, certificate, phase_one
 from .options import AOOptions, Errata, ProblemTooLarge, check_problem_size  # noqa: F401 - re-exported
 from .power import PowerAllocation, PowerCase, capped_water_filling
 from .start import ScenarioInfeasible, initial_trajectory, min_power_speed  # noqa: F401 - re-exported
-from .trajectory import Linearization, ProblemPool, TrajectoryProblem
+from .trajectory import Linearization, TrajectoryProblem
 
 
 @dataclass(frozen=True)
@@ -251,17 +251,14 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
            progress: Callable[[IterationRecord], None] | None = None,
            initial: tuple[np.ndarray, np.ndarray] | None = None,
            problem: TrajectoryProblem | None = None,
-           phase_progress: Callable[[str], None] | None = None, pool: ProblemPool | None = None) -> AOResult:
+           phase_progress: Callable[[str], None] | None = None) -> AOResult:
     """Run Algorithm 1 on ``scn``; see the module docstring.
 
     ``progress`` is called with each :class:`IterationRecord` as it happens, ``phase_progress`` with a line
     of text as phase I goes (it runs only when the start heuristic fails, for at most 3 ×
     ``options.phase_one_max_iter`` SLSQP iterations). At most ``options.max_solves`` (P8) solves are made in all.
     ``initial`` overrides the initial (q, V) (it is checked like any iterate).
-    ``problem`` reuses an already built :class:`TrajectoryProblem` that fits ``scn`` and the options
-    (:meth:`~reproisar.solve.trajectory.TrajectoryProblem.fits`; else ValueError); ``pool`` takes one from a
-    :class:`~reproisar.solve.trajectory.ProblemPool` (or builds one there). Either gives the results of a
-    fresh problem; only the compile is saved.
+    ``problem`` reuses an already built :class:`TrajectoryProblem` for ``scn``.
     The returned solution has passed :func:`~reproisar.core.feasibility.check_solution`;
     a violation raises :class:`~reproisar.core.feasibility.FeasibilityError`.
     """
@@ -273,15 +270,8 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
         status = "infeasible" if evidence.kind == "certificate" else "no_feasible_start"
         return AOResult(scn, options, status, why, 0, (), (), (), time.perf_counter() - t_start,
                         infeasible_constraint=evidence.constraint, evidence=evidence)
-    built = (options.errata, options.solver_options, options.dpp, options.heading_model)
-    if problem is not None:
-        if not problem.fits(scn, *built):
-            raise ValueError("run_ao: the given problem was built for a scenario or options that differ from "
-                             "this run's in what (P8) holds as constants (TrajectoryProblem.fits)")
-        problem.rebind(scn)
-        prob = problem
-    else:
-        prob = pool.get(scn, *built) if pool is not None else TrajectoryProblem(scn, *built)
+    prob = problem if problem is not None else TrajectoryProblem(scn, options.errata, options.solver_options,
+                                                                   options.dpp, options.heading_model)
     objective, iterates, history = [it.sum_rate_bps], [it.uav_m.copy()], []
     tr = options.trust_region_m
     status, reason = "iteration_cap", f"reached max_iter = {options.max_iter}"

@@ -137,56 +137,6 @@ def c4_surrogate_lhs(haps_m, uav_m, heading_rad, alpha_rad, lin_uav_m, paper_gra
     return (np.sqrt(g5sq) + g6) ** 2 - g5sq_lin - g6sq_lin
 
 
-class _ReadLog:
-    """A stand-in for a :class:`Scenario` that logs every attribute read through it (name -> value)."""
-
-    def __init__(self, scn: Scenario):
-        object.__setattr__(self, "_scn", scn)
-        object.__setattr__(self, "reads", {})
-
-    def __getattr__(self, name: str):
-        value = getattr(self._scn, name)
-        self.reads[name] = value
-        return value
-
-
-def _same(a, b) -> bool:
-    """Exact equality of two logged scenario values (numbers, strings, arrays, tuples); anything else (a
-    method, say) never counts as the same, so a problem that read it is never shared."""
-    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
-        return isinstance(a, np.ndarray) and isinstance(b, np.ndarray) and np.array_equal(a, b)
-    if isinstance(a, tuple) and isinstance(b, tuple):
-        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
-    if isinstance(a, (bool, int, float, str, type(None))) and isinstance(b, (bool, int, float, str, type(None))):
-        return type(a) is type(b) and a == b
-    return False
-
-
-class ProblemPool:
-    """Built (P8) problems shared between AO runs whose scenarios differ only in what the parameters carry
-    (:meth:`TrajectoryProblem.fits`): the runs of a P_max or SNR_min sweep then compile (P8) once. The
-    results are those of a fresh problem (tested bit for bit); only cvxpy's one-time compile is saved."""
-
-    def __init__(self):
-        self.problems: list[TrajectoryProblem] = []
-        self.built = 0
-        self.reused = 0
-
-    def get(self, scn: Scenario, errata: Errata = Errata(), solver_options: dict | None = None,
-            dpp: Literal["auto", "always", "never"] = "auto",
-            heading_model: Literal["frozen", "linearized"] = "frozen") -> TrajectoryProblem:
-        """A problem for ``scn``: a built one that fits, rebound to ``scn``, or a new one (kept)."""
-        for p in self.problems:
-            if p.fits(scn, errata, solver_options, dpp, heading_model):
-                p.rebind(scn)
-                self.reused += 1
-                return p
-        p = TrajectoryProblem(scn, errata, solver_options, dpp, heading_model)
-        self.problems.append(p)
-        self.built += 1
-        return p
-
-
 def _steps(v, v0):
     """q_n − q_{n−1} along one axis for n = 1..N, with q_0 = ``v0`` (also for N = 1, where diff is empty)."""
     return v[:1] - v0 if v.shape[0] == 1 else cp.hstack([v[:1] - v0, cp.diff(v)])
@@ -207,30 +157,21 @@ class TrajectoryProblem:
             raise ValueError(f"heading_model must be 'frozen' or 'linearized'; got {heading_model!r}")
         self.heading_model = heading_model
         self.scn = scn
-        self.dpp = dpp
+        self.use_dpp = dpp == "always" or (dpp == "auto" and scn.n_slots <= self.DPP_MAX_SLOTS)
         self.errata = errata
         self.solver_options = dict(solver_options or {})
-        # every scenario attribute the build reads is logged, so that :meth:`rebind` can tell exactly which
-        # scenarios share this compiled problem (the ones that differ only in what the parameters carry)
-        log = _ReadLog(scn)
-        self.use_dpp = dpp == "always" or (dpp == "auto" and log.n_slots <= self.DPP_MAX_SLOTS)
-        self.N = log.n_slots
-        self.haps_m = model.haps_orbit(log)
-        self.start_m = model.uav_start(log)
-        self.tan_a = math.tan(log.observation_angle_rad)
-        self.c6 = 1.0 / math.cos(log.observation_angle_rad)
-        self.kappa = log.range_cos_beta_min
+        self.N = scn.n_slots
+        self.haps_m = model.haps_orbit(scn)
+        self.start_m = model.uav_start(scn)
+        self.tan_a = math.tan(scn.observation_angle_rad)
+        self.c6 = 1.0 / math.cos(scn.observation_angle_rad)
+        self.kappa = scn.range_cos_beta_min
         self._build_variables()
         self._build_parameters()
         #: the constraints of (P8) keyed by the paper's labels (C1 ... C7, with C3a/C3b the split of C3 and
         #: the epigraphs and trust region named as such); the conic ones share one SOC object (see
         #: :attr:`cone_columns`)
-        self.constraints = self._build_constraints(log)
-        #: the scenario attributes the built problem depends on, with their values
-        self.structure = dict(log.reads)
-        # cvxpy keeps Clarabel's solver between solves and only updates its data (warm_start); the first
-        # solve for a scenario starts a new one, so a rebound problem solves exactly as a fresh one
-        self._new_solver = True
+        self.constraints = self._build_constraints()
         flat = []
         for c in self.constraints.values():
             flat.extend(c if isinstance(c, list) else [c])
@@ -238,25 +179,6 @@ class TrajectoryProblem:
         self.problem = cp.Problem(cp.Minimize(self.p_w @ self.r), flat)
         if not self.problem.is_dpp():
             raise RuntimeError("internal error: (P8) is not DPP")
-
-    def fits(self, scn: Scenario, errata: Errata = Errata(), solver_options: dict | None = None,
-             dpp: str = "auto", heading_model: str = "frozen") -> bool:
-        """Whether ``scn`` with these options builds exactly this problem: the same options and the same
-        value of every scenario attribute the build read (:attr:`structure`). Scenarios that differ only in
-        what enters the parameters (e.g. P_max and SNR_min, which reach (P8) through the powers) fit."""
-        if (errata, dict(solver_options or {}), dpp, heading_model) != (self.errata, self.solver_options,
-                                                                       self.dpp, self.heading_model):
-            return False
-        return all(_same(getattr(scn, name), value) for name, value in self.structure.items())
-
-    def rebind(self, scn: Scenario) -> None:
-        """Solve for ``scn`` from now on, without compiling again; ``scn`` must :meth:`fit` the problem."""
-        if not self.fits(scn, self.errata, self.solver_options, self.dpp, self.heading_model):
-            diff = sorted(n for n, v in self.structure.items() if not _same(getattr(scn, n), v))
-            raise ValueError(f"TrajectoryProblem.rebind: the scenario differs in {', '.join(diff)}, which "
-                             "the built (P8) holds as constants; build a new TrajectoryProblem")
-        self.scn = scn
-        self._new_solver = True
 
     def constraint(self, label: str) -> list:
         """The cvxpy constraints of one label of :attr:`constraints` (a cone label gives the shared SOC
@@ -308,9 +230,9 @@ class TrajectoryProblem:
         if self.kappa > 0 and self.errata.c5_form == "corrected":
             self.p_c5c = P("c5_const")
 
-    def _build_constraints(self, scn) -> dict:
+    def _build_constraints(self) -> dict:
         """C1–C7 of (P8) (C8, C9 belong to the power step), keyed by label, in a fixed order."""
-        N, errata = self.N, self.errata
+        scn, N, errata = self.scn, self.N, self.errata
         x, y, z, cx, cy, r, nu, h, s = self.x, self.y, self.z, self.cx, self.cy, self.r, self.nu, self.h, self.s
         xp, yp = self.haps_m[:, 0] / KM, self.haps_m[:, 1] / KM
         Hk = scn.haps_altitude_m / KM
@@ -442,9 +364,7 @@ class TrajectoryProblem:
         """
         self.set_point(lin, trust_region_m)
         t0 = time.perf_counter()
-        opts = {"solver": cp.CLARABEL, "ignore_dpp": not self.use_dpp, "warm_start": not self._new_solver,
-                **self.solver_options}
-        self._new_solver = False
+        opts = {"solver": cp.CLARABEL, "ignore_dpp": not self.use_dpp, **self.solver_options}
         try:
             with warnings.catch_warnings():
                 # cvxpy warns "Solution may be inaccurate" for status optimal_inaccurate; that status is

@@ -31,7 +31,6 @@ from ..solve.ao import (
     initial_trajectory,
     run_ao,
 )
-from ..solve.trajectory import ProblemPool
 
 #: the family of initial trajectories: heading offsets from the direction to the HAPs [deg],
 #: altitude profiles and speed factors (× the minimum-power speed)
@@ -55,9 +54,8 @@ def start_family() -> list[Start]:
 
 def multistart(scn: Scenario, options: AOOptions = AOOptions(), family: list[Start] | None = None
                ) -> list[tuple[Start, AOResult | None, str]]:
-    """Run the AO from every start of the family; (start, result or None, note) per start (one (P8)
-    compiled for all: :class:`~reproisar.solve.trajectory.ProblemPool`)."""
-    out, pool = [], ProblemPool()
+    """Run the AO from every start of the family; (start, result or None, note) per start."""
+    out = []
     for st in family or start_family():
         try:
             q, v = initial_trajectory(scn, heading_offset_rad=math.radians(st.heading_offset_deg),
@@ -65,7 +63,7 @@ def multistart(scn: Scenario, options: AOOptions = AOOptions(), family: list[Sta
         except ScenarioInfeasible as exc:
             out.append((st, None, f"infeasible start: {exc}"))
             continue
-        out.append((st, run_ao(scn, options, initial=(q, v), pool=pool), ""))
+        out.append((st, run_ao(scn, options, initial=(q, v)), ""))
     return out
 
 

@@ -130,11 +130,9 @@ VARIANTS = {
 }
 
 
-def ao_variants(res: AOResult, pool=None) -> dict[str, Any]:
+def ao_variants(res: AOResult) -> dict[str, Any]:
     """The AO on ``res``'s scenario under each of :data:`VARIANTS` (each verified against C1–C9 like every
-    run): status, iterations, sum rate, objective history and how many steps were rejected or accepted worse.
-    ``pool``: a :class:`~reproisar.solve.trajectory.ProblemPool` to share (P8) with (the variants that change
-    only the AO's options fit the run's own problem)."""
+    run): status, iterations, sum rate, objective history and how many steps were rejected or accepted worse."""
     from ..solve.ao import run_ao
 
     scn, opts = res.scenario, res.options
@@ -147,7 +145,7 @@ def ao_variants(res: AOResult, pool=None) -> dict[str, Any]:
     }
     out = {}
     for name, (s, o) in cases.items():
-        v = run_ao(s, o, pool=pool)
+        v = run_ao(s, o)
         outcomes = [h.outcome for h in v.history]
         out[name] = {"status": v.status, "iterations": v.iterations, "sum_rate_bps": v.sum_rate_bps,
                      "objective_history_bps": list(v.objective_history_bps),
@@ -157,11 +155,11 @@ def ao_variants(res: AOResult, pool=None) -> dict[str, Any]:
     return out
 
 
-def run_extras(res: AOResult, variants: bool = False, pool=None) -> dict[str, Any]:
+def run_extras(res: AOResult, variants: bool = False) -> dict[str, Any]:
     """What the figure tables need beside the AO answer, computed in the run's own job: the
     communication-only system (P9) and the single-HAPs system (P_H) on this run's beam centres
     (Figs. 5, 6, 9), the upper bounds on the sum rate (:mod:`reproisar.solve.bounds`) and, when
-    ``variants``, the AO variants of :func:`ao_variants` (Figs. 3-4; ``pool`` as there)."""
+    ``variants``, the AO variants of :func:`ao_variants` (Figs. 3-4)."""
     from ..solve.baselines import communication_only, single_haps_isarac
     from ..solve.bounds import sum_rate_upper_bound
 
@@ -169,7 +167,7 @@ def run_extras(res: AOResult, variants: bool = False, pool=None) -> dict[str, An
     comm = communication_only(scn)
     scene = res.beam_m[:, :2] if res.beam_m is not None else None
     single = single_haps_isarac(scn, scene)
-    extra = {"variants": ao_variants(res, pool)} if variants else {}
+    extra = {"variants": ao_variants(res)} if variants else {}
     return {
         **extra,
         "comm_only": {"status": comm.status, "sum_rate_bps": comm.sum_rate_bps},
@@ -192,11 +190,11 @@ class RunRecord:
     history: pd.DataFrame
 
 
-def record_of(res: AOResult, run_id: str, extras: bool = True, pool=None) -> RunRecord:
+def record_of(res: AOResult, run_id: str, extras: bool = True) -> RunRecord:
     """The :class:`RunRecord` of an AO result (``extras``: add :func:`run_extras` to the summary, with the
-    AO variants for :data:`VARIANT_RUN`, solved with ``pool`` as :func:`ao_variants` says)."""
+    AO variants for :data:`VARIANT_RUN`)."""
     slots = slots_frame(res) if res.uav_m is not None else pd.DataFrame(columns=list(SLOT_COLUMNS))
     summary = summary_dict(res, run_id)
     if extras:
-        summary.update(clean_tree(run_extras(res, variants=run_id == VARIANT_RUN, pool=pool)))
+        summary.update(clean_tree(run_extras(res, variants=run_id == VARIANT_RUN)))
     return RunRecord(run_id, res.scenario, summary, slots, history_frame(res))

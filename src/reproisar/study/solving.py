@@ -9,7 +9,6 @@ from typing import Any, Callable, Mapping, Sequence
 import pandas as pd
 
 from ..solve.ao import run_ao
-from ..solve.trajectory import ProblemPool
 from .config import ao_options, base_scenario, scenario_for
 from .record import RunRecord, record_of
 from .tables import TABLES, build_tables
@@ -17,14 +16,11 @@ from .tables import TABLES, build_tables
 
 def solve_runs(cfg: Mapping[str, Any], run_ids, progress: Callable[[str], None] | None = None
                ) -> dict[str, RunRecord]:
-    """Every run of ``run_ids`` solved in this process, as records (with the per-run extras). The runs share
-    one :class:`~reproisar.solve.trajectory.ProblemPool`, so runs that differ only in P_max or SNR_min compile
-    (P8) once (the same results as separate jobs, only faster)."""
+    """Every run of ``run_ids`` solved in this process, as records (with the per-run extras)."""
     opts = ao_options(cfg)
-    pool = ProblemPool()
     out = {}
     for rid in run_ids:
-        out[rid] = record_of(run_ao(scenario_for(cfg, rid), opts, pool=pool), rid, pool=pool)
+        out[rid] = record_of(run_ao(scenario_for(cfg, rid), opts), rid)
         if progress is not None:
             progress(rid)
     return out
