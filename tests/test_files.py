@@ -35,6 +35,12 @@ def test_report_code_reruns_no_beyond_point():
         assert {s for s in beyond if m in closure(s)} == {"beyond_report.py"}, m
 
 
+def test_imaging_figure_code_reruns_only_the_imaging_figure():
+    for m in ("output/imaging_figure.py", "jobs/imaging_figure.py", "output/plotting.py"):
+        assert {s for s in ("imaging_run.py", "imaging_table.py") if m in closure(s)} == set(), m
+    assert "output/imaging_figure.py" in closure("imaging_figure.py")
+
+
 def test_plot_code_reruns_only_the_figures():
     assert users("output/plotting.py") == {"figures.py"}
 

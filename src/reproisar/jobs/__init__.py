@@ -6,10 +6,12 @@ call into this package. No math here (the study layer computes; the output layer
 * :mod:`.tables` -- the figure tables;
 * :mod:`.judging` -- the claims with their verdicts (apart, so that a criterion never reruns a table);
 * :mod:`.figures` -- every figure drawn from its table, and the report captions;
-* :mod:`.report` -- REPRODUCTION.md;
+* :mod:`.report` -- REPRODUCTION.md and BEYOND.md;
 * :mod:`.certify` -- the certified optimality gaps of Figs. 5-6;
-* :mod:`.beyond` -- multi-start, the SLSQP cross-check, long apertures, sensitivity, BEYOND.md;
+* :mod:`.continuation` -- the continuation along the user SNR at P_max (what an unreproduced claim needs);
+* :mod:`.beyond` -- multi-start, the SLSQP cross-check, long apertures, sensitivity;
 * :mod:`.calibration` -- the calibration search, its report and its reproducibility check;
-* :mod:`.imaging` -- the bistatic SAR images of a run, a set's imaging table and figure;
+* :mod:`.imaging` -- the bistatic SAR images of a run and a set's imaging table;
+* :mod:`.imaging_figure` -- a set's imaging figure;
 * :mod:`.files` -- each rule's library inputs, derived from its script's import closure.
 """

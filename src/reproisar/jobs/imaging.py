@@ -11,7 +11,6 @@ import pandas as pd
 from ..core import model
 from ..output import imaging as out
 from ..output import io
-from ..output.imaging_figure import imaging_figure
 from ..study import imaging as si
 from .verify import image_problem
 
@@ -59,9 +58,3 @@ def make_imaging_table(run_ids: Sequence[str], tables: Sequence, images: Sequenc
     if problems:
         raise SystemExit("imaging check failed:\n" + "\n".join(problems))
     return io.write_table(pd.concat(frames, ignore_index=True), out_csv)
-
-
-def draw_imaging_figure(table_csv, run_ids: Sequence[str], images: Sequence, out_png) -> None:
-    """The figure of one set's images, from its imaging table and the images it checked."""
-    table = out.check_table(io.read_table(table_csv), str(table_csv))
-    imaging_figure(table, {rid: out.read_images(p) for rid, p in zip(run_ids, images)}, out_png)
