@@ -28,7 +28,6 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 from _machine import machine, today
-from scipy.optimize import differential_evolution
 
 from reproisar.solve.ao import run_ao
 from reproisar.study import calibration as K
@@ -58,11 +57,8 @@ def targets(cfg, df):
             raise SystemExit(f"generation {k}: the saved candidates are not the points the seeded search asks for")
         return energy[k]
 
-    differential_evolution(K._never_called, [(0.0, 1.0)] * len(dims), x0=K.link_budget_point(cfg, dims),
-                           popsize=int(c["popsize"]), maxiter=gens, init="latinhypercube", seed=int(c["seed"]),
-                           polish=False, tol=0.0, atol=0.0, updating="deferred", workers=answer,
-                           callback=lambda intermediate_result: after.append(
-                               np.array(intermediate_result.population_energies)))
+    K.run_de(cfg, answer, callback=lambda intermediate_result: after.append(
+        np.array(intermediate_result.population_energies)))
     pop = energy[0].copy()
     best = int(np.argmin(pop))
     pop[[0, best]] = pop[[best, 0]]  # DE puts the best first before generation 1

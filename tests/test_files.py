@@ -27,7 +27,7 @@ def test_report_code_reruns_only_the_report():
 
 
 def test_report_code_reruns_no_beyond_point():
-    # the beyond-the-paper jobs (`snakemake -c2 beyond`) too: a wording edit reruns BEYOND.md, not its 27 points
+    # the beyond-the-paper jobs (`snakemake -c2 beyond`) too: a wording edit reruns BEYOND.md, not its point jobs
     beyond = {"multistart_point.py", "multistart_table.py", "crosscheck.py", "long_apertures.py",
               "sensitivity_point.py", "sensitivity_table.py", "beyond_figure.py", "beyond_report.py"}
     assert beyond <= {p.name for p in SCRIPTS.glob("*.py")}

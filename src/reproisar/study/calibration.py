@@ -157,8 +157,6 @@ def population(cfg: Mapping[str, Any], stage: int, before: pd.DataFrame) -> np.n
     computed by a job of its own (the workflow's chain of stages). The neighbourhood is a seeded cube around
     the best candidate of the generations.
     """
-    from scipy.optimize import differential_evolution
-
     names = stages(cfg)
     if not 0 <= stage < len(names):
         raise ValueError(f"calibration: stage {stage} is not one of the {len(names)} stages of the config")
@@ -191,16 +189,27 @@ def population(cfg: Mapping[str, Any], stage: int, before: pd.DataFrame) -> np.n
         return [-score(r) for r in saved.to_dict("records")]
 
     try:
-        differential_evolution(_never_called, [(0.0, 1.0)] * len(dims), x0=link_budget_point(cfg, dims),
-                               popsize=int(c["popsize"]), maxiter=int(c["generations"]), init="latinhypercube",
-                               seed=int(c["seed"]), polish=False, tol=0.0, atol=0.0, updating="deferred",
-                               workers=answer)
+        run_de(cfg, answer)
     except _Asked as got:
         return got.points
     except _Mismatch as bad:
         raise ValueError(str(bad)) from None
     raise ValueError(f"calibration: differential evolution stopped after generation {asked[0] - 1} (every "
                      f"candidate scored alike), before generation {stage}")
+
+
+def run_de(cfg: Mapping[str, Any], answer: Callable, callback: Callable | None = None):
+    """scipy's differential evolution with the search's settings (the config's ``calibration``), its map
+    answered by ``answer(func, points) -> energies`` (the search's state is its saved candidates:
+    :func:`population`); ``callback(intermediate_result)`` sees each generation's population."""
+    from scipy.optimize import differential_evolution
+
+    c = cfg["calibration"]
+    dims = dimensions(cfg)
+    return differential_evolution(_never_called, [(0.0, 1.0)] * len(dims), x0=link_budget_point(cfg, dims),
+                                  popsize=int(c["popsize"]), maxiter=int(c["generations"]), init="latinhypercube",
+                                  seed=int(c["seed"]), polish=False, tol=0.0, atol=0.0, updating="deferred",
+                                  workers=answer, callback=callback)
 
 
 def evaluate_points(cfg: Mapping[str, Any], points, first: int, stage: str, pool_map: Callable = map,
