@@ -259,9 +259,9 @@ def test_every_claim_quotes_the_paper_verbatim_at_its_line():
 
     import pytest
 
-    from reproisar.study.criteria import CHANGES, CHANGES_2, QUOTED_LINES, QUOTES
+    from reproisar.study.criteria import AUDITS, QUOTED_LINES, QUOTES
 
-    assert set(QUOTES) == set(C.CHECKS) and set(CHANGES) <= set(C.CHECKS) and set(CHANGES_2) <= set(C.CHECKS)
+    assert set(QUOTES) == set(C.CHECKS) and all(set(ch) <= set(C.CHECKS) for _, _, ch in AUDITS)
     df = C.evaluate({})
     assert all(q.startswith("l. ") for q in df.quote)
     seed = paper_source()
@@ -301,3 +301,62 @@ def test_margins_agree_with_verdicts():
     assert verdicts == {C.REPRODUCED, C.NOT_REPRODUCED}
     for c in cases:
         assert np.isfinite(c.margin) and (c.margin > 0) == (c.verdict == C.REPRODUCED), c
+
+
+def test_an_explanation_is_judged_only_where_its_phenomenon_holds():
+    """l. 1095's "this saturation effect is attributed to C9" explains fig5_rises_then_saturates: where the sum rate
+    does not saturate, the explanation is not testable (its own test kept in the evidence), never reproduced."""
+    T = np.array([10.0, 20.0, 30.0, 40.0, 50.0])
+    base = dict(p_max_w=50.0, isarac_energy_budget_j=1500.0, isarac_energy_j=np.minimum(50.0 * T, 1500.0),
+                isarac_beam_to_nadir_m=200.0, comm_user_to_nadir_m=1000.0)
+    saturates = sweep(T, [1.0, 2.0, 3.0, 3.01, 3.02], [1.0] * 5, "duration_s").assign(**base)
+    keeps_rising = sweep(T, [1.0, 2.0, 3.0, 4.0, 5.0], [1.0] * 5, "duration_s").assign(**base)
+    for table, phenomenon in ((saturates, C.REPRODUCED), (keeps_rising, C.NOT_REPRODUCED)):
+        got = C.judge({"fig5_sum_rate_vs_T": table}, ["fig5_saturation_from_c9"])["fig5_saturation_from_c9"]
+        assert C.fig5_rises_then_saturates(table).verdict == phenomenon
+        assert C.fig5_saturation_from_c9(table).verdict == C.REPRODUCED  # the C9 part alone holds in both
+        assert got.depends_on == "fig5_rises_then_saturates"
+        assert got.verdict == (C.REPRODUCED if phenomenon == C.REPRODUCED else C.NOT_TESTABLE), got
+    row = C.evaluate({"fig5_sum_rate_vs_T": keeps_rising}).set_index("claim_id").loc["fig5_saturation_from_c9"]
+    assert row.verdict == C.NOT_TESTABLE and "its own test: reproduced" in row.evidence
+    assert set(C.DEPENDS_ON) <= set(C.CHECKS) and set(C.DEPENDS_ON.values()) <= set(C.CHECKS)
+
+
+def test_fig6_drops_count_only_beyond_what_the_optimizer_resolves():
+    """A drop along P_max within the later point's certified gap (upper bound − rate) is no evidence: for the
+    global optimum U(p2) ≥ R*(p2) ≥ R*(p1) ≥ R(p1). A drop beyond that gap, or beyond ξ without a bound, fails."""
+    x = [30, 40, 50, 60, 70]
+    rate = [100.0, 150.0, 180.0, 179.0, 181.0]  # a drop of 1 at 60 W (0.55 % of the rate)
+    comm = [90.0, 140.0, 170.0, 171.0, 171.0]
+    loose = sweep(x, rate, comm, "p_max_w").assign(upper_bound_bps=[101.0, 151.0, 181.0, 181.0, 182.0])
+    tight = loose.assign(upper_bound_bps=[100.5, 150.5, 180.5, 179.5, 181.5])
+    assert C.fig6_both_improve(loose).verdict == C.REPRODUCED  # gap 2 at 60 W > the drop of 1
+    assert C.fig6_both_improve(tight).verdict == C.NOT_REPRODUCED  # gap 0.5 < 1: a bound the AO contradicts
+    assert C.fig6_both_improve(sweep(x, rate, comm, "p_max_w")).verdict == C.NOT_REPRODUCED  # ξ only
+    assert C.fig6_rises_then_saturates(loose).verdict == C.REPRODUCED
+    assert C.fig6_rises_then_saturates(tight).verdict == C.NOT_REPRODUCED
+
+
+def test_fig8_shifts_exist_and_are_small_in_any_order():
+    """l. 1137 "higher values yield small shifts in steady-state velocity": every higher traced P_max shifts the
+    plateau from the lowest's by at least the AO's resolution and at most 'small'; no order is asked."""
+    n = 60
+    power = {p: np.full(n, min(p, 50.0)) for p in (45.0, 50.0, 55.0, 60.0)}
+
+    def at(*plateaus):
+        return traces(power, {p: np.full(n, v) for p, v in zip(power, plateaus)})
+
+    assert C.fig8_ordered_shifts(at(20.0, 20.2, 20.1, 20.3)).verdict == C.REPRODUCED  # unordered, 0.5-1.5 %
+    assert C.fig8_ordered_shifts(at(20.0, 19.8, 20.4, 21.0)).verdict == C.REPRODUCED  # both signs
+    assert C.fig8_ordered_shifts(at(20.0, 20.0, 20.2, 20.4)).verdict == C.NOT_REPRODUCED  # 50 W: no shift
+    assert C.fig8_ordered_shifts(at(20.0, 20.2, 20.4, 23.0)).verdict == C.NOT_REPRODUCED  # 15 %: not small
+
+
+def test_fig9_bistatic_floor_is_judged_against_the_budget_not_against_the_single_floor():
+    """l. 1225 "remains far below the available energy budget": the normalized bistatic floor itself ≤ a tenth over
+    the sweep. A floor 200 times below the single-HAPs one still fails where it reaches 0.84 of the budget."""
+    single = [1.0, 10.0, 100.0, 168.0]
+    near_budget = fig9([1.0] * 4, [1.0] * 4, ["optimal"] * 4, [0.005, 0.05, 0.5, 0.84], single)
+    far = fig9([1.0] * 4, [1.0] * 4, ["optimal"] * 4, [0.0005, 0.005, 0.05, 0.084], single)
+    assert C.fig9_bistatic_floor_far_below(near_budget).verdict == C.NOT_REPRODUCED
+    assert C.fig9_bistatic_floor_far_below(far).verdict == C.REPRODUCED

@@ -1,7 +1,9 @@
-"""Each claim is the kind it says: structural claims hold and unreachable claims fail on a seeded random sample of
-feasible scenarios inside the documented ranges; each discriminating claim holds in one saved demonstration
-scenario and fails in the other; the single-HAPs drop is zero for any profile while κ ≤ 1, and its table is the
-worst case of its family (not a bound: a profile outside the family drops further)."""
+"""Each claim is the kind it says, on the whole box (every scenario ``Scenario`` accepts without allow_unphysical
+inside the config's documented ranges): structural claims hold on scenarios that span the box, its corners included
+(P_max at both ends, far starts, weak and strong links, both ends of the orbit radius and of the floor scale); each
+discriminating claim holds in one saved demonstration scenario and fails in the other, both inside the box; the
+single-HAPs drop is zero for any profile while κ ≤ 1, and its table is the worst case of its family (not a bound:
+a profile outside the family drops further)."""
 
 import functools
 from pathlib import Path
@@ -13,21 +15,20 @@ from hypothesis import strategies as st
 
 from reproisar.study import config as C
 from reproisar.study import single_haps as H
-from reproisar.study.claims import CHECKS, NOT_REPRODUCED, NOT_TESTABLE, REPRODUCED
+from reproisar.study.claims import CHECKS, DEPENDS_ON, NOT_REPRODUCED, NOT_TESTABLE, REPRODUCED
+from reproisar.study.continuation import user_snr_at_pmax_db
 from reproisar.study.demonstrations import (
+    BOX_SAMPLE,
     DEMO_SCENARIOS,
     DEMONSTRATIONS,
-    PROPERTY_SEED,
+    box_problems,
     judge_claims,
-    sample_overrides,
     with_scenario,
 )
-from reproisar.study.kinds import DISCRIMINATING, KINDS, STRUCTURAL, UNCLASSIFIED, UNREACHABLE
+from reproisar.study.kinds import DISCRIMINATING, KINDS, STRUCTURAL, UNCLASSIFIED, UNREACHABLE, single_floor_step_bound
 
 CFG = C.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
-#: the first members of the property sample (PROPERTY_SEED, indices 0, 1, ...) whose default run is feasible;
-#: a member that turns infeasible fails the test below, so the sample never shrinks silently
-FEASIBLE_SAMPLE = (0, 1, 4, 5, 6, 7, 8, 9)
+BOX = CFG["calibration"]["parameters"]
 GUARANTEED = [c for c, k in KINDS.items() if k.kind in (STRUCTURAL, UNREACHABLE)]
 
 
@@ -42,31 +43,59 @@ def test_every_claim_has_a_kind_and_every_discriminating_claim_two_demonstration
     assert all(k.kind != UNCLASSIFIED or "no derivation" in k.reason for k in KINDS.values())
 
 
-def test_the_property_sample_lies_inside_the_documented_ranges():
-    e_over_t = CFG["scenario"].get("isarac_energy_j", 1500.0) / 30.0
-    for i in FEASIBLE_SAMPLE:
-        o = sample_overrides(CFG, PROPERTY_SEED, i, p_max_hi_w=e_over_t)
-        for name, v in o.items():
-            lo, hi = CFG["calibration"]["parameters"][name]["range"]
-            assert lo <= v <= hi, (name, v)
-        assert o["p_max_w"] <= e_over_t
-        with_scenario(CFG, o)  # a valid scenario: the library's own range checks pass
+@pytest.mark.parametrize("name", sorted({**DEMO_SCENARIOS, **BOX_SAMPLE}))
+def test_every_demonstration_and_box_scenario_lies_in_the_box(name):
+    """Accepted without allow_unphysical, every override a dimension of the box and inside its range."""
+    assert box_problems(CFG, {**DEMO_SCENARIOS, **BOX_SAMPLE}[name]) == []
 
 
-@pytest.mark.parametrize("index", FEASIBLE_SAMPLE)
-def test_structural_claims_hold_and_unreachable_claims_fail(index):
-    o = sample_overrides(CFG, PROPERTY_SEED, index, p_max_hi_w=1500.0 / 30.0)
-    verdicts = {c: v.verdict for c, v in judge_claims(with_scenario(CFG, o), GUARANTEED).items()}
-    assert verdicts["fig3_monotone"] != NOT_TESTABLE, f"sample {index} is no longer feasible: {o}"
+def test_a_scenario_outside_the_box_is_named_as_such():
+    assert any("outside" in p for p in box_problems(CFG, {"p_max_w": 70.0}))
+    assert any("not a dimension" in p for p in box_problems(CFG, {"rho0_db": -60.0}))
+    assert box_problems(CFG, {"allow_unphysical": True}) != []
+
+
+def test_the_box_sample_reaches_the_corners():
+    """κ on both sides of 1 (P_max at both ends of its range), far and near starts, weak and strong links, both ends
+    of the orbit radius and of the floor scale (processing gain)."""
+    scns = {n: C.base_scenario(with_scenario(CFG, o)) for n, o in BOX_SAMPLE.items()}
+    assert len(scns) >= 8
+    for name, lo_hi in (("p_max_w", BOX["p_max_w"]["range"]), ("haps_radius_m", BOX["haps_radius_m"]["range"]),
+                        ("processing_gain", BOX["processing_gain"]["range"]), ("uav_x0_m", BOX["uav_x0_m"]["range"])):
+        values = {getattr(s, name) for s in scns.values()}
+        assert min(lo_hi) in values and max(lo_hi) in values, name
+    kappa = [s.p_max_w * s.duration_s / s.isarac_energy_j for s in scns.values()]
+    assert min(kappa) < 1 < max(kappa)
+    snr = [user_snr_at_pmax_db(s) for s in scns.values()]
+    assert min(snr) < -5.0 and max(snr) > 30.0  # weak and strong links
+
+
+def test_the_single_floor_derivation_closes_on_the_box():
+    """fig9_single_floor_rises: the bound on Σ d_k,n⁴ / Σ d_k+1,n⁴ over the box stays below the grid's factor, so
+    the single-HAPs floor ratio rises at every step of the fixed grid on every scenario of the box."""
+    grid = np.asarray(CFG["figures"]["fig9_snr_min_db"], float)
+    assert single_floor_step_bound(BOX) < 10 ** (np.diff(grid).min() / 10)
+    # and the bound is not vacuous: it would not cover a grid of 3 dB steps
+    assert single_floor_step_bound(BOX) > 10 ** (3.0 / 10)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scenario", sorted(BOX_SAMPLE))
+def test_structural_claims_hold_on_the_box(scenario):
+    """Every structural claim holds (every unreachable one fails) on each scenario of the box sample; not testable
+    only where the claim explains a phenomenon that does not hold there (claims.DEPENDS_ON)."""
+    verdicts = judge_claims(with_scenario(CFG, BOX_SAMPLE[scenario]), GUARANTEED + ["fig3_monotone"])
+    assert verdicts["fig3_monotone"].verdict != NOT_TESTABLE, f"{scenario}: the default run is no longer feasible"
     for cid in GUARANTEED:
-        if verdicts[cid] == NOT_TESTABLE:
-            continue  # e.g. the single-HAPs system infeasible at every SNR_min of the grid
+        v = verdicts[cid]
+        if v.verdict == NOT_TESTABLE:
+            assert cid in DEPENDS_ON and DEPENDS_ON[cid] in v.evidence, (cid, scenario, v.evidence)
+            continue
         expected = REPRODUCED if KINDS[cid].kind == STRUCTURAL else NOT_REPRODUCED
-        assert verdicts[cid] == expected, (cid, index, verdicts[cid])
-    testable = [c for c in GUARANTEED if verdicts[c] != NOT_TESTABLE]
-    assert len(testable) >= len(GUARANTEED) - 2, f"too few guaranteed claims testable in sample {index}"
+        assert v.verdict == expected, (cid, scenario, v.evidence)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("scenario", sorted(DEMO_SCENARIOS))
 def test_discriminating_claims_go_both_ways_in_their_demonstrations(scenario):
     holds = [c for c, (h, _) in DEMONSTRATIONS.items() if h == scenario]
@@ -87,6 +116,7 @@ def drop_table():
     return H.drop_table()
 
 
+@pytest.mark.slow
 @pytest.mark.xdist_group("drop_table")
 def test_no_drop_when_the_energy_budget_cannot_bind():
     DROP = drop_table()
@@ -111,6 +141,7 @@ def test_no_drop_at_all_for_any_profile_while_kappa_is_at_most_one(kappa, snr_db
     assert np.abs(drops).max() <= 1e-9, drops.max()
 
 
+@pytest.mark.slow
 @pytest.mark.xdist_group("drop_table")
 def test_the_table_is_a_worst_case_of_its_family_not_a_bound():
     """At its grid points the table is the largest drop of its family; a profile outside the family drops further,

@@ -12,7 +12,7 @@ import pandas as pd
 
 from ..core.scenario import SPECS, Scenario
 from ..study.continuation import user_snr_at_pmax_db
-from ..study.criteria import CHANGES, CHANGES_2, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
+from ..study.criteria import AUDITS, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
 from ..study.errata import ERRATA
 from . import io
 from .continuation_report import continuation_markdown
@@ -388,13 +388,9 @@ def criteria_audit_markdown(claims: pd.DataFrame) -> list[str]:
            "calibration search ran; a search never changes them. The paper's strength words map to one threshold "
            "each, everywhere:", ""]
     out += [f"- **{k}** = {v:g}: {why}" for k, (v, why) in STRENGTH.items()]
-    out += ["", md_table(claims[["claim_id", "quote", "criterion"]]) if "quote" in claims else "", "",
-            "### Criteria that changed in the audit", "",
-            md_table(pd.DataFrame([{"claim": cid, "before": b, "after": a, "the sentence that motivated it": why}
-                                    for cid, (b, a, why) in CHANGES.items()])), "",
-            "### Criteria that changed in the second audit", "",
-            "The verdicts issue: the criteria that could not fail, the grid-decided ones and the statements without a "
-            "claim (the new claims are in the table above, each with its quote). Committed before any new search.", "",
-            md_table(pd.DataFrame([{"claim": cid, "before": b, "after": a, "the sentence that motivated it": why}
-                                    for cid, (b, a, why) in CHANGES_2.items()])), ""]
+    out += ["", md_table(claims[["claim_id", "quote", "criterion"]]) if "quote" in claims else "", ""]
+    for heading, why, changes in AUDITS:
+        out += [f"### {heading}", "", *([why, ""] if why else []),
+                md_table(pd.DataFrame([{"claim": cid, "before": b, "after": a, "the sentence that motivated it": w}
+                                       for cid, (b, a, w) in changes.items()])), ""]
     return out

@@ -11,20 +11,25 @@ from .markdown import md_table as _table
 
 
 def headline(claims: pd.DataFrame) -> str:
-    """"k of m discriminating claims reproduced; s structural claims hold, as the model guarantees; ..."."""
+    """"k of m discriminating claims reproduced ...; s of S structural claims hold ...; n not testable ..."."""
     ok = claims.verdict == "reproduced"
+    testable = claims.verdict != "not testable"
     kind = claims.kind if "kind" in claims else pd.Series(UNCLASSIFIED, index=claims.index)
-    n = {k: int((kind == k).sum()) for k in (DISCRIMINATING, STRUCTURAL, UNREACHABLE, UNCLASSIFIED)}
+    n = {k: int((testable & (kind == k)).sum()) for k in (DISCRIMINATING, STRUCTURAL, UNREACHABLE, UNCLASSIFIED)}
     r = {k: int((ok & (kind == k)).sum()) for k in n}
-    parts = [f"**{r[DISCRIMINATING]} of {n[DISCRIMINATING]} discriminating claims reproduced**",
-             f"{r[STRUCTURAL]} of {n[STRUCTURAL]} structural claims hold, as the model guarantees"]
+    parts = [f"**{r[DISCRIMINATING]} of {n[DISCRIMINATING]} discriminating claims reproduced** (each with a scenario "
+             "inside the box where it holds and one where it fails)",
+             f"{r[STRUCTURAL]} of {n[STRUCTURAL]} structural claims hold, as the model guarantees on the whole box"]
     if n[UNREACHABLE]:
         parts.append(f"{n[UNREACHABLE] - r[UNREACHABLE]} of {n[UNREACHABLE]} unreachable claims fail, as the model "
-                     "as printed guarantees")
+                     "as printed guarantees on the whole box")
     if n[UNCLASSIFIED]:
         parts.append(f"{r[UNCLASSIFIED]} of {n[UNCLASSIFIED]} unclassified claims reproduced")
-    nt = int((claims.verdict == "not testable").sum())
-    return "; ".join(parts) + (f"; {nt} not testable" if nt else "") + f" ({len(claims)} claims in all)."
+    nt = int((~testable).sum())
+    if nt:
+        parts.append(f"{nt} not testable here, counted in neither direction ("
+                     + ", ".join(claims.claim_id[~testable]) + ")")
+    return "; ".join(parts) + f" ({len(claims)} claims in all)."
 
 
 def kinds_markdown(claims: pd.DataFrame, demonstrations: dict, scenarios: dict) -> list[str]:
@@ -39,16 +44,19 @@ def kinds_markdown(claims: pd.DataFrame, demonstrations: dict, scenarios: dict) 
                      "why (derivation, or what decides it)": k.reason if k else "no derivation and no saved "
                      "demonstration: a finding", "demonstration scenarios (overrides)": shown})
     return ["## What kind of evidence each claim is", "",
-            "A claim the model guarantees is not a reproduction. **structural**: the model (or the AO's safeguard) "
-            "guarantees it wherever the runs are feasible, with the derivation; **unreachable**: the model as "
-            "printed guarantees it fails; **discriminating**: the model can get it either way, shown by two saved "
-            "scenarios inside the documented ranges, one where it holds and one where it fails "
-            "(`reproisar.study.demonstrations`). `tests/test_kinds.py` checks the structural and unreachable claims "
-            "on a seeded random sample of feasible scenarios and judges every demonstration.", "",
+            "A kind is a statement about the whole box: every scenario `Scenario` accepts without `allow_unphysical` "
+            "inside the documented ranges of the config's `calibration` section (the grids, T and E^s fixed). A "
+            "claim the model guarantees is not a reproduction. **structural**: the model (or the AO's safeguard) "
+            "guarantees it on the whole box wherever the runs are feasible, with the derivation; **unreachable**: "
+            "the model as printed guarantees it fails on the whole box; **discriminating**: the model gets it "
+            "either way inside the box, shown by two saved scenarios of the box, one where it holds and one where "
+            "it fails (`reproisar.study.demonstrations`). An explanation is judged only where the phenomenon it "
+            "explains holds. `tests/test_kinds.py` judges the structural claims on scenarios that span the box, its "
+            "corners included (`BOX_SAMPLE`), and judges every demonstration.", "",
             _table(pd.DataFrame(rows)), "",
-            "The demonstration scenarios (overrides of the library defaults; `link_budget` is the defaults; the "
-            "others are members of the seeded property sample, inside the documented ranges of the config's "
-            "`calibration` section, not physically calibrated):", "",
+            "The demonstration scenarios (overrides of the library defaults; `link_budget` is the defaults; every "
+            "one accepted without `allow_unphysical`, every value inside its documented range; `candidate_<k>` are "
+            "candidates of the committed calibration search):", "",
             _table(pd.DataFrame([{"scenario": n, **{k: f"{v:.4g}" for k, v in o.items()}}
                                  for n, o in scenarios.items()]).fillna("default")), ""]
 

@@ -51,7 +51,7 @@ FLAT_FRACTION = SMALL
 DEGRADE_FRACTION = CLEAR
 #: "clear advantage": ISARAC at least (1 + CLEAR) × communication-only
 ADVANTAGE_FRACTION = CLEAR
-#: "far below the budget": the bistatic floor at most FAR where the single-HAPs floor reaches the budget
+#: "far below the available energy budget": the normalized bistatic floor at most FAR at every point of the sweep
 FAR_BELOW = FAR
 #: "the third dimension matters" (Fig. 4): holding the altitude fixed costs at least CLEAR of the sum rate
 ALTITUDE_MATTERS = CLEAR
@@ -64,6 +64,8 @@ NEARER_FRACTION = CLEAR
 #: solves of the same problem agree to ~2e-5 (the 55 and 60 W traces of the link-budget set, both at 50 W),
 #: so 1e-3 is 50x that reproducibility: a shift the AO computed, not noise
 NONZERO_SHIFT = 1e-3
+#: "small shifts": each shift at most SMALL of the plateau speed
+SMALL_SHIFT = SMALL
 #: "convergence toward a steady value ... balance propulsion energy": the plateau within SMALL of the
 #: minimum-power speed of eq (4)
 PLATEAU_NEAR = SMALL
@@ -193,6 +195,58 @@ CHANGES_2 = {
         "(no safeguard) is judged by fig3_monotone_unguarded",
         "the sum rate monotonically increases (l. 1071)"),
 }
+
+
+#: the third audit (the box issue): claim id -> (before, after, sentence). Each change encodes the sentence as
+#: written; none was chosen from a search's results (the demonstrations were looked for after it was committed)
+CHANGES_3 = {
+    "fig5_saturation_from_c9": (
+        "judged on its own: C9 binds exactly where P_max T > E^s (reproduced where Fig. 5 does not saturate)",
+        "the same test, judged only where fig5_rises_then_saturates holds, else not testable (an explanation of a "
+        "saturation that is not there is not reproduced)",
+        "This saturation effect is attributed to constraint C9 (l. 1095)"),
+    "fig7_c4_governs": (
+        "judged on its own", "judged only where fig7_hugs_cap holds (the observation it explains)",
+        "This indicates that at lower maximum power levels, the transmit power is mainly governed by C4 (l. 1121)"),
+    "fig8_plateau_min_power": (
+        "judged on its own", "judged only where fig8_declines_then_stabilizes holds (the convergence it explains)",
+        "This convergence indicates that the optimization framework effectively regulates velocity to balance "
+        "propulsion energy with mission endurance (l. 1136)"),
+    "fig8_c3_binds": (
+        "judged on its own", "judged only where fig8_declines_then_stabilizes holds", "the same sentence (l. 1136)"),
+    "fig9_bistatic_floor_far_below": (
+        "grid-free: single-HAPs floor ≥ 10 × the bistatic floor (a geometric ratio, ≥ 200 on the whole box by "
+        "construction)",
+        "the normalized bistatic floor ≤ 0.1 of the budget at every point of the fixed SNR_min grid",
+        "remains far below the available energy budget (l. 1225)"),
+    "fig8_ordered_shifts": (
+        "plateau strictly monotone in P_max, each step ≥ 0.1 % (an order the sentence does not state, no bound "
+        "for 'small')",
+        "every higher traced P_max shifts the plateau from the lowest's by ≥ 0.1 % and ≤ 10 % ('small'), in any "
+        "order",
+        "higher values yield small shifts in steady-state velocity (l. 1137)"),
+    "fig6_both_improve": (
+        "nondecreasing to 1e-6 of the rate (a drop of 1.4e-6 failed)",
+        "no drop beyond ξ or the later point's certified gap to its upper bound (a smaller drop is no evidence "
+        "against the paper: the global optimum cannot drop), and rising overall",
+        "as transmit power gradually increases, the sum rate of both systems improves (l. 1105)"),
+    "fig6_rises_then_saturates": (
+        "nondecreasing to 1e-6 of the rate, and the gain above 50 W < 10 % of the gain up to it",
+        "the same saturation test, drops judged as in fig6_both_improve",
+        "the performance gain begins to saturate (l. 1106)"),
+}
+
+#: the audits in order: (heading, what prompted it, claim id -> (before, after, sentence))
+AUDITS = (
+    ("Criteria that changed in the audit", "", CHANGES),
+    ("Criteria that changed in the second audit",
+     "The verdicts issue: the criteria that could not fail, the grid-decided ones and the statements without a claim "
+     "(the new claims are in the table above, each with its quote). Committed before any new search.", CHANGES_2),
+    ("Criteria that changed in the third audit",
+     "The box issue: explanations judged only where their phenomenon holds, criteria that tested more or less than "
+     "their sentence, and drops smaller than the optimizer resolves. Committed before the demonstrations were "
+     "looked for.", CHANGES_3),
+)
 
 
 def quote_text(claim_id: str) -> str:

@@ -1,223 +1,147 @@
-"""Judge one claim on one scenario, in this process: the runs of its table only, no files.
+"""Judge claims on one scenario, in this process: the runs of their tables only, no files.
 
 A discriminating claim (:mod:`reproisar.study.kinds`) has two saved demonstration scenarios, one where it
-holds and one where it fails (:data:`DEMONSTRATIONS`), each inside the documented ranges; the property
-sample of the structural and unreachable claims draws scenarios with :func:`sample_overrides`.
+holds and one where it fails (:data:`DEMONSTRATIONS`). Every one is inside the box: accepted by ``Scenario``
+without ``allow_unphysical``, every value inside the documented ranges of the config's ``calibration`` section, the
+grids, T and E^s fixed. :data:`BOX_SAMPLE` spans the box, corners included, for the structural claims.
 """
 
 from __future__ import annotations
 
 from typing import Any, Mapping
 
-import numpy as np
-
-from .claims import CHECKS, Claim
-from .config import validate_config, without_sensitivity
+from .claims import CHECKS, Claim, judge, judged_together
+from .config import base_scenario, validate_config, without_sensitivity
 from .solving import solve_tables
 
-#: the demonstration scenarios: name -> scenario overrides on the library defaults. They show what the model can
-#: do, inside the documented ranges but outside physics, so each sets the override allow_unphysical and every
-#: value it depends on explicitly: "link_budget_v1" is the link-budget set as it was before the physical
-#: derivation (ρ0 = -60 dB, σ̃0² = -110 dBm over a separate 1 MHz channel); the others are members of that
-#: time's property sample (PROPERTY_SEED and that index, the calibration dimensions of then, rounded to 6
-#: digits), with ρ0, the user's noise and position and the channel bandwidth set apart from physics.
+#: the weak-link corner with κ = P_max T / E^s = 1.2 and a far start (d_H,n spread about 10 %), its processing gain
+#: set by a bisection on the single-HAPs feasibility edge so that the grid's last feasible SNR_min (−15 dB) lies
+#: within the window where the single-HAPs rate has dropped by more than 1 %
+KAPPA_12_FAR_WEAK = {
+    "extra_loss_db": 20.0, "user_noise_figure_db": 10.0, "user_rx_gain_dbi": -3.0, "signal_bandwidth_hz": 3.0e8,
+    "p_max_w": 60.0, "uav_x0_m": -3000.0, "uav_y0_m": -3000.0, "haps_radius_m": 5000.0, "haps_theta0_rad": 1.57,
+    "haps_speed_mps": 60.0, "processing_gain": 3.55e6,
+}
+
+#: a strong link, a far start and P_max = 60 W: with the default floor scale C4 makes every sweep point of Fig. 6
+#: below E^s/T infeasible (and the default run at 60 W), so only the energy-bound points remain
+STRONG_FAR_60W = {
+    "extra_loss_db": 0.0, "user_noise_figure_db": 0.0, "user_rx_gain_dbi": 10.0, "signal_bandwidth_hz": 1.5e8,
+    "p_max_w": 60.0, "uav_x0_m": 3000.0, "uav_y0_m": -3000.0, "uav_z0_m": 480.0, "haps_radius_m": 500.0,
+    "haps_speed_mps": 15.0, "haps_theta0_rad": 0.0,
+}
+
+#: the demonstration scenarios: name -> overrides of the library defaults, each inside the box (tested). The
+#: ``candidate_<k>`` are candidates of the committed calibration search (config/physical_candidates.csv at
+#: 449610e, its 13 dimensions at full precision); ``link_budget_to_58_at_0.6`` is the point 0.6 of the way from
+#: the link-budget defaults to candidate 58 (the box is a product of ranges, so the segment lies in it).
 DEMO_SCENARIOS: dict[str, dict[str, Any]] = {
-    "link_budget_v1": {
-        "allow_unphysical": True,
-        "rho0_db": -60.0,
-        "noise_power_dbm": -110.0,
-        "comm_bandwidth_hz": 1000000.0,
-        "comm_user_x_m": 0.0,
-        "comm_user_y_m": 0.0,
-    },
-    "sample_0": {
-        "allow_unphysical": True,
-        "rho0_db": -57.4981,
-        "noise_power_dbm": -104.486,
-        "comm_bandwidth_hz": 796824.0,
-        "comm_user_x_m": -1329.45,
-        "comm_user_y_m": -1470.78,
-        "extra_loss_db": 44.8607,
-        "user_rx_gain_dbi": -0.0723065,
-        "haps_radius_m": 6846.83,
-        "haps_speed_mps": 15.2369,
-        "haps_theta0_rad": 5.15993,
-        "uav_x0_m": 1782.42,
-        "uav_y0_m": -192.39,
-        "uav_z0_m": 159.395,
-        "wavelength_m": 0.0315394,
-        "processing_gain": 1564170.0,
-        "snr_min_db": 11.0699,
-        "signal_bandwidth_hz": 297591000.0,
-        "p_max_w": 47.9266,
-    },
-    "sample_1": {
-        "allow_unphysical": True,
-        "rho0_db": -54.5972,
-        "noise_power_dbm": -116.218,
-        "comm_bandwidth_hz": 1462070.0,
-        "comm_user_x_m": -2786.56,
-        "comm_user_y_m": 1693.77,
-        "extra_loss_db": 5.59636,
-        "user_rx_gain_dbi": -0.920582,
-        "haps_radius_m": 2247.68,
-        "haps_speed_mps": 59.6772,
-        "haps_theta0_rad": 1.92505,
-        "uav_x0_m": -1044.88,
-        "uav_y0_m": 147.563,
-        "uav_z0_m": 133.581,
-        "wavelength_m": 0.0824208,
-        "processing_gain": 36270100.0,
-        "snr_min_db": 6.84773,
-        "signal_bandwidth_hz": 95767600.0,
-        "p_max_w": 45.2138,
-    },
-    "sample_2": {
-        "allow_unphysical": True,
-        "rho0_db": -64.4406,
-        "noise_power_dbm": -101.325,
-        "comm_bandwidth_hz": 631808.0,
-        "comm_user_x_m": -1911.56,
-        "comm_user_y_m": 171.72,
-        "extra_loss_db": 22.2577,
-        "user_rx_gain_dbi": 5.87694,
-        "haps_radius_m": 1154.63,
-        "haps_speed_mps": 21.1607,
-        "haps_theta0_rad": 2.51778,
-        "uav_x0_m": -2657.85,
-        "uav_y0_m": 1670.68,
-        "uav_z0_m": 39.901,
-        "wavelength_m": 0.0837569,
-        "processing_gain": 16994.8,
-        "snr_min_db": 14.792,
-        "signal_bandwidth_hz": 296317000.0,
-        "p_max_w": 47.7516,
-    },
-    "sample_6": {
-        "allow_unphysical": True,
-        "rho0_db": -60.2987,
-        "noise_power_dbm": -103.177,
-        "comm_bandwidth_hz": 1363570.0,
-        "comm_user_x_m": 1804.37,
-        "comm_user_y_m": -54.528,
-        "extra_loss_db": 29.7061,
-        "user_rx_gain_dbi": 0.337359,
-        "haps_radius_m": 7060.0,
-        "haps_speed_mps": 32.0964,
-        "haps_theta0_rad": 0.223967,
-        "uav_x0_m": -2233.88,
-        "uav_y0_m": -2719.24,
-        "uav_z0_m": 78.8201,
-        "wavelength_m": 0.0148668,
-        "processing_gain": 396281.0,
-        "snr_min_db": 2.92012,
-        "signal_bandwidth_hz": 194015000.0,
-        "p_max_w": 46.5615,
-    },
-    "sample_8": {
-        "allow_unphysical": True,
-        "rho0_db": -55.6878,
-        "noise_power_dbm": -118.934,
-        "comm_bandwidth_hz": 464068.0,
-        "comm_user_x_m": 2067.72,
-        "comm_user_y_m": -2669.67,
-        "extra_loss_db": 28.9179,
-        "user_rx_gain_dbi": 5.03725,
-        "haps_radius_m": 500.306,
-        "haps_speed_mps": 42.4012,
-        "haps_theta0_rad": 0.492925,
-        "uav_x0_m": 2144.47,
-        "uav_y0_m": 2363.4,
-        "uav_z0_m": 346.358,
-        "wavelength_m": 0.0656735,
-        "processing_gain": 19732.0,
-        "snr_min_db": 2.1535,
-        "signal_bandwidth_hz": 115263000.0,
-        "p_max_w": 46.1732,
-    },
-    "sample_12": {
-        "allow_unphysical": True,
-        "rho0_db": -66.7386,
-        "noise_power_dbm": -115.81,
-        "comm_bandwidth_hz": 4951460.0,
-        "comm_user_x_m": -1451.08,
-        "comm_user_y_m": -1333.74,
-        "extra_loss_db": 30.6699,
-        "user_rx_gain_dbi": 8.21967,
-        "haps_radius_m": 1291.94,
-        "haps_speed_mps": 17.4479,
-        "haps_theta0_rad": 0.730293,
-        "uav_x0_m": 1884.41,
-        "uav_y0_m": 2526.86,
-        "uav_z0_m": 348.805,
-        "wavelength_m": 0.0340429,
-        "processing_gain": 3524520.0,
-        "snr_min_db": 11.5816,
-        "signal_bandwidth_hz": 64042500.0,
-        "p_max_w": 40.326,
-    },
-    "sample_58": {
-        "allow_unphysical": True,
-        "rho0_db": -52.5446,
-        "noise_power_dbm": -119.168,
-        "comm_bandwidth_hz": 3066520.0,
-        "comm_user_x_m": 1906.43,
-        "comm_user_y_m": 1704.07,
-        "extra_loss_db": 43.2355,
-        "user_rx_gain_dbi": -2.01332,
-        "haps_radius_m": 657.268,
-        "haps_speed_mps": 50.8112,
-        "haps_theta0_rad": 5.05838,
-        "uav_x0_m": 2399.96,
-        "uav_y0_m": 647.013,
-        "uav_z0_m": 103.477,
-        "wavelength_m": 0.024215,
-        "processing_gain": 233394.0,
-        "snr_min_db": 11.2192,
-        "signal_bandwidth_hz": 284849000.0,
-        "p_max_w": 49.5265,
-    },
-    # member 6 of the property sample (PROPERTY_SEED): physical (no study override); above the knee of Fig. 6 two
-    # sweep points end at local optima further apart than the claims' monotone tolerance (found when the exact
-    # water-filling of mixed magnitudes moved the AO's last digits; a tighter AO tolerance keeps the drop)
-    "property_6": {
-        "extra_loss_db": 9.701307313129439, "user_noise_figure_db": 5.941223054613705,
-        "user_rx_gain_dbi": 7.935109535319697, "signal_bandwidth_hz": 40082611.938976996,
-        "haps_radius_m": 1305.5499263889576, "haps_speed_mps": 54.770470103537725,
-        "haps_theta0_rad": 2.387101970840528, "uav_x0_m": -2786.1270166805703, "uav_y0_m": -2233.88359876394,
-        "uav_z0_m": 41.52517030499257, "processing_gain": 48704.64882079525, "snr_min_db": 16.014566199617352,
-        "p_max_w": 44.90911996648844,
-    },
+    "link_budget": {},
+    "kappa_1.2_far_weak": KAPPA_12_FAR_WEAK,
+    "strong_far_60W": STRONG_FAR_60W,
+    "candidate_58": {"extra_loss_db": 17.079757053174593, "user_noise_figure_db": 2.4212789477827883,
+                     "user_rx_gain_dbi": -2.466827461063958, "signal_bandwidth_hz": 188619334.22885725,
+                     "haps_radius_m": 675.1119188710114, "haps_speed_mps": 50.83973771269551,
+                     "haps_theta0_rad": 1.2914812720018003, "uav_x0_m": 2446.327618817526,
+                     "uav_y0_m": 2550.373548111562, "uav_z0_m": 200.9635365878735,
+                     "processing_gain": 441398.91634093324, "snr_min_db": 11.955226912313556,
+                     "p_max_w": 57.131701552486355},
+    "candidate_139": {"extra_loss_db": 16.71638275348952, "user_noise_figure_db": 9.142717177019223,
+                      "user_rx_gain_dbi": -0.35423765025675324, "signal_bandwidth_hz": 142636205.6773227,
+                      "haps_radius_m": 3633.2574004765224, "haps_speed_mps": 47.58304997438272,
+                      "haps_theta0_rad": 4.077442624297276, "uav_x0_m": -240.04392370450933,
+                      "uav_y0_m": 1786.0620359734703, "uav_z0_m": 328.1311227791253,
+                      "processing_gain": 8359774.8898621695, "snr_min_db": 7.467269178427992,
+                      "p_max_w": 58.853312943530646},
+    "candidate_18": {"extra_loss_db": 7.51654343776658, "user_noise_figure_db": 7.52243333048839,
+                     "user_rx_gain_dbi": 8.629321459822807, "signal_bandwidth_hz": 82528962.10091025,
+                     "haps_radius_m": 1618.6725702445497, "haps_speed_mps": 19.538804491818425,
+                     "haps_theta0_rad": 4.933338806389723, "uav_x0_m": 529.5921862373634,
+                     "uav_y0_m": -2498.5909174816657, "uav_z0_m": 76.2599147126945,
+                     "processing_gain": 30286537.58480742, "snr_min_db": 6.930474235274909,
+                     "p_max_w": 45.567512817804726},
+    "candidate_403": {"extra_loss_db": 10.992217798713565, "user_noise_figure_db": 6.793594463819557,
+                      "user_rx_gain_dbi": 3.371403751825298, "signal_bandwidth_hz": 78542394.11601625,
+                      "haps_radius_m": 853.73745916756, "haps_speed_mps": 22.482930492147712,
+                      "haps_theta0_rad": 2.6199116473242787, "uav_x0_m": 120.52761541343989,
+                      "uav_y0_m": 395.93444031971194, "uav_z0_m": 171.0391468983492,
+                      "processing_gain": 1493534.228146123, "snr_min_db": 1.8432250788064897,
+                      "p_max_w": 53.352226906722414},
+    "candidate_3": {"extra_loss_db": 6.096151404866275, "user_noise_figure_db": 6.880545871306603,
+                    "user_rx_gain_dbi": 4.83225831262259, "signal_bandwidth_hz": 20130817.490491208,
+                    "haps_radius_m": 2012.1174977926025, "haps_speed_mps": 50.09967222505518,
+                    "haps_theta0_rad": 3.854542196649181, "uav_x0_m": 2901.699739691506,
+                    "uav_y0_m": 1893.9759395796646, "uav_z0_m": 131.64153250746847,
+                    "processing_gain": 29294.74659469342, "snr_min_db": 19.025128231474106,
+                    "p_max_w": 41.34691172672425},
+    "candidate_248": {"extra_loss_db": 15.278939762113932, "user_noise_figure_db": 7.108288813733279,
+                      "user_rx_gain_dbi": -0.3677289386487046, "signal_bandwidth_hz": 246544919.9597297,
+                      "haps_radius_m": 3095.319396735535, "haps_speed_mps": 16.924357466156675,
+                      "haps_theta0_rad": 3.568159462747775, "uav_x0_m": -2459.175768421434,
+                      "uav_y0_m": 472.5710830406856, "uav_z0_m": 183.26694204422773,
+                      "processing_gain": 32569370.73891397, "snr_min_db": 12.452916806595098,
+                      "p_max_w": 51.421187100591354},
+    "link_budget_to_58_at_0.6": {"extra_loss_db": 10.247854231904755, "user_noise_figure_db": 3.052767368669673,
+                                 "user_rx_gain_dbi": -1.4800964766383748, "signal_bandwidth_hz": 173171600.53731436,
+                                 "haps_radius_m": 805.0671513226068, "haps_speed_mps": 42.5038426276173,
+                                 "haps_theta0_rad": 0.7748887632010801, "uav_x0_m": 1467.7965712905154,
+                                 "uav_y0_m": 1530.224128866937, "uav_z0_m": 160.5781219527241,
+                                 "processing_gain": 864839.34980456, "snr_min_db": 11.173136147388133,
+                                 "p_max_w": 54.279020931491814},
 }
 
 #: discriminating claim id -> (the demonstration scenario where it holds, the one where it fails)
 DEMONSTRATIONS: dict[str, tuple[str, str]] = {
-    "fig3_monotone_unguarded": ("link_budget_v1", "sample_1"),
-    "fig3_five_iterations": ("link_budget_v1", "sample_12"),
-    "fig4_range": ("link_budget_v1", "sample_1"),
-    "fig4_projection_expands": ("link_budget_v1", "sample_8"),
-    "fig4_distinct_shapes": ("link_budget_v1", "sample_58"),
-    "fig4_altitude_matters": ("sample_0", "link_budget_v1"),
-    "fig4_scene_in_beam": ("sample_58", "sample_0"),
-    "fig5_beats_comm_only": ("link_budget_v1", "sample_2"),
-    "fig5_user_nearer_nadir": ("link_budget_v1", "sample_2"),
-    "fig5_rises_then_saturates": ("sample_0", "link_budget_v1"),
-    "fig6_beats_comm_only": ("sample_0", "link_budget_v1"),
-    "fig6_both_improve": ("link_budget_v1", "property_6"),
-    "fig6_rises_then_saturates": ("link_budget_v1", "property_6"),
-    "fig7_c4_governs": ("sample_58", "link_budget_v1"),
-    "fig7_varies_below_cap": ("sample_0", "link_budget_v1"),
-    "fig8_declines_then_stabilizes": ("link_budget_v1", "sample_0"),
-    "fig8_plateau_min_power": ("link_budget_v1", "sample_0"),
-    "fig8_c3_binds": ("link_budget_v1", "sample_58"),
-    "fig8_pmax_marginal": ("link_budget_v1", "sample_0"),
-    "fig9_bistatic_flat": ("link_budget_v1", "sample_8"),
-    "fig9_single_floor_crosses": ("link_budget_v1", "sample_6"),
-    "conclusion_monotone_decrease": ("sample_0", "link_budget_v1"),
+    "fig3_monotone_unguarded": ("link_budget", "candidate_403"),
+    "fig3_five_iterations": ("link_budget", "candidate_139"),
+    "fig4_range": ("link_budget", "candidate_58"),
+    "fig4_projection_expands": ("link_budget", "candidate_58"),
+    "fig4_distinct_shapes": ("link_budget", "candidate_18"),
+    "fig4_altitude_matters": ("kappa_1.2_far_weak", "link_budget"),
+    "fig4_scene_in_beam": ("link_budget", "candidate_58"),
+    "fig5_beats_comm_only": ("candidate_248", "kappa_1.2_far_weak"),
+    "fig5_user_nearer_nadir": ("link_budget", "candidate_58"),
+    "fig5_rises_then_saturates": ("kappa_1.2_far_weak", "link_budget"),
+    "fig6_beats_comm_only": ("candidate_248", "link_budget"),
+    "fig6_both_improve": ("link_budget", "strong_far_60W"),
+    "fig6_rises_then_saturates": ("link_budget", "candidate_58"),
+    "fig7_c4_governs": ("candidate_58", "link_budget"),
+    "fig7_varies_below_cap": ("kappa_1.2_far_weak", "link_budget"),
+    "fig8_declines_then_stabilizes": ("link_budget", "kappa_1.2_far_weak"),
+    "fig8_plateau_min_power": ("link_budget", "candidate_58"),
+    "fig8_c3_binds": ("link_budget", "candidate_58"),
+    "fig8_pmax_marginal": ("link_budget", "candidate_58"),
+    "fig8_ordered_shifts": ("link_budget_to_58_at_0.6", "link_budget"),
+    "fig9_bistatic_flat": ("link_budget", "candidate_58"),
+    "fig9_single_degrades_then_infeasible": ("kappa_1.2_far_weak", "link_budget"),
+    "fig9_less_sensitive": ("kappa_1.2_far_weak", "link_budget"),
+    "fig9_single_floor_crosses": ("link_budget", "candidate_3"),
+    "fig9_bistatic_floor_far_below": ("candidate_18", "link_budget"),
+    "conclusion_monotone_decrease": ("candidate_139", "link_budget"),
 }
 
-#: the seed of the property sample (tests/test_kinds.py draws its scenarios with sample_overrides)
-PROPERTY_SEED = 7
+#: scenarios spanning the box for the structural claims (tests/test_kinds.py): the demonstrations' extremes and
+#: the corners: strong and weak links, near and far starts, P_max at both ends (κ from 0.8 to 1.2), the orbit radius
+#: and the floor scale at both ends
+BOX_SAMPLE: dict[str, dict[str, Any]] = {
+    "link_budget": {},
+    "kappa_1.2_far_weak": KAPPA_12_FAR_WEAK,
+    "strong_near_low_floor_60W": {
+        "extra_loss_db": 0.0, "user_noise_figure_db": 0.0, "user_rx_gain_dbi": 10.0, "signal_bandwidth_hz": 2.0e7,
+        "p_max_w": 60.0, "uav_x0_m": 0.0, "uav_y0_m": 0.0, "uav_z0_m": 480.0, "processing_gain": 1.5e8,
+        "snr_min_db": 20.0, "haps_radius_m": 500.0, "haps_speed_mps": 15.0, "haps_theta0_rad": 0.0},
+    "weak_near_high_floor_40W": {
+        "extra_loss_db": 20.0, "user_noise_figure_db": 10.0, "user_rx_gain_dbi": -3.0, "signal_bandwidth_hz": 3.0e8,
+        "p_max_w": 40.0, "uav_x0_m": 0.0, "uav_y0_m": 0.0, "uav_z0_m": 20.0, "processing_gain": 1.5e4,
+        "snr_min_db": 0.0, "haps_radius_m": 5000.0, "haps_speed_mps": 60.0, "haps_theta0_rad": 0.0},
+    "strong_far_low_floor_60W": {**STRONG_FAR_60W, "processing_gain": 1.5e8, "snr_min_db": 0.0},
+    "far_wide_orbit_40W": {
+        "extra_loss_db": 10.0, "user_noise_figure_db": 5.0, "user_rx_gain_dbi": 0.0, "signal_bandwidth_hz": 3.0e8,
+        "p_max_w": 40.0, "uav_x0_m": -3000.0, "uav_y0_m": 3000.0, "uav_z0_m": 20.0, "haps_radius_m": 5000.0,
+        "haps_speed_mps": 60.0, "haps_theta0_rad": 3.141592653589793, "processing_gain": 1.5e8, "snr_min_db": 20.0},
+    "candidate_58": DEMO_SCENARIOS["candidate_58"],
+    "candidate_139": DEMO_SCENARIOS["candidate_139"],
+}
 
 
 def with_scenario(cfg: Mapping[str, Any], overrides: Mapping[str, float]) -> dict[str, Any]:
@@ -226,25 +150,25 @@ def with_scenario(cfg: Mapping[str, Any], overrides: Mapping[str, float]) -> dic
 
 
 def judge_claims(cfg: Mapping[str, Any], claim_ids) -> dict[str, Claim]:
-    """Each claim of ``claim_ids`` judged on ``cfg`` (already validated)."""
-    tables = solve_tables(cfg, sorted({CHECKS[c][0] for c in claim_ids}))
-    return {c: CHECKS[c][2](tables[CHECKS[c][0]]) for c in claim_ids}
+    """Each claim of ``claim_ids`` judged on ``cfg`` (already validated), explanations only where their phenomenon
+    holds (:func:`reproisar.study.claims.judge`)."""
+    tables = solve_tables(cfg, sorted({CHECKS[c][0] for c in judged_together(claim_ids)}))
+    return judge(tables, claim_ids)
 
 
-def sample_overrides(
-    cfg: Mapping[str, Any], seed: int, index: int, p_max_hi_w: float | None = None
-) -> dict[str, float]:
-    """One random scenario of the property sample: every scenario dimension of the config's ``calibration``
-    section drawn uniformly (log-uniformly where its scale is log) in its documented range, seeded by
-    (``seed``, ``index``); ``p_max_hi_w`` caps P_max (E^s/T: Table II's budget as printed)."""
-    rng = np.random.default_rng([seed, index])
-    out = {}
-    for name, e in cfg["calibration"]["parameters"].items():
-        if name.startswith("fig"):
-            continue  # a grid end: the property sample keeps the config's grids
-        lo, hi = (float(x) for x in e["range"])
-        if name == "p_max_w" and p_max_hi_w is not None:
-            hi = min(hi, p_max_hi_w)
-        u = rng.random()
-        out[name] = float(np.exp(np.log(lo) + u * np.log(hi / lo))) if e.get("scale") == "log" else lo + u * (hi - lo)
+def box_problems(cfg: Mapping[str, Any], overrides: Mapping[str, Any]) -> list[str]:
+    """Why ``overrides`` is not a scenario of the box (empty if it is): a key that is not a dimension of the
+    config's ``calibration.parameters``, a value outside its range, ``allow_unphysical``, or a scenario that the
+    library refuses (the one-line reason)."""
+    box = cfg["calibration"]["parameters"]
+    out = [f"{k}: not a dimension of the box" for k in overrides if k not in box]
+    for k, v in overrides.items():
+        if k in box and not float(box[k]["range"][0]) <= float(v) <= float(box[k]["range"][1]):
+            out.append(f"{k} = {v!r} outside {box[k]['range']}")
+    try:
+        scn = base_scenario(with_scenario(cfg, overrides))
+        if scn.allow_unphysical:
+            out.append("allow_unphysical")
+    except ValueError as exc:
+        out.append(str(exc))
     return out

@@ -1,25 +1,29 @@
-"""What kind of evidence each claim is: guaranteed by the model, out of its reach, or a real test.
+"""What kind of evidence each claim is, as a statement about the whole box: every scenario ``Scenario`` accepts
+without ``allow_unphysical`` inside the documented ranges (the config's ``calibration.parameters``; the grids, T
+and E^s fixed).
 
-* ``structural``: the model (or the project's safeguard) guarantees the claim wherever the runs are
-  feasible; the derivation is stated here and a property test checks it on random feasible scenarios
-  (tests/test_kinds.py). Holding is not a reproduction of the paper's mechanism.
-* ``unreachable``: the model as printed guarantees that the claim fails; derivation and property test.
-* ``discriminating``: the model can get it either way; a saved scenario where it holds and one where it
-  fails (:data:`reproisar.study.demonstrations.DEMONSTRATIONS`), both tested.
-* ``unclassified``: none of the three could be shown (no derivation, and no failing scenario found in
-  the property sample): a finding, reported as such.
-
-The property sample draws the assumed parameters the calibration section of the config documents
-(ranges and reasons there), with P_max capped at E^s/T so that Table II's E^s and the paper's T hold
-as printed (P_max T ≤ E^s); the paper's given values stay fixed.
+* ``structural``: the model (or the project's safeguard) guarantees the claim on the whole box wherever the runs
+  are feasible; the derivation is stated here, valid on the whole box, and a test judges it on scenarios that
+  span the box, its corners included (tests/test_kinds.py). Holding is not a reproduction of the paper's
+  mechanism.
+* ``unreachable``: the model as printed guarantees that the claim fails on the whole box; derivation and test.
+* ``discriminating``: the model gets it either way inside the box; a saved scenario where it holds and one where
+  it fails (:data:`reproisar.study.demonstrations.DEMONSTRATIONS`), both accepted without ``allow_unphysical``
+  and both tested. Where a derivation covers part of the box it is stated with its consequence.
+* ``unclassified``: none of the three could be shown (no derivation, and no failing scenario found): a finding,
+  reported as such with the evidence it rests on.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any, Mapping
+
+import numpy as np
 
 from ..core.scenario import Scenario
+from ..solve.bounds import beam_reach_m, max_mean_speed
 
 STRUCTURAL, UNREACHABLE, DISCRIMINATING, UNCLASSIFIED = "structural", "unreachable", "discriminating", "unclassified"
 KIND_NAMES = (DISCRIMINATING, STRUCTURAL, UNREACHABLE, UNCLASSIFIED)
@@ -33,9 +37,6 @@ class Kind:
 
 _S = Scenario()  # the paper's given values (Table II, Sec. IV text) and the documented defaults
 _KNEE_W = _S.isarac_energy_j / _S.duration_s  # E^s / T [W]
-_D_U_MAX_M = _S.z_max_m / math.cos(_S.observation_angle_rad)  # the farthest the UAV sits from its beam centre
-_FLOOR_GAP = (_S.haps_altitude_m / _D_U_MAX_M) ** 2  # the least single-HAPs / bistatic floor ratio
-
 _CAP = ("with P_max T ≤ E^s, N P_max δ ≤ E^s, so P ≡ P_max satisfies C9; the rate B log2(1 + a_n P_n) "
         "rises strictly in every P_n, so the water level lies above every cap and P_n = P_max in every slot "
         "(C4 needs L̃_n ≤ P_max, which feasibility already implies)")
@@ -43,65 +44,41 @@ _C9 = ("with P_max T > E^s, P ≡ P_max would break C9; an allocation leaving en
        "some P_n < P_max and gain rate, so the water-filling spends all of E^s (case ENERGY_ACTIVE, exact to "
        "round-off)")
 _PROP1_CAP, _PROP1_C9 = "Prop. 1: " + _CAP, "Prop. 1: " + _C9
-_CLIFF = ("the single-HAPs system serves the same scene as the bistatic run (l. 1216), so a_H,n = a_n; with P_max T ≤ "
-          f"E^s (P_max ≤ {_KNEE_W:g} W in the sample) every slot sits at P_max whatever the floors while they are "
-          "feasible "
-          "(Prop. 1), so its rate equals the bistatic rate until the largest floor passes P_max, then it is "
-          "infeasible: the drop before infeasibility is exactly zero (REPRODUCTION.md, the single-HAPs derivation, "
-          "gives the largest drop for P_max T > E^s)")
+_CLIFF = ("κ = P_max T / E^s decides it. The single-HAPs system serves the same scene as the bistatic run (l. 1216), "
+          "so a_H,n = a_n; for κ ≤ 1 (P_max ≤ E^s/T) every slot sits at P_max whatever the floors while they are "
+          "feasible (Prop. 1), so its rate equals the bistatic rate until the largest floor passes P_max, then it is "
+          "infeasible: unreachable for κ ≤ 1 (the drop before infeasibility is exactly zero). The box reaches κ > 1 "
+          "(P_max above E^s/T, as in the paper's own Figs. 7-8); there the floors move power off the water-filling "
+          "optimum, a second-order loss that grows with κ, the spread of d_H,n and a weak link, largest at the "
+          "feasibility edge: it holds only where the grid's last feasible SNR_min lies within a narrow window of the "
+          "floor scale below the edge (demonstration kappa_1.2_far_weak, where a bisection of the processing gain "
+          "puts that window at about 0.4 dB)")
+
 
 KINDS: dict[str, Kind] = {
     # ---------------------------------------------------------------- structural
     "fig3_monotone": Kind(STRUCTURAL, "the AO accepts a (P8) step only if the true sum rate of (P1) does not fall "
                           "(AOOptions.monotone_safeguard), and keeps the old powers if water-filling would lower it: "
-                          "the objective history is nondecreasing by construction; fig3_monotone_unguarded judges "
-                          "Algorithm 1 as printed"),
-    "fig7_hugs_cap": Kind(STRUCTURAL, _PROP1_CAP + f"; at T = {_S.duration_s:g} s and E^s = {_S.isarac_energy_j:g} J "
-                          f"that is every P_max ≤ {_KNEE_W:g} W, so the lower traced values"),
-    "fig7_c9_binds": Kind(STRUCTURAL, _PROP1_C9 + f"; at T = {_S.duration_s:g} s that is every P_max > {_KNEE_W:g} W, "
-                          "so the higher traced values"),
+                          "the objective history is nondecreasing by construction on every scenario; "
+                          "fig3_monotone_unguarded judges Algorithm 1 as printed"),
+    "fig7_hugs_cap": Kind(STRUCTURAL, _PROP1_CAP + f"; T = {_S.duration_s:g} s and E^s = {_S.isarac_energy_j:g} J are "
+                          "not dimensions of the box and the traced P_max are the fixed grid, so κ = P_max T / E^s "
+                          "≤ 1 at 45 and 50 W on the whole box"),
+    "fig7_c9_binds": Kind(STRUCTURAL, _PROP1_C9 + f"; T = {_S.duration_s:g} s and E^s are fixed on the box, so κ > 1 "
+                          f"at 55 and 60 W (P_max > {_KNEE_W:g} W) on every scenario"),
     "fig5_saturation_from_c9": Kind(STRUCTURAL, "both halves of Prop. 1 across T: Σ P δ = P_max T below T = E^s/P_max "
-                                    f"({_CAP}) and Σ P δ = E^s above it ({_C9})"),
-    "fig6_both_improve": Kind(DISCRIMINATING, "communication-only: (P9) at a fixed user is solved exactly by water-"
-                              "filling, and a larger P_max only enlarges its feasible set, so its optimum is "
-                              "nondecreasing; it rises strictly below E^s/T where P ≡ P_max. ISARAC: the AO is a "
-                              "local method, so nondecreasing is not proven for it; above the knee the rate is flat "
-                              "and two sweep points can end at local optima that differ by more than the claim's "
-                              "tolerance, as in property_6 (member 6 of the property sample): the model gets it "
-                              "either way"),
-    "fig6_rises_then_saturates": Kind(DISCRIMINATING, f"the knee is placed by E^s/T = {_S.isarac_energy_j:g} J / "
-                                      f"{_S.duration_s:g} s = {_KNEE_W:g} W, the paper's own values: below it "
-                                      "P ≡ P_max (Prop. 1), above it C9 fixes the energy and a "
-                                      "larger cap only lets the water-filling move E^s between slots whose a_n differ "
-                                      "by the spread of d_H,n (a second-order gain, the water-filling being "
-                                      "stationary); that this gain stays under the 'small' threshold of the gain up to "
-                                      "the knee is not proven, and neither is 'nondecreasing' for the AO, a local "
-                                      "method: above the knee, where the rate is flat, property_6 (member 6 of the "
-                                      "property sample) ends two sweep points at local optima further apart than the "
-                                      "claim's tolerance, so the model gets it either way"),
-    "fig9_single_floor_rises": Kind(STRUCTURAL, "L^H_n = SNR_min d_H,n⁴ / ζ_H (eq 9, monostatic) is linear in "
-                                    "SNR_min on a fixed scene; the scene (the bistatic beam centres) moves little "
-                                    "between sweep points, far less than the grid's factor of 10^(5/10) per step"),
-    "fig9_bistatic_floor_far_below": Kind(STRUCTURAL, "both floors are linear in SNR_min, so their ratio is the "
-                                          "geometry's: L^H_n / L̃_n = d_H,n⁴ / (d_H,n² d_U,n²) = (d_H,n / d_U,n)² "
-                                          f"with G^r_H = G_r (Sec. IV-B); d_H,n ≥ H = {_S.haps_altitude_m:g} m and "
-                                          f"d_U,n = z_n / cos α ≤ z_max / cos α = {_D_U_MAX_M:.0f} m (C7, Table II), "
-                                          f"so the ratio is at least {_FLOOR_GAP:.0f} "
-                                          f"({10 * math.log10(_FLOOR_GAP):.1f} dB), above 1/FAR, in every feasible "
-                                          "run"),
-    # ---------------------------------------------------------------- unreachable
-    "fig9_single_degrades_then_infeasible": Kind(UNREACHABLE, _CLIFF),
-    "fig9_less_sensitive": Kind(UNREACHABLE, _CLIFF + "; where both are feasible the two rates are equal, so the "
-                                "single-HAPs rate cannot fall by the 'clear' threshold there"),
+                                    f"({_CAP}) and Σ P δ = E^s above it ({_C9}), for every P_max of the box; judged "
+                                    "only where the saturation it explains (fig5_rises_then_saturates) holds"),
+    "fig9_single_floor_rises": Kind(STRUCTURAL, "L^H_n = SNR_min d_H,n⁴ / ζ_H (eq 9, monostatic), so the floor ratio "
+                                    "of grid point k + 1 over that of k is 10^(5/10) Σ d_k+1,n⁴ / Σ d_k,n⁴; the HAPs "
+                                    "positions are the same in every run, and both beam centres of slot n lie within "
+                                    "the beam reach of slot n from the UAV's start (solve.bounds.beam_reach_m with "
+                                    "the propulsion budget's mean-speed bound), so d_k,n / d_k+1,n is bounded by the "
+                                    "box's extremes (the orbit radius, the start's distance, z_0): "
+                                    "single_floor_step_bound() computes that bound to the fourth power, below the "
+                                    "grid's factor 10^(5/10) on the whole box, so the ratio rises at every step"),
     # ---------------------------------------------------------------- unclassified
-    "fig8_ordered_shifts": Kind(UNCLASSIFIED, "no derivation, and it failed in every feasible scenario of the "
-                                "property sample and of a targeted weak-link scan: at 45 and 50 W the power is "
-                                "P ≡ P_max (Prop. 1), and the trajectory step's objective Σ log(1 + a_n P_max) has "
-                                "a P_max-independent maximizer in both limits (log a_n at high SNR, P_max a_n at "
-                                "low SNR), so the shift between the lower traced values stays below the threshold "
-                                "and is not ordered with the shift between the higher ones"),
 }
-
 #: what decides each discriminating claim (its demonstration scenarios are in reproisar.study.demonstrations)
 _DECIDES = {
     "fig3_monotone_unguarded": "whether (P8)'s surrogate ever proposes a step the true objective rejects",
@@ -126,7 +103,54 @@ _DECIDES = {
     "fig9_single_floor_crosses": "where the grid ends against the crossing SNR_min (linear in SNR_min, eq 9)",
     "conclusion_monotone_decrease": "whether C4 binds in (P8) near the bistatic feasibility edge inside the grid",
 }
+_DECIDES.update({
+    "fig6_both_improve": "whether the sweep has feasible points below the knee E^s/T. For the global optimum of (P1) "
+                         "neither rate can drop with P_max (a larger P_max only enlarges the feasible set, C8), and "
+                         "both rise strictly below the knee, where P_max T < E^s leaves room to raise every slot; "
+                         "the AO is judged to what it resolves (a drop within ξ or within the later point's certified "
+                         "gap is no evidence, since U(p2) ≥ R*(p2) ≥ R*(p1) ≥ R(p1)), so that part tests the "
+                         "optimizer's consistency with its certificate. Above the knee C9 fixes the energy and the "
+                         "communication-only rate (a fixed user, nearly equal a_n) is flat: where C4 makes every "
+                         "point below the knee infeasible (a far start with a high floor), the rates do not improve",
+    "fig6_rises_then_saturates": "above the knee E^s/T the energy is fixed and a larger cap only lets the "
+                                 "water-filling move E^s between slots whose a_n differ by the spread of d_H,n: a "
+                                 "second-order gain that stays under the 'small' threshold on strong links and near "
+                                 "starts, and passes it where the spread is large",
+    "fig8_ordered_shifts": "whether P_max moves the plateau at all: at 45 and 50 W P ≡ P_max (Prop. 1) and the "
+                           "trajectory step's maximizer of Σ log(1 + a_n P_max) hardly depends on P_max; where C9 "
+                           "binds (55, 60 W) on a weak link the water-filling moves power between slots and the "
+                           "plateau shifts",
+    "fig9_bistatic_floor_far_below": "the floor scale: SNR_min at the grid's top over the bistatic ζ (processing gain, "
+                                     "wavelength) and d_H,n² d_U,n², against E^s/T",
+    "fig9_single_degrades_then_infeasible": _CLIFF,
+    "fig9_less_sensitive": _CLIFF + "; where both are feasible and κ ≤ 1 the two rates are equal, so the single-HAPs "
+                           "rate cannot fall by the 'clear' threshold there",
+})
 KINDS.update({cid: Kind(DISCRIMINATING, why) for cid, why in _DECIDES.items()})
+
+
+def single_floor_step_bound(box: Mapping[str, Any]) -> float:
+    """The largest Σ d_k,n⁴ / Σ d_k+1,n⁴ of two runs of the Fig. 9 sweep on the box [1]: above it, the single-HAPs
+    floor ratio (eq 9, ∝ SNR_min Σ d_H,n⁴) could fall from one grid point to the next, whose SNR_min is that
+    factor higher.
+
+    Both runs share the HAPs positions p_n; each beam centre of slot n lies within the beam reach ρ_n of the UAV's
+    start q_0 (:func:`reproisar.solve.bounds.beam_reach_m` with the propulsion budget's mean-speed bound, at the
+    box's highest z_0), so with L_n = ‖p_n − q_0‖ ≤ the orbit radius plus the start's distance from the orbit
+    centre, d_k,n² / d_k+1,n² ≤ (H² + (L_n + ρ_n)²) / (H² + max(0, L_n − ρ_n)²), maximized over L_n. ``box`` is the
+    config's ``calibration.parameters`` (ranges).
+    """
+    hi = {k: max(abs(float(x)) for x in e["range"]) for k, e in box.items()}
+    scn = Scenario(**{k: hi[k] for k in ("uav_z0_m",) if k in hi})
+    start = math.hypot(hi.get("uav_x0_m", scn.uav_x0_m), hi.get("uav_y0_m", scn.uav_y0_m))
+    l_max = hi.get("haps_radius_m", scn.haps_radius_m) + start
+    n = np.arange(1, scn.n_slots + 1)
+    path = n * scn.slot_s * np.array([max_mean_speed(scn, int(k)) for k in n])
+    rho = beam_reach_m(path, scn.uav_z0_m, scn.z_max_m, math.tan(scn.observation_angle_rad))
+    dist = np.linspace(0.0, l_max, 4001)[:, None]
+    h2 = scn.haps_altitude_m ** 2
+    ratio_sq = (h2 + (dist + rho) ** 2) / (h2 + np.maximum(0.0, dist - rho) ** 2)
+    return float(ratio_sq.max() ** 2)
 
 
 def kind_of(claim_id: str) -> str:

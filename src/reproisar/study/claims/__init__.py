@@ -58,7 +58,8 @@ from .fig9 import (
     fig9_single_floor_rises,
 )
 
-__all__ = ["CHECKS", "Claim", "NOT_REPRODUCED", "NOT_TESTABLE", "REPRODUCED", "evaluate", "verdict_columns"]
+__all__ = ["CHECKS", "Claim", "DEPENDS_ON", "NOT_REPRODUCED", "NOT_TESTABLE", "REPRODUCED", "evaluate", "judge",
+           "judged_together", "verdict_columns"]
 
 #: the registry of claims: claim id -> (table it is judged on, figure label, check)
 CHECKS: dict[str, tuple[str, str, Callable[[pd.DataFrame], Claim]]] = {
@@ -99,19 +100,58 @@ CHECKS: dict[str, tuple[str, str, Callable[[pd.DataFrame], Claim]]] = {
 #: the tables some claim is judged on, in the order of the claims
 CLAIM_TABLES = tuple(dict.fromkeys(table for table, _, _ in CHECKS.values()))
 
+#: explanatory claim -> the claim stating the phenomenon it explains. An explanation ("this saturation effect is
+#: attributed to C9", "this indicates that ... the transmit power is mainly governed by C4") is judged only where
+#: its phenomenon is reproduced; elsewhere it is ``not testable`` and counts in neither direction.
+DEPENDS_ON: dict[str, str] = {
+    "fig5_saturation_from_c9": "fig5_rises_then_saturates",  # l. 1095: "This saturation effect is attributed to C9"
+    "fig7_c4_governs": "fig7_hugs_cap",  # l. 1121: "This indicates that at lower maximum power levels ..."
+    "fig8_plateau_min_power": "fig8_declines_then_stabilizes",  # l. 1136: "This convergence indicates that ..."
+    "fig8_c3_binds": "fig8_declines_then_stabilizes",  # l. 1136: the same sentence
+}
 
-def evaluate(tables: Mapping[str, pd.DataFrame]) -> pd.DataFrame:
-    """Every claim on the given tables (name → DataFrame); a missing table makes its claims not testable.
-    Each row carries the claim's quote and kind."""
-    rows = []
-    for cid, (table, label, fn) in CHECKS.items():
+
+def judged_together(claim_ids) -> list[str]:
+    """``claim_ids`` with the phenomena their explanations depend on (:data:`DEPENDS_ON`), in registry order."""
+    want = set(claim_ids) | {DEPENDS_ON[c] for c in claim_ids if c in DEPENDS_ON}
+    return [c for c in CHECKS if c in want]
+
+
+def _with_dependency(claim: Claim, phenomenon: Claim) -> Claim:
+    """An explanatory ``claim`` as judged: itself where its ``phenomenon`` is reproduced, else not testable (its
+    own test's evidence kept beside the reason)."""
+    claim = replace(claim, depends_on=phenomenon.claim_id)
+    if phenomenon.verdict == REPRODUCED or claim.verdict == NOT_TESTABLE:
+        return claim
+    return replace(claim, verdict=NOT_TESTABLE, margin=float("nan"),
+                   evidence=f"not testable: it explains {phenomenon.claim_id}, which is {phenomenon.verdict} here "
+                            f"(its own test: {claim.verdict}; {claim.evidence})")
+
+
+def judge(tables: Mapping[str, pd.DataFrame], claim_ids=None) -> dict[str, Claim]:
+    """The claims ``claim_ids`` (default: all) judged on ``tables`` (name → DataFrame), each explanation only where
+    its phenomenon holds; a missing table makes its claims not testable."""
+    ids = list(CHECKS) if claim_ids is None else list(claim_ids)
+    out: dict[str, Claim] = {}
+    for cid in judged_together(ids):
+        table, label, fn = CHECKS[cid]
         if table not in tables:
             claim = Claim(cid, label, cid, f"not testable: table {table} missing", "", NOT_TESTABLE)
         else:
             claim = fn(tables[table])
             if claim.figure != label or claim.claim_id != cid:
                 raise AssertionError(f"claim {cid}: check returned id {claim.claim_id!r} / figure {claim.figure!r}")
-        rows.append(replace(claim, quote=quote_text(cid), kind=kind_of(cid)))
+        out[cid] = claim
+    for cid, phenomenon in DEPENDS_ON.items():
+        if cid in out:
+            out[cid] = _with_dependency(out[cid], out[phenomenon])
+    return {c: out[c] for c in ids}
+
+
+def evaluate(tables: Mapping[str, pd.DataFrame]) -> pd.DataFrame:
+    """Every claim on the given tables (name → DataFrame), one row each with its quote, kind and the claim it
+    depends on (:func:`judge`)."""
+    rows = [replace(c, quote=quote_text(cid), kind=kind_of(cid)) for cid, c in judge(tables).items()]
     return pd.DataFrame([asdict(r) for r in rows])
 
 

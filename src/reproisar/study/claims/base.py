@@ -22,6 +22,7 @@ class Claim:
     margin: float = float("nan")  # signed distance past the threshold (see _c); NaN when not testable
     quote: str = ""  # the sentence(s) of the paper it encodes, with their lines in the LaTeX source
     kind: str = ""  # structural | unreachable | discriminating | unclassified (reproisar.study.kinds)
+    depends_on: str = ""  # the claim whose phenomenon this one explains (judged only where that one holds)
 
 
 def _c(cid, fig, text, evidence, criterion, ok, margin):

@@ -77,18 +77,37 @@ def fig5_saturation_from_c9(t: pd.DataFrame) -> Claim:
               (BINDS_TOL - worst) / BINDS_TOL if binding.any() else -1.0)
 
 
+def _resolvable_drops(f: pd.DataFrame, col: str, gap_col: str | None) -> tuple[np.ndarray, np.ndarray]:
+    """Each step's drop of ``col`` along the sorted sweep ``f`` and what the optimizer can resolve there [bit/s]:
+    MONOTONE_RTOL of the largest value (the AO's stopping tolerance ξ), or the certified gap of the later point
+    (its upper bound minus its rate) if larger. For the global optimum the rate cannot drop (the feasible set of
+    (P1) grows with P_max), so U(p2) ≥ R*(p2) ≥ R*(p1) ≥ R(p1): a drop smaller than that gap is no evidence."""
+    y = f[col].to_numpy(dtype=float)
+    tol = np.full(len(y) - 1, MONOTONE_RTOL * y.max())
+    if gap_col is not None and gap_col in f:
+        gap = (f[gap_col].to_numpy(dtype=float) - y)[1:]
+        tol = np.maximum(tol, np.where(np.isfinite(gap), gap, 0.0))
+    return -np.diff(y), tol
+
+
 def fig6_both_improve(t: pd.DataFrame) -> Claim:
     text = "the sum rate of both systems improves with P_max"
-    crit = f"communication-only and ISARAC rates nondecreasing in P_max (to {MONOTONE_RTOL:g}) and rising overall"
+    crit = (f"communication-only and ISARAC rates rising from the lowest to the highest P_max, and no step dropping "
+            f"by more than the optimizer resolves: {MONOTONE_RTOL:g} of the rate (ξ), or for ISARAC the later "
+            "point's certified gap to its upper bound if larger (tests the optimizer's consistency: for the global "
+            "optimum a drop is impossible)")
     f = _feasible(t).sort_values("p_max_w")
     if len(f) < 2:
         return _nt("fig6_both_improve", "Fig. 6", text, crit, "fewer than two feasible points")
     ok, ev, m = True, [], np.inf
-    for col, name in (("comm_only_sum_rate_bps", "comm-only"), ("isarac_sum_rate_bps", "ISARAC")):
+    for col, name, gap_col in (("comm_only_sum_rate_bps", "comm-only", None),
+                               ("isarac_sum_rate_bps", "ISARAC", "upper_bound_bps")):
         y = f[col].to_numpy()
-        ok &= bool(np.all(np.diff(y) >= -MONOTONE_RTOL * y.max()) and y[-1] > y[0])
-        m = min(m, (y[-1] - y[0]) / y[0], np.min(np.diff(y)) / y.max() + MONOTONE_RTOL)
-        ev.append(f"{name} {y[0] / 1e6:.3f} → {y[-1] / 1e6:.3f} Mbit/s")
+        drop, tol = _resolvable_drops(f, col, gap_col)
+        ok &= bool(np.all(drop <= tol) and y[-1] > y[0])
+        m = min(m, (y[-1] - y[0]) / y[0], float(np.min((tol - drop) / y.max())))
+        ev.append(f"{name} {y[0] / 1e6:.3f} → {y[-1] / 1e6:.3f} Mbit/s (largest drop {max(drop.max(), 0) / y.max():.1e}"
+                  f" of the rate, resolvable {tol.min() / y.max():.1e}..{tol.max() / y.max():.1e})")
     return _c("fig6_both_improve", "Fig. 6", text, "; ".join(ev), crit, ok, m)
 
 
@@ -111,8 +130,8 @@ def fig5_rises_then_saturates(t: pd.DataFrame) -> Claim:
 
 def fig6_rises_then_saturates(t: pd.DataFrame) -> Claim:
     text = f"the sum rate rises with P_max and saturates beyond about {KNEE_P_MAX_W:g} W"
-    crit = (f"nondecreasing (to {MONOTONE_RTOL:g} relative), and R(max P) − R({KNEE_P_MAX_W:g} W) "
-            f"< {KNEE_FRACTION:.0%} of R({KNEE_P_MAX_W:g} W) − R(min P)")
+    crit = (f"no step dropping by more than the optimizer resolves (as fig6_both_improve), and R(max P) − "
+            f"R({KNEE_P_MAX_W:g} W) < {KNEE_FRACTION:.0%} of R({KNEE_P_MAX_W:g} W) − R(min P)")
     f = _feasible(t).sort_values("p_max_w")
     if len(f) < 3 or not (f.p_max_w == KNEE_P_MAX_W).any() or f.p_max_w.max() <= KNEE_P_MAX_W \
             or f.p_max_w.min() >= KNEE_P_MAX_W:
@@ -120,9 +139,11 @@ def fig6_rises_then_saturates(t: pd.DataFrame) -> Claim:
                    f"the sweep needs points below, at and above {KNEE_P_MAX_W:g} W")
     y = f.set_index("p_max_w").isarac_sum_rate_bps
     below, above = y[KNEE_P_MAX_W] - y.iloc[0], y.iloc[-1] - y[KNEE_P_MAX_W]
+    drop, tol = _resolvable_drops(f, "isarac_sum_rate_bps", "upper_bound_bps")
     ev = (f"gain {y.index[0]:g}→{KNEE_P_MAX_W:g} W: {below / 1e6:.3f} Mbit/s; "
-          f"{KNEE_P_MAX_W:g}→{y.index[-1]:g} W: {above:.3g} bit/s")
-    mono = float(np.min(np.diff(y.to_numpy())) / y.max() + MONOTONE_RTOL)
+          f"{KNEE_P_MAX_W:g}→{y.index[-1]:g} W: {above:.3g} bit/s; largest drop {max(drop.max(), 0) / y.max():.1e} "
+          "of the rate")
+    mono = float(np.min((tol - drop) / y.max()))
     knee = KNEE_FRACTION - above / below if below > 0 else -1.0
     return _c("fig6_rises_then_saturates", "Fig. 6", text, ev, crit,
               bool(mono >= 0 and below > 0 and above < KNEE_FRACTION * below), min(knee, mono * 1e3))

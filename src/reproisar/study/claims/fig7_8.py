@@ -15,6 +15,7 @@ from ..criteria import (
     MARGINAL_FRACTION,
     NONZERO_SHIFT,
     PLATEAU_NEAR,
+    SMALL_SHIFT,
     STABLE_CV,
     VARIES_FRACTION,
 )
@@ -174,18 +175,19 @@ def fig8_pmax_marginal(t: pd.DataFrame) -> Claim:
 
 
 def fig8_ordered_shifts(t: pd.DataFrame) -> Claim:
-    text = "higher P_max values yield small, ordered shifts in the steady-state speed"
-    crit = (f"the plateau (last 50 %) mean speed is strictly monotone in P_max, each step between consecutive traced "
-            f"P_max at least {NONZERO_SHIFT:.1%} of the plateau speed")
+    text = "higher P_max values yield small shifts in the steady-state speed"
+    crit = (f"against the plateau (last 50 %) mean speed at the lowest traced P_max, the plateau at every higher "
+            f"traced P_max is shifted by at least {NONZERO_SHIFT:.1%} (a shift the AO computed, not its noise) and "
+            f"at most {SMALL_SHIFT:.0%} ('small') of the lowest's plateau; no order among the shifts (l. 1137 states "
+            "none)")
     traces = _all_traces(t)
     if len(traces) < 2:
         return _nt("fig8_ordered_shifts", "Fig. 8", text, crit, "fewer than two feasible traces")
     ps = sorted(traces)
     plateau = np.array([_phases(traces[p].speed_mps.to_numpy())[1].mean() for p in ps])
-    rel = np.diff(plateau) / plateau.mean()
-    same_sign = bool(np.all(rel > 0) or np.all(rel < 0))
-    ev = "plateau " + ", ".join(f"{p:g} W: {v:.4f} m/s" for p, v in zip(ps, plateau)) + \
-        f"; smallest step {np.abs(rel).min():.1e} of the plateau"
-    smallest = float(np.abs(rel).min())
-    return _c("fig8_ordered_shifts", "Fig. 8", text, ev, crit, same_sign and smallest >= NONZERO_SHIFT,
-              (smallest - NONZERO_SHIFT) / NONZERO_SHIFT if same_sign else -1.0)
+    rel = np.abs(plateau[1:] - plateau[0]) / plateau[0]
+    ev = ("plateau " + ", ".join(f"{p:g} W: {v:.4f} m/s" for p, v in zip(ps, plateau))
+          + f"; shifts from {ps[0]:g} W: " + ", ".join(f"{x:.1e}" for x in rel) + " of its plateau")
+    m = min(float((rel.min() - NONZERO_SHIFT) / NONZERO_SHIFT), float((SMALL_SHIFT - rel.max()) / SMALL_SHIFT))
+    return _c("fig8_ordered_shifts", "Fig. 8", text, ev, crit,
+              bool(rel.min() >= NONZERO_SHIFT and rel.max() <= SMALL_SHIFT), m)

@@ -108,17 +108,16 @@ def fig9_single_floor_crosses(t: pd.DataFrame) -> Claim:
 
 
 def fig9_bistatic_floor_far_below(t: pd.DataFrame) -> Claim:
-    text = "the bistatic energy floor stays far below the budget"
-    crit = (f"grid-free: at every point the single-HAPs floor is ≥ {1 / FAR_BELOW:g} × the bistatic floor, so where "
-            "the "
-            f"single-HAPs floor reaches the budget the bistatic floor is ≤ {FAR_BELOW:g} of it")
+    text = "the bistatic energy floor remains far below the available energy budget"
+    crit = (f"at every point of the SNR_min sweep, the bistatic floor normalized by the budget (Σ L̃_n δ / E^s, Fig. "
+            f"9(b)) ≤ {FAR_BELOW:g} ('far below': at most a tenth of the reference)")
     s = t.sort_values("snr_min_db")
-    ok_rows = s[(s.bistatic_floor_ratio > 0) & np.isfinite(s.bistatic_floor_ratio.astype(float))]
-    if ok_rows.empty:
+    r = s.bistatic_floor_ratio.astype(float)
+    if not np.isfinite(r).any():
         return _nt("fig9_bistatic_floor_far_below", "Fig. 9(b)", text, crit, "no point with a bistatic floor")
-    gap = (ok_rows.single_haps_floor_ratio / ok_rows.bistatic_floor_ratio).astype(float)
-    worst = float(gap.min())
-    ev = (f"single-HAPs / bistatic floor {10 * np.log10(worst):.1f}..{10 * np.log10(gap.max()):.1f} dB; the bistatic "
-          f"floor at the single-HAPs crossing: {1 / worst:.3g} of the budget")
-    return _c("fig9_bistatic_floor_far_below", "Fig. 9(b)", text, ev, crit, worst * FAR_BELOW >= 1,
-              float(np.log10(worst * FAR_BELOW)))
+    worst = float(r.max())
+    at = float(s.snr_min_db.iloc[int(np.nanargmax(r.to_numpy()))])
+    ev = (f"normalized bistatic floor {float(r.min()):.3g}..{worst:.3g} over {len(r)} points, largest at {at:g} dB "
+          f"({worst / FAR_BELOW:.3g} × the 'far below' threshold)")
+    return _c("fig9_bistatic_floor_far_below", "Fig. 9(b)", text, ev, crit, bool(np.isfinite(r).all() and
+              worst <= FAR_BELOW), float(np.log10(FAR_BELOW / worst)) if np.isfinite(r).all() else -1.0)
