@@ -360,3 +360,64 @@ def test_fig9_bistatic_floor_is_judged_against_the_budget_not_against_the_single
     far = fig9([1.0] * 4, [1.0] * 4, ["optimal"] * 4, [0.0005, 0.005, 0.05, 0.084], single)
     assert C.fig9_bistatic_floor_far_below(near_budget).verdict == C.NOT_REPRODUCED
     assert C.fig9_bistatic_floor_far_below(far).verdict == C.REPRODUCED
+
+
+def test_the_statements_encoded_in_the_third_audit_both_ways():
+    # l. 1071 "stable and fast": Algorithm 1 as printed, converged, never falling back, within 8 iterations
+    def unguarded(values, status="converged"):
+        return conv(values, status).assign(variant="unguarded", accepted_worse=0)
+
+    assert C.fig3_stable_and_fast(unguarded([1.0, 2.0, 2.5, 2.6])).verdict == C.REPRODUCED
+    assert C.fig3_stable_and_fast(unguarded([1.0, 2.0, 1.9, 2.6])).verdict == C.NOT_REPRODUCED  # falls back
+    assert C.fig3_stable_and_fast(unguarded(np.linspace(1, 2, 12))).verdict == C.NOT_REPRODUCED  # 11 iterations
+    # l. 1085 "approximately semicircular" (the T = 20 s beam centres) and "extended flight paths"
+    ang = np.linspace(0.0, np.pi, 41)
+
+    def fig4(beam_xy, durations=(20.0,), lengths=None):
+        rows = []
+        for k, T in enumerate(durations):
+            n = len(beam_xy)
+            x = np.linspace(0.0, (lengths or [100.0 * (k + 1)] * len(durations))[k], n)
+            rows.append(pd.DataFrame({"duration_s": T, "status": "converged", "slot": np.arange(n), "x_m": x,
+                                      "y_m": 0.0, "z_m": 100.0, "beam_x_m": beam_xy[:, 0], "beam_y_m": beam_xy[:, 1]}))
+        return pd.concat(rows, ignore_index=True)
+
+    half = np.c_[500 * np.cos(ang), 500 * np.sin(ang)]
+    quarter = half[:21]
+    assert C.fig4_semicircular(fig4(half)).verdict == C.REPRODUCED
+    assert C.fig4_semicircular(fig4(quarter)).verdict == C.NOT_REPRODUCED  # a quarter circle
+    assert C.fig4_semicircular(fig4(np.c_[np.linspace(0, 1000, 41), np.zeros(41)] + 1e-3 * ang[:, None])).verdict \
+        == C.NOT_REPRODUCED  # a straight dash
+    assert C.fig4_longer_paths(fig4(half, (20.0, 30.0, 40.0), [100.0, 200.0, 300.0])).verdict == C.REPRODUCED
+    assert C.fig4_longer_paths(fig4(half, (20.0, 30.0, 40.0), [100.0, 300.0, 200.0])).verdict == C.NOT_REPRODUCED
+    # l. 1106 "grows rapidly ... in the low-power region": a clear gain up to 50 W, every low-power point feasible
+    x = [30, 40, 50, 60, 70]
+    assert C.fig6_rapid_low_power(sweep(x, [100, 104, 106, 106, 106], [90] * 5, "p_max_w")).verdict == C.REPRODUCED
+    assert C.fig6_rapid_low_power(sweep(x, [100, 100.2, 100.5, 101, 101], [90] * 5, "p_max_w")).verdict \
+        == C.NOT_REPRODUCED
+    assert C.fig6_rapid_low_power(sweep(x, [100, 104, 106, 106, 106], [90] * 5, "p_max_w",
+                                        ["infeasible"] + ["converged"] * 4)).verdict == C.NOT_REPRODUCED
+    # l. 1122 "simultaneously constrained by C4, C8, and C9" at 55 and 60 W
+    n = 60
+    def capped_and_floored(p, floor=40.0):  # 10 slots at the cap, 10 at the floor, the rest so that Σ P δ = E^s
+        return np.r_[np.full(10, p), np.full(10, floor), np.full(n - 20, (3000.0 - 10 * p - 10 * floor) / (n - 20))]
+
+    both = traces({55.0: capped_and_floored(55.0), 60.0: capped_and_floored(60.0)}, floor=40.0)
+    assert C.fig7_c4_c8_c9_together(both).verdict == C.REPRODUCED
+    no_floor = traces({55.0: capped_and_floored(55.0), 60.0: capped_and_floored(60.0)}, floor=20.0)
+    assert C.fig7_c4_c8_c9_together(no_floor).verdict == C.NOT_REPRODUCED  # C4 never binds
+    flat = traces({55.0: np.full(n, 50.0), 60.0: np.full(n, 50.0)})
+    assert C.fig7_c4_c8_c9_together(flat).verdict == C.NOT_REPRODUCED  # C9 only
+    # l. 1137 "Lower P_max values slightly reduce the UAV's adjustment margin" (the speed range)
+    base = np.r_[np.linspace(80, 20, 20), np.full(n - 20, 20.0)]
+    power = {45.0: np.full(n, 45.0), 60.0: np.full(n, 50.0)}
+    slight = traces(power, {45.0: base - np.r_[np.linspace(1.0, 0, 20), np.zeros(n - 20)], 60.0: base})
+    same = traces(power, {45.0: base, 60.0: base})
+    assert C.fig8_lower_pmax_less_margin(slight).verdict == C.REPRODUCED  # 1.7 % narrower
+    assert C.fig8_lower_pmax_less_margin(same).verdict == C.NOT_REPRODUCED
+    # l. 1226 / l. 1231 "a wider feasible operating region"
+    wider = fig9([1.0] * 4, [1.0, 1.0, np.nan, np.nan], ["optimal", "optimal", "infeasible", "infeasible"],
+                 [1e-3] * 4, [0.1, 0.9, 3, 30])
+    same_region = wider.assign(bistatic_status=["converged", "converged", "infeasible", "infeasible"])
+    assert C.fig9_wider_feasible_region(wider).verdict == C.REPRODUCED
+    assert C.fig9_wider_feasible_region(same_region).verdict == C.NOT_REPRODUCED

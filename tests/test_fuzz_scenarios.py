@@ -25,7 +25,8 @@ def _value(name):
     r = SPECS[name].valid
     lo = max(r.lo, 1e-9) if r.brackets[0] != "[" else r.lo
     if lo > 0 and r.hi / lo > 100:
-        return st.floats(math.log10(lo), math.log10(r.hi)).map(lambda e: 10.0 ** e)
+        # 10 ** log10(hi) can round past hi (300 -> 300.0000000000001): clip to the range it was drawn from
+        return st.floats(math.log10(lo), math.log10(r.hi)).map(lambda e: min(max(10.0 ** e, lo), r.hi))
     return st.floats(lo, r.hi, exclude_min=r.brackets[0] != "[", exclude_max=r.brackets[1] == ")")
 
 

@@ -76,9 +76,10 @@ def single_haps_markdown(drop: pd.DataFrame | None, fig9_by_set: dict | None) ->
     for k, row in wide.iterrows():
         ok = row[row >= CLEAR]
         need.append(f"κ = {k:g}: spread ≥ {ok.index.min():.0%}" if len(ok) else f"κ = {k:g}: never within the table")
-    out = ["## The single-HAPs rate of Fig. 9(a): a cliff, not a degradation", "",
-           "Why `fig9_single_degrades_then_infeasible` is unreachable in the model as printed (computed by "
-           "`reproisar.study.single_haps`, table `results/single_haps_drop.csv`):", "",
+    out = ["## The single-HAPs rate of Fig. 9(a): a cliff for κ ≤ 1, a narrow degradation for κ > 1", "",
+           "Why `fig9_single_degrades_then_infeasible` cannot hold for κ ≤ 1 and holds only near the feasibility "
+           "edge for κ > 1, which the box reaches (computed by `reproisar.study.single_haps`, table "
+           "`results/single_haps_drop.csv`):", "",
            "1. **a_H,n = a_n.** The single-HAPs benchmark images the same scene as the bistatic run (l. 1216) and "
            "serves its user there, so the HAPs-to-user distance and the gain per watt of eq (10) are the bistatic "
            "ones; only the sensing floor differs, L^H_n = SNR_min d_H,n⁴/ζ (monostatic) against SNR_min d_H,n² "

@@ -55,6 +55,14 @@ ADVANTAGE_FRACTION = CLEAR
 FAR_BELOW = FAR
 #: "the third dimension matters" (Fig. 4): holding the altitude fixed costs at least CLEAR of the sum rate
 ALTITUDE_MATTERS = CLEAR
+#: "approximately semicircular" (Fig. 4): within SMALL of a circle (RMS radial residual / radius) and of half a turn
+SEMICIRCLE_TOL = SMALL
+#: "grows rapidly ... in the low-power region" (Fig. 6): R(50 W) ≥ (1 + CLEAR) × R(lowest P_max), every point
+#: of the low-power region feasible
+RAPID_GAIN = CLEAR
+#: "slightly reduce the UAV's adjustment margin" (Fig. 8): the speed range at the lowest traced P_max below the
+#: highest's by at least NONZERO_SHIFT (a difference the AO computed) and at most SMALL
+SLIGHT_REDUCTION = SMALL
 #: "distinct shapes ... rather than ... extending" (Fig. 4): the shorter path departs from the longer one's
 #: beginning by an RMS of at least CLEAR of its own extent
 DISTINCT_FRACTION = CLEAR
@@ -82,6 +90,15 @@ QUOTES: dict[str, tuple[tuple[int, str], ...]] = {
     "fig3_monotone": ((1071, "the sum rate monotonically increases and converges after approximately five "
                              "iterations"),),
     "fig3_five_iterations": ((1071, "converges after approximately five iterations"),),
+    "fig3_stable_and_fast": ((1071, "the proposed algorithm exhibits stable and fast convergence"),),
+    "fig4_semicircular": ((1085, "Although the projection appears approximately semicircular in shape"),),
+    "fig4_longer_paths": ((1085, "longer sensing durations result in extended flight paths"),),
+    "fig6_rapid_low_power": ((1106, "the sum rate grows rapidly with increasing $P_{\\max}$ in the low-power region"),),
+    "fig7_c4_c8_c9_together": ((1122, "transmit power is simultaneously constrained by $C4$, $C8$, and $C9$"),),
+    "fig8_lower_pmax_less_margin": ((1137, "values slightly reduce the UAV’s adjustment margin"),),
+    "fig9_wider_feasible_region": ((1226, "the proposed dual-platform design provides a wider feasible operating "
+                                          "region"),
+                                   (1231, "a wider feasible operating region under stringent SAR SNR requirements")),
     "fig4_range": ((1085, "as the sensing time increases from 20s to 40s, the UAV spans a larger horizontal "
                           "range"),),
     "fig4_projection_expands": ((1085, "Correspondingly, the ground projections (red curves) expand"),),
@@ -247,6 +264,27 @@ AUDITS = (
      "their sentence, and drops smaller than the optimizer resolves. Committed before the demonstrations were "
      "looked for.", CHANGES_3),
 )
+
+
+#: the interpretive readings: claim id -> (the reading the criterion takes of its sentence, what a failure means)
+READINGS: dict[str, tuple[str, str]] = {
+    "fig4_altitude_matters": ("'clearly demonstrates the correctness of the three-dimensional trajectory planning' "
+                              "read as: planning the altitude pays, holding it at z_0 costs a clear share of the rate",
+                              "the third dimension is not needed here: a fixed-altitude trajectory does as well"),
+    "fig8_plateau_min_power": ("'balance propulsion energy with mission endurance' read as: the plateau sits at the "
+                               "speed of least propulsion power (eq 4)",
+                               "the plateau is set by something else (the geometry, the sensing), not by propulsion"),
+    "fig8_c3_binds": ("'balance propulsion energy with mission endurance' read as: the propulsion budget C3 is spent",
+                      "the flight leaves propulsion energy unused: endurance does not limit it here"),
+    "fig7_c4_governs": ("'mainly governed by C4 (the SNR constraint) and C8' read as: C4 binds in some slot at 45 and "
+                        "50 W, besides C8 (the cap, which fig7_hugs_cap shows)",
+                        "only the cap shapes the power at 45 and 50 W: the SNR constraint never binds"),
+    "fig8_lower_pmax_less_margin": ("'adjustment margin' read as: the range of speeds the trace uses (max − min)",
+                                    "the lowest P_max does not narrow the speed range, or narrows it by more than "
+                                    "'slightly'"),
+    "fig4_semicircular": ("'approximately' read as the strength word 'small'",
+                          "the beam-centre projection is not close to half a circle"),
+}
 
 
 def quote_text(claim_id: str) -> str:

@@ -39,6 +39,9 @@ DEMO_SCENARIOS: dict[str, dict[str, Any]] = {
     "link_budget": {},
     "kappa_1.2_far_weak": KAPPA_12_FAR_WEAK,
     "strong_far_60W": STRONG_FAR_60W,
+    "kappa_1.2_far_weak_high_floor": {**KAPPA_12_FAR_WEAK, "processing_gain": 1.5e6, "snr_min_db": 15.0},
+    # a start 300 m from the orbit centre at 60 m altitude, a fast HAPs: the beam centre sweeps about half a circle
+    "near_start_fast_haps": {"uav_x0_m": 300.0, "uav_y0_m": 0.0, "uav_z0_m": 60.0, "haps_speed_mps": 60.0},
     "candidate_58": {"extra_loss_db": 17.079757053174593, "user_noise_figure_db": 2.4212789477827883,
                      "user_rx_gain_dbi": -2.466827461063958, "signal_bandwidth_hz": 188619334.22885725,
                      "haps_radius_m": 675.1119188710114, "haps_speed_mps": 50.83973771269551,
@@ -94,6 +97,12 @@ DEMO_SCENARIOS: dict[str, dict[str, Any]] = {
 DEMONSTRATIONS: dict[str, tuple[str, str]] = {
     "fig3_monotone_unguarded": ("link_budget", "candidate_403"),
     "fig3_five_iterations": ("link_budget", "candidate_139"),
+    "fig3_stable_and_fast": ("link_budget", "candidate_403"),
+    "fig4_semicircular": ("near_start_fast_haps", "link_budget"),
+    "fig4_longer_paths": ("link_budget", "candidate_58"),
+    "fig6_rapid_low_power": ("link_budget", "candidate_58"),
+    "fig7_c4_c8_c9_together": ("kappa_1.2_far_weak_high_floor", "link_budget"),
+    "fig8_lower_pmax_less_margin": ("link_budget_to_58_at_0.6", "link_budget"),
     "fig4_range": ("link_budget", "candidate_58"),
     "fig4_projection_expands": ("link_budget", "candidate_58"),
     "fig4_distinct_shapes": ("link_budget", "candidate_18"),

@@ -51,8 +51,8 @@ _CLIFF = ("κ = P_max T / E^s decides it. The single-HAPs system serves the same
           "(P_max above E^s/T, as in the paper's own Figs. 7-8); there the floors move power off the water-filling "
           "optimum, a second-order loss that grows with κ, the spread of d_H,n and a weak link, largest at the "
           "feasibility edge: it holds only where the grid's last feasible SNR_min lies within a narrow window of the "
-          "floor scale below the edge (demonstration kappa_1.2_far_weak, where a bisection of the processing gain "
-          "puts that window at about 0.4 dB)")
+          "floor scale below the edge (demonstration kappa_1.2_far_weak, its processing gain placed inside that "
+          "window by a bisection on the edge; the window is narrower than one step of the SNR_min grid)")
 
 
 KINDS: dict[str, Kind] = {
@@ -78,6 +78,12 @@ KINDS: dict[str, Kind] = {
                                     "single_floor_step_bound() computes that bound to the fourth power, below the "
                                     "grid's factor 10^(5/10) on the whole box, so the ratio rises at every step"),
     # ---------------------------------------------------------------- unclassified
+    "fig9_wider_feasible_region": Kind(UNCLASSIFIED, "no derivation: the single-HAPs system is judged on the "
+                                       "bistatic run's scene, so it is feasible only where the bistatic run is, and "
+                                       "its floor lies at least (H / d_U,max)² above the bistatic one; a failure "
+                                       "needs the bistatic run infeasible at every grid point where the single-HAPs "
+                                       "system is not, for a reason other than its floor. No such scenario was found: "
+                                       "it held in every scenario of the box sample and of the demonstrations"),
 }
 #: what decides each discriminating claim (its demonstration scenarios are in reproisar.study.demonstrations)
 _DECIDES = {
@@ -104,6 +110,20 @@ _DECIDES = {
     "conclusion_monotone_decrease": "whether C4 binds in (P8) near the bistatic feasibility edge inside the grid",
 }
 _DECIDES.update({
+    "fig3_stable_and_fast": "as fig3_monotone_unguarded and fig3_five_iterations together: whether Algorithm 1 as "
+                            "printed ever accepts a step the true objective rejects, and how many iterations the start "
+                            "needs",
+    "fig4_semicircular": "the start against the orbit: a start near the orbit centre with a fast HAPs bends the beam "
+                         "centre's path into about half a circle; a far start gives a nearly straight dash",
+    "fig4_longer_paths": "whether the longer optimum keeps flying: where the UAV can loiter near its best beam point "
+                         "the 40 s path can be shorter than the 30 s one",
+    "fig6_rapid_low_power": "whether the low-power points are feasible (C4 with a far start and a high floor); where "
+                            "they are, P ≡ P_max below the knee (Prop. 1) and the gain is that of log(1 + a P): a "
+                            "few % on the strongest links of the box, tens of % on weak ones",
+    "fig7_c4_c8_c9_together": "whether a sensing floor reaches the water-filled power in some slot at 55 and 60 W "
+                              "while another slot sits at the cap: a weak link with a far start and a high floor",
+    "fig8_lower_pmax_less_margin": "whether P_max moves the speed profile at all (as fig8_ordered_shifts), and by "
+                                   "how much",
     "fig6_both_improve": "whether the sweep has feasible points below the knee E^s/T. For the global optimum of (P1) "
                          "neither rate can drop with P_max (a larger P_max only enlarges the feasible set, C8), and "
                          "both rise strictly below the knee, where P_max T < E^s leaves room to raise every slot; "

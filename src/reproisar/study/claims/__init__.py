@@ -15,18 +15,21 @@ from typing import Callable, Mapping
 
 import pandas as pd
 
-from ..criteria import quote_text
+from ..criteria import READINGS, quote_text
 from ..kinds import kind_of
 from .base import NOT_REPRODUCED, NOT_TESTABLE, REPRODUCED, Claim
 from .fig3_4 import (
     fig3_five_iterations,
     fig3_monotone,
     fig3_monotone_unguarded,
+    fig3_stable_and_fast,
     fig4_altitude_matters,
     fig4_distinct_shapes,
+    fig4_longer_paths,
     fig4_projection_expands,
     fig4_range,
     fig4_scene_in_beam,
+    fig4_semicircular,
 )
 from .fig5_6 import (
     fig5_beats_comm_only,
@@ -35,15 +38,18 @@ from .fig5_6 import (
     fig5_user_nearer_nadir,
     fig6_beats_comm_only,
     fig6_both_improve,
+    fig6_rapid_low_power,
     fig6_rises_then_saturates,
 )
 from .fig7_8 import (
+    fig7_c4_c8_c9_together,
     fig7_c4_governs,
     fig7_c9_binds,
     fig7_hugs_cap,
     fig7_varies_below_cap,
     fig8_c3_binds,
     fig8_declines_then_stabilizes,
+    fig8_lower_pmax_less_margin,
     fig8_ordered_shifts,
     fig8_plateau_min_power,
     fig8_pmax_marginal,
@@ -56,6 +62,7 @@ from .fig9 import (
     fig9_single_degrades_then_infeasible,
     fig9_single_floor_crosses,
     fig9_single_floor_rises,
+    fig9_wider_feasible_region,
 )
 
 __all__ = ["CHECKS", "Claim", "DEPENDS_ON", "NOT_REPRODUCED", "NOT_TESTABLE", "REPRODUCED", "evaluate", "judge",
@@ -66,9 +73,12 @@ CHECKS: dict[str, tuple[str, str, Callable[[pd.DataFrame], Claim]]] = {
     "fig3_monotone": ("fig3_convergence", "Fig. 3", fig3_monotone),
     "fig3_monotone_unguarded": ("fig3_convergence", "Fig. 3", fig3_monotone_unguarded),
     "fig3_five_iterations": ("fig3_convergence", "Fig. 3", fig3_five_iterations),
+    "fig3_stable_and_fast": ("fig3_convergence", "Fig. 3", fig3_stable_and_fast),
     "fig4_range": ("fig4_trajectories", "Fig. 4", fig4_range),
     "fig4_projection_expands": ("fig4_trajectories", "Fig. 4", fig4_projection_expands),
     "fig4_distinct_shapes": ("fig4_trajectories", "Fig. 4", fig4_distinct_shapes),
+    "fig4_semicircular": ("fig4_trajectories", "Fig. 4", fig4_semicircular),
+    "fig4_longer_paths": ("fig4_trajectories", "Fig. 4", fig4_longer_paths),
     "fig4_altitude_matters": ("fig3_convergence", "Fig. 4", fig4_altitude_matters),
     "fig4_scene_in_beam": ("fig4_trajectories", "Fig. 4", fig4_scene_in_beam),
     "fig5_beats_comm_only": ("fig5_sum_rate_vs_T", "Fig. 5", fig5_beats_comm_only),
@@ -78,21 +88,25 @@ CHECKS: dict[str, tuple[str, str, Callable[[pd.DataFrame], Claim]]] = {
     "fig6_beats_comm_only": ("fig6_sum_rate_vs_pmax", "Fig. 6", fig6_beats_comm_only),
     "fig6_both_improve": ("fig6_sum_rate_vs_pmax", "Fig. 6", fig6_both_improve),
     "fig6_rises_then_saturates": ("fig6_sum_rate_vs_pmax", "Fig. 6", fig6_rises_then_saturates),
+    "fig6_rapid_low_power": ("fig6_sum_rate_vs_pmax", "Fig. 6", fig6_rapid_low_power),
     "fig7_hugs_cap": ("fig7_8_traces", "Fig. 7", fig7_hugs_cap),
     "fig7_c4_governs": ("fig7_8_traces", "Fig. 7", fig7_c4_governs),
     "fig7_c9_binds": ("fig7_8_traces", "Fig. 7", fig7_c9_binds),
     "fig7_varies_below_cap": ("fig7_8_traces", "Fig. 7", fig7_varies_below_cap),
+    "fig7_c4_c8_c9_together": ("fig7_8_traces", "Fig. 7", fig7_c4_c8_c9_together),
     "fig8_declines_then_stabilizes": ("fig7_8_traces", "Fig. 8", fig8_declines_then_stabilizes),
     "fig8_plateau_min_power": ("fig7_8_traces", "Fig. 8", fig8_plateau_min_power),
     "fig8_c3_binds": ("fig7_8_traces", "Fig. 8", fig8_c3_binds),
     "fig8_pmax_marginal": ("fig7_8_traces", "Fig. 8", fig8_pmax_marginal),
     "fig8_ordered_shifts": ("fig7_8_traces", "Fig. 8", fig8_ordered_shifts),
+    "fig8_lower_pmax_less_margin": ("fig7_8_traces", "Fig. 8", fig8_lower_pmax_less_margin),
     "fig9_bistatic_flat": ("fig9_single_haps", "Fig. 9(a)", fig9_bistatic_flat),
     "fig9_single_degrades_then_infeasible": ("fig9_single_haps", "Fig. 9(a)", fig9_single_degrades_then_infeasible),
     "fig9_less_sensitive": ("fig9_single_haps", "Fig. 9(a)", fig9_less_sensitive),
     "fig9_single_floor_crosses": ("fig9_single_haps", "Fig. 9(b)", fig9_single_floor_crosses),
     "fig9_single_floor_rises": ("fig9_single_haps", "Fig. 9(b)", fig9_single_floor_rises),
     "fig9_bistatic_floor_far_below": ("fig9_single_haps", "Fig. 9(b)", fig9_bistatic_floor_far_below),
+    "fig9_wider_feasible_region": ("fig9_single_haps", "Fig. 9(a)", fig9_wider_feasible_region),
     "conclusion_monotone_decrease": ("fig9_single_haps", "Fig. 9(a)", conclusion_monotone_decrease),
 }
 
@@ -151,7 +165,9 @@ def judge(tables: Mapping[str, pd.DataFrame], claim_ids=None) -> dict[str, Claim
 def evaluate(tables: Mapping[str, pd.DataFrame]) -> pd.DataFrame:
     """Every claim on the given tables (name → DataFrame), one row each with its quote, kind and the claim it
     depends on (:func:`judge`)."""
-    rows = [replace(c, quote=quote_text(cid), kind=kind_of(cid)) for cid, c in judge(tables).items()]
+    rows = [replace(c, quote=quote_text(cid), kind=kind_of(cid),
+                    reading="; a failure means: ".join(READINGS[cid]) if cid in READINGS else "")
+            for cid, c in judge(tables).items()]
     return pd.DataFrame([asdict(r) for r in rows])
 
 

@@ -23,6 +23,7 @@ class Claim:
     quote: str = ""  # the sentence(s) of the paper it encodes, with their lines in the LaTeX source
     kind: str = ""  # structural | unreachable | discriminating | unclassified (reproisar.study.kinds)
     depends_on: str = ""  # the claim whose phenomenon this one explains (judged only where that one holds)
+    reading: str = ""  # for an interpretive claim: the reading it takes, and what a failure means
 
 
 def _c(cid, fig, text, evidence, criterion, ok, margin):

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 
 from ...core.status import NO_SOLUTION
-from ..criteria import ABOUT_FIVE, ALTITUDE_MATTERS, DISTINCT_FRACTION, MONOTONE_RTOL
+from ..criteria import ABOUT_FIVE, ALTITUDE_MATTERS, DISTINCT_FRACTION, MONOTONE_RTOL, SEMICIRCLE_TOL
 from .base import Claim, _c, _nt
 
 
@@ -141,3 +141,65 @@ def fig4_scene_in_beam(t: pd.DataFrame) -> Claim:
     inside = float(np.mean(ratio <= 1))
     ev = f"{inside:.0%} of slots inside; largest angle {ratio.max():.2f} × the half beamwidth"
     return _c("fig4_scene_in_beam", "Fig. 4", text, ev, crit, bool((ratio <= 1).all()), float(1 - ratio.max()))
+
+
+def fig3_stable_and_fast(t: pd.DataFrame) -> Claim:
+    text = "Algorithm 1 as printed converges stably and fast"
+    crit = (f"the AO without the safeguard converges (status converged) with no step below −{MONOTONE_RTOL:g} × max "
+            f"R ('stable': never falling back) within {ABOUT_FIVE[1]} iterations ('fast': the upper end of "
+            "'approximately five')")
+    u = _variant(t, "unguarded")
+    if len(u) < 2:
+        return _nt("fig3_stable_and_fast", "Fig. 3", text, crit, "no unguarded AO run with two iterates")
+    worst, ev = _monotone(u)
+    its, status = len(u) - 1, str(u.status.iloc[0])
+    ev += f"; {status} after {its} iterations"
+    ok = status == "converged" and worst >= -MONOTONE_RTOL and its <= ABOUT_FIVE[1]
+    m = min((worst + MONOTONE_RTOL) / MONOTONE_RTOL if worst < -MONOTONE_RTOL else 1.0,
+            (ABOUT_FIVE[1] - its + 0.5) / ABOUT_FIVE[1])
+    return _c("fig3_stable_and_fast", "Fig. 3", text, ev, crit, ok, m if status == "converged" else -1.0)
+
+
+def _circle_fit(xy: np.ndarray) -> tuple[np.ndarray, float, float, float]:
+    """Least-squares circle through the points ``xy`` (Kåsa's algebraic fit): centre, radius [m], RMS radial
+    residual [m] and the angle the points sweep about the centre [rad]."""
+    A = np.c_[2 * xy, np.ones(len(xy))]
+    sol, *_ = np.linalg.lstsq(A, (xy ** 2).sum(axis=1), rcond=None)
+    centre = sol[:2]
+    radius = float(np.sqrt(max(sol[2] + centre @ centre, 0.0)))
+    resid = float(np.sqrt(np.mean((np.hypot(*(xy - centre).T) - radius) ** 2)))
+    ang = np.unwrap(np.arctan2(*(xy - centre).T[::-1]))
+    return centre, radius, resid, float(np.ptp(ang))
+
+
+def fig4_semicircular(t: pd.DataFrame, duration_s: float = 20.0) -> Claim:
+    text = f"at T = {duration_s:g} s the beam centre's ground projection is approximately semicircular"
+    crit = (f"a least-squares circle through the T = {duration_s:g} s beam centres leaves an RMS radial residual ≤ "
+            f"{SEMICIRCLE_TOL:.0%} of its radius, and the projection sweeps half a turn about its centre to within "
+            f"{SEMICIRCLE_TOL:.0%} ('approximately', read as 'small')")
+    ok_t = _ok(t)
+    d = ok_t[(ok_t.duration_s == duration_s) & (ok_t.slot > 0)].dropna(subset=["beam_x_m", "beam_y_m"])
+    if len(d) < 3:
+        return _nt("fig4_semicircular", "Fig. 4", text, crit, f"no feasible trajectory at T = {duration_s:g} s")
+    _, radius, resid, sweep = _circle_fit(d[["beam_x_m", "beam_y_m"]].to_numpy(float))
+    rel, turn = resid / radius if radius > 0 else np.inf, sweep / np.pi - 1.0
+    ev = (f"circle of radius {radius:.0f} m, RMS residual {rel:.1%} of it; sweeps {np.degrees(sweep):.0f}° "
+          f"({turn:+.0%} of half a turn)")
+    return _c("fig4_semicircular", "Fig. 4", text, ev, crit, rel <= SEMICIRCLE_TOL and abs(turn) <= SEMICIRCLE_TOL,
+              min(SEMICIRCLE_TOL - rel, SEMICIRCLE_TOL - abs(turn)) / SEMICIRCLE_TOL)
+
+
+def fig4_longer_paths(t: pd.DataFrame) -> Claim:
+    text = "longer sensing durations result in extended flight paths"
+    crit = "the UAV's 3D path length from the start marker to the end marker increases strictly with T"
+    ok_t = _ok(t)
+    Ts = sorted(ok_t.duration_s.unique())
+    if len(Ts) < 2:
+        return _nt("fig4_longer_paths", "Fig. 4", text, crit, "fewer than two feasible durations")
+    length = []
+    for T in Ts:
+        q = ok_t[ok_t.duration_s == T].sort_values("slot")[["x_m", "y_m", "z_m"]].to_numpy(float)
+        length.append(float(np.sum(np.linalg.norm(np.diff(q, axis=0), axis=1))))
+    ev = ", ".join(f"T={T:g} s: {L:.0f} m" for T, L in zip(Ts, length))
+    return _c("fig4_longer_paths", "Fig. 4", text, ev, crit, bool(np.all(np.diff(length) > 0)),
+              float(np.min(np.diff(length)) / np.mean(length)))

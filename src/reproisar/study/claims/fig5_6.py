@@ -13,6 +13,7 @@ from ..criteria import (
     KNEE_P_MAX_W,
     MONOTONE_RTOL,
     NEARER_FRACTION,
+    RAPID_GAIN,
     SATURATION_FRACTION,
 )
 from .base import Claim, _c, _feasible, _nt
@@ -147,3 +148,20 @@ def fig6_rises_then_saturates(t: pd.DataFrame) -> Claim:
     knee = KNEE_FRACTION - above / below if below > 0 else -1.0
     return _c("fig6_rises_then_saturates", "Fig. 6", text, ev, crit,
               bool(mono >= 0 and below > 0 and above < KNEE_FRACTION * below), min(knee, mono * 1e3))
+
+
+def fig6_rapid_low_power(t: pd.DataFrame) -> Claim:
+    text = "the sum rate grows rapidly with P_max in the low-power region"
+    crit = (f"every sweep point up to {KNEE_P_MAX_W:g} W feasible, and R({KNEE_P_MAX_W:g} W) ≥ (1 + "
+            f"{RAPID_GAIN:.0%}) × R(lowest P_max) ('rapidly', read as a clear gain)")
+    low = t[t.p_max_w <= KNEE_P_MAX_W].sort_values("p_max_w")
+    if len(low) < 2 or not (low.p_max_w == KNEE_P_MAX_W).any():
+        return _nt("fig6_rapid_low_power", "Fig. 6", text, crit, f"the sweep needs two points up to {KNEE_P_MAX_W:g} W")
+    infeasible = int(low.isarac_status.isin(NO_SOLUTION).sum())
+    if infeasible:
+        return _c("fig6_rapid_low_power", "Fig. 6", text, f"{infeasible} of {len(low)} low-power points infeasible",
+                  crit, False, -float(infeasible))
+    y = low.isarac_sum_rate_bps.to_numpy(float)
+    gain = float(y[-1] / y[0] - 1)
+    ev = f"{low.p_max_w.iloc[0]:g} → {KNEE_P_MAX_W:g} W: {y[0] / 1e6:.3f} → {y[-1] / 1e6:.3f} Mbit/s ({gain:.2%})"
+    return _c("fig6_rapid_low_power", "Fig. 6", text, ev, crit, gain >= RAPID_GAIN, (gain - RAPID_GAIN) / RAPID_GAIN)

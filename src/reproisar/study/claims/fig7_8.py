@@ -15,6 +15,7 @@ from ..criteria import (
     MARGINAL_FRACTION,
     NONZERO_SHIFT,
     PLATEAU_NEAR,
+    SLIGHT_REDUCTION,
     SMALL_SHIFT,
     STABLE_CV,
     VARIES_FRACTION,
@@ -191,3 +192,38 @@ def fig8_ordered_shifts(t: pd.DataFrame) -> Claim:
     m = min(float((rel.min() - NONZERO_SHIFT) / NONZERO_SHIFT), float((SMALL_SHIFT - rel.max()) / SMALL_SHIFT))
     return _c("fig8_ordered_shifts", "Fig. 8", text, ev, crit,
               bool(rel.min() >= NONZERO_SHIFT and rel.max() <= SMALL_SHIFT), m)
+
+
+def fig7_c4_c8_c9_together(t: pd.DataFrame, p_values=(55.0, 60.0)) -> Claim:
+    text = "at P_max = 55 and 60 W the power is constrained by C4, C8 and C9 at once"
+    crit = (f"for each of these P_max: C9 binds (|Σ P δ − E^s| ≤ {BINDS_TOL:g} E^s), C8 binds in at least one slot "
+            f"(P_n ≥ (1 − {CAP_TOL:.0%}) P_max) and C4 in at least one slot (P_n ≤ (1 + {CAP_TOL:.0%}) L̃_n)")
+    traces, missing = _traces_at(t, p_values, min_rows=2)
+    if traces is None:
+        return _nt("fig7_c4_c8_c9_together", "Fig. 7", text, crit, f"no feasible trace at {missing:g} W")
+    ev, ok, m = [], True, np.inf
+    for p, d in traces.items():
+        es = float(d.isarac_energy_budget_j.iloc[0])
+        c9 = abs(float(d.power_w.sum() * d.slot_s.iloc[0]) - es) / es
+        c8 = int(np.sum(d.power_w >= p * (1 - CAP_TOL)))
+        c4 = int(np.sum(d.power_w <= (1 + CAP_TOL) * d.sensing_floor_w))
+        closest = float((d.power_w / d.sensing_floor_w).min())
+        ev.append(f"{p:g} W: C9 to {c9:.1e}, C8 binds in {c8} slot(s), C4 in {c4} (P_n ≥ {closest:.3g} × L̃_n)")
+        ok &= c9 <= BINDS_TOL and c8 > 0 and c4 > 0
+        m = min(m, ((1 + CAP_TOL) - closest) / CAP_TOL, 1.0 if c8 else -1.0, 1.0 if c9 <= BINDS_TOL else -1.0)
+    return _c("fig7_c4_c8_c9_together", "Fig. 7", text, "; ".join(ev), crit, ok, m)
+
+
+def fig8_lower_pmax_less_margin(t: pd.DataFrame) -> Claim:
+    text = "lower P_max values slightly reduce the UAV's adjustment margin (read: its range of speeds)"
+    crit = (f"the speed range (max − min) of the trace at the lowest traced P_max is below the highest's by at least "
+            f"{NONZERO_SHIFT:.1%} (a difference the AO computed) and at most {SLIGHT_REDUCTION:.0%} ('slightly') of it")
+    traces = _all_traces(t)
+    if len(traces) < 2:
+        return _nt("fig8_lower_pmax_less_margin", "Fig. 8", text, crit, "fewer than two feasible traces")
+    lo, hi = min(traces), max(traces)
+    r_lo, r_hi = (float(np.ptp(traces[p].speed_mps.to_numpy())) for p in (lo, hi))
+    cut = (r_hi - r_lo) / r_hi if r_hi > 0 else 0.0
+    ev = f"speed range {r_lo:.2f} m/s at {lo:g} W, {r_hi:.2f} m/s at {hi:g} W ({cut:+.2%} smaller at the lower P_max)"
+    return _c("fig8_lower_pmax_less_margin", "Fig. 8", text, ev, crit, NONZERO_SHIFT <= cut <= SLIGHT_REDUCTION,
+              min(cut - NONZERO_SHIFT, SLIGHT_REDUCTION - cut) / NONZERO_SHIFT)

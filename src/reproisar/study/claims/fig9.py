@@ -121,3 +121,17 @@ def fig9_bistatic_floor_far_below(t: pd.DataFrame) -> Claim:
           f"({worst / FAR_BELOW:.3g} × the 'far below' threshold)")
     return _c("fig9_bistatic_floor_far_below", "Fig. 9(b)", text, ev, crit, bool(np.isfinite(r).all() and
               worst <= FAR_BELOW), float(np.log10(FAR_BELOW / worst)) if np.isfinite(r).all() else -1.0)
+
+
+def fig9_wider_feasible_region(t: pd.DataFrame) -> Claim:
+    text = "the bistatic design has a wider feasible operating region than the single-HAPs benchmark"
+    crit = ("over the SNR_min sweep, the bistatic system is feasible at every point where the single-HAPs system is, "
+            "and at strictly more points")
+    s = t.sort_values("snr_min_db")
+    bi = (~s.bistatic_status.isin(NO_SOLUTION)).to_numpy()
+    single = _single_feasible(s)
+    missing = int(np.sum(single & ~bi))
+    ev = (f"bistatic feasible at {int(bi.sum())} of {len(s)} points, single-HAPs at {int(single.sum())}"
+          + (f"; {missing} point(s) where only the single-HAPs system is" if missing else ""))
+    return _c("fig9_wider_feasible_region", "Fig. 9(a)", text, ev, crit, missing == 0 and bi.sum() > single.sum(),
+              float(bi.sum() - single.sum()) if missing == 0 else -float(missing))
