@@ -17,6 +17,8 @@ from reproisar.study import config as C
 from reproisar.study.claims import CHECKS
 
 REPO = Path(__file__).resolve().parents[1]
+#: the search solves every candidate: slow, and its fixture is computed once per session (one worker runs the module)
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("calibration")]
 
 
 @pytest.fixture(scope="module")
@@ -59,10 +61,18 @@ def test_the_best_neighbourhood_lies_in_its_cube(candidates, cfg):
     assert r["neighbours"] == 2 and 0 <= r["keep_every_verdict"] <= r["same_count"] <= 2
 
 
-def test_the_search_is_seeded(cfg, candidates):
-    again = K.search(cfg)
-    cols = [c for c in candidates if c != "wall_s"]
-    pd.testing.assert_frame_equal(candidates[cols], again[cols])
+def test_the_search_is_seeded_and_replays_the_committed_first_generations():
+    """The committed search (config/physical_candidates.csv, full config): the seed alone gives its generation 0,
+    and its saved generation 0 gives its generation 1 (differential evolution replayed from the saved energies),
+    point for point, without solving anything."""
+    full = C.load_config(REPO / "config" / "config.yaml")
+    committed = pd.read_csv(REPO / "config" / "physical_candidates.csv")
+    u = [f"u_{d.name}" for d in K.dimensions(full)]
+    (g0, n0), (g1, n1) = K.stages(full)[:2]
+    first, second = committed[committed.stage == g0], committed[committed.stage == g1]
+    assert len(first) == n0 and len(second) == n1
+    np.testing.assert_array_equal(K.population(full, 0, committed.iloc[:0]), first[u].to_numpy())
+    np.testing.assert_array_equal(K.population(full, 1, first), second[u].to_numpy())
 
 
 def test_every_candidate_is_physical(candidates, cfg):

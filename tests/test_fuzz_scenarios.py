@@ -4,6 +4,7 @@ with evidence -- never a crash, a NaN or an unexplained status."""
 import math
 
 import numpy as np
+import pytest
 from hypothesis import event, given, settings
 from hypothesis import strategies as st
 
@@ -35,6 +36,7 @@ scenarios = st.fixed_dictionaries(
     optional={**{n: _value(n) for n in FUZZED}, "uav_z0_m": st.floats(10.0, 500.0)})  # inside [z_min, z_max]
 
 
+@pytest.mark.slow
 @settings(max_examples=30)
 @given(scenarios)
 def test_every_scenario_in_range_is_solved_or_refused_with_evidence(kw):

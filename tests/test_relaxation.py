@@ -2,6 +2,7 @@
 feasible point -- random ones, ones aimed at the HAPs, the AO's answers -- gets above the bound."""
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from test_ao import scenarios
@@ -61,6 +62,7 @@ def random_feasible_points(s: Scenario, rng: np.random.Generator, count: int):
     return out
 
 
+@pytest.mark.slow
 @settings(max_examples=12)
 @given(scenarios, st.integers(0, 2 ** 31 - 1))
 def test_no_feasible_point_exceeds_the_relaxed_bound(kw, seed):

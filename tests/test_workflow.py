@@ -23,6 +23,7 @@ from reproisar.study.errata import ERRATA_VARIANTS
 from reproisar.study.tables import TABLES
 
 REPO = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.workflow  # every test here runs Snakemake
 TINY = REPO / "tests" / "data" / "tiny_config.yaml"
 #: where the link-budget set's run folders and recordings go (the layout of reproisar.study.scenario_sets.roots)
 RUNS, RECS = Path(S.roots("link_budget")["runs"]), Path(S.roots("link_budget")["recordings"])
