@@ -68,7 +68,7 @@ beyond:
     wavelength_m: {values: [0.0125, 0.06, 0.1], reason: "Ku (24 GHz) to S band (3 GHz)"}
     processing_gain: {values: [1.5e+4, 1.5e+5, 1.5e+7], reason: "100× fewer to 10× more integrated samples"}
     snr_min_db: {values: [0.0, 5.0, 15.0], reason: "image-quality thresholds in use"}
-    extra_loss_db: {values: [5.0, 10.0, 20.0], reason: "moderate to heavy rain fades, inside the attenuation budget"}
+    extra_loss_db: {values: [5.0, 10.0, 17.5], reason: "moderate to heavy rain fades, inside the attenuation budget"}
     user_noise_figure_db: {values: [0.0, 8.0, 12.0], reason: "an ideal receiver to a poor handset"}
     user_rx_gain_dbi: {values: [-3.0, 6.0, 12.0], reason: "handset to directional terminal"}
     signal_bandwidth_hz: {values: [2.0e+7, 5.0e+7, 3.0e+8], reason: "the one B of C5 and the rate, narrow to wide"}
@@ -91,7 +91,7 @@ calibration:
   # then the best candidate's robustness: seeded neighbours in a cube of this half-width in the unit cube
   robustness: {neighbours: 12, radius: 0.02}
   parameters:
-    extra_loss_db: {range: [0.0, 20.0], reason: "Sec. II Remark: rain and atmospheric loss beyond free space, inside the attenuation budget (23.7 dB at 10 GHz here; reproisar.core.atmosphere)"}
+    extra_loss_db: {range: [0.0, 17.5], reason: "Sec. II Remark: rain (ITU-R P.618 at 0.01 % of the year), gases, clouds and the deterministic losses beyond free space, inside the attenuation budget at every orbit radius of the box (reproisar.core.atmosphere; tests/test_kinds.py checks it)"}
     user_noise_figure_db: {range: [0.0, 10.0], reason: "an ideal receiver (0 dB) to a poor handset"}
     user_rx_gain_dbi: {range: [-3.0, 10.0], reason: "handset to a small directional terminal"}
     signal_bandwidth_hz: {range: [2.0e+7, 3.0e+8], scale: log, reason: "the one B of C5 and the rate: narrow SAR waveforms to twice B_r"}

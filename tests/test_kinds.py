@@ -55,6 +55,15 @@ def test_a_scenario_outside_the_box_is_named_as_such():
     assert box_problems(CFG, {"allow_unphysical": True}) != []
 
 
+def test_the_box_extra_loss_lies_inside_the_attenuation_budget_at_every_orbit_radius():
+    """The box's top extra loss is accepted at every orbit radius of the box (the budget's elevation depends on r;
+    the other inputs of the budget are not dimensions of the box)."""
+    top = max(BOX["extra_loss_db"]["range"])
+    for r in np.geomspace(*BOX["haps_radius_m"]["range"], 60):
+        scn = C.base_scenario(with_scenario(CFG, {"haps_radius_m": float(r), "extra_loss_db": top}))
+        assert scn.extra_loss_db <= scn.attenuation_budget_db
+
+
 def test_the_box_sample_reaches_the_corners():
     """κ on both sides of 1 (P_max at both ends of its range), far and near starts, weak and strong links, both ends
     of the orbit radius and of the floor scale (processing gain)."""

@@ -232,7 +232,7 @@ def test_noise_below_thermal_and_loss_beyond_the_budget_are_refused():
     with pytest.raises(ScenarioError, match="user_noise_figure_db.*outside its allowed range"):
         Scenario(user_noise_figure_db=-6.5)  # the calibrated set of 2026-12-13 implied this
     s = Scenario()
-    assert 20.0 < s.attenuation_budget_db < 30.0  # ITU-R P.838-3 at 10 GHz: about 4 dB/km of heavy rain
+    assert 15.0 < s.attenuation_budget_db < 20.0  # P.618 at 10 GHz, 0.01 %: about 11 dB of rain, and L_add
     with pytest.raises(ScenarioError, match="extra_loss_db.*exceeds the attenuation budget"):
-        Scenario(extra_loss_db=35.8)
+        Scenario(extra_loss_db=20.0)
     Scenario(extra_loss_db=s.attenuation_budget_db)  # at the budget: allowed

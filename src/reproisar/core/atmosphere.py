@@ -3,17 +3,22 @@
 The paper simulates a free-space LoS link (l. 383–385: "the air-to-ground propagation adheres to the free-space
 path loss model") and generalizes it in the Remark of Sec. II by a deterministic extra loss L_atm + L_add; its
 Conclusion lists atmospheric and rain attenuation among what is not modelled (l. 1235). So the gain at 1 m is
-the free-space (λ/4π)², the user's noise is k T0 B F (F ≥ 1), and any extra loss is bounded by what the
-atmosphere can take on the slant path: the budget of :func:`attenuation_budget_db`, built from
+the free-space (λ/4π)², the user's noise is k T0 B F (F ≥ 1), and any extra loss is bounded by the budget of
+:func:`attenuation_budget_db`, the sum of named causes on the scenario's own slant path:
 
-* rain: the specific attenuation of ITU-R P.838-3 (horizontal polarization, the larger one), γ_R = k R^α
-  [dB/km], at the rain rate :data:`BUDGET_RAIN_RATE_MMPH`, over the slant path below the rain height
-  :data:`BUDGET_RAIN_HEIGHT_M` without P.618's path-reduction factor (so an upper bound);
+* rain, L_atm: ITU-R P.618-13 §2.2.1.1 at the exceedance 0.01 % of an average year
+  (:func:`rain_attenuation_p618_db`), with the rain rate R0.01 = :data:`BUDGET_RAIN_RATE_MMPH` (ITU-R P.837:
+  R0.01 runs from a few mm/h in dry climates to about 150 mm/h in the wettest; the value chosen is exceeded only
+  in rain zones N–Q), the rain height :data:`BUDGET_RAIN_HEIGHT_M` (P.839) and the latitude term χ at its worst
+  (the equator), the path ending at the HAPs where it flies below the rain height;
 * gases and clouds: an allowance of :data:`BUDGET_GAS_CLOUD_ZENITH_DB` at zenith, scaled by 1/sin(elevation)
   (ITU-R P.676 gives well under 0.1 dB of zenith gaseous attenuation below 15 GHz outside the 22 GHz water
-  line, and P.840 under about 1 dB of cloud attenuation at 10 GHz even for heavy clouds).
+  line, and P.840 under about 1 dB of cloud attenuation at 10 GHz even for heavy clouds);
+* the deterministic losses L_add the Remark allows, each with its bound (:data:`DETERMINISTIC_LOSSES_DB`).
 
-One vectorized function per equation, SI units in the names.
+The P.838-3 rain over the whole slant path below the rain height without P.618's reduction factors
+(:func:`worst_case_rain_db`) stays beside it as the worst case, not as the budget. One vectorized function per
+equation, SI units in the names.
 """
 
 from __future__ import annotations
@@ -26,13 +31,24 @@ from .constants import BOLTZMANN_JPK, SPEED_OF_LIGHT_MPS
 
 #: the reference temperature of the noise figure [K] (IEEE definition)
 T0_K = 290.0
-#: the rain rate of the budget [mm/h]: exceeded 0.01 % of an average year only in the wettest rain
-#: climates of ITU-R P.837 (rain zones N–Q), so a budget no site needs more than 0.01 % of the time
+#: R0.01, the rain rate exceeded 0.01 % of an average year [mm/h]: an assumption; ITU-R P.837 puts it between a
+#: few mm/h (dry climates) and about 150 mm/h, and 100 mm/h is reached only in the wettest rain zones (N–Q)
 BUDGET_RAIN_RATE_MMPH = 100.0
 #: the rain height of the budget [m]: ITU-R P.839's h_R = h_0 + 0.36 km stays below 5.5 km at every latitude
 BUDGET_RAIN_HEIGHT_M = 5_500.0
 #: the allowance for gases and clouds at zenith [dB]
 BUDGET_GAS_CLOUD_ZENITH_DB = 1.0
+#: the exceedance of the rain attenuation [% of an average year]
+BUDGET_EXCEEDANCE_PERCENT = 0.01
+#: L_add of the Remark: name -> (bound [dB], why that bound)
+DETERMINISTIC_LOSSES_DB: dict[str, tuple[float, str]] = {
+    "polarization_mismatch": (3.0, "a circularly polarized HAPs antenna received by a linearly polarized handset "
+                                   "loses exactly half the power; a matched pair loses nothing"),
+    "pointing": (1.0, "the HAPs beam aimed at its user with an error of at most 0.29 of the half-power beamwidth: "
+                      "12 (θ/θ_3dB)² dB in the parabolic main-lobe model"),
+    "implementation": (2.0, "the user receiver's filtering, synchronization and quantization losses: an assumed "
+                            "allowance of link-budget practice"),
+}
 
 # ITU-R P.838-3, Tables 1 and 3: log10 k_H and α_H as sums of Gaussians in log10 f [GHz] plus a line
 _K_H = ((-5.33980, -0.35351, -0.23789, -0.94158), (-0.10008, 1.26970, 0.86036, 0.64552),
@@ -71,14 +87,90 @@ def rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph):
     return k * np.asarray(rain_rate_mmph, dtype=float) ** alpha
 
 
-def attenuation_budget_db(wavelength_m, elevation_rad, rain_rate_mmph=BUDGET_RAIN_RATE_MMPH,
-                          rain_height_m=BUDGET_RAIN_HEIGHT_M, gas_cloud_zenith_db=BUDGET_GAS_CLOUD_ZENITH_DB):
-    """The largest loss beyond free space the atmosphere can put on a slant path to the ground [dB].
+def _rain_top_km(rain_height_m, platform_height_m):
+    """The top of the rainy part of the path [km]: the rain height, or the platform if it flies lower."""
+    return np.minimum(np.asarray(rain_height_m, dtype=float), np.asarray(platform_height_m, dtype=float)) / 1e3
 
-    Rain over the slant path below the rain height, L_s = h_R / sin(el) (no path reduction), plus the gas and
-    cloud allowance / sin(el). ``elevation_rad`` is the elevation of the transmitter seen from the ground.
+
+def rain_attenuation_p618_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_RATE_MMPH,
+                             rain_height_m=BUDGET_RAIN_HEIGHT_M, platform_height_m=np.inf, latitude_deg=0.0):
+    """Rain attenuation exceeded 0.01 % of an average year on a slant path, A0.01 [dB] (ITU-R P.618-13 §2.2.1.1,
+    steps 2–9, the ground station at sea level).
+
+    The slant path below the rain top (the rain height, or the platform where it flies below it) L_s = h / sin θ
+    [km], its horizontal projection L_G = L_s cos θ, the specific attenuation γ_R of P.838-3, the horizontal
+    reduction factor r0.01 = 1 / (1 + 0.78 √(L_G γ_R / f) − 0.38 (1 − e^(−2 L_G))), the vertical adjustment
+    v0.01 = 1 / (1 + √(sin θ) (31 (1 − e^(−θ/(1 + χ))) √(L_R γ_R) / f² − 0.45)) with χ = 36° − |φ| for
+    |φ| < 36° (else 0), and A0.01 = γ_R L_R v0.01 (f in GHz, θ in degrees). ``elevation_rad`` must lie in
+    [5°, 90°], P.618's range for this method.
     """
     el = np.asarray(elevation_rad, dtype=float)
+    if np.any(el < math.radians(5.0) - 1e-12) or np.any(el > math.pi / 2 + 1e-12):
+        raise ValueError(f"elevation_rad = {el!r} is outside P.618's range [5, 90] deg for the rain method")
+    f_ghz = np.asarray(freq_hz, dtype=float) / 1e9
+    top = _rain_top_km(rain_height_m, platform_height_m)
+    gamma = rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph)
+    slant = top / np.sin(el)
+    ground = slant * np.cos(el)
+    r = 1.0 / (1.0 + 0.78 * np.sqrt(ground * gamma / f_ghz) - 0.38 * (1.0 - np.exp(-2.0 * ground)))
+    zeta = np.degrees(np.arctan2(top, ground * r))
+    theta = np.degrees(el)
+    path = np.where(zeta > theta, ground * r / np.maximum(np.cos(el), 1e-12), slant)
+    chi = np.where(np.abs(latitude_deg) < 36.0, 36.0 - np.abs(latitude_deg), 0.0)
+    v = 1.0 / (1.0 + np.sqrt(np.sin(el)) * (31.0 * (1.0 - np.exp(-theta / (1.0 + chi))) * np.sqrt(path * gamma)
+                                          / f_ghz ** 2 - 0.45))
+    return gamma * path * v
+
+
+def worst_case_rain_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_RATE_MMPH,
+                       rain_height_m=BUDGET_RAIN_HEIGHT_M, platform_height_m=np.inf):
+    """P.838-3 rain at ``rain_rate_mmph`` over the whole slant path below the rain top, no reduction [dB]: the
+    worst case of heavy rain, as if it filled the path (the budget uses :func:`rain_attenuation_p618_db`; in light
+    rain P.618's vertical factor can exceed 1, so this is no bound there)."""
+    top = _rain_top_km(rain_height_m, platform_height_m)
+    return rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph) * top / np.sin(np.asarray(elevation_rad))
+
+
+def gas_cloud_allowance_db(elevation_rad, zenith_db=BUDGET_GAS_CLOUD_ZENITH_DB):
+    """The gas (P.676) and cloud (P.840) allowance on the slant path: zenith_db / sin(elevation) [dB]."""
+    return zenith_db / np.sin(np.asarray(elevation_rad, dtype=float))
+
+
+def deterministic_loss_db() -> float:
+    """Σ L_add: the deterministic losses the Remark allows, each at its bound (:data:`DETERMINISTIC_LOSSES_DB`)."""
+    return float(sum(v for v, _ in DETERMINISTIC_LOSSES_DB.values()))
+
+
+#: the lowest elevation of P.618's rain method [rad]; below it the budget takes the P.838 worst case
+P618_MIN_ELEVATION_RAD = math.radians(5.0)
+
+
+def budget_rain_db(freq_hz, elevation_rad, platform_height_m=np.inf):
+    """The rain part of the budget [dB]: P.618 at 0.01 % where its method applies (elevation ≥ 5°), else the
+    P.838 full-path worst case (an upper bound)."""
+    el = np.asarray(elevation_rad, dtype=float)
+    ok = el >= P618_MIN_ELEVATION_RAD
+    p618 = rain_attenuation_p618_db(freq_hz, np.where(ok, np.minimum(el, math.pi / 2), P618_MIN_ELEVATION_RAD),
+                                    platform_height_m=platform_height_m)
+    return np.where(ok, p618, worst_case_rain_db(freq_hz, el, platform_height_m=platform_height_m))
+
+
+def attenuation_budget_parts_db(wavelength_m, elevation_rad, platform_height_m=np.inf) -> dict[str, float]:
+    """The parts of :func:`attenuation_budget_db` [dB], and the P.838 worst case beside them (not in the sum)."""
+    freq = SPEED_OF_LIGHT_MPS / float(wavelength_m)
+    parts = {"rain_p618_0.01pct": float(budget_rain_db(freq, elevation_rad, platform_height_m)),
+             "gases_clouds": float(gas_cloud_allowance_db(elevation_rad))}
+    parts.update({name: v for name, (v, _) in DETERMINISTIC_LOSSES_DB.items()})
+    parts["total"] = float(sum(parts.values()))
+    parts["worst_case_rain_p838_full_path"] = float(worst_case_rain_db(freq, elevation_rad,
+                                                                       platform_height_m=platform_height_m))
+    return parts
+
+
+def attenuation_budget_db(wavelength_m, elevation_rad, platform_height_m=np.inf):
+    """The largest loss beyond free space on a slant path to the ground [dB]: P.618 rain at 0.01 % of an average
+    year, plus the gas and cloud allowance, plus the Remark's deterministic losses at their bounds.
+    ``elevation_rad`` is the elevation of the transmitter seen from the ground."""
     freq = SPEED_OF_LIGHT_MPS / np.asarray(wavelength_m, dtype=float)
-    rain = rain_specific_attenuation_db_per_km(freq, rain_rate_mmph) * (rain_height_m / 1e3) / np.sin(el)
-    return rain + gas_cloud_zenith_db / np.sin(el)
+    return budget_rain_db(freq, elevation_rad, platform_height_m) + gas_cloud_allowance_db(elevation_rad) \
+        + deterministic_loss_db()

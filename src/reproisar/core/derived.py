@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from . import atmosphere as atm
 from .parameters import SPECS
 
 
@@ -35,8 +36,13 @@ def quantities(self) -> dict[str, dict[str, Any]]:
         "beam_footprint_radius_m": {"value": self.beam_footprint_radius_m, "unit": "m", "symbol": "R_fp",
                                     "formula": "H tan(θ_3dB / 2), θ_3dB² = 41253 deg² / G_t"},
         "attenuation_budget_db": {"value": self.attenuation_budget_db, "unit": "dB", "symbol": "L_max",
-                                  "formula": "P.838-3 rain (100 mm/h, 5.5 km) + 1 dB gases/clouds, over "
-                                             "1/sin(atan(H/(r + R_fp)))"},
+                                  "formula": "P.618 rain at 0.01 % + gases/clouds + L_add (polarization, "
+                                             "pointing, implementation), at the elevation atan(H/(r + R_fp))"},
+        **{f"budget_{k}_db": {"value": v, "unit": "dB", "symbol": "L_max part",
+                              "formula": "the P.838 full-path worst case, beside the budget (not in it)"
+                              if k.startswith("worst") else "a part of the attenuation budget"}
+           for k, v in atm.attenuation_budget_parts_db(self.wavelength_m, self.budget_elevation_rad,
+                                                       self.haps_altitude_m).items() if k != "total"},
     }
 
 

@@ -163,7 +163,8 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
                 f"extra_loss_db = {self.extra_loss_db!r} dB exceeds the attenuation budget "
                 f"{self.attenuation_budget_db:.2f} dB the atmosphere allows at wavelength_m = {self.wavelength_m} m "
                 f"on the scenario's lowest-elevation path ({math.degrees(self.budget_elevation_rad):.1f} deg; "
-                "reproisar.core.atmosphere: ITU-R P.838-3 rain at 100 mm/h below 5.5 km, plus gases and clouds); "
+                "reproisar.core.atmosphere: ITU-R P.618 rain at 0.01 % of the year, gases, clouds and the Remark's "
+                "deterministic losses); "
                 "allowed range [0, budget], or allow_unphysical: true for a study outside physics")
 
     # -- construction helpers ----------------------------------------------------------
@@ -361,7 +362,7 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
     @property
     def attenuation_budget_db(self) -> float:
         """The largest loss beyond free space the atmosphere allows here [dB] (cap of extra_loss_db)."""
-        return float(atm.attenuation_budget_db(self.wavelength_m, self.budget_elevation_rad))
+        return float(atm.attenuation_budget_db(self.wavelength_m, self.budget_elevation_rad, self.haps_altitude_m))
 
     @property
     def range_cos_beta_min(self) -> float:

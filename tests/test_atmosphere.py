@@ -1,0 +1,72 @@
+"""The attenuation budget from named causes: ITU-R P.618 rain at 0.01 % of an average year on the scenario's own
+slant path, the gas and cloud allowance, and the Remark's deterministic losses at their bounds; the P.838
+full-path worst case beside it."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from reproisar.core import atmosphere as atm
+from reproisar.core.scenario import Scenario, ScenarioError
+
+elevations = st.floats(math.radians(5.0), math.radians(90.0))
+frequencies = st.floats(1e9, 30e9)
+
+
+def test_p618_by_its_steps_at_the_default_geometry():
+    """Steps 2-9 of P.618-13 §2.2.1.1 written out by hand (scalar) at 10 GHz, 74.4° elevation, 100 mm/h, 5.5 km,
+    the equator; the vectorized function gives the same, and the reduction leaves about half the full path."""
+    f_hz, el, R, h = 9.993e9, math.radians(74.4), 100.0, 5.5
+    f, th = f_hz / 1e9, math.degrees(el)
+    g = float(atm.rain_specific_attenuation_db_per_km(f_hz, R))
+    ls = h / math.sin(el)
+    lg = ls * math.cos(el)
+    r = 1 / (1 + 0.78 * math.sqrt(lg * g / f) - 0.38 * (1 - math.exp(-2 * lg)))
+    lr = lg * r / math.cos(el) if math.degrees(math.atan2(h, lg * r)) > th else ls
+    v = 1 / (1 + math.sqrt(math.sin(el)) * (31 * (1 - math.exp(-th / (1 + 36.0))) * math.sqrt(lr * g) / f ** 2 - 0.45))
+    assert float(atm.rain_attenuation_p618_db(f_hz, el, R, h * 1e3)) == pytest.approx(g * lr * v, rel=1e-12)
+    assert 0.4 < g * lr * v / float(atm.worst_case_rain_db(f_hz, el, R, h * 1e3)) < 0.6
+
+
+@given(frequencies, elevations)
+def test_p618_rain_is_finite_positive_and_below_the_full_path_worst_case(f_hz, el):
+    """At the budget's rain rate. (In light rain P.618's vertical factor can exceed 1, so the full path is a worst
+    case of heavy rain, not of every rate.)"""
+    a = float(atm.rain_attenuation_p618_db(f_hz, el))
+    assert np.isfinite(a) and 0.0 < a <= float(atm.worst_case_rain_db(f_hz, el)) * (1 + 1e-9)
+
+
+@given(frequencies, elevations, st.floats(0.0, 20e3), st.floats(0.0, 20e3))
+def test_no_rain_above_the_platform_and_more_rain_on_a_longer_wet_path(f_hz, el, h1, h2):
+    lo, hi = sorted((h1, h2))
+    assert float(atm.rain_attenuation_p618_db(f_hz, el, platform_height_m=0.0)) == 0.0
+    assert float(atm.worst_case_rain_db(f_hz, el, platform_height_m=lo)) \
+        <= float(atm.worst_case_rain_db(f_hz, el, platform_height_m=hi)) + 1e-12
+    # the platform above the rain height changes nothing
+    assert float(atm.rain_attenuation_p618_db(f_hz, el, platform_height_m=max(hi, atm.BUDGET_RAIN_HEIGHT_M))) \
+        == float(atm.rain_attenuation_p618_db(f_hz, el))
+
+
+def test_below_five_degrees_the_budget_takes_the_worst_case_and_p618_refuses():
+    el = math.radians(3.0)
+    assert float(atm.budget_rain_db(10e9, el)) == float(atm.worst_case_rain_db(10e9, el))
+    with pytest.raises(ValueError, match="elevation_rad.*P.618"):
+        atm.rain_attenuation_p618_db(10e9, el)
+
+
+def test_the_budget_is_the_sum_of_its_named_parts_and_caps_the_extra_loss():
+    s = Scenario()
+    parts = atm.attenuation_budget_parts_db(s.wavelength_m, s.budget_elevation_rad, s.haps_altitude_m)
+    named = [k for k in parts if k not in ("total", "worst_case_rain_p838_full_path")]
+    assert set(atm.DETERMINISTIC_LOSSES_DB) <= set(named) and "rain_p618_0.01pct" in named
+    assert parts["total"] == pytest.approx(sum(parts[k] for k in named), rel=1e-12)
+    assert parts["total"] == pytest.approx(s.attenuation_budget_db, rel=1e-12)
+    assert parts["worst_case_rain_p838_full_path"] > parts["rain_p618_0.01pct"]
+    with pytest.raises(ScenarioError, match="extra_loss_db.*exceeds the attenuation budget.*P.618"):
+        Scenario(extra_loss_db=s.attenuation_budget_db + 0.01)
+    Scenario(extra_loss_db=s.attenuation_budget_db)  # at the budget: allowed
+    low = Scenario(haps_altitude_m=3000.0, uav_z0_m=100.0, z_max_m=500.0)  # a platform below the rain height
+    assert low.attenuation_budget_db < s.attenuation_budget_db
