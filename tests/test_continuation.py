@@ -66,3 +66,19 @@ def test_needs_reads_the_first_point_where_each_failing_claim_holds():
 def test_a_bad_walk_is_refused_naming_the_key(cfg, bad):
     with pytest.raises(C.ConfigError, match="continuation"):
         C.validate_config({**cfg, "continuation": bad})
+
+
+def test_the_box_user_snr_range_spans_the_link_corners_and_names_them():
+    """The lowest and highest user SNR at P_max the box reaches from the link-budget set: every corner of the link
+    dimensions, each accepted by Scenario; the weak-link demonstration and the set itself lie inside the range."""
+    from reproisar.study.demonstrations import DEMO_SCENARIOS, with_scenario
+
+    full = C.load_config(REPO / "config" / "config.yaml")
+    r = Q.box_user_snr_range_db(full)
+    weak = Q.user_snr_at_pmax_db(C.base_scenario(with_scenario(full, DEMO_SCENARIOS["weak_link"])))
+    lb = Q.user_snr_at_pmax_db(C.base_scenario(full))
+    assert r["box_min_user_snr_db"] <= weak < lb <= r["box_max_user_snr_db"]
+    assert r["free_space_user_snr_db"] == pytest.approx(lb)  # the link-budget set is the free-space model
+    box = full["calibration"]["parameters"]
+    assert f"extra_loss_db={max(box['extra_loss_db']['range']):g}" in r["box_weakest_corner"]
+    assert f"user_rx_gain_dbi={min(box['user_rx_gain_dbi']['range']):g}" in r["box_weakest_corner"]

@@ -18,8 +18,12 @@ def continuation_markdown(by_set: dict[str, pd.DataFrame]) -> list[str]:
            "judged at each point. Along this line the user SNR at P_max falls by the loss; the first point at "
            "which a claim holds is the smallest departure along it, at the walk's resolution. A point beyond the "
            "ITU-R attenuation budget (`reproisar.core.atmosphere`) is outside physics: what the claim would take, "
-           "not an assumption of any set. A claim that holds nowhere on the walk needs something other than a "
-           "weaker link (or more than the walk's largest loss).", ""]
+           "not an assumption of any set. The walk moves one knob: the box reaches the same user SNR through the "
+           "user's noise figure, antenna gain, the bandwidth, P_max and the orbit radius, so each claim's need is "
+           "read against the lowest user SNR the box reaches from the set (its corner named) and the set's user "
+           "SNR in the paper's free-space model (extra loss 0). The walk's step is its resolution. A claim that "
+           "holds nowhere on the walk needs something other than a weaker link (or more than the walk's largest "
+           "loss).", ""]
     for s, walk in by_set.items():
         if walk is None or walk.empty:
             continue
@@ -47,9 +51,13 @@ def continuation_markdown(by_set: dict[str, pd.DataFrame]) -> list[str]:
                 reading = "-"
             else:
                 first = f"{r.first_extra_loss_db:.1f} dB (holds at {r.holds_at_points} of {r.points} points)"
-                reading = (f"user SNR at P_max ≤ {r.user_snr_at_pmax_db:.1f} dB (set: {r.set_user_snr_db:.1f} dB), "
-                           + (f"{r.beyond_budget_db:.1f} dB beyond the attenuation budget" if r.beyond_budget_db > 0
-                              else "inside the attenuation budget"))
+                box = getattr(r, "box_min_user_snr_db", None)
+                reading = (f"needs a user SNR at P_max ≤ {r.user_snr_at_pmax_db:.1f} dB (set: {r.set_user_snr_db:.1f} "
+                           "dB" + ("" if pd.isna(getattr(r, "free_space_user_snr_db", None)) else
+                                   f", {r.free_space_user_snr_db:.1f} dB in free space") + ")"
+                           + ("" if box is None or pd.isna(box) else
+                              f"; the box reaches {box:.1f} dB ({r.box_weakest_corner}), so it is "
+                              + ("inside the box" if box <= r.user_snr_at_pmax_db else "beyond the box")))
             rows.append({"claim": r.claim_id, "at the set": r.verdict_at_set, "first extra loss where it holds": first,
                          "physical reading": reading})
         out += [md_table(pd.DataFrame(rows)), ""]

@@ -9,7 +9,10 @@ reproduce, the first loss at which it holds: the smallest departure along this l
 with its physical reading (the user SNR at P_max there, and how far beyond the ITU-R attenuation budget of
 :mod:`reproisar.core.atmosphere` it lies). Points beyond the budget are outside physics by construction: each
 is built with ``allow_unphysical`` and says so (``beyond_budget_db`` > 0); they answer "what would it take",
-and no scenario set uses them. Nothing here writes files.
+and no scenario set uses them. The walk moves one knob; the same user SNR is reached inside the box through the
+user's noise figure, antenna gain, the bandwidth, P_max and the orbit radius, so each point also carries the
+range of the user SNR the box reaches for the set (:func:`box_user_snr_range_db`, its corners named) and the
+set's user SNR in the paper's free-space model (extra loss 0). Nothing here writes files.
 """
 
 from __future__ import annotations
@@ -45,6 +48,30 @@ def user_snr_at_pmax_db(scn) -> float:
     return float(10 * np.log10(scn.comm_gain_constant * scn.p_max_w / d2))
 
 
+#: the box's parameters that move the user SNR at P_max (the rest of the set held)
+LINK_DIMENSIONS = ("extra_loss_db", "user_noise_figure_db", "user_rx_gain_dbi", "signal_bandwidth_hz", "p_max_w",
+                   "haps_radius_m")
+
+
+def box_user_snr_range_db(cfg: Mapping[str, Any]) -> dict[str, Any]:
+    """The lowest and highest user SNR at P_max the box reaches from the set ``cfg`` [dB]: every corner of the
+    box's ranges (the config's ``calibration.parameters``) in :data:`LINK_DIMENSIONS`, the set's other values
+    held, each a scenario ``Scenario`` accepts without ``allow_unphysical``; with the corner of each extreme."""
+    import itertools
+
+    box = cfg["calibration"]["parameters"]
+    dims = [d for d in LINK_DIMENSIONS if d in box]
+    base, found = base_scenario(cfg), []
+    for corner in itertools.product(*[[float(x) for x in box[d]["range"]] for d in dims]):
+        o = dict(zip(dims, corner))
+        found.append((user_snr_at_pmax_db(base.replace(**o)), o))  # Scenario's checks refuse a corner outside
+    lo, hi = min(found, key=lambda x: x[0]), max(found, key=lambda x: x[0])
+    name = ", ".join
+    return {"box_min_user_snr_db": lo[0], "box_weakest_corner": name(f"{k}={v:g}" for k, v in lo[1].items()),
+            "box_max_user_snr_db": hi[0], "box_strongest_corner": name(f"{k}={v:g}" for k, v in hi[1].items()),
+            "free_space_user_snr_db": user_snr_at_pmax_db(base_scenario(point_config(cfg, 0.0)))}
+
+
 def point_config(cfg: Mapping[str, Any], loss_db: float) -> dict[str, Any]:
     """``cfg`` with the extra loss ``loss_db`` (validated; ``allow_unphysical`` beyond the budget; without the
     sensitivity study, which the claims do not need)."""
@@ -67,7 +94,8 @@ def solve_point(cfg: Mapping[str, Any], step: int, table_names) -> tuple[dict[st
     scn = base_scenario(pc)
     point: dict[str, Any] = {"step": step, "extra_loss_db": loss,
                              "beyond_budget_db": max(0.0, loss - float(scn.attenuation_budget_db)),
-                             "user_snr_at_pmax_db": user_snr_at_pmax_db(scn), "error": ""}
+                             "user_snr_at_pmax_db": user_snr_at_pmax_db(scn), **box_user_snr_range_db(cfg),
+                             "error": ""}
     t = time.perf_counter()
     try:
         tables = solve_tables(pc, table_names)

@@ -33,7 +33,13 @@ def needs(walk: pd.DataFrame) -> pd.DataFrame:
                      "user_snr_at_pmax_db": None if there is None else float(there.user_snr_at_pmax_db),
                      "beyond_budget_db": None if there is None else float(there.beyond_budget_db),
                      "set_user_snr_db": float(first.user_snr_at_pmax_db),
-                     "walk_db": f"{walk.extra_loss_db.min():g}..{walk.extra_loss_db.max():g}"})
+                     "walk_db": f"{walk.extra_loss_db.min():g}..{walk.extra_loss_db.max():g}",
+                     **{k: first.get(k) for k in BOX_COLUMNS}})
     return pd.DataFrame(rows, columns=["claim_id", "verdict_at_set", "holds_at_points", "points",
                                        "first_extra_loss_db", "user_snr_at_pmax_db", "beyond_budget_db",
-                                       "set_user_snr_db", "walk_db"])
+                                       "set_user_snr_db", "walk_db", *BOX_COLUMNS])
+
+
+#: what every point carries of the box (:func:`reproisar.study.continuation.box_user_snr_range_db`)
+BOX_COLUMNS = ("box_min_user_snr_db", "box_weakest_corner", "box_max_user_snr_db", "box_strongest_corner",
+               "free_space_user_snr_db")
