@@ -27,7 +27,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/certify.smk"
 include: "workflow/rules/imaging.smk"
-include: "workflow/rules/continuation.smk"
+include: "workflow/rules/thresholds.smk"
 include: "workflow/rules/beyond.smk"
 include: "workflow/rules/calibrate.smk"
 

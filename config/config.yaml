@@ -48,13 +48,6 @@ scenario_sets:
 # The errata runs (results/errata/runs/<variant>/): names from reproisar.study.errata.ERRATA_VARIANTS
 errata_variants: [reference, eq25_paper, eq28_paper, c5_reference_b20mhz, c5_paper_b20mhz, tol_paper, all_paper]
 
-# What each claim a set does not reproduce would need along the user SNR (reproisar.study.continuation): the
-# set's extra_loss_db walked upwards in step_db steps up to max_db, every claim judged at each point; points
-# beyond the ITU-R attenuation budget are what-ifs outside physics, and say so (REPRODUCTION.md)
-continuation:
-  step_db: 5.0    # 5 dB: the resolution of each "first loss at which it holds"
-  max_db: 60.0    # the issue's estimate: Figs. 5 and 7 look like a link 20-40 dB weaker than free space
-
 # Beyond the paper (snakemake -c2 beyond)
 beyond:
   # SLSQP cross-check of (P3) on a short aperture (N = 10 at δ = 0.5 s)

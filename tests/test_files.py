@@ -9,7 +9,7 @@ ROOT = Path(__file__).resolve().parents[1]
 SCRIPTS = ROOT / "workflow" / "scripts"
 PKG = ROOT / "src" / "reproisar"
 DEFAULT_TARGET = ("ao_run.py", "errata_run.py", "tables.py", "claims.py", "claims_merge.py", "figures.py",
-                  "certify.py", "reproduction.py")
+                  "certify.py", "thresholds.py", "reproduction.py")
 
 
 def closure(script):

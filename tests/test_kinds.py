@@ -16,7 +16,6 @@ from hypothesis import strategies as st
 from reproisar.study import config as C
 from reproisar.study import single_haps as H
 from reproisar.study.claims import CHECKS, DEPENDS_ON, NOT_REPRODUCED, NOT_TESTABLE, REPRODUCED
-from reproisar.study.continuation import user_snr_at_pmax_db
 from reproisar.study.demonstrations import (
     BOX_SAMPLE,
     DEMO_SCENARIOS,
@@ -26,6 +25,7 @@ from reproisar.study.demonstrations import (
     with_scenario,
 )
 from reproisar.study.kinds import DISCRIMINATING, KINDS, STRUCTURAL, UNCLASSIFIED, UNREACHABLE, single_floor_step_bound
+from reproisar.study.thresholds import user_snr_at_pmax_db
 
 CFG = C.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
 BOX = CFG["calibration"]["parameters"]

@@ -332,7 +332,8 @@ def test_a_deleted_or_silently_edited_run_is_rebuilt(copy_of_built):
 @pytest.mark.parametrize("module,expected", [
     ("output/markdown.py", {"reproduction": 1, "all": 1}),  # report code reruns the report only
     ("output/plotting.py", {"figures": 2, "all": 1}),  # plot code the figures of each set only
-    ("study/claims/fig9.py", {"verdicts": 2, "continuation": 2, "claims": 1, "reproduction": 1, "all": 1}),  # no solve
+    # no run or table job; the thresholds' bisections judge the claims along the way, so they rerun
+    ("study/claims/fig9.py", {"verdicts": 2, "thresholds": 2, "claims": 1, "reproduction": 1, "all": 1}),
 ])
 def test_editing_a_library_module_reruns_exactly_what_can_run_it(copy_of_built, shared, module, expected):
     """A comment appended to one module of the package (the shared copy, under the exclusive lock, restored

@@ -13,6 +13,3 @@ figures:
 scenario_sets:
   link_budget: null
   physical: tests/data/tiny_physical.yaml
-continuation:
-  step_db: 30.0
-  max_db: 30.0

@@ -48,7 +48,7 @@ rule reproduction:
         certificates=[ROOTS[s]["certificates"] for s in SETS],
         drop="results/single_haps_drop.csv",
         fig9=[f"{ROOTS[s]['tables']}/{t}.csv" for s in SETS for t in ("fig9_single_haps", "consistency", "imaging")],
-        continuation=[f"{ROOTS[s]['continuation']}.csv" for s in SETS],
+        thresholds=[f"{ROOTS[s]['thresholds']}.csv" for s in SETS],
     output:
         "REPRODUCTION.md",
     log:

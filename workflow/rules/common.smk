@@ -13,7 +13,6 @@ from reproisar.jobs import verify as R
 from reproisar.jobs.figures import write_captions
 from reproisar.output.figures import FIGURES
 from reproisar.study import config as C
-from reproisar.study import continuation as Q
 from reproisar.study import scenario_sets as S
 from reproisar.study.certify import certified_points
 from reproisar.study.claims import CLAIM_TABLES
@@ -172,7 +171,7 @@ def set_targets(s):
         + expand(f"{r['figures']}/imaging.{{ext}}", ext=("png", "pdf"))
         + expand(f"{r['recordings']}/imaging/{{run_id}}.rrd", run_id=IMAGED[s])
         + expand(f"{r['verdicts']}/{{fig}}.html", fig=FIGURES)
-        + [f"{r['continuation']}.csv"]
+        + [f"{r['thresholds']}.csv"]
     )
 
 
@@ -195,14 +194,3 @@ def calibration_batches_before(wildcards):
 def calibration_all_batches(wildcards):
     """Every batch file of every stage of the search."""
     return [p for batches in SEARCH_BATCHES for p in batches]
-
-
-def continuation_points(wildcards):
-    """The point files of one set's continuation walk (reproisar.study.continuation.losses_db)."""
-    n = len(Q.losses_db(SET_CFG[wildcards.scenario_set]))
-    return [f"{ROOTS[wildcards.scenario_set]['continuation']}/point_{k}/point.json" for k in range(n)]
-
-
-def continuation_tables(wildcards):
-    """The claims' tables of every point of one set's walk, point by point (CLAIM_TABLES within each)."""
-    return [str(Path(p).parent / f"{t}.csv") for p in continuation_points(wildcards) for t in CLAIM_TABLES]

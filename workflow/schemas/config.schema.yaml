@@ -92,13 +92,6 @@ properties:
     type: object
     required: [link_budget]
     additionalProperties: {type: [string, "null"]}
-  continuation:
-    type: object
-    additionalProperties: false
-    required: [step_db, max_db]
-    properties:
-      step_db: {type: number, exclusiveMinimum: 0, maximum: 100}
-      max_db: {type: number, minimum: 0, maximum: 200}
   calibration:
     type: object
     additionalProperties: false

@@ -6,5 +6,5 @@ with open(sm.log[0], "w") as log:
     report.write_reproduction(sm.config, sm.input.claims, sm.input.errata, sm.output[0], dict(sm.params.sets),
                              dict(sm.params.findings), dict(zip(sm.params.sets, sm.input.certificates)),
                              table_dirs=dict(sm.params.table_dirs), single_haps_drop_csv=sm.input.drop,
-                             continuation=dict(zip(sm.params.sets, sm.input.continuation)))
+                             thresholds=dict(zip(sm.params.sets, sm.input.thresholds)))
     print("REPRODUCTION.md written", file=log)

@@ -8,7 +8,7 @@ call into this package. No math here (the study layer computes; the output layer
 * :mod:`.figures` -- every figure drawn from its table, and the report captions;
 * :mod:`.report` -- REPRODUCTION.md and BEYOND.md;
 * :mod:`.certify` -- the certified optimality gaps of Figs. 5-6;
-* :mod:`.continuation` -- the continuation along the user SNR at P_max (what an unreproduced claim needs);
+* :mod:`.thresholds` -- what each claim a set does not reproduce needs, in the quantity that decides it;
 * :mod:`.beyond` -- multi-start, the SLSQP cross-check, long apertures, sensitivity;
 * :mod:`.calibration` -- the calibration search, its report and its reproducibility check;
 * :mod:`.imaging` -- the bistatic SAR images of a run and a set's imaging table;

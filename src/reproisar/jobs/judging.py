@@ -49,22 +49,3 @@ def make_claims(cfg: Mapping[str, Any], table_dir, out_csv, verdict_dir=None, sc
 def merge_claims(set_csvs, out_csv) -> pd.DataFrame:
     """Every scenario set's claims in one table (the ``scenario_set`` column tells them apart)."""
     return io.write_table(pd.concat([io.read_table(p) for p in set_csvs], ignore_index=True), out_csv)
-
-
-def make_continuation(point_jsons, table_csvs, out_csv) -> pd.DataFrame:
-    """Every point of a set's continuation walk judged (:mod:`reproisar.study.continuation_claims`;
-    ``table_csvs``: per point, its tables in the order of ``CLAIM_TABLES``; each file's checksum checked
-    first)."""
-    import json
-
-    from ..study.continuation_claims import judge_point
-
-    rows = []
-    for pj, csvs in zip(point_jsons, table_csvs):
-        point = json.loads(Path(pj).read_text())
-        tables = None if point["error"] else {n: io.read_table(p) for n, p in zip(CLAIM_TABLES, csvs)}
-        rows.append(judge_point(point, tables))
-    df = pd.DataFrame(rows).sort_values("step", ignore_index=True)
-    if df.step.tolist() != list(range(len(df))):
-        raise ValueError(f"continuation: the points {df.step.tolist()} are not 0, 1, ... in order")
-    return io.write_table(df, out_csv)

@@ -16,11 +16,11 @@ def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md,
                        set_scenarios: Mapping[str, Mapping] | None = None, findings: Mapping | None = None,
                        certificates: Mapping[str, str] | None = None,
                        table_dirs: Mapping[str, str] | None = None, single_haps_drop_csv=None,
-                       continuation: Mapping[str, str] | None = None) -> str:
+                       thresholds: Mapping[str, str] | None = None) -> str:
     """REPRODUCTION.md (``table_dirs``: scenario set -> its tables folder, and ``single_haps_drop_csv``, for the
     single-HAPs derivation); ``set_scenarios``: scenario set -> its scenario overrides (for the side-by-side part);
     ``findings``: scenario set -> what the calibration search recorded for it; ``certificates``: scenario set ->
-    its certificates.csv; ``continuation``: scenario set -> its continuation.csv."""
+    its certificates.csv; ``thresholds``: scenario set -> its thresholds.csv."""
     scenarios = {s: C.base_scenario({"scenario": sc}) for s, sc in (set_scenarios or {}).items()}
     tables = None
     if table_dirs:
@@ -28,7 +28,7 @@ def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md,
                   "fig9_by_set": {s: io.read_table(Path(d) / "fig9_single_haps.csv") for s, d in table_dirs.items()},
                   "consistency_by_set": {s: io.read_table(Path(d) / "consistency.csv") for s, d in table_dirs.items()},
                   "imaging_by_set": {s: io.read_table(Path(d) / "imaging.csv") for s, d in table_dirs.items()},
-                  "continuation_by_set": {s: io.read_table(p) for s, p in (continuation or {}).items()}}
+                  "thresholds_by_set": {s: io.read_table(p) for s, p in (thresholds or {}).items()}}
     return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md, scenarios, findings,
                   dict(certificates) if certificates else None, tables)
 

@@ -11,14 +11,14 @@ from pathlib import Path
 import pandas as pd
 
 from ..core.scenario import SPECS, Scenario
-from ..study.continuation import user_snr_at_pmax_db
 from ..study.criteria import AUDITS, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
 from ..study.errata import ERRATA
+from ..study.thresholds import user_snr_at_pmax_db
 from . import io
-from .continuation_report import continuation_markdown
 from .figures import FIGURES, figures_of
 from .imaging_report import imaging_markdown
 from .markdown import fmt_rate, md_table
+from .thresholds_report import thresholds_markdown
 from .verdicts import headline, kinds_markdown, single_haps_markdown
 
 
@@ -183,8 +183,8 @@ def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios:
         text += "\n".join(consistency_markdown(tables["consistency_by_set"])) + "\n"
     if tables and tables.get("imaging_by_set"):
         text += "\n".join(imaging_markdown(tables["imaging_by_set"])) + "\n"
-    if tables and tables.get("continuation_by_set"):
-        text += "\n".join(continuation_markdown(tables["continuation_by_set"])) + "\n"
+    if tables and tables.get("thresholds_by_set"):
+        text += "\n".join(thresholds_markdown(tables["thresholds_by_set"])) + "\n"
     if certificates:
         from .certificates import certificates_markdown, read_certificates
 

@@ -326,9 +326,9 @@ def influence(df: pd.DataFrame, dims: Sequence[Dimension]) -> list[str]:
 
 def user_snr_at_pmax_db(cfg: Mapping[str, Any], dims: Sequence[Dimension], u: np.ndarray) -> float:
     """The communication-only user's SNR at P_max of the candidate at ``u`` [dB]
-    (:func:`reproisar.study.continuation.user_snr_at_pmax_db`)."""
+    (:func:`reproisar.study.thresholds.user_snr_at_pmax_db`)."""
     from .config import base_scenario
-    from .continuation import user_snr_at_pmax_db as snr_db
+    from .thresholds import user_snr_at_pmax_db as snr_db
 
     return snr_db(base_scenario(candidate_config(cfg, dims, u)))
 

@@ -14,7 +14,6 @@ configured default maps to ``default``, so a point shared by several figures is 
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -43,14 +42,12 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     """Check every value of the workflow config that the schema cannot; returns it as plain dicts."""
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"{origin}: the config must be a mapping; got {type(cfg).__name__}")
-    known = {"scenario", "ao", "figures", "errata_variants", "beyond", "calibration", "scenario_sets", "imaging",
-             "continuation"}
+    known = {"scenario", "ao", "figures", "errata_variants", "beyond", "calibration", "scenario_sets", "imaging"}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
     out = {k: (dict(cfg.get(k) or {}) if k != "errata_variants" else list(cfg.get(k) or [])) for k in known}
     _check_calibration_ranges(out["calibration"].get("parameters") or {}, origin)
-    _check_continuation(out["continuation"], origin)
     for name in (out["calibration"].get("parameters") or {}):
         if name not in SPECS:
             raise ConfigError(f"{origin}: calibration.parameters: {name!r} is not a scenario parameter (the sweep "
@@ -125,18 +122,6 @@ def _check_calibration_ranges(params: Mapping[str, Any], origin: str) -> None:
         if entry.get("scale") == "log" and lo <= 0:
             raise ConfigError(f"{origin}: calibration.parameters.{name}: a log scale needs a positive low end; "
                               f"got {lo:g}")
-
-
-def _check_continuation(c: Mapping[str, Any], origin: str) -> None:
-    """The continuation's walk (reproisar.study.continuation): 0 < step_db ≤ 100 dB, 0 ≤ max_db ≤ 200 dB."""
-    for key, lo, hi, strict in (("step_db", 0.0, 100.0, True), ("max_db", 0.0, 200.0, False)):
-        if key not in c:
-            continue
-        v = c[key]
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v > hi or (
-                v <= lo if strict else v < lo):
-            raise ConfigError(f"{origin}: continuation.{key} = {v!r} must be a number in "
-                              f"{'(' if strict else '['}{lo:g}, {hi:g}] dB")
 
 
 def _check_beyond(cfg: Mapping[str, Any], opts: AOOptions, origin: str) -> None:

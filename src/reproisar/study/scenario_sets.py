@@ -29,7 +29,7 @@ def roots(name: str) -> dict[str, str]:
     return {"runs": f"{base}/runs", "tables": f"{base}/tables", "figures": f"figures/{name}",
             "recordings": f"recordings/{name}", "verdicts": f"{base}/verdicts", "claims": f"{base}/claims.csv",
             "check": f"{base}/check.txt", "certificates": f"{base}/certificates.csv",
-            "imaging": f"{base}/imaging", "continuation": f"{base}/continuation"}
+            "imaging": f"{base}/imaging", "thresholds": f"{base}/thresholds"}
 
 
 def set_names(cfg: Mapping[str, Any]) -> list[str]:

@@ -1,0 +1,27 @@
+"""What each claim a set does not reproduce needs in the quantity that decides it (reproisar.study.thresholds), as
+one workflow job per set: the set's verdicts in, one row per claim out, each claim bisected in this process."""
+
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+import pandas as pd
+
+from ..output import io
+from ..study import thresholds as T
+from ..study.demonstrations import judge_claims
+
+
+def _verdict(cfg: Mapping[str, Any], claim_id: str) -> str:
+    return judge_claims(cfg, [claim_id])[claim_id].verdict
+
+
+def make_thresholds(cfg: Mapping[str, Any], claims_csv, out_csv, log_path) -> pd.DataFrame:
+    """The thresholds table of the set ``cfg`` from its verdicts (``claims_csv``), written to ``out_csv``; every
+    evaluation is a line of ``log_path``."""
+    claims = io.read_table(claims_csv)
+    verdicts = dict(zip(claims.claim_id, claims.verdict))
+    with open(log_path, "w") as log:
+        df = T.thresholds(cfg, verdicts, _verdict, progress=lambda line: print(line, file=log, flush=True))
+        print(f"{len(df)} claims, {int(df.evaluations.sum())} evaluations", file=log)
+    return io.write_table(df, out_csv)

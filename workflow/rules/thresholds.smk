@@ -1,0 +1,21 @@
+# What each claim a set does not reproduce needs, in the quantity that decides it (reproisar.study.thresholds):
+# one job per set bisects each such claim along its coordinate through the box; REPRODUCTION.md reads the table.
+
+
+rule thresholds:
+    """One set's thresholds: each claim it does not reproduce, along the coordinate that decides it."""
+    input:
+        lib("thresholds.py"),
+        claims=P["claims"],
+    output:
+        f"{P['thresholds']}.csv",
+    log:
+        "logs/thresholds/{scenario_set}.log",
+    benchmark:
+        "results/benchmarks/thresholds/{scenario_set}.tsv"
+    params:
+        assumptions=set_params,
+        ao=CFG["ao"],
+        calibration=CFG["calibration"],
+    script:
+        "../scripts/thresholds.py"
