@@ -52,10 +52,12 @@ def test_the_bisection_brackets_the_boundary_inside_the_box(claim_id, limit):
         assert not o.get("allow_unphysical")
 
 
-def test_a_claim_the_box_does_not_reach_along_its_quantity_says_so_after_one_evaluation():
+def test_a_claim_the_box_does_not_reach_along_its_quantity_says_so_naming_the_points_judged():
     seen = []
     row = T.find_threshold(CFG, "fig7_varies_below_cap", lambda cfg_at, cid: seen.append(1) or NOT_REPRODUCED)
-    assert row["evaluations"] == 1 and "not reached" in row["finding"] and row["threshold"] != row["threshold"]
+    assert row["evaluations"] == T.SCAN_POINTS and "not reached" in row["finding"]
+    assert row["threshold"] != row["threshold"]  # NaN: no threshold
+    assert f"any of {T.SCAN_POINTS} evenly spaced points" in row["finding"]
 
 
 def test_only_the_claims_a_set_does_not_reproduce_get_a_row():
@@ -71,3 +73,15 @@ def test_the_user_snr_range_of_the_box_is_named_by_its_corners():
     assert lo < T.user_snr_at_pmax_db(C.base_scenario(CFG)) < hi
     assert f"extra_loss_db={max(box['extra_loss_db']['range']):g}" in lo_c
     assert f"user_rx_gain_dbi={max(box['user_rx_gain_dbi']['range']):g}" in hi_c
+
+
+def test_a_claim_that_holds_only_on_a_band_before_the_end_is_found_by_the_scan():
+    """fig7_c4_governs needs a floor near P_max: past the band its runs are infeasible (not testable at the end)."""
+    coord = T.COORDINATES["floor_scale_db"]
+
+    def band(cfg_at, cid):
+        v = coord.value(C.base_scenario(cfg_at))
+        return "not testable" if v > -35.0 else REPRODUCED if v > -45.0 else NOT_REPRODUCED
+
+    row = T.find_threshold(CFG, "fig7_c4_governs", band)
+    assert abs(row["threshold"] - -45.0) <= T.RESOLUTION_DB and row["threshold"] >= -45.0

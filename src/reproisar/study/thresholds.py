@@ -13,7 +13,9 @@ else the claim reads, from the set's value to the box's end in the direction the
   moved by the processing gain (log).
 
 If the claim holds at the box's end, the threshold is found by bisection on the path to ``RESOLUTION_DB`` of the
-coordinate (κ in dB of P_max); if it does not, the box does not reach it along this coordinate. Every point of
+coordinate (κ in dB of P_max); if it does not, the path is scanned at ``SCAN_POINTS`` evenly spaced points (a claim
+can hold on a band before its runs turn infeasible) and bisected after the first holding one; if none holds, the
+box does not reach it along this coordinate at those points (the finding names them). Every point of
 the path is a scenario ``Scenario`` accepts without ``allow_unphysical``. Beside each threshold: the range of the
 coordinate the box reaches from the set (every corner of the box's dimensions that move it; the extremes named)
 and, for the user SNR, the set's value under the paper's own free-space model (extra loss 0). Nothing here
@@ -37,6 +39,9 @@ from .config import base_scenario, validate_config, without_sensitivity
 
 #: the bisection's resolution in the coordinate [dB] (κ: dB of P_max)
 RESOLUTION_DB = 0.25
+#: where the claim does not hold at the box's end, it is judged at this many evenly spaced points of the path
+#: (the end included) before the box is said not to reach it along the coordinate
+SCAN_POINTS = 8
 
 
 def user_snr_at_pmax_db(scn: Scenario) -> float:
@@ -170,11 +175,20 @@ def find_threshold(cfg: Mapping[str, Any], claim_id: str, judge: Callable[[Mappi
         return v, value
 
     v_end, value_end = verdict(1.0)
-    if v_end != REPRODUCED:
-        row["finding"] = (f"not reached along {coord.label}: {v_end} at the box's end ({value_end:.2f} {coord.unit}, "
-                          f"{row['path_end']})")
-        return row
-    lo_t, hi_t, lo_val, hi_val = 0.0, 1.0, coord.value(base), value_end  # does not hold at lo, holds at hi
+    lo_t, hi_t = 0.0, 1.0  # the claim does not hold at lo_t (the set) and holds at hi_t
+    lo_val, hi_val = coord.value(base), value_end
+    if v_end != REPRODUCED:  # it may hold on a band before the end (e.g. before its runs turn infeasible): scan
+        for k in range(1, SCAN_POINTS):
+            v, value = verdict(k / SCAN_POINTS)
+            if v == REPRODUCED:
+                lo_t, hi_t, hi_val = (k - 1) / SCAN_POINTS, k / SCAN_POINTS, value
+                lo_val = coord.value(_scn(_at(cfg, path_overrides(cfg, coord, end, lo_t))))
+                break
+        else:
+            row["finding"] = (f"not reached along {coord.label}: not reproduced at any of {SCAN_POINTS} evenly "
+                              f"spaced points of the path from the set to the box's end ({_fmt(value_end, coord)}, "
+                              f"{row['path_end']}; {v_end} there)")
+            return row
     while abs(coord.as_db(hi_val) - coord.as_db(lo_val)) > RESOLUTION_DB:
         mid = (lo_t + hi_t) / 2
         v, value = verdict(mid)
@@ -183,8 +197,12 @@ def find_threshold(cfg: Mapping[str, Any], claim_id: str, judge: Callable[[Mappi
         else:
             lo_t, lo_val = mid, value
     row.update(threshold=hi_val, resolution_db=abs(coord.as_db(hi_val) - coord.as_db(lo_val)),
-               finding=f"holds from {hi_val:.2f} {coord.unit} (it fails at {lo_val:.2f})")
+               finding=f"holds from {_fmt(hi_val, coord)} (it fails at {_fmt(lo_val, coord)})")
     return row
+
+
+def _fmt(v: float, coord: Coordinate) -> str:
+    return f"{v:.2f}" + ("" if coord.unit == "1" else f" {coord.unit}")
 
 
 THRESHOLD_COLUMNS = ("claim_id", "verdict_at_set", "coordinate", "label", "unit", "direction", "set_value",
