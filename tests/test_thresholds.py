@@ -63,8 +63,14 @@ def test_a_claim_the_box_does_not_reach_along_its_quantity_says_so_naming_the_po
 def test_only_the_claims_a_set_does_not_reproduce_get_a_row():
     verdicts = {c: REPRODUCED for c in CHECKS}
     verdicts["fig9_less_sensitive"] = NOT_REPRODUCED
-    df = T.thresholds(CFG, verdicts, lambda cfg_at, cid: NOT_REPRODUCED)
-    assert list(df.claim_id) == ["fig9_less_sensitive"] and list(df.columns) == list(T.THRESHOLD_COLUMNS)
+    verdicts["fig4_semicircular"] = NOT_REPRODUCED  # no single deciding quantity
+    verdicts["fig5_saturation_from_c9"] = "not testable"  # an explanation
+    df = T.thresholds(CFG, verdicts, lambda cfg_at, cid: NOT_REPRODUCED).set_index("claim_id")
+    assert set(df.index) == {"fig9_less_sensitive", "fig4_semicircular", "fig5_saturation_from_c9"}
+    assert list(df.reset_index().columns) == list(T.THRESHOLD_COLUMNS)
+    assert df.loc["fig4_semicircular", "evaluations"] == 0 and "holds in the demonstration" in \
+        df.loc["fig4_semicircular", "finding"]
+    assert "fig5_rises_then_saturates" in df.loc["fig5_saturation_from_c9", "finding"]
 
 
 def test_the_user_snr_range_of_the_box_is_named_by_its_corners():

@@ -37,7 +37,7 @@ def thresholds_markdown(by_set: dict[str, pd.DataFrame]) -> list[str]:
             out += ["No claim this set does not reproduce has a single deciding quantity.", ""]
             continue
         rows = []
-        for r in t.itertuples():
+        for r in t[t.coordinate.fillna("") != ""].itertuples():
             if pd.isna(r.threshold):
                 need = r.finding
             else:
@@ -49,5 +49,10 @@ def thresholds_markdown(by_set: dict[str, pd.DataFrame]) -> list[str]:
                          "the box reaches": f"{_v(r.box_min, r.unit)} ({r.box_min_corner}) to "
                                             f"{_v(r.box_max, r.unit)} ({r.box_max_corner})",
                          "evaluations": int(r.evaluations)})
-        out += [md_table(pd.DataFrame(rows)), ""]
+        out += [md_table(pd.DataFrame(rows)), ""] if rows else []
+        other = t[t.coordinate.fillna("") == ""]
+        if len(other):
+            out += ["The claims it does not reproduce that no single quantity decides:", ""]
+            out += [f"- `{r.claim_id}` ({r.verdict_at_set}): {r.finding}." for r in other.itertuples()]
+            out.append("")
     return out

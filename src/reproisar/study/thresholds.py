@@ -34,7 +34,7 @@ import pandas as pd
 
 from ..core import model
 from ..core.scenario import Scenario
-from .claims import REPRODUCED
+from .claims import CHECKS, DEPENDS_ON, REPRODUCED
 from .config import base_scenario, validate_config, without_sensitivity
 
 #: the bisection's resolution in the coordinate [dB] (κ: dB of P_max)
@@ -212,11 +212,26 @@ THRESHOLD_COLUMNS = ("claim_id", "verdict_at_set", "coordinate", "label", "unit"
 
 def thresholds(cfg: Mapping[str, Any], verdicts: Mapping[str, str], judge: Callable[[Mapping[str, Any], str], str],
                progress: Callable[[str], None] | None = None) -> pd.DataFrame:
-    """One row per claim of :data:`DECIDED_BY` the set does not reproduce (``verdicts``: claim -> the set's
-    verdict), with its threshold or the finding that the box does not reach it along its coordinate."""
+    """One row per claim the set does not reproduce (``verdicts``: claim -> the set's verdict): for a claim of
+    :data:`DECIDED_BY`, its threshold or the finding that the box does not reach it along its coordinate; for an
+    explanation, the phenomenon it follows; for any other, what decides it (its kind's reason) and the
+    demonstration where it holds."""
+    from .demonstrations import DEMONSTRATIONS
+    from .kinds import KINDS
+
     rows = []
-    for cid in DECIDED_BY:
+    for cid in CHECKS:
         if cid not in verdicts or verdicts[cid] == REPRODUCED:
             continue
-        rows.append({**find_threshold(cfg, cid, judge, progress), "verdict_at_set": verdicts[cid]})
+        if cid in DECIDED_BY:
+            rows.append({**find_threshold(cfg, cid, judge, progress), "verdict_at_set": verdicts[cid]})
+            continue
+        if cid in DEPENDS_ON:
+            finding = f"an explanation: judged where {DEPENDS_ON[cid]} holds, it needs what that claim needs"
+        else:
+            held = DEMONSTRATIONS.get(cid, ("", ""))[0]
+            finding = (f"no single deciding quantity: {KINDS[cid].reason}"
+                       + (f"; it holds in the demonstration {held}" if held else ""))
+        rows.append({"claim_id": cid, "verdict_at_set": verdicts[cid], "coordinate": "", "finding": finding,
+                     "evaluations": 0})
     return pd.DataFrame(rows, columns=list(THRESHOLD_COLUMNS))
