@@ -31,12 +31,21 @@ def test_p618_by_its_steps_at_the_default_geometry():
     assert 0.4 < g * lr * v / float(atm.worst_case_rain_db(f_hz, el, R, h * 1e3)) < 0.6
 
 
-@given(frequencies, elevations)
-def test_p618_rain_is_finite_positive_and_below_the_full_path_worst_case(f_hz, el):
-    """At the budget's rain rate. (In light rain P.618's vertical factor can exceed 1, so the full path is a worst
-    case of heavy rain, not of every rate.)"""
+@given(st.floats(1e9, 20e9), elevations)
+def test_p618_rain_is_finite_positive_and_below_the_full_path_figure_up_to_20_ghz(f_hz, el):
+    """At the budget's rain rate, up to 20 GHz (the default is 10 GHz) the full path is the worst case."""
     a = float(atm.rain_attenuation_p618_db(f_hz, el))
-    assert np.isfinite(a) and 0.0 < a <= float(atm.worst_case_rain_db(f_hz, el)) * (1 + 1e-9)
+    assert np.isfinite(a) and 0.0 < a <= float(atm.worst_case_rain_db(f_hz, el))
+
+
+def test_at_high_frequency_p618_can_exceed_the_full_path_and_the_budget_takes_the_larger_above_its_range():
+    """P.618's vertical factor exceeds 1 at 30 GHz near zenith: the full path is no worst case there; above the
+    method's 55 GHz the budget takes the larger of the two."""
+    el = math.radians(89.0)
+    assert float(atm.rain_attenuation_p618_db(30e9, el)) > float(atm.worst_case_rain_db(30e9, el))
+    f = 2 * atm.P618_MAX_FREQ_HZ
+    assert float(atm.budget_rain_db(f, el)) == max(float(atm.rain_attenuation_p618_db(f, el)),
+                                                   float(atm.worst_case_rain_db(f, el)))
 
 
 @given(frequencies, elevations, st.floats(0.0, 20e3), st.floats(0.0, 20e3))

@@ -17,7 +17,10 @@ the free-space (λ/4π)², the user's noise is k T0 B F (F ≥ 1), and any extra
 * the deterministic losses L_add the Remark allows, each with its bound (:data:`DETERMINISTIC_LOSSES_DB`).
 
 The P.838-3 rain over the whole slant path below the rain height without P.618's reduction factors
-(:func:`worst_case_rain_db`) stays beside it as the worst case, not as the budget. One vectorized function per
+(:func:`worst_case_rain_db`, the former budget) stays beside it: the worst case of heavy rain at the default
+frequency, not the budget. P.618's vertical factor can exceed 1 at high frequencies, where the order of the two
+reverses; its method is stated up to :data:`P618_MAX_FREQ_HZ`, and above it (or below 5° of elevation) the budget
+takes the larger of the two. One vectorized function per
 equation, SI units in the names.
 """
 
@@ -125,8 +128,9 @@ def rain_attenuation_p618_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_
 def worst_case_rain_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_RATE_MMPH,
                        rain_height_m=BUDGET_RAIN_HEIGHT_M, platform_height_m=np.inf):
     """P.838-3 rain at ``rain_rate_mmph`` over the whole slant path below the rain top, no reduction [dB]: the
-    worst case of heavy rain, as if it filled the path (the budget uses :func:`rain_attenuation_p618_db`; in light
-    rain P.618's vertical factor can exceed 1, so this is no bound there)."""
+    worst case of heavy rain at the default frequency, as if it filled the path (the budget uses
+    :func:`rain_attenuation_p618_db`; P.618's vertical factor can exceed 1 in light rain and at high frequencies, so
+    this is no bound there)."""
     top = _rain_top_km(rain_height_m, platform_height_m)
     return rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph) * top / np.sin(np.asarray(elevation_rad))
 
@@ -141,18 +145,22 @@ def deterministic_loss_db() -> float:
     return float(sum(v for v, _ in DETERMINISTIC_LOSSES_DB.values()))
 
 
-#: the lowest elevation of P.618's rain method [rad]; below it the budget takes the P.838 worst case
+#: the lowest elevation of P.618's rain method [rad]; below it the budget takes the P.838 full-path figure
 P618_MIN_ELEVATION_RAD = math.radians(5.0)
+#: the highest frequency of P.618's rain method [Hz]; above it the budget takes the larger of the two figures
+P618_MAX_FREQ_HZ = 55e9
 
 
 def budget_rain_db(freq_hz, elevation_rad, platform_height_m=np.inf):
-    """The rain part of the budget [dB]: P.618 at 0.01 % where its method applies (elevation ≥ 5°), else the
-    P.838 full-path worst case (an upper bound)."""
+    """The rain part of the budget [dB]: P.618 at 0.01 % where its method applies (elevation ≥ 5°, frequency up to
+    :data:`P618_MAX_FREQ_HZ`); below 5° the P.838 full-path figure, above that frequency the larger of the two."""
     el = np.asarray(elevation_rad, dtype=float)
     ok = el >= P618_MIN_ELEVATION_RAD
     p618 = rain_attenuation_p618_db(freq_hz, np.where(ok, np.minimum(el, math.pi / 2), P618_MIN_ELEVATION_RAD),
                                     platform_height_m=platform_height_m)
-    return np.where(ok, p618, worst_case_rain_db(freq_hz, el, platform_height_m=platform_height_m))
+    full = worst_case_rain_db(freq_hz, el, platform_height_m=platform_height_m)
+    beyond = np.asarray(freq_hz, dtype=float) > P618_MAX_FREQ_HZ
+    return np.where(ok, np.where(beyond, np.maximum(p618, full), p618), full)
 
 
 def attenuation_budget_parts_db(wavelength_m, elevation_rad, platform_height_m=np.inf) -> dict[str, float]:
