@@ -13,15 +13,8 @@ from reproisar.core import physics as ph
 from reproisar.core.feasibility import check_solution
 from reproisar.core.scenario import Scenario
 from reproisar.solve.ao import initial_trajectory
-from reproisar.solve.trajectory import (
-    Errata,
-    Linearization,
-    TrajectoryProblem,
-    c4_surrogate_lhs,
-    g4_linearization,
-    g5_sq_gradient,
-    rate_surrogate,
-)
+from reproisar.solve.surrogates import c4_surrogate_lhs, g4_linearization, g5_sq_gradient, rate_surrogate
+from reproisar.solve.trajectory import Errata, Linearization, TrajectoryProblem
 
 pos = st.floats(1e-3, 1e3)
 
@@ -172,3 +165,30 @@ def test_constraints_are_keyed_by_the_papers_labels():
     t = cone.args[0].value[cols]
     X = cone.args[1].value[:, cols]
     assert np.all(np.linalg.norm(X, axis=0) <= t + 1e-6)
+
+
+@pytest.mark.parametrize("heading_model", ["frozen", "linearized"])
+def test_a_compiled_problem_reused_for_another_scenario_gives_a_fresh_problems_result_bit_for_bit(heading_model):
+    """The process's compiled (P8) (reproisar.solve.compiled) is refilled with each scenario's constants and
+    starts a new Clarabel solver, so an AO run's result does not depend on the runs solved before it."""
+    from reproisar.solve import compiled
+    from reproisar.solve.ao import AOOptions, run_ao
+
+    opts = AOOptions(heading_model=heading_model, max_iter=4)
+    a = Scenario(duration_s=3.0, p_max_w=45.0, uav_x0_m=-800.0, haps_radius_m=4000.0, uav_z0_m=80.0)
+    b = Scenario(duration_s=3.0, snr_min_db=-5.0)
+    compiled._CACHE.clear()
+    alone = run_ao(b, opts)
+    compiled._CACHE.clear()
+    run_ao(a, opts)
+    after = run_ao(b, opts)  # on the problem compiled for a
+    assert len(compiled._CACHE) == 1
+    assert after.sum_rate_bps == alone.sum_rate_bps and after.iterations == alone.iterations
+    np.testing.assert_array_equal(after.uav_m, alone.uav_m)
+    np.testing.assert_array_equal(after.power_w, alone.power_w)
+
+
+def test_a_compiled_problem_refuses_a_scenario_of_another_structure():
+    prob = TrajectoryProblem(Scenario(duration_s=3.0))
+    with pytest.raises(ValueError, match="N, C5 present"):
+        prob.set_scenario(Scenario(duration_s=4.0))

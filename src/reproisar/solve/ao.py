@@ -36,6 +36,7 @@ from ..core import model
 from ..core import physics as ph
 from ..core.feasibility import FeasibilityReport, check_solution
 from ..core.scenario import Scenario
+from .compiled import problem_for
 from .infeasibility import Evidence, certificate, phase_one
 from .options import AOOptions, Errata, ProblemTooLarge, check_problem_size  # noqa: F401 - re-exported
 from .power import PowerAllocation, PowerCase, capped_water_filling
@@ -270,8 +271,8 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
         status = "infeasible" if evidence.kind == "certificate" else "no_feasible_start"
         return AOResult(scn, options, status, why, 0, (), (), (), time.perf_counter() - t_start,
                         infeasible_constraint=evidence.constraint, evidence=evidence)
-    prob = problem if problem is not None else TrajectoryProblem(scn, options.errata, options.solver_options,
-                                                                   options.dpp, options.heading_model)
+    prob = problem if problem is not None else problem_for(scn, options.errata, options.solver_options,
+                                                           options.dpp, options.heading_model)
     objective, iterates, history = [it.sum_rate_bps], [it.uav_m.copy()], []
     tr = options.trust_region_m
     status, reason = "iteration_cap", f"reached max_iter = {options.max_iter}"

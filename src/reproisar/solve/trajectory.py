@@ -55,6 +55,7 @@ from ..core import model
 from ..core import physics as ph
 from ..core.scenario import Scenario
 from .options import DPP_MAX_SLOTS, Errata
+from .surrogates import rate_slope, rate_surrogate
 
 KM = 1000.0
 
@@ -81,60 +82,14 @@ class StepResult:
     solve_s: float
 
 
-def rate_slope(scn: Scenario, power_w, haps_to_beam_sq_m2):
-    """N^(k)(n) = B log2(e) P c / (D⁴ + D² P c), c = G_t G_r^c ρ0 / σ̃0² [bit/s per m²] (text after P3).
-
-    Minus the derivative of R(n) with respect to D² = ‖p_n − q_c^n‖²; with
-    M^(k)(n) = R(n) at D², R̃ = M − N (D² − D_k²) ≤ R (R is convex in D²).
-    """
-    d2 = np.asarray(haps_to_beam_sq_m2, float)
-    pc = np.asarray(power_w, float) * scn.comm_gain_constant
-    return scn.comm_bandwidth_hz * math.log2(math.e) * pc / (d2 ** 2 + d2 * pc)
-
-
-def rate_surrogate(scn: Scenario, power_w, ref_sq_m2, new_sq_m2):
-    """R̃(n) = M − N (D² − D_k²) [bit/s]: the first-order lower bound of R(n) in D² (before P4)."""
-    a = model.comm_gain_per_watt(scn, ref_sq_m2)
-    m = model.rate_bps(scn, power_w, a)
-    return m - rate_slope(scn, power_w, ref_sq_m2) * (np.asarray(new_sq_m2) - np.asarray(ref_sq_m2))
-
-
-def g4_linearization(h_k, speed_k_mps, h, speed_mps, v0_mps):
-    """g̃4 = h_k² + V_k²/v0² + 2h_k (h − h_k) + 2V_k/v0² (V − V_k): first-order lower bound of g4 (C̃3b)."""
-    return (h_k ** 2 + speed_k_mps ** 2 / v0_mps ** 2 + 2 * h_k * (h - h_k)
-            + 2 * speed_k_mps / v0_mps ** 2 * (speed_mps - speed_k_mps))
-
-
-def g5_sq_gradient(haps_m, uav_m, heading_rad, alpha_rad, paper_form: bool = False):
-    """∇_q ‖p_n − q_c^n‖² at fixed heading (Appendix A), shape (N, 3).
-
-    [2(x_c − x_p), 2(y_c − y_p), 2 tan α ((x_c − x_p) sin γ − (y_c − y_p) cos γ)];
-    ``paper_form`` returns eq (28) as printed (without the factor 2).
-    """
-    c = ph.beam_center(uav_m, heading_rad, alpha_rad)
-    ex = c[:, 0] - haps_m[:, 0]
-    ey = c[:, 1] - haps_m[:, 1]
-    ta = math.tan(alpha_rad)
-    g = np.stack([ex, ey, ta * (ex * np.sin(heading_rad) - ey * np.cos(heading_rad))], axis=1)
-    return g if paper_form else 2.0 * g
-
-
-def c4_surrogate_lhs(haps_m, uav_m, heading_rad, alpha_rad, lin_uav_m, paper_gradient: bool = False):
-    """(g5 + g6)² − g̃5² − g̃6² [m²] at ``uav_m``, linearized at ``lin_uav_m`` (C̃4; both at the same heading).
-
-    With the corrected gradient this upper-bounds (g5+g6)² − g5² − g6² = 2 g5 g6.
-    """
-    c = ph.beam_center(uav_m, heading_rad, alpha_rad)
-    g5sq = ph.squared_distance(haps_m, c)
-    c6 = 1.0 / math.cos(alpha_rad)
-    g6 = c6 * uav_m[:, 2]
-    ck = ph.beam_center(lin_uav_m, heading_rad, alpha_rad)
-    g5sq_k = ph.squared_distance(haps_m, ck)
-    grad = g5_sq_gradient(haps_m, lin_uav_m, heading_rad, alpha_rad, paper_gradient)
-    g5sq_lin = g5sq_k + np.sum(grad * (uav_m - lin_uav_m), axis=1)
-    zk = lin_uav_m[:, 2]
-    g6sq_lin = c6 ** 2 * (zk ** 2 + 2 * zk * (uav_m[:, 2] - zk))
-    return (np.sqrt(g5sq) + g6) ** 2 - g5sq_lin - g6sq_lin
+def structure_key(scn: Scenario, errata: Errata, solver_options: dict | None, dpp: str, heading_model: str
+                  ) -> tuple:
+    """What :meth:`TrajectoryProblem.set_scenario` cannot change: N, the errata, whether the DPP fast path is
+    used, the heading model, whether C5 is a constraint (the corrected form needs it only for κ > 0), and the
+    solver options."""
+    use_dpp = dpp == "always" or (dpp == "auto" and scn.n_slots <= DPP_MAX_SLOTS)
+    has_c5 = errata.c5_form == "corrected" and scn.range_cos_beta_min > 0
+    return (scn.n_slots, errata, use_dpp, heading_model, has_c5, repr(sorted((solver_options or {}).items())))
 
 
 def _steps(v, v0):
@@ -156,16 +111,13 @@ class TrajectoryProblem:
         if heading_model not in ("frozen", "linearized"):
             raise ValueError(f"heading_model must be 'frozen' or 'linearized'; got {heading_model!r}")
         self.heading_model = heading_model
-        self.scn = scn
-        self.use_dpp = dpp == "always" or (dpp == "auto" and scn.n_slots <= self.DPP_MAX_SLOTS)
+        #: what fixes the compiled problem (:func:`structure_key`): a scenario with the same key reuses it
+        self.key = structure_key(scn, errata, solver_options, dpp, heading_model)
+        self.use_dpp = self.key[2]
         self.errata = errata
         self.solver_options = dict(solver_options or {})
         self.N = scn.n_slots
-        self.haps_m = model.haps_orbit(scn)
-        self.start_m = model.uav_start(scn)
-        self.tan_a = math.tan(scn.observation_angle_rad)
-        self.c6 = 1.0 / math.cos(scn.observation_angle_rad)
-        self.kappa = scn.range_cos_beta_min
+        self.has_c5 = self.key[4]  # whether C5 is a constraint of this problem
         self._build_variables()
         self._build_parameters()
         #: the constraints of (P8) keyed by the paper's labels (C1 ... C7, with C3a/C3b the split of C3 and
@@ -179,6 +131,46 @@ class TrajectoryProblem:
         self.problem = cp.Problem(cp.Minimize(self.p_w @ self.r), flat)
         if not self.problem.is_dpp():
             raise RuntimeError("internal error: (P8) is not DPP")
+        self.set_scenario(scn)
+
+    def set_scenario(self, scn: Scenario) -> None:
+        """Fill the scenario's constants (the HAPs orbit, the start, C1's step, C3a's coefficients, C6, C7, C5's
+        bound): the problem built for one scenario is re-solved for another of the same :meth:`structure`
+        without a new compile."""
+        key = structure_key(scn, self.errata, self.solver_options, "always" if self.use_dpp else "never",
+                            self.heading_model)
+        if key != self.key:
+            raise ValueError(f"(P8) was built for (N, C5 present) = {self.key[0], self.key[4]}; the scenario has "
+                             f"{key[0], key[4]}")
+        self.scn = scn
+        # cvxpy keeps the last Clarabel solver and updates its data in place on the next solve (warm_start);
+        # a run starts with a new solver, so its result is the same whichever runs this process solved before
+        self.problem._solver_cache.clear()
+        self.haps_m = model.haps_orbit(scn)
+        self.start_m = model.uav_start(scn)
+        self.tan_a = math.tan(scn.observation_angle_rad)
+        self.c6 = 1.0 / math.cos(scn.observation_angle_rad)
+        self.kappa = scn.range_cos_beta_min
+        N, V = self.N, scn.v_max_mps
+        self.s_xp.value, self.s_yp.value = self.haps_m[:, 0] / KM, self.haps_m[:, 1] / KM
+        hk = scn.haps_altitude_m / KM
+        self.s_H.value, self.s_2H.value = np.full(N, hk), np.full(N, 2 * hk)
+        self.s_vd.value = scn.v_max_mps * scn.slot_s / KM
+        self.s_x0.value, self.s_y0.value, self.s_z0.value = self.start_m / KM
+        self.s_c6.value = self.c6
+        self.s_k0.value = N * scn.slot_s * scn.p0_w / scn.uav_energy_j
+        self.s_k2.value = scn.slot_s * scn.p0_w * 3 * V ** 2 / (scn.u_tip_mps ** 2 * scn.uav_energy_j)
+        self.s_k3.value = (scn.slot_s * 0.5 * scn.fuselage_drag_ratio * scn.air_density_kgpm3 * scn.rotor_solidity
+                           * scn.rotor_disc_area_m2 * V ** 3 / scn.uav_energy_j)
+        self.s_k1.value = scn.slot_s * scn.p1_w / scn.uav_energy_j
+        self.s_lam.value = scn.wavelength_m * KM
+        self.s_c6rhs.value = scn.azimuth_resolution_min_m * scn.cpi_s * math.cos(scn.observation_angle_rad) * V
+        self.s_zmin.value, self.s_zmax.value = scn.z_min_m / KM, scn.z_max_m / KM
+        if self.errata.c5_form == "paper":
+            self.s_c5u.value = 1 - self.kappa ** 2
+            self.s_H2.value = np.full(N, hk ** 2)
+        elif self.has_c5:
+            self.s_c5b.value = hk ** 2 / (1 - self.kappa ** 2)
 
     def constraint(self, label: str) -> list:
         """The cvxpy constraints of one label of :attr:`constraints` (a cone label gives the shared SOC
@@ -220,6 +212,9 @@ class TrajectoryProblem:
         # only built when used, so the paper's frozen-heading problem keeps its smaller compile
         if self.heading_model == "linearized":
             self.p_m11, self.p_m12, self.p_m21 = P("offset_jac_11"), P("offset_jac_12"), P("offset_jac_21")
+            # the Jacobian times the start q_0 (slot 1's displacement is q_1 − q_0; DPP takes no product of
+            # the two parameters, so the product is one parameter of its own, zero after slot 1)
+            self.p_mx0, self.p_my0 = P("offset_jac_start_x"), P("offset_jac_start_y")
         self.p_w = P("objective_weight", nonneg=True)
         self.p_g5x, self.p_g5y = P("g5sq_grad_beam_x"), P("g5sq_grad_beam_y")
         self.p_g6a = P("g6sq_slope")
@@ -227,26 +222,33 @@ class TrajectoryProblem:
         self.p_g4h, self.p_g4v, self.p_g4c = P("g4_dh"), P("g4_dnu"), P("g4_const")
         self.p_xk, self.p_yk, self.p_zk = P("x_k"), P("y_k"), P("z_k")
         self.p_tr = cp.Parameter(nonneg=True, name="trust_region_km")
-        if self.kappa > 0 and self.errata.c5_form == "corrected":
+        if self.has_c5:
             self.p_c5c = P("c5_const")
+        # the scenario's constants (set_scenario): one compiled problem serves every scenario of its structure
+        S = lambda name, **kw: cp.Parameter(name=name, **kw)  # noqa: E731
+        self.s_xp, self.s_yp = P("haps_x_km"), P("haps_y_km")
+        self.s_H, self.s_2H = P("haps_altitude_km", nonneg=True), P("twice_haps_altitude_km", nonneg=True)
+        self.s_vd = S("step_max_km", nonneg=True)
+        self.s_x0, self.s_y0, self.s_z0 = S("start_x_km"), S("start_y_km"), S("start_z_km")
+        self.s_c6 = S("sec_alpha", nonneg=True)
+        self.s_k0, self.s_k1, self.s_k2, self.s_k3 = (S(f"c3a_k{i}", nonneg=True) for i in range(4))
+        self.s_lam = S("wavelength_mm", nonneg=True)
+        self.s_c6rhs = S("c6_speed_coefficient", nonneg=True)
+        self.s_zmin, self.s_zmax = S("z_min_km"), S("z_max_km")
+        if self.errata.c5_form == "paper":
+            self.s_c5u = S("c5_u_max")
+            self.s_H2 = P("haps_altitude_sq_km2", nonneg=True)
+        elif self.has_c5:
+            self.s_c5b = S("c5_bound_km2")
 
     def _build_constraints(self) -> dict:
         """C1–C7 of (P8) (C8, C9 belong to the power step), keyed by label, in a fixed order."""
-        scn, N, errata = self.scn, self.N, self.errata
+        N, errata = self.N, self.errata
         x, y, z, cx, cy, r, nu, h, s = self.x, self.y, self.z, self.cx, self.cy, self.r, self.nu, self.h, self.s
-        xp, yp = self.haps_m[:, 0] / KM, self.haps_m[:, 1] / KM
-        Hk = scn.haps_altitude_m / KM
-        ex, ey = cx - xp, cy - yp
-        vd_km = scn.v_max_mps * scn.slot_s / KM
-        x0, y0, z0 = self.start_m / KM
-        dx, dy, dz = (_steps(v, v0) for v, v0 in ((x, x0), (y, y0), (z, z0)))
-        V = scn.v_max_mps
-        k0 = N * scn.slot_s * scn.p0_w / scn.uav_energy_j
-        k2 = scn.slot_s * scn.p0_w * 3 * V ** 2 / (scn.u_tip_mps ** 2 * scn.uav_energy_j)
-        k3 = (scn.slot_s * 0.5 * scn.fuselage_drag_ratio * scn.air_density_kgpm3 * scn.rotor_solidity
-              * scn.rotor_disc_area_m2 * V ** 3 / scn.uav_energy_j)
-        k1 = scn.slot_s * scn.p1_w / scn.uav_energy_j
-        zero, one, Hv = np.zeros(N), np.ones(N), np.full(N, Hk)
+        ex, ey = cx - self.s_xp, cy - self.s_yp
+        Hv = self.s_H
+        dx, dy, dz = (_steps(v, v0) for v, v0 in ((x, self.s_x0), (y, self.s_y0), (z, self.s_z0)))
+        zero, one = np.zeros(N), np.ones(N)
         # C̃4 right side minus left side's linear part: s² ≤ A4
         a4 = self.p_c4c + cp.multiply(self.p_g5x, cx) + cp.multiply(self.p_g5y, cy) + cp.multiply(self.p_g6a, z)
         # g̃4 (C̃3b): h⁻² ≤ G
@@ -257,8 +259,8 @@ class TrajectoryProblem:
         # O(#variables · #parameters) each, so one object keeps the one-time compile small.
         # Rotated cones use a² ≤ b·c ⇔ ‖(2a, b − c)‖ ≤ b + c (b, c ≥ 0).
         cones = [
-            ("C1", vd_km * nu, (dx, dy, dz)),  # ‖q_n − q_{n−1}‖ ≤ V_n δ
-            ("C4_epi", s - self.c6 * z, (ex, ey, Hv)),  # g5 + g6 ≤ s
+            ("C1", self.s_vd * nu, (dx, dy, dz)),  # ‖q_n − q_{n−1}‖ ≤ V_n δ
+            ("C4_epi", s - self.s_c6 * z, (ex, ey, Hv)),  # g5 + g6 ≤ s
             ("objective_epi", r + 1, (2 * ex, 2 * ey, r - 1)),  # ex² + ey² ≤ r
             ("C4", a4 + 1, (2 * s, a4 - 1, zero)),  # s² ≤ A4
             ("nu_sq", self.nu2 + 1, (2 * nu, self.nu2 - 1, zero)),  # ν² ≤ ν2
@@ -267,9 +269,9 @@ class TrajectoryProblem:
             ("C3b", g4 + 1, (2 * self.j, g4 - 1, zero)),  # j² ≤ G ⇒ h⁻² ≤ g̃4
         ]
         if errata.c5_form == "paper":
-            tt = self.t - Hk ** 2
+            tt = self.t - self.s_H2
             cones += [("C5b", tt + 1, (2 * ex, 2 * ey, tt - 1)),  # t ≥ ‖p − q_c‖²
-                      ("C5c", self.u + self.t, (2 * Hv, self.u - self.t, zero))]  # [u H; H t] ⪰ 0
+                      ("C5c", self.u + self.t, (self.s_2H, self.u - self.t, zero))]  # [u H; H t] ⪰ 0
         #: cone label -> the columns of the shared SOC object that hold its N cones
         self.cone_columns = {label: slice(i * N, (i + 1) * N) for i, (label, _, _) in enumerate(cones)}
         t_all = cp.hstack([c[1] for c in cones])
@@ -278,26 +280,27 @@ class TrajectoryProblem:
         # beam offset with the slot's displacement (dx, dy) through the heading
         beam_x, beam_y = x + cp.multiply(self.p_sg, z), y - cp.multiply(self.p_cg, z)
         if self.heading_model == "linearized":
-            beam_x = beam_x + cp.multiply(self.p_m11, dx) + cp.multiply(self.p_m12, dy)
-            beam_y = beam_y + cp.multiply(self.p_m21, dx) - cp.multiply(self.p_m11, dy)
+            ux, uy = _steps(x, 0.0), _steps(y, 0.0)  # the displacements with q_0 taken out (p_mx0, p_my0)
+            beam_x = beam_x + cp.multiply(self.p_m11, ux) + cp.multiply(self.p_m12, uy) - self.p_mx0
+            beam_y = beam_y + cp.multiply(self.p_m21, ux) - cp.multiply(self.p_m11, uy) - self.p_my0
         cons = {
             "cones": cp.SOC(t_all, X_all, axis=0),
             "beam_x": cx == beam_x,
             "beam_y": cy == beam_y,
             "C2": [nu >= 0, nu <= 1],
-            "C3a": k0 + cp.sum(k2 * self.nu2 + k3 * self.nu3 + k1 * h) <= 1,
-            "C6": scn.wavelength_m * KM * z <= (scn.azimuth_resolution_min_m * scn.cpi_s
-                                               * math.cos(scn.observation_angle_rad) * V) * nu,
-            "C7": [z >= scn.z_min_m / KM, z <= scn.z_max_m / KM],
+            "C3a": self.s_k0 + self.s_k2 * cp.sum(self.nu2) + self.s_k3 * cp.sum(self.nu3) + self.s_k1 * cp.sum(h)
+            <= 1,
+            "C6": self.s_lam * z <= self.s_c6rhs * nu,
+            "C7": [z >= self.s_zmin, z <= self.s_zmax],
             "trust_region": [x - self.p_xk <= self.p_tr, self.p_xk - x <= self.p_tr,
                              y - self.p_yk <= self.p_tr, self.p_yk - y <= self.p_tr,
                              z - self.p_zk <= self.p_tr, self.p_zk - z <= self.p_tr],
         }
         if errata.c5_form == "paper":
-            cons["C5a"] = self.u <= 1 - self.kappa ** 2
-        elif self.kappa > 0:  # g̃5² ≥ H²/(1−κ²), affine in the beam centre
+            cons["C5a"] = self.u <= self.s_c5u
+        elif self.has_c5:  # g̃5² ≥ H²/(1−κ²), affine in the beam centre
             cons["C5"] = (self.p_c5c + cp.multiply(self.p_g5x, cx) + cp.multiply(self.p_g5y, cy)
-                          >= Hk ** 2 / (1 - self.kappa ** 2))
+                          >= self.s_c5b)
         return cons
 
     # ------------------------------------------------------------------ parameters
@@ -318,7 +321,13 @@ class TrajectoryProblem:
             dk = np.hypot(q[:, 0] - prev[:, 0], q[:, 1] - prev[:, 1])
             kap = np.where(dk > 1.0, q[:, 2] * self.tan_a / np.maximum(dk, 1.0), 0.0)  # off below 1 m steps
             c_, s_ = np.cos(g), np.sin(g)
-            self.p_m11.value, self.p_m12.value, self.p_m21.value = -kap * c_ * s_, kap * c_ ** 2, -kap * s_ ** 2
+            m11, m12, m21 = -kap * c_ * s_, kap * c_ ** 2, -kap * s_ ** 2
+            self.p_m11.value, self.p_m12.value, self.p_m21.value = m11, m12, m21
+            x0, y0 = self.start_m[0] / KM, self.start_m[1] / KM
+            first = np.zeros(self.N)
+            first[0] = 1.0
+            self.p_mx0.value = first * (m11[0] * x0 + m12[0] * y0)
+            self.p_my0.value = first * (m21[0] * x0 - m11[0] * y0)
         self.p_w.value = slope / np.max(slope)
         qk = q / KM
         # g̃5² = D_k² + ∇_{q_c} D² · (q_c − q_c^k): with q_c affine in q at the frozen heading this is
@@ -387,3 +396,4 @@ class TrajectoryProblem:
         new_d2 = ph.squared_distance(self.haps_m, c_frozen)
         sur = float(np.sum(rate_surrogate(self.scn, lin.power_w, self._d2, new_d2)))
         return StepResult(str(status), q, v, h, sur, float(comp), solve_s)
+

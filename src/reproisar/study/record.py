@@ -190,11 +190,11 @@ class RunRecord:
     history: pd.DataFrame
 
 
-def record_of(res: AOResult, run_id: str, extras: bool = True) -> RunRecord:
+def record_of(res: AOResult, run_id: str, extras: bool = True, variants: bool = True) -> RunRecord:
     """The :class:`RunRecord` of an AO result (``extras``: add :func:`run_extras` to the summary, with the
-    AO variants for :data:`VARIANT_RUN`)."""
+    AO variants for :data:`VARIANT_RUN` unless ``variants`` is false)."""
     slots = slots_frame(res) if res.uav_m is not None else pd.DataFrame(columns=list(SLOT_COLUMNS))
     summary = summary_dict(res, run_id)
     if extras:
-        summary.update(clean_tree(run_extras(res, variants=run_id == VARIANT_RUN)))
+        summary.update(clean_tree(run_extras(res, variants=variants and run_id == VARIANT_RUN)))
     return RunRecord(run_id, res.scenario, summary, slots, history_frame(res))

@@ -13,14 +13,18 @@ from .config import ao_options, base_scenario, scenario_for
 from .record import RunRecord, record_of
 from .tables import TABLES, build_tables
 
+#: the one table that reads the AO variants of :func:`reproisar.study.record.ao_variants`
+VARIANT_TABLE = "fig3_convergence"
 
-def solve_runs(cfg: Mapping[str, Any], run_ids, progress: Callable[[str], None] | None = None
-               ) -> dict[str, RunRecord]:
-    """Every run of ``run_ids`` solved in this process, as records (with the per-run extras)."""
+
+def solve_runs(cfg: Mapping[str, Any], run_ids, progress: Callable[[str], None] | None = None,
+               variants: bool = True) -> dict[str, RunRecord]:
+    """Every run of ``run_ids`` solved in this process, as records (with the per-run extras; the AO variants of
+    :data:`reproisar.study.record.VARIANT_RUN` only with ``variants``: Fig. 3 alone reads them)."""
     opts = ao_options(cfg)
     out = {}
     for rid in run_ids:
-        out[rid] = record_of(run_ao(scenario_for(cfg, rid), opts), rid)
+        out[rid] = record_of(run_ao(scenario_for(cfg, rid), opts), rid, variants=variants)
         if progress is not None:
             progress(rid)
     return out
@@ -34,6 +38,6 @@ def table_runs(cfg: Mapping[str, Any], table_names: Sequence[str]) -> list[str]:
 def solve_tables(cfg: Mapping[str, Any], table_names: Sequence[str],
                  progress: Callable[[str], None] | None = None) -> dict[str, pd.DataFrame]:
     """The tables ``table_names`` of ``cfg`` (already validated), only the runs they need solved, in this
-    process."""
-    runs = solve_runs(cfg, table_runs(cfg, table_names), progress)
+    process (the AO variants only for the Fig. 3 table, the one that reads them)."""
+    runs = solve_runs(cfg, table_runs(cfg, table_names), progress, variants=VARIANT_TABLE in table_names)
     return build_tables(base_scenario(cfg), cfg, runs, list(table_names))

@@ -1,0 +1,37 @@
+"""The compiled (P8)s of this process, one per structure (:func:`~reproisar.solve.trajectory.structure_key`):
+every AO run takes its trajectory problem from here, so cvxpy's compile is paid once per process and
+structure."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from ..core.scenario import Scenario
+from .options import Errata
+from .trajectory import TrajectoryProblem, structure_key
+
+#: compiled (P8)s of this process, by structure (most recently used last); at most ``_CACHE_SIZE`` are kept
+_CACHE: dict[tuple, TrajectoryProblem] = {}
+_CACHE_SIZE = 4
+
+
+def problem_for(scn: Scenario, errata: Errata = Errata(), solver_options: dict | None = None,
+                dpp: Literal["auto", "always", "never"] = "auto",
+                heading_model: Literal["frozen", "linearized"] = "frozen") -> TrajectoryProblem:
+    """(P8) for ``scn``: the process's compiled problem of the same structure with the scenario's constants
+    filled in (:meth:`TrajectoryProblem.set_scenario`), or a new one.
+
+    The compile (cvxpy's DPP canonicalization, tens of ms at N = 60 and growing as N²) is then paid once per
+    process and structure rather than once per AO run: a sweep, a judge or a test solving many scenarios of
+    the same N shares it. Only DPP problems are kept (without DPP every solve re-canonicalizes anyway)."""
+    key = structure_key(scn, errata, solver_options, dpp, heading_model)
+    prob = _CACHE.pop(key, None)
+    if prob is None:
+        prob = TrajectoryProblem(scn, errata, solver_options, dpp, heading_model)
+    else:
+        prob.set_scenario(scn)
+    if prob.use_dpp:
+        _CACHE[key] = prob
+        while len(_CACHE) > _CACHE_SIZE:
+            _CACHE.pop(next(iter(_CACHE)))
+    return prob
