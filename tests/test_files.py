@@ -8,7 +8,7 @@ from reproisar.jobs.files import script_files
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPTS = ROOT / "workflow" / "scripts"
 PKG = ROOT / "src" / "reproisar"
-DEFAULT_TARGET = ("ao_run.py", "errata_run.py", "tables.py", "claims.py", "claims_merge.py", "figures.py",
+DEFAULT_TARGET = ("ao_runs.py", "errata_run.py", "tables.py", "claims.py", "claims_merge.py", "figures.py",
                   "certify.py", "thresholds.py", "reproduction.py")
 
 
@@ -47,9 +47,9 @@ def test_plot_code_reruns_only_the_figures():
 
 def test_claims_and_criteria_never_rerun_a_solve():
     for m in ("study/claims/fig9.py", "study/criteria.py", "study/kinds.py", "study/demonstrations.py"):
-        assert not users(m) & {"ao_run.py", "errata_run.py"}, (m, users(m))
+        assert not users(m) & {"ao_runs.py", "errata_run.py"}, (m, users(m))
     # but the solver reruns everything that reads its runs
-    assert {"ao_run.py", "errata_run.py", "certify.py"} <= users("solve/trajectory.py")
+    assert {"ao_runs.py", "errata_run.py", "certify.py"} <= users("solve/trajectory.py")
 
 
 def test_every_script_depends_on_what_it_imports_lazily(tmp_path):

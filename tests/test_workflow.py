@@ -151,9 +151,11 @@ def test_every_target_exists_and_is_valid(built):
     for fig in FIGURES:
         assert (built / "results" / "link_budget" / "verdicts" / f"{fig}.html").stat().st_size > 0
     bench, logs = built / "results" / "benchmarks", built / "logs"
-    n_runs = len(C.all_run_ids(cfg))
-    assert len(list((bench / "ao_run" / "link_budget").glob("*.tsv"))) == n_runs
-    assert len(list((logs / "ao_run" / "link_budget").glob("*.log"))) == n_runs
+    sweeps = C.run_batches(cfg)  # one AO job per sweep, every run of it in its log
+    assert sorted(p.stem for p in (bench / "ao_runs" / "link_budget").glob("*.tsv")) == sorted(sweeps)
+    for sweep, ids in sweeps.items():
+        text = (logs / "ao_runs" / "link_budget" / f"{sweep}.log").read_text()
+        assert all(f"[{r}] " in text for r in ids), sweep
     for job in ("tables/link_budget", "tables/physical", "figures/link_budget", "verdicts/physical", "errata",
                 "reproduction"):
         assert (bench / f"{job}.tsv").is_file() and (logs / f"{job}.log").is_file(), job
@@ -178,7 +180,7 @@ def test_changing_a_config_value_reruns_what_depends_on_it(built, tmp_path):
     out = snakemake(built, "-n", "--nolock", config=changed)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-2000:]
-    assert "ao_run" in text and "Nothing to be done" not in text
+    assert "ao_runs_link_budget_default" in text and "Nothing to be done" not in text
 
 
 @pytest.mark.parametrize("old,new,name", [
@@ -225,7 +227,7 @@ def test_a_truncated_run_output_is_detected_and_rebuilt(copy_of_built):
     out = _rerun_log(work)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-3000:]
-    assert "rebuilding results/link_budget/runs/default" in text and "ao_run" in text
+    assert "rebuilding results/link_budget/runs/default" in text and "ao_runs_link_budget_default" in text
     assert io.verify_run(slots.parent)["files"]["slots.csv"]["rows"] == len(pd.read_csv(slots)) > 0
     assert "Nothing to be done" in (lambda o: o.stdout + o.stderr)(snakemake(work, "-n", CHECK))
 
@@ -273,7 +275,7 @@ def test_the_dag_runs_through_a_cluster_executor(tmp_path):
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-3000:]
     submitted = sorted(p.name for p in (tmp_path / "logs" / "cluster").glob("snakejob.*.sh.out"))
-    assert sum(n.startswith("snakejob.ao_run.") for n in submitted) == len(C.all_run_ids(C.load_config(cfg)))
+    assert sum(n.startswith("snakejob.ao_runs_") for n in submitted) == len(C.run_batches(C.load_config(cfg)))
     assert sum(n.startswith("snakejob.figures.") for n in submitted) == 1
     runs = [tmp_path / RUNS / r for r in C.all_run_ids(C.load_config(cfg))]
     assert not R.check_outputs(runs, {str(d): tmp_path / RECS / f"{d.name}.rrd" for d in runs})

@@ -8,6 +8,7 @@ from snakemake.utils import validate
 
 from reproisar.core.scenario import ScenarioError, load_yaml
 from reproisar.jobs import calibration as CJ
+from reproisar.solve.options import cache_memory_bytes
 from reproisar.jobs import files as F
 from reproisar.jobs import verify as R
 from reproisar.jobs.figures import write_captions
@@ -43,6 +44,8 @@ ROOTS = {s: S.roots(s) for s in SETS}
 #: the same layout as path patterns over the {scenario_set} wildcard (the rules' inputs and outputs)
 P = S.roots("{scenario_set}")
 RUN_IDS = {s: C.all_run_ids(SET_CFG[s]) for s in SETS}
+#: scenario set -> sweep -> its run ids (one AO job per sweep, workflow/rules/runs.smk)
+BATCHES = {s: C.run_batches(SET_CFG[s]) for s in SETS}
 #: scenario set -> the runs whose bistatic SAR images are formed (the default run and Fig. 4's)
 IMAGED = {s: C.imaged_run_ids(SET_CFG[s]) for s in SETS}
 ERRATA = CFG["errata_variants"]
@@ -106,18 +109,15 @@ def run_files(run_ids, root):
     return [f"{root}/{r}/{f}" for r in run_ids for f in RUN_FILES]
 
 
+def set_params_of(s):
+    """The scenario and grids of scenario set ``s``, passed as a param: a change to them reruns the job (the
+    scripts read them from there, not from the config)."""
+    return {"scenario": SET_CFG[s]["scenario"], "figures": SET_CFG[s]["figures"]}
+
+
 def set_params(wildcards):
-    """The scenario and grids of the rule's scenario set, passed as a param: a change to them reruns the job
-    (the scripts read them from there, not from the config)."""
-    cfg = SET_CFG[wildcards.scenario_set]
-    return {"scenario": cfg["scenario"], "figures": cfg["figures"]}
-
-
-def run_params(wildcards):
-    """:func:`set_params` of one run; refuses a run id the set does not have."""
-    if wildcards.run_id not in RUN_IDS[wildcards.scenario_set]:
-        raise WorkflowError(f"{wildcards.run_id!r} is not a run of scenario set {wildcards.scenario_set!r}")
-    return set_params(wildcards)
+    """:func:`set_params_of` the rule's scenario set."""
+    return set_params_of(wildcards.scenario_set)
 
 
 def table_runs(s):
@@ -175,10 +175,12 @@ def set_targets(s):
     )
 
 
-def run_mem_mb(wildcards):
-    """Memory to request for one AO run [MB]: its estimate (reproisar.solve.options)."""
-    cfg = SET_CFG[wildcards.scenario_set]
-    return 1 + C.check_problem_size(C.scenario_for(cfg, wildcards.run_id), C.ao_options(cfg)) // 2**20
+def batch_mem_mb(s, run_ids):
+    """Memory to request for one sweep's AO runs of set ``s`` [MB]: the largest run's estimate plus what the
+    process's other compiled problems can hold (reproisar.solve.options; the runs are solved in turn)."""
+    cfg = SET_CFG[s]
+    peak = max(C.check_problem_size(C.scenario_for(cfg, r), C.ao_options(cfg)) for r in run_ids)
+    return 1 + int(peak + cache_memory_bytes()) // 2**20
 
 
 #: the calibration search's chain (reproisar.jobs.calibration.stage_batches): stage -> its batch files

@@ -49,12 +49,18 @@ def run_scenario(scn: Scenario, options: AOOptions, outdir: str | Path, recordin
     return res
 
 
-def run_one(cfg: Mapping[str, Any], rid: str, run_dir, recording_path, log_path) -> None:
-    """Run ``rid`` of a scenario set's config into ``run_dir`` (its four files) and ``recording_path``."""
-    if rid not in C.all_run_ids(cfg):
-        raise ValueError(f"run id {rid!r} is not a run of this scenario set; expected one of {C.all_run_ids(cfg)}")
+def run_batch(cfg: Mapping[str, Any], run_ids: Sequence[str], run_dirs: Sequence, recording_paths: Sequence,
+              log_path) -> None:
+    """Run each of ``run_ids`` of a scenario set's config (one batch of :func:`reproisar.study.config.run_batches`)
+    into its ``run_dirs`` entry (its four files) and its ``recording_paths`` entry, one after another in this
+    process; every run's lines in ``log_path`` start with its id."""
+    known = C.all_run_ids(cfg)
+    bad = [r for r in run_ids if r not in known]
+    if bad:
+        raise ValueError(f"run id(s) {bad} are not runs of this scenario set; expected some of {known}")
     with open(log_path, "w") as log:
-        run_scenario(C.scenario_for(cfg, rid), C.ao_options(cfg), run_dir, recording_path, rid, log)
+        for rid, run_dir, rec in zip(run_ids, run_dirs, recording_paths, strict=True):
+            run_scenario(C.scenario_for(cfg, rid), C.ao_options(cfg), run_dir, rec, rid, log)
 
 
 def run_errata(cfg: Mapping[str, Any], variants: Sequence[str], run_root, recording_root, table_csv,

@@ -7,12 +7,11 @@ from __future__ import annotations
 from typing import Literal
 
 from ..core.scenario import Scenario
-from .options import Errata
+from .options import COMPILED_CACHE_SIZE, Errata
 from .trajectory import TrajectoryProblem, structure_key
 
-#: compiled (P8)s of this process, by structure (most recently used last); at most ``_CACHE_SIZE`` are kept
+#: compiled (P8)s of this process, by structure (most recently used last); at most COMPILED_CACHE_SIZE are kept
 _CACHE: dict[tuple, TrajectoryProblem] = {}
-_CACHE_SIZE = 4
 
 
 def problem_for(scn: Scenario, errata: Errata = Errata(), solver_options: dict | None = None,
@@ -32,6 +31,6 @@ def problem_for(scn: Scenario, errata: Errata = Errata(), solver_options: dict |
         prob.set_scenario(scn)
     if prob.use_dpp:
         _CACHE[key] = prob
-        while len(_CACHE) > _CACHE_SIZE:
+        while len(_CACHE) > COMPILED_CACHE_SIZE:
             _CACHE.pop(next(iter(_CACHE)))
     return prob

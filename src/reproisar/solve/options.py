@@ -46,6 +46,17 @@ def memory_estimate_bytes(n_slots: int, use_dpp: bool) -> float:
     return _MEM_MARGIN * (_MEM_BASE_B + per)
 
 
+#: how many compiled (P8)s a process keeps (reproisar.solve.compiled); only DPP problems (N ≤ DPP_MAX_SLOTS) are kept
+COMPILED_CACHE_SIZE = 2
+
+
+def cache_memory_bytes() -> float:
+    """The most the compiled problems kept beside the one being solved can hold [bytes]: each at most the DPP
+    compile of :data:`DPP_MAX_SLOTS` slots (the model above, with its margin)."""
+    one = memory_estimate_bytes(DPP_MAX_SLOTS, True) - memory_estimate_bytes(0, False)
+    return (COMPILED_CACHE_SIZE - 1) * one
+
+
 def max_slots(limit_bytes: float, use_dpp: bool) -> int:
     """The largest N whose :func:`memory_estimate_bytes` fits in ``limit_bytes``."""
     budget = limit_bytes / _MEM_MARGIN - _MEM_BASE_B

@@ -241,6 +241,16 @@ def all_run_ids(cfg: Mapping[str, Any]) -> list[str]:
     return sorted(set(ids), key=ids.index)
 
 
+def run_batches(cfg: Mapping[str, Any]) -> dict[str, list[str]]:
+    """:func:`all_run_ids` grouped by the parameter each run sweeps (``default`` alone, whose job also solves
+    the AO variants): the runs one workflow job solves in one process, so the interpreter, the imports and
+    (for runs of one N) the compile are paid once per sweep rather than once per run."""
+    out: dict[str, list[str]] = {}
+    for rid in all_run_ids(cfg):
+        out.setdefault(next(iter(parse_run_id(rid)), "default"), []).append(rid)
+    return out
+
+
 def imaged_run_ids(cfg: Mapping[str, Any]) -> list[str]:
     """The runs whose images are formed (reproisar.study.imaging): the default run and Fig. 4's trajectories."""
     ids = ["default"] + grid_run_ids(cfg, "fig4_durations_s")
