@@ -14,6 +14,7 @@ configured default maps to ``default``, so a point shared by several figures is 
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -165,12 +166,24 @@ def load_config(path: str | Path) -> dict[str, Any]:
     return validate_config(data or {}, str(path))
 
 
+#: the last base scenarios built, by their overrides (a Scenario is immutable): validating a config builds
+#: its base scenario once per run id, and a judge validates many configs of one set
+_BASE: dict[str, Scenario] = {}
+
+
 def base_scenario(cfg: Mapping[str, Any]) -> Scenario:
     """The library defaults with the config's ``scenario`` overrides."""
-    try:
-        return Scenario.from_dict(cfg.get("scenario") or {}, origin="the workflow config")
-    except ScenarioError as exc:
-        raise ConfigError(f"scenario: {exc}") from None
+    over = cfg.get("scenario") or {}
+    key = json.dumps(over, sort_keys=True, default=repr)
+    if key not in _BASE:
+        try:
+            scn = Scenario.from_dict(over, origin="the workflow config")
+        except ScenarioError as exc:
+            raise ConfigError(f"scenario: {exc}") from None
+        if len(_BASE) >= 64:
+            _BASE.pop(next(iter(_BASE)))
+        _BASE[key] = scn
+    return _BASE[key]
 
 
 def ao_options(cfg: Mapping[str, Any], **changes: Any) -> AOOptions:
