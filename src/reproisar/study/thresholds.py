@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import time
 from dataclasses import dataclass
 from typing import Any, Callable, Mapping
 
@@ -166,12 +167,14 @@ def find_threshold(cfg: Mapping[str, Any], claim_id: str, judge: Callable[[Mappi
                            "finding": ""}
 
     def verdict(t: float) -> tuple[str, float]:
+        t0 = time.process_time()
         c = _at(cfg, path_overrides(cfg, coord, end, t))
         v = judge(c, claim_id)
         row["evaluations"] += 1
         value = coord.value(_scn(c))
         if progress is not None:
-            progress(f"{claim_id}: {coord.label} = {value:.3f} {coord.unit}: {v}")
+            progress(f"{claim_id}: {coord.label} = {value:.3f} {coord.unit}: {v} "
+                     f"({time.process_time() - t0:.1f} CPU-s)")
         return v, value
 
     v_end, value_end = verdict(1.0)
