@@ -21,9 +21,9 @@ from reproisar.study.demonstrations import (
     DEMO_SCENARIOS,
     DEMONSTRATIONS,
     box_problems,
-    judge_claims,
     with_scenario,
 )
+from reproisar.study.judge import judge_claims
 from reproisar.study.kinds import DISCRIMINATING, KINDS, STRUCTURAL, UNCLASSIFIED, UNREACHABLE, single_floor_step_bound
 from reproisar.study.thresholds import user_snr_at_pmax_db
 

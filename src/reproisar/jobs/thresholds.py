@@ -3,31 +3,20 @@ one workflow job per set: the set's verdicts in, one row per claim out, each cla
 
 from __future__ import annotations
 
-import json
 from typing import Any, Callable, Mapping
 
 import pandas as pd
 
 from ..output import io
 from ..study import thresholds as T
-from ..study.claims import CHECKS, judge, judged_together
-from ..study.solving import solve_tables
+from ..study.judge import judge_claims
 
 
 def cached_judge() -> Callable[[Mapping[str, Any], str], str]:
     """A judge for :func:`reproisar.study.thresholds.thresholds` that solves each (scenario, table) once: the
     claims along one coordinate share the points of its path (the scan, the box's end)."""
-    solved: dict[tuple[str, str], pd.DataFrame] = {}
-
-    def verdict(cfg: Mapping[str, Any], claim_id: str) -> str:
-        key = json.dumps(cfg["scenario"], sort_keys=True, default=str)
-        names = sorted({CHECKS[c][0] for c in judged_together([claim_id])})
-        missing = [n for n in names if (key, n) not in solved]
-        if missing:
-            solved.update({(key, n): t for n, t in solve_tables(cfg, missing).items()})
-        return judge({n: solved[(key, n)] for n in names}, [claim_id])[claim_id].verdict
-
-    return verdict
+    cache: dict = {}
+    return lambda cfg, claim_id: judge_claims(cfg, [claim_id], cache)[claim_id].verdict
 
 
 def make_thresholds(cfg: Mapping[str, Any], claims_csv, out_csv, log_path) -> pd.DataFrame:

@@ -10,9 +10,7 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
-from .claims import CHECKS, Claim, judge, judged_together
 from .config import base_scenario, validate_config, without_sensitivity
-from .solving import solve_tables
 
 #: the weak-link corner with κ = P_max T / E^s = 1.2 and a far start (d_H,n spread about 10 %), its processing gain
 #: set by a bisection on the single-HAPs feasibility edge so that the grid's last feasible SNR_min (−15 dB) lies
@@ -159,13 +157,6 @@ BOX_SAMPLE: dict[str, dict[str, Any]] = {
 def with_scenario(cfg: Mapping[str, Any], overrides: Mapping[str, float]) -> dict[str, Any]:
     """The config with its ``scenario`` section replaced by ``overrides`` (validated)."""
     return validate_config({**without_sensitivity(cfg), "scenario": dict(overrides)}, "demonstration")
-
-
-def judge_claims(cfg: Mapping[str, Any], claim_ids) -> dict[str, Claim]:
-    """Each claim of ``claim_ids`` judged on ``cfg`` (already validated), explanations only where their phenomenon
-    holds (:func:`reproisar.study.claims.judge`)."""
-    tables = solve_tables(cfg, sorted({CHECKS[c][0] for c in judged_together(claim_ids)}))
-    return judge(tables, claim_ids)
 
 
 def box_problems(cfg: Mapping[str, Any], overrides: Mapping[str, Any]) -> list[str]:

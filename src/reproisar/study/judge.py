@@ -6,11 +6,13 @@ same verdicts through files (:mod:`reproisar.jobs`).
 
 from __future__ import annotations
 
-from typing import Any, Callable, Mapping
+import json
+from typing import Any, Callable, Mapping, MutableMapping
 
 import pandas as pd
 
-from .claims import CLAIM_TABLES, evaluate
+from .claims import CHECKS, CLAIM_TABLES, Claim, evaluate, judged_together
+from .claims import judge as judge_tables
 from .solving import solve_tables
 
 
@@ -25,3 +27,18 @@ def judge(cfg: Mapping[str, Any], progress: Callable[[str], None] | None = None
     """(claims, tables) of configuration ``cfg`` (already validated), all computed in this process."""
     tables = claim_tables(cfg, progress)
     return evaluate(tables), tables
+
+
+def judge_claims(cfg: Mapping[str, Any], claim_ids, cache: MutableMapping | None = None) -> dict[str, Claim]:
+    """Each claim of ``claim_ids`` judged on ``cfg`` (already validated), only the tables they read solved,
+    explanations only where their phenomenon holds (:func:`reproisar.study.claims.judge`).
+
+    ``cache`` (a dict the caller keeps) holds every table solved, by the scenario and the table's name: a caller
+    judging several claims on the same scenarios (the thresholds' paths) solves each table once."""
+    cache = {} if cache is None else cache
+    key = json.dumps(cfg["scenario"], sort_keys=True, default=str)
+    names = sorted({CHECKS[c][0] for c in judged_together(claim_ids)})
+    missing = [n for n in names if (key, n) not in cache]
+    if missing:
+        cache.update({(key, n): t for n, t in solve_tables(cfg, missing).items()})
+    return judge_tables({n: cache[(key, n)] for n in names}, claim_ids)

@@ -99,10 +99,6 @@ DECIDED_BY: dict[str, tuple[str, int]] = {
 }
 
 
-def _scn(cfg: Mapping[str, Any]) -> Scenario:
-    return base_scenario(cfg)
-
-
 def _end(coord: Coordinate, box: Mapping[str, Any], base: Scenario, direction: int) -> dict[str, float]:
     """The box's end of every dimension of ``coord`` in the direction that moves it by ``direction``."""
     out = {}
@@ -115,7 +111,7 @@ def _end(coord: Coordinate, box: Mapping[str, Any], base: Scenario, direction: i
 def path_overrides(cfg: Mapping[str, Any], coord: Coordinate, end: Mapping[str, float], t: float) -> dict[str, Any]:
     """The set's scenario overrides moved a fraction ``t`` ∈ [0, 1] of the way to ``end`` in every dimension of
     ``coord`` (log where the coordinate says)."""
-    base = _scn(cfg)
+    base = base_scenario(cfg)
     o = dict(cfg["scenario"])
     for d, v_end in end.items():
         v0 = float(getattr(base, d))
@@ -134,7 +130,7 @@ def _at(cfg: Mapping[str, Any], overrides: Mapping[str, Any]) -> dict[str, Any]:
 def box_range(cfg: Mapping[str, Any], coord: Coordinate) -> tuple[float, str, float, str]:
     """The lowest and highest value of ``coord`` the box reaches from the set: every corner of the box's ranges
     in its dimensions, the set's other values held; (low, its corner, high, its corner)."""
-    box, base = cfg["calibration"]["parameters"], _scn(cfg)
+    box, base = cfg["calibration"]["parameters"], base_scenario(cfg)
     dims = [d for d in coord.dims if d in box]
     found = [(coord.value(base.replace(**dict(zip(dims, c)))), dict(zip(dims, c)))
              for c in itertools.product(*[[float(x) for x in box[d]["range"]] for d in dims])]
@@ -154,7 +150,7 @@ def find_threshold(cfg: Mapping[str, Any], claim_id: str, judge: Callable[[Mappi
     box's end in the direction it needs; if it holds there, the path is bisected until the two sides lie within
     :data:`RESOLUTION_DB` of the coordinate. Returns the row of :func:`thresholds`."""
     name, direction = DECIDED_BY[claim_id]
-    coord, box, base = COORDINATES[name], cfg["calibration"]["parameters"], _scn(cfg)
+    coord, box, base = COORDINATES[name], cfg["calibration"]["parameters"], base_scenario(cfg)
     end = _end(coord, box, base, direction)
     lo_v, lo_c, hi_v, hi_c = box_range(cfg, coord)
     row: dict[str, Any] = {"claim_id": claim_id, "coordinate": name, "label": coord.label, "unit": coord.unit,
@@ -171,7 +167,7 @@ def find_threshold(cfg: Mapping[str, Any], claim_id: str, judge: Callable[[Mappi
         c = _at(cfg, path_overrides(cfg, coord, end, t))
         v = judge(c, claim_id)
         row["evaluations"] += 1
-        value = coord.value(_scn(c))
+        value = coord.value(base_scenario(c))
         if progress is not None:
             progress(f"{claim_id}: {coord.label} = {value:.3f} {coord.unit}: {v} "
                      f"({time.process_time() - t0:.1f} CPU-s)")
@@ -185,7 +181,7 @@ def find_threshold(cfg: Mapping[str, Any], claim_id: str, judge: Callable[[Mappi
             v, value = verdict(k / SCAN_POINTS)
             if v == REPRODUCED:
                 lo_t, hi_t, hi_val = (k - 1) / SCAN_POINTS, k / SCAN_POINTS, value
-                lo_val = coord.value(_scn(_at(cfg, path_overrides(cfg, coord, end, lo_t))))
+                lo_val = coord.value(base_scenario(_at(cfg, path_overrides(cfg, coord, end, lo_t))))
                 break
         else:
             row["finding"] = (f"not reached along {coord.label}: not reproduced at any of {SCAN_POINTS} evenly "
