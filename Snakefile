@@ -30,6 +30,7 @@ include: "workflow/rules/imaging.smk"
 include: "workflow/rules/thresholds.smk"
 include: "workflow/rules/beyond.smk"
 include: "workflow/rules/calibrate.smk"
+include: "workflow/rules/maps.smk"
 
 
 report: "workflow/report/workflow.rst"

@@ -97,3 +97,11 @@ calibration:
     processing_gain: {range: [1.5e+4, 1.5e+8], scale: log, reason: "100x fewer to 100x more integrated samples than 1.5e6 (with SNR_min: the floor scale)"}
     snr_min_db: {range: [0.0, 20.0], reason: "image-quality thresholds in use"}
     p_max_w: {range: [40.0, 60.0], reason: "P_max against E^s/T = 50 W: the paper's Figs. 6-8 use 45-60 W"}
+
+# The claim map (snakemake -c2 maps; not part of the default target): a scrambled Sobol design over the six
+# effective coordinates of reproisar.study.maps, seeded, judged on every claim in batch jobs whose content
+# follows from their index alone (results/maps/)
+maps:
+  seed: 20261217
+  points: 512       # about 5-6 core-seconds each (benchmarks/bench_candidate.py): about 25 min on 2 cores
+  batch_size: 16    # points per batch job

@@ -92,6 +92,15 @@ properties:
     type: object
     required: [link_budget]
     additionalProperties: {type: [string, "null"]}
+  maps:
+    description: the claim map (reproisar.study.maps), snakemake -c2 maps
+    type: object
+    additionalProperties: false
+    required: [seed, points, batch_size]
+    properties:
+      seed: {type: integer}
+      points: {type: integer, minimum: 1, maximum: 100000}
+      batch_size: {type: integer, minimum: 1, maximum: 10000}
   calibration:
     type: object
     additionalProperties: false

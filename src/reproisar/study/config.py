@@ -43,7 +43,8 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     """Check every value of the workflow config that the schema cannot; returns it as plain dicts."""
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"{origin}: the config must be a mapping; got {type(cfg).__name__}")
-    known = {"scenario", "ao", "figures", "errata_variants", "beyond", "calibration", "scenario_sets", "imaging"}
+    known = {"scenario", "ao", "figures", "errata_variants", "beyond", "calibration", "scenario_sets", "imaging",
+             "maps"}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
@@ -56,6 +57,7 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
         if SPECS[name].provenance.kind == "derived":
             raise ConfigError(f"{origin}: calibration.parameters: {name!r} is derived "
                               f"({SPECS[name].provenance.source}), not searched")
+    _check_maps(out["maps"], origin)
     from .imaging_settings import ImagingSettings
 
     try:
@@ -169,6 +171,18 @@ def load_config(path: str | Path) -> dict[str, Any]:
 #: the last base scenarios built, by their overrides (a Scenario is immutable): validating a config builds
 #: its base scenario once per run id, and a judge validates many configs of one set
 _BASE: dict[str, Scenario] = {}
+
+
+def _check_maps(m: Mapping[str, Any], origin: str) -> None:
+    """The claim map's settings (reproisar.study.maps): an integer seed, 1-100 000 points, batches of 1-10 000."""
+    if not m:
+        return
+    for key, lo, hi in (("points", 1, 100_000), ("batch_size", 1, 10_000)):
+        v = m.get(key)
+        if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
+            raise ConfigError(f"{origin}: maps.{key} = {v!r}; expected an integer in [{lo}, {hi}]")
+    if isinstance(m.get("seed"), bool) or not isinstance(m.get("seed"), int):
+        raise ConfigError(f"{origin}: maps.seed = {m.get('seed')!r}; expected an integer")
 
 
 def base_scenario(cfg: Mapping[str, Any]) -> Scenario:

@@ -1,0 +1,37 @@
+"""The claim map's figures: how many claims hold at each map point, over the two pairs of coordinates that
+matter most (user SNR × start distance, user SNR × κ), the paper's free-space model (extra loss 0) marked."""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import pandas as pd  # noqa: E402
+
+PANELS = (("user_snr_at_pmax_db", "start_distance_m", "user SNR at P_max [dB]", "UAV start from the orbit centre [m]"),
+          ("user_snr_at_pmax_db", "kappa", "user SNR at P_max [dB]", "κ = P_max T / E^s"))
+
+
+def verdict_count(points: pd.DataFrame, n_claims: int, outputs: Sequence[str]) -> None:
+    """Scatter of the number of ``n_claims`` discriminating claims holding at each point (``holding``); points
+    without extra loss (the paper's free-space model) ringed; points that could not be judged as crosses."""
+    ok = points[points.error.fillna("") == ""]
+    bad = points[points.error.fillna("") != ""]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), constrained_layout=True)
+    for ax, (x, y, xl, yl) in zip(axes, PANELS):
+        sc = ax.scatter(ok[x], ok[y], c=ok.holding, cmap="viridis", vmin=0, vmax=n_claims, s=22)
+        free = ok[ok.extra_loss_db.fillna(0.0) == 0.0] if "extra_loss_db" in ok else ok
+        ax.scatter(free[x], free[y], facecolors="none", edgecolors="k", s=48, linewidths=0.6,
+                   label="extra loss 0 (free space)")
+        if len(bad) and x in bad and y in bad:
+            ax.scatter(bad[x], bad[y], marker="x", c="r", s=20, label="not judged")
+        ax.set_xlabel(xl)
+        ax.set_ylabel(yl)
+        ax.legend(loc="best", fontsize=8)
+    fig.colorbar(sc, ax=axes, label=f"discriminating claims holding (of {n_claims})")
+    for out in outputs:
+        fig.savefig(out, dpi=150)
+    plt.close(fig)

@@ -1,0 +1,59 @@
+# The claim map (not part of the default target): snakemake -c2 maps
+# A scrambled Sobol design over the six effective coordinates of reproisar.study.maps (config `maps`), judged
+# on every claim in batch jobs whose points follow from their index alone (a killed map resumes; a cluster
+# profile spreads the batches), then the map's tables and figure under results/maps/.
+MAPS = CFG["maps"] or {"seed": 0, "points": 0, "batch_size": 1}  # a config without a map: no batch
+MAP_BATCHES = list(range(-(-MAPS["points"] // MAPS["batch_size"])))
+
+
+rule map_batch:
+    """One batch of the map: every point's coordinates, raw parameters, verdicts and margins."""
+    input:
+        lib("map_batch.py"),
+    output:
+        "results/maps/batches/batch_{batch}.csv",
+    log:
+        "logs/maps/batch_{batch}.log",
+    benchmark:
+        "results/benchmarks/maps/batch_{batch}.tsv"
+    params:
+        scenario=CFG["scenario"],
+        figures=CFG["figures"],
+        ao=CFG["ao"],
+        calibration=CFG["calibration"],
+        maps=MAPS,
+    script:
+        "../scripts/map_batch.py"
+
+
+rule map_summary:
+    """Where each claim holds, the largest sets holding at once, every pair, the verdict-count figure."""
+    input:
+        lib("map_summary.py"),
+        batches=expand("results/maps/batches/batch_{batch}.csv", batch=MAP_BATCHES),
+    output:
+        points="results/maps/points.csv",
+        coordinates="results/maps/coordinates.csv",
+        claims="results/maps/claims.csv",
+        largest="results/maps/largest.csv",
+        pairs="results/maps/pairs.csv",
+        png="results/maps/verdict_count.png",
+        pdf="results/maps/verdict_count.pdf",
+    log:
+        "logs/maps/summary.log",
+    benchmark:
+        "results/benchmarks/maps/summary.tsv"
+    params:
+        scenario=CFG["scenario"],
+        figures=CFG["figures"],
+        ao=CFG["ao"],
+        calibration=CFG["calibration"],
+        maps=MAPS,
+    script:
+        "../scripts/map_summary.py"
+
+
+rule maps:
+    """The claim map: snakemake -c2 maps."""
+    input:
+        rules.map_summary.output,
