@@ -103,5 +103,5 @@ calibration:
 # follows from their index alone (results/maps/)
 maps:
   seed: 20261217
-  points: 512       # about 5-6 core-seconds each (benchmarks/bench_candidate.py): about 25 min on 2 cores
+  points: 256       # a power of 2 (the Sobol balance); the time per point is in docs/benchmarks.md
   batch_size: 16    # points per batch job

@@ -17,6 +17,7 @@ from reproisar.jobs import verify as R
 from reproisar.output import io
 from reproisar.output.figures import FIGURES
 from reproisar.study import config as C
+from reproisar.study import maps as M
 from reproisar.study import scenario_sets as S
 from reproisar.study.claims import CHECKS
 from reproisar.study.errata import ERRATA_VARIANTS
@@ -355,19 +356,19 @@ def test_editing_a_library_module_reruns_exactly_what_can_run_it(copy_of_built, 
 
 def test_the_map_builds_from_its_batches_and_a_batch_rerun_gives_its_rows(tmp_path):
     """`snakemake maps` on the tiny config with a 3-point map in batches of 2: every point judged once, the
-    tables and figure written; a batch deleted and rebuilt comes back with the same rows."""
+    tables and figure written; a batch deleted and asked for again comes back with the same rows."""
     cfg = tmp_path / "map.yaml"
     cfg.write_text(TINY.read_text() + "maps: {seed: 3, points: 3, batch_size: 2}\n")
     out = snakemake(tmp_path, "-c2", "maps", config=cfg)
     assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]
     maps = tmp_path / "results" / "maps"
     points = io.read_table(maps / "points.csv")
-    assert points.point.tolist() == [0, 1, 2] and (points.error.fillna("") == "").all()
+    assert points.point.tolist() == [0, 1, 2] and M.no_error(points).all()
     assert all(f"verdict_{c}" in points for c in CHECKS)
     assert (maps / "verdict_count.png").stat().st_size > 0 and len(io.read_table(maps / "pairs.csv")) > 0
     batch = maps / "batches" / "batch_1.csv"
     before = io.read_table(batch).drop(columns="cpu_s")
-    batch.unlink()
-    again = snakemake(tmp_path, "-c2", "maps", config=cfg)
+    batch.unlink()  # Snakemake leaves a missing intermediate alone while its downstream is up to date: ask for it
+    again = snakemake(tmp_path, "-c2", "results/maps/batches/batch_1.csv", config=cfg)
     assert again.returncode == 0, (again.stdout + again.stderr)[-3000:]
     pd.testing.assert_frame_equal(io.read_table(batch).drop(columns="cpu_s"), before)

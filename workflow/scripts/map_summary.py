@@ -9,5 +9,5 @@ cfg = C.validate_config({"scenario": p.scenario, "figures": p.figures, "ao": p.a
 points = maps.make_map(cfg, sm.input.batches, {"points": o.points, "coordinates": o.coordinates, "claims": o.claims,
                                                "largest": o.largest, "pairs": o.pairs, "figure": [o.png, o.pdf]})
 with open(sm.log[0], "w") as log:
-    print(f"{len(points)} points, {int((points.error.fillna('') != '').sum())} not judged; the most "
+    print(f"{len(points)} points, {int((~maps.M.no_error(points)).sum())} not judged; the most "
           f"discriminating claims holding at once: {int(points.holding.max())}", file=log)

@@ -18,8 +18,8 @@ PANELS = (("user_snr_at_pmax_db", "start_distance_m", "user SNR at P_max [dB]", 
 def verdict_count(points: pd.DataFrame, n_claims: int, outputs: Sequence[str]) -> None:
     """Scatter of the number of ``n_claims`` discriminating claims holding at each point (``holding``); points
     without extra loss (the paper's free-space model) ringed; points that could not be judged as crosses."""
-    ok = points[points.error.fillna("") == ""]
-    bad = points[points.error.fillna("") != ""]
+    bad = points.error.notna() & (points.error != "")  # a point that could not be judged keeps its reason
+    ok, bad = points[~bad], points[bad]
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4), constrained_layout=True)
     for ax, (x, y, xl, yl) in zip(axes, PANELS):
         sc = ax.scatter(ok[x], ok[y], c=ok.holding, cmap="viridis", vmin=0, vmax=n_claims, s=22)

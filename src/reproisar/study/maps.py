@@ -236,12 +236,17 @@ def judge_batch(cfg: Mapping[str, Any], batch: int, progress=None) -> pd.DataFra
 
 
 # ---------------------------------------------------------------------------------------------- what it says
+def no_error(df: pd.DataFrame) -> pd.Series:
+    """Whether each point was judged without an error (a column read back empty is NaN)."""
+    return df.error.isna() | (df.error == "")
+
+
 def judged(df: pd.DataFrame, claim_id: str) -> pd.Series:
     """Whether each point judged ``claim_id`` (a verdict other than not testable; errors excluded)."""
     v = df.get(f"verdict_{claim_id}")
     if v is None:
         return pd.Series(False, index=df.index)
-    return (df.error.fillna("") == "") & v.notna() & (v != "not testable")
+    return no_error(df) & v.notna() & (v != "not testable")
 
 
 def holds(df: pd.DataFrame, claim_id: str) -> pd.Series:
@@ -269,8 +274,8 @@ def largest_sets(df: pd.DataFrame, claims, top: int = 5) -> pd.DataFrame:
     claims that fail there."""
     count = sum(holds(df, c).astype(int) for c in claims)
     out = df.assign(holding=count).sort_values(["holding", "point"], ascending=[False, True]).head(top)
-    failing = [", ".join(c for c in claims if r[f"verdict_{c}"] != REPRODUCED) if r.error == "" else r.error
-               for _, r in out.iterrows()]
+    failing = [", ".join(c for c in claims if r[f"verdict_{c}"] != REPRODUCED) if ok else r.error
+               for ok, (_, r) in zip(no_error(out), out.iterrows())]
     return out[["point", "holding", *NAMES]].assign(failing=failing).reset_index(drop=True)
 
 
