@@ -125,3 +125,19 @@ def test_regions_and_the_largest_sets_read_the_holding_points():
     top = M.largest_sets(df, ["a", "b", "c"], top=2)
     assert top.point.tolist() == [0, 1] and top.holding.tolist() == [2, 1]  # ties: the first point
     assert top.failing[0] == "b"
+
+
+def test_a_replayed_batch_is_compared_value_by_value_naming_the_first_difference():
+    saved = synthetic().assign(cpu_s=1.0)
+    assert M.replay_differences(saved, saved.assign(cpu_s=9.0)) == []  # the CPU time is not compared
+    moved = saved.copy()
+    moved.loc[2, "margin_a"] = -0.3 * (1 + 1e-3)
+    moved.loc[1, "verdict_b"] = REPRODUCED
+    found = M.replay_differences(saved, moved)
+    assert found == ["point 2, margin_a: saved -0.3, again -0.3003",  # in the order of the columns
+                     "point 1, verdict_b: saved 'not reproduced', again 'reproduced'"]
+    assert M.replay_differences(saved, moved.assign(margin_a=saved.margin_a * (1 + 1e-9)).assign(
+        verdict_b=saved.verdict_b)) == []  # within the tolerance
+    drawn = saved.assign(u_kappa=0.25)
+    assert "the design changed" in M.replay_differences(drawn, drawn.assign(u_kappa=0.75))[0]
+    assert M.replay_differences(saved, saved.iloc[:3])[0].startswith("points [0, 1, 2] differ")

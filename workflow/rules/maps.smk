@@ -57,3 +57,18 @@ rule maps:
     """The claim map: snakemake -c2 maps."""
     input:
         rules.map_summary.output,
+
+
+rule map_replay:
+    """The map's first batch judged again against the committed one (config/maps_first_batch.csv): CI fails
+    if a verdict, an error or a number differs (numbers to 1e-6 relative), naming the first point and column."""
+    input:
+        lib("map_replay.py"),
+        saved="config/maps_first_batch.csv",
+        again="results/maps/batches/batch_0.csv",
+    output:
+        "results/maps/replay.txt",
+    log:
+        "logs/maps/replay.log",
+    script:
+        "../scripts/map_replay.py"

@@ -46,3 +46,19 @@ def make_map(cfg: Mapping[str, Any], batch_csvs: Sequence, outputs: Mapping[str,
     io.write_table(M.pairs(points, disc), outputs["pairs"])
     verdict_count(points, len(disc), outputs["figure"])
     return points
+
+
+def replay(saved_csv, again_csv, out_txt, log_path) -> None:
+    """Compare the map's first batch judged again (``again_csv``, verified) with the committed one
+    (``saved_csv``): write ``out_txt`` if they agree; otherwise exit 1 naming every difference."""
+    saved, again = pd.read_csv(saved_csv), io.read_table(again_csv)
+    found = M.replay_differences(saved, again)
+    text = (f"the map's first batch ({len(saved)} points) reproduced: every verdict, error and number as "
+            f"committed in {saved_csv}" if not found else
+            f"the map's first batch differs from {saved_csv}:\n" + "\n".join(found))
+    with open(log_path, "w") as log:
+        print(text, file=log)
+    if found:
+        raise SystemExit(text)
+    with open(out_txt, "w") as f:
+        print(text, file=f)

@@ -301,3 +301,29 @@ def pairs(df: pd.DataFrame, claims) -> pd.DataFrame:
                     row["closest_miss_point"], row["closest_miss_margin"] = int(miss.point[k]), float(miss.m[k])
             rows.append(row)
     return pd.DataFrame(rows)
+
+
+def replay_differences(saved: pd.DataFrame, again: pd.DataFrame, rtol: float = 1e-6) -> list[str]:
+    """How a batch judged again differs from the same batch saved (empty if it does not): the points, the
+    columns, then each value (verdicts and errors exactly, numbers to ``rtol``; the CPU time is not compared).
+    A difference in a ``u_`` column means the design changed (the seed or the batch size)."""
+    out = []
+    if saved.point.tolist() != again.point.tolist():
+        return [f"points {again.point.tolist()} differ from the saved {saved.point.tolist()}"]
+    cols = [c for c in saved.columns if c != "cpu_s"]
+    missing = sorted(set(cols) ^ (set(again.columns) - {"cpu_s"}))
+    if missing:
+        out.append(f"columns differ: {missing}")
+    for c in (c for c in cols if c in again.columns):
+        a, b = saved[c], again[c]
+        numeric = pd.api.types.is_numeric_dtype(a) and pd.api.types.is_numeric_dtype(b)
+        if numeric:
+            same = np.isclose(a.to_numpy(float), b.to_numpy(float), rtol=rtol, atol=0.0, equal_nan=True)
+        else:
+            same = (a.fillna("").astype(str) == b.fillna("").astype(str)).to_numpy()
+        if not same.all():
+            k = int(np.flatnonzero(~same)[0])
+            hint = " (the design changed: seed or batch size)" if c.startswith("u_") else ""
+            va, vb = (f"{float(x):.10g}" if numeric else repr(x) for x in (a.iloc[k], b.iloc[k]))
+            out.append(f"point {int(saved.point.iloc[k])}, {c}: saved {va}, again {vb}{hint}")
+    return out
