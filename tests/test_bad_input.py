@@ -1,6 +1,7 @@
 """Every class of bad input is rejected before any solve: exit code 2 and one line naming the parameter
 (or file, option, run id), through the CLI, the API and the workflow config check."""
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -354,3 +355,16 @@ def test_a_trust_region_that_barely_shrinks_stops_at_the_solve_bound():
     assert res.status in ("iteration_cap", "converged")
     if res.status == "iteration_cap":
         assert "max_solves = 6" in res.stop_reason
+
+
+def test_a_derived_value_written_by_hand_is_refused_not_dropped():
+    """A derived parameter given with provenance "derived" is derived again; a value that disagrees with the
+    derivation (written by hand, labelled derived) is a one-line error naming it and both values, while a record
+    read back (the same value) loads."""
+    from reproisar.core.scenario import Scenario, ScenarioError
+
+    with pytest.raises(ScenarioError, match=r"'rho0_db' = -30 dB is labelled derived, but physics derives -52.44"):
+        Scenario.from_dict({"rho0_db": {"value": -30, "provenance": "derived", "source": "by hand"}})
+    s = Scenario(p_max_w=45.0)
+    back = Scenario.from_dict(json.loads(json.dumps(s.to_dict())))
+    assert back.values() == s.values()

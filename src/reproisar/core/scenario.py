@@ -3,13 +3,9 @@
 A :class:`Scenario` is immutable. The parameter table (symbol, unit, documented range, default and
 :class:`Provenance` of each) is :data:`reproisar.core.parameters.PARAMETERS`.
 
-Values are stored in the units their names end with (``_m``, ``_s``, ``_w``,
-``_j``, ``_hz``, ``_k``, ``_rad``, ``_mps``, ``_db``/``_dbi``/``_dbm``); the
-linear/SI forms used by the physics are exposed as properties
-(``scenario.g_t``, ``scenario.noise_power_w``, ...).
-
-Every bad value raises :class:`ScenarioError` naming the parameter, the value
-and what was expected. Nothing is clamped.
+Values are stored in the units their names end with (``_m``, ``_s``, ``_w``, ``_j``, ``_hz``, ``_k``, ``_rad``,
+``_mps``, ``_db``/``_dbi``/``_dbm``); the linear/SI forms of the physics are properties (``scenario.g_t``, ...).
+Every bad value raises :class:`ScenarioError` naming the parameter, the value and what was expected.
 
 Physics ties some parameters to others, so they are derived, not set (:data:`DERIVED`): the gain at 1 m is
 free space at the carrier, (λ/4π)²; the user's noise is k T0 B F_u; the communication bandwidth is the one
@@ -114,8 +110,10 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
                 if not isinstance(p, Provenance):
                     raise ScenarioError(f"provenance of {name!r} must be a Provenance; got {p!r}")
                 prov[name] = p
-        # a derived parameter passed with provenance "derived" (a record read back) is derived again
-        values = {k: v for k, v in values.items() if not (k in DERIVED and prov[k].kind == "derived")}
+        # a derived parameter passed with provenance "derived" (a record read back) is derived again, and must
+        # agree with its derivation (a value written by hand and labelled derived is refused, never dropped)
+        relabelled = {k: v for k, v in values.items() if k in DERIVED and prov[k].kind == "derived"}
+        values = {k: v for k, v in values.items() if k not in relabelled}
         checked = {name: _check_value(SPECS[name], v) for name, v in values.items()}
         set_apart = [n for n in DERIVED if n in checked]
         if set_apart and not allow_unphysical:
@@ -130,6 +128,11 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
             if n not in checked:
                 full[n] = checked[n] = _check_value(SPECS[n], _derive(n, full))
                 prov[n] = SPECS[n].provenance
+        for n, v in relabelled.items():
+            if not math.isclose(_check_value(SPECS[n], v), checked[n], rel_tol=1e-9, abs_tol=1e-12):
+                raise ScenarioError(f"parameter {n!r} = {v!r} {SPECS[n].unit} is labelled derived, but physics derives "
+                                    f"{checked[n]:.6g} {SPECS[n].unit} ({SPECS[n].provenance.source}); drop the "
+                                    "entry, or set it without provenance and allow_unphysical: true")
         super().__init__(provenance=prov, allow_unphysical=allow_unphysical, **checked)
         for name in SPECS:
             if name not in checked:
