@@ -119,3 +119,18 @@ def test_an_edited_table_is_refused_and_rebuilt(tmp_path):
     io.checksum_path(t).unlink()  # a table without its checksum is not trusted either
     with pytest.raises(io.RunOutputError, match="checksum file"):
         io.read_table(t)
+
+
+def test_a_checksum_whose_size_is_not_an_integer_is_a_malformed_checksum_not_a_crash(tmp_path):
+    """The guard reads every table's checksum at DAG build: a size field that is not an integer names the
+    file as malformed (and the guard rebuilds it) instead of raising ValueError in every invocation."""
+    from reproisar.jobs.verify import invalidate_edited_tables
+
+    t = tmp_path / "t.csv"
+    io.write_table(pd.DataFrame({"x": [1.0]}), t)
+    digest = io.checksum_path(t).read_text().split()[0]
+    io.checksum_path(t).write_text(f"{digest}  twelve\n")
+    assert "malformed" in io.table_problem(t)
+    with pytest.raises(io.RunOutputError, match="malformed"):
+        io.read_table(t)
+    assert invalidate_edited_tables([tmp_path])[0].startswith("rebuilding") and not t.exists()

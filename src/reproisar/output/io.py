@@ -163,10 +163,11 @@ def table_problem(path: str | Path) -> str | None:
         return f"{path}: missing"
     try:
         digest, size = side.read_text(encoding="utf-8").split()
-    except (OSError, ValueError, UnicodeDecodeError):
+        size = int(size)
+    except (OSError, ValueError, UnicodeDecodeError):  # missing, unreadable, or a size that is not an integer
         return f"{path}: its checksum file {side.name} is missing or malformed (edited, or an older version)"
     data = path.read_bytes()
-    if len(data) != int(size) or hashlib.sha256(data).hexdigest() != digest:
+    if len(data) != size or hashlib.sha256(data).hexdigest() != digest:
         return f"{path}: {len(data)} bytes whose SHA-256 differs from the {size} bytes recorded in {side.name}: edited"
     return None
 
