@@ -2,8 +2,12 @@
 # A scrambled Sobol design over the six effective coordinates of reproisar.study.maps (config `maps`), judged
 # on every claim in batch jobs whose points follow from their index alone (a killed map resumes; a cluster
 # profile spreads the batches), then the map's tables and figure under results/maps/.
+from reproisar.study.maps import n_batches
+
 MAPS = CFG["maps"] or {"seed": 0, "points": 0, "batch_size": 1}  # a config without a map: no batch
-MAP_BATCHES = list(range(-(-MAPS["points"] // MAPS["batch_size"])))
+MAP_BATCHES = list(range(n_batches(MAPS)))
+#: what a map job reads (its one param): the link-budget scenario, the grids, the AO options, the box, the map
+MAP_CFG = {**{k: CFG[k] for k in ("scenario", "figures", "ao", "calibration")}, "maps": MAPS}
 
 
 rule map_batch:
@@ -17,11 +21,7 @@ rule map_batch:
     benchmark:
         "results/benchmarks/maps/batch_{batch}.tsv"
     params:
-        scenario=CFG["scenario"],
-        figures=CFG["figures"],
-        ao=CFG["ao"],
-        calibration=CFG["calibration"],
-        maps=MAPS,
+        cfg=MAP_CFG,
     script:
         "../scripts/map_batch.py"
 
@@ -44,11 +44,7 @@ rule map_summary:
     benchmark:
         "results/benchmarks/maps/summary.tsv"
     params:
-        scenario=CFG["scenario"],
-        figures=CFG["figures"],
-        ao=CFG["ao"],
-        calibration=CFG["calibration"],
-        maps=MAPS,
+        cfg=MAP_CFG,
     script:
         "../scripts/map_summary.py"
 

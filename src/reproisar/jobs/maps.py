@@ -13,6 +13,13 @@ from ..study import maps as M
 from ..study.kinds import DISCRIMINATING, KINDS
 
 
+def map_config(cfg: Mapping[str, Any]) -> dict[str, Any]:
+    """The map jobs' config (the rule's one param: scenario, grids, AO options, box, map), validated."""
+    from ..study.config import validate_config
+
+    return validate_config(dict(cfg), "the map's config")
+
+
 def run_batch(cfg: Mapping[str, Any], batch: int, out_csv, log_path) -> pd.DataFrame:
     """Batch ``batch`` of the map judged (one line per point in ``log_path``), written to ``out_csv``."""
     with open(log_path, "w") as log:
