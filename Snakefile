@@ -29,7 +29,6 @@ include: "workflow/rules/certify.smk"
 include: "workflow/rules/imaging.smk"
 include: "workflow/rules/thresholds.smk"
 include: "workflow/rules/beyond.smk"
-include: "workflow/rules/calibrate.smk"
 include: "workflow/rules/maps.smk"
 
 

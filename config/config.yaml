@@ -100,8 +100,16 @@ calibration:
 
 # The claim map (snakemake -c2 maps; not part of the default target): a scrambled Sobol design over the six
 # effective coordinates of reproisar.study.maps, seeded, judged on every claim in batch jobs whose content
-# follows from their index alone (results/maps/)
+# follows from their index alone, then bisection along each claim's boundary and the robustness of the largest
+# holding sets (reproisar.study.map_refine). snakemake -c2 map_adopt makes it the committed record
+# (config/map_points.csv), from which the default target builds results/maps/ and figures/maps/.
 maps:
   seed: 20261217
-  points: 256       # a power of 2 (the Sobol balance); the time per point is in docs/benchmarks.md
-  batch_size: 16    # points per batch job
+  points: 256       # the design: a power of 2 (the Sobol balance); the time per point is in docs/benchmarks.md
+  batch_size: 16    # design points per batch job
+  jobs: 2           # jobs per refinement round and for the robustness stage
+  # per discriminating claim, the closest (holding, failing) pairs of design points, bisected `steps` times
+  refine: {pairs_per_claim: 2, steps: 3}
+  # the top `candidates` points (and as many without extra loss), each with `neighbours` points in the cube of
+  # half-width `radius` (a share of each coordinate's drawn range) around it
+  robustness: {candidates: 3, neighbours: 8, radius: 0.03}

@@ -11,6 +11,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from reproisar.study import config as C
+from reproisar.study import map_findings as F
+from reproisar.study import map_refine as R
 from reproisar.study import maps as M
 from reproisar.study.claims import REPRODUCED
 
@@ -59,12 +61,18 @@ def test_any_point_of_the_cube_is_physical_and_lands_on_its_snr(u):
 
 
 def test_the_snr_carriers_move_in_their_order():
-    """Below the link-budget SNR the extra loss moves first; the noise figure only once the loss is at its
-    end; above it the noise figure falls first, then the gain rises."""
+    """Below the link-budget SNR the noise figure moves first, then the gain, and the extra loss only once the
+    receiver is at its worst (free space as far down as the receivers reach); above it the noise figure falls
+    first, then the gain rises."""
     fixed = {"p_max_w": 50.0, "processing_gain": 1.5e6, "uav_x0_m": 0.0, "uav_y0_m": 0.0, "haps_radius_m": 1000.0}
     base = M.user_snr_at_pmax_db(C.base_scenario(CFG))
-    assert set(M._carry_snr(CFG, fixed, base - 5.0)) == {"extra_loss_db"}
-    assert M._carry_snr(CFG, fixed, base - 20.0)["extra_loss_db"] == BOX["extra_loss_db"]["range"][1]
+    assert set(M._carry_snr(CFG, fixed, base - 5.0)) == {"user_noise_figure_db"}
+    worst_receiver = M._carry_snr(CFG, fixed, base - 9.0 + 1e-6)
+    assert "extra_loss_db" not in worst_receiver and "user_rx_gain_dbi" in worst_receiver
+    deep = M._carry_snr(CFG, fixed, base - 20.0)
+    assert deep["user_noise_figure_db"] == BOX["user_noise_figure_db"]["range"][1]
+    assert deep["user_rx_gain_dbi"] == BOX["user_rx_gain_dbi"]["range"][0]
+    assert 0.0 < deep["extra_loss_db"] < BOX["extra_loss_db"]["range"][1]
     up = M._carry_snr(CFG, fixed, base + 6.0)
     assert up["user_noise_figure_db"] == BOX["user_noise_figure_db"]["range"][0] and "user_rx_gain_dbi" in up
 
@@ -90,7 +98,19 @@ def test_a_point_off_the_cube_is_refused_with_its_values():
 @pytest.mark.parametrize("value", [0, -3, 2.5, True, None])
 def test_bad_map_settings_are_one_line_errors(value):
     with pytest.raises(C.ConfigError, match=r"maps.points = .*expected an integer in \[1, 100000\]"):
-        C.validate_config({**CFG, "maps": {"seed": 1, "points": value, "batch_size": 4}})
+        C.validate_config({**CFG, "maps": {**CFG["maps"], "points": value}})
+
+
+@pytest.mark.parametrize("key, value, match", [
+    ("refine", {"pairs_per_claim": -1, "steps": 3},
+     r"maps.refine.pairs_per_claim = -1; expected an integer in \[0, 100\]"),
+    ("refine", {"pairs_per_claim": 2, "steps": 2.5}, r"maps.refine.steps = 2.5"),
+    ("robustness", {"candidates": 3, "neighbours": 8, "radius": 0.0},
+     r"maps.robustness.radius = 0.0; expected a number in \(0, 0.5\]"),
+    ("jobs", 0, r"maps.jobs = 0; expected an integer in \[1, 1000\]")])
+def test_bad_refinement_and_robustness_settings_are_one_line_errors(key, value, match):
+    with pytest.raises(C.ConfigError, match=match):
+        C.validate_config({**CFG, "maps": {**CFG["maps"], key: value}})
 
 
 def synthetic():
@@ -101,6 +121,7 @@ def synthetic():
     df = pd.DataFrame({"point": range(4), "error": ""})
     for k, n in enumerate(M.NAMES):
         df[n] = np.arange(4.0) + k
+        df[f"u_{n}"] = np.arange(4.0) / 4
     for c in v:
         df[f"verdict_{c}"] = [name[x] for x in v[c]]
         df[f"margin_{c}"] = m[c]
@@ -108,7 +129,7 @@ def synthetic():
 
 
 def test_pairs_name_the_closest_miss_of_a_pair_that_never_holds_together():
-    p = M.pairs(synthetic(), ["a", "b", "c"]).set_index(["claim_a", "claim_b"])
+    p = F.pairs(synthetic(), ["a", "b", "c"]).set_index(["claim_a", "claim_b"])
     ab = p.loc[("a", "b")]
     assert ab.both_hold == 0 and ab.judged_both == 3 and ab.a_holds == 2 and ab.b_holds == 1
     assert ab.closest_miss_point == 1 and ab.closest_miss_margin == pytest.approx(-0.05)
@@ -118,26 +139,137 @@ def test_pairs_name_the_closest_miss_of_a_pair_that_never_holds_together():
 
 def test_regions_and_the_largest_sets_read_the_holding_points():
     df = synthetic()
-    r = M.claim_regions(df, ["a", "b"]).set_index("claim_id")
+    r = F.claim_regions(df, ["a", "b"]).set_index("claim_id")
     assert r.loc["a", "holds"] == 2 and r.loc["a", "share"] == pytest.approx(0.5)
     assert r.loc["b", "judged"] == 3  # not testable is not judged
     assert r.loc["a", "kappa_min"] == 1.0 and r.loc["a", "kappa_max"] == 2.0
-    top = M.largest_sets(df, ["a", "b", "c"], top=2)
+    top = F.largest_sets(df, ["a", "b", "c"], top=2)
     assert top.point.tolist() == [0, 1] and top.holding.tolist() == [2, 1]  # ties: the first point
     assert top.failing[0] == "b"
 
 
 def test_a_replayed_batch_is_compared_value_by_value_naming_the_first_difference():
     saved = synthetic().assign(cpu_s=1.0)
-    assert M.replay_differences(saved, saved.assign(cpu_s=9.0)) == []  # the CPU time is not compared
+    assert F.replay_differences(saved, saved.assign(cpu_s=9.0)) == []  # the CPU time is not compared
     moved = saved.copy()
     moved.loc[2, "margin_a"] = -0.3 * (1 + 1e-3)
     moved.loc[1, "verdict_b"] = REPRODUCED
-    found = M.replay_differences(saved, moved)
+    found = F.replay_differences(saved, moved)
     assert found == ["point 2, margin_a: saved -0.3, again -0.3003",  # in the order of the columns
                      "point 1, verdict_b: saved 'not reproduced', again 'reproduced'"]
-    assert M.replay_differences(saved, moved.assign(margin_a=saved.margin_a * (1 + 1e-9)).assign(
+    assert F.replay_differences(saved, moved.assign(margin_a=saved.margin_a * (1 + 1e-9)).assign(
         verdict_b=saved.verdict_b)) == []  # within the tolerance
     drawn = saved.assign(u_kappa=0.25)
-    assert "the design changed" in M.replay_differences(drawn, drawn.assign(u_kappa=0.75))[0]
-    assert M.replay_differences(saved, saved.iloc[:3])[0].startswith("points [0, 1, 2] differ")
+    assert "the design changed" in F.replay_differences(drawn, drawn.assign(u_kappa=0.75))[0]
+    assert F.replay_differences(saved, saved.iloc[:3])[0].startswith("points [0, 1, 2] differ")
+
+
+# ------------------------------------------------------------------------- refinement, robustness, choice
+CLAIM = R.discriminating()[0]
+MAP = {"seed": 5, "points": 4, "batch_size": 4, "jobs": 2, "refine": {"pairs_per_claim": 1, "steps": 3},
+       "robustness": {"candidates": 1, "neighbours": 4, "radius": 0.05}}
+
+
+def cube_rows(us, claim_holds, start=0, stage="design"):
+    """Map rows at unit-cube points ``us``, the claim CLAIM judged by ``claim_holds(u)`` (True, False or None
+    for not testable), its coordinates equal to its unit-cube values."""
+    rows = []
+    for k, u in enumerate(us):
+        h = claim_holds(np.asarray(u))
+        row = {"stage": stage, "point": start + k, "error": "", **dict(zip(R.U_COLS, map(float, u))),
+               **dict(zip(M.NAMES, map(float, u))),
+               f"verdict_{CLAIM}": {True: REPRODUCED, False: "not reproduced", None: "not testable"}[h],
+               f"margin_{CLAIM}": (float(0.3 - u[0]) if h is not None else np.nan)}
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def test_the_unit_cube_is_periodic_in_the_bearing_only():
+    a, b = np.full(6, 0.5), np.full(6, 0.5)
+    a[R.BEARING], b[R.BEARING] = 0.95, 0.05
+    assert R.cube_distance(a, b) == pytest.approx(0.1)
+    assert R.midpoint(a, b)[R.BEARING] == pytest.approx(0.0)
+    a[0], b[0] = 0.95, 0.05  # any other coordinate is not periodic
+    assert R.cube_distance(a, b) == pytest.approx(math.hypot(0.9, 0.1))
+
+
+def test_bisection_halves_each_pair_toward_the_boundary_and_replays_from_the_rows():
+    """The claim holds where u0 < 0.3: one pair (0.1 holds, 0.9 fails); after three rounds its ends bracket 0.3,
+    an eighth of the first distance apart, every midpoint at the index the layout gives it."""
+    rule = lambda u: bool(u[0] < 0.3)  # noqa: E731
+    design = cube_rows([[0.1] + [0.5] * 5, [0.9] + [0.5] * 5, [0.95] + [0.5] * 5, [0.99] + [0.5] * 5], rule)
+    lay = R.layout(MAP)
+    rounds = []
+    for r in range(3):
+        pts = R.round_points(MAP, design, rounds, 0) + R.round_points(MAP, design, rounds, 1)
+        assert [i for i, _ in pts] == [lay["design"] + r * lay["max_pairs"]]
+        rounds.append(cube_rows([u for _, u in pts], rule, start=pts[0][0], stage=f"refine_{r}"))
+    (pair,) = R.pairs_after(MAP, design, rounds)
+    assert pair["steps"] == 3 and pair["u_hold"][0] < 0.3 < pair["u_fail"][0]
+    assert R.cube_distance(pair["u_hold"], pair["u_fail"]) == pytest.approx(0.8 / 8)
+    with pytest.raises(ValueError, match="past the 3 rounds"):
+        R.round_points(MAP, design, rounds, 0)
+    b = F.boundaries(MAP, design, rounds, pd.concat([design, *rounds]))
+    assert b.distance.iloc[0] == pytest.approx(0.1) and b.first_distance.iloc[0] == pytest.approx(0.8)
+    assert b.user_snr_at_pmax_db_hold.iloc[0] < 0.3 < b.user_snr_at_pmax_db_fail.iloc[0]
+    with pytest.raises(ValueError, match="round 1 lacks point"):  # a round's rows missing: named, never skipped
+        R.pairs_after(MAP, design, [rounds[0], rounds[1].iloc[:0]])
+
+
+def test_a_midpoint_that_does_not_judge_the_claim_ends_its_pair():
+    rule = lambda u: None if 0.4 < u[0] < 0.6 else bool(u[0] < 0.3)  # noqa: E731
+    design = cube_rows([[0.1] + [0.5] * 5, [0.9] + [0.5] * 5], rule)
+    pts = R.round_points(MAP, design, [], 0) + R.round_points(MAP, design, [], 1)
+    first = cube_rows([u for _, u in pts], rule, start=pts[0][0], stage="refine_0")
+    (pair,) = R.pairs_after(MAP, design, [first])
+    assert not pair["active"] and "did not judge" in pair["ended"]
+    assert R.round_points(MAP, design, [first], 0) == []
+
+
+def test_robustness_neighbours_follow_from_the_seed_and_stay_in_the_cube():
+    rule = lambda u: bool(u[0] < 0.3)  # noqa: E731
+    design = cube_rows([[0.1, 0.5, 0.5, 0.5, 0.99, 0.0], [0.9] + [0.5] * 5], rule).assign(extra_loss_db=[3.0, 0.0])
+    cands = R.candidates(MAP, design)
+    assert cands.point.tolist() == [0, 1] and cands.pool.tolist() == ["all", "free_space"]
+    both = R.neighbour_points(MAP, cands, 0) + R.neighbour_points(MAP, cands, 1)
+    assert sorted(i for i, _, _ in both) == list(range(R.layout(MAP)["first_robust"],
+                                                       R.layout(MAP)["first_robust"] + 8))
+    again = R.neighbour_points(MAP, cands, 0)
+    assert [i for i, _, _ in again] == [i for i, _, _ in R.neighbour_points(MAP, cands, 0)]
+    for _, c, u in both:
+        assert np.all((u >= 0) & (u <= 1))
+        assert R.cube_distance(u, R.u_of(design[design.point == c])[0]) <= 0.05 * math.sqrt(6) + 1e-12
+
+
+def test_the_choice_takes_the_most_claims_then_the_most_robust_and_a_free_space_point_beside_a_lossy_one():
+    rob = pd.DataFrame({"point": [7, 3, 9, 4], "holding": [5, 5, 4, 4], "extra_loss_db": [2.0, 1.0, 0.0, 0.0],
+                        "keep_every_verdict": [0.5, 0.75, 0.25, 0.25]})
+    assert F.choose(rob) == {"physical": 3, "free_space": 4}  # ties in robustness: the lower index
+    assert F.choose(rob.assign(extra_loss_db=0.0)) == {"physical": 3}
+
+
+def test_points_near_both_boundaries_are_counted():
+    df = synthetic()
+    for n in R.U_COLS:
+        df[n] = [0.0, 0.2, 0.25, 0.5]
+    near = F.near_boundary(df, "a", k=1)
+    assert near.tolist() == [False, True, True, False]  # nearest: 0-1, 1-2, 2-1, 3-2; a flips between 1 and 2
+    p = F.pairs(df, ["a", "b", "c"]).set_index(["claim_a", "claim_b"])
+    assert p.loc[("a", "b"), "near_both"] >= 1
+
+
+def test_a_chosen_point_becomes_a_set_that_the_pipeline_accepts(tmp_path):
+    from reproisar.core.yamlfile import dump_yaml
+    from reproisar.study import scenario_sets as S
+
+    u = np.array([0.1, 0.6, 0.4, 0.3, 0.7, 0.2])
+    over = M.point_overrides(CFG, u)
+    row = pd.Series({"point": 12, **over, **M.coordinates(scenario_of(u))})
+    rob = pd.Series({"holding": 20, "radius": 0.03, "neighbours": 8, "keep_every_verdict": 0.875})
+    body = F.set_file(CFG["maps"], "physical", row, rob, BOX)
+    assert body["map_point"]["point"] == 12 and set(body["scenario"]) == set(over)
+    dump_yaml(body, tmp_path / "physical.yaml")
+    cfg = {**CFG, "scenario_sets": {"link_budget": None, "physical": str(tmp_path / "physical.yaml")}}
+    scn = C.base_scenario(S.set_config(cfg, "physical", tmp_path))
+    assert M.coordinates(scn)["kappa"] == pytest.approx(row.kappa, rel=1e-9)
+    assert not scn.allow_unphysical

@@ -354,18 +354,44 @@ def test_editing_a_library_module_reruns_exactly_what_can_run_it(copy_of_built, 
     assert job_counts(out.stdout + out.stderr) == expected
 
 
-def test_the_map_builds_from_its_batches_and_a_batch_rerun_gives_its_rows(tmp_path):
-    """`snakemake maps` on the tiny config with a 3-point map in batches of 2: every point judged once, the
-    tables and figure written; a batch deleted and asked for again comes back with the same rows."""
+def test_the_map_builds_refines_is_adopted_and_a_batch_rerun_gives_its_rows(tmp_path):
+    """`snakemake maps` on the tiny config with a 3-point design in batches of 2, one bisection round and one
+    neighbour per robustness candidate: every point judged once; `map_adopt` makes it the record and writes the
+    chosen set; the map's tables, figures and report section then build from the record, and refuse a set file
+    that is not the map's choice; a batch deleted and asked for again comes back with the same rows."""
+    import yaml
+
+    phys = tmp_path / "physical.yaml"
+    shutil.copy(REPO / "tests" / "data" / "tiny_physical.yaml", phys)
+    body = yaml.safe_load(TINY.read_text())
+    body["scenario_sets"] = {"link_budget": None, "physical": str(phys)}
+    body["maps"] = {"seed": 3, "points": 3, "batch_size": 2, "jobs": 2, "refine": {"pairs_per_claim": 1, "steps": 1},
+                    "robustness": {"candidates": 1, "neighbours": 1, "radius": 0.05}}
     cfg = tmp_path / "map.yaml"
-    cfg.write_text(TINY.read_text() + "maps: {seed: 3, points: 3, batch_size: 2}\n")
+    cfg.write_text(yaml.safe_dump(body))
     out = snakemake(tmp_path, "-c2", "maps", config=cfg)
     assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]
     maps = tmp_path / "results" / "maps"
     points = io.read_table(maps / "points.csv")
-    assert points.point.tolist() == [0, 1, 2] and M.no_error(points).all()
-    assert all(f"verdict_{c}" in points for c in CHECKS)
-    assert (maps / "verdict_count.png").stat().st_size > 0 and len(io.read_table(maps / "pairs.csv")) > 0
+    assert points.point.is_unique and points[points.stage == "design"].point.tolist() == [0, 1, 2]
+    assert set(points.stage) <= {"design", "refine_0", "robust"} and (points.stage == "robust").any()
+    assert M.no_error(points).all() and all(f"verdict_{c}" in points for c in CHECKS)
+    assert "no committed record" in (maps / "check.txt").read_text()
+    out = snakemake(tmp_path, "-c2", "map_adopt", config=cfg)
+    assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]
+    record = io.read_table(tmp_path / "config" / "map_points.csv")
+    pd.testing.assert_frame_equal(record, points)
+    chosen = yaml.safe_load(phys.read_text())["map_point"]
+    assert chosen["seed"] == 3 and chosen["point"] in set(points.point)
+    out = snakemake(tmp_path, "-c2", "results/maps/section.md", config=cfg)
+    assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]
+    assert "## Where each claim holds" in (maps / "section.md").read_text()
+    assert (tmp_path / "figures" / "maps" / "boundaries.png").stat().st_size > 0
+    assert io.read_table(maps / "chosen.csv").set_index("scenario_set").point["physical"] == chosen["point"]
+    text = phys.read_text().replace(f"point: {chosen['point']}\n", f"point: {chosen['point'] + 1000}\n")
+    phys.write_text(text)
+    out = snakemake(tmp_path, "-c2", "results/maps/section.md", "--forcerun", "map_summary", config=cfg)
+    assert out.returncode != 0 and "snakemake -c2 map_adopt" in out.stdout + out.stderr
     batch = maps / "batches" / "batch_1.csv"
     before = io.read_table(batch).drop(columns="cpu_s")
     batch.unlink()  # Snakemake leaves a missing intermediate alone while its downstream is up to date: ask for it

@@ -49,6 +49,7 @@ rule reproduction:
         drop="results/single_haps_drop.csv",
         fig9=[f"{ROOTS[s]['tables']}/{t}.csv" for s in SETS for t in ("fig9_single_haps", "consistency", "imaging")],
         thresholds=[f"{ROOTS[s]['thresholds']}.csv" for s in SETS],
+        map_section=MAP_SECTION,
     output:
         "REPRODUCTION.md",
     log:
@@ -59,6 +60,5 @@ rule reproduction:
         table_dirs={s: ROOTS[s]["tables"] for s in SETS},
         scenario=CFG["scenario"],
         sets={s: SET_CFG[s]["scenario"] for s in SETS},
-        findings={s: S.search_findings(CFG, s, workflow.basedir) for s in SETS},
     script:
         "../scripts/reproduction.py"

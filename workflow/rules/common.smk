@@ -7,7 +7,6 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from reproisar.core.scenario import ScenarioError, load_yaml
-from reproisar.jobs import calibration as CJ
 from reproisar.solve.options import cache_memory_bytes
 from reproisar.jobs import files as F
 from reproisar.jobs import verify as R
@@ -49,14 +48,22 @@ BATCHES = {s: C.run_batches(SET_CFG[s]) for s in SETS}
 #: scenario set -> the runs whose bistatic SAR images are formed (the default run and Fig. 4's)
 IMAGED = {s: C.imaged_run_ids(SET_CFG[s]) for s in SETS}
 ERRATA = CFG["errata_variants"]
+#: the claim map's settings (workflow/rules/maps.smk), empty in a config without a map: then no map job, and
+#: REPRODUCTION.md has no map section
+MAPS = CFG["maps"]
+#: the map's committed record, from which the default target builds what the map says
+MAP_RECORD = "config/map_points.csv"
+#: the map's section of REPRODUCTION.md (rule map_summary), when the config has a map
+MAP_SECTION = ["results/maps/section.md"] if MAPS else []
 
 
 wildcard_constraints:
     scenario_set="|".join(SETS),
     run_id=r"[^/]+",
-    stage=r"\d+",
     step=r"\d+",
     batch=r"\d+",
+    round=r"\d+",
+    job=r"\d+",
 
 
 SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
@@ -183,16 +190,3 @@ def batch_mem_mb(s, run_ids):
     return 1 + int(peak + cache_memory_bytes()) // 2**20
 
 
-#: the calibration search's chain (reproisar.jobs.calibration.stage_batches): stage -> its batch files
-SEARCH = "results/calibration/search"
-SEARCH_BATCHES = CJ.stage_batches(CFG, SEARCH)
-
-
-def calibration_batches_before(wildcards):
-    """Every batch file of the stages before ``wildcards.stage`` (what its points are computed from)."""
-    return [p for k in range(int(wildcards.stage)) for p in SEARCH_BATCHES[k]]
-
-
-def calibration_all_batches(wildcards):
-    """Every batch file of every stage of the search."""
-    return [p for batches in SEARCH_BATCHES for p in batches]

@@ -1,17 +1,29 @@
-# The claim map (not part of the default target): snakemake -c2 maps
-# A scrambled Sobol design over the six effective coordinates of reproisar.study.maps (config `maps`), judged
-# on every claim in batch jobs whose points follow from their index alone (a killed map resumes; a cluster
-# profile spreads the batches), then the map's tables and figure under results/maps/.
+# The claim map (snakemake -c2 maps; not part of the default target): a scrambled Sobol design over the six
+# effective coordinates of reproisar.study.maps (config `maps`), judged on every claim in batch jobs whose points
+# follow from their index alone, then bisection rounds along each claim's boundary and the robustness of the
+# largest holding sets (reproisar.study.map_refine), each a fixed number of jobs whose points follow from the
+# stages before them. `snakemake -c2 map_adopt` makes the map the committed record (config/map_points.csv) and
+# writes the scenario sets chosen from it; the default target reads only that record (rule map_summary).
 from reproisar.study.maps import n_batches
 
-MAPS = CFG["maps"] or {"seed": 0, "points": 0, "batch_size": 1}  # a config without a map: no batch
-MAP_BATCHES = list(range(n_batches(MAPS)))
+MAP_BATCHES = list(range(n_batches(MAPS))) if MAPS else []
+MAP_JOBS = list(range(int(MAPS["jobs"]))) if MAPS else []
+MAP_ROUNDS = list(range(int(MAPS["refine"]["steps"]))) if MAPS else []
 #: what a map job reads (its one param): the link-budget scenario, the grids, the AO options, the box, the map
-MAP_CFG = {**{k: CFG[k] for k in ("scenario", "figures", "ao", "calibration")}, "maps": MAPS}
+MAP_CFG = {**{k: CFG[k] for k in ("scenario", "figures", "ao")}, "maps": MAPS,
+           "calibration": {"parameters": CFG["calibration"]["parameters"]}}
+#: the scenario sets chosen from the map and their overrides files (physical, and free_space when built)
+MAP_SETS = {s: str(S.overrides_path(CFG, s, workflow.basedir)) for s in ("physical", "free_space")
+            if s in CFG["scenario_sets"] and MAPS}
+
+
+def map_rounds_before(wildcards):
+    """Every job of the refinement rounds before this one (the bisection's state so far)."""
+    return [f"results/maps/refine/round_{r}_job_{j}.csv" for r in range(int(wildcards.round)) for j in MAP_JOBS]
 
 
 rule map_batch:
-    """One batch of the map: every point's coordinates, raw parameters, verdicts and margins."""
+    """One batch of the map's design: every point's coordinates, raw parameters, verdicts and margins."""
     input:
         lib("map_batch.py"),
     output:
@@ -26,41 +38,113 @@ rule map_batch:
         "../scripts/map_batch.py"
 
 
-rule map_summary:
-    """Where each claim holds, the largest sets holding at once, every pair, the verdict-count figure."""
+rule map_refine:
+    """One job of a bisection round: the midpoints of its active boundary pairs."""
     input:
-        lib("map_summary.py"),
+        lib("map_refine.py"),
         batches=expand("results/maps/batches/batch_{batch}.csv", batch=MAP_BATCHES),
+        rounds=map_rounds_before,
+    output:
+        "results/maps/refine/round_{round}_job_{job}.csv",
+    log:
+        "logs/maps/refine_{round}_{job}.log",
+    benchmark:
+        "results/benchmarks/maps/refine_{round}_{job}.tsv"
+    params:
+        cfg=MAP_CFG,
+    script:
+        "../scripts/map_refine.py"
+
+
+rule map_robust:
+    """One job of the robustness stage: its share of the candidates' neighbours."""
+    input:
+        lib("map_robust.py"),
+        batches=expand("results/maps/batches/batch_{batch}.csv", batch=MAP_BATCHES),
+        rounds=expand("results/maps/refine/round_{r}_job_{j}.csv", r=MAP_ROUNDS, j=MAP_JOBS),
+    output:
+        "results/maps/robust/job_{job}.csv",
+    log:
+        "logs/maps/robust_{job}.log",
+    benchmark:
+        "results/benchmarks/maps/robust_{job}.tsv"
+    params:
+        cfg=MAP_CFG,
+    script:
+        "../scripts/map_robust.py"
+
+
+rule map_points:
+    """Every point of the map, each once, then whether it is the committed record."""
+    input:
+        lib("map_points.py"),
+        batches=expand("results/maps/batches/batch_{batch}.csv", batch=MAP_BATCHES),
+        rounds=expand("results/maps/refine/round_{r}_job_{j}.csv", r=MAP_ROUNDS, j=MAP_JOBS),
+        robust=expand("results/maps/robust/job_{j}.csv", j=MAP_JOBS),
     output:
         points="results/maps/points.csv",
-        coordinates="results/maps/coordinates.csv",
-        claims="results/maps/claims.csv",
-        largest="results/maps/largest.csv",
-        pairs="results/maps/pairs.csv",
-        png="results/maps/verdict_count.png",
-        pdf="results/maps/verdict_count.pdf",
+        check="results/maps/check.txt",
+    log:
+        "logs/maps/points.log",
+    params:
+        cfg=MAP_CFG,
+        record=MAP_RECORD,
+    script:
+        "../scripts/map_points.py"
+
+
+rule maps:
+    """The claim map: snakemake -c2 maps."""
+    input:
+        rules.map_points.output,
+
+
+rule map_adopt:
+    """Make the map just built the committed record and write the scenario sets chosen from it (config/)."""
+    input:
+        lib("map_adopt.py"),
+        points="results/maps/points.csv",
+    log:
+        "logs/maps/adopt.log",
+    params:
+        cfg=MAP_CFG,
+        record=MAP_RECORD,
+        sets=MAP_SETS,
+        fallback_dir=str(Path(workflow.basedir) / "config"),
+    script:
+        "../scripts/map_adopt.py"
+
+
+rule map_summary:
+    """What the committed map says: each claim's region and boundaries, the largest sets and their robustness,
+    every pair, the chosen points (checked against the scenario sets' files), the figures."""
+    input:
+        lib("map_summary.py"),
+        record=MAP_RECORD,
+        sets=list(MAP_SETS.values()),
+    output:
+        **{t: f"results/maps/{t}.csv" for t in ("coordinates", "claims", "boundaries", "largest", "robustness",
+                                               "pairs", "chosen")},
+        verdict_count=multiext("figures/maps/verdict_count", ".png", ".pdf"),
+        boundaries_figure=multiext("figures/maps/boundaries", ".png", ".pdf"),
+        section="results/maps/section.md",
     log:
         "logs/maps/summary.log",
     benchmark:
         "results/benchmarks/maps/summary.tsv"
     params:
         cfg=MAP_CFG,
+        sets=MAP_SETS,
     script:
         "../scripts/map_summary.py"
 
 
-rule maps:
-    """The claim map: snakemake -c2 maps."""
-    input:
-        rules.map_summary.output,
-
-
 rule map_replay:
-    """The map's first batch judged again against the committed one (config/maps_first_batch.csv): CI fails
-    if a verdict, an error or a number differs (numbers to 1e-6 relative), naming the first point and column."""
+    """The map's first batch judged again against the committed record: CI fails if a verdict, an error or a
+    number differs (numbers to 1e-6 relative), naming the first point and column."""
     input:
         lib("map_replay.py"),
-        saved="config/maps_first_batch.csv",
+        record=MAP_RECORD,
         again="results/maps/batches/batch_0.csv",
     output:
         "results/maps/replay.txt",

@@ -96,11 +96,27 @@ properties:
     description: the claim map (reproisar.study.maps), snakemake -c2 maps
     type: object
     additionalProperties: false
-    required: [seed, points, batch_size]
+    required: [seed, points, batch_size, jobs, refine, robustness]
     properties:
       seed: {type: integer}
       points: {type: integer, minimum: 1, maximum: 100000}
       batch_size: {type: integer, minimum: 1, maximum: 10000}
+      jobs: {type: integer, minimum: 1, maximum: 1000}
+      refine:
+        type: object
+        additionalProperties: false
+        required: [pairs_per_claim, steps]
+        properties:
+          pairs_per_claim: {type: integer, minimum: 0, maximum: 100}
+          steps: {type: integer, minimum: 0, maximum: 20}
+      robustness:
+        type: object
+        additionalProperties: false
+        required: [candidates, neighbours, radius]
+        properties:
+          candidates: {type: integer, minimum: 1, maximum: 100}
+          neighbours: {type: integer, minimum: 0, maximum: 10000}
+          radius: {type: number, exclusiveMinimum: 0, maximum: 0.5}
   calibration:
     type: object
     additionalProperties: false

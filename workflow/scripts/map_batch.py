@@ -1,5 +1,5 @@
 """One batch of the claim map judged (see reproisar.jobs.maps.run_batch)."""
-from reproisar.jobs import maps
+from reproisar.jobs import map_design as maps
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 maps.run_batch(maps.map_config(sm.params.cfg), int(sm.wildcards.batch), sm.output[0], sm.log[0])

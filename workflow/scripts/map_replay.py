@@ -1,5 +1,5 @@
-"""The map's first batch against the committed one (see reproisar.jobs.maps.replay)."""
-from reproisar.jobs import maps
+"""The claim map's first batch again, against the committed record (see reproisar.jobs.maps.replay)."""
+from reproisar.jobs import map_summary as maps
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-maps.replay(sm.input.saved, sm.input.again, sm.output[0], sm.log[0])
+maps.replay(sm.input.record, sm.input.again, sm.output[0], sm.log[0])

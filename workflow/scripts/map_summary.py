@@ -1,11 +1,12 @@
-"""The claim map's tables and figure from every batch (see reproisar.jobs.maps.make_map)."""
-from reproisar.jobs import maps
+"""What the committed claim map says: its tables and figures (see reproisar.jobs.map_summary.summarize)."""
+from reproisar.jobs import map_design, map_summary
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 o = sm.output
-points = maps.make_map(maps.map_config(sm.params.cfg), sm.input.batches,
-                       {"points": o.points, "coordinates": o.coordinates, "claims": o.claims, "largest": o.largest,
-                        "pairs": o.pairs, "figure": [o.png, o.pdf]})
+t = map_summary.summarize(map_design.map_config(sm.params.cfg), sm.input.record, dict(sm.params.sets),
+                   {**{k: getattr(o, k) for k in ("coordinates", "claims", "boundaries", "largest", "robustness",
+                                                  "pairs", "chosen")},
+                    "verdict_count": list(o.verdict_count), "boundaries_figure": list(o.boundaries_figure),
+                    "section": o.section})
 with open(sm.log[0], "w") as log:
-    print(f"{len(points)} points, {int((~maps.M.no_error(points)).sum())} not judged; the most "
-          f"discriminating claims holding at once: {int(points.holding.max())}", file=log)
+    print(f"{len(t['points'])} points; chosen: {t['chosen'].to_dict('records')}", file=log)

@@ -122,3 +122,17 @@ def load_yaml(path: str | Path):
         where = f" at line {mark.line + 1}" if mark is not None else ""
         what = getattr(exc, "problem", None) or str(exc)
         raise ScenarioError(f"{path}: not valid YAML{where}: {' '.join(str(what).split())}") from None
+
+
+class _Dumper(yaml.SafeDumper):
+    """Safe YAML with every list of numbers on one line."""
+
+
+_Dumper.add_representer(list, lambda d, xs: d.represent_sequence(
+    "tag:yaml.org,2002:seq", xs, flow_style=all(isinstance(x, (int, float)) for x in xs)))
+
+
+def dump_yaml(data, path: str | Path) -> None:
+    """Write ``data`` as safe YAML (keys in their order, lists of numbers on one line) that :func:`load_yaml`
+    reads back."""
+    Path(path).write_text(yaml.dump(data, Dumper=_Dumper, sort_keys=False, allow_unicode=True, width=120))

@@ -1,5 +1,7 @@
-"""The claim map as workflow jobs: one batch of the design judged per job, then the map's tables and figure
-from every batch (each read back and verified first)."""
+"""The claim map's judging stages beyond the design as workflow jobs: the refinement rounds (:func:`run_refine`),
+the robustness neighbours (:func:`run_robust`), then every point in one table (:func:`collect`). The design's
+batches are :mod:`.map_design`'s; what the map says is :mod:`.map_summary`'s. Every table is read back and
+verified before anything is built from it."""
 
 from __future__ import annotations
 
@@ -8,64 +10,31 @@ from typing import Any, Mapping, Sequence
 import pandas as pd
 
 from ..output import io
-from ..output.maps_figure import verdict_count
-from ..study import maps as M
-from ..study.kinds import DISCRIMINATING, KINDS
+from ..study import map_refine as R
+from .map_design import _design, _judge, _read_all
 
 
-def map_config(cfg: Mapping[str, Any]) -> dict[str, Any]:
-    """The map jobs' config (the rule's one param: scenario, grids, AO options, box, map), validated."""
-    from ..study.config import validate_config
-
-    return validate_config(dict(cfg), "the map's config")
-
-
-def run_batch(cfg: Mapping[str, Any], batch: int, out_csv, log_path) -> pd.DataFrame:
-    """Batch ``batch`` of the map judged (one line per point in ``log_path``), written to ``out_csv``."""
-    with open(log_path, "w") as log:
-        def line(row):
-            print(f"point {row['point']}: {row['reproduced']} claims hold, {row['cpu_s']:.1f} CPU-s"
-                  + (f"; error: {row['error']}" if row["error"] else ""), file=log, flush=True)
-
-        df = M.judge_batch(cfg, batch, progress=line)
-    return io.write_table(df, out_csv)
+def run_refine(cfg: Mapping[str, Any], round_: int, job: int, batch_csvs, round_csvs: Sequence[Sequence],
+               out_csv, log_path) -> pd.DataFrame:
+    """Job ``job`` of refinement round ``round_``: the midpoints of its active pairs, from the design's batches and
+    the jobs of every earlier round (``round_csvs[r]``: round r's jobs)."""
+    design = _design(cfg, batch_csvs)
+    rounds = [_read_all(r) for r in round_csvs[:round_]]
+    pts = R.round_points(cfg["maps"], design, rounds, job)
+    return _judge(cfg, f"refine_{round_}", pts, out_csv, log_path)
 
 
-def make_map(cfg: Mapping[str, Any], batch_csvs: Sequence, outputs: Mapping[str, Any]) -> pd.DataFrame:
-    """The map's points (every batch, verified, each point once), each coordinate's range over the map, what
-    each claim's region is, the points where most discriminating claims hold at once, every pair of them, and
-    the verdict-count figure."""
-    map_cfg = cfg["maps"]
-    points = pd.concat([io.read_table(p) for p in batch_csvs], ignore_index=True)
-    expected = set(range(int(map_cfg["points"])))
-    got = points.point.tolist()
-    if sorted(got) != sorted(expected):
-        missing = sorted(expected - set(got))[:5]
-        raise ValueError(f"the map's batches hold {len(got)} points, expected {len(expected)} once each "
-                         f"(missing e.g. {missing}): rerun the batches")
-    points = points.sort_values("point").reset_index(drop=True)
-    disc = [c for c, k in KINDS.items() if k.kind == DISCRIMINATING]
-    points["holding"] = sum(M.holds(points, c).astype(int) for c in disc)
-    io.write_table(points, outputs["points"])
-    io.write_table(M.coordinate_ranges(cfg), outputs["coordinates"])
-    io.write_table(M.claim_regions(points, list(KINDS)), outputs["claims"])
-    io.write_table(M.largest_sets(points, disc), outputs["largest"])
-    io.write_table(M.pairs(points, disc), outputs["pairs"])
-    verdict_count(points, len(disc), outputs["figure"])
-    return points
+def run_robust(cfg: Mapping[str, Any], job: int, batch_csvs, round_csvs, out_csv, log_path) -> pd.DataFrame:
+    """Job ``job`` of the robustness stage: its share of the candidates' neighbours."""
+    so_far = pd.concat([_design(cfg, batch_csvs), *[_read_all(r) for r in round_csvs]], ignore_index=True)
+    pts = R.neighbour_points(cfg["maps"], R.candidates(cfg["maps"], so_far), job)
+    return _judge(cfg, "robust", [(i, u) for i, _, u in pts], out_csv, log_path, centres=[c for _, c, _ in pts])
 
 
-def replay(saved_csv, again_csv, out_txt, log_path) -> None:
-    """Compare the map's first batch judged again (``again_csv``, verified) with the committed one
-    (``saved_csv``): write ``out_txt`` if they agree; otherwise exit 1 naming every difference."""
-    saved, again = pd.read_csv(saved_csv), io.read_table(again_csv)
-    found = M.replay_differences(saved, again)
-    text = (f"the map's first batch ({len(saved)} points) reproduced: every verdict, error and number as "
-            f"committed in {saved_csv}" if not found else
-            f"the map's first batch differs from {saved_csv}:\n" + "\n".join(found))
-    with open(log_path, "w") as log:
-        print(text, file=log)
-    if found:
-        raise SystemExit(text)
-    with open(out_txt, "w") as f:
-        print(text, file=f)
+def collect(cfg: Mapping[str, Any], batch_csvs, round_csvs, robust_csvs, out_csv) -> pd.DataFrame:
+    """Every point of the map (design, refinement, robustness), each once, in index order."""
+    parts = [_design(cfg, batch_csvs), *[_read_all(r) for r in round_csvs], _read_all(robust_csvs)]
+    points = pd.concat([p for p in parts if len(p)], ignore_index=True).sort_values("point").reset_index(drop=True)
+    if points.point.duplicated().any():
+        raise ValueError(f"the map holds point {int(points.point[points.point.duplicated()].iloc[0])} twice")
+    return io.write_table(points, out_csv)

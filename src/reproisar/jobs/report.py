@@ -13,13 +13,13 @@ from ..study import config as C
 
 
 def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md,
-                       set_scenarios: Mapping[str, Mapping] | None = None, findings: Mapping | None = None,
+                       set_scenarios: Mapping[str, Mapping] | None = None, sections=None,
                        certificates: Mapping[str, str] | None = None,
                        table_dirs: Mapping[str, str] | None = None, single_haps_drop_csv=None,
                        thresholds: Mapping[str, str] | None = None) -> str:
     """REPRODUCTION.md (``table_dirs``: scenario set -> its tables folder, and ``single_haps_drop_csv``, for the
     single-HAPs derivation); ``set_scenarios``: scenario set -> its scenario overrides (for the side-by-side part);
-    ``findings``: scenario set -> what the calibration search recorded for it; ``certificates``: scenario set ->
+    ``sections``: Markdown files rendered by their studies' rules (the claim map's); ``certificates``: scenario set ->
     its certificates.csv; ``thresholds``: scenario set -> its thresholds.csv."""
     scenarios = {s: C.base_scenario({"scenario": sc}) for s, sc in (set_scenarios or {}).items()}
     tables = None
@@ -29,7 +29,7 @@ def write_reproduction(cfg: Mapping[str, Any], claims_csv, errata_csv, out_md,
                   "consistency_by_set": {s: io.read_table(Path(d) / "consistency.csv") for s, d in table_dirs.items()},
                   "imaging_by_set": {s: io.read_table(Path(d) / "imaging.csv") for s, d in table_dirs.items()},
                   "thresholds_by_set": {s: io.read_table(p) for s, p in (thresholds or {}).items()}}
-    return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md, scenarios, findings,
+    return _write(claims_csv, errata_csv, C.base_scenario(cfg), out_md, scenarios, list(sections or []),
                   dict(certificates) if certificates else None, tables)
 
 

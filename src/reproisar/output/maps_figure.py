@@ -35,3 +35,40 @@ def verdict_count(points: pd.DataFrame, n_claims: int, outputs: Sequence[str]) -
     for out in outputs:
         fig.savefig(out, dpi=150)
     plt.close(fig)
+
+
+def boundaries_figure(points: pd.DataFrame, bounds: pd.DataFrame, outputs: Sequence[str]) -> None:
+    """Per refined claim, two panels (user SNR × start distance, user SNR × κ): the map points where it holds
+    (blue) and fails (grey), and each bisected boundary pair as a red segment from its last holding point to its
+    last failing one (its length is the boundary's resolution there); free-space points ringed."""
+    from ..study.maps import holds, judged
+
+    claims = list(dict.fromkeys(bounds.claim_id))
+    if not claims:
+        claims = ["(no boundary)"]
+    rows = -(-len(claims) // 2)
+    fig, axes = plt.subplots(rows, 4, figsize=(13, 2.3 * rows + 0.6), squeeze=False, constrained_layout=True)
+    for k, c in enumerate(claims):
+        b = bounds[bounds.claim_id == c]
+        j, h = (judged(points, c), holds(points, c)) if c in set(bounds.claim_id) else (points.point < 0,) * 2
+        for col, (x, y, xl, yl) in enumerate(PANELS):
+            ax = axes[k // 2][2 * (k % 2) + col]
+            ax.scatter(points[j & ~h][x], points[j & ~h][y], s=6, c="0.75", label="fails")
+            ax.scatter(points[h][x], points[h][y], s=6, c="tab:blue", label="holds")
+            free = points[(j) & (points.extra_loss_db.fillna(0.0) == 0.0)] if "extra_loss_db" in points else points[j]
+            ax.scatter(free[x], free[y], s=14, facecolors="none", edgecolors="k", linewidths=0.3,
+                       label="extra loss 0")
+            for r in b.itertuples():
+                ax.plot([getattr(r, f"{x}_hold"), getattr(r, f"{x}_fail")],
+                        [getattr(r, f"{y}_hold"), getattr(r, f"{y}_fail")], c="r", lw=1.2)
+            ax.set_title(c if col == 0 else "", fontsize=7, loc="left")
+            ax.set_xlabel(xl, fontsize=7)
+            ax.set_ylabel(yl, fontsize=7)
+            ax.tick_params(labelsize=6)
+    for k in range(len(claims), 2 * rows):
+        for col in range(2):
+            axes[k // 2][2 * (k % 2) + col].axis("off")
+    axes[0][0].legend(fontsize=6, loc="best")
+    for out in outputs:
+        fig.savefig(out, dpi=110)
+    plt.close(fig)

@@ -166,11 +166,12 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
 
 
 def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios: dict | None = None,
-                       findings: dict | None = None, certificates: dict | None = None,
+                       sections: list | None = None, certificates: dict | None = None,
                        tables: dict | None = None) -> str:
     """REPRODUCTION.md from the claims of every scenario set; the body is the link-budget set's, and a
-    section sets every other set beside it (``scenarios``: set -> its Scenario; ``certificates``: set -> its
-    certificates.csv, see :mod:`reproisar.study.certify`)."""
+    section sets every other set beside it (``scenarios``: set -> its Scenario; ``sections``: Markdown files
+    rendered by their studies' own rules, appended after it; ``certificates``: set -> its certificates.csv, see
+    :mod:`reproisar.study.certify`)."""
     claims = io.read_table(claims_csv)
     if "scenario_set" in claims:
         link = claims[claims.scenario_set == "link_budget"].drop(columns=["scenario_set"])
@@ -178,7 +179,9 @@ def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios:
         link = claims
     text = reproduction_markdown(link, io.read_table(errata_csv), scn, tables)
     if scenarios and len(scenarios) > 1 and "scenario_set" in claims:
-        text += "\n".join(scenario_sets_markdown(claims, scenarios, findings or {})) + "\n"
+        text += "\n".join(scenario_sets_markdown(claims, scenarios)) + "\n"
+    for section in sections or []:
+        text += Path(section).read_text().rstrip() + "\n\n"
     if tables and tables.get("consistency_by_set"):
         text += "\n".join(consistency_markdown(tables["consistency_by_set"])) + "\n"
     if tables and tables.get("imaging_by_set"):
@@ -193,7 +196,7 @@ def write_reproduction(claims_csv, errata_csv, scn: Scenario, out_md, scenarios:
     return text
 
 
-def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict) -> list[str]:
+def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict) -> list[str]:
     """The scenario sets side by side: verdicts per claim, and the parameters in which the sets differ."""
     sets = list(scenarios)
     wide = claims.pivot(index="claim_id", columns="scenario_set", values="verdict").reindex(
@@ -201,12 +204,11 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict
     out = ["## The scenario sets side by side", "",
            "Per set: " + " ".join(f"*{s}*: {headline(claims[claims.scenario_set == s])}" for s in sets), "",
            "The same figures under the link-budget assumptions and under each other set (see `config/config.yaml`, "
-           "`scenario_sets`; the physical set is the best candidate of `snakemake -c2 calibrate` in the "
-           "physically consistent space, see CALIBRATION.md; its figures are in `figures/<set>/`). Both sets are "
-           "physical: noise at or above thermal, no gain beyond free space, any extra loss inside the "
-           "attenuation budget, the communication-only user at the HAPs beam centre (the consistency section "
-           "checks every run). Which claims held together within the search's evaluations is below and in "
-           "CALIBRATION.md; the certified optimality gaps are in the last section.", "",
+           "`scenario_sets`; `physical`, and `free_space` when built, are points chosen from the claim map, see "
+           "its section below; each set's figures are in `figures/<set>/`). Every set is physical: noise at or "
+           "above thermal, no gain beyond free space, any extra loss inside the attenuation budget, the "
+           "communication-only user at the HAPs beam centre (the consistency section checks every run). The "
+           "certified optimality gaps are in the last section.", "",
            md_table(wide.reset_index()), "", "### Where the sets differ", ""]
     base = scenarios[sets[0]]
     rows = []
@@ -220,43 +222,6 @@ def scenario_sets_markdown(claims: pd.DataFrame, scenarios: dict, findings: dict
                              "physical reading of its range": spec.valid.reason,
                              "source": other.provenance[name].source})
     out += [md_table(pd.DataFrame(rows)) if rows else "The sets use the same scenario parameters.", ""]
-    for s, f in findings.items():
-        if not f:
-            continue
-        gap = f.get("best_max_gap_to_bound_rel")
-        judged = len(f.get("held_together") or {})
-        out += [f"### What the calibration search found ({s})", ""]
-        if judged != int(claims.claim_id.nunique()):
-            out += [f"The search that produced this set judged the {judged} claims of its time (an earlier audit); "
-                    "its findings below are about those claims. The verdicts above are this build's, on every "
-                    "current claim.", ""]
-        out += [
-                f"- {f.get('candidates')} candidates; most claims reproduced at once: {f.get('most_claims_at_once')}"
-                f" (the best, candidate {f.get('best_candidate')}: {f.get('best_reproduced')}; this set is it less the "
-                "departures whose reset to the link-budget value changed no verdict: CALIBRATION.md).",
-                "- Never reproduced by any candidate: " + (", ".join(f.get("never_reproduced", [])) or "none") + ".",
-                f"- Pairs of claims that held together in none of the {f.get('candidates')} evaluations of the "
-                "search (a finding within these evaluations, not a proof): "
-                + ("; ".join(f.get("never_together", [])) or "none") + " (full matrix: "
-                "`results/calibration/compatibility.csv`).",
-                f"- In the search, the AO was within {gap:.2%} of the closed-form reachable bound at every point of "
-                f"Figs. 5–6 of the best (link-budget set: {f.get('link_budget_max_gap_to_bound_rel', 0):.3%}); the "
-                "certified gaps with the tighter bound and the better solutions are in the next section.", ""]
-        rb = f.get("robustness") or {}
-        if rb.get("neighbours"):
-            out += [f"- Robustness: {rb['keep_every_verdict']} of {rb['neighbours']} seeded neighbours of the best (a "
-                    f"cube of half-width {rb['radius']:g} in the unit cube of the search space) keep every verdict; "
-                    f"{rb['same_count']} reproduce as many claims.", ""]
-        need = f.get("required_departures") or []
-        if need:
-            out += ["#### What each claim this set does not reproduce would need", "",
-                    "The nearest candidate in which it holds, from the best (full table: CALIBRATION.md):", ""]
-            out += [f"- `{r['claim_id']}`: " + r["changes"]
-                    + ("" if r.get("user_snr_there_db") is None else
-                       f" (user SNR at P_max {r['user_snr_best_db']:.1f} → {r['user_snr_there_db']:.1f} dB; holds in "
-                       f"{r['holds_in']} candidates)") for r in need]
-            out.append("")
-        out += compatibility_markdown(f.get("held_together") or {}, f.get("candidates"))
     return out
 
 
@@ -289,20 +254,6 @@ def consistency_markdown(by_set: dict) -> list[str]:
             "[0, the attenuation budget of `reproisar.core.atmosphere`], the communication-only user at the HAPs "
             "beam centre), does the UAV's scene stay inside the HAPs half-power footprint (l. 1061), and which "
             "constraints bind.", "", md_table(pd.DataFrame(rows)), ""]
-
-
-def compatibility_markdown(held: dict, candidates) -> list[str]:
-    """The search's compatibility table: in how many candidates each pair of claims holds together."""
-    if not held:
-        return []
-    ids = list(held)
-    cols = {str(j + 1): [held[a][j] for a in ids] for j in range(len(ids))}
-    table = pd.DataFrame({"#": range(1, len(ids) + 1), "claim": ids, **cols})
-    return ["#### Which claims hold together", "",
-            f"In how many of the {candidates} candidates claim (row) and claim (column number) both reproduce; "
-            "the diagonal is how often a claim reproduces at all, and 0 off the diagonal means the two never "
-            "hold together within the searched ranges (a finding within these candidates, not a proof).", "",
-            md_table(table), ""]
 
 
 def beyond_markdown(bounds: pd.DataFrame, multistart: pd.DataFrame, crosscheck: pd.DataFrame,
@@ -385,7 +336,7 @@ def criteria_audit_markdown(claims: pd.DataFrame) -> list[str]:
            f"Each claim quotes the sentence(s) of Section IV (lines {SECTION_IV_LINES[0]}–{SECTION_IV_LINES[1]} of the "
            f"paper's LaTeX source) or of the Conclusion (up to line {QUOTED_LINES[1]}) it encodes, with their line; "
            "`tests/test_claims.py` checks every quote verbatim. The criteria were audited and committed before any "
-           "calibration search ran; a search never changes them. The paper's strength words map to one threshold "
+           "claim map was drawn; a map never changes them. The paper's strength words map to one threshold "
            "each, everywhere:", ""]
     out += [f"- **{k}** = {v:g}: {why}" for k, (v, why) in STRENGTH.items()]
     out += ["", md_table(claims[["claim_id", "quote", "criterion"]]) if "quote" in claims else "", ""]

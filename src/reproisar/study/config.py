@@ -174,15 +174,25 @@ _BASE: dict[str, Scenario] = {}
 
 
 def _check_maps(m: Mapping[str, Any], origin: str) -> None:
-    """The claim map's settings (reproisar.study.maps): an integer seed, 1-100 000 points, batches of 1-10 000."""
-    if not m:
+    """The claim map's settings (reproisar.study.maps, reproisar.study.map_refine): an integer seed, 1-100 000
+    design points in batches of 1-10 000, 1-1 000 jobs per stage, 0-100 pairs per claim bisected 0-20 times, 1-100
+    robustness candidates of 0-10 000 neighbours each within a radius in (0, 0.5]."""
+    if not m:  # a config without a map (the library's own use, a tiny test config)
         return
-    for key, lo, hi in (("points", 1, 100_000), ("batch_size", 1, 10_000)):
-        v = m.get(key)
+    ints = (("points", m, 1, 100_000), ("batch_size", m, 1, 10_000), ("jobs", m, 1, 1000),
+            ("refine.pairs_per_claim", m.get("refine") or {}, 0, 100), ("refine.steps", m.get("refine") or {}, 0, 20),
+            ("robustness.candidates", m.get("robustness") or {}, 1, 100),
+            ("robustness.neighbours", m.get("robustness") or {}, 0, 10_000))
+    for key, where, lo, hi in ints:
+        v = where.get(key.split(".")[-1])
         if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
             raise ConfigError(f"{origin}: maps.{key} = {v!r}; expected an integer in [{lo}, {hi}]")
     if isinstance(m.get("seed"), bool) or not isinstance(m.get("seed"), int):
         raise ConfigError(f"{origin}: maps.seed = {m.get('seed')!r}; expected an integer")
+    r = m["robustness"].get("radius")
+    if isinstance(r, bool) or not isinstance(r, (int, float)) or not 0 < r <= 0.5:
+        raise ConfigError(f"{origin}: maps.robustness.radius = {r!r}; expected a number in (0, 0.5] (a share of each "
+                          "coordinate's drawn range)")
 
 
 def base_scenario(cfg: Mapping[str, Any]) -> Scenario:

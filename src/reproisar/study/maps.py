@@ -5,9 +5,11 @@ The raw box (``calibration.parameters``: 13 dimensions) collapses, for the claim
 
 * ``user_snr_at_pmax_db`` = 10 log10(G_t G_r^c ρ0 10^(−L/10) P_max / (k T0 B F_u (H² + r²))) [dB]: the
   communication-only user's SNR at P_max (:func:`reproisar.study.thresholds.user_snr_at_pmax_db`). The link
-  parameters reach the user only through it. It is carried by the extra loss L, then the user's noise figure
-  F_u, then its receive gain G_r^c, each moved from its link-budget value to its range's end in that order
-  (:data:`SNR_CARRIERS`) until the target is met. The bandwidth B is held, because it also sets C5's range
+  parameters reach the user only through it. Going down it is carried by the user's noise figure F_u, then its
+  receive gain G_r^c, and only then by the extra loss L; going up by F_u, then G_r^c; each is moved from its
+  link-budget value to its range's end in that order (:data:`SNR_CARRIERS`) until the target is met. The
+  receiver goes first so that the paper's free-space model (L = 0) covers as much of the SNR range as the box's
+  receivers allow: a point with L > 0 needs the loss. The bandwidth B is held, because it also sets C5's range
   resolution and the rate's scale. The coordinate is drawn as a fraction of the range these three reach at the
   point's P_max and r; the row records the value in dB.
 * ``kappa`` = P_max T / E^s [1]: above 1 the energy budget C9 binds before the cap C8. It is carried by
@@ -42,9 +44,9 @@ from .config import base_scenario, validate_config, without_sensitivity
 from .thresholds import floor_scale_db, kappa, user_snr_at_pmax_db
 
 #: the raw parameters that carry the user SNR, in the order they are moved (each to its range's end before
-#: the next moves). Going down: more loss, a noisier and then a weaker receiver. Going up: a quieter and then
-#: a more directive receiver.
-SNR_CARRIERS = {"down": (("extra_loss_db", +1), ("user_noise_figure_db", +1), ("user_rx_gain_dbi", -1)),
+#: the next moves). Going down: a noisier and then a weaker receiver, then loss beyond free space. Going up: a
+#: quieter and then a more directive receiver.
+SNR_CARRIERS = {"down": (("user_noise_figure_db", +1), ("user_rx_gain_dbi", -1), ("extra_loss_db", +1)),
                 "up": (("user_noise_figure_db", -1), ("user_rx_gain_dbi", +1))}
 
 
@@ -58,7 +60,7 @@ class MapCoordinate:
 
 MAP_COORDINATES = (
     MapCoordinate("user_snr_at_pmax_db", "user SNR at P_max", "dB",
-                  "extra_loss_db, then user_noise_figure_db, then user_rx_gain_dbi"),
+                  "user_noise_figure_db, then user_rx_gain_dbi, then extra_loss_db"),
     MapCoordinate("kappa", "κ = P_max T / E^s", "1", "p_max_w"),
     MapCoordinate("floor_scale_db", "floor scale SNR_min / G_p", "dB", "processing_gain"),
     MapCoordinate("start_distance_m", "UAV start from the orbit centre", "m", "uav_x0_m, uav_y0_m"),
@@ -251,79 +253,3 @@ def judged(df: pd.DataFrame, claim_id: str) -> pd.Series:
 
 def holds(df: pd.DataFrame, claim_id: str) -> pd.Series:
     return df.get(f"verdict_{claim_id}", pd.Series("", index=df.index)) == REPRODUCED
-
-
-def claim_regions(df: pd.DataFrame, claims) -> pd.DataFrame:
-    """Per claim: the points that judged it, the share where it holds, and the range of each coordinate over the
-    points where it holds (min..max: the region the map saw; a boundary is between a holding and a failing
-    point, the map's resolution there being their distance)."""
-    rows = []
-    for c in claims:
-        j, h = judged(df, c), holds(df, c)
-        row = {"claim_id": c, "judged": int(j.sum()), "holds": int(h.sum()),
-               "share": float(h.sum() / j.sum()) if j.sum() else float("nan")}
-        for n in NAMES:
-            row[f"{n}_min"] = float(df.loc[h, n].min()) if h.any() else float("nan")
-            row[f"{n}_max"] = float(df.loc[h, n].max()) if h.any() else float("nan")
-        rows.append(row)
-    return pd.DataFrame(rows)
-
-
-def largest_sets(df: pd.DataFrame, claims, top: int = 5) -> pd.DataFrame:
-    """The ``top`` points where the most of ``claims`` hold at once: their index, count, coordinates and the
-    claims that fail there."""
-    count = sum(holds(df, c).astype(int) for c in claims)
-    out = df.assign(holding=count).sort_values(["holding", "point"], ascending=[False, True]).head(top)
-    failing = [", ".join(c for c in claims if r[f"verdict_{c}"] != REPRODUCED) if ok else r.error
-               for ok, (_, r) in zip(no_error(out), out.iterrows())]
-    return out[["point", "holding", *NAMES]].assign(failing=failing).reset_index(drop=True)
-
-
-def pairs(df: pd.DataFrame, claims) -> pd.DataFrame:
-    """Every pair of ``claims``: the points where both were judged, where each holds, where both hold, and,
-    where both never hold together in the map, the closest miss (the point where one holds and the other's
-    margin is largest, with that margin)."""
-    rows = []
-    claims = list(claims)
-    for i, a in enumerate(claims):
-        for b in claims[i + 1:]:
-            both_j = judged(df, a) & judged(df, b)
-            ha, hb = holds(df, a) & both_j, holds(df, b) & both_j
-            row = {"claim_a": a, "claim_b": b, "judged_both": int(both_j.sum()), "a_holds": int(ha.sum()),
-                   "b_holds": int(hb.sum()), "both_hold": int((ha & hb).sum()), "closest_miss_point": -1,
-                   "closest_miss_margin": float("nan")}
-            if row["both_hold"] == 0:
-                miss = pd.concat([pd.DataFrame({"point": df.point[ha], "m": df[f"margin_{b}"][ha]}),
-                                  pd.DataFrame({"point": df.point[hb], "m": df[f"margin_{a}"][hb]})],
-                                 ignore_index=True).dropna()
-                if len(miss):
-                    k = miss.m.astype(float).idxmax()
-                    row["closest_miss_point"], row["closest_miss_margin"] = int(miss.point[k]), float(miss.m[k])
-            rows.append(row)
-    return pd.DataFrame(rows)
-
-
-def replay_differences(saved: pd.DataFrame, again: pd.DataFrame, rtol: float = 1e-6) -> list[str]:
-    """How a batch judged again differs from the same batch saved (empty if it does not): the points, the
-    columns, then each value (verdicts and errors exactly, numbers to ``rtol``; the CPU time is not compared).
-    A difference in a ``u_`` column means the design changed (the seed or the batch size)."""
-    out = []
-    if saved.point.tolist() != again.point.tolist():
-        return [f"points {again.point.tolist()} differ from the saved {saved.point.tolist()}"]
-    cols = [c for c in saved.columns if c != "cpu_s"]
-    missing = sorted(set(cols) ^ (set(again.columns) - {"cpu_s"}))
-    if missing:
-        out.append(f"columns differ: {missing}")
-    for c in (c for c in cols if c in again.columns):
-        a, b = saved[c], again[c]
-        numeric = pd.api.types.is_numeric_dtype(a) and pd.api.types.is_numeric_dtype(b)
-        if numeric:
-            same = np.isclose(a.to_numpy(float), b.to_numpy(float), rtol=rtol, atol=0.0, equal_nan=True)
-        else:
-            same = (a.fillna("").astype(str) == b.fillna("").astype(str)).to_numpy()
-        if not same.all():
-            k = int(np.flatnonzero(~same)[0])
-            hint = " (the design changed: seed or batch size)" if c.startswith("u_") else ""
-            va, vb = (f"{float(x):.10g}" if numeric else repr(x) for x in (a.iloc[k], b.iloc[k]))
-            out.append(f"point {int(saved.point.iloc[k])}, {c}: saved {va}, again {vb}{hint}")
-    return out

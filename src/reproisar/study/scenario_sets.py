@@ -18,7 +18,7 @@ from .config import ConfigError, validate_config, without_sensitivity
 
 LINK_BUDGET = "link_budget"
 #: folders of results/ and figures/ that are not scenario sets (results/runs/: python -m reproisar)
-RESERVED = frozenset({"beyond", "calibration", "errata", "benchmarks", "runs"})
+RESERVED = frozenset({"beyond", "maps", "errata", "benchmarks", "runs"})
 
 
 def roots(name: str) -> dict[str, str]:
@@ -65,19 +65,13 @@ def set_config(cfg: Mapping[str, Any], name: str, base_dir: str | Path) -> dict[
         over = load_yaml(path) or {}
     except ScenarioError as exc:
         raise ConfigError(f"scenario_sets.{name}: {exc}") from None
-    bad = sorted(set(over) - {"description", "scenario", "figures", "search_findings"})
+    bad = sorted(set(over) - {"description", "scenario", "figures", "map_point"})
     if bad:
         raise ConfigError(f"{path}: unknown key(s) {bad}; a scenario set holds description, scenario, figures "
-                          "and (from the calibration) search_findings")
+                          "and (when chosen from the claim map) map_point")
     if "allow_unphysical" in (over.get("scenario") or {}):
         raise ConfigError(f"{path}: scenario.allow_unphysical: a scenario set of the pipeline must be physically "
                           "consistent; the override is for studies outside physics only")
     merged = {**without_sensitivity(cfg), "scenario": {**(cfg.get("scenario") or {}), **(over.get("scenario") or {})},
               "figures": {**(cfg.get("figures") or {}), **(over.get("figures") or {})}}
     return validate_config(merged, f"scenario set {name} ({path})")
-
-
-def search_findings(cfg: Mapping[str, Any], name: str, base_dir: str | Path) -> dict[str, Any]:
-    """What the calibration search recorded in a set's overrides file (empty for hand-written sets)."""
-    path = overrides_path(cfg, name, base_dir)
-    return dict((load_yaml(path) or {}).get("search_findings") or {}) if path is not None else {}

@@ -1,0 +1,130 @@
+"""What the claim map says, as workflow jobs: whether the map just built is the committed record (:func:`check`),
+making it the record with the scenario sets chosen from it (:func:`adopt`, ``snakemake -c2 map_adopt``), the
+map's tables, figures and report section from the record (:func:`summarize`, in the default target), and the
+first batch judged again against the record (:func:`replay`, in CI). Every table is read back and verified first.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Mapping
+
+import pandas as pd
+
+from ..core.yamlfile import dump_yaml, load_yaml
+from ..output import io
+from ..study import map_findings as F
+from ..study import map_refine as R
+from ..study import maps as M
+
+
+def stages(map_cfg: Mapping[str, Any], points: pd.DataFrame):
+    """(design, rounds, robustness neighbours) of the map's points, as the stages that judged them."""
+    design = points[points.stage == "design"].reset_index(drop=True)
+    rounds = [points[points.stage == f"refine_{r}"].reset_index(drop=True)
+              for r in range(int(map_cfg["refine"]["steps"]))]
+    return design, rounds, points[points.stage == "robust"].reset_index(drop=True)
+
+
+def tables(cfg: Mapping[str, Any], points: pd.DataFrame) -> dict[str, pd.DataFrame]:
+    """What the map says, as tables: the coordinates' ranges, each claim's region, the boundaries, the largest
+    sets, their robustness, every pair of discriminating claims, and the chosen points."""
+    from ..study.kinds import KINDS
+
+    map_cfg = cfg["maps"]
+    design, rounds, robust = stages(map_cfg, points)
+    disc = R.discriminating()
+    pts = points.copy()
+    pts["holding"] = sum(M.holds(pts, c).astype(int) for c in disc)
+    placed = pts[pts.stage != "robust"]  # the neighbourhoods are the robustness stage's, not the map's coverage
+    cands = R.candidates(map_cfg, pts[pts.stage != "robust"])
+    rob = F.robustness(map_cfg, cands, robust)
+    chosen = F.choose(rob)
+    return {"points": pts, "coordinates": M.coordinate_ranges(cfg),
+            "claims": F.claim_regions(placed, list(KINDS)),
+            "boundaries": F.boundaries(map_cfg, design, rounds, pts),
+            "largest": F.largest_sets(placed, disc), "robustness": rob, "pairs": F.pairs(placed, disc),
+            "chosen": pd.DataFrame([{"scenario_set": s, "point": p} for s, p in chosen.items()])}
+
+
+def set_files(cfg: Mapping[str, Any], t: Mapping[str, pd.DataFrame]) -> dict[str, dict]:
+    """The overrides file of each chosen scenario set (``physical``, and ``free_space`` when chosen)."""
+    at, rob = t["points"].set_index("point", drop=False), t["robustness"].set_index("point", drop=False)
+    return {r.scenario_set: F.set_file(cfg["maps"], r.scenario_set, at.loc[r.point], rob.loc[r.point],
+                                       cfg["calibration"]["parameters"]) for r in t["chosen"].itertuples()}
+
+
+def check(cfg: Mapping[str, Any], built_csv, committed_csv, out_txt) -> str:
+    """Whether the map just built is the committed record: every verdict, error and number (1e-6 relative)."""
+    built, committed = io.read_table(built_csv), io.read_table(committed_csv)
+    found = F.replay_differences(committed, built)
+    text = (f"the map ({len(built)} points) reproduces the committed record {committed_csv}" if not found else
+            f"the map ({len(built)} points) differs from the committed record {committed_csv} "
+            f"({len(found)} differences, the first: {found[0]}); snakemake -c2 map_adopt makes it the record")
+    Path(out_txt).write_text(text + "\n")
+    return text
+
+
+def adopt(cfg: Mapping[str, Any], built_csv, record_csv, set_paths: Mapping[str, Any], fallback_dir,
+          log_path) -> str:
+    """Make the map just built the committed record ``record_csv`` (with its checksum) and write the overrides file
+    of each scenario set chosen from it: where the config's ``scenario_sets`` puts it (``set_paths``), else in
+    ``fallback_dir`` with a line saying to add it."""
+    points = io.read_table(built_csv)
+    Path(record_csv).parent.mkdir(parents=True, exist_ok=True)
+    io.write_table(points, record_csv)
+    t = tables(cfg, points)
+    lines = [f"{record_csv}: {len(points)} points"]
+    for name, body in set_files(cfg, t).items():
+        path = Path(set_paths[name]) if name in set_paths else Path(fallback_dir) / f"{name}.yaml"
+        dump_yaml(body, path)
+        lines.append(f"{path}: map point {body['map_point']['point']}"
+                     + ("" if name in set_paths else f"; add `{name}: {path}` to the config's scenario_sets"))
+    Path(log_path).write_text("\n".join(lines) + "\n")
+    return "\n".join(lines)
+
+
+def summarize(cfg: Mapping[str, Any], record_csv, set_yamls: Mapping[str, Any], outputs: Mapping[str, Any]) -> dict:
+    """The map's tables, figures and REPRODUCTION.md section from the committed record, after checking that every
+    scenario set chosen from the map (``set_yamls``: set -> its overrides file) is the map's choice."""
+    from ..output.maps_figure import boundaries_figure, verdict_count
+    from ..output.maps_report import map_section
+
+    points = io.read_table(record_csv)
+    t = tables(cfg, points)
+    for name, body in set_files(cfg, t).items():
+        if name not in set_yamls:
+            raise ValueError(f"the map chooses a scenario set {name!r} (point {body['map_point']['point']}) that the "
+                             f"config's scenario_sets lack: add {name}: config/{name}.yaml")
+        have = (load_yaml(set_yamls[name]) or {}).get("map_point") or {}
+        if have.get("point") != body["map_point"]["point"] or have.get("seed") != body["map_point"]["seed"]:
+            raise ValueError(f"{set_yamls[name]}: map point {have.get('point')!r} (seed {have.get('seed')!r}), but the "
+                             f"committed map chooses point {body['map_point']['point']}: snakemake -c2 map_adopt")
+    for name in ("coordinates", "claims", "boundaries", "largest", "robustness", "pairs", "chosen"):
+        io.write_table(t[name], outputs[name])
+    n_disc = len(R.discriminating())
+    verdict_count(t["points"][t["points"].stage != "robust"], n_disc, outputs["verdict_count"])
+    boundaries_figure(t["points"][t["points"].stage != "robust"], t["boundaries"], outputs["boundaries_figure"])
+    Path(outputs["section"]).write_text(map_section(t, cfg["maps"], points, n_disc, F.NEAR_K))
+    return t
+
+
+def replay(record_csv, again_csv, out_txt, log_path) -> None:
+    """Compare the map's first batch judged again (``again_csv``, verified) with the same points of the committed
+    record: write ``out_txt`` if they agree; otherwise exit 1 naming every difference."""
+    again = io.read_table(again_csv).drop(columns=["stage"], errors="ignore")
+    saved = io.read_table(record_csv)
+    saved = saved[saved.point.isin(again.point)].reset_index(drop=True)
+    saved = saved[[c for c in saved.columns if c in again.columns or not saved[c].isna().all()]]
+    saved = saved.drop(columns=["stage", "centre"], errors="ignore")
+    found = F.replay_differences(saved, again)
+    text = (f"the map's first batch ({len(again)} points) reproduced: every verdict, error and number as "
+            f"committed in {record_csv}" if not found else
+            f"the map's first batch differs from {record_csv}:\n" + "\n".join(found))
+    with open(log_path, "w") as log:
+        print(text, file=log)
+    if found:
+        raise SystemExit(text)
+    with open(out_txt, "w") as f:
+        print(text, file=f)
+

@@ -1,0 +1,80 @@
+"""The claim map's section of REPRODUCTION.md: the template ``templates/maps.md.j2`` filled from the map's tables
+(every number comes from a table; the prose lives in the template)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Mapping
+
+import pandas as pd
+
+from .markdown import md_table
+
+TEMPLATES = Path(__file__).parent / "templates"
+
+
+def _where(r: Mapping[str, Any]) -> str:
+    return (f"user SNR at P_max {r['user_snr_at_pmax_db']:.1f} dB, κ = {r['kappa']:.3f}, floor scale "
+            f"{r['floor_scale_db']:.1f} dB, start {r['start_distance_m']:.0f} m from the orbit centre at "
+            f"{r['start_bearing_rad']:.2f} rad, r = {r['haps_radius_m']:.0f} m")
+
+
+def _pct(x: float) -> str:
+    return f"{100 * x:.0f}"
+
+
+def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], points: pd.DataFrame,
+                n_disc: int, near_k: int) -> str:
+    """The section's Markdown from the map's tables ``t`` (coordinates, claims, boundaries, largest, robustness,
+    pairs, chosen) and its points."""
+    import jinja2
+
+    rob, chosen = t["robustness"].set_index("point"), dict(zip(t["chosen"].scenario_set, t["chosen"].point))
+    at = points.set_index("point")
+    largest = t["largest"].set_index("point")
+
+    def about(p: int) -> dict[str, Any]:
+        r, row = rob.loc[p], at.loc[p]
+        fail = largest.failing.get(p) if p in largest.index else None
+        return {"point": p, "holding": int(r.holding), "where": _where(row), "neighbours": int(r.neighbours),
+                "radius_pct": f"{100 * r.radius:g}", "keep_pct": _pct(r.keep_every_verdict),
+                "count_pct": _pct(r.keep_count), "loss": f"{r.extra_loss_db:.1f}",
+                "failing": fail if isinstance(fail, str) and fail else "(see results/maps/largest.csv)"}
+
+    coords = t["coordinates"].assign(
+        lowest=lambda d: [f"{v:.4g} ({w})" for v, w in zip(d["min"], d.min_at)],
+        highest=lambda d: [f"{v:.4g} ({w})" for v, w in zip(d["max"], d.max_at)])
+    coords = coords[["label", "unit", "carried_by", "lowest", "highest"]].rename(
+        columns={"label": "coordinate", "carried_by": "carried by"})
+    b = t["boundaries"].sort_values(["claim_id", "distance"]).drop_duplicates("claim_id").set_index("claim_id")
+    regions = []
+    for r in t["claims"].itertuples():
+        if not r.judged:
+            continue
+        bound = ""
+        if r.claim_id in b.index:
+            x = b.loc[r.claim_id]
+            bound = (f"{x.distance:.3f} (from {x.first_distance:.3f}); SNR {x.user_snr_at_pmax_db_hold:.1f} / "
+                     f"{x.user_snr_at_pmax_db_fail:.1f} dB")
+        region = ("" if not r.holds else f"SNR {r.user_snr_at_pmax_db_min:.1f}..{r.user_snr_at_pmax_db_max:.1f} dB, "
+                  f"κ {r.kappa_min:.3f}..{r.kappa_max:.3f}")
+        regions.append({"claim": r.claim_id, "judged": r.judged, "holds": r.holds, "share": f"{r.share:.0%}",
+                        "region": region, "boundary": bound})
+    nowhere = ", ".join(f"`{r.claim_id}`" for r in t["claims"].itertuples() if r.judged and not r.holds)
+    p = t["pairs"]
+    never = p[(p.both_hold == 0) & (p.a_holds > 0) & (p.b_holds > 0)]
+    never = never.assign(closest=[f"point {int(a)}, margin {m:.3g}" for a, m in
+                                  zip(never.closest_miss_point, never.closest_miss_margin)])
+    never = never[["claim_a", "claim_b", "a_holds", "b_holds", "near_both", "closest"]].rename(
+        columns={"a_holds": "a holds at", "b_holds": "b holds at", "near_both": "near both", "closest": "closest miss"})
+    stages = points.stage.value_counts()
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), undefined=jinja2.StrictUndefined,
+                             keep_trailing_newline=True, trim_blocks=True)
+    return env.get_template("maps.md.j2").render(
+        n_points=len(points), design=int(stages.get("design", 0)), seed=map_cfg["seed"],
+        rounds=int(map_cfg["refine"]["steps"]), n_pairs=int(t["boundaries"].shape[0]),
+        n_robust=int(stages.get("robust", 0)), n_candidates=len(rob), n_disc=n_disc,
+        coordinates=md_table(coords), best=about(int(chosen["physical"])),
+        free=about(int(chosen["free_space"])) if "free_space" in chosen else None,
+        regions=md_table(pd.DataFrame(regions)), nowhere=nowhere, near_k=near_k,
+        never=md_table(never) if len(never) else "")

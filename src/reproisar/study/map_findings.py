@@ -1,0 +1,203 @@
+"""What the claim map says, from its judged points (never judging one): each claim's region and boundaries, the
+largest sets holding at once and their robustness, every pair of claims, the scenario sets chosen from it, and how
+a batch judged again differs from the record. Its own module, so that editing a summary never makes the map's
+judged points out of date."""
+
+from __future__ import annotations
+
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+import pandas as pd
+
+from .claims import REPRODUCED
+from .map_refine import cube_distance, discriminating, pairs_after, u_of
+from .maps import NAMES, holds, judged, no_error
+
+
+def claim_regions(df: pd.DataFrame, claims) -> pd.DataFrame:
+    """Per claim: the points that judged it, the share where it holds, and the range of each coordinate over the
+    points where it holds (min..max: the region the map saw; a boundary is between a holding and a failing
+    point, the map's resolution there being their distance)."""
+    rows = []
+    for c in claims:
+        j, h = judged(df, c), holds(df, c)
+        row = {"claim_id": c, "judged": int(j.sum()), "holds": int(h.sum()),
+               "share": float(h.sum() / j.sum()) if j.sum() else float("nan")}
+        for n in NAMES:
+            row[f"{n}_min"] = float(df.loc[h, n].min()) if h.any() else float("nan")
+            row[f"{n}_max"] = float(df.loc[h, n].max()) if h.any() else float("nan")
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def largest_sets(df: pd.DataFrame, claims, top: int = 5) -> pd.DataFrame:
+    """The ``top`` points where the most of ``claims`` hold at once: their index, count, coordinates and the
+    claims that fail there."""
+    count = sum(holds(df, c).astype(int) for c in claims)
+    out = df.assign(holding=count).sort_values(["holding", "point"], ascending=[False, True]).head(top)
+    failing = [", ".join(c for c in claims if r[f"verdict_{c}"] != REPRODUCED) if ok else r.error
+               for ok, (_, r) in zip(no_error(out), out.iterrows())]
+    return out[["point", "holding", *NAMES]].assign(failing=failing).reset_index(drop=True)
+
+
+#: a point is near a claim's boundary when one of its NEAR_K nearest judged points (unit cube, bearing periodic)
+#: has the other verdict on that claim
+NEAR_K = 6
+
+
+def near_boundary(df: pd.DataFrame, claim_id: str, k: int = NEAR_K) -> pd.Series:
+    """Whether each point judged ``claim_id`` has, among its ``k`` nearest points that judged it, one with the
+    other verdict (False where it was not judged)."""
+    j = judged(df, claim_id).to_numpy()
+    out = np.zeros(len(df), bool)
+    idx = np.flatnonzero(j)
+    if len(idx) < 2:
+        return pd.Series(out, index=df.index)
+    u, h = u_of(df)[idx], holds(df, claim_id).to_numpy()[idx]
+    d = cube_distance(u[:, None, :], u[None, :, :])
+    np.fill_diagonal(d, np.inf)
+    near = np.argsort(d, axis=1)[:, :min(k, len(idx) - 1)]
+    out[idx] = (h[near] != h[:, None]).any(axis=1)
+    return pd.Series(out, index=df.index)
+
+
+def pairs(df: pd.DataFrame, claims) -> pd.DataFrame:
+    """Every pair of ``claims``: the points where both were judged, where each holds, where both hold, how many
+    points lie near both boundaries (:func:`near_boundary`: where a coexistence would first show), and, where
+    both never hold together in the map, the closest miss (the point where one holds and the other's margin is
+    largest, with that margin)."""
+    rows = []
+    claims = list(claims)
+    near = {c: near_boundary(df, c) for c in claims}
+    for i, a in enumerate(claims):
+        for b in claims[i + 1:]:
+            both_j = judged(df, a) & judged(df, b)
+            ha, hb = holds(df, a) & both_j, holds(df, b) & both_j
+            row = {"claim_a": a, "claim_b": b, "judged_both": int(both_j.sum()), "a_holds": int(ha.sum()),
+                   "b_holds": int(hb.sum()), "both_hold": int((ha & hb).sum()),
+                   "near_both": int((near[a] & near[b]).sum()), "closest_miss_point": -1,
+                   "closest_miss_margin": float("nan")}
+            if row["both_hold"] == 0:
+                miss = pd.concat([pd.DataFrame({"point": df.point[ha], "m": df[f"margin_{b}"][ha]}),
+                                  pd.DataFrame({"point": df.point[hb], "m": df[f"margin_{a}"][hb]})],
+                                 ignore_index=True).dropna()
+                if len(miss):
+                    k = miss.m.astype(float).idxmax()
+                    row["closest_miss_point"], row["closest_miss_margin"] = int(miss.point[k]), float(miss.m[k])
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def replay_differences(saved: pd.DataFrame, again: pd.DataFrame, rtol: float = 1e-6) -> list[str]:
+    """How a batch judged again differs from the same batch saved (empty if it does not): the points, the
+    columns, then each value (verdicts and errors exactly, numbers to ``rtol``; the CPU time is not compared).
+    A difference in a ``u_`` column means the design changed (the seed or the batch size)."""
+    out = []
+    if saved.point.tolist() != again.point.tolist():
+        return [f"points {again.point.tolist()} differ from the saved {saved.point.tolist()}"]
+    cols = [c for c in saved.columns if c != "cpu_s"]
+    missing = sorted(set(cols) ^ (set(again.columns) - {"cpu_s"}))
+    if missing:
+        out.append(f"columns differ: {missing}")
+    for c in (c for c in cols if c in again.columns):
+        a, b = saved[c], again[c]
+        numeric = pd.api.types.is_numeric_dtype(a) and pd.api.types.is_numeric_dtype(b)
+        if numeric:
+            same = np.isclose(a.to_numpy(float), b.to_numpy(float), rtol=rtol, atol=0.0, equal_nan=True)
+        else:
+            same = (a.fillna("").astype(str) == b.fillna("").astype(str)).to_numpy()
+        if not same.all():
+            k = int(np.flatnonzero(~same)[0])
+            hint = " (the design changed: seed or batch size)" if c.startswith("u_") else ""
+            va, vb = (f"{float(x):.10g}" if numeric else repr(x) for x in (a.iloc[k], b.iloc[k]))
+            out.append(f"point {int(saved.point.iloc[k])}, {c}: saved {va}, again {vb}{hint}")
+    return out
+
+
+def boundaries(map_cfg: Mapping[str, Any], design: pd.DataFrame, rounds: Sequence[pd.DataFrame],
+               every: pd.DataFrame) -> pd.DataFrame:
+    """One row per pair after every round: the claim, its last holding and failing points, their coordinates, the
+    distance between them (the boundary's resolution there, in the unit cube and per coordinate), the rounds it
+    took and why it ended early."""
+    at = every.set_index("point")
+    rows = []
+    for p in pairs_after(map_cfg, design, rounds):
+        a, b = at.loc[p["hold"]], at.loc[p["fail"]]
+        row = {"claim_id": p["claim_id"], "hold_point": p["hold"], "fail_point": p["fail"],
+               "first_distance": p["first_distance"],
+               "distance": float(cube_distance(p["u_hold"], p["u_fail"])), "steps": p["steps"], "ended": p["ended"]}
+        for n in NAMES:
+            row[f"{n}_hold"], row[f"{n}_fail"] = float(a[n]), float(b[n])
+        rows.append(row)
+    cols = ["claim_id", "hold_point", "fail_point", "first_distance", "distance", "steps", "ended",
+            *[f"{n}_{s}" for n in NAMES for s in ("hold", "fail")]]
+    return pd.DataFrame(rows, columns=cols)
+
+
+def robustness(map_cfg: Mapping[str, Any], cands: pd.DataFrame, neighbours: pd.DataFrame) -> pd.DataFrame:
+    """Per candidate: its claims holding, its pool, the neighbours judged, and the shares that keep every
+    discriminating verdict and that keep the count holding (the neighbourhood: ``radius`` in the unit cube)."""
+    disc = discriminating()
+    radius = float(map_cfg["robustness"]["radius"])
+    rows = []
+    for _, c in cands.iterrows():
+        near = neighbours[neighbours.centre == c.point]
+        ok = near[no_error(near)]
+        same = np.ones(len(ok), bool)
+        for cl in disc:
+            same &= (ok.get(f"verdict_{cl}", pd.Series("", index=ok.index)).fillna("").astype(str)
+                     == ("" if pd.isna(c.get(f"verdict_{cl}")) else str(c[f"verdict_{cl}"]))).to_numpy()
+        count = sum(holds(ok, cl).astype(int) for cl in disc) if len(ok) else pd.Series(dtype=int)
+        n = len(near)
+        rows.append({"point": int(c.point), "pool": c.pool, "holding": int(c.holding),
+                     "extra_loss_db": float(c.extra_loss_db) if "extra_loss_db" in c and pd.notna(c.extra_loss_db)
+                     else 0.0, "radius": radius, "neighbours": n, "not_judged": int(n - len(ok)),
+                     "keep_every_verdict": float(same.sum() / n) if n else float("nan"),
+                     "keep_count": float((np.asarray(count) == c.holding).sum() / n) if n else float("nan"),
+                     **{name: float(c[name]) for name in NAMES}})
+    return pd.DataFrame(rows)
+
+
+def choose(rob: pd.DataFrame) -> dict[str, int]:
+    """The chosen points: ``physical`` the most robust candidate (share keeping every verdict) among those with the
+    most claims holding, then the lower index; ``free_space`` likewise among the free-space candidates, when
+    ``physical`` carries loss beyond free space."""
+    def best(df):
+        df = df[df.holding == df.holding.max()]
+        return int(df.sort_values(["keep_every_verdict", "point"], ascending=[False, True]).point.iloc[0])
+
+    out = {"physical": best(rob)}
+    if float(rob.set_index("point").loc[out["physical"], "extra_loss_db"]) > 0.0:
+        free = rob[rob.extra_loss_db == 0.0]
+        if len(free):
+            out["free_space"] = best(free)
+    return out
+
+
+def set_file(map_cfg: Mapping[str, Any], name: str, row: pd.Series, rob_row: pd.Series,
+             box: Mapping[str, Any]) -> dict[str, Any]:
+    """The overrides file of scenario set ``name`` at the map point ``row`` (its raw overrides, each with its
+    range's reason), with the map's seed, the point's coordinates and its robustness."""
+    over = {k: float(row[k]) for k in _raw(row)}
+    scenario = {k: {"value": float(f"{v:.10g}"), "provenance": "assumed",
+                    "source": f"claim map point {int(row.point)} (seed {int(map_cfg['seed'])}); range "
+                              f"{box[k]['range'][0]:g}..{box[k]['range'][1]:g}: {box[k]['reason']}"}
+                for k, v in over.items()}
+    coords = {n: float(f"{float(row[n]):.10g}") for n in NAMES}
+    return {"description": f"{name} scenario set: the claim map's point {int(row.point)} (seed {map_cfg['seed']}), "
+                           f"{int(rob_row.holding)} discriminating claims holding, "
+                           f"{rob_row.keep_every_verdict:.0%} of its neighbourhood keeping every verdict; generated "
+                           "by snakemake -c2 map_adopt, do not edit by hand",
+            "scenario": scenario,
+            "map_point": {"seed": int(map_cfg["seed"]), "point": int(row.point), "coordinates": coords,
+                          "holding": int(rob_row.holding), "radius": float(rob_row.radius),
+                          "neighbours": int(rob_row.neighbours),
+                          "keep_every_verdict": float(f"{rob_row.keep_every_verdict:.6g}")}}
+
+
+def _raw(row: pd.Series) -> list[str]:
+    """The raw parameters a map point carries (the design's overrides), in the order of the coordinates."""
+    names = ["user_noise_figure_db", "user_rx_gain_dbi", "extra_loss_db", "p_max_w", "processing_gain", "uav_x0_m",
+             "uav_y0_m", "haps_radius_m"]
+    return [n for n in names if n in row and pd.notna(row[n])]

@@ -1,0 +1,189 @@
+"""The claim map beyond its design: bisection along each claim's boundary, the robustness of the largest sets
+holding at once, and the scenario sets chosen from the map.
+
+Every point here is a map point like the design's (:func:`reproisar.study.maps.judge_point`: every claim judged,
+saved with its reason if it cannot be), so each refines every claim's picture, not only the one it was placed for.
+Point indices follow from the settings alone (:func:`layout`), so a round's job gives the same rows on a rerun.
+
+* **Boundary refinement.** For each discriminating claim that both holds and fails among the design's points,
+  the ``pairs_per_claim`` closest (holding, failing) pairs of judged points, closest in the unit cube (the bearing
+  periodic), distinct points, ties to the lower indices. Each round judges every active pair's midpoint and keeps
+  the half where the verdict changes; a midpoint that does not judge the claim (not testable, an error) ends its
+  pair. After ``steps`` rounds a pair's two ends are 2^-steps of their first distance apart: that is the
+  boundary's resolution there, in the unit cube and in each coordinate.
+* **Robustness.** The ``candidates`` points with the most discriminating claims holding, and as many among the
+  points without extra loss (the paper's free-space model), each with ``neighbours`` seeded Sobol points in the cube
+  of half-width ``radius`` (unit-cube units: a share of each coordinate's drawn range) around it. The share of
+  neighbours that keep every discriminating claim's verdict is the point's robustness.
+* **Choice.** ``physical`` is the most robust of the candidates with the most claims holding (then the lower
+  index); ``free_space`` the same among the free-space candidates, built beside it when ``physical`` needs loss
+  beyond free space.
+"""
+
+from __future__ import annotations
+
+import warnings
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+import pandas as pd
+
+from . import maps as M
+
+U_COLS = tuple(f"u_{n}" for n in M.NAMES)
+BEARING = M.NAMES.index("start_bearing_rad")
+
+
+# ------------------------------------------------------------------------------------------- unit-cube geometry
+def cube_delta(a, b) -> np.ndarray:
+    """b − a in the unit cube, the bearing taken the short way round (its coordinate is periodic)."""
+    d = np.asarray(b, float) - np.asarray(a, float)
+    d[..., BEARING] = (d[..., BEARING] + 0.5) % 1.0 - 0.5
+    return d
+
+
+def cube_distance(a, b) -> np.ndarray:
+    """The distance between unit-cube points (the bearing periodic)."""
+    return np.linalg.norm(cube_delta(a, b), axis=-1)
+
+
+def midpoint(a, b) -> np.ndarray:
+    """The midpoint of the short segment from a to b (the bearing wrapped into [0, 1))."""
+    m = np.asarray(a, float) + 0.5 * cube_delta(a, b)
+    m[BEARING] %= 1.0
+    return np.clip(m, 0.0, 1.0)
+
+
+def u_of(df: pd.DataFrame) -> np.ndarray:
+    return df[list(U_COLS)].to_numpy(float)
+
+
+# ------------------------------------------------------------------------------------------------ the layout
+def discriminating() -> list[str]:
+    from .kinds import DISCRIMINATING, KINDS
+
+    return [c for c, k in KINDS.items() if k.kind == DISCRIMINATING]
+
+
+def layout(map_cfg: Mapping[str, Any]) -> dict[str, int]:
+    """Where each stage's point indices start: the design's ``points``, then ``steps`` refinement rounds of at most
+    ``pairs_per_claim`` × (discriminating claims) pairs, then the robustness neighbours."""
+    ref, rob = map_cfg["refine"], map_cfg["robustness"]
+    max_pairs = int(ref["pairs_per_claim"]) * len(discriminating())
+    first_robust = int(map_cfg["points"]) + int(ref["steps"]) * max_pairs
+    return {"design": int(map_cfg["points"]), "max_pairs": max_pairs, "steps": int(ref["steps"]),
+            "first_robust": first_robust, "candidates": 2 * int(rob["candidates"]),
+            "neighbours": int(rob["neighbours"]), "jobs": int(map_cfg["jobs"])}
+
+
+# -------------------------------------------------------------------------------------------- the refinement
+def initial_pairs(points: pd.DataFrame, claims: Sequence[str], per_claim: int) -> list[dict[str, Any]]:
+    """Per claim, the ``per_claim`` closest (holding, failing) pairs of the design's judged points, no point used
+    twice for one claim, ties to the lower indices; the claims in ``claims``' order."""
+    u = u_of(points)
+    out = []
+    for c in claims:
+        j, h = M.judged(points, c).to_numpy(), M.holds(points, c).to_numpy()
+        hold, fail = np.flatnonzero(j & h), np.flatnonzero(j & ~h)
+        if not len(hold) or not len(fail):
+            continue
+        d = cube_distance(u[hold][:, None, :], u[fail][None, :, :])
+        order = np.lexsort((np.repeat(fail[None, :], len(hold), 0).ravel(),
+                            np.repeat(hold[:, None], len(fail), 1).ravel(), d.ravel()))
+        used_h, used_f, picked = set(), set(), 0
+        for k in order:
+            a, b = hold[k // len(fail)], fail[k % len(fail)]
+            if a in used_h or b in used_f:
+                continue
+            used_h.add(a)
+            used_f.add(b)
+            out.append({"claim_id": c, "hold": int(points.point.iloc[a]), "fail": int(points.point.iloc[b]),
+                        "u_hold": u[a], "u_fail": u[b], "first_distance": float(d.ravel()[k]), "steps": 0,
+                        "active": True, "ended": ""})
+            picked += 1
+            if picked == per_claim:
+                break
+    return out
+
+
+def pairs_after(map_cfg: Mapping[str, Any], design: pd.DataFrame, rounds: Sequence[pd.DataFrame]) -> list[dict]:
+    """The bisection's pairs after the judged ``rounds`` (each the rows of one round, any job split): replayed from
+    the design's points, so every job that needs the state computes the same one."""
+    lay = layout(map_cfg)
+    pairs = initial_pairs(design, discriminating(), int(map_cfg["refine"]["pairs_per_claim"]))
+    for r, rows in enumerate(rounds):
+        by_point = {int(p): i for i, p in enumerate(rows.point)} if len(rows) else {}
+        for j, pr in enumerate(pairs):
+            if not pr["active"]:
+                continue
+            idx = lay["design"] + r * lay["max_pairs"] + j
+            if idx not in by_point:
+                raise ValueError(f"maps: refinement round {r} lacks point {idx} (pair {j}, {pr['claim_id']}): "
+                                 "rerun that round")
+            row = rows.iloc[[by_point[idx]]]
+            if not bool(M.judged(row, pr["claim_id"]).iloc[0]):
+                pr["active"], pr["ended"] = False, f"midpoint {idx} did not judge the claim"
+                continue
+            side = "hold" if bool(M.holds(row, pr["claim_id"]).iloc[0]) else "fail"
+            pr[side], pr[f"u_{side}"] = idx, u_of(row)[0]
+            pr["steps"] += 1
+    return pairs
+
+
+def round_points(map_cfg: Mapping[str, Any], design: pd.DataFrame, rounds: Sequence[pd.DataFrame],
+                 job: int) -> list[tuple[int, np.ndarray]]:
+    """(index, unit-cube point) of the midpoints that job ``job`` of the next round judges: every active pair's
+    midpoint, pair j in job j mod ``jobs``."""
+    lay = layout(map_cfg)
+    r = len(rounds)
+    if r >= lay["steps"]:
+        raise ValueError(f"maps: refinement round {r} is past the {lay['steps']} rounds of maps.refine.steps")
+    pairs = pairs_after(map_cfg, design, rounds)
+    return [(lay["design"] + r * lay["max_pairs"] + j, midpoint(p["u_hold"], p["u_fail"]))
+            for j, p in enumerate(pairs) if p["active"] and j % lay["jobs"] == job]
+
+
+# -------------------------------------------------------------------------------------------- the robustness
+def free_space(df: pd.DataFrame) -> pd.Series:
+    """Points without loss beyond free space (the paper's model): no extra loss carried, or 0 dB."""
+    if "extra_loss_db" not in df:
+        return pd.Series(True, index=df.index)
+    return df.extra_loss_db.isna() | (df.extra_loss_db == 0.0)
+
+
+def candidates(map_cfg: Mapping[str, Any], judged_so_far: pd.DataFrame) -> pd.DataFrame:
+    """The robustness candidates: the ``robustness.candidates`` points with the most discriminating claims holding
+    (then the lower index), then as many among the free-space points not already chosen, each once."""
+    k = int(map_cfg["robustness"]["candidates"])
+    df = judged_so_far[M.no_error(judged_so_far)].copy()
+    df["holding"] = sum(M.holds(df, c).astype(int) for c in discriminating())
+    df = df.sort_values(["holding", "point"], ascending=[False, True])
+    top = df.head(k)
+    free = df[free_space(df) & ~df.point.isin(top.point)].head(k)
+    return pd.concat([top.assign(pool="all"), free.assign(pool="free_space")], ignore_index=True)
+
+
+def neighbour_points(map_cfg: Mapping[str, Any], cands: pd.DataFrame, job: int) -> list[tuple[int, int, np.ndarray]]:
+    """(index, centre point, unit-cube point) of the neighbours job ``job`` judges: ``neighbours`` scrambled Sobol
+    points per candidate (seeded by the map's seed and the centre's index) in the cube of half-width ``radius``,
+    clipped to the unit cube (the bearing wrapped); neighbour k of candidate c in job (c · neighbours + k) mod
+    ``jobs``."""
+    from scipy.stats import qmc
+
+    lay, radius = layout(map_cfg), float(map_cfg["robustness"]["radius"])
+    out = []
+    for c, (centre, u0) in enumerate(zip(cands.point, u_of(cands))):
+        if c >= lay["candidates"]:
+            raise ValueError(f"maps: {len(cands)} robustness candidates, more than the {lay['candidates']} laid out")
+        s = qmc.Sobol(d=len(M.NAMES), scramble=True, seed=int(map_cfg["seed"]) + 1 + int(centre))
+        with warnings.catch_warnings():  # a neighbourhood's few points: their balance is not the claim
+            warnings.filterwarnings("ignore", message="The balance properties of Sobol")
+            offsets = 2.0 * s.random(lay["neighbours"]) - 1.0
+        for k, off in enumerate(offsets):
+            flat = c * lay["neighbours"] + k
+            if flat % lay["jobs"] != job:
+                continue
+            u = u0 + radius * off
+            u[BEARING] %= 1.0
+            out.append((lay["first_robust"] + flat, int(centre), np.clip(u, 0.0, 1.0)))
+    return out
