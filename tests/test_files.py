@@ -59,3 +59,28 @@ def test_every_script_depends_on_what_it_imports_lazily(tmp_path):
     got = {str(Path(p).relative_to(PKG)) for p in script_files(script)}
     assert {"output/report.py", "output/verdicts.py", "output/__init__.py", "__init__.py"} <= got
     assert "output/plotting.py" not in got
+
+
+MAP_JUDGING = ("map_batch.py", "map_refine.py", "map_robust.py")
+
+
+def test_what_the_map_says_never_makes_its_judged_points_out_of_date():
+    """The summary, its figures, its report section and the choice live apart from the judging: editing them
+    reruns no map batch, refinement or robustness job (each a solve per claim per point)."""
+    for m in ("study/map_findings.py", "jobs/map_summary.py", "output/maps_figure.py", "output/maps_report.py",
+              "output/report.py"):
+        assert not {s for s in MAP_JUDGING if m in closure(s)}, m
+    assert "output/maps_report.py" in closure("map_summary.py")
+    for m in ("study/map_refine.py", "jobs/maps.py"):  # the refinement's points: not the design's batches
+        assert m not in closure("map_batch.py") and m in closure("map_refine.py"), m
+
+
+def test_every_workflow_script_is_named_by_a_closure_test():
+    """Each script under workflow/scripts is one of the default target's or the map's, or named by its study's
+    closure test above (beyond, imaging): a new script is classified when it is added."""
+    known = set(DEFAULT_TARGET) | set(MAP_JUDGING) | {
+        "map_points.py", "map_adopt.py", "map_summary.py", "map_replay.py", "single_haps_drop.py",
+        "multistart_point.py", "multistart_table.py", "crosscheck.py", "long_apertures.py", "sensitivity_point.py",
+        "sensitivity_table.py", "beyond_figure.py", "beyond_report.py", "imaging_run.py", "imaging_table.py",
+        "imaging_figure.py"}
+    assert {p.name for p in SCRIPTS.glob("*.py")} == known

@@ -285,7 +285,8 @@ def test_the_dag_runs_through_a_cluster_executor(tmp_path):
 
 def test_a_dry_run_changes_no_file(copy_of_built):
     """`snakemake -n` on a built tree, even one with an edited run, writes and deletes nothing: it names the run
-    a real invocation would rebuild."""
+    a real invocation would rebuild. Nor do --lint, --dag, --rulegraph, --unlock, --summary, -np or --report (its
+    own HTML file aside), with an edited table as well."""
     import os
 
     work = copy_of_built
@@ -308,6 +309,14 @@ def test_a_dry_run_changes_no_file(copy_of_built):
     assert out.returncode == 0, (out.stdout + out.stderr)[-2000:]
     assert "would rebuild results/link_budget/runs/default" in out.stdout + out.stderr
     assert state() == before
+    table = work / "results" / "link_budget" / "tables" / "fig5_sum_rate_vs_T.csv"
+    table.write_text(table.read_text() + "\n")  # an edited table: the guard would delete it in a real run
+    before = state()
+    for args in (["--lint"], ["--dag"], ["--rulegraph"], ["--unlock"], ["--summary"], ["-np"],
+                 ["--report", str(work.parent / "report.html")]):
+        out = snakemake(work, *args)
+        assert out.returncode == 0, (args, (out.stdout + out.stderr)[-2000:])
+        assert state() == before, args  # the guard ran under none of them: nothing deleted, nothing written
 
 
 def test_a_deleted_or_silently_edited_run_is_rebuilt(copy_of_built):

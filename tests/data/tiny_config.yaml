@@ -13,3 +13,6 @@ figures:
 scenario_sets:
   link_budget: null
   physical: tests/data/tiny_physical.yaml
+# no claim map: the tiny DAG builds neither the map nor its REPRODUCTION.md section (the map's own workflow test
+# sets one)
+maps: null

@@ -78,37 +78,52 @@ def lib(script):
 RUN_FILES = ("summary.json", "slots.csv", "history.csv", "scenario.json")
 #: True under `snakemake -n`: then parsing the workflow changes no file (it only says what a real run would do)
 DRYRUN = bool(getattr(getattr(workflow, "output_settings", None), "dryrun", False))
+#: the options under which Snakemake parses the workflow but executes no job: then the guard (guard.smk) changes
+#: no file either
+NOT_EXECUTING = (
+    "--lint",
+    "--report",
+    "--dag",
+    "--d3dag",
+    "--rulegraph",
+    "--filegraph",
+    "--unlock",
+    "--list",
+    "--list-target-rules",
+    "--summary",
+    "--detailed-summary",
+    "--list-changes",
+    "--touch",
+    "--cleanup-metadata",
+    "--cleanup-shadow",
+    "--list-untracked",
+    "--delete-all-output",
+    "--delete-temp-output",
+    "--print-compilation",
+    "--archive",
+    "--containerize",
+    "--export-cwl",
+    "--generate-unit-tests",
+    "--lc",
+    "--li",
+    "--lp",
+    "--list-code-changes",
+    "--list-input-changes",
+    "--list-params-changes",
+)
+SHORT_NOT_EXECUTING = "nltSD"  # -n, -l, -t, -S, -D
+#: True when this invocation is about to execute jobs: the main process, not a dry run, none of NOT_EXECUTING
+EXECUTES = (
+    workflow.is_main_process
+    and not DRYRUN
+    and not any(a.split("=")[0] in NOT_EXECUTING for a in sys.argv[1:])
+    and not any(
+        a[:1] == "-" and a[1:2].isalpha() and a[1:].isalpha() and set(a[1:]) & set(SHORT_NOT_EXECUTING)
+        for a in sys.argv[1:]
+    )
+)
 #: the report caption of each figure, written from its FigureSpec (the one home of captions); not under -n
 CAPTIONS = write_captions(Path(".snakemake") / "report_captions", write=not DRYRUN)
-
-# A run folder whose files disagree with the checksums in its summary.json (truncated, edited) or whose
-# recording does not read back is invalidated here, so this invocation rebuilds it; under -n it is only named.
-if workflow.is_main_process:
-    for _s in SETS:
-        R.invalidate_corrupt_runs(
-            [f"{ROOTS[_s]['runs']}/{r}" for r in RUN_IDS[_s]],
-            {f"{ROOTS[_s]['runs']}/{r}": f"{ROOTS[_s]['recordings']}/{r}.rrd" for r in RUN_IDS[_s]},
-            dry_run=DRYRUN,
-            downstream=ROOTS[_s]["check"],
-        )
-    # a run's images: an edited or partial image file or a swapped recording reruns that run's imaging
-    R.invalidate_corrupt_images(
-        [
-            (
-                f"{ROOTS[_s]['imaging']}/{r}.csv",
-                f"{ROOTS[_s]['imaging']}/{r}.npz",
-                f"{ROOTS[_s]['recordings']}/imaging/{r}.rrd",
-            )
-            for _s in SETS
-            for r in C.imaged_run_ids(SET_CFG[_s])
-        ],
-        dry_run=DRYRUN,
-    )
-    # an edited table (its checksum, written beside it, differs) is deleted so that its job reruns
-    R.invalidate_edited_tables(
-        [ROOTS[_s][k] for _s in SETS for k in ("tables", "imaging")] + ["results", "results/errata", "results/beyond"],
-        dry_run=DRYRUN,
-    )
 
 
 def run_files(run_ids, root):
@@ -188,5 +203,3 @@ def batch_mem_mb(s, run_ids):
     cfg = SET_CFG[s]
     peak = max(C.check_problem_size(C.scenario_for(cfg, r), C.ao_options(cfg)) for r in run_ids)
     return 1 + int(peak + cache_memory_bytes()) // 2**20
-
-

@@ -10,11 +10,17 @@ MAP_BATCHES = list(range(n_batches(MAPS))) if MAPS else []
 MAP_JOBS = list(range(int(MAPS["jobs"]))) if MAPS else []
 MAP_ROUNDS = list(range(int(MAPS["refine"]["steps"]))) if MAPS else []
 #: what a map job reads (its one param): the link-budget scenario, the grids, the AO options, the box, the map
-MAP_CFG = {**{k: CFG[k] for k in ("scenario", "figures", "ao")}, "maps": MAPS,
-           "calibration": {"parameters": CFG["calibration"]["parameters"]}}
+MAP_CFG = {
+    **{k: CFG[k] for k in ("scenario", "figures", "ao")},
+    "maps": MAPS,
+    "calibration": {"parameters": CFG["calibration"]["parameters"]},
+}
 #: the scenario sets chosen from the map and their overrides files (physical, and free_space when built)
-MAP_SETS = {s: str(S.overrides_path(CFG, s, workflow.basedir)) for s in ("physical", "free_space")
-            if s in CFG["scenario_sets"] and MAPS}
+MAP_SETS = {
+    s: str(S.overrides_path(CFG, s, workflow.basedir))
+    for s in ("physical", "free_space")
+    if s in CFG["scenario_sets"] and MAPS
+}
 
 
 def map_rounds_before(wildcards):
@@ -123,8 +129,10 @@ rule map_summary:
         record=MAP_RECORD,
         sets=list(MAP_SETS.values()),
     output:
-        **{t: f"results/maps/{t}.csv" for t in ("coordinates", "claims", "boundaries", "largest", "robustness",
-                                               "pairs", "chosen")},
+        **{
+            t: f"results/maps/{t}.csv"
+            for t in ("coordinates", "claims", "boundaries", "largest", "robustness", "pairs", "chosen")
+        },
         verdict_count=multiext("figures/maps/verdict_count", ".png", ".pdf"),
         boundaries_figure=multiext("figures/maps/boundaries", ".png", ".pdf"),
         section="results/maps/section.md",

@@ -93,8 +93,8 @@ properties:
     required: [link_budget]
     additionalProperties: {type: [string, "null"]}
   maps:
-    description: the claim map (reproisar.study.maps), snakemake -c2 maps
-    type: object
+    description: the claim map (reproisar.study.maps), snakemake -c2 maps; null for none (no map job, no map section)
+    type: [object, "null"]
     additionalProperties: false
     required: [seed, points, batch_size, jobs, refine, robustness]
     properties:

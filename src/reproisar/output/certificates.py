@@ -25,7 +25,7 @@ def read_certificates(path) -> pd.DataFrame:
 
 
 def certificates_markdown(certs: dict) -> list[str]:
-    """The certified gap at every sweep point of Figs. 5–6, per scenario set (calibration issue, item 6)."""
+    """The certified gap at every sweep point of Figs. 5–6, per scenario set (the certified-gap target)."""
     out = ["## How far from optimal: certified gaps at the sweep points of Figs. 5–6", "",
            "At every point, the optimum of (P1) lies between the best verified answer (the paper's AO with frozen "
            "headings, or the AO with linearized headings from the same start) and the smaller of two valid upper "

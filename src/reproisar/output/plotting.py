@@ -349,25 +349,3 @@ def beyond_sensitivity(points: pd.DataFrame, params: Sequence[str], outputs, def
             ax.set_ylabel(name)
         axes[0, 0].set_title("green: reproduced, red: not reproduced, yellow: not testable", fontsize=7)
         _save(fig, outputs)
-
-
-def calibration_map(candidates: pd.DataFrame, x: str, y: str, n_claims: int, outputs, log_axes=()) -> None:
-    """Claims reproduced by every calibration candidate over the two most influential assumptions
-    (``log_axes``: those of ``x``, ``y`` sampled log-uniformly, drawn on log axes)."""
-    plt.rcParams.update(STYLE)
-    fig, ax = plt.subplots(figsize=(COLUMN_IN * 1.3, COLUMN_IN * 1.0))
-    sc = ax.scatter(candidates[x], candidates[y], c=candidates.reproduced, cmap="viridis", vmin=0, vmax=n_claims,
-                    s=18, edgecolors="none")
-    base, best = candidates.iloc[0], candidates.sort_values(["reproduced", "margin_score", "departure"],
-                                                            ascending=[False, False, True]).iloc[0]
-    ax.plot(base[x], base[y], "s", mfc="none", mec="crimson", ms=9, label=f"link-budget set ({base.reproduced})")
-    ax.plot(best[x], best[y], "*", color="crimson", ms=11, label=f"best candidate ({best.reproduced})")
-    fig.colorbar(sc, ax=ax, label=f"claims reproduced (of {n_claims})")
-    if x in log_axes:
-        ax.set_xscale("log")
-    if y in log_axes:
-        ax.set_yscale("log")
-    ax.set_xlabel(x + (" (log)" if x in log_axes else ""))
-    ax.set_ylabel(y + (" (log)" if y in log_axes else ""))
-    ax.legend(loc="upper left", bbox_to_anchor=(0, -0.18), fontsize=6, frameon=False)
-    _save(fig, outputs)

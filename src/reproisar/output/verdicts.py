@@ -45,7 +45,7 @@ def kinds_markdown(claims: pd.DataFrame, demonstrations: dict, scenarios: dict) 
                      "demonstration: a finding", "demonstration scenarios (overrides)": shown})
     return ["## What kind of evidence each claim is", "",
             "A kind is a statement about the whole box: every scenario `Scenario` accepts without `allow_unphysical` "
-            "inside the documented ranges of the config's `calibration` section (the grids, T and E^s fixed). A "
+            "inside the documented ranges of the config's `box` section (the grids, T and E^s fixed). A "
             "claim the model guarantees is not a reproduction. **structural**: the model (or the AO's safeguard) "
             "guarantees it on the whole box wherever the runs are feasible, with the derivation; **unreachable**: "
             "the model as printed guarantees it fails on the whole box; **discriminating**: the model gets it "
@@ -56,7 +56,7 @@ def kinds_markdown(claims: pd.DataFrame, demonstrations: dict, scenarios: dict) 
             _table(pd.DataFrame(rows)), "",
             "The demonstration scenarios (overrides of the library defaults; `link_budget` is the defaults; every "
             "one accepted without `allow_unphysical`, every value inside its documented range; `candidate_<k>` are "
-            "candidates of the committed calibration search):", "",
+            "candidates of the retired differential-evolution search, at full precision):", "",
             _table(pd.DataFrame([{"scenario": n, **{k: f"{v:.4g}" for k, v in o.items()}}
                                  for n, o in scenarios.items()]).fillna("default")), ""]
 

@@ -201,3 +201,31 @@ def _raw(row: pd.Series) -> list[str]:
     names = ["user_noise_figure_db", "user_rx_gain_dbi", "extra_loss_db", "p_max_w", "processing_gain", "uav_x0_m",
              "uav_y0_m", "haps_radius_m"]
     return [n for n in names if n in row and pd.notna(row[n])]
+
+
+def dependence(points: pd.DataFrame, tol: float = 1e-6) -> pd.DataFrame:
+    """Per raw parameter the map's coordinates leave held (:mod:`reproisar.study.map_dependence`): the moves judged,
+    those whose coordinates could not be held, the moves whose coordinates drifted by more than ``tol`` (relative;
+    none expected), the share of judged moves that change at least one discriminating verdict from their design
+    point's, and the claims that changed, with how often."""
+    moved = points[points.get("stage", pd.Series("", index=points.index)) == "dependence"]
+    at = points[points.stage == "design"].set_index("point")
+    disc = discriminating()
+    rows = []
+    for name, grp in moved.groupby("moved", sort=False):
+        ok = grp[no_error(grp)]
+        changed, counts, drift = 0, {}, 0
+        for _, r in ok.iterrows():
+            base = at.loc[int(r.of_point)]
+            drift += int(any(abs(float(r[n]) - float(base[n])) > tol * max(1.0, abs(float(base[n])))
+                             for n in NAMES if n != "start_bearing_rad"))
+            diff = [c for c in disc if str(r.get(f"verdict_{c}", "")) != str(base.get(f"verdict_{c}", ""))]
+            changed += bool(diff)
+            for c in diff:
+                counts[c] = counts.get(c, 0) + 1
+        rows.append({"parameter": name, "moves": len(grp), "not_held": int(len(grp) - len(ok)),
+                     "coordinates_drifted": drift, "changed": changed,
+                     "share_changed": float(changed / len(ok)) if len(ok) else float("nan"),
+                     "claims_changed": "; ".join(f"{c} ({k})" for c, k in sorted(counts.items(), key=lambda x: -x[1]))})
+    cols = ["parameter", "moves", "not_held", "coordinates_drifted", "changed", "share_changed", "claims_changed"]
+    return pd.DataFrame(rows, columns=cols)
