@@ -23,16 +23,22 @@ def haps_position(slot_index, radius_m, speed_mps, theta0_rad, altitude_m, slot_
     Parameters
     ----------
     slot_index : array-like of int
-        Slot index n (the paper uses n = 1..N).
-    radius_m : float  orbit radius r [m]
-    speed_mps : float  HAPs speed V_h [m/s]
-    theta0_rad : float  initial angle θ0 [rad]
-    altitude_m : float  altitude H [m]
-    slot_s : float  slot length δ [s]
+        Slot index n (the paper uses n = 1..N) [1].
+    radius_m : float
+        Orbit radius r [m].
+    speed_mps : float
+        HAPs speed V_h [m/s].
+    theta0_rad : float
+        Initial angle θ0 [rad].
+    altitude_m : float
+        Altitude H [m].
+    slot_s : float
+        Slot length δ [s].
 
     Returns
     -------
-    numpy.ndarray, shape (len(n), 3) [m]
+    numpy.ndarray, shape (len(n), 3)
+        p_n [m].
     """
     n = np.asarray(slot_index, dtype=float)
     theta = theta0_rad + n * slot_s * speed_mps / radius_m
@@ -48,13 +54,17 @@ def beam_center(uav_position_m, heading_rad, alpha_rad):
 
     Parameters
     ----------
-    uav_position_m : (..., 3) array  UAV position q_n [m]
-    heading_rad : (...) array  flight direction γ_n [rad]
-    alpha_rad : float  observation angle α [rad]
+    uav_position_m : (..., 3) array
+        UAV position q_n [m].
+    heading_rad : (...) array
+        Flight direction γ_n [rad].
+    alpha_rad : float
+        Observation angle α [rad].
 
     Returns
     -------
-    (..., 3) array [m], with z = 0
+    (..., 3) array
+        q_c^n [m], with z = 0.
     """
     q = np.asarray(uav_position_m, dtype=float)
     g = np.asarray(heading_rad, dtype=float)
@@ -167,10 +177,12 @@ def propulsion_power(speed_mps, p0_w, p1_w, u_tip_mps, v0_mps, d0, air_density_k
         Blade profile and induced power in hover P0, P1 [W].
     u_tip_mps, v0_mps : float
         Rotor tip speed u_tip and mean induced velocity in hover v0 [m/s].
-    d0, solidity : float
-        Fuselage drag ratio d0 and rotor solidity s [1].
+    d0 : float
+        Fuselage drag ratio d0 [1].
     air_density_kgpm3 : float
         ϱ [kg/m³].
+    solidity : float
+        Rotor solidity s [1].
     disc_area_m2 : float
         Rotor disc area A [m²].
 
@@ -206,10 +218,34 @@ def induced_velocity_ratio(speed_mps, v0_mps):
 
 
 def propulsion_power_h(speed_mps, h, p0_w, p1_w, u_tip_mps, d0, air_density_kgpm3, solidity, disc_area_m2):
-    """P̃_n(V_n, h_n) = P0 (1 + 3V²/u_tip²) + ½ d0 ϱ s A V³ + P1 h [W] (text after eq 21).
+    """Propulsion power with the induced term's slack, P̃_n(V_n, h_n) [W] (text after eq 21).
 
-    Equals eq (4) when h = h(V) (eq 20) and is jointly convex in (V ≥ 0, h). Parameters as
-    :func:`propulsion_power`, with ``h`` the slack of eq (20) [1]; returns [W].
+    P̃ = P0 (1 + 3V²/u_tip²) + ½ d0 ϱ s A V³ + P1 h
+
+    Equals eq (4) when h = h(V) (eq 20) and is jointly convex in (V ≥ 0, h).
+
+    Parameters
+    ----------
+    speed_mps : array
+        UAV speed V_n [m/s].
+    h : array
+        The slack h_n of eq (20) [1].
+    p0_w, p1_w : float
+        Blade profile and induced power in hover P0, P1 [W].
+    u_tip_mps : float
+        Rotor tip speed u_tip [m/s].
+    d0 : float
+        Fuselage drag ratio d0 [1].
+    air_density_kgpm3 : float
+        ϱ [kg/m³].
+    solidity : float
+        Rotor solidity s [1].
+    disc_area_m2 : float
+        Rotor disc area A [m²].
+
+    Returns
+    -------
+    array [W]
     """
     v = np.asarray(speed_mps, dtype=float)
     return (p0_w * (1.0 + 3.0 * v ** 2 / u_tip_mps ** 2)
@@ -218,7 +254,23 @@ def propulsion_power_h(speed_mps, h, p0_w, p1_w, u_tip_mps, d0, air_density_kgpm
 
 # --------------------------------------------------------------------------- SAR
 def sar_noise_power(receiver_temperature_k, noise_figure, receiver_bandwidth_hz, system_loss):
-    """The noise-and-loss term K T_b F_n B_r L_s of eq (9) [W] (F_n and L_s linear, B_r in Hz, T_b in K)."""
+    """The SAR receiver's noise-and-loss term K T_b F_n B_r L_s of eq (9) [W].
+
+    Parameters
+    ----------
+    receiver_temperature_k : float
+        Receiver temperature T_b [K].
+    noise_figure : float
+        F_n, linear [1].
+    receiver_bandwidth_hz : float
+        B_r [Hz].
+    system_loss : float
+        L_s, linear [1].
+
+    Returns
+    -------
+    float [W]
+    """
     return BOLTZMANN_JPK * receiver_temperature_k * noise_figure * receiver_bandwidth_hz * system_loss
 
 
@@ -238,14 +290,17 @@ def sar_link_constant(g_t, g_r, wavelength_m, rcs_m2, processing_gain, receiver_
         SAR processing gain A_p [1].
     receiver_temperature_k : float
         Receiver temperature T_b [K].
-    noise_figure, system_loss : float
-        F_n and L_s, linear [1].
+    noise_figure : float
+        F_n, linear [1].
     receiver_bandwidth_hz : float
         B_r [Hz].
+    system_loss : float
+        L_s, linear [1].
 
     Returns
     -------
-    float [m⁴/W]: SNR = P_t · this / (‖p − q_c‖² ‖q − q_c‖²).
+    float [m⁴/W]
+        SNR = P_t · this / (‖p − q_c‖² ‖q − q_c‖²).
     """
     noise_w = sar_noise_power(receiver_temperature_k, noise_figure, receiver_bandwidth_hz, system_loss)
     return g_t * g_r * wavelength_m ** 3 * rcs_m2 * processing_gain / (FOUR_PI_CUBED * noise_w)
@@ -295,19 +350,43 @@ def bistatic_power_floor(haps_to_scene_sq_m2, uav_to_scene_sq_m2, snr_min, sar_l
 
 
 def monostatic_snr(transmit_power_w, haps_to_scene_m, sar_link_constant_m4pw):
-    """Single-HAPs echo SNR_H(n) = P_t G_t G_H^r λ³ σ0 A_p / ((4π)³ d_H⁴ K T_b F_n B_r L_s) (Sec. IV-B).
+    """Single-HAPs (monostatic) echo SNR_H(n), linear (Sec. IV-B).
 
-    ``transmit_power_w`` [W], ``haps_to_scene_m`` the distance d_H [m], ``sar_link_constant_m4pw``
-    [m⁴/W] (:func:`sar_link_constant` with G_r = G_H^r); returns the linear SNR [1].
+    SNR_H = P_t G_t G_H^r λ³ σ0 A_p / ((4π)³ d_H⁴ K T_b F_n B_r L_s)
+
+    Parameters
+    ----------
+    transmit_power_w : array
+        HAPs transmit power P_t(n) [W].
+    haps_to_scene_m : array
+        Distance d_H from the HAPs to the scene [m].
+    sar_link_constant_m4pw : float
+        :func:`sar_link_constant` with G_r = G_H^r [m⁴/W].
+
+    Returns
+    -------
+    array [1]
     """
     return np.asarray(transmit_power_w, dtype=float) * sar_link_constant_m4pw / np.asarray(haps_to_scene_m) ** 4
 
 
 def monostatic_power_floor(haps_to_scene_m, snr_min, sar_link_constant_m4pw):
-    """Single-HAPs sensing power floor L_H,n = SNR_min (4π)³ d_H⁴ K T_b F_n B_r L_s / (G_t G_H^r λ³ σ0 A_p).
+    """Single-HAPs sensing power floor L_H,n [W] (Sec. IV-B, Appendix B).
 
-    ``haps_to_scene_m`` d_H [m], ``snr_min`` linear [1], ``sar_link_constant_m4pw`` [m⁴/W]; returns [W]
-    (Sec. IV-B, Appendix B).
+    L_H,n = SNR_min (4π)³ d_H⁴ K T_b F_n B_r L_s / (G_t G_H^r λ³ σ0 A_p)
+
+    Parameters
+    ----------
+    haps_to_scene_m : array
+        Distance d_H from the HAPs to the scene [m].
+    snr_min : float
+        SNR_min, linear [1].
+    sar_link_constant_m4pw : float
+        :func:`sar_link_constant` with G_r = G_H^r [m⁴/W].
+
+    Returns
+    -------
+    array [W]
     """
     return snr_min * np.asarray(haps_to_scene_m, dtype=float) ** 4 / sar_link_constant_m4pw
 
@@ -358,27 +437,62 @@ def azimuth_resolution(altitude_m, speed_mps, wavelength_m, cpi_s, alpha_rad):
 
 # --------------------------------------------------------------------------- communication
 def channel_gain(distance_sq_m2, rho0, extra_loss_db=0.0):
-    """LoS channel power gain ρ_n = ρ0 / ‖p_n − q_c^n‖² · 10^(−(L_atm + L_add)/10) (eq 10 and the Remark).
+    """LoS channel power gain ρ_n of the HAPs–user link (eq 10 and the Remark of Sec. II).
 
-    ``distance_sq_m2`` ‖p_n − q_c^n‖² [m²], ``rho0`` the gain at 1 m, linear [m²], ``extra_loss_db``
-    L_atm + L_add [dB] (0: free space, eq 10; no small-scale fading, |h_n|² = 1); returns [1].
+    ρ_n = ρ0 / ‖p_n − q_c^n‖² · 10^(−(L_atm + L_add)/10), with no small-scale fading (|h_n|² = 1).
+
+    Parameters
+    ----------
+    distance_sq_m2 : array
+        ‖p_n − q_c^n‖² [m²].
+    rho0 : float
+        The gain at 1 m, linear [m²].
+    extra_loss_db : float or array
+        L_atm + L_add [dB]; 0 is free space (eq 10).
+
+    Returns
+    -------
+    array [1]
     """
     return rho0 / np.asarray(distance_sq_m2, dtype=float) * 10.0 ** (-np.asarray(extra_loss_db, dtype=float) / 10.0)
 
 
 def user_snr(transmit_power_w, channel_gain_lin, g_t, g_r_c, noise_power_w):
-    """Received SNR at the ground user ψ_n = P_t G_t G_r^c ρ_n / σ̃0² (Sec. II-D).
+    """Received SNR at the ground user ψ_n, linear (Sec. II-D).
 
-    ``transmit_power_w`` P_t [W], ``channel_gain_lin`` ρ_n [1], ``g_t``, ``g_r_c`` linear gains [1],
-    ``noise_power_w`` σ̃0² [W]; returns ψ_n, linear [1].
+    ψ_n = P_t G_t G_r^c ρ_n / σ̃0²
+
+    Parameters
+    ----------
+    transmit_power_w : array
+        HAPs transmit power P_t(n) [W].
+    channel_gain_lin : array
+        ρ_n (:func:`channel_gain`) [1].
+    g_t, g_r_c : float
+        HAPs transmit gain and user receive gain, linear [1].
+    noise_power_w : float
+        The user's noise power σ̃0² [W].
+
+    Returns
+    -------
+    array [1]
     """
     return np.asarray(transmit_power_w, dtype=float) * g_t * g_r_c * np.asarray(channel_gain_lin) / noise_power_w
 
 
 def achievable_rate(snr, bandwidth_hz):
-    """R(n) = B log2(1 + ψ_n) (Sec. II-D, the objective of P1).
+    """Achievable rate R(n) = B log2(1 + ψ_n) [bit/s] (Sec. II-D, the objective of P1).
 
-    ``snr`` ψ_n, linear [1]; ``bandwidth_hz`` B [Hz]; returns [bit/s].
+    Parameters
+    ----------
+    snr : array
+        ψ_n, linear [1].
+    bandwidth_hz : float
+        B [Hz].
+
+    Returns
+    -------
+    array [bit/s]
     """
     # log1p: exact for ψ below the double epsilon, where log2(1 + ψ) would round to 0 (a very weak link)
     return bandwidth_hz * np.log1p(np.asarray(snr, dtype=float)) / np.log(2.0)
