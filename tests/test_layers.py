@@ -8,7 +8,21 @@ import pytest
 SRC = Path(__file__).resolve().parents[1] / "src" / "reproisar"
 #: a module may import from its own layer and the layers before it, never from a later one
 LAYERS = ("core", "solve", "study", "output", "jobs")
+#: the most lines of code a module may hold, docstrings not counted: the numpydoc of one function per equation
+#: (pvlib's way) must never force a module to be split
 MAX_LINES = 400
+
+
+def code_lines(path: Path) -> int:
+    """The module's lines less those of its docstrings (module, class and function)."""
+    text = path.read_text()
+    doc = 0
+    for node in ast.walk(ast.parse(text)):
+        if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)) and node.body:
+            first = node.body[0]
+            if isinstance(first, ast.Expr) and isinstance(getattr(first.value, "value", None), str):
+                doc += first.end_lineno - first.lineno + 1
+    return len(text.splitlines()) - doc
 
 
 def _layer(module: str) -> int | None:
@@ -58,7 +72,14 @@ def test_every_module_is_in_a_layer_and_short():
     for path in MODULES:
         rel = path.relative_to(SRC)
         assert len(rel.parts) == 1 and rel.name in ("__init__.py", "__main__.py") or rel.parts[0] in LAYERS, rel
-        assert len(path.read_text().splitlines()) <= MAX_LINES, f"{rel} is over {MAX_LINES} lines"
+        assert code_lines(path) <= MAX_LINES, f"{rel} is over {MAX_LINES} lines of code"
+
+
+def test_docstrings_are_not_counted_as_code(tmp_path):
+    p = tmp_path / "m.py"
+    p.write_text('"""A module.\n\nMore."""\n\n\ndef f():\n'
+                 '    """F.\n\n    Returns\n    -------\n    int [1]\n    """\n    return 1\n')
+    assert code_lines(p) == 13 - 3 - 6
 
 
 def test_the_solver_layers_know_nothing_of_files_workflow_or_plots():

@@ -11,6 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from reproisar.study import config as C
+from reproisar.study import map_dependence as D
 from reproisar.study import map_findings as F
 from reproisar.study import map_refine as R
 from reproisar.study import maps as M
@@ -273,3 +274,34 @@ def test_a_chosen_point_becomes_a_set_that_the_pipeline_accepts(tmp_path):
     scn = C.base_scenario(S.set_config(cfg, "physical", tmp_path))
     assert M.coordinates(scn)["kappa"] == pytest.approx(row.kappa, rel=1e-9)
     assert not scn.allow_unphysical
+
+
+# ------------------------------------------------------------------------------------------------- dependence
+
+def test_the_dependence_moves_follow_from_the_settings_each_held_parameter_both_ways():
+    map_cfg = {**CFG["maps"], "dependence": {"points": 2}}
+    moves = D.moves(map_cfg, BOX)
+    assert [m[0] for m in moves] == list(range(D.first_index(map_cfg), D.first_index(map_cfg) + len(moves)))
+    assert len(moves) == 2 * (len(D.HELD) + 1) * 2 and {m[1] for m in moves} == {0, 1}
+    theta = [v for _, _, n, v in moves if n == "haps_theta0_rad"][:2]
+    assert theta == [0.0, pytest.approx(math.pi)]  # the periodic phase: its low end and half-way, not 0 and 2π
+
+
+@pytest.mark.parametrize("name", [*D.HELD, D.ROUND_OFF])
+def test_a_move_holds_the_six_coordinates_or_says_which_it_cannot(name):
+    cfg = {**CFG, "box": BOX}
+    for u in M.design(11, 0, 4):
+        target = M.coordinates(scenario_of(u))
+        for value in D.values(BOX, name):
+            try:
+                cfg2, u2 = D.held_point(cfg, u, name, value)
+            except ValueError as exc:
+                assert name in ("signal_bandwidth_hz", "snr_min_db", D.ROUND_OFF) and f"{name} = " in str(exc)
+                continue
+            scn = C.base_scenario({**cfg2, "scenario": {**cfg2["scenario"], **M.point_overrides(cfg2, u2)}})
+            got = M.coordinates(scn)
+            for k, v in target.items():
+                assert got[k] == pytest.approx(v, rel=1e-9, abs=1e-9), (name, value, k)
+            if name in D.HELD:
+                assert getattr(scn, name) == pytest.approx(value)
+            assert not scn.allow_unphysical

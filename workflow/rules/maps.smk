@@ -4,6 +4,7 @@
 # largest holding sets (reproisar.study.map_refine), each a fixed number of jobs whose points follow from the
 # stages before them. `snakemake -c2 map_adopt` makes the map the committed record (config/map_points.csv) and
 # writes the scenario sets chosen from it; the default target reads only that record (rule map_summary).
+from reproisar.jobs.map_summary import TABLE_NAMES as MAP_TABLES
 from reproisar.study.maps import n_batches
 
 MAP_BATCHES = list(range(n_batches(MAPS))) if MAPS else []
@@ -129,10 +130,7 @@ rule map_summary:
         record=MAP_RECORD,
         sets=list(MAP_SETS.values()),
     output:
-        **{
-            t: f"results/maps/{t}.csv"
-            for t in ("coordinates", "claims", "boundaries", "largest", "robustness", "pairs", "chosen")
-        },
+        **{t: f"results/maps/{t}.csv" for t in MAP_TABLES},
         verdict_count=multiext("figures/maps/verdict_count", ".png", ".pdf"),
         boundaries_figure=multiext("figures/maps/boundaries", ".png", ".pdf"),
         section="results/maps/section.md",

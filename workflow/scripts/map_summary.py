@@ -4,8 +4,7 @@ from reproisar.jobs import map_design, map_summary
 sm = snakemake  # noqa: F821 - injected by Snakemake
 o = sm.output
 t = map_summary.summarize(map_design.map_config(sm.params.cfg), sm.input.record, dict(sm.params.sets),
-                   {**{k: getattr(o, k) for k in ("coordinates", "claims", "boundaries", "largest", "robustness",
-                                                  "pairs", "chosen")},
+                   {**{k: getattr(o, k) for k in map_summary.TABLE_NAMES},
                     "verdict_count": list(o.verdict_count), "boundaries_figure": list(o.boundaries_figure),
                     "section": o.section})
 with open(sm.log[0], "w") as log:

@@ -17,6 +17,9 @@ from ..study import map_findings as F
 from ..study import map_refine as R
 from ..study import maps as M
 
+#: the tables of what the map says (results/maps/<name>.csv)
+TABLE_NAMES = ("coordinates", "claims", "boundaries", "largest", "robustness", "pairs", "chosen", "dependence")
+
 
 def stages(map_cfg: Mapping[str, Any], points: pd.DataFrame):
     """(design, rounds, robustness neighbours) of the map's points, as the stages that judged them."""
@@ -36,14 +39,16 @@ def tables(cfg: Mapping[str, Any], points: pd.DataFrame) -> dict[str, pd.DataFra
     disc = R.discriminating()
     pts = points.copy()
     pts["holding"] = sum(M.holds(pts, c).astype(int) for c in disc)
-    placed = pts[pts.stage != "robust"]  # the neighbourhoods are the robustness stage's, not the map's coverage
-    cands = R.candidates(map_cfg, pts[pts.stage != "robust"])
+    placed = pts[pts.stage.isin(["design", *[f"refine_{r}" for r in range(len(rounds))]])]  # the map's coverage:
+    # the neighbourhoods and the moved points answer their own questions
+    cands = R.candidates(map_cfg, placed)
     rob = F.robustness(map_cfg, cands, robust)
     chosen = F.choose(rob)
     return {"points": pts, "coordinates": M.coordinate_ranges(cfg),
             "claims": F.claim_regions(placed, list(KINDS)),
             "boundaries": F.boundaries(map_cfg, design, rounds, pts),
             "largest": F.largest_sets(placed, disc), "robustness": rob, "pairs": F.pairs(placed, disc),
+            "dependence": F.dependence(pts),
             "chosen": pd.DataFrame([{"scenario_set": s, "point": p} for s, p in chosen.items()])}
 
 
@@ -100,11 +105,12 @@ def summarize(cfg: Mapping[str, Any], record_csv, set_yamls: Mapping[str, Any], 
         if have.get("point") != body["map_point"]["point"] or have.get("seed") != body["map_point"]["seed"]:
             raise ValueError(f"{set_yamls[name]}: map point {have.get('point')!r} (seed {have.get('seed')!r}), but the "
                              f"committed map chooses point {body['map_point']['point']}: snakemake -c2 map_adopt")
-    for name in ("coordinates", "claims", "boundaries", "largest", "robustness", "pairs", "chosen"):
+    for name in TABLE_NAMES:
         io.write_table(t[name], outputs[name])
     n_disc = len(R.discriminating())
-    verdict_count(t["points"][t["points"].stage != "robust"], n_disc, outputs["verdict_count"])
-    boundaries_figure(t["points"][t["points"].stage != "robust"], t["boundaries"], outputs["boundaries_figure"])
+    placed = t["points"][~t["points"].stage.isin(["robust", "dependence"])]
+    verdict_count(placed, n_disc, outputs["verdict_count"])
+    boundaries_figure(placed, t["boundaries"], outputs["boundaries_figure"])
     Path(outputs["section"]).write_text(map_section(t, cfg["maps"], points, n_disc, F.NEAR_K))
     return t
 

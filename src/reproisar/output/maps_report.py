@@ -8,6 +8,7 @@ from typing import Any, Mapping
 
 import pandas as pd
 
+from ..study.map_dependence import ROUND_OFF
 from .markdown import md_table
 
 TEMPLATES = Path(__file__).parent / "templates"
@@ -67,6 +68,15 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
                                   zip(never.closest_miss_point, never.closest_miss_margin)])
     never = never[["claim_a", "claim_b", "a_holds", "b_holds", "near_both", "closest"]].rename(
         columns={"a_holds": "a holds at", "b_holds": "b holds at", "near_both": "near both", "closest": "closest miss"})
+    dep = t["dependence"]
+    control = None
+    if ROUND_OFF in set(dep.parameter):
+        r = dep.set_index("parameter").loc[ROUND_OFF]
+        control = {"pct": _pct(r.share_changed) if pd.notna(r.share_changed) else "—",
+                   "judged": int(r.moves - r.not_held), "claims": r.claims_changed or "none"}
+    shown = dep.assign(share=[f"{x:.0%}" if pd.notna(x) else "—" for x in dep.share_changed])[
+        ["parameter", "moves", "not_held", "changed", "share", "claims_changed"]].rename(
+        columns={"not_held": "not held", "share": "share changed", "claims_changed": "claims changed (moves)"})
     stages = points.stage.value_counts()
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), undefined=jinja2.StrictUndefined,
                              keep_trailing_newline=True, trim_blocks=True)
@@ -77,4 +87,6 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
         coordinates=md_table(coords), best=about(int(chosen["physical"])),
         free=about(int(chosen["free_space"])) if "free_space" in chosen else None,
         regions=md_table(pd.DataFrame(regions)), nowhere=nowhere, near_k=near_k,
-        never=md_table(never) if len(never) else "")
+        never=md_table(never) if len(never) else "",
+        dep_points=int(map_cfg["dependence"]["points"]), round_off=ROUND_OFF,
+        dependence=md_table(shown) if len(shown) else "No move was judged.", control=control)

@@ -8,7 +8,9 @@ of its range (:func:`values`) are judged with every coordinate held at the point
 * ``signal_bandwidth_hz`` also sets the user's noise k T0 B F_u, so the user SNR is carried back to the point's value
   by the SNR carriers (the unit-cube value u0 re-solved in the range the carriers reach at the new B);
 * ``snr_min_db`` also sets the floor scale SNR_min / G_p, so the processing gain moves with it;
-* ``haps_speed_mps``, ``haps_theta0_rad`` and ``uav_z0_m`` enter no coordinate.
+* ``haps_speed_mps``, ``haps_theta0_rad`` and ``uav_z0_m`` enter no coordinate;
+* the round-off control (:data:`ROUND_OFF`) moves the processing gain by one part in 10^12: a verdict that changes
+  under it is decided by rounding at that point, and no parameter's share of changes is evidence below its share.
 
 An end the coordinates cannot be held at (the carried value would leave its range) is kept with the reason, never
 dropped. The share of moves that change a discriminating claim's verdict is the measured dependence on that
@@ -27,6 +29,11 @@ from .config import base_scenario
 
 #: the box's raw parameters that no map coordinate carries
 HELD = ("signal_bandwidth_hz", "haps_speed_mps", "haps_theta0_rad", "uav_z0_m", "snr_min_db")
+#: the round-off control: the processing gain moved by one part in 10^12 either way (the floor scale by about
+#: 4e-12 dB), a move no verdict can physically depend on. A verdict it changes is decided by rounding at that
+#: point: the solver does not resolve it there, and a held parameter's share of changes is evidence only above it
+ROUND_OFF = "processing_gain_round_off"
+ROUND_OFF_REL = 1e-12
 
 
 def first_index(map_cfg: Mapping[str, Any]) -> int:
@@ -43,7 +50,10 @@ PERIODIC = ("haps_theta0_rad",)
 
 
 def values(box: Mapping[str, Any], name: str) -> tuple[float, float]:
-    """The two values a held parameter is moved to: its range's ends (for a periodic one, its low end and half-way)."""
+    """The two values a held parameter is moved to: its range's ends (for a periodic one, its low end and half-way;
+    for the round-off control, the relative moves −1e-12 and +1e-12)."""
+    if name == ROUND_OFF:
+        return -ROUND_OFF_REL, ROUND_OFF_REL
     lo, hi = (float(x) for x in box[name]["range"])
     return (lo, (lo + hi) / 2) if name in PERIODIC else (lo, hi)
 
@@ -54,7 +64,7 @@ def moves(map_cfg: Mapping[str, Any], box: Mapping[str, Any]) -> list[tuple[int,
     first = first_index(map_cfg)
     out = []
     for p in range(min(int(map_cfg["dependence"]["points"]), int(map_cfg["points"]))):
-        for name in HELD:
+        for name in (*HELD, ROUND_OFF):
             for value in values(box, name):
                 out.append((first + len(out), p, name, value))
     return out
@@ -64,6 +74,12 @@ def held_point(cfg: Mapping[str, Any], u, name: str, value: float) -> tuple[dict
     """(config, unit-cube point) judging design point ``u`` with ``name`` at ``value`` and the six coordinates held;
     raises ValueError naming the coordinate that cannot be held (its carrier would leave its range)."""
     u = np.asarray(u, float).copy()
+    if name == ROUND_OFF:
+        g_lo, g_hi = (float(x) for x in cfg["box"]["processing_gain"]["range"])
+        u[2] += math.log1p(value) / (math.log(g_hi) - math.log(g_lo))
+        if not 0.0 <= u[2] <= 1.0:
+            raise ValueError(f"{ROUND_OFF} = {value:g}: the processing gain is at its range's end")
+        return cfg, u
     cfg2 = {**cfg, "scenario": {**cfg["scenario"], name: value}}
     target = M.coordinates(base_scenario({**cfg, "scenario": {**cfg["scenario"], **M.point_overrides(cfg, u)}}))
     if name == "signal_bandwidth_hz":
