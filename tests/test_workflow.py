@@ -319,6 +319,19 @@ def test_a_dry_run_changes_no_file(copy_of_built):
         assert state() == before, args  # the guard ran under none of them: nothing deleted, nothing written
 
 
+def test_an_edited_table_in_any_folder_is_rebuilt_and_nothing_committed_is_deleted(copy_of_built):
+    """A set's claims.csv (results/<set>/, a folder the guard once skipped) edited by hand: the next invocation
+    rebuilds it from its job, the report after it, and REPRODUCTION.md is there at the end."""
+    work = copy_of_built
+    claims = work / "results" / "link_budget" / "claims.csv"
+    claims.write_text(claims.read_text().replace("reproduced", "REPRODUCED", 1))
+    out = snakemake(work, "-c2", "REPRODUCTION.md")
+    assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]
+    assert "rebuilding results/link_budget/claims.csv" in out.stdout + out.stderr
+    assert io.table_problem(claims) is None and "REPRODUCED" not in claims.read_text()
+    assert (work / "REPRODUCTION.md").stat().st_size > 0
+
+
 def test_a_deleted_or_silently_edited_run_is_rebuilt(copy_of_built):
     """Snakemake alone does not rebuild a missing intermediate file while its consumers are up to date, nor an
     edited one whose modification time was kept: the guard makes both rerun."""

@@ -24,8 +24,7 @@ if workflow.is_main_process:
         ],
         dry_run=not EXECUTES,
     )
-    # an edited table (its checksum, written beside it, differs) is deleted so that its job reruns
-    R.invalidate_edited_tables(
-        [ROOTS[_s][k] for _s in SETS for k in ("tables", "imaging")] + ["results", "results/errata", "results/beyond"],
-        dry_run=not EXECUTES,
-    )
+    # an edited table (its checksum, written beside it, differs) is deleted so that its job reruns: every folder of
+    # results/ that holds a table (every table goes through reproisar.output.io.write_table, which writes the
+    # checksum), the run folders aside (summary.json holds their checksums)
+    R.invalidate_edited_tables(R.table_folders("results"), dry_run=not EXECUTES)

@@ -79,6 +79,15 @@ def invalidate_corrupt_runs(run_dirs: Iterable, recordings: Mapping[str, Any] | 
     return lines
 
 
+def table_folders(root) -> list[Path]:
+    """Every folder under ``root`` that holds a table (a ``.csv``), the run folders (``runs/<run id>/``, whose
+    files summary.json checks) aside: where the guard looks for edited tables."""
+    root = Path(root)
+    if not root.is_dir():
+        return []
+    return sorted({p.parent for p in root.rglob("*.csv") if "runs" not in p.relative_to(root).parts[:-1]})
+
+
 def invalidate_edited_tables(folders: Iterable, out=None, dry_run: bool = False) -> list[str]:
     """Make this ``snakemake`` invocation rebuild every table in ``folders`` whose content no longer matches the
     checksum :func:`reproisar.output.io.write_table` wrote beside it (or that has none): the table and its
