@@ -62,7 +62,8 @@ def snakemake(workdir, *args, config=TINY, lock=True):
     exe = Path(sys.executable).with_name("snakemake")
     cmd = [str(exe) if exe.exists() else "snakemake", "-s", str(REPO / "Snakefile"), "--directory", str(workdir),
            "--configfile", str(config), *args]
-    env = {**os.environ, "PYTHONPATH": str(_SHARED[0] / "pkg")}
+    env = {**os.environ, "PYTHONPATH": str(_SHARED[0] / "pkg"),
+           "REPROISAR_PACKAGE": str(_SHARED[0] / "pkg" / "reproisar")}  # the copy, named: common.smk checks it
     with _locked(_SHARED[0]) if lock else contextlib.nullcontext():
         return subprocess.run(cmd, capture_output=True, text=True, timeout=900, env=env)
 
@@ -281,6 +282,21 @@ def test_the_dag_runs_through_a_cluster_executor(tmp_path):
     runs = [tmp_path / RUNS / r for r in C.all_run_ids(C.load_config(cfg))]
     assert not R.check_outputs(runs, {str(d): tmp_path / RECS / f"{d.name}.rrd" for d in runs})
     assert len(pd.read_csv(tmp_path / targets[0])) == len(CHECKS)  # every claim judged
+
+
+def test_a_foreign_package_is_refused_in_one_line_before_any_job(tmp_path):
+    """The jobs would import a copy of the package that is not this checkout's (another checkout's editable
+    install, a PYTHONPATH left set): one line naming both, exit 2, nothing built."""
+    exe = Path(sys.executable).with_name("snakemake")
+    cmd = [str(exe) if exe.exists() else "snakemake", "-s", str(REPO / "Snakefile"), "--directory", str(tmp_path),
+           "--configfile", str(TINY), "-n"]
+    env = {k: v for k, v in os.environ.items() if k != "REPROISAR_PACKAGE"}
+    out = subprocess.run(cmd, capture_output=True, text=True, timeout=300,
+                         env={**env, "PYTHONPATH": str(_SHARED[0] / "pkg")})
+    assert out.returncode == 2, (out.stdout + out.stderr)[-2000:]
+    line = [x for x in out.stderr.splitlines() if x.startswith("error:")]
+    assert len(line) == 1 and "not this checkout's" in line[0] and str(_SHARED[0] / "pkg") in line[0]
+    assert "Traceback" not in out.stderr and not any(tmp_path.iterdir())
 
 
 def test_a_dry_run_changes_no_file(copy_of_built):

@@ -1,6 +1,7 @@
 # Config checks (once, before any job), the scenario sets and their run ids, the path patterns every rule
 # writes (one layout for every set: results/<set>/, figures/<set>/, recordings/<set>/), library file lists
 # and input functions.
+import os
 import sys
 
 from snakemake.exceptions import WorkflowError
@@ -24,6 +25,18 @@ def _bad_config(message):
     print(f"error: bad config: {' '.join(str(message).split())}", file=sys.stderr)
     sys.exit(2)
 
+
+#: the package the jobs import must be this checkout's src/reproisar (or the copy REPROISAR_PACKAGE names: the
+#: workflow tests edit a copy), else a job would run another checkout's code without a word
+_PKG = Path(C.__file__).resolve().parents[1]
+_OWN = Path(workflow.basedir).resolve() / "src" / "reproisar"
+if _PKG != _OWN and os.environ.get("REPROISAR_PACKAGE", "") != str(_PKG):
+    print(
+        f"error: the imported reproisar is {_PKG}, not this checkout's {_OWN}: install this checkout "
+        "(pip install -e .) or run the checkout the package belongs to",
+        file=sys.stderr,
+    )
+    sys.exit(2)
 
 try:
     for _f in workflow.configfiles:  # Snakemake's own YAML loading keeps the last of two equal keys silently
@@ -71,8 +84,9 @@ SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
 
 def lib(script):
     """The library modules ``workflow/scripts/<script>`` can execute (its import closure, reproisar.jobs.files):
-    a rule's first input, so that editing a module reruns exactly the rules that can run it."""
-    return F.script_files(SCRIPTS / script)
+    a rule's first input, so that editing a module reruns exactly the rules that can run it. Relative to the
+    working directory, so that a built tree moved with its package has nothing to do."""
+    return [os.path.relpath(p) for p in F.script_files(SCRIPTS / script)]
 
 
 RUN_FILES = ("summary.json", "slots.csv", "history.csv", "scenario.json")
