@@ -38,8 +38,8 @@ imaging:
   range_oversampling: 1.25
 
 # The scenario sets the pipeline builds, side by side (reproisar.study.scenario_sets): each maps to its
-# overrides file on top of this config; link_budget is the documented defaults, physical the calibration
-# search's best in the physically consistent space. Every set's outputs: results/<set>/, figures/<set>/,
+# overrides file on top of this config; link_budget is the documented defaults, physical (and free_space when
+# built) the claim map's choice (snakemake -c2 map_adopt writes their files). Every set's outputs: results/<set>/, figures/<set>/,
 # recordings/<set>/
 scenario_sets:
   link_budget: null
@@ -70,33 +70,26 @@ beyond:
     haps_theta0_rad: {values: [1.5707963267948966, 3.141592653589793], reason: "other orbit phases"}
     uav_x0_m: {values: [-1000.0, 1000.0, 3000.0], reason: "UAV starts farther from / nearer to / past the arc"}
 
-# The calibration search (snakemake -c2 calibrate) in the physically consistent space: the assumptions the
-# paper does not give that physics leaves free, each over a range with its reason (the derived quantities --
-# rho0 from the wavelength, the user's noise from k T0 B F_u, one bandwidth B, the communication-only user at
-# the HAPs beam centre -- are not searched; reproisar.core.scenario). The sweep grids are fixed (above), not
-# searched. The claims' criteria (reproisar.study.criteria) were fixed before it ran.
-calibration:
-  seed: 20261215
-  # scipy.optimize.differential_evolution (seeded, deferred updating: one generation evaluated in parallel)
-  popsize: 2           # candidates per generation = popsize x dimensions
-  generations: 15      # generations after the initial population: 16 x 26 = 416 candidates
-  batch_size: 7        # candidates per evaluation job (snakemake -c2 calibrate runs two at a time)
-  # then the best candidate's robustness: seeded neighbours in a cube of this half-width in the unit cube
-  robustness: {neighbours: 12, radius: 0.02}
-  parameters:
-    extra_loss_db: {range: [0.0, 17.5], reason: "Sec. II Remark: rain (ITU-R P.618 at 0.01 % of the year), gases, clouds and the deterministic losses beyond free space, inside the attenuation budget at every orbit radius of the box (reproisar.core.atmosphere; tests/test_kinds.py checks it)"}
-    user_noise_figure_db: {range: [0.0, 10.0], reason: "an ideal receiver (0 dB) to a poor handset"}
-    user_rx_gain_dbi: {range: [-3.0, 10.0], reason: "handset to a small directional terminal"}
-    signal_bandwidth_hz: {range: [2.0e+7, 3.0e+8], scale: log, reason: "the one B of C5 and the rate: narrow SAR waveforms to twice B_r"}
-    haps_radius_m: {range: [500.0, 5000.0], scale: log, reason: "HAPS station-keeping circles of 1-10 km diameter"}
-    haps_speed_mps: {range: [15.0, 60.0], reason: "solar HAPS to fast stratospheric platforms"}
-    haps_theta0_rad: {range: [0.0, 6.283185307179586], reason: "the orbit phase at the start (arbitrary)"}
-    uav_x0_m: {range: [-3000.0, 3000.0], reason: "UAV start within a few km of the orbit centre, around the HAPs nadir"}
-    uav_y0_m: {range: [-3000.0, 3000.0], reason: "see uav_x0_m"}
-    uav_z0_m: {range: [20.0, 480.0], reason: "inside [z_min, z_max] = [10, 500] m"}
-    processing_gain: {range: [1.5e+4, 1.5e+8], scale: log, reason: "100x fewer to 100x more integrated samples than 1.5e6 (with SNR_min: the floor scale)"}
-    snr_min_db: {range: [0.0, 20.0], reason: "image-quality thresholds in use"}
-    p_max_w: {range: [40.0, 60.0], reason: "P_max against E^s/T = 50 W: the paper's Figs. 6-8 use 45-60 W"}
+# The box: the assumptions the paper does not give that physics leaves free, each over a range with its reason.
+# Every scenario `Scenario` accepts without allow_unphysical inside these ranges (the grids, T and E^s fixed) is
+# in the box; the claims' kinds are statements about all of it, and the claim map draws its points from it. The
+# derived quantities (rho0 from the wavelength, the user's noise from k T0 B F_u, one bandwidth B, the
+# communication-only user at the HAPs beam centre) are not in it (reproisar.core.scenario). The claims'
+# criteria (reproisar.study.criteria) were fixed before any map was drawn.
+box:
+  extra_loss_db: {range: [0.0, 17.5], reason: "Sec. II Remark: rain (ITU-R P.618 at 0.01 % of the year), gases, clouds and the deterministic losses beyond free space, inside the attenuation budget at every orbit radius of the box (reproisar.core.atmosphere; tests/test_kinds.py checks it)"}
+  user_noise_figure_db: {range: [0.0, 10.0], reason: "an ideal receiver (0 dB) to a poor handset"}
+  user_rx_gain_dbi: {range: [-3.0, 10.0], reason: "handset to a small directional terminal"}
+  signal_bandwidth_hz: {range: [2.0e+7, 3.0e+8], scale: log, reason: "the one B of C5 and the rate: narrow SAR waveforms to twice B_r"}
+  haps_radius_m: {range: [500.0, 5000.0], scale: log, reason: "HAPS station-keeping circles of 1-10 km diameter"}
+  haps_speed_mps: {range: [15.0, 60.0], reason: "solar HAPS to fast stratospheric platforms"}
+  haps_theta0_rad: {range: [0.0, 6.283185307179586], reason: "the orbit phase at the start (arbitrary)"}
+  uav_x0_m: {range: [-3000.0, 3000.0], reason: "UAV start within a few km of the orbit centre, around the HAPs nadir"}
+  uav_y0_m: {range: [-3000.0, 3000.0], reason: "see uav_x0_m"}
+  uav_z0_m: {range: [20.0, 480.0], reason: "inside [z_min, z_max] = [10, 500] m"}
+  processing_gain: {range: [1.5e+4, 1.5e+8], scale: log, reason: "100x fewer to 100x more integrated samples than 1.5e6 (with SNR_min: the floor scale)"}
+  snr_min_db: {range: [0.0, 20.0], reason: "image-quality thresholds in use"}
+  p_max_w: {range: [40.0, 60.0], reason: "P_max against E^s/T = 50 W: the paper's Figs. 6-8 use 45-60 W"}
 
 # The claim map (snakemake -c2 maps; not part of the default target): a scrambled Sobol design over the six
 # effective coordinates of reproisar.study.maps, seeded, judged on every claim in batch jobs whose content
@@ -113,3 +106,6 @@ maps:
   # the top `candidates` points (and as many without extra loss), each with `neighbours` points in the cube of
   # half-width `radius` (a share of each coordinate's drawn range) around it
   robustness: {candidates: 3, neighbours: 8, radius: 0.03}
+  # the design's first `points` points, each raw parameter no coordinate carries moved to its range's ends with the
+  # coordinates held (reproisar.study.map_dependence): whether a verdict depends on more than the coordinates
+  dependence: {points: 8}

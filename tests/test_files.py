@@ -61,7 +61,7 @@ def test_every_script_depends_on_what_it_imports_lazily(tmp_path):
     assert "output/plotting.py" not in got
 
 
-MAP_JUDGING = ("map_batch.py", "map_refine.py", "map_robust.py")
+MAP_JUDGING = ("map_batch.py", "map_refine.py", "map_robust.py", "map_dependence.py")
 
 
 def test_what_the_map_says_never_makes_its_judged_points_out_of_date():

@@ -28,7 +28,7 @@ from reproisar.study.kinds import DISCRIMINATING, KINDS, STRUCTURAL, UNCLASSIFIE
 from reproisar.study.thresholds import user_snr_at_pmax_db
 
 CFG = C.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
-BOX = CFG["calibration"]["parameters"]
+BOX = CFG["box"]
 GUARANTEED = [c for c, k in KINDS.items() if k.kind in (STRUCTURAL, UNREACHABLE)]
 
 

@@ -18,7 +18,7 @@ from reproisar.study import maps as M
 from reproisar.study.claims import REPRODUCED
 
 CFG = C.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
-BOX = CFG["calibration"]["parameters"]
+BOX = CFG["box"]
 
 
 def scenario_of(u):

@@ -17,7 +17,7 @@ CFG = C.load_config(REPO / "config" / "config.yaml")
 
 
 def test_every_decided_claim_is_discriminating_and_every_coordinate_moves_box_dimensions_only():
-    box = CFG["calibration"]["parameters"]
+    box = CFG["box"]
     for cid, (coord, direction) in T.DECIDED_BY.items():
         assert cid in CHECKS and KINDS[cid].kind == DISCRIMINATING and direction in (-1, 1), cid
         assert set(T.COORDINATES[coord].dims) <= set(box), coord
@@ -48,7 +48,7 @@ def test_the_bisection_brackets_the_boundary_inside_the_box(claim_id, limit):
     assert row["box_min"] <= row["set_value"] <= row["box_max"]
     assert row["evaluations"] == len(seen) <= 12
     for o in seen:  # every point of the path is a scenario of the box
-        assert box_problems(CFG, {k: v for k, v in o.items() if k in CFG["calibration"]["parameters"]}) == []
+        assert box_problems(CFG, {k: v for k, v in o.items() if k in CFG["box"]}) == []
         assert not o.get("allow_unphysical")
 
 
@@ -75,7 +75,7 @@ def test_only_the_claims_a_set_does_not_reproduce_get_a_row():
 
 def test_the_user_snr_range_of_the_box_is_named_by_its_corners():
     lo, lo_c, hi, hi_c = T.box_range(CFG, T.COORDINATES["user_snr_at_pmax_db"])
-    box = CFG["calibration"]["parameters"]
+    box = CFG["box"]
     assert lo < T.user_snr_at_pmax_db(C.base_scenario(CFG)) < hi
     assert f"extra_loss_db={max(box['extra_loss_db']['range']):g}" in lo_c
     assert f"user_rx_gain_dbi={max(box['user_rx_gain_dbi']['range']):g}" in hi_c

@@ -11,11 +11,7 @@ MAP_BATCHES = list(range(n_batches(MAPS))) if MAPS else []
 MAP_JOBS = list(range(int(MAPS["jobs"]))) if MAPS else []
 MAP_ROUNDS = list(range(int(MAPS["refine"]["steps"]))) if MAPS else []
 #: what a map job reads (its one param): the link-budget scenario, the grids, the AO options, the box, the map
-MAP_CFG = {
-    **{k: CFG[k] for k in ("scenario", "figures", "ao")},
-    "maps": MAPS,
-    "calibration": {"parameters": CFG["calibration"]["parameters"]},
-}
+MAP_CFG = {k: CFG[k] for k in ("scenario", "figures", "ao", "box", "maps")}
 #: the scenario sets chosen from the map and their overrides files (physical, and free_space when built)
 MAP_SETS = {
     s: str(S.overrides_path(CFG, s, workflow.basedir))
@@ -81,6 +77,23 @@ rule map_robust:
         "../scripts/map_robust.py"
 
 
+rule map_dependence:
+    """One job of the dependence stage: design points with one raw parameter no coordinate carries moved."""
+    input:
+        lib("map_dependence.py"),
+        batches=expand("results/maps/batches/batch_{batch}.csv", batch=MAP_BATCHES),
+    output:
+        "results/maps/dependence/job_{job}.csv",
+    log:
+        "logs/maps/dependence_{job}.log",
+    benchmark:
+        "results/benchmarks/maps/dependence_{job}.tsv"
+    params:
+        cfg=MAP_CFG,
+    script:
+        "../scripts/map_dependence.py"
+
+
 rule map_points:
     """Every point of the map, each once, then whether it is the committed record."""
     input:
@@ -88,6 +101,7 @@ rule map_points:
         batches=expand("results/maps/batches/batch_{batch}.csv", batch=MAP_BATCHES),
         rounds=expand("results/maps/refine/round_{r}_job_{j}.csv", r=MAP_ROUNDS, j=MAP_JOBS),
         robust=expand("results/maps/robust/job_{j}.csv", j=MAP_JOBS),
+        dependence=expand("results/maps/dependence/job_{j}.csv", j=MAP_JOBS),
     output:
         points="results/maps/points.csv",
         check="results/maps/check.txt",

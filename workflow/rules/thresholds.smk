@@ -16,6 +16,6 @@ rule thresholds:
     params:
         assumptions=set_params,
         ao=CFG["ao"],
-        calibration=CFG["calibration"],
+        box=CFG["box"],
     script:
         "../scripts/thresholds.py"

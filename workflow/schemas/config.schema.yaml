@@ -5,7 +5,7 @@ description: >
   is checked after this by reproisar.study.config.validate_config.
 type: object
 additionalProperties: false
-required: [scenario, ao, figures, errata_variants, beyond, calibration]
+required: [scenario, ao, figures, errata_variants, beyond, box]
 properties:
   scenario:
     description: overrides of the library defaults (python -m reproisar --show-defaults), name -> number
@@ -96,7 +96,7 @@ properties:
     description: the claim map (reproisar.study.maps), snakemake -c2 maps; null for none (no map job, no map section)
     type: [object, "null"]
     additionalProperties: false
-    required: [seed, points, batch_size, jobs, refine, robustness]
+    required: [seed, points, batch_size, jobs, refine, robustness, dependence]
     properties:
       seed: {type: integer}
       points: {type: integer, minimum: 1, maximum: 100000}
@@ -117,32 +117,23 @@ properties:
           candidates: {type: integer, minimum: 1, maximum: 100}
           neighbours: {type: integer, minimum: 0, maximum: 10000}
           radius: {type: number, exclusiveMinimum: 0, maximum: 0.5}
-  calibration:
-    type: object
-    additionalProperties: false
-    required: [seed, popsize, generations, parameters]
-    properties:
-      seed: {type: integer}
-      popsize: {type: integer, minimum: 1, maximum: 100}
-      generations: {type: integer, minimum: 0, maximum: 1000}
-      batch_size: {type: integer, minimum: 1, maximum: 10000}
-      robustness:
+      dependence:
         type: object
         additionalProperties: false
-        required: [neighbours, radius]
+        required: [points]
         properties:
-          neighbours: {type: integer, minimum: 0}
-          radius: {type: number, exclusiveMinimum: 0, maximum: 0.5}
-      parameters:
-        type: object
-        additionalProperties:
-          type: object
-          additionalProperties: false
-          required: [range, reason]
-          properties:
-            range: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
-            scale: {enum: [linear, log]}
-            reason: {type: string, minLength: 1}
+          points: {type: integer, minimum: 0, maximum: 100000}
+  box:
+    description: the box, every scenario within these ranges (reproisar.study.kinds, reproisar.study.maps)
+    type: object
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [range, reason]
+      properties:
+        range: {type: array, items: {type: number}, minItems: 2, maxItems: 2}
+        scale: {enum: [linear, log]}
+        reason: {type: string, minLength: 1}
 $defs:
   grid:
     type: array

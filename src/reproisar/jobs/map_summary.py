@@ -56,7 +56,7 @@ def set_files(cfg: Mapping[str, Any], t: Mapping[str, pd.DataFrame]) -> dict[str
     """The overrides file of each chosen scenario set (``physical``, and ``free_space`` when chosen)."""
     at, rob = t["points"].set_index("point", drop=False), t["robustness"].set_index("point", drop=False)
     return {r.scenario_set: F.set_file(cfg["maps"], r.scenario_set, at.loc[r.point], rob.loc[r.point],
-                                       cfg["calibration"]["parameters"]) for r in t["chosen"].itertuples()}
+                                       cfg["box"]) for r in t["chosen"].itertuples()}
 
 
 def check(cfg: Mapping[str, Any], built_csv, committed_csv, out_txt) -> str:

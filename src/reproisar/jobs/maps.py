@@ -10,8 +10,9 @@ from typing import Any, Mapping, Sequence
 import pandas as pd
 
 from ..output import io
+from ..study import map_dependence as D
 from ..study import map_refine as R
-from .map_design import _design, _judge, _read_all
+from .map_design import U_COLS, _design, _judge, _read_all
 
 
 def run_refine(cfg: Mapping[str, Any], round_: int, job: int, batch_csvs, round_csvs: Sequence[Sequence],
@@ -31,9 +32,29 @@ def run_robust(cfg: Mapping[str, Any], job: int, batch_csvs, round_csvs, out_csv
     return _judge(cfg, "robust", [(i, u) for i, _, u in pts], out_csv, log_path, centres=[c for _, c, _ in pts])
 
 
-def collect(cfg: Mapping[str, Any], batch_csvs, round_csvs, robust_csvs, out_csv) -> pd.DataFrame:
-    """Every point of the map (design, refinement, robustness), each once, in index order."""
-    parts = [_design(cfg, batch_csvs), *[_read_all(r) for r in round_csvs], _read_all(robust_csvs)]
+def run_dependence(cfg: Mapping[str, Any], job: int, batch_csvs, out_csv, log_path) -> pd.DataFrame:
+    """Job ``job`` of the dependence stage: its share of the moves (move k in job k mod ``jobs``), each a design
+    point with one held raw parameter moved and the coordinates held (:mod:`reproisar.study.map_dependence`)."""
+    design = _design(cfg, batch_csvs).set_index("point")
+    mine = [m for k, m in enumerate(D.moves(cfg["maps"], cfg["box"])) if k % int(cfg["maps"]["jobs"]) == job]
+    rows = []
+    with open(log_path, "w") as log:
+        print(f"dependence: {len(mine)} moves", file=log, flush=True)
+        for index, of_point, name, value in mine:
+            u = design.loc[of_point, list(U_COLS)].to_numpy(float)
+            row = D.judge_move(cfg, index, of_point, u, name, value)
+            rows.append({"stage": "dependence", **row})
+            print(f"point {index} (design point {of_point}, {name} = {value:g}): {row['reproduced']} claims hold, "
+                  f"{row['cpu_s']:.1f} CPU-s" + (f"; error: {row['error']}" if row["error"] else ""), file=log,
+                  flush=True)
+    cols = ["stage", "point", *U_COLS, "error", "of_point", "moved", "moved_value"]
+    return io.write_table(pd.DataFrame(rows) if rows else pd.DataFrame(columns=cols), out_csv)
+
+
+def collect(cfg: Mapping[str, Any], batch_csvs, round_csvs, robust_csvs, dependence_csvs, out_csv) -> pd.DataFrame:
+    """Every point of the map (design, refinement, robustness, dependence), each once, in index order."""
+    parts = [_design(cfg, batch_csvs), *[_read_all(r) for r in round_csvs], _read_all(robust_csvs),
+             _read_all(dependence_csvs)]
     points = pd.concat([p for p in parts if len(p)], ignore_index=True).sort_values("point").reset_index(drop=True)
     if points.point.duplicated().any():
         raise ValueError(f"the map holds point {int(points.point[points.point.duplicated()].iloc[0])} twice")

@@ -147,7 +147,7 @@ def checksum_path(path: str | Path) -> Path:
 def write_table(df: pd.DataFrame, path: str | Path, checksum: bool = True) -> pd.DataFrame:
     """Write one aggregate table atomically (the one writer of results/<set>/tables and results/beyond), with
     its SHA-256 beside it (:func:`checksum_path`) so that an edit is caught by :func:`read_table` and by the
-    workflow's guard (``checksum=False`` for a file committed to the repository, e.g. the calibration's
+    workflow's guard (``checksum=False`` for a file committed to the repository, e.g. the claim map's record
     candidates)."""
     data = _csv_bytes(df)
     _atomic_write(Path(path), data)

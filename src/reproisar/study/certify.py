@@ -22,9 +22,9 @@ from ..solve.options import AOOptions
 from .config import grid_run_ids
 from .tables import TABLES
 
-#: the figure tables whose sweep points are certified (calibration issue, item 6)
+#: the figure tables whose sweep points are certified (the certified-gap target)
 CERTIFIED_TABLES = ("fig5_sum_rate_vs_T", "fig6_sum_rate_vs_pmax")
-#: the target of the calibration issue, item 6
+#: the certified-gap target
 TARGET_GAP_REL = 0.005
 
 

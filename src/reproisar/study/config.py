@@ -43,19 +43,19 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     """Check every value of the workflow config that the schema cannot; returns it as plain dicts."""
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"{origin}: the config must be a mapping; got {type(cfg).__name__}")
-    known = {"scenario", "ao", "figures", "errata_variants", "beyond", "calibration", "scenario_sets", "imaging",
+    known = {"scenario", "ao", "figures", "errata_variants", "beyond", "box", "scenario_sets", "imaging",
              "maps"}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
     out = {k: (dict(cfg.get(k) or {}) if k != "errata_variants" else list(cfg.get(k) or [])) for k in known}
-    _check_calibration_ranges(out["calibration"].get("parameters") or {}, origin)
-    for name in (out["calibration"].get("parameters") or {}):
+    _check_box_ranges(out["box"], origin)
+    for name in out["box"]:
         if name not in SPECS:
-            raise ConfigError(f"{origin}: calibration.parameters: {name!r} is not a scenario parameter (the sweep "
+            raise ConfigError(f"{origin}: box: {name!r} is not a scenario parameter (the sweep "
                               "grids are fixed before the search, not searched)")
         if SPECS[name].provenance.kind == "derived":
-            raise ConfigError(f"{origin}: calibration.parameters: {name!r} is derived "
+            raise ConfigError(f"{origin}: box: {name!r} is derived "
                               f"({SPECS[name].provenance.source}), not searched")
     _check_maps(out["maps"], origin)
     from .imaging_settings import ImagingSettings
@@ -104,7 +104,7 @@ def check_workflow_config(cfg: Mapping[str, Any], origin: str = "config") -> Non
                           "(the errata runs are part of REPRODUCTION.md)")
 
 
-def _check_calibration_ranges(params: Mapping[str, Any], origin: str) -> None:
+def _check_box_ranges(params: Mapping[str, Any], origin: str) -> None:
     """Each searched range: two numbers, low below high, inside the parameter's documented range (a log
     scale needs a positive low end)."""
     for name, entry in params.items():
@@ -113,17 +113,17 @@ def _check_calibration_ranges(params: Mapping[str, Any], origin: str) -> None:
         rng = entry.get("range")
         if (not isinstance(rng, (list, tuple)) or len(rng) != 2
                 or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in rng)):
-            raise ConfigError(f"{origin}: calibration.parameters.{name}.range = {rng!r} must be [low, high]")
+            raise ConfigError(f"{origin}: box.{name}.range = {rng!r} must be [low, high]")
         lo, hi = float(rng[0]), float(rng[1])
         doc = SPECS[name].valid
         if not lo < hi:
-            raise ConfigError(f"{origin}: calibration.parameters.{name}.range = [{lo:g}, {hi:g}] is reversed or "
+            raise ConfigError(f"{origin}: box.{name}.range = [{lo:g}, {hi:g}] is reversed or "
                               "empty (low must be below high)")
         if not (doc.contains(lo) and doc.contains(hi)):
-            raise ConfigError(f"{origin}: calibration.parameters.{name}.range = [{lo:g}, {hi:g}] leaves the "
+            raise ConfigError(f"{origin}: box.{name}.range = [{lo:g}, {hi:g}] leaves the "
                               f"parameter's documented range {doc.text()} {SPECS[name].unit} ({doc.reason})")
         if entry.get("scale") == "log" and lo <= 0:
-            raise ConfigError(f"{origin}: calibration.parameters.{name}: a log scale needs a positive low end; "
+            raise ConfigError(f"{origin}: box.{name}: a log scale needs a positive low end; "
                               f"got {lo:g}")
 
 
@@ -182,7 +182,8 @@ def _check_maps(m: Mapping[str, Any], origin: str) -> None:
     ints = (("points", m, 1, 100_000), ("batch_size", m, 1, 10_000), ("jobs", m, 1, 1000),
             ("refine.pairs_per_claim", m.get("refine") or {}, 0, 100), ("refine.steps", m.get("refine") or {}, 0, 20),
             ("robustness.candidates", m.get("robustness") or {}, 1, 100),
-            ("robustness.neighbours", m.get("robustness") or {}, 0, 10_000))
+            ("robustness.neighbours", m.get("robustness") or {}, 0, 10_000),
+            ("dependence.points", m.get("dependence") or {}, 0, 100_000))
     for key, where, lo, hi in ints:
         v = where.get(key.split(".")[-1])
         if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:

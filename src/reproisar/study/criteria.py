@@ -3,7 +3,7 @@ mapped to thresholds the same way everywhere, and every criterion that changed w
 
 The source is ``shared/seeds/000_a980665840a0d5f7.txt`` (the paper's LaTeX); Section IV spans lines
 973-1227 and the Conclusion follows. ``tests/test_claims.py`` checks that every quote stands verbatim on its
-line. These criteria were audited and committed before any calibration search ran; a search never
+line. These criteria were audited and committed before any claim map was drawn; a map never
 changes them. The second audit (the verdicts issue) added the claims of the statements that had none and
 tightened the criteria that could not fail; :data:`CHANGES` lists each change with its sentence.
 """

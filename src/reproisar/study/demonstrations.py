@@ -2,7 +2,7 @@
 
 A discriminating claim (:mod:`reproisar.study.kinds`) has two saved demonstration scenarios, one where it
 holds and one where it fails (:data:`DEMONSTRATIONS`). Every one is inside the box: accepted by ``Scenario``
-without ``allow_unphysical``, every value inside the documented ranges of the config's ``calibration`` section, the
+without ``allow_unphysical``, every value inside the documented ranges of the config's ``box``, the
 grids, T and E^s fixed. :data:`BOX_SAMPLE` spans the box, corners included, for the structural claims.
 """
 
@@ -30,7 +30,7 @@ STRONG_FAR_60W = {
 }
 
 #: the demonstration scenarios: name -> overrides of the library defaults, each inside the box (tested). The
-#: ``candidate_<k>`` are candidates of the committed calibration search (config/physical_candidates.csv at
+#: ``candidate_<k>`` are candidates of the retired differential-evolution search (config/physical_candidates.csv at
 #: 449610e, its 13 dimensions at full precision); ``link_budget_to_58_at_0.6`` is the point 0.6 of the way from
 #: the link-budget defaults to candidate 58 (the box is a product of ranges, so the segment lies in it).
 DEMO_SCENARIOS: dict[str, dict[str, Any]] = {
@@ -161,9 +161,9 @@ def with_scenario(cfg: Mapping[str, Any], overrides: Mapping[str, float]) -> dic
 
 def box_problems(cfg: Mapping[str, Any], overrides: Mapping[str, Any]) -> list[str]:
     """Why ``overrides`` is not a scenario of the box (empty if it is): a key that is not a dimension of the
-    config's ``calibration.parameters``, a value outside its range, ``allow_unphysical``, or a scenario that the
+    config's ``box``, a value outside its range, ``allow_unphysical``, or a scenario that the
     library refuses (the one-line reason)."""
-    box = cfg["calibration"]["parameters"]
+    box = cfg["box"]
     out = [f"{k}: not a dimension of the box" for k in overrides if k not in box]
     for k, v in overrides.items():
         if k in box and not float(box[k]["range"][0]) <= float(v) <= float(box[k]["range"][1]):

@@ -1,5 +1,5 @@
 """What kind of evidence each claim is, as a statement about the whole box: every scenario ``Scenario`` accepts
-without ``allow_unphysical`` inside the documented ranges (the config's ``calibration.parameters``; the grids, T
+without ``allow_unphysical`` inside the documented ranges (the config's ``box``; the grids, T
 and E^s fixed).
 
 * ``structural``: the model (or the project's safeguard) guarantees the claim on the whole box wherever the runs
@@ -158,7 +158,7 @@ def single_floor_step_bound(box: Mapping[str, Any]) -> float:
     start q_0 (:func:`reproisar.solve.bounds.beam_reach_m` with the propulsion budget's mean-speed bound, at the
     box's highest z_0), so with L_n = ‖p_n − q_0‖ ≤ the orbit radius plus the start's distance from the orbit
     centre, d_k,n² / d_k+1,n² ≤ (H² + (L_n + ρ_n)²) / (H² + max(0, L_n − ρ_n)²), maximized over L_n. ``box`` is the
-    config's ``calibration.parameters`` (ranges).
+    config's ``box`` (ranges).
     """
     hi = {k: max(abs(float(x)) for x in e["range"]) for k, e in box.items()}
     scn = Scenario(**{k: hi[k] for k in ("uav_z0_m",) if k in hi})

@@ -1,6 +1,6 @@
 """Maps of the box in the few effective coordinates that decide the verdicts: where each claim holds.
 
-The raw box (``calibration.parameters``: 13 dimensions) collapses, for the claims, into six coordinates
+The raw box (``box``: 13 dimensions) collapses, for the claims, into six coordinates
 (:data:`MAP_COORDINATES`), each with its derivation from the model:
 
 * ``user_snr_at_pmax_db`` = 10 log10(G_t G_r^c ρ0 10^(−L/10) P_max / (k T0 B F_u (H² + r²))) [dB]: the
@@ -82,7 +82,7 @@ def _log(u: float, lo: float, hi: float) -> float:
 def snr_range_db(cfg: Mapping[str, Any], overrides: Mapping[str, Any]) -> tuple[float, float]:
     """The lowest and highest user SNR at P_max [dB] the carriers reach with the other coordinates as in
     ``overrides`` (each carrier at its range's end, the others at their link-budget values)."""
-    box, base = cfg["calibration"]["parameters"], base_scenario(cfg).replace(**overrides)
+    box, base = cfg["box"], base_scenario(cfg).replace(**overrides)
     ends = {}
     for way, carriers in SNR_CARRIERS.items():
         changes = {}
@@ -96,7 +96,7 @@ def snr_range_db(cfg: Mapping[str, Any], overrides: Mapping[str, Any]) -> tuple[
 def _carry_snr(cfg: Mapping[str, Any], overrides: Mapping[str, Any], target_db: float) -> dict[str, float]:
     """The carrier values that put the user SNR at ``target_db`` (one carrier moved, those before it at their
     ends): the SNR is affine in each carrier's dB value."""
-    box, base = cfg["calibration"]["parameters"], base_scenario(cfg).replace(**overrides)
+    box, base = cfg["box"], base_scenario(cfg).replace(**overrides)
     now = user_snr_at_pmax_db(base)
     way = "down" if target_db < now else "up"
     out: dict[str, float] = {}
@@ -118,7 +118,7 @@ def point_overrides(cfg: Mapping[str, Any], u) -> dict[str, float]:
     u = np.asarray(u, float)
     if u.shape != (len(NAMES),) or not np.all((u >= 0) & (u <= 1)):
         raise ValueError(f"a map point is {len(NAMES)} values in [0, 1] ({', '.join(NAMES)}); got {u.tolist()}")
-    box = cfg["calibration"]["parameters"]
+    box = cfg["box"]
     p_lo, p_hi = _range(box, "p_max_w")
     g_lo, g_hi = _range(box, "processing_gain")
     r_lo, r_hi = _range(box, "haps_radius_m")

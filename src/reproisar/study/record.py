@@ -4,7 +4,7 @@
 workflow writes it with :func:`reproisar.output.io.write_run` and reads it back with
 :func:`reproisar.output.io.read_run`, and the table builders of :mod:`reproisar.study.tables`
 aggregate records, whether they come from files or from memory (the sensitivity study and the
-calibration judge claims without writing a run).
+claim map judge claims without writing a run).
 """
 
 from __future__ import annotations

@@ -130,7 +130,7 @@ def _at(cfg: Mapping[str, Any], overrides: Mapping[str, Any]) -> dict[str, Any]:
 def box_range(cfg: Mapping[str, Any], coord: Coordinate) -> tuple[float, str, float, str]:
     """The lowest and highest value of ``coord`` the box reaches from the set: every corner of the box's ranges
     in its dimensions, the set's other values held; (low, its corner, high, its corner)."""
-    box, base = cfg["calibration"]["parameters"], base_scenario(cfg)
+    box, base = cfg["box"], base_scenario(cfg)
     dims = [d for d in coord.dims if d in box]
     found = [(coord.value(base.replace(**dict(zip(dims, c)))), dict(zip(dims, c)))
              for c in itertools.product(*[[float(x) for x in box[d]["range"]] for d in dims])]
@@ -150,7 +150,7 @@ def find_threshold(cfg: Mapping[str, Any], claim_id: str, judge: Callable[[Mappi
     box's end in the direction it needs; if it holds there, the path is bisected until the two sides lie within
     :data:`RESOLUTION_DB` of the coordinate. Returns the row of :func:`thresholds`."""
     name, direction = DECIDED_BY[claim_id]
-    coord, box, base = COORDINATES[name], cfg["calibration"]["parameters"], base_scenario(cfg)
+    coord, box, base = COORDINATES[name], cfg["box"], base_scenario(cfg)
     end = _end(coord, box, base, direction)
     lo_v, lo_c, hi_v, hi_c = box_range(cfg, coord)
     row: dict[str, Any] = {"claim_id": claim_id, "coordinate": name, "label": coord.label, "unit": coord.unit,
