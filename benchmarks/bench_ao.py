@@ -28,12 +28,12 @@ from reproisar.solve.options import DPP_MAX_SLOTS
 
 def sweep(slot_s: float, runs: int, fresh: bool) -> dict:
     """One sweep of ``runs`` AO runs of one N in this process: its wall, Clarabel time, solves, statuses."""
-    compiled._CACHE.clear()
+    compiled.clear()
     wall = clar = 0.0
     solves, statuses = 0, set()
     for k in range(runs):
         if fresh:
-            compiled._CACHE.clear()
+            compiled.clear()
         scn = Scenario(slot_s=slot_s, p_max_w=40.0 + 5.0 * k)
         t = time.perf_counter()
         r = run_ao(scn, AOOptions())

@@ -30,7 +30,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def judged(cfg, size: int):
     """(core-s, claims) of one map point with at most ``size`` compiled problems kept."""
-    compiled._CACHE.clear()
+    compiled.clear()
     compiled.COMPILED_CACHE_SIZE = size
     t = time.process_time()
     claims, _ = judge(cfg)

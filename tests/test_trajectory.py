@@ -177,12 +177,12 @@ def test_a_compiled_problem_reused_for_another_scenario_gives_a_fresh_problems_r
     opts = AOOptions(heading_model=heading_model, max_iter=4)
     a = Scenario(duration_s=3.0, p_max_w=45.0, uav_x0_m=-800.0, haps_radius_m=4000.0, uav_z0_m=80.0)
     b = Scenario(duration_s=3.0, snr_min_db=-5.0)
-    compiled._CACHE.clear()
+    compiled.clear()
     alone = run_ao(b, opts)
-    compiled._CACHE.clear()
+    compiled.clear()
     run_ao(a, opts)
     after = run_ao(b, opts)  # on the problem compiled for a
-    assert len(compiled._CACHE) == 1
+    assert compiled.cached() == 1
     assert after.sum_rate_bps == alone.sum_rate_bps and after.iterations == alone.iterations
     np.testing.assert_array_equal(after.uav_m, alone.uav_m)
     np.testing.assert_array_equal(after.power_w, alone.power_w)

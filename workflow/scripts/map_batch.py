@@ -1,4 +1,4 @@
-"""One batch of the claim map judged (see reproisar.jobs.maps.run_batch)."""
+"""One batch of the claim map judged (see reproisar.jobs.map_design.run_batch)."""
 from reproisar.jobs import map_design as maps
 
 sm = snakemake  # noqa: F821 - injected by Snakemake

@@ -1,4 +1,4 @@
-"""The claim map's first batch again, against the committed record (see reproisar.jobs.maps.replay)."""
+"""The claim map's first batch again, against the committed record (see reproisar.jobs.map_summary.replay)."""
 from reproisar.jobs import map_summary as maps
 
 sm = snakemake  # noqa: F821 - injected by Snakemake

@@ -14,6 +14,16 @@ from .trajectory import TrajectoryProblem, structure_key
 _CACHE: dict[tuple, TrajectoryProblem] = {}
 
 
+def clear() -> None:
+    """Forget every compiled (P8) of this process (the next run of each structure compiles again)."""
+    _CACHE.clear()
+
+
+def cached() -> int:
+    """How many compiled (P8)s this process keeps now (at most COMPILED_CACHE_SIZE)."""
+    return len(_CACHE)
+
+
 def problem_for(scn: Scenario, errata: Errata = Errata(), solver_options: dict | None = None,
                 dpp: Literal["auto", "always", "never"] = "auto",
                 heading_model: Literal["frozen", "linearized"] = "frozen") -> TrajectoryProblem:

@@ -30,8 +30,8 @@ STRONG_FAR_60W = {
 }
 
 #: the demonstration scenarios: name -> overrides of the library defaults, each inside the box (tested). The
-#: ``candidate_<k>`` are candidates of the retired differential-evolution search (config/physical_candidates.csv at
-#: 449610e, its 13 dimensions at full precision); ``link_budget_to_58_at_0.6`` is the point 0.6 of the way from
+#: ``candidate_<k>`` are candidates of the retired differential-evolution search (its committed candidates file at
+#: 449610e, their 13 dimensions at full precision); ``link_budget_to_58_at_0.6`` is the point 0.6 of the way from
 #: the link-budget defaults to candidate 58 (the box is a product of ranges, so the segment lies in it).
 DEMO_SCENARIOS: dict[str, dict[str, Any]] = {
     "link_budget": {},

@@ -13,9 +13,6 @@ from .config import ao_options, base_scenario, scenario_for
 from .record import RunRecord, record_of
 from .tables import TABLES, build_tables
 
-#: the one table that reads the AO variants of :func:`reproisar.study.record.ao_variants`
-VARIANT_TABLE = "fig3_convergence"
-
 
 def solve_runs(cfg: Mapping[str, Any], run_ids, progress: Callable[[str], None] | None = None,
                variants: bool = True) -> dict[str, RunRecord]:
@@ -38,6 +35,7 @@ def table_runs(cfg: Mapping[str, Any], table_names: Sequence[str]) -> list[str]:
 def solve_tables(cfg: Mapping[str, Any], table_names: Sequence[str],
                  progress: Callable[[str], None] | None = None) -> dict[str, pd.DataFrame]:
     """The tables ``table_names`` of ``cfg`` (already validated), only the runs they need solved, in this
-    process (the AO variants only for the Fig. 3 table, the one that reads them)."""
-    runs = solve_runs(cfg, table_runs(cfg, table_names), progress, variants=VARIANT_TABLE in table_names)
+    process (the AO variants only for a table that reads them, ``TableSpec.reads_variants``)."""
+    variants = any(TABLES[n].reads_variants for n in table_names)
+    runs = solve_runs(cfg, table_runs(cfg, table_names), progress, variants=variants)
     return build_tables(base_scenario(cfg), cfg, runs, list(table_names))

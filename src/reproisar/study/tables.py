@@ -168,11 +168,13 @@ def consistency(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
 
 @dataclass(frozen=True)
 class TableSpec:
-    """One figure table: its name (file stem), the config grid its runs come from, and its builder."""
+    """One figure table: its name (file stem), the config grid its runs come from, its builder, and whether it
+    reads the AO variants of :func:`reproisar.study.record.ao_variants` (solved only for a table that reads them)."""
 
     name: str
     grid: str | None  # a key of config 'figures', 'default' (the default run), 'all' (every run) or None (no runs)
     builder: Callable[[Scenario, Sequence[RunRecord]], pd.DataFrame]
+    reads_variants: bool = False
 
     def run_ids(self, cfg: Mapping) -> list[str]:
         if self.grid is None:
@@ -184,7 +186,7 @@ class TableSpec:
 
 TABLES: dict[str, TableSpec] = {t.name: t for t in (
     TableSpec("fig2_haps_orbit", None, fig2_haps_orbit),
-    TableSpec("fig3_convergence", "default", fig3_convergence),
+    TableSpec("fig3_convergence", "default", fig3_convergence, reads_variants=True),
     TableSpec("fig4_trajectories", "fig4_durations_s", fig4_trajectories),
     TableSpec("fig5_sum_rate_vs_T", "fig5_durations_s", fig5_sum_rate_vs_T),
     TableSpec("fig6_sum_rate_vs_pmax", "fig6_p_max_w", fig6_sum_rate_vs_pmax),
