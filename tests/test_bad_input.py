@@ -42,6 +42,7 @@ CLI_CASES = [
     (["--run-id", "../../x"], "--run-id"),
     (["--run-id", "a/b"], "--run-id"),
     (["--run-id", ".."], "--run-id"),
+    (["--set", "snr_min_db=5", "--set", "snr_min_db=6"], "snr_min_db given twice"),
 ]
 
 

@@ -39,7 +39,14 @@ RUN_ID_RE = re.compile(r"[A-Za-z0-9_.=+-]{1,200}")
 
 
 def _parse_set(items: list[str]) -> dict[str, float]:
-    return dict(parse_assignment(item) for item in items)
+    """The ``--set`` overrides; a parameter set twice is refused (which one was meant cannot be known)."""
+    out: dict[str, float] = {}
+    for item in items:
+        name, value = parse_assignment(item)
+        if name in out:
+            raise ScenarioError(f"--set {name} given twice ({name}={out[name]:g} and {item}); give it once")
+        out[name] = value
+    return out
 
 
 def _check_run_id(rid: str) -> str:
