@@ -233,6 +233,8 @@ def _with(path, value):
     (("box",), {"snr_min_db": {"range": [-10.0, 10.0], "scale": "log", "reason": "r"}},
      "log scale"),
     (("imaging", "pixels"), 4, "imaging.pixels"),
+    (("figures", "fig5_durations_s"), [10.0, 10.0000000000001], "are the same run"),
+    (("figures", "fig6_p_max_w"), [40.0, 45.0, 40.0], "give each point once"),
     (("ao", "max_solves"), 0, "max_solves"),
 ])
 def test_config_check_rejects_each_bad_value_naming_it(path, value, name):

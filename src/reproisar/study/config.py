@@ -72,8 +72,13 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     for key, values in out["figures"].items():
         if not isinstance(values, list) or not values:
             raise ConfigError(f"{origin}: figures.{key} must be a non-empty list; got {values!r}")
+        seen: dict[str, Any] = {}
         for v in values:
             rid = run_id(out, GRIDS[key], v)  # validates each point as a scenario
+            if rid in seen:  # two points of one grid would be one run: one of them silently dropped
+                raise ConfigError(f"{origin}: figures.{key}: the points {seen[rid]!r} and {v!r} are the same run "
+                                  f"{rid!r} (run ids keep 12 significant digits); give each point once")
+            seen[rid] = v
             try:
                 check_problem_size(scenario_for(out, rid), opts)
             except ProblemTooLarge as exc:
