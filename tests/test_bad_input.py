@@ -371,3 +371,12 @@ def test_a_derived_value_written_by_hand_is_refused_not_dropped():
     s = Scenario(p_max_w=45.0)
     back = Scenario.from_dict(json.loads(json.dumps(s.to_dict())))
     assert back.values() == s.values()
+
+
+def test_a_cpi_longer_than_an_imaged_run_is_refused_before_any_job():
+    """cpi_s = 25 s against Fig. 4's 20 s run: the imaging jobs could not form its first, middle and last CPI."""
+    main_cfg = pipeline.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
+    cfg = pipeline.validate_config({**main_cfg, "scenario": {"cpi_s": 25.0}})
+    with pytest.raises(pipeline.ConfigError, match=r"cpi_s = 25 s does not fit the imaged run 'duration_s=20'"):
+        pipeline.check_workflow_config(cfg, "config")
+    pipeline.check_workflow_config(pipeline.validate_config({**main_cfg, "scenario": {"cpi_s": 15.0}}), "config")

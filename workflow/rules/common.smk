@@ -47,6 +47,8 @@ try:
     SETS = S.set_names(CFG)
     #: scenario set -> its validated config (each set's overrides on top of CFG)
     SET_CFG = {s: S.set_config(CFG, s, workflow.basedir) for s in SETS}
+    for _s in SETS:
+        C.check_workflow_config(SET_CFG[_s], f"scenario set {_s}")
 except (C.ConfigError, ScenarioError) as exc:
     _bad_config(exc)
 except WorkflowError:  # the schema refused it: name the key (Snakemake's message does not)

@@ -101,12 +101,23 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
 
 def check_workflow_config(cfg: Mapping[str, Any], origin: str = "config") -> None:
     """What the workflow needs beyond a valid config (a library caller may leave these out): at least one
-    errata variant, since the errata runs are part of REPRODUCTION.md."""
+    errata variant, since the errata runs are part of REPRODUCTION.md, and a CPI (``cpi_s``) that every imaged
+    run holds."""
     from .errata import ERRATA_VARIANTS
 
     if not cfg.get("errata_variants"):
         raise ConfigError(f"{origin}: errata_variants is empty; name at least one of {sorted(ERRATA_VARIANTS)} "
                           "(the errata runs are part of REPRODUCTION.md)")
+    from .imaging import cpi_slots
+
+    for rid in imaged_run_ids(cfg):  # every imaged run must hold its first, middle and last CPI
+        scn = scenario_for(cfg, rid)
+        try:
+            cpi_slots(scn)
+        except ValueError:
+            raise ConfigError(f"{origin}: cpi_s = {scn.cpi_s:g} s does not fit the imaged run {rid!r} "
+                              f"(T = {scn.duration_s:g} s): each imaged run needs its three CPIs inside [0, T]; "
+                              "shorten cpi_s or the Fig. 4 durations") from None
 
 
 def _check_box_ranges(params: Mapping[str, Any], origin: str) -> None:
