@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from reproisar.core import atmosphere as atm
@@ -79,3 +79,30 @@ def test_the_budget_is_the_sum_of_its_named_parts_and_caps_the_extra_loss():
     Scenario(extra_loss_db=s.attenuation_budget_db)  # at the budget: allowed
     low = Scenario(haps_altitude_m=3000.0, uav_z0_m=100.0, z_max_m=500.0)  # a platform below the rain height
     assert low.attenuation_budget_db < s.attenuation_budget_db
+
+
+@settings(max_examples=60, deadline=None)
+@given(g_t_dbi=st.floats(-10.0, 60.0), altitude_m=st.floats(1000.0, 50000.0), radius_m=st.floats(1.0, 100000.0))
+def test_the_budget_is_finite_on_the_users_own_path_at_every_gain_altitude_and_radius(g_t_dbi, altitude_m, radius_m):
+    """The budget is taken at the user's elevation atan(H / r) (it stands at the beam centre), whatever the beam's
+    width: finite, and never above the budget at the lowest elevation the P.618 method is stated for (5°), a
+    path longer than any the user has above 5°."""
+    s = Scenario(g_t_dbi=g_t_dbi, haps_altitude_m=altitude_m, haps_radius_m=radius_m,
+                 z_max_m=min(500.0, altitude_m / 2), uav_z0_m=min(100.0, altitude_m / 4))
+    el = math.atan2(altitude_m, radius_m)
+    assert s.budget_elevation_rad == pytest.approx(el)
+    b = s.attenuation_budget_db
+    assert math.isfinite(b) and 0.0 < b
+    assert b == pytest.approx(float(atm.attenuation_budget_db(s.wavelength_m, el, altitude_m)))
+    if el >= math.radians(5.0):
+        assert b <= float(atm.attenuation_budget_db(s.wavelength_m, math.radians(5.0), altitude_m)) + 1e-9
+    assert s.beam_footprint_radius_m >= 0.0  # inf for a beam wider than a half-space
+
+
+def test_a_low_gain_no_longer_inflates_the_budget():
+    """The red-team's case: G_t = 1.5 dBi gave a footprint past the horizon and a budget of thousands of dB."""
+    low, default = Scenario(g_t_dbi=1.5, allow_unphysical=True), Scenario()
+    assert low.attenuation_budget_db == pytest.approx(default.attenuation_budget_db)
+    with pytest.raises(ScenarioError, match="extra_loss_db = 100.0 dB exceeds the attenuation budget"):
+        Scenario(g_t_dbi=1.5, g_r_dbi=40.0, extra_loss_db=100.0)
+    assert Scenario(g_t_dbi=-10.0, allow_unphysical=True).beam_footprint_radius_m == math.inf

@@ -8,10 +8,22 @@ import numpy as np
 def half_power_beamwidth_rad(gain_lin):
     """Half-power beamwidth of a symmetric pencil beam from its gain [rad].
 
-    Kraus' approximation G ≈ 41253 / θ²_3dB [deg²] (θ in degrees); used only to
-    draw the HAPs beam coverage of Fig. 2 -- the paper gives no beamwidth.
+    Kraus' approximation G ≈ 41253 / θ²_3dB [deg²] (θ in degrees), a pencil-beam formula: it gives 180° at
+    G = 41253 / 180² ≈ 1.27 (1.05 dBi), and a gain at or below that has no half-power cone narrower than a
+    half-space, so the width is capped at π. It draws the HAPs beam coverage of Fig. 2 and places the scene
+    against the footprint; no physical check depends on it (the paper gives no beamwidth).
+
+    Parameters
+    ----------
+    gain_lin : float or array
+        Antenna gain, linear [1].
+
+    Returns
+    -------
+    float or array [rad]
+        θ_3dB, in (0, π].
     """
-    return np.deg2rad(np.sqrt(41253.0 / np.asarray(gain_lin, dtype=float)))
+    return np.minimum(np.deg2rad(np.sqrt(41253.0 / np.asarray(gain_lin, dtype=float))), np.pi)
 
 
 def cone_ground_footprint(apex_m, aim_m, half_angle_rad, n_points=181):

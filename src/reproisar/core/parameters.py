@@ -188,8 +188,9 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               _assumed("the Remark of Sec. II generalizes eq (10) by 10^(−(L_atm + L_add)/10) (atmospheric or rain "
                        "attenuation and other deterministic losses, constant over the aperture here, no small-scale "
                        "fading); 0 dB is the free-space model the paper simulates. At most the attenuation budget "
-                       "of reproisar.core.atmosphere (ITU-R P.838-3 rain at 100 mm/h below a 5.5 km rain height, "
-                       "plus gases and clouds) on the lowest-elevation path of the scenario (checked across "
+                       "of reproisar.core.atmosphere (ITU-R P.618 rain at 100 mm/h below a 5.5 km rain height, "
+                       "plus gases, clouds and the Remark's deterministic losses) on the HAPs–user path: the user "
+                       "at the beam centre sees the HAPs at atan(H / r) all along the orbit (checked across "
                        "parameters)")),
     ParamSpec("user_rx_gain_dbi", "G_r^c", "dBi", "ground user receive gain",
               Range(-30.0, 60.0, "[]", "from a shielded handset to a large dish"), 0.0,

@@ -165,7 +165,7 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
             raise ScenarioError(
                 f"extra_loss_db = {self.extra_loss_db!r} dB exceeds the attenuation budget "
                 f"{self.attenuation_budget_db:.2f} dB the atmosphere allows at wavelength_m = {self.wavelength_m} m "
-                f"on the scenario's lowest-elevation path ({math.degrees(self.budget_elevation_rad):.1f} deg; "
+                f"on the HAPs–user path ({math.degrees(self.budget_elevation_rad):.1f} deg of elevation; "
                 "reproisar.core.atmosphere: ITU-R P.618 rain at 0.01 % of the year, gases, clouds and the Remark's "
                 "deterministic losses); "
                 "allowed range [0, budget], or allow_unphysical: true for a study outside physics")
@@ -354,13 +354,17 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
     @property
     def beam_footprint_radius_m(self) -> float:
         """Radius of the HAPs half-power footprint around the beam centre, H tan(θ_3dB/2) [m] (the beamwidth from
-        G_t, :func:`reproisar.core.coverage.half_power_beamwidth_rad`)."""
-        return float(self.haps_altitude_m * math.tan(coverage.half_power_beamwidth_rad(self.g_t) / 2))
+        G_t, :func:`reproisar.core.coverage.half_power_beamwidth_rad`); inf for a beam with no half-power cone
+        narrower than a half-space (G_t ≤ 1.05 dBi)."""
+        half = coverage.half_power_beamwidth_rad(self.g_t) / 2
+        return math.inf if half >= math.pi / 2 else float(self.haps_altitude_m * math.tan(half))
 
     @property
     def budget_elevation_rad(self) -> float:
-        """The lowest elevation of the HAPs seen from its footprint: from the far edge, atan(H / (r + R_fp)) [rad]."""
-        return math.atan2(self.haps_altitude_m, self.haps_radius_m + self.beam_footprint_radius_m)
+        """The elevation of the HAPs seen by its user, atan(H / r) [rad]: the communication-only user stands at the
+        beam centre, the orbit's centre, so its path has this elevation all along the orbit (whatever the
+        beam's width)."""
+        return math.atan2(self.haps_altitude_m, self.haps_radius_m)
 
     @property
     def attenuation_budget_db(self) -> float:

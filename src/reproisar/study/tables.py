@@ -31,7 +31,10 @@ def fig2_haps_orbit(scn: Scenario, runs: Sequence[RunRecord] = ()) -> pd.DataFra
                               "z_m": p[:, 2]}))
     half = coverage.half_power_beamwidth_rad(scn.g_t) / 2
     for label, n in (("footprint_start", 0), ("footprint_mid", len(p) // 2), ("footprint_end", len(p) - 1)):
-        fp = coverage.cone_ground_footprint(p[n], model.comm_user(scn), half)
+        try:
+            fp = coverage.cone_ground_footprint(p[n], model.comm_user(scn), half)
+        except ValueError:  # a beam wider than the horizon: no closed footprint to draw (a NaN row says so)
+            fp = np.full((1, 2), np.nan)
         rows.append(pd.DataFrame({"kind": label, "index": np.arange(len(fp)), "x_m": fp[:, 0], "y_m": fp[:, 1],
                                   "z_m": 0.0}))
     return pd.concat(rows, ignore_index=True)
