@@ -44,6 +44,7 @@ imaging:
 scenario_sets:
   link_budget: null
   physical: config/physical.yaml
+  free_space: config/free_space.yaml
 
 # The errata runs (results/errata/runs/<variant>/): names from reproisar.study.errata.ERRATA_VARIANTS
 errata_variants: [reference, eq25_paper, eq28_paper, c5_reference_b20mhz, c5_paper_b20mhz, tol_paper, all_paper]
@@ -104,8 +105,9 @@ maps:
   # per discriminating claim, the closest (holding, failing) pairs of design points, bisected `steps` times
   refine: {pairs_per_claim: 2, steps: 3}
   # the top `candidates` points (and as many without extra loss), each with `neighbours` points in the cube of
-  # half-width `radius` (a share of each coordinate's drawn range) around it
-  robustness: {candidates: 3, neighbours: 8, radius: 0.03}
+  # half-width `radius` (a share of each coordinate's drawn range) around it; `rounds` times, each round on the best
+  # points not yet measured (a neighbour may hold more claims than its centre)
+  robustness: {candidates: 3, neighbours: 8, radius: 0.03, rounds: 2}
   # the design's first `points` points, each raw parameter no coordinate carries moved to its range's ends with the
   # coordinates held (reproisar.study.map_dependence): whether a verdict depends on more than the coordinates
   dependence: {points: 8}

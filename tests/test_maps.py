@@ -106,7 +106,7 @@ def test_bad_map_settings_are_one_line_errors(value):
     ("refine", {"pairs_per_claim": -1, "steps": 3},
      r"maps.refine.pairs_per_claim = -1; expected an integer in \[0, 100\]"),
     ("refine", {"pairs_per_claim": 2, "steps": 2.5}, r"maps.refine.steps = 2.5"),
-    ("robustness", {"candidates": 3, "neighbours": 8, "radius": 0.0},
+    ("robustness", {"candidates": 3, "neighbours": 8, "radius": 0.0, "rounds": 1},
      r"maps.robustness.radius = 0.0; expected a number in \(0, 0.5\]"),
     ("jobs", 0, r"maps.jobs = 0; expected an integer in \[1, 1000\]")])
 def test_bad_refinement_and_robustness_settings_are_one_line_errors(key, value, match):
@@ -168,7 +168,7 @@ def test_a_replayed_batch_is_compared_value_by_value_naming_the_first_difference
 # ------------------------------------------------------------------------- refinement, robustness, choice
 CLAIM = R.discriminating()[0]
 MAP = {"seed": 5, "points": 4, "batch_size": 4, "jobs": 2, "refine": {"pairs_per_claim": 1, "steps": 3},
-       "robustness": {"candidates": 1, "neighbours": 4, "radius": 0.05}}
+       "robustness": {"candidates": 1, "neighbours": 4, "radius": 0.05, "rounds": 1}}
 
 
 def cube_rows(us, claim_holds, start=0, stage="design"):
@@ -243,9 +243,11 @@ def test_robustness_neighbours_follow_from_the_seed_and_stay_in_the_cube():
 
 
 def test_the_choice_takes_the_most_claims_then_the_most_robust_and_a_free_space_point_beside_a_lossy_one():
-    rob = pd.DataFrame({"point": [7, 3, 9, 4], "holding": [5, 5, 4, 4], "extra_loss_db": [2.0, 1.0, 0.0, 0.0],
-                        "keep_every_verdict": [0.5, 0.75, 0.25, 0.25]})
-    assert F.choose(rob) == {"physical": 3, "free_space": 4}  # ties in robustness: the lower index
+    rob = pd.DataFrame({"point": [7, 3, 9, 4, 1], "holding": [5, 5, 4, 4, 6],
+                        "extra_loss_db": [2.0, 1.0, 0.0, 0.0, 0.0],
+                        "keep_every_verdict": [0.5, 0.75, 0.25, 0.25, float("nan")], "neighbours": [8, 8, 8, 8, 0]})
+    assert F.choose(rob) == {"physical": 3, "free_space": 4}  # ties in robustness: the lower index; point 1 (more
+    # claims, but its neighbourhood never judged) is not chosen
     assert F.choose(rob.assign(extra_loss_db=0.0)) == {"physical": 3}
 
 

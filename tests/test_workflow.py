@@ -404,7 +404,7 @@ def test_the_map_builds_refines_is_adopted_and_a_batch_rerun_gives_its_rows(tmp_
     body = yaml.safe_load(TINY.read_text())
     body["scenario_sets"] = {"link_budget": None, "physical": str(phys)}
     body["maps"] = {"seed": 3, "points": 3, "batch_size": 2, "jobs": 2, "refine": {"pairs_per_claim": 1, "steps": 1},
-                    "robustness": {"candidates": 1, "neighbours": 1, "radius": 0.05},
+                    "robustness": {"candidates": 1, "neighbours": 1, "radius": 0.05, "rounds": 2},
                     "dependence": {"points": 1}}
     cfg = tmp_path / "map.yaml"
     cfg.write_text(yaml.safe_dump(body))
@@ -413,7 +413,8 @@ def test_the_map_builds_refines_is_adopted_and_a_batch_rerun_gives_its_rows(tmp_
     maps = tmp_path / "results" / "maps"
     points = io.read_table(maps / "points.csv")
     assert points.point.is_unique and points[points.stage == "design"].point.tolist() == [0, 1, 2]
-    assert set(points.stage) <= {"design", "refine_0", "robust", "dependence"} and (points.stage == "robust").any()
+    assert set(points.stage) <= {"design", "refine_0", "robust_0", "robust_1", "dependence"}
+    assert (points.stage == "robust_0").any() and (points.stage == "robust_1").any()
     assert (points.stage == "dependence").sum() == 10  # one design point, five held parameters, two values each
     assert M.no_error(points).all() and all(f"verdict_{c}" in points for c in CHECKS)
     assert "no committed record" in (maps / "check.txt").read_text()

@@ -10,6 +10,7 @@ from reproisar.study.maps import n_batches
 MAP_BATCHES = list(range(n_batches(MAPS))) if MAPS else []
 MAP_JOBS = list(range(int(MAPS["jobs"]))) if MAPS else []
 MAP_ROUNDS = list(range(int(MAPS["refine"]["steps"]))) if MAPS else []
+MAP_ROBUST_ROUNDS = list(range(int(MAPS["robustness"]["rounds"]))) if MAPS else []
 #: what a map job reads (its one param): the link-budget scenario, the grids, the AO options, the box, the map
 MAP_CFG = {k: CFG[k] for k in ("scenario", "figures", "ao", "box", "maps")}
 #: the scenario sets chosen from the map and their overrides files (physical, and free_space when built)
@@ -18,6 +19,11 @@ MAP_SETS = {
     for s in ("physical", "free_space")
     if s in CFG["scenario_sets"] and MAPS
 }
+
+
+def map_robust_before(wildcards):
+    """Every job of the robustness rounds before this one (the candidates measured so far)."""
+    return [f"results/maps/robust/round_{r}_job_{j}.csv" for r in range(int(wildcards.round)) for j in MAP_JOBS]
 
 
 def map_rounds_before(wildcards):
@@ -60,17 +66,18 @@ rule map_refine:
 
 
 rule map_robust:
-    """One job of the robustness stage: its share of the candidates' neighbours."""
+    """One job of a robustness round: its share of that round's candidates' neighbours."""
     input:
         lib("map_robust.py"),
         batches=expand("results/maps/batches/batch_{batch}.csv", batch=MAP_BATCHES),
         rounds=expand("results/maps/refine/round_{r}_job_{j}.csv", r=MAP_ROUNDS, j=MAP_JOBS),
+        robust=map_robust_before,
     output:
-        "results/maps/robust/job_{job}.csv",
+        "results/maps/robust/round_{round}_job_{job}.csv",
     log:
-        "logs/maps/robust_{job}.log",
+        "logs/maps/robust_{round}_{job}.log",
     benchmark:
-        "results/benchmarks/maps/robust_{job}.tsv"
+        "results/benchmarks/maps/robust_{round}_{job}.tsv"
     params:
         cfg=MAP_CFG,
     script:
@@ -100,7 +107,7 @@ rule map_points:
         lib("map_points.py"),
         batches=expand("results/maps/batches/batch_{batch}.csv", batch=MAP_BATCHES),
         rounds=expand("results/maps/refine/round_{r}_job_{j}.csv", r=MAP_ROUNDS, j=MAP_JOBS),
-        robust=expand("results/maps/robust/job_{j}.csv", j=MAP_JOBS),
+        robust=expand("results/maps/robust/round_{r}_job_{j}.csv", r=MAP_ROBUST_ROUNDS, j=MAP_JOBS),
         dependence=expand("results/maps/dependence/job_{j}.csv", j=MAP_JOBS),
     output:
         points="results/maps/points.csv",

@@ -112,11 +112,12 @@ properties:
       robustness:
         type: object
         additionalProperties: false
-        required: [candidates, neighbours, radius]
+        required: [candidates, neighbours, radius, rounds]
         properties:
           candidates: {type: integer, minimum: 1, maximum: 100}
           neighbours: {type: integer, minimum: 0, maximum: 10000}
           radius: {type: number, exclusiveMinimum: 0, maximum: 0.5}
+          rounds: {type: integer, minimum: 1, maximum: 10}
       dependence:
         type: object
         additionalProperties: false

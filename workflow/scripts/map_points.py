@@ -7,7 +7,8 @@ sm = snakemake  # noqa: F821 - injected by Snakemake
 cfg = map_design.map_config(sm.params.cfg)
 jobs = int(cfg["maps"]["jobs"])
 rounds = [sm.input.rounds[k * jobs:(k + 1) * jobs] for k in range(len(sm.input.rounds) // jobs)]
-points = maps.collect(cfg, sm.input.batches, rounds, sm.input.robust, sm.input.dependence, sm.output.points)
+robust = [sm.input.robust[k * jobs:(k + 1) * jobs] for k in range(len(sm.input.robust) // jobs)]
+points = maps.collect(cfg, sm.input.batches, rounds, robust, sm.input.dependence, sm.output.points)
 text = (map_summary.check(cfg, sm.output.points, sm.params.record, sm.output.check) if Path(sm.params.record).is_file()
         else f"no committed record {sm.params.record} yet: snakemake -c2 map_adopt makes this map the record")
 Path(sm.output.check).write_text(text + "\n")

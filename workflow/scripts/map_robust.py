@@ -5,4 +5,6 @@ sm = snakemake  # noqa: F821 - injected by Snakemake
 cfg = map_design.map_config(sm.params.cfg)
 jobs = int(cfg["maps"]["jobs"])
 rounds = [sm.input.rounds[k * jobs:(k + 1) * jobs] for k in range(len(sm.input.rounds) // jobs)]
-maps.run_robust(cfg, int(sm.wildcards.job), sm.input.batches, rounds, sm.output[0], sm.log[0])
+r = int(sm.wildcards.round)
+robust = [sm.input.robust[k * jobs:(k + 1) * jobs] for k in range(r)]
+maps.run_robust(cfg, r, int(sm.wildcards.job), sm.input.batches, rounds, robust, sm.output[0], sm.log[0])

@@ -22,11 +22,13 @@ TABLE_NAMES = ("coordinates", "claims", "boundaries", "largest", "robustness", "
 
 
 def stages(map_cfg: Mapping[str, Any], points: pd.DataFrame):
-    """(design, rounds, robustness neighbours) of the map's points, as the stages that judged them."""
+    """(design, refinement rounds, robustness rounds) of the map's points, as the stages that judged them."""
     design = points[points.stage == "design"].reset_index(drop=True)
     rounds = [points[points.stage == f"refine_{r}"].reset_index(drop=True)
               for r in range(int(map_cfg["refine"]["steps"]))]
-    return design, rounds, points[points.stage == "robust"].reset_index(drop=True)
+    robust = [points[points.stage == f"robust_{r}"].reset_index(drop=True)
+              for r in range(int(map_cfg["robustness"]["rounds"]))]
+    return design, rounds, robust
 
 
 def tables(cfg: Mapping[str, Any], points: pd.DataFrame) -> dict[str, pd.DataFrame]:
@@ -39,15 +41,14 @@ def tables(cfg: Mapping[str, Any], points: pd.DataFrame) -> dict[str, pd.DataFra
     disc = R.discriminating()
     pts = points.copy()
     pts["holding"] = sum(M.holds(pts, c).astype(int) for c in disc)
-    placed = pts[pts.stage.isin(["design", *[f"refine_{r}" for r in range(len(rounds))]])]  # the map's coverage:
-    # the neighbourhoods and the moved points answer their own questions
-    cands = R.candidates(map_cfg, placed)
-    rob = F.robustness(map_cfg, cands, robust)
+    placed = pts[pts.stage.isin(["design", *[f"refine_{r}" for r in range(len(rounds))]])]
+    cands = R.candidate_rounds(map_cfg, placed, robust[:-1])
+    rob = F.robustness(map_cfg, cands, pd.concat(robust, ignore_index=True))
     chosen = F.choose(rob)
     return {"points": pts, "coordinates": M.coordinate_ranges(cfg),
-            "claims": F.claim_regions(placed, list(KINDS)),
+            "claims": F.claim_regions(pts, list(KINDS)),
             "boundaries": F.boundaries(map_cfg, design, rounds, pts),
-            "largest": F.largest_sets(placed, disc), "robustness": rob, "pairs": F.pairs(placed, disc),
+            "largest": F.largest_sets(pts, disc), "robustness": rob, "pairs": F.pairs(pts, disc),
             "dependence": F.dependence(pts),
             "chosen": pd.DataFrame([{"scenario_set": s, "point": p} for s, p in chosen.items()])}
 
@@ -108,7 +109,7 @@ def summarize(cfg: Mapping[str, Any], record_csv, set_yamls: Mapping[str, Any], 
     for name in TABLE_NAMES:
         io.write_table(t[name], outputs[name])
     n_disc = len(R.discriminating())
-    placed = t["points"][~t["points"].stage.isin(["robust", "dependence"])]
+    placed = t["points"][t["points"].stage != "dependence"]  # the dependence moves sit on design points
     verdict_count(placed, n_disc, outputs["verdict_count"])
     boundaries_figure(placed, t["boundaries"], outputs["boundaries_figure"])
     Path(outputs["section"]).write_text(map_section(t, cfg["maps"], points, n_disc, F.NEAR_K))

@@ -25,11 +25,15 @@ def run_refine(cfg: Mapping[str, Any], round_: int, job: int, batch_csvs, round_
     return _judge(cfg, f"refine_{round_}", pts, out_csv, log_path)
 
 
-def run_robust(cfg: Mapping[str, Any], job: int, batch_csvs, round_csvs, out_csv, log_path) -> pd.DataFrame:
-    """Job ``job`` of the robustness stage: its share of the candidates' neighbours."""
-    so_far = pd.concat([_design(cfg, batch_csvs), *[_read_all(r) for r in round_csvs]], ignore_index=True)
-    pts = R.neighbour_points(cfg["maps"], R.candidates(cfg["maps"], so_far), job)
-    return _judge(cfg, "robust", [(i, u) for i, _, u in pts], out_csv, log_path, centres=[c for _, c, _ in pts])
+def run_robust(cfg: Mapping[str, Any], round_: int, job: int, batch_csvs, round_csvs, robust_csvs, out_csv,
+               log_path) -> pd.DataFrame:
+    """Job ``job`` of robustness round ``round_``: its share of that round's candidates' neighbours
+    (``robust_csvs[r]``: the jobs of each earlier robustness round)."""
+    placed = pd.concat([_design(cfg, batch_csvs), *[_read_all(r) for r in round_csvs]], ignore_index=True)
+    cands = R.candidate_rounds(cfg["maps"], placed, [_read_all(r) for r in robust_csvs[:round_]])
+    pts = R.neighbour_points(cfg["maps"], cands[cands["round"] == round_], job, round_)
+    return _judge(cfg, f"robust_{round_}", [(i, u) for i, _, u in pts], out_csv, log_path,
+                  centres=[c for _, c, _ in pts])
 
 
 def run_dependence(cfg: Mapping[str, Any], job: int, batch_csvs, out_csv, log_path) -> pd.DataFrame:
@@ -52,8 +56,9 @@ def run_dependence(cfg: Mapping[str, Any], job: int, batch_csvs, out_csv, log_pa
 
 
 def collect(cfg: Mapping[str, Any], batch_csvs, round_csvs, robust_csvs, dependence_csvs, out_csv) -> pd.DataFrame:
-    """Every point of the map (design, refinement, robustness, dependence), each once, in index order."""
-    parts = [_design(cfg, batch_csvs), *[_read_all(r) for r in round_csvs], _read_all(robust_csvs),
+    """Every point of the map (design, refinement rounds, robustness rounds, dependence), each once, in index
+    order (``round_csvs``, ``robust_csvs``: each round's jobs)."""
+    parts = [_design(cfg, batch_csvs), *[_read_all(r) for r in round_csvs], *[_read_all(r) for r in robust_csvs],
              _read_all(dependence_csvs)]
     points = pd.concat([p for p in parts if len(p)], ignore_index=True).sort_values("point").reset_index(drop=True)
     if points.point.duplicated().any():

@@ -199,6 +199,7 @@ def _check_maps(m: Mapping[str, Any], origin: str) -> None:
             ("refine.pairs_per_claim", m.get("refine") or {}, 0, 100), ("refine.steps", m.get("refine") or {}, 0, 20),
             ("robustness.candidates", m.get("robustness") or {}, 1, 100),
             ("robustness.neighbours", m.get("robustness") or {}, 0, 10_000),
+            ("robustness.rounds", m.get("robustness") or {}, 1, 10),
             ("dependence.points", m.get("dependence") or {}, 0, 100_000))
     for key, where, lo, hi in ints:
         v = where.get(key.split(".")[-1])

@@ -36,13 +36,17 @@ ROUND_OFF = "processing_gain_round_off"
 ROUND_OFF_REL = 1e-12
 
 
+def moves_per_point() -> int:
+    """How many moves each design point of the dependence stage gets: two per held parameter and the control."""
+    return 2 * (len(HELD) + 1)
+
+
 def first_index(map_cfg: Mapping[str, Any]) -> int:
-    """The index of the first dependence point: after the design, the refinement rounds and the robustness
-    neighbours (:func:`reproisar.study.map_refine.layout`)."""
+    """The index of the first dependence point: after the design, the refinement rounds and the first robustness
+    round's neighbours (:func:`reproisar.study.map_refine.layout`)."""
     from .map_refine import layout
 
-    lay = layout(map_cfg)
-    return lay["first_robust"] + lay["candidates"] * lay["neighbours"]
+    return layout(map_cfg)["first_dependence"]
 
 
 #: a periodic parameter, whose range's two ends are one orbit phase: moved to its low end and half-way instead

@@ -150,19 +150,22 @@ def robustness(map_cfg: Mapping[str, Any], cands: pd.DataFrame, neighbours: pd.D
                      == ("" if pd.isna(c.get(f"verdict_{cl}")) else str(c[f"verdict_{cl}"]))).to_numpy()
         count = sum(holds(ok, cl).astype(int) for cl in disc) if len(ok) else pd.Series(dtype=int)
         n = len(near)
-        rows.append({"point": int(c.point), "pool": c.pool, "holding": int(c.holding),
+        rows.append({"point": int(c.point), "round": int(c.get("round", 0)), "pool": c.pool, "holding": int(c.holding),
                      "extra_loss_db": float(c.extra_loss_db) if "extra_loss_db" in c and pd.notna(c.extra_loss_db)
                      else 0.0, "radius": radius, "neighbours": n, "not_judged": int(n - len(ok)),
                      "keep_every_verdict": float(same.sum() / n) if n else float("nan"),
                      "keep_count": float((np.asarray(count) == c.holding).sum() / n) if n else float("nan"),
+                     "most_nearby": int(np.max(count)) if len(ok) else -1,
                      **{name: float(c[name]) for name in NAMES}})
     return pd.DataFrame(rows)
 
 
 def choose(rob: pd.DataFrame) -> dict[str, int]:
     """The chosen points: ``physical`` the most robust candidate (share keeping every verdict) among those with the
-    most claims holding, then the lower index; ``free_space`` likewise among the free-space candidates, when
-    ``physical`` carries loss beyond free space."""
+    most claims holding whose neighbourhood was judged, then the lower index; ``free_space`` likewise among the
+    free-space candidates, when ``physical`` carries loss beyond free space."""
+    rob = rob[rob.neighbours > 0]  # a candidate whose neighbourhood was judged
+
     def best(df):
         df = df[df.holding == df.holding.max()]
         return int(df.sort_values(["keep_every_verdict", "point"], ascending=[False, True]).point.iloc[0])
@@ -177,10 +180,11 @@ def choose(rob: pd.DataFrame) -> dict[str, int]:
 
 def set_file(map_cfg: Mapping[str, Any], name: str, row: pd.Series, rob_row: pd.Series,
              box: Mapping[str, Any]) -> dict[str, Any]:
-    """The overrides file of scenario set ``name`` at the map point ``row`` (its raw overrides, each with its
-    range's reason), with the map's seed, the point's coordinates and its robustness."""
+    """The overrides file of scenario set ``name`` at the map point ``row`` (its raw overrides at full precision,
+    so that the set is the judged point to the last digit, each with its range's reason), with the map's seed, the
+    point's coordinates and its robustness."""
     over = {k: float(row[k]) for k in _raw(row)}
-    scenario = {k: {"value": float(f"{v:.10g}"), "provenance": "assumed",
+    scenario = {k: {"value": float(v), "provenance": "assumed",
                     "source": f"claim map point {int(row.point)} (seed {int(map_cfg['seed'])}); range "
                               f"{box[k]['range'][0]:g}..{box[k]['range'][1]:g}: {box[k]['reason']}"}
                 for k, v in over.items()}

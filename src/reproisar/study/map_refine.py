@@ -14,7 +14,8 @@ Point indices follow from the settings alone (:func:`layout`), so a round's job 
 * **Robustness.** The ``candidates`` points with the most discriminating claims holding, and as many among the
   points without extra loss (the paper's free-space model), each with ``neighbours`` seeded Sobol points in the cube
   of half-width ``radius`` (unit-cube units: a share of each coordinate's drawn range) around it. The share of
-  neighbours that keep every discriminating claim's verdict is the point's robustness.
+  neighbours that keep every discriminating claim's verdict is the point's robustness. A neighbour may hold more
+  claims than its centre, so ``rounds`` rounds are run, each on the best points not yet measured.
 * **Choice.** ``physical`` is the most robust of the candidates with the most claims holding (then the lower
   index); ``free_space`` the same among the free-space candidates, built beside it when ``physical`` needs loss
   beyond free space.
@@ -67,13 +68,30 @@ def discriminating() -> list[str]:
 
 def layout(map_cfg: Mapping[str, Any]) -> dict[str, int]:
     """Where each stage's point indices start: the design's ``points``, then ``steps`` refinement rounds of at most
-    ``pairs_per_claim`` × (discriminating claims) pairs, then the robustness neighbours."""
+    ``pairs_per_claim`` × (discriminating claims) pairs, then the first robustness round's neighbours, then the
+    dependence moves (:mod:`reproisar.study.map_dependence`), then the later robustness rounds."""
+    from .map_dependence import moves_per_point
+
     ref, rob = map_cfg["refine"], map_cfg["robustness"]
     max_pairs = int(ref["pairs_per_claim"]) * len(discriminating())
     first_robust = int(map_cfg["points"]) + int(ref["steps"]) * max_pairs
+    slots = 2 * int(rob["candidates"]) * int(rob["neighbours"])
+    dep = (map_cfg.get("dependence") or {}).get("points", 0)
+    n_moves = min(int(dep), int(map_cfg["points"])) * moves_per_point()
     return {"design": int(map_cfg["points"]), "max_pairs": max_pairs, "steps": int(ref["steps"]),
             "first_robust": first_robust, "candidates": 2 * int(rob["candidates"]),
-            "neighbours": int(rob["neighbours"]), "jobs": int(map_cfg["jobs"])}
+            "neighbours": int(rob["neighbours"]), "jobs": int(map_cfg["jobs"]), "robust_rounds": int(rob["rounds"]),
+            "first_dependence": first_robust + slots, "first_later_robust": first_robust + slots + n_moves,
+            "robust_slots": slots}
+
+
+def robust_first(map_cfg: Mapping[str, Any], round_: int) -> int:
+    """The index of robustness round ``round_``'s first neighbour (:func:`layout`)."""
+    lay = layout(map_cfg)
+    if not 0 <= round_ < lay["robust_rounds"]:
+        raise ValueError(f"maps: robustness round {round_} is outside the {lay['robust_rounds']} rounds of "
+                         "maps.robustness.rounds")
+    return lay["first_robust"] if round_ == 0 else lay["first_later_robust"] + (round_ - 1) * lay["robust_slots"]
 
 
 # -------------------------------------------------------------------------------------------- the refinement
@@ -151,11 +169,12 @@ def free_space(df: pd.DataFrame) -> pd.Series:
     return df.extra_loss_db.isna() | (df.extra_loss_db == 0.0)
 
 
-def candidates(map_cfg: Mapping[str, Any], judged_so_far: pd.DataFrame) -> pd.DataFrame:
+def candidates(map_cfg: Mapping[str, Any], judged_so_far: pd.DataFrame, exclude=()) -> pd.DataFrame:
     """The robustness candidates: the ``robustness.candidates`` points with the most discriminating claims holding
-    (then the lower index), then as many among the free-space points not already chosen, each once."""
+    (then the lower index), then as many among the free-space points not already chosen, each once; never a point
+    of ``exclude`` (an earlier round's candidates)."""
     k = int(map_cfg["robustness"]["candidates"])
-    df = judged_so_far[M.no_error(judged_so_far)].copy()
+    df = judged_so_far[M.no_error(judged_so_far) & ~judged_so_far.point.isin(list(exclude))].copy()
     df["holding"] = sum(M.holds(df, c).astype(int) for c in discriminating())
     df = df.sort_values(["holding", "point"], ascending=[False, True])
     top = df.head(k)
@@ -163,7 +182,20 @@ def candidates(map_cfg: Mapping[str, Any], judged_so_far: pd.DataFrame) -> pd.Da
     return pd.concat([top.assign(pool="all"), free.assign(pool="free_space")], ignore_index=True)
 
 
-def neighbour_points(map_cfg: Mapping[str, Any], cands: pd.DataFrame, job: int) -> list[tuple[int, int, np.ndarray]]:
+def candidate_rounds(map_cfg: Mapping[str, Any], placed: pd.DataFrame, robust: Sequence[pd.DataFrame]) -> pd.DataFrame:
+    """Every robustness round's candidates (a ``round`` column), replayed: round r's from the design, the
+    refinement and the neighbours of rounds before r (``robust[r]``), none a candidate of an earlier round."""
+    rounds, chosen = [], set()
+    for r in range(len(robust) + 1):
+        so_far = pd.concat([placed, *robust[:r]], ignore_index=True)
+        c = candidates(map_cfg, so_far, exclude=chosen).assign(round=r)
+        chosen |= set(c.point)
+        rounds.append(c)
+    return pd.concat(rounds, ignore_index=True)
+
+
+def neighbour_points(map_cfg: Mapping[str, Any], cands: pd.DataFrame, job: int,
+                     round_: int = 0) -> list[tuple[int, int, np.ndarray]]:
     """(index, centre point, unit-cube point) of the neighbours job ``job`` judges: ``neighbours`` scrambled Sobol
     points per candidate (seeded by the map's seed and the centre's index) in the cube of half-width ``radius``,
     clipped to the unit cube (the bearing wrapped); neighbour k of candidate c in job (c · neighbours + k) mod
@@ -185,5 +217,5 @@ def neighbour_points(map_cfg: Mapping[str, Any], cands: pd.DataFrame, job: int) 
                 continue
             u = u0 + radius * off
             u[BEARING] %= 1.0
-            out.append((lay["first_robust"] + flat, int(centre), np.clip(u, 0.0, 1.0)))
+            out.append((robust_first(map_cfg, round_) + flat, int(centre), np.clip(u, 0.0, 1.0)))
     return out
