@@ -95,7 +95,10 @@ def replay_differences(saved: pd.DataFrame, again: pd.DataFrame, rtol: float = 1
     A difference in a ``u_`` column means the design changed (the seed or the batch size)."""
     out = []
     if saved.point.tolist() != again.point.tolist():
-        return [f"points {again.point.tolist()} differ from the saved {saved.point.tolist()}"]
+        extra, missing = sorted(set(again.point) - set(saved.point)), sorted(set(saved.point) - set(again.point))
+        return [f"points differ: {len(again)} again against {len(saved)} saved ("
+                + (f"new {extra[:5]}{' ...' if len(extra) > 5 else ''}" if extra else "the same points, reordered")
+                + (f"; gone {missing[:5]}{' ...' if len(missing) > 5 else ''}" if missing else "") + ")"]
     cols = [c for c in saved.columns if c != "cpu_s"]
     missing = sorted(set(cols) ^ (set(again.columns) - {"cpu_s"}))
     if missing:
