@@ -15,7 +15,7 @@ MAP_ROBUST_ROUNDS = list(range(int(MAPS["robustness"]["rounds"]))) if MAPS else 
 MAP_CFG = {k: CFG[k] for k in ("scenario", "figures", "ao", "box", "maps")}
 #: the scenario sets chosen from the map and their overrides files (physical, and free_space when built)
 MAP_SETS = {
-    s: str(S.overrides_path(CFG, s, workflow.basedir))
+    s: os.path.relpath(S.overrides_path(CFG, s, workflow.basedir))
     for s in ("physical", "free_space")
     if s in CFG["scenario_sets"] and MAPS
 }
@@ -148,6 +148,7 @@ rule map_summary:
     every pair, the chosen points (checked against the scenario sets' files), the figures."""
     input:
         lib("map_summary.py"),
+        template=os.path.relpath(_PKG / "output" / "templates" / "maps.md.j2"),
         record=MAP_RECORD,
         sets=list(MAP_SETS.values()),
     output:

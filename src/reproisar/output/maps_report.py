@@ -42,9 +42,8 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
                 "count_pct": _pct(r.keep_count), "loss": f"{r.extra_loss_db:.1f}",
                 "failing": fail if isinstance(fail, str) and fail else "(see results/maps/largest.csv)"}
 
-    coords = t["coordinates"].assign(
-        lowest=lambda d: [f"{v:.4g} ({w})" for v, w in zip(d["min"], d.min_at)],
-        highest=lambda d: [f"{v:.4g} ({w})" for v, w in zip(d["max"], d.max_at)])
+    coords = t["coordinates"].assign(lowest=lambda d: [f"{v:.4g}" for v in d["min"]],
+                                     highest=lambda d: [f"{v:.4g}" for v in d["max"]])
     coords = coords[["label", "unit", "carried_by", "lowest", "highest"]].rename(
         columns={"label": "coordinate", "carried_by": "carried by"})
     b = t["boundaries"].sort_values(["claim_id", "distance"]).drop_duplicates("claim_id").set_index("claim_id")
@@ -72,7 +71,7 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
     control = None
     if ROUND_OFF in set(dep.parameter):
         r = dep.set_index("parameter").loc[ROUND_OFF]
-        control = {"pct": _pct(r.share_changed) if pd.notna(r.share_changed) else "—",
+        control = {"pct": _pct(r.share_changed) if pd.notna(r.share_changed) else "—", "changed": int(r.changed),
                    "judged": int(r.moves - r.not_held), "claims": r.claims_changed or "none"}
     shown = dep.assign(share=[f"{x:.0%}" if pd.notna(x) else "—" for x in dep.share_changed])[
         ["parameter", "moves", "not_held", "changed", "share", "claims_changed"]].rename(
@@ -83,7 +82,8 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
     return env.get_template("maps.md.j2").render(
         n_points=len(points), design=int(stages.get("design", 0)), seed=map_cfg["seed"],
         rounds=int(map_cfg["refine"]["steps"]), n_pairs=int(t["boundaries"].shape[0]),
-        n_robust=int(stages.get("robust", 0)), n_candidates=len(rob), n_disc=n_disc,
+        n_robust=int(points.stage.str.startswith("robust").sum()), n_candidates=len(rob), n_disc=n_disc,
+        robust_rounds=int(map_cfg["robustness"]["rounds"]),
         coordinates=md_table(coords), best=about(int(chosen["physical"])),
         free=about(int(chosen["free_space"])) if "free_space" in chosen else None,
         regions=md_table(pd.DataFrame(regions)), nowhere=nowhere, near_k=near_k,
