@@ -151,6 +151,7 @@ rule map_summary:
         template=os.path.relpath(_PKG / "output" / "templates" / "maps.md.j2"),
         record=MAP_RECORD,
         sets=list(MAP_SETS.values()),
+        claims=[ROOTS[s]["claims"] for s in MAP_SETS],
     output:
         **{t: f"results/maps/{t}.csv" for t in MAP_TABLES},
         verdict_count=multiext("figures/maps/verdict_count", ".png", ".pdf"),

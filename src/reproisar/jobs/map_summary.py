@@ -90,9 +90,12 @@ def adopt(cfg: Mapping[str, Any], built_csv, record_csv, set_paths: Mapping[str,
     return "\n".join(lines)
 
 
-def summarize(cfg: Mapping[str, Any], record_csv, set_yamls: Mapping[str, Any], outputs: Mapping[str, Any]) -> dict:
+def summarize(cfg: Mapping[str, Any], record_csv, set_yamls: Mapping[str, Any], outputs: Mapping[str, Any],
+              set_claims: Mapping[str, Any] | None = None) -> dict:
     """The map's tables, figures and REPRODUCTION.md section from the committed record, after checking that every
-    scenario set chosen from the map (``set_yamls``: set -> its overrides file) is the map's choice."""
+    scenario set chosen from the map (``set_yamls``: set -> its overrides file) is the map's choice. With
+    ``set_claims`` (set -> its claims.csv from the pipeline's own runs), ``chosen`` gains, per set, the claims
+    whose pipeline verdict differs from the map's at its point (none expected: one judge, one numerics)."""
     from ..output.maps_figure import boundaries_figure, verdict_count
     from ..output.maps_report import map_section
 
@@ -106,6 +109,14 @@ def summarize(cfg: Mapping[str, Any], record_csv, set_yamls: Mapping[str, Any], 
         if have.get("point") != body["map_point"]["point"] or have.get("seed") != body["map_point"]["seed"]:
             raise ValueError(f"{set_yamls[name]}: map point {have.get('point')!r} (seed {have.get('seed')!r}), but the "
                              f"committed map chooses point {body['map_point']['point']}: snakemake -c2 map_adopt")
+    if set_claims:
+        rec = t["points"].set_index("point")
+        differ = []
+        for r in t["chosen"].itertuples():
+            got = io.read_table(set_claims[r.scenario_set]).set_index("claim_id").verdict
+            differ.append("; ".join(f"{c} ({rec.loc[r.point].get(f'verdict_{c}')} in the map, {v} in the pipeline)"
+                                    for c, v in got.items() if str(rec.loc[r.point].get(f"verdict_{c}")) != v))
+        t["chosen"] = t["chosen"].assign(pipeline_differs=differ)
     for name in TABLE_NAMES:
         io.write_table(t[name], outputs[name])
     n_disc = len(R.discriminating())

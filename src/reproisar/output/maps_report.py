@@ -86,6 +86,8 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
         robust_rounds=int(map_cfg["robustness"]["rounds"]),
         coordinates=md_table(coords), best=about(int(chosen["physical"])),
         free=about(int(chosen["free_space"])) if "free_space" in chosen else None,
+        pipeline=({r.scenario_set: (r.pipeline_differs if isinstance(r.pipeline_differs, str) else "")
+                   for r in t["chosen"].itertuples()} if "pipeline_differs" in t["chosen"] else None),
         regions=md_table(pd.DataFrame(regions)), nowhere=nowhere, near_k=near_k,
         never=md_table(never) if len(never) else "",
         dep_points=int(map_cfg["dependence"]["points"]), round_off=ROUND_OFF,
