@@ -162,7 +162,8 @@ def test_a_replayed_batch_is_compared_value_by_value_naming_the_first_difference
         verdict_b=saved.verdict_b)) == []  # within the tolerance
     drawn = saved.assign(u_kappa=0.25)
     assert "the design changed" in F.replay_differences(drawn, drawn.assign(u_kappa=0.75))[0]
-    assert F.replay_differences(saved, saved.iloc[:3])[0] == "points differ: 3 again against 4 saved (the same points, reordered; gone [3])"
+    assert F.replay_differences(saved, saved.iloc[:3]) == ["points differ: 3 again against 4 saved (gone [3])"]
+    assert F.replay_differences(saved, saved.iloc[::-1])[0].endswith("(reordered)")
 
 
 # ------------------------------------------------------------------------- refinement, robustness, choice

@@ -219,3 +219,31 @@ def batch_mem_mb(s, run_ids):
     cfg = SET_CFG[s]
     peak = max(C.check_problem_size(C.scenario_for(cfg, r), C.ao_options(cfg)) for r in run_ids)
     return 1 + int(peak + cache_memory_bytes()) // 2**20
+
+
+# the claim map's jobs (workflow/rules/maps.smk)
+from reproisar.jobs.map_summary import TABLE_NAMES as MAP_TABLES
+from reproisar.study.maps import n_batches
+
+MAP_BATCHES = list(range(n_batches(MAPS))) if MAPS else []
+MAP_JOBS = list(range(int(MAPS["jobs"]))) if MAPS else []
+MAP_ROUNDS = list(range(int(MAPS["refine"]["steps"]))) if MAPS else []
+MAP_ROBUST_ROUNDS = list(range(int(MAPS["robustness"]["rounds"]))) if MAPS else []
+#: what a map job reads (its one param): the link-budget scenario, the grids, the AO options, the box, the map
+MAP_CFG = {k: CFG[k] for k in ("scenario", "figures", "ao", "box", "maps")}
+#: the scenario sets chosen from the map and their overrides files (physical, and free_space when built)
+MAP_SETS = {
+    s: os.path.relpath(S.overrides_path(CFG, s, workflow.basedir))
+    for s in ("physical", "free_space")
+    if s in CFG["scenario_sets"] and MAPS
+}
+
+
+def map_robust_before(wildcards):
+    """Every job of the robustness rounds before this one (the candidates measured so far)."""
+    return [f"results/maps/robust/round_{r}_job_{j}.csv" for r in range(int(wildcards.round)) for j in MAP_JOBS]
+
+
+def map_rounds_before(wildcards):
+    """Every job of the refinement rounds before this one (the bisection's state so far)."""
+    return [f"results/maps/refine/round_{r}_job_{j}.csv" for r in range(int(wildcards.round)) for j in MAP_JOBS]

@@ -4,33 +4,6 @@
 # largest holding sets (reproisar.study.map_refine), each a fixed number of jobs whose points follow from the
 # stages before them. `snakemake -c2 map_adopt` makes the map the committed record (config/map_points.csv) and
 # writes the scenario sets chosen from it; the default target reads only that record (rule map_summary).
-from reproisar.jobs.map_summary import TABLE_NAMES as MAP_TABLES
-from reproisar.study.maps import n_batches
-
-MAP_BATCHES = list(range(n_batches(MAPS))) if MAPS else []
-MAP_JOBS = list(range(int(MAPS["jobs"]))) if MAPS else []
-MAP_ROUNDS = list(range(int(MAPS["refine"]["steps"]))) if MAPS else []
-MAP_ROBUST_ROUNDS = list(range(int(MAPS["robustness"]["rounds"]))) if MAPS else []
-#: what a map job reads (its one param): the link-budget scenario, the grids, the AO options, the box, the map
-MAP_CFG = {k: CFG[k] for k in ("scenario", "figures", "ao", "box", "maps")}
-#: the scenario sets chosen from the map and their overrides files (physical, and free_space when built)
-MAP_SETS = {
-    s: os.path.relpath(S.overrides_path(CFG, s, workflow.basedir))
-    for s in ("physical", "free_space")
-    if s in CFG["scenario_sets"] and MAPS
-}
-
-
-def map_robust_before(wildcards):
-    """Every job of the robustness rounds before this one (the candidates measured so far)."""
-    return [f"results/maps/robust/round_{r}_job_{j}.csv" for r in range(int(wildcards.round)) for j in MAP_JOBS]
-
-
-def map_rounds_before(wildcards):
-    """Every job of the refinement rounds before this one (the bisection's state so far)."""
-    return [f"results/maps/refine/round_{r}_job_{j}.csv" for r in range(int(wildcards.round)) for j in MAP_JOBS]
-
-
 rule map_batch:
     """One batch of the map's design: every point's coordinates, raw parameters, verdicts and margins."""
     input:

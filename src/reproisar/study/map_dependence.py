@@ -26,26 +26,12 @@ import numpy as np
 
 from . import maps as M
 from .config import base_scenario
-
-#: the box's raw parameters that no map coordinate carries
-HELD = ("signal_bandwidth_hz", "haps_speed_mps", "haps_theta0_rad", "uav_z0_m", "snr_min_db")
-#: the round-off control: the processing gain moved by one part in 10^12 either way (the floor scale by about
-#: 4e-12 dB), a move no verdict can physically depend on. A verdict it changes is decided by rounding at that
-#: point: the solver does not resolve it there, and a held parameter's share of changes is evidence only above it
-ROUND_OFF = "processing_gain_round_off"
-ROUND_OFF_REL = 1e-12
-
-
-def moves_per_point() -> int:
-    """How many moves each design point of the dependence stage gets: two per held parameter and the control."""
-    return 2 * (len(HELD) + 1)
+from .map_refine import HELD, ROUND_OFF, ROUND_OFF_REL, layout
 
 
 def first_index(map_cfg: Mapping[str, Any]) -> int:
     """The index of the first dependence point: after the design, the refinement rounds and the first robustness
     round's neighbours (:func:`reproisar.study.map_refine.layout`)."""
-    from .map_refine import layout
-
     return layout(map_cfg)["first_dependence"]
 
 

@@ -96,9 +96,9 @@ def replay_differences(saved: pd.DataFrame, again: pd.DataFrame, rtol: float = 1
     out = []
     if saved.point.tolist() != again.point.tolist():
         extra, missing = sorted(set(again.point) - set(saved.point)), sorted(set(saved.point) - set(again.point))
-        return [f"points differ: {len(again)} again against {len(saved)} saved ("
-                + (f"new {extra[:5]}{' ...' if len(extra) > 5 else ''}" if extra else "the same points, reordered")
-                + (f"; gone {missing[:5]}{' ...' if len(missing) > 5 else ''}" if missing else "") + ")"]
+        parts = [f"{what} {pts[:5]}{' ...' if len(pts) > 5 else ''}"
+                 for what, pts in (("new", extra), ("gone", missing)) if pts]
+        return [f"points differ: {len(again)} again against {len(saved)} saved ({'; '.join(parts) or 'reordered'})"]
     cols = [c for c in saved.columns if c != "cpu_s"]
     missing = sorted(set(cols) ^ (set(again.columns) - {"cpu_s"}))
     if missing:

@@ -60,6 +60,21 @@ def u_of(df: pd.DataFrame) -> np.ndarray:
 
 
 # ------------------------------------------------------------------------------------------------ the layout
+#: the box's raw parameters that no map coordinate carries (the dependence stage moves them,
+#: :mod:`reproisar.study.map_dependence`)
+HELD = ("signal_bandwidth_hz", "haps_speed_mps", "haps_theta0_rad", "uav_z0_m", "snr_min_db")
+#: the round-off control: the processing gain moved by one part in 10^12 either way (the floor scale by about
+#: 4e-12 dB), a move no verdict can physically depend on. A verdict it changes is decided by rounding at that
+#: point: the solver does not resolve it there, and a held parameter's share of changes is evidence only above it
+ROUND_OFF = "processing_gain_round_off"
+ROUND_OFF_REL = 1e-12
+
+
+def moves_per_point() -> int:
+    """How many moves each design point of the dependence stage gets: two per held parameter and the control."""
+    return 2 * (len(HELD) + 1)
+
+
 def discriminating() -> list[str]:
     from .kinds import DISCRIMINATING, KINDS
 
@@ -70,8 +85,6 @@ def layout(map_cfg: Mapping[str, Any]) -> dict[str, int]:
     """Where each stage's point indices start: the design's ``points``, then ``steps`` refinement rounds of at most
     ``pairs_per_claim`` × (discriminating claims) pairs, then the first robustness round's neighbours, then the
     dependence moves (:mod:`reproisar.study.map_dependence`), then the later robustness rounds."""
-    from .map_dependence import moves_per_point
-
     ref, rob = map_cfg["refine"], map_cfg["robustness"]
     max_pairs = int(ref["pairs_per_claim"]) * len(discriminating())
     first_robust = int(map_cfg["points"]) + int(ref["steps"]) * max_pairs
