@@ -13,6 +13,7 @@ figures:
 scenario_sets:
   link_budget: null
   physical: tests/data/tiny_physical.yaml
+  free_space: null  # the main config's third set, not built here (a config merged over it can only drop it)
 # no claim map: the tiny DAG builds neither the map nor its REPRODUCTION.md section (the map's own workflow test
 # sets one)
 maps: null

@@ -87,8 +87,11 @@ SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
 def lib(script):
     """The library modules ``workflow/scripts/<script>`` can execute (its import closure, reproisar.jobs.files):
     a rule's first input, so that editing a module reruns exactly the rules that can run it. Relative to the
-    working directory, so that a built tree moved with its package has nothing to do."""
-    return [os.path.relpath(p) for p in F.script_files(SCRIPTS / script)]
+    working directory when the package lies inside it (a checkout's src/), so that a built tree moved with its
+    package has nothing to do; absolute otherwise (a package installed elsewhere stays where it is)."""
+    here = Path.cwd().resolve()
+    return [os.path.relpath(p) if Path(p).resolve().is_relative_to(here) else p
+            for p in F.script_files(SCRIPTS / script)]
 
 
 RUN_FILES = ("summary.json", "slots.csv", "history.csv", "scenario.json")
@@ -235,7 +238,7 @@ MAP_CFG = {k: CFG[k] for k in ("scenario", "figures", "ao", "box", "maps")}
 MAP_SETS = {
     s: os.path.relpath(S.overrides_path(CFG, s, workflow.basedir))
     for s in ("physical", "free_space")
-    if s in CFG["scenario_sets"] and MAPS
+    if s in SETS and MAPS
 }
 
 

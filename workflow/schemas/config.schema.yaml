@@ -88,7 +88,7 @@ properties:
       cut_half_cells: {type: number}
       max_pulses: {type: integer}
   scenario_sets:
-    description: scenario set -> its overrides file (null for link_budget, the documented defaults)
+    description: scenario set -> its overrides file (null for link_budget, the documented defaults; null for another set drops it)
     type: object
     required: [link_budget]
     additionalProperties: {type: [string, "null"]}

@@ -33,8 +33,10 @@ def roots(name: str) -> dict[str, str]:
 
 
 def set_names(cfg: Mapping[str, Any]) -> list[str]:
-    """The sets the config asks for, the link-budget set first."""
-    names = list((cfg.get("scenario_sets") or {LINK_BUDGET: None}))
+    """The sets the config asks for, the link-budget set first. A set other than link_budget given as null is not
+    built: a config merged over another (``snakemake --configfile``) can only add keys, so null drops a set."""
+    given = cfg.get("scenario_sets") or {LINK_BUDGET: None}
+    names = [n for n, v in given.items() if n == LINK_BUDGET or v is not None]
     for n in names:  # a set's name becomes a folder name: letters, digits, '_' and '-', not a path
         if not isinstance(n, str) or not re.fullmatch(r"[A-Za-z][A-Za-z0-9_-]{0,63}", n):
             raise ConfigError(f"scenario_sets: name {n!r} must start with a letter and hold only letters, digits, '_' "
