@@ -90,8 +90,9 @@ def lib(script):
     working directory when the package lies inside it (a checkout's src/), so that a built tree moved with its
     package has nothing to do; absolute otherwise (a package installed elsewhere stays where it is)."""
     here = Path.cwd().resolve()
-    return [os.path.relpath(p) if Path(p).resolve().is_relative_to(here) else p
-            for p in F.script_files(SCRIPTS / script)]
+    return [
+        os.path.relpath(p) if Path(p).resolve().is_relative_to(here) else p for p in F.script_files(SCRIPTS / script)
+    ]
 
 
 RUN_FILES = ("summary.json", "slots.csv", "history.csv", "scenario.json")
