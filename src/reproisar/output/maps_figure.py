@@ -11,6 +11,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
+
+def _save(fig, outputs: Sequence[str], dpi: int) -> None:
+    """Each output, with no timestamp in a PDF (the same table gives the same bytes)."""
+    for out in outputs:
+        fig.savefig(out, dpi=dpi, metadata={"CreationDate": None} if str(out).endswith(".pdf") else {})
+    plt.close(fig)
+
+
 PANELS = (("user_snr_at_pmax_db", "start_distance_m", "user SNR at P_max [dB]", "UAV start from the orbit centre [m]"),
           ("user_snr_at_pmax_db", "kappa", "user SNR at P_max [dB]", "κ = P_max T / E^s"))
 
@@ -32,9 +40,7 @@ def verdict_count(points: pd.DataFrame, n_claims: int, outputs: Sequence[str]) -
         ax.set_ylabel(yl)
         ax.legend(loc="best", fontsize=8)
     fig.colorbar(sc, ax=axes, label=f"discriminating claims holding (of {n_claims})")
-    for out in outputs:
-        fig.savefig(out, dpi=150)
-    plt.close(fig)
+    _save(fig, outputs, 150)
 
 
 def boundaries_figure(points: pd.DataFrame, bounds: pd.DataFrame, outputs: Sequence[str]) -> None:
@@ -69,6 +75,4 @@ def boundaries_figure(points: pd.DataFrame, bounds: pd.DataFrame, outputs: Seque
         for col in range(2):
             axes[k // 2][2 * (k % 2) + col].axis("off")
     axes[0][0].legend(fontsize=6, loc="best")
-    for out in outputs:
-        fig.savefig(out, dpi=110)
-    plt.close(fig)
+    _save(fig, outputs, 110)
