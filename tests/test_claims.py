@@ -196,7 +196,7 @@ def test_fig9_both_ways():
 
 def test_evaluate_covers_every_claim_and_marks_missing_tables():
     df = C.evaluate({"fig3_convergence": conv([1.0, 2.0])})
-    assert list(df.claim_id) == list(C.CHECKS)
+    assert list(df.claim_id) == list(C.REGISTRY)
     assert set(df.verdict) <= {C.REPRODUCED, C.NOT_REPRODUCED, C.NOT_TESTABLE}
     assert (df[df.claim_id.str.startswith("fig9")].verdict == C.NOT_TESTABLE).all()
     for col in ("claim_id", "figure", "claim", "evidence", "criterion", "verdict", "kind"):
@@ -259,9 +259,10 @@ def test_every_claim_quotes_the_paper_verbatim_at_its_line():
 
     import pytest
 
-    from reproisar.study.criteria import AUDITS, QUOTED_LINES, QUOTES
+    from reproisar.study.criteria import AUDITS, QUOTED_LINES
 
-    assert set(QUOTES) == set(C.CHECKS) and all(set(ch) <= set(C.CHECKS) for _, _, ch in AUDITS)
+    audits = {n for n, _, _ in AUDITS}
+    assert all(r.quotes and {n for n, *_ in r.changes} <= audits for r in C.REGISTRY.values())
     df = C.evaluate({})
     assert all(q.startswith("l. ") for q in df.quote)
     seed = paper_source()
@@ -272,8 +273,8 @@ def test_every_claim_quotes_the_paper_verbatim_at_its_line():
             pytest.fail(why)
         pytest.skip(why)
     lines = seed.read_text(encoding="utf-8").splitlines()
-    for cid, quotes in QUOTES.items():
-        for line, quote in quotes:
+    for cid, r in C.REGISTRY.items():
+        for line, quote in r.quotes:
             assert QUOTED_LINES[0] <= line <= QUOTED_LINES[1], (cid, line)
             assert quote in lines[line - 1], (cid, line, quote)
 
@@ -319,7 +320,7 @@ def test_an_explanation_is_judged_only_where_its_phenomenon_holds():
         assert got.verdict == (C.REPRODUCED if phenomenon == C.REPRODUCED else C.NOT_TESTABLE), got
     row = C.evaluate({"fig5_sum_rate_vs_T": keeps_rising}).set_index("claim_id").loc["fig5_saturation_from_c9"]
     assert row.verdict == C.NOT_TESTABLE and "its own test: reproduced" in row.evidence
-    assert set(C.DEPENDS_ON) <= set(C.CHECKS) and set(C.DEPENDS_ON.values()) <= set(C.CHECKS)
+    assert set(C.DEPENDS_ON) <= set(C.REGISTRY) and set(C.DEPENDS_ON.values()) <= set(C.REGISTRY)
 
 
 def test_fig6_drops_count_only_beyond_what_the_optimizer_resolves():
@@ -421,3 +422,20 @@ def test_the_statements_encoded_in_the_third_audit_both_ways():
     same_region = wider.assign(bistatic_status=["converged", "converged", "infeasible", "infeasible"])
     assert C.fig9_wider_feasible_region(wider).verdict == C.REPRODUCED
     assert C.fig9_wider_feasible_region(same_region).verdict == C.NOT_REPRODUCED
+
+
+def test_each_claim_is_written_once_in_the_source():
+    """A claim id appears in exactly one module under src/ (its registration, in its figure's module), and every
+    registered claim is judged (claims.csv has its row), quoted and classified."""
+    import re
+    from pathlib import Path
+
+    from reproisar.study.kinds import KIND_NAMES
+
+    src = Path(C.__file__).resolve().parents[2]
+    texts = {p: p.read_text(encoding="utf-8") for p in src.rglob("*") if p.suffix in (".py", ".j2", ".md", ".yaml")}
+    df = C.evaluate({}).set_index("claim_id")
+    for cid, r in C.REGISTRY.items():
+        where = [p for p, s in texts.items() if re.search(rf"\b{cid}\b", s)]
+        assert [p.name for p in where] == [Path(r.check.__wrapped__.__code__.co_filename).name], (cid, where)
+        assert cid in df.index and r.quote and df.loc[cid, "kind"] == r.kind in KIND_NAMES

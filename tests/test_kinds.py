@@ -15,32 +15,31 @@ from hypothesis import strategies as st
 
 from reproisar.study import config as C
 from reproisar.study import single_haps as H
-from reproisar.study.claims import CHECKS, DEPENDS_ON, NOT_REPRODUCED, NOT_TESTABLE, REPRODUCED
-from reproisar.study.demonstrations import (
-    BOX_SAMPLE,
-    DEMO_SCENARIOS,
-    DEMONSTRATIONS,
-    box_problems,
-    with_scenario,
-)
+from reproisar.study.claims import DEPENDS_ON, NOT_REPRODUCED, NOT_TESTABLE, REGISTRY, REPRODUCED
+from reproisar.study.demonstrations import BOX_SAMPLE, DEMO_SCENARIOS, box_problems, with_scenario
 from reproisar.study.judge import judge_claims
-from reproisar.study.kinds import DISCRIMINATING, KINDS, STRUCTURAL, UNCLASSIFIED, UNREACHABLE, single_floor_step_bound
+from reproisar.study.kinds import DISCRIMINATING, STRUCTURAL, UNCLASSIFIED, UNREACHABLE, single_floor_step_bound
 from reproisar.study.thresholds import user_snr_at_pmax_db
 
 CFG = C.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
 BOX = CFG["box"]
-GUARANTEED = [c for c, k in KINDS.items() if k.kind in (STRUCTURAL, UNREACHABLE)]
+GUARANTEED = [c for c, r in REGISTRY.items() if r.kind in (STRUCTURAL, UNREACHABLE)]
+DEMONSTRATIONS = {c: r.demonstrations for c, r in REGISTRY.items() if r.demonstrations}
 
 
 def test_every_claim_has_a_kind_and_every_discriminating_claim_two_demonstrations():
-    assert set(KINDS) == set(CHECKS)
-    for cid, k in KINDS.items():
-        assert k.reason.strip(), cid
-        if k.kind == DISCRIMINATING:
-            holds, fails = DEMONSTRATIONS[cid]
+    for cid, r in REGISTRY.items():
+        assert r.reason.strip(), cid
+        if r.kind == DISCRIMINATING:
+            holds, fails = r.demonstrations
             assert holds in DEMO_SCENARIOS and fails in DEMO_SCENARIOS and holds != fails, cid
-    assert set(DEMONSTRATIONS) == {c for c, k in KINDS.items() if k.kind == DISCRIMINATING}
-    assert all(k.kind != UNCLASSIFIED or "no derivation" in k.reason for k in KINDS.values())
+    assert set(DEMONSTRATIONS) == {c for c, r in REGISTRY.items() if r.kind == DISCRIMINATING}
+    assert all(r.kind != UNCLASSIFIED or "no derivation" in r.reason for r in REGISTRY.values())
+
+
+def test_every_demonstration_scenario_demonstrates_some_claim():
+    """No saved scenario is left over from a claim that no longer names it."""
+    assert {s for pair in DEMONSTRATIONS.values() for s in pair} == set(DEMO_SCENARIOS)
 
 
 @pytest.mark.parametrize("name", sorted({**DEMO_SCENARIOS, **BOX_SAMPLE}))
@@ -100,7 +99,7 @@ def test_structural_claims_hold_on_the_box(scenario):
         if v.verdict == NOT_TESTABLE:
             assert cid in DEPENDS_ON and DEPENDS_ON[cid] in v.evidence, (cid, scenario, v.evidence)
             continue
-        expected = REPRODUCED if KINDS[cid].kind == STRUCTURAL else NOT_REPRODUCED
+        expected = REPRODUCED if REGISTRY[cid].kind == STRUCTURAL else NOT_REPRODUCED
         assert v.verdict == expected, (cid, scenario, v.evidence)
 
 

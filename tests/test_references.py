@@ -58,6 +58,6 @@ def test_every_reference_resolves():
 
 
 def test_the_resolver_can_fail():
-    assert resolves("reproisar.study.claims.CHECKS") and resolves("reproisar.core.parameters.PARAMETERS")
+    assert resolves("reproisar.study.claims.REGISTRY") and resolves("reproisar.core.parameters.PARAMETERS")
     assert not resolves("reproisar.scenario.PARAMETERS") and not resolves("reproisar.recording.read_series")
     assert not (ROOT / "src/reproisar/scenario.py").exists()

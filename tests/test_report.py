@@ -4,7 +4,7 @@ from reproisar.core.scenario import Scenario
 from reproisar.jobs.judging import verdicts_html
 from reproisar.output.figures import FIGURES
 from reproisar.output.report import reproduction_markdown
-from reproisar.study.claims import CHECKS, evaluate
+from reproisar.study.claims import REGISTRY, evaluate
 
 
 def test_reproduction_markdown_holds_claims_errata_and_parameters():
@@ -14,7 +14,7 @@ def test_reproduction_markdown_holds_claims_errata_and_parameters():
                             "rejected_infeasible_candidates": 1, "rejected_worse_candidates": 2,
                             "accepted_infeasible_steps": 0, "final_violations": "none", "test": "tests/x.py::t"}])
     md = reproduction_markdown(claims, errata, Scenario())
-    assert f"({len(CHECKS)} claims in all)" in md and "discriminating claims reproduced" in md
+    assert f"({len(REGISTRY)} claims in all)" in md and "discriminating claims reproduced" in md
     for f in FIGURES.values():
         assert f"### {f.label}" in md and f"figures/link_budget/{f.stem}.png" in md
     assert "+12.5 bit/s" in md and "tests/x.py::t" in md
@@ -23,7 +23,7 @@ def test_reproduction_markdown_holds_claims_errata_and_parameters():
 
 def test_every_claim_belongs_to_a_figure():
     labels = {f.label for f in FIGURES.values()}
-    assert {label for _, label, _ in CHECKS.values()} <= labels
+    assert {r.figure for r in REGISTRY.values()} <= labels
 
 
 def test_verdicts_html_lists_only_that_figure(tmp_path):

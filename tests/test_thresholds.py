@@ -8,9 +8,9 @@ import pytest
 
 from reproisar.study import config as C
 from reproisar.study import thresholds as T
-from reproisar.study.claims import CHECKS, NOT_REPRODUCED, REPRODUCED
+from reproisar.study.claims import NOT_REPRODUCED, REGISTRY, REPRODUCED
 from reproisar.study.demonstrations import box_problems
-from reproisar.study.kinds import DISCRIMINATING, KINDS
+from reproisar.study.kinds import DISCRIMINATING
 
 REPO = Path(__file__).resolve().parents[1]
 CFG = C.load_config(REPO / "config" / "config.yaml")
@@ -19,7 +19,7 @@ CFG = C.load_config(REPO / "config" / "config.yaml")
 def test_every_decided_claim_is_discriminating_and_every_coordinate_moves_box_dimensions_only():
     box = CFG["box"]
     for cid, (coord, direction) in T.DECIDED_BY.items():
-        assert cid in CHECKS and KINDS[cid].kind == DISCRIMINATING and direction in (-1, 1), cid
+        assert REGISTRY[cid].kind == DISCRIMINATING and direction in (-1, 1), cid
         assert set(T.COORDINATES[coord].dims) <= set(box), coord
 
 
@@ -61,7 +61,7 @@ def test_a_claim_the_box_does_not_reach_along_its_quantity_says_so_naming_the_po
 
 
 def test_only_the_claims_a_set_does_not_reproduce_get_a_row():
-    verdicts = {c: REPRODUCED for c in CHECKS}
+    verdicts = {c: REPRODUCED for c in REGISTRY}
     verdicts["fig9_less_sensitive"] = NOT_REPRODUCED
     verdicts["fig4_semicircular"] = NOT_REPRODUCED  # no single deciding quantity
     verdicts["fig5_saturation_from_c9"] = "not testable"  # an explanation

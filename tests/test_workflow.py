@@ -19,7 +19,7 @@ from reproisar.output.figures import FIGURES
 from reproisar.study import config as C
 from reproisar.study import maps as M
 from reproisar.study import scenario_sets as S
-from reproisar.study.claims import CHECKS
+from reproisar.study.claims import REGISTRY
 from reproisar.study.errata import ERRATA_VARIANTS
 from reproisar.study.tables import TABLES
 
@@ -281,7 +281,7 @@ def test_the_dag_runs_through_a_cluster_executor(tmp_path):
     assert sum(n.startswith("snakejob.figures.") for n in submitted) == 1
     runs = [tmp_path / RUNS / r for r in C.all_run_ids(C.load_config(cfg))]
     assert not R.check_outputs(runs, {str(d): tmp_path / RECS / f"{d.name}.rrd" for d in runs})
-    assert len(pd.read_csv(tmp_path / targets[0])) == len(CHECKS)  # every claim judged
+    assert len(pd.read_csv(tmp_path / targets[0])) == len(REGISTRY)  # every claim judged
 
 
 def test_a_foreign_package_is_refused_in_one_line_before_any_job(tmp_path):
@@ -419,7 +419,7 @@ def test_the_map_builds_refines_is_adopted_and_a_batch_rerun_gives_its_rows(tmp_
     assert set(points.stage) <= {"design", "refine_0", "robust_0", "robust_1", "dependence"}
     assert (points.stage == "robust_0").any() and (points.stage == "robust_1").any()
     assert (points.stage == "dependence").sum() == 12  # one design point: five held parameters and the control, twice
-    assert M.no_error(points).all() and all(f"verdict_{c}" in points for c in CHECKS)
+    assert M.no_error(points).all() and all(f"verdict_{c}" in points for c in REGISTRY)
     assert "no committed record" in (maps / "check.txt").read_text()
     out = snakemake(tmp_path, "-c2", "map_adopt", config=cfg)
     assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]

@@ -34,7 +34,7 @@ def stages(map_cfg: Mapping[str, Any], points: pd.DataFrame):
 def tables(cfg: Mapping[str, Any], points: pd.DataFrame) -> dict[str, pd.DataFrame]:
     """What the map says, as tables: the coordinates' ranges, each claim's region, the boundaries, the largest
     sets, their robustness, every pair of discriminating claims, and the chosen points."""
-    from ..study.kinds import KINDS
+    from ..study.claims import REGISTRY
 
     map_cfg = cfg["maps"]
     design, rounds, robust = stages(map_cfg, points)
@@ -46,7 +46,7 @@ def tables(cfg: Mapping[str, Any], points: pd.DataFrame) -> dict[str, pd.DataFra
     rob = F.robustness(map_cfg, cands, pd.concat(robust, ignore_index=True))
     chosen = F.choose(rob)
     return {"points": pts, "coordinates": M.coordinate_ranges(cfg),
-            "claims": F.claim_regions(pts, list(KINDS)),
+            "claims": F.claim_regions(pts, list(REGISTRY)),
             "boundaries": F.boundaries(map_cfg, design, rounds, pts),
             "largest": F.largest_sets(pts, disc), "robustness": rob, "pairs": F.pairs(pts, disc),
             "dependence": F.dependence(pts),

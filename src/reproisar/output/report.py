@@ -11,6 +11,7 @@ from pathlib import Path
 import pandas as pd
 
 from ..core.scenario import SPECS, Scenario
+from ..study.claims import REGISTRY
 from ..study.criteria import AUDITS, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
 from ..study.errata import ERRATA
 from ..study.thresholds import user_snr_at_pmax_db
@@ -53,7 +54,7 @@ def dependencies(scn: Scenario) -> list[tuple[str, str]]:
 
 def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scenario,
                           tables: dict | None = None) -> str:
-    from ..study.demonstrations import DEMO_SCENARIOS, DEMONSTRATIONS
+    from ..study.demonstrations import DEMO_SCENARIOS
 
     out = [
         "# Reproduction report",
@@ -88,7 +89,7 @@ def reproduction_markdown(claims: pd.DataFrame, errata: pd.DataFrame, scn: Scena
             out.append(f"- **{c.verdict}**{kind} — {c.claim}. Evidence: {c.evidence}. Criterion: {c.criterion}.")
         out.append("")
     out += ["## All claims", "", md_table(claims.drop(columns=["quote"], errors="ignore")), ""]
-    out += kinds_markdown(claims, DEMONSTRATIONS, DEMO_SCENARIOS)
+    out += kinds_markdown(claims, DEMO_SCENARIOS)
     if tables:
         out += single_haps_markdown(tables.get("single_haps_drop"), tables.get("fig9_by_set"))
     out += criteria_audit_markdown(claims)
@@ -340,8 +341,8 @@ def criteria_audit_markdown(claims: pd.DataFrame) -> list[str]:
            "each, everywhere:", ""]
     out += [f"- **{k}** = {v:g}: {why}" for k, (v, why) in STRENGTH.items()]
     out += ["", md_table(claims[["claim_id", "quote", "criterion"]]) if "quote" in claims else "", ""]
-    for heading, why, changes in AUDITS:
-        out += [f"### {heading}", "", *([why, ""] if why else []),
-                md_table(pd.DataFrame([{"claim": cid, "before": b, "after": a, "the sentence that motivated it": w}
-                                       for cid, (b, a, w) in changes.items()])), ""]
+    for number, heading, why in AUDITS:
+        changes = [{"claim": cid, "before": b, "after": a, "the sentence that motivated it": w}
+                   for cid, r in REGISTRY.items() for n, b, a, w in r.changes if n == number]
+        out += [f"### {heading}", "", *([why, ""] if why else []), md_table(pd.DataFrame(changes)), ""]
     return out

@@ -5,8 +5,9 @@ from __future__ import annotations
 import pandas as pd
 
 from ..core.status import NO_SOLUTION
+from ..study.claims import REGISTRY
 from ..study.criteria import CLEAR
-from ..study.kinds import DISCRIMINATING, KINDS, STRUCTURAL, UNCLASSIFIED, UNREACHABLE
+from ..study.kinds import DISCRIMINATING, STRUCTURAL, UNCLASSIFIED, UNREACHABLE
 from .markdown import md_table as _table
 
 
@@ -32,17 +33,15 @@ def headline(claims: pd.DataFrame) -> str:
     return "; ".join(parts) + f" ({len(claims)} claims in all)."
 
 
-def kinds_markdown(claims: pd.DataFrame, demonstrations: dict, scenarios: dict) -> list[str]:
-    """Every claim's kind with its derivation, or its demonstration scenarios (``demonstrations``: claim ->
-    (scenario where it holds, where it fails); ``scenarios``: name -> overrides)."""
+def kinds_markdown(claims: pd.DataFrame, scenarios: dict) -> list[str]:
+    """Every claim's kind with its derivation, or its demonstration scenarios (``scenarios``: name ->
+    overrides)."""
     rows = []
     for c in claims.itertuples():
-        k = KINDS.get(c.claim_id)
-        demo = demonstrations.get(c.claim_id)
-        shown = "" if not demo else f"holds in {demo[0]}, fails in {demo[1]}"
-        rows.append({"claim": c.claim_id, "kind": k.kind if k else UNCLASSIFIED, "verdict here": c.verdict,
-                     "why (derivation, or what decides it)": k.reason if k else "no derivation and no saved "
-                     "demonstration: a finding", "demonstration scenarios (overrides)": shown})
+        r = REGISTRY[c.claim_id]
+        shown = "" if not r.demonstrations else f"holds in {r.demonstrations[0]}, fails in {r.demonstrations[1]}"
+        rows.append({"claim": c.claim_id, "kind": r.kind, "verdict here": c.verdict,
+                     "why (derivation, or what decides it)": r.reason, "demonstration scenarios (overrides)": shown})
     return ["## What kind of evidence each claim is", "",
             "A kind is a statement about the whole box: every scenario `Scenario` accepts without `allow_unphysical` "
             "inside the documented ranges of the config's `box` section (the grids, T and E^s fixed). A "
@@ -77,8 +76,8 @@ def single_haps_markdown(drop: pd.DataFrame | None, fig9_by_set: dict | None) ->
         ok = row[row >= CLEAR]
         need.append(f"κ = {k:g}: spread ≥ {ok.index.min():.0%}" if len(ok) else f"κ = {k:g}: never within the table")
     out = ["## The single-HAPs rate of Fig. 9(a): a cliff for κ ≤ 1, a narrow degradation for κ > 1", "",
-           "Why `fig9_single_degrades_then_infeasible` cannot hold for κ ≤ 1 and holds only near the feasibility "
-           "edge for κ > 1, which the box reaches (computed by `reproisar.study.single_haps`, table "
+           "Why the single-HAPs rate's clear degradation before infeasibility (l. 1221) cannot hold for κ ≤ 1 "
+           "and holds only near the feasibility edge for κ > 1, which the box reaches (computed by `reproisar.study.single_haps`, table "
            "`results/single_haps_drop.csv`):", "",
            "1. **a_H,n = a_n.** The single-HAPs benchmark images the same scene as the bistatic run (l. 1216) and "
            "serves its user there, so the HAPs-to-user distance and the gain per watt of eq (10) are the bistatic "

@@ -1,7 +1,8 @@
 """Judge claims on one scenario, in this process: the runs of their tables only, no files.
 
 A discriminating claim (:mod:`reproisar.study.kinds`) has two saved demonstration scenarios, one where it
-holds and one where it fails (:data:`DEMONSTRATIONS`). Every one is inside the box: accepted by ``Scenario``
+holds and one where it fails (its registration's ``demonstrations``, names of
+:data:`DEMO_SCENARIOS`). Every one is inside the box: accepted by ``Scenario``
 without ``allow_unphysical``, every value inside the documented ranges of the config's ``box``, the
 grids, T and E^s fixed. :data:`BOX_SAMPLE` spans the box, corners included, for the structural claims.
 """
@@ -92,42 +93,6 @@ DEMO_SCENARIOS: dict[str, dict[str, Any]] = {
                                  "uav_y0_m": 1530.224128866937, "uav_z0_m": 160.5781219527241,
                                  "processing_gain": 864839.34980456, "snr_min_db": 11.173136147388133,
                                  "p_max_w": 54.279020931491814},
-}
-
-#: discriminating claim id -> (the demonstration scenario where it holds, the one where it fails)
-DEMONSTRATIONS: dict[str, tuple[str, str]] = {
-    "fig3_monotone_unguarded": ("link_budget", "candidate_403"),
-    "fig3_five_iterations": ("link_budget", "candidate_139"),
-    "fig3_stable_and_fast": ("link_budget", "candidate_403"),
-    "fig4_semicircular": ("near_start_fast_haps", "link_budget"),
-    "fig4_longer_paths": ("link_budget", "candidate_58"),
-    "fig6_rapid_low_power": ("link_budget", "candidate_58"),
-    "fig7_c4_c8_c9_together": ("kappa_1.2_far_weak_high_floor", "link_budget"),
-    "fig8_lower_pmax_less_margin": ("link_budget_to_58_at_0.6", "link_budget"),
-    "fig4_range": ("link_budget", "candidate_58"),
-    "fig4_projection_expands": ("link_budget", "candidate_58"),
-    "fig4_distinct_shapes": ("link_budget", "candidate_18"),
-    "fig4_altitude_matters": ("kappa_1.2_far_weak", "link_budget"),
-    "fig4_scene_in_beam": ("link_budget", "candidate_58"),
-    "fig5_beats_comm_only": ("candidate_248", "kappa_1.2_far_weak"),
-    "fig5_user_nearer_nadir": ("link_budget", "candidate_58"),
-    "fig5_rises_then_saturates": ("weak_link", "link_budget"),
-    "fig6_beats_comm_only": ("candidate_248", "link_budget"),
-    "fig6_both_improve": ("link_budget", "strong_far_60W"),
-    "fig6_rises_then_saturates": ("link_budget", "candidate_58"),
-    "fig7_c4_governs": ("candidate_58", "link_budget"),
-    "fig7_varies_below_cap": ("kappa_1.2_far_weak", "link_budget"),
-    "fig8_declines_then_stabilizes": ("link_budget", "kappa_1.2_far_weak"),
-    "fig8_plateau_min_power": ("link_budget", "candidate_58"),
-    "fig8_c3_binds": ("link_budget", "candidate_58"),
-    "fig8_pmax_marginal": ("link_budget", "candidate_58"),
-    "fig8_ordered_shifts": ("link_budget_to_58_at_0.6", "link_budget"),
-    "fig9_bistatic_flat": ("link_budget", "candidate_58"),
-    "fig9_single_degrades_then_infeasible": ("kappa_1.2_far_weak", "link_budget"),
-    "fig9_less_sensitive": ("kappa_1.2_far_weak", "link_budget"),
-    "fig9_single_floor_crosses": ("link_budget", "candidate_3"),
-    "fig9_bistatic_floor_far_below": ("candidate_18", "link_budget"),
-    "conclusion_monotone_decrease": ("candidate_139", "link_budget"),
 }
 
 #: scenarios spanning the box for the structural claims (tests/test_kinds.py): the demonstrations' extremes and

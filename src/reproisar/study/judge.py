@@ -11,7 +11,7 @@ from typing import Any, Callable, Mapping, MutableMapping
 
 import pandas as pd
 
-from .claims import CHECKS, CLAIM_TABLES, Claim, evaluate, judged_together
+from .claims import CLAIM_TABLES, REGISTRY, Claim, evaluate, judged_together
 from .claims import judge as judge_tables
 from .solving import solve_tables
 
@@ -37,7 +37,7 @@ def judge_claims(cfg: Mapping[str, Any], claim_ids, cache: MutableMapping | None
     judging several claims on the same scenarios (the thresholds' paths) solves each table once."""
     cache = {} if cache is None else cache
     key = json.dumps(cfg["scenario"], sort_keys=True, default=str)
-    names = sorted({CHECKS[c][0] for c in judged_together(claim_ids)})
+    names = sorted({REGISTRY[c].table for c in judged_together(claim_ids)})
     missing = [n for n in names if (key, n) not in cache]
     if missing:
         cache.update({(key, n): t for n, t in solve_tables(cfg, missing).items()})

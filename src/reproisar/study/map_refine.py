@@ -76,9 +76,10 @@ def moves_per_point() -> int:
 
 
 def discriminating() -> list[str]:
-    from .kinds import DISCRIMINATING, KINDS
+    from .claims import REGISTRY
+    from .kinds import DISCRIMINATING
 
-    return [c for c, k in KINDS.items() if k.kind == DISCRIMINATING]
+    return [c for c, r in REGISTRY.items() if r.kind == DISCRIMINATING]
 
 
 def layout(map_cfg: Mapping[str, Any]) -> dict[str, int]:

@@ -39,7 +39,7 @@ import numpy as np
 import pandas as pd
 
 from ..core.errors import one_line
-from .claims import CHECKS, REPRODUCED
+from .claims import REGISTRY, REPRODUCED
 from .config import base_scenario, validate_config, without_sensitivity
 from .thresholds import floor_scale_db, kappa, user_snr_at_pmax_db
 
@@ -221,7 +221,7 @@ def judge_point(cfg: Mapping[str, Any], index: int, u) -> dict[str, Any]:
             row[f"verdict_{r.claim_id}"], row[f"margin_{r.claim_id}"] = r.verdict, float(r.margin)
     except Exception as exc:  # noqa: BLE001 - a point that cannot be judged is kept, with the reason
         row["error"] = one_line(exc)
-    row["reproduced"] = sum(row.get(f"verdict_{c}") == REPRODUCED for c in CHECKS)
+    row["reproduced"] = sum(row.get(f"verdict_{c}") == REPRODUCED for c in REGISTRY)
     row["cpu_s"] = time.process_time() - t
     return row
 

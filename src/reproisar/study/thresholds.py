@@ -1,7 +1,7 @@
 """What each claim a scenario set does not reproduce needs, in the one quantity that decides it.
 
-A claim whose verdict a single effective coordinate decides (:data:`DECIDED_BY`, from the reasons of
-:mod:`reproisar.study.kinds`) is judged along a path through the box that moves that coordinate and nothing
+A claim whose verdict a single effective coordinate decides (:data:`DECIDED_BY`, from the registrations'
+``decided_by``) is judged along a path through the box that moves that coordinate and nothing
 else the claim reads, from the set's value to the box's end in the direction the claim needs:
 
 * ``user_snr_at_pmax_db``: the user SNR at P_max, G_t G_r^c ρ0 10^(−L/10) P_max / (k T0 B F_u d²) [dB], moved by
@@ -35,7 +35,7 @@ import pandas as pd
 
 from ..core import model
 from ..core.scenario import Scenario
-from .claims import CHECKS, DEPENDS_ON, REPRODUCED
+from .claims import DEPENDS_ON, REGISTRY, REPRODUCED
 from .config import base_scenario, validate_config, without_sensitivity
 
 #: the bisection's resolution in the coordinate [dB] (κ: dB of P_max)
@@ -84,19 +84,8 @@ COORDINATES: dict[str, Coordinate] = {
 }
 
 #: claim -> (the coordinate that decides it, the direction it needs: -1 lower, +1 higher), for the claims whose
-#: kind names one quantity (reproisar.study.kinds); explanations follow their phenomenon and are not listed
-DECIDED_BY: dict[str, tuple[str, int]] = {
-    "fig5_rises_then_saturates": ("user_snr_at_pmax_db", -1),
-    "fig7_varies_below_cap": ("user_snr_at_pmax_db", -1),
-    "fig8_ordered_shifts": ("user_snr_at_pmax_db", -1),
-    "fig8_lower_pmax_less_margin": ("user_snr_at_pmax_db", -1),
-    "fig9_single_degrades_then_infeasible": ("kappa", +1),
-    "fig9_less_sensitive": ("kappa", +1),
-    "fig9_bistatic_floor_far_below": ("floor_scale_db", -1),
-    "fig7_c4_governs": ("floor_scale_db", +1),
-    "fig7_c4_c8_c9_together": ("floor_scale_db", +1),
-    "conclusion_monotone_decrease": ("floor_scale_db", +1),
-}
+#: kind names one quantity (each registration's ``decided_by``); explanations follow their phenomenon
+DECIDED_BY: dict[str, tuple[str, int]] = {c: r.decided_by for c, r in REGISTRY.items() if r.decided_by}
 
 
 def _end(coord: Coordinate, box: Mapping[str, Any], base: Scenario, direction: int) -> dict[str, float]:
@@ -215,11 +204,8 @@ def thresholds(cfg: Mapping[str, Any], verdicts: Mapping[str, str], judge: Calla
     :data:`DECIDED_BY`, its threshold or the finding that the box does not reach it along its coordinate; for an
     explanation, the phenomenon it follows; for any other, what decides it (its kind's reason) and the
     demonstration where it holds."""
-    from .demonstrations import DEMONSTRATIONS
-    from .kinds import KINDS
-
     rows = []
-    for cid in CHECKS:
+    for cid, reg in REGISTRY.items():
         if cid not in verdicts or verdicts[cid] == REPRODUCED:
             continue
         if cid in DECIDED_BY:
@@ -228,8 +214,8 @@ def thresholds(cfg: Mapping[str, Any], verdicts: Mapping[str, str], judge: Calla
         if cid in DEPENDS_ON:
             finding = f"an explanation: judged where {DEPENDS_ON[cid]} holds, it needs what that claim needs"
         else:
-            held = DEMONSTRATIONS.get(cid, ("", ""))[0]
-            finding = (f"no single deciding quantity: {KINDS[cid].reason}"
+            held = (reg.demonstrations or ("", ""))[0]
+            finding = (f"no single deciding quantity: {reg.reason}"
                        + (f"; it holds in the demonstration {held}" if held else ""))
         rows.append({"claim_id": cid, "verdict_at_set": verdicts[cid], "coordinate": "", "finding": finding,
                      "evaluations": 0})

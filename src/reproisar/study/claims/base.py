@@ -1,40 +1,144 @@
-"""The verdict record shared by every check: :class:`Claim`, and how a check builds one."""
+"""The claim registry: each claim of the paper is registered once, by :func:`claim` on its check.
+
+A registration holds everything about one claim: its id (the check's name), figure, the table it is judged
+on, what it says and the criterion that encodes it, the sentence(s) of the paper with their lines, its kind
+with the derivation or what decides it, the demonstration scenarios of a discriminating claim, the
+coordinate that decides it, the phenomenon an explanation depends on, an interpretive reading and the audits
+that changed its criterion. Everything else (claims.csv, the kinds, the quote test, the demonstrations, the
+report, the maps) reads :data:`REGISTRY`.
+
+A check returns an :class:`Outcome` (:func:`judged` or :func:`untestable`); the registered function wraps it
+into the :class:`Claim` record with the registration's fields.
+"""
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
+from typing import Callable
 
 import pandas as pd
 
 from ...core.status import NO_SOLUTION
+from ..kinds import DISCRIMINATING, KIND_NAMES, STRUCTURAL, UNCLASSIFIED, UNREACHABLE
 
 REPRODUCED, NOT_REPRODUCED, NOT_TESTABLE = "reproduced", "not reproduced", "not testable"
 
 
 @dataclass(frozen=True)
 class Claim:
+    """One claim as judged on one set of tables (a row of claims.csv)."""
+
     claim_id: str
     figure: str
     claim: str
     evidence: str
     criterion: str
     verdict: str
-    margin: float = float("nan")  # signed distance past the threshold (see _c); NaN when not testable
+    margin: float = float("nan")  # signed distance past the threshold (see judged); NaN when not testable
     quote: str = ""  # the sentence(s) of the paper it encodes, with their lines in the LaTeX source
     kind: str = ""  # structural | unreachable | discriminating | unclassified (reproisar.study.kinds)
     depends_on: str = ""  # the claim whose phenomenon this one explains (judged only where that one holds)
     reading: str = ""  # for an interpretive claim: the reading it takes, and what a failure means
 
 
-def _c(cid, fig, text, evidence, criterion, ok, margin):
-    """A judged claim; ``margin`` is how far past its threshold it is (> 0 reproduced, < 0 not), in units of the
-    threshold's own scale, so that a search over assumptions has a slope (it never decides the verdict)."""
-    return Claim(cid, fig, text, evidence, criterion, REPRODUCED if ok else NOT_REPRODUCED, float(margin))
+@dataclass(frozen=True)
+class Outcome:
+    """What a check found: its evidence, whether the criterion holds (``None``: not testable) and the margin."""
+
+    evidence: str
+    ok: bool | None
+    margin: float = float("nan")
 
 
-def _nt(cid, fig, text, criterion, reason):
-    return Claim(cid, fig, text, f"not testable: {reason}", criterion, NOT_TESTABLE)
+def judged(evidence: str, ok, margin) -> Outcome:
+    """A judged outcome; ``margin`` is how far past its threshold the claim is (> 0 reproduced, < 0 not), in units
+    of the threshold's own scale, so that a map over assumptions has a slope (it never decides the verdict)."""
+    return Outcome(evidence, bool(ok), float(margin))
+
+
+def untestable(reason: str) -> Outcome:
+    """The tables do not allow judging the claim (``reason`` says why)."""
+    return Outcome(f"not testable: {reason}", None)
+
+
+@dataclass(frozen=True)
+class Registration:
+    """Everything about one claim, written once (:func:`claim`)."""
+
+    claim_id: str
+    figure: str
+    table: str
+    claim: str
+    criterion: str
+    quotes: tuple[tuple[int, str], ...]  # (line in the LaTeX source, verbatim sentence)
+    kind: str
+    reason: str  # the derivation (structural, unreachable), what decides it (discriminating), or why neither
+    check: Callable[..., Claim]
+    demonstrations: tuple[str, str] | None = None  # (scenario where it holds, where it fails): discriminating
+    decided_by: tuple[str, int] | None = None  # (effective coordinate, the direction it needs: -1 lower, +1 higher)
+    depends_on: str = ""  # the claim whose phenomenon this explanation explains
+    reading: tuple[str, str] | None = None  # (the reading the criterion takes, what a failure means)
+    changes: tuple[tuple[int, str, str, str], ...] = ()  # (audit, before, after, the sentence that motivated it)
+
+    @property
+    def quote(self) -> str:
+        """The quote(s) as one line: ``l. 1105: "..."; l. 1106: "..."``."""
+        return "; ".join(f'l. {line}: "{q}"' for line, q in self.quotes)
+
+
+#: claim id -> its registration, in the order the claims are reported
+REGISTRY: dict[str, Registration] = {}
+
+
+def claim(figure: str, table: str, *, claim: str, criterion: str, quotes, kind: str, reason: str,
+          demonstrations=None, decided_by=None, depends_on=None, reading=None, changes=()):
+    """Register the decorated check as a claim; its name is the claim id.
+
+    The decorated function takes the table (and optional keywords) and returns an :class:`Outcome`; the
+    registered function returns the :class:`Claim`. ``depends_on`` is the registered check of the phenomenon
+    this claim explains (registered before it). Raises ``ValueError`` at import for an inconsistent
+    registration: an unknown kind, a discriminating claim without its two demonstrations, a kind without its
+    reason, no quote, an id registered twice.
+    """
+    def register(fn: Callable[..., Outcome]) -> Callable[..., Claim]:
+        cid = fn.__name__
+        dep = getattr(depends_on, "claim_id", depends_on) or ""
+        problems = [p for p, bad in (
+            (f"kind {kind!r} not one of {KIND_NAMES}", kind not in KIND_NAMES),
+            ("a discriminating claim needs (holds, fails) demonstrations",
+             (kind == DISCRIMINATING) != (demonstrations is not None and len(demonstrations) == 2)),
+            ("no reason (derivation, what decides it, or why unclassified)", not reason.strip()),
+            ("no quote", not quotes),
+            ("registered twice", cid in REGISTRY),
+            (f"depends on {dep!r}, which is not registered before it", bool(dep) and dep not in REGISTRY),
+            ("unclassified without 'no derivation' in its reason", kind == UNCLASSIFIED and "no derivation"
+             not in reason),
+        ) if bad]
+        if problems:
+            raise ValueError(f"claim {cid}: " + "; ".join(problems))
+
+        @functools.wraps(fn)
+        def check(t: pd.DataFrame, **kw) -> Claim:
+            out = fn(t, **kw)
+            verdict = NOT_TESTABLE if out.ok is None else REPRODUCED if out.ok else NOT_REPRODUCED
+            return Claim(cid, figure, claim, out.evidence, criterion, verdict,
+                         float("nan") if out.ok is None else out.margin, reg.quote, kind, dep,
+                         "; a failure means: ".join(reading) if reading else "")
+
+        reg = Registration(cid, figure, table, claim, criterion, tuple(quotes), kind, reason, check,
+                           tuple(demonstrations) if demonstrations else None,
+                           tuple(decided_by) if decided_by else None, dep,
+                           tuple(reading) if reading else None, tuple(changes))
+        check.claim_id = cid
+        REGISTRY[cid] = reg
+        return check
+    return register
 
 
 def _feasible(df: pd.DataFrame, col: str = "isarac_status") -> pd.DataFrame:
     return df[~df[col].isin(NO_SOLUTION)]
+
+
+__all__ = ["Claim", "DISCRIMINATING", "NOT_REPRODUCED", "NOT_TESTABLE", "Outcome", "REGISTRY", "REPRODUCED",
+           "Registration", "STRUCTURAL", "UNCLASSIFIED", "UNREACHABLE", "claim", "judged", "untestable"]
