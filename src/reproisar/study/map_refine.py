@@ -76,10 +76,12 @@ def moves_per_point() -> int:
 
 
 def discriminating() -> list[str]:
+    """The discriminating claims, sorted by id: the layout's pair indices follow this order, so it must not depend
+    on where or in which order the claims are registered."""
     from .claims import REGISTRY
     from .kinds import DISCRIMINATING
 
-    return [c for c, r in REGISTRY.items() if r.kind == DISCRIMINATING]
+    return sorted(c for c, r in REGISTRY.items() if r.kind == DISCRIMINATING)
 
 
 def layout(map_cfg: Mapping[str, Any]) -> dict[str, int]:
