@@ -19,7 +19,7 @@ PROSE = [ROOT / "README.md", ROOT / "CONTRIBUTING.md",
          *sorted(p for p in (ROOT / "docs").glob("*.md") if p.name != "benchmarks.md")]
 REPORT_CODE = [ROOT / "src/reproisar/output" / f for f in ("report.py", "verdicts.py", "certificates.py",
                                                           "thresholds_report.py", "imaging_report.py",
-                                                          "maps_report.py")] + \
+                                                          "maps_report.py", "beyond_report.py")] + \
     [ROOT / "src/reproisar/study/kinds.py"]
 #: definitions that look like results: the −3 dB (half-power) width of a PSF, an n × n grid
 DEFINITIONS = re.compile(r"[−-]3 dB (?:width|range|azimuth|\[m\])|, [−-]3 dB|\b(\d+) × \1\b")
@@ -67,7 +67,7 @@ def test_no_result_number_is_typed_into_the_report_code():
 def test_no_result_number_is_typed_into_a_template():
     assert TEMPLATES, "no report template found"
     bad = [f"{p.relative_to(ROOT)}:{i}: {m.group(0)!r}" for p in TEMPLATES for i, line in prose_lines(p.read_text())
-           for m in RESULT.finditer(re.sub(r"{{[^}]*}}|{%[^%]*%}", "", line))]
+           for m in RESULT.finditer(DEFINITIONS.sub("", re.sub(r"{{[^}]*}}|{%[^%]*%}", "", line)))]
     assert not bad, "literal result numbers in a template (fill them from the tables):\n" + "\n".join(bad)
 
 

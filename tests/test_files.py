@@ -9,7 +9,7 @@ ROOT = Path(__file__).resolve().parents[1]
 SCRIPTS = ROOT / "workflow" / "scripts"
 PKG = ROOT / "src" / "reproisar"
 DEFAULT_TARGET = ("ao_runs.py", "errata_run.py", "tables.py", "claims.py", "claims_merge.py", "figures.py",
-                  "certify.py", "thresholds.py", "reproduction.py")
+                  "certify.py", "thresholds.py", "report_page.py", "reproduction.py")
 
 
 def closure(script):
@@ -21,9 +21,12 @@ def users(module):
 
 
 def test_report_code_reruns_only_the_report():
-    for m in ("output/report.py", "output/verdicts.py", "output/certificates.py", "output/markdown.py",
-              "jobs/report.py"):
-        assert users(m) == {"reproduction.py"}, (m, users(m))
+    for m in ("output/report.py", "output/verdicts.py", "output/certificates.py", "output/imaging_report.py",
+              "output/thresholds_report.py", "jobs/report.py"):
+        assert users(m) == {"report_page.py"}, (m, users(m))
+    assert users("output/markdown.py") == {"report_page.py", "reproduction.py"}
+    assert closure("reproduction.py") >= {"jobs/reproduction.py", "output/markdown.py"}
+    assert "output/report.py" not in closure("reproduction.py")  # it concatenates: no page builder
 
 
 def test_report_code_reruns_no_beyond_point():
@@ -32,6 +35,8 @@ def test_report_code_reruns_no_beyond_point():
               "sensitivity_point.py", "sensitivity_table.py", "beyond_figure.py", "beyond_report.py"}
     assert beyond <= {p.name for p in SCRIPTS.glob("*.py")}
     for m in ("output/report.py", "output/verdicts.py", "output/certificates.py", "jobs/report.py"):
+        assert not {s for s in beyond if m in closure(s)}, m
+    for m in ("output/beyond_report.py", "jobs/beyond_report.py", "output/markdown.py"):
         assert {s for s in beyond if m in closure(s)} == {"beyond_report.py"}, m
 
 
@@ -55,7 +60,7 @@ def test_claims_and_criteria_never_rerun_a_solve():
 def test_every_script_depends_on_what_it_imports_lazily(tmp_path):
     # a new import, even one inside a function, can never be missed
     script = tmp_path / "probe.py"
-    script.write_text("def main():\n    from reproisar.output.report import reproduction_markdown\n")
+    script.write_text("def main():\n    from reproisar.output.report import write_page\n")
     got = {str(Path(p).relative_to(PKG)) for p in script_files(script)}
     assert {"output/report.py", "output/verdicts.py", "output/__init__.py", "__init__.py"} <= got
     assert "output/plotting.py" not in got

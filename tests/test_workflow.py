@@ -143,8 +143,10 @@ def test_every_target_exists_and_is_valid(built):
     runs = [cal / "runs" / r for r in C.all_run_ids(cal_cfg)]
     assert not R.check_outputs(runs, {str(d): built / "recordings" / "physical" / f"{d.name}.rrd" for d in runs})
     assert json.loads((runs[0] / "scenario.json").read_text())["parameters"]["extra_loss_db"]["value"] == 15.0
-    assert "## The scenario sets side by side" in (built / "REPRODUCTION.md").read_text()
-    assert "## The paper's errata" in (built / "REPRODUCTION.md").read_text()
+    report = (built / "REPRODUCTION.md").read_text()
+    assert "## Figure by figure" in report and "(report/sets.md)" in report and "(report/maps.md)" not in report
+    assert (built / "report" / "sets.md").read_text().startswith("# The scenario sets side by side")
+    assert (built / "report" / "errata.md").read_text().startswith("# The paper's errata")
     errata = pd.read_csv(built / "results" / "errata" / "errata_effects.csv")
     assert set(errata.variant) == set(ERRATA_VARIANTS)
     # the errata runs pass the check CI applies (a diagnostic run's options allow its violations)
@@ -374,10 +376,14 @@ def test_a_deleted_or_silently_edited_run_is_rebuilt(copy_of_built):
 
 
 @pytest.mark.parametrize("module,expected", [
-    ("output/markdown.py", {"reproduction": 1, "all": 1}),  # report code reruns the report only
+    # report code reruns the report only: every page (the tiny config has no map page) and their concatenation
+    ("output/markdown.py", {"report_page": 11, "reproduction": 1, "all": 1}),
+    ("output/report.py", {"report_page": 11, "reproduction": 1, "all": 1}),
+    ("output/templates/errata.md.j2", {"report_page": 1, "reproduction": 1, "all": 1}),  # a template: its page
     ("output/plotting.py", {"figures": 2, "all": 1}),  # plot code the figures of each set only
     # no run or table job; the thresholds' bisections judge the claims along the way, so they rerun
-    ("study/claims/fig9.py", {"verdicts": 2, "thresholds": 2, "claims": 1, "reproduction": 1, "all": 1}),
+    ("study/claims/fig9.py", {"verdicts": 2, "thresholds": 2, "claims": 1, "report_page": 11, "reproduction": 1,
+                              "all": 1}),
 ])
 def test_editing_a_library_module_reruns_exactly_what_can_run_it(copy_of_built, shared, module, expected):
     """A comment appended to one module of the package (the shared copy, under the exclusive lock, restored
@@ -427,14 +433,14 @@ def test_the_map_builds_refines_is_adopted_and_a_batch_rerun_gives_its_rows(tmp_
     pd.testing.assert_frame_equal(record, points)
     chosen = yaml.safe_load(phys.read_text())["map_point"]
     assert chosen["seed"] == 3 and chosen["point"] in set(points.point)
-    out = snakemake(tmp_path, "-c2", "results/maps/section.md", config=cfg)
+    out = snakemake(tmp_path, "-c2", "report/maps.md", config=cfg)
     assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]
-    assert "## Where each claim holds" in (maps / "section.md").read_text()
+    assert (tmp_path / "report" / "maps.md").read_text().startswith("# Where each claim holds")
     assert (tmp_path / "figures" / "maps" / "boundaries.png").stat().st_size > 0
     assert io.read_table(maps / "chosen.csv").set_index("scenario_set").point["physical"] == chosen["point"]
     text = phys.read_text().replace(f"point: {chosen['point']}\n", f"point: {chosen['point'] + 1000}\n")
     phys.write_text(text)
-    out = snakemake(tmp_path, "-c2", "results/maps/section.md", "--forcerun", "map_summary", config=cfg)
+    out = snakemake(tmp_path, "-c2", "report/maps.md", "--forcerun", "map_summary", config=cfg)
     assert out.returncode != 0 and "snakemake -c2 map_adopt" in out.stdout + out.stderr
     batch = maps / "batches" / "batch_1.csv"
     before = io.read_table(batch).drop(columns="cpu_s")

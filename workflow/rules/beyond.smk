@@ -145,10 +145,11 @@ rule beyond_figures:
 rule beyond_report:
     input:
         lib("beyond_report.py"),
+        template=template("beyond.md.j2"),
         bounds=f"{LB['tables']}/fig5_sum_rate_vs_T.csv",
         multistart="results/beyond/multistart.csv",
         crosscheck="results/beyond/crosscheck.csv",
-        long_apertures="results/beyond/long_apertures.csv",
+        long="results/beyond/long_apertures.csv",
         sensitivity="results/beyond/sensitivity.csv",
         figures=[f"figures/beyond/{k}.png" for k in ("multistart", "long_apertures", "sensitivity")],
     output:

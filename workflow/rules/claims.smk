@@ -39,26 +39,37 @@ rule claims:
         "../scripts/claims_merge.py"
 
 
+rule report_page:
+    """One page of the report, from its template and its study's tables: a study page (report/<page>.md) or a
+    part of REPRODUCTION.md (results/report/<page>.md)."""
+    input:
+        unpack(page_inputs),
+    output:
+        "{folder}/{page}.md",
+    log:
+        "logs/report/{folder}/{page}.log",
+    benchmark:
+        "results/benchmarks/report/{folder}/{page}.tsv"
+    wildcard_constraints:
+        folder="report|results/report",
+        page="|".join(RENDERED_PAGES),
+    params:
+        page=page_params,
+    script:
+        "../scripts/report_page.py"
+
+
 rule reproduction:
-    """REPRODUCTION.md: figures, both sets' verdicts side by side, parameters with provenance, errata."""
+    """REPRODUCTION.md: the summary and the figure-by-figure pages, concatenated (nothing rendered here)."""
     input:
         lib("reproduction.py"),
-        claims="results/claims.csv",
-        errata="results/errata/errata_effects.csv",
-        certificates=[ROOTS[s]["certificates"] for s in SETS],
-        drop="results/single_haps_drop.csv",
-        fig9=[f"{ROOTS[s]['tables']}/{t}.csv" for s in SETS for t in ("fig9_single_haps", "consistency", "imaging")],
-        thresholds=[f"{ROOTS[s]['thresholds']}.csv" for s in SETS],
-        map_section=MAP_SECTION,
+        parts=["results/report/summary.md", "results/report/figures.md"],
+        pages=[f"report/{p}.md" for p in STUDY_PAGES],
     output:
         "REPRODUCTION.md",
     log:
         "logs/reproduction.log",
     benchmark:
         "results/benchmarks/reproduction.tsv"
-    params:
-        table_dirs={s: ROOTS[s]["tables"] for s in SETS},
-        scenario=CFG["scenario"],
-        sets={s: SET_CFG[s]["scenario"] for s in SETS},
     script:
         "../scripts/reproduction.py"

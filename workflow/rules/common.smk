@@ -13,6 +13,7 @@ from reproisar.jobs import files as F
 from reproisar.jobs import verify as R
 from reproisar.jobs.figures import write_captions
 from reproisar.output.figures import FIGURES
+from reproisar.output.report import PAGES
 from reproisar.study import config as C
 from reproisar.study import scenario_sets as S
 from reproisar.study.certify import certified_points
@@ -68,8 +69,10 @@ ERRATA = CFG["errata_variants"]
 MAPS = CFG["maps"]
 #: the map's committed record, from which the default target builds what the map says
 MAP_RECORD = "config/map_points.csv"
-#: the map's section of REPRODUCTION.md (rule map_summary), when the config has a map
-MAP_SECTION = ["results/maps/section.md"] if MAPS else []
+#: the study pages of the report (report/<page>.md): the map's (rule map_summary) only when the config has a map
+STUDY_PAGES = [p for p, spec in PAGES.items() if spec.study and (p != "maps" or MAPS)]
+#: the pages rule report_page renders (the map's has its own rule)
+RENDERED_PAGES = [p for p, spec in PAGES.items() if spec.context is not None]
 
 
 wildcard_constraints:
@@ -251,3 +254,55 @@ def map_robust_before(wildcards):
 def map_rounds_before(wildcards):
     """Every job of the refinement rounds before this one (the bisection's state so far)."""
     return [f"results/maps/refine/round_{r}_job_{j}.csv" for r in range(int(wildcards.round)) for j in MAP_JOBS]
+
+
+def template(name):
+    """A report template of the package (output/templates/<name>): an input of the rule that renders it, so that
+    editing it reruns only that page."""
+    return os.path.relpath(_PKG / "output" / "templates" / name)
+
+
+def _per_set(kind):
+    return [ROOTS[s][kind] for s in SETS]
+
+
+def _set_tables(table):
+    return [f"{ROOTS[s]['tables']}/{table}.csv" for s in SETS]
+
+
+#: page -> the files its context reads (reproisar.output.report.PAGES: one builder per page)
+PAGE_READS = {
+    "summary": lambda: {"claims": "results/claims.csv"},
+    "figures": lambda: {
+        "claims": "results/claims.csv",
+        "images": [f"{ROOTS[SETS[0]]['figures']}/{f}.png" for f in FIGURES],
+    },
+    "kinds": lambda: {"claims": "results/claims.csv"},
+    "criteria": lambda: {},
+    "sets": lambda: {"claims": "results/claims.csv", "consistency": _set_tables("consistency")},
+    "thresholds": lambda: {"thresholds": [f"{t}.csv" for t in _per_set("thresholds")]},
+    "single_haps": lambda: {"drop": "results/single_haps_drop.csv", "fig9": _set_tables("fig9_single_haps")},
+    "imaging": lambda: {"imaging": _set_tables("imaging")},
+    "certificates": lambda: {"certificates": _per_set("certificates")},
+    "errata": lambda: {"errata": "results/errata/errata_effects.csv"},
+    "parameters": lambda: {},
+}
+
+
+def page_inputs(wildcards):
+    """A page's inputs: the library it runs, its template (and the shared macros) and the files it reads."""
+    return {
+        "lib": lib("report_page.py"),
+        "template": [template(f"{wildcards.page}.md.j2"), template("macros.md.j2")],
+        **PAGE_READS[wildcards.page](),
+    }
+
+
+def page_params(wildcards):
+    """What a page's builder reads from the config: the sets in order (with their scenario overrides), the study
+    pages the summary links to, the default scenario."""
+    return {
+        "sets": {s: dict(SET_CFG[s]["scenario"]) for s in SETS},
+        "pages": STUDY_PAGES,
+        "scenario": dict(CFG["scenario"]),
+    }

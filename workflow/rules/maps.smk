@@ -121,7 +121,7 @@ rule map_summary:
     every pair, the chosen points (checked against the scenario sets' files), the figures."""
     input:
         lib("map_summary.py"),
-        template=os.path.relpath(_PKG / "output" / "templates" / "maps.md.j2"),
+        template=[template("maps.md.j2"), template("macros.md.j2")],
         record=MAP_RECORD,
         sets=list(MAP_SETS.values()),
         claims=[ROOTS[s]["claims"] for s in MAP_SETS],
@@ -129,7 +129,7 @@ rule map_summary:
         **{t: f"results/maps/{t}.csv" for t in MAP_TABLES},
         verdict_count=multiext("figures/maps/verdict_count", ".png", ".pdf"),
         boundaries_figure=multiext("figures/maps/boundaries", ".png", ".pdf"),
-        section="results/maps/section.md",
+        page="report/maps.md",
     log:
         "logs/maps/summary.log",
     benchmark:

@@ -1,8 +1,8 @@
-"""Write BEYOND.md (see reproisar.output.report.beyond_markdown)."""
-from reproisar.jobs import report
+"""Write BEYOND.md (see reproisar.output.beyond_report and templates/beyond.md.j2)."""
+from reproisar.jobs import beyond_report
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    report.write_beyond(sm.input.bounds, sm.input.multistart, sm.input.crosscheck, sm.input.long_apertures,
-                        sm.input.sensitivity, sm.output[0])
+    tables = ("bounds", "multistart", "crosscheck", "long", "sensitivity")
+    beyond_report.write_beyond({k: sm.input[k] for k in tables}, sm.output[0])
     print("BEYOND.md written", file=log)

@@ -92,7 +92,7 @@ def adopt(cfg: Mapping[str, Any], built_csv, record_csv, set_paths: Mapping[str,
 
 def summarize(cfg: Mapping[str, Any], record_csv, set_yamls: Mapping[str, Any], outputs: Mapping[str, Any],
               set_claims: Mapping[str, Any] | None = None) -> dict:
-    """The map's tables, figures and REPRODUCTION.md section from the committed record, after checking that every
+    """The map's tables, figures and report page from the committed record, after checking that every
     scenario set chosen from the map (``set_yamls``: set -> its overrides file) is the map's choice. With
     ``set_claims`` (set -> its claims.csv from the pipeline's own runs), ``chosen`` gains, per set, the claims
     whose pipeline verdict differs from the map's at its point (none expected: one judge, one numerics)."""
@@ -123,7 +123,7 @@ def summarize(cfg: Mapping[str, Any], record_csv, set_yamls: Mapping[str, Any], 
     placed = t["points"][t["points"].stage != "dependence"]  # the dependence moves sit on design points
     verdict_count(placed, n_disc, outputs["verdict_count"])
     boundaries_figure(placed, t["boundaries"], outputs["boundaries_figure"])
-    Path(outputs["section"]).write_text(map_section(t, cfg["maps"], points, n_disc, F.NEAR_K))
+    Path(outputs["page"]).write_text(map_section(t, cfg["maps"], points, n_disc, F.NEAR_K))
     return t
 
 

@@ -1,13 +1,14 @@
-"""The REPRODUCTION.md section on the images the optimized trajectories form (every number from the
-sets' imaging tables)."""
+"""The numbers of the report's page on the images the optimized trajectories form (every number from the sets'
+imaging tables; the prose is ``templates/imaging.md.j2``)."""
 
 from __future__ import annotations
 
-from typing import Mapping
+from typing import Any, Mapping
 
 import numpy as np
 import pandas as pd
 
+from . import io
 from .markdown import md_table
 
 
@@ -16,38 +17,30 @@ def _span(s: pd.Series, fmt: str = "{:.2f}") -> str:
     return fmt.format(lo) if np.isclose(lo, hi, rtol=5e-3) else f"{fmt.format(lo)}–{fmt.format(hi)}"
 
 
-def _findings(s: str, df: pd.DataFrame) -> str:
-    """What the set's table says, in one bullet (every number from the table)."""
+def _findings(df: pd.DataFrame) -> dict[str, Any]:
+    """What one set's imaging table says (every number from the table; the prose is the template's)."""
     wide = df[df.wide_angle_index >= 0.5]
     narrow = df[df.wide_angle_index < 0.5]
-    meets = "every" if df.meets_d_min.all() else f"{int(df.meets_d_min.sum())} of {len(df)}"
-    margin = min((df.d_min_range_m / df.range_width_3db_m).min(), (df.d_min_azimuth_m / df.azimuth_width_3db_m).min())
-    paper_vs_gradient = (df.range_res_gradient_m / df.range_res_paper_m - 1) * 100
     centre, grid = df[df.target == "centre"], df[df.target != "centre"]
-    text = (f"- *{s}*: {meets} imaged target meets d_min, the tightest by a factor {margin:.1f}. Azimuth: "
-            f"measured/predicted {_span(centre.azimuth_ratio)} at the scene centres, {_span(grid.azimuth_ratio)} on "
-            "the grid around them (the slot's formula is the centre's; a target some cells away sees another range "
-            "and squint). Range: the true range gradient makes c/(B|∇R_b|) "
-            f"{_span(paper_vs_gradient, '{:+.1f}')} % from the paper's c/(B(sin α + cos β_n)) (the HAPs' and the "
-            f"UAV's ground look directions differ by the bistatic geometry);")
-    if len(narrow):
-        text += (f" on the {len(narrow)} targets of narrow apertures ((1 − cos(Δθ/2)) f_c/B < 0.5) measured/"
-                 f"predicted is {_span(narrow.range_ratio)}")
-    if len(wide):
-        text += (f"{';' if len(narrow) else ''} on the {len(wide)} of wide apertures (the UAV's line of sight sweeps "
-                 f"{_span(wide.aperture_angle_deg, '{:.1f}')}° in one CPI, index {_span(wide.wide_angle_index)}) it is "
-                 f"{_span(wide.range_ratio)}: the curvature of the aperture in wavenumber space adds range "
-                 "resolution the formula, which assumes a narrow aperture, does not count")
-    return text + (f". The HAPs' own line of sight sweeps at most {df.haps_aperture_angle_deg.max():.2f}° per "
-                   f"CPI, against {df.aperture_angle_deg.min():.1f}° or more for the UAV; the iso-range and "
-                   f"iso-Doppler lines are skewed by up to {df.skew_deg.max():.1f}°.")
+    margin = min((df.d_min_range_m / df.range_width_3db_m).min(), (df.d_min_azimuth_m / df.azimuth_width_3db_m).min())
+    return {
+        "meets": "every" if df.meets_d_min.all() else f"{int(df.meets_d_min.sum())} of {len(df)}",
+        "margin": f"{margin:.1f}",
+        "azimuth_centre": _span(centre.azimuth_ratio), "azimuth_grid": _span(grid.azimuth_ratio),
+        "paper_vs_gradient": _span((df.range_res_gradient_m / df.range_res_paper_m - 1) * 100, "{:+.1f}"),
+        "narrow": {"n": len(narrow), "ratio": _span(narrow.range_ratio)} if len(narrow) else None,
+        "wide": {"n": len(wide), "angle": _span(wide.aperture_angle_deg, "{:.1f}"),
+                 "index": _span(wide.wide_angle_index), "ratio": _span(wide.range_ratio)} if len(wide) else None,
+        "haps_angle": f"{df.haps_aperture_angle_deg.max():.2f}", "uav_angle": f"{df.aperture_angle_deg.min():.1f}",
+        "skew": f"{df.skew_deg.max():.1f}"}
 
 
-def imaging_markdown(by_set: Mapping[str, pd.DataFrame]) -> list[str]:
+def imaging_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
     """Per set: do the formed images meet d_min, and how far are the paper's formulas from the measured PSF."""
-    rows, detail, findings = [], [], []
-    for s, df in by_set.items():
-        findings.append(_findings(s, df))
+    rows, detail, findings = [], [], {}
+    for s, path in zip(params["sets"], inputs["imaging"]):
+        df = io.read_table(path)
+        findings[s] = _findings(df)
         c = df[df.target == "centre"]
         rows.append({
             "set": s, "images (CPIs × runs)": len(c), "targets": len(df),
@@ -73,21 +66,5 @@ def imaging_markdown(by_set: Mapping[str, pd.DataFrame]) -> list[str]:
                            "speed [m/s]": f"{r.uav_speed_min_mps:.1f}–{r.uav_speed_max_mps:.1f}",
                            "heading change [deg]": f"{r.heading_change_deg:.1f}",
                            "pulses": int(r.n_pulses)})
-    return ["## Do the optimized trajectories form the images C5–C6 promise?", "",
-            "Each set's Fig. 4 trajectories and default run are imaged (`reproisar.core.imaging`, "
-            "`reproisar.study.imaging`): the HAPs transmits a linear-FM pulse (its time-bandwidth product is "
-            "`imaging.time_bandwidth` of config/config.yaml), the UAV receives, "
-            "matched filtering and time-domain back-projection form the image of a point target at the slot's "
-            "beam centre and of a 3 × 3 grid around it, on the first, middle and last CPI of T_w (`cpi_s`, Table II) "
-            "(`results/<set>/tables/imaging.csv`, `figures/<set>/imaging.png`, "
-            "`recordings/<set>/imaging/<run>.rrd`). The measured resolution is the −3 dB width of the formed "
-            "point-spread function; the paper's c/(B(sin α + cos β)) and λz/(T_w V cos α) are peak-to-first-null "
-            "resolutions, whose −3 dB width is 0.886 of them for an unweighted aperture, so measured/predicted "
-            "is the −3 dB width over 0.886 δ (1: the formula holds). The range response is measured along an "
-            "iso-Doppler line and reported along the range gradient (a straight cut along u_r crosses the "
-            "narrow azimuth lobe when the iso-range and iso-Doppler lines are skewed: the 'cut along u_r' "
-            "column). Noise-free: the echo SNR is eq. (9)'s, not simulated.", "",
-            md_table(pd.DataFrame(rows)), "", *findings, "",
-            "Per image (centre target). 'gradient' is c/(B |∇R_b|) with the true ground range gradient, which "
-            "equals the paper's c/(B(sin α + cos β_n)) only when the HAPs and the UAV look along the same "
-            "ground direction:", "", md_table(pd.DataFrame(detail)), ""]
+    return {"summary": md_table(pd.DataFrame(rows)), "findings": findings, "detail": md_table(pd.DataFrame(detail)),
+            "sets": list(params["sets"])}

@@ -1,17 +1,15 @@
-"""The claim map's section of REPRODUCTION.md: the template ``templates/maps.md.j2`` filled from the map's tables
-(every number comes from a table; the prose lives in the template)."""
+"""The claim map's page of the report (report/maps.md): the template ``templates/maps.md.j2`` filled from the
+map's tables (every number comes from a table; the prose lives in the template)."""
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any, Mapping
 
 import pandas as pd
 
 from ..study.map_dependence import ROUND_OFF
-from .markdown import md_table
-
-TEMPLATES = Path(__file__).parent / "templates"
+from .markdown import md_table, render
+from .report import PAGES
 
 
 def _where(r: Mapping[str, Any]) -> str:
@@ -28,8 +26,6 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
                 n_disc: int, near_k: int) -> str:
     """The section's Markdown from the map's tables ``t`` (coordinates, claims, boundaries, largest, robustness,
     pairs, chosen) and its points."""
-    import jinja2
-
     rob, chosen = t["robustness"].set_index("point"), dict(zip(t["chosen"].scenario_set, t["chosen"].point))
     at = points.set_index("point")
     largest = t["largest"].set_index("point")
@@ -77,9 +73,8 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
         ["parameter", "moves", "not_held", "changed", "share", "claims_changed"]].rename(
         columns={"not_held": "not held", "share": "share changed", "claims_changed": "claims changed (moves)"})
     stages = points.stage.value_counts()
-    env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), undefined=jinja2.StrictUndefined,
-                             keep_trailing_newline=True, trim_blocks=True)
-    return env.get_template("maps.md.j2").render(
+    return render("maps.md.j2", title=PAGES["maps"].title,
+
         n_points=len(points), design=int(stages.get("design", 0)), seed=map_cfg["seed"],
         rounds=int(map_cfg["refine"]["steps"]), n_pairs=int(t["boundaries"].shape[0]),
         n_robust=int(points.stage.str.startswith("robust").sum()), n_candidates=len(rob), n_disc=n_disc,

@@ -17,3 +17,32 @@ def md_table(df: pd.DataFrame) -> str:
 def fmt_rate(x) -> str:
     """A rate in Mbit/s with six decimals, '-' when missing."""
     return "-" if pd.isna(x) else f"{x / 1e6:.6f}"
+
+
+def render(template: str, **context) -> str:
+    """The report template ``output/templates/<template>`` filled with ``context`` (Jinja2; an undefined name is
+    an error, never an empty string). The prose lives in the templates; every number comes in ``context``."""
+    from pathlib import Path
+
+    import jinja2
+
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(Path(__file__).parent / "templates"),
+                             undefined=jinja2.StrictUndefined, keep_trailing_newline=True, trim_blocks=True,
+                             lstrip_blocks=True)
+    return env.get_template(template).render(**context)
+
+
+def concatenate(parts, out_md) -> str:
+    """``parts`` (rendered Markdown files) joined in order into ``out_md``, each checked non-empty first: how
+    REPRODUCTION.md is assembled from its summary and figure pages."""
+    from pathlib import Path
+
+    texts = []
+    for p in parts:
+        t = Path(p).read_text(encoding="utf-8").strip()
+        if not t:
+            raise ValueError(f"{p}: an empty report part; rerun the rule that renders it")
+        texts.append(t)
+    text = "\n\n".join(texts) + "\n"
+    Path(out_md).write_text(text)
+    return text

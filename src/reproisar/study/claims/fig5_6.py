@@ -209,8 +209,9 @@ def fig6_both_improve(t: pd.DataFrame) -> Outcome:
 @claim(
     "Fig. 6", "fig6_sum_rate_vs_pmax",
     claim=f"the sum rate rises with P_max and saturates beyond about {KNEE_P_MAX_W:g} W",
-    criterion=f"no step dropping by more than the optimizer resolves (as fig6_both_improve), and R(max P) − "
-              f"R({KNEE_P_MAX_W:g} W) < {KNEE_FRACTION:.0%} of R({KNEE_P_MAX_W:g} W) − R(min P)",
+    criterion=(f"no step dropping by more than the optimizer resolves ({MONOTONE_RTOL:g} of the rate, or the later "
+               f"point's certified gap if larger), and R(max P) − R({KNEE_P_MAX_W:g} W) < {KNEE_FRACTION:.0%} of "
+               f"R({KNEE_P_MAX_W:g} W) − R(min P)"),
     quotes=((1106, ("once the maximum transmit power exceeds 50 W, the performance gain begins to saturate, and "
                     "further power increases yield only marginal improvements")),),
     kind=DISCRIMINATING,
