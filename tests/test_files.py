@@ -89,3 +89,12 @@ def test_every_workflow_script_is_named_by_a_closure_test():
         "sensitivity_table.py", "beyond_figure.py", "beyond_report.py", "imaging_run.py", "imaging_table.py",
         "imaging_figure.py"}
     assert {p.name for p in SCRIPTS.glob("*.py")} == known
+
+
+def test_no_workflow_script_reads_the_config():
+    """A script reads only what its rule passes (input, output, params, wildcards, log): the config values a job
+    uses are its rule's params, so a change to them, and only to them, reruns it."""
+    import re
+
+    bad = [p.name for p in SCRIPTS.glob("*.py") if re.search(r"\b(?:sm|snakemake)\.config\b", p.read_text())]
+    assert not bad, bad

@@ -27,8 +27,7 @@ rule multistart_point:
     wildcard_constraints:
         run_id="|".join(map(re.escape, MULTISTART_IDS)),
     params:
-        scenario=CFG["scenario"],
-        ao=CFG["ao"],
+        cfg=job_config("scenario", "figures", "ao"),
     script:
         "../scripts/multistart_point.py"
 
@@ -59,9 +58,7 @@ rule crosscheck:
     benchmark:
         "results/benchmarks/crosscheck.tsv"
     params:
-        scenario=CFG["scenario"],
-        ao=CFG["ao"],
-        duration_s=CFG["beyond"]["crosscheck_duration_s"],
+        cfg=job_config("scenario", "ao", beyond={"crosscheck_duration_s": CFG["beyond"]["crosscheck_duration_s"]}),
     script:
         "../scripts/crosscheck.py"
 
@@ -78,9 +75,7 @@ rule long_apertures:
         "results/benchmarks/long_apertures.tsv"
     threads: 128  # more than any machine: Snakemake lowers it to the cores given, so this job runs alone
     params:
-        scenario=CFG["scenario"],
-        ao=CFG["ao"],
-        slots=CFG["beyond"]["long_aperture_slots_s"],
+        cfg=job_config("scenario", "ao", beyond={"long_aperture_slots_s": CFG["beyond"]["long_aperture_slots_s"]}),
     script:
         "../scripts/long_apertures.py"
 
@@ -99,9 +94,13 @@ rule sensitivity_parameter:
     wildcard_constraints:
         parameter="|".join(SENSITIVITY_PARAMS),
     params:
-        scenario=CFG["scenario"],
-        ao=CFG["ao"],
-        values=lambda wc: CFG["beyond"]["sensitivity"][wc.parameter]["values"],
+        # the grids too: every claim is judged at each value, so a grid edit reruns it
+        cfg=lambda wc: job_config(
+            "scenario",
+            "figures",
+            "ao",
+            beyond={"sensitivity": {wc.parameter: CFG["beyond"]["sensitivity"][wc.parameter]}},
+        ),
     script:
         "../scripts/sensitivity_point.py"
 
@@ -117,6 +116,8 @@ rule sensitivity_table:
         "logs/sensitivity_table.log",
     benchmark:
         "results/benchmarks/sensitivity_table.tsv"
+    params:
+        cfg=job_config(beyond={"sensitivity": CFG["beyond"]["sensitivity"]}),
     script:
         "../scripts/sensitivity_table.py"
 
@@ -138,6 +139,8 @@ rule beyond_figures:
         "logs/beyond_figures.log",
     benchmark:
         "results/benchmarks/beyond_figures.tsv"
+    params:
+        cfg=job_config("scenario"),
     script:
         "../scripts/beyond_figure.py"
 

@@ -14,6 +14,6 @@ rule certify:
     benchmark:
         "results/benchmarks/certify/{scenario_set}.tsv"
     params:
-        assumptions=set_params,
+        cfg=set_job_config("scenario", "figures", "ao"),
     script:
         "../scripts/certify.py"

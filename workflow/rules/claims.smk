@@ -21,7 +21,7 @@ rule verdicts:
     benchmark:
         "results/benchmarks/verdicts/{scenario_set}.tsv"
     params:
-        assumptions=set_params,
+        cfg=set_job_config("scenario", "figures"),
     script:
         "../scripts/claims.py"
 

@@ -154,15 +154,18 @@ def run_files(run_ids, root):
     return [f"{root}/{r}/{f}" for r in run_ids for f in RUN_FILES]
 
 
-def set_params_of(s):
-    """The scenario and grids of scenario set ``s``, passed as a param: a change to them reruns the job (the
-    scripts read them from there, not from the config)."""
-    return {"scenario": SET_CFG[s]["scenario"], "figures": SET_CFG[s]["figures"]}
+def job_config(*sections, scenario_set=None, **narrowed):
+    """The config sections a job reads, as its one ``cfg`` param: the script passes it to the library and reads
+    no other config (no workflow script reads ``snakemake.config``), and a change to any of them, and only to
+    them, reruns the job. ``scenario_set``: that set's validated config (its scenario and grids), else the
+    workflow's; ``narrowed``: a section replaced by the part the job reads."""
+    cfg = SET_CFG[scenario_set] if scenario_set else CFG
+    return {**{k: cfg[k] for k in sections}, **narrowed}
 
 
-def set_params(wildcards):
-    """:func:`set_params_of` the rule's scenario set."""
-    return set_params_of(wildcards.scenario_set)
+def set_job_config(*sections):
+    """:func:`job_config` of the rule's ``{scenario_set}``, as an input function."""
+    return lambda wildcards: job_config(*sections, scenario_set=wildcards.scenario_set)
 
 
 def table_runs(s):

@@ -25,8 +25,7 @@ for _s in SETS:
             resources:
                 mem_mb=batch_mem_mb(_s, _ids),
             params:
-                assumptions=set_params_of(_s),
-                ao=CFG["ao"],
+                cfg=job_config("scenario", "figures", "ao", scenario_set=_s),
                 run_ids=_ids,
                 run_dirs=[f"{ROOTS[_s]['runs']}/{r}" for r in _ids],
             script:
@@ -46,8 +45,7 @@ rule errata:
     benchmark:
         "results/benchmarks/errata.tsv"
     params:
-        scenario=CFG["scenario"],
-        ao=CFG["ao"],
+        cfg=job_config("scenario", "ao", "errata_variants"),
         variants=ERRATA,
     script:
         "../scripts/errata_run.py"

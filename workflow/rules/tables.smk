@@ -11,7 +11,7 @@ rule tables:
     benchmark:
         "results/benchmarks/tables/{scenario_set}.tsv"
     params:
-        assumptions=set_params,
+        cfg=set_job_config("scenario", "figures"),
     script:
         "../scripts/tables.py"
 

@@ -14,8 +14,6 @@ rule thresholds:
     benchmark:
         "results/benchmarks/thresholds/{scenario_set}.tsv"
     params:
-        assumptions=set_params,
-        ao=CFG["ao"],
-        box=CFG["box"],
+        cfg=set_job_config("scenario", "figures", "ao", "box"),
     script:
         "../scripts/thresholds.py"

@@ -1,7 +1,6 @@
 """One sweep's AO runs of one scenario set, in one process (see reproisar.jobs.runs.run_batch)."""
 from reproisar.jobs import runs
-from reproisar.study import config as C
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-runs.run_batch(C.set_cfg(sm.config, sm.params.assumptions), sm.params.run_ids, sm.params.run_dirs,
+runs.run_batch(dict(sm.params.cfg), sm.params.run_ids, sm.params.run_dirs,
                sm.output.recordings, sm.log[0])

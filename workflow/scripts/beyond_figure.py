@@ -13,5 +13,5 @@ with open(sm.log[0], "w") as log:
     points = pd.concat([pd.read_csv(p) for p in sm.input.points], ignore_index=True)
     plotting.beyond_sensitivity(points, beyond.top_sensitive_parameters(sm.input.sensitivity),
                                 [sm.output.sensitivity], pd.read_csv(sm.input.default),
-                                config.base_scenario(sm.config).values())
+                                config.base_scenario(dict(sm.params.cfg)).values())
     print("beyond figures drawn", file=log)

@@ -2,9 +2,8 @@
 from pathlib import Path
 
 from reproisar.jobs import certify
-from reproisar.study import config as C
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    certify.certify_set(C.set_cfg(sm.config, sm.params.assumptions), Path(sm.input.runs[0]).parents[1],
+    certify.certify_set(dict(sm.params.cfg), Path(sm.input.runs[0]).parents[1],
                         sm.output[0], log)

@@ -3,10 +3,9 @@ reproisar.jobs.judging.make_claims)."""
 from pathlib import Path
 
 from reproisar.jobs import judging
-from reproisar.study import config as C
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    df = judging.make_claims(C.set_cfg(sm.config, sm.params.assumptions), Path(sm.input.tables[0]).parent,
+    df = judging.make_claims(dict(sm.params.cfg), Path(sm.input.tables[0]).parent,
                              sm.output.claims, Path(sm.output.verdicts[0]).parent, sm.wildcards.scenario_set)
     print(df[["claim_id", "verdict", "evidence"]].to_string(), file=log)

@@ -3,4 +3,4 @@ from reproisar.jobs import beyond
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    print(beyond.crosscheck_table(sm.config, sm.output[0]).T.to_string(), file=log)
+    print(beyond.crosscheck_table(dict(sm.params.cfg), sm.output[0]).T.to_string(), file=log)

@@ -4,5 +4,5 @@ from pathlib import Path
 from reproisar.jobs import runs
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-runs.run_errata(sm.config, sm.params.variants, Path(sm.output.files[0]).parents[1],
+runs.run_errata(dict(sm.params.cfg), sm.params.variants, Path(sm.output.files[0]).parents[1],
                 Path(sm.output.recordings[0]).parent, sm.output.table, sm.log[0])

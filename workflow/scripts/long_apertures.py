@@ -3,4 +3,4 @@ from reproisar.jobs import beyond
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    print(beyond.long_aperture_table(sm.config, sm.output[0]).to_string(), file=log)
+    print(beyond.long_aperture_table(dict(sm.params.cfg), sm.output[0]).to_string(), file=log)

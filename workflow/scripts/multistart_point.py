@@ -3,5 +3,5 @@ from reproisar.jobs import beyond
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    df = beyond.multistart_point(sm.config, sm.wildcards.run_id, sm.output.starts, sm.output.trajectories)
+    df = beyond.multistart_point(dict(sm.params.cfg), sm.wildcards.run_id, sm.output.starts, sm.output.trajectories)
     print(df.to_string(), file=log)

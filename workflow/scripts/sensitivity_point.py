@@ -2,4 +2,4 @@
 from reproisar.jobs import beyond
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-beyond.sensitivity_parameter(sm.config, sm.wildcards.parameter, sm.output[0], sm.log[0])
+beyond.sensitivity_parameter(dict(sm.params.cfg), sm.wildcards.parameter, sm.output[0], sm.log[0])

@@ -2,12 +2,11 @@
 from pathlib import Path
 
 from reproisar.jobs import tables
-from reproisar.study import config as C
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 run_root = Path(sm.input.runs[0]).parents[1]
 recs = {str(run_root / Path(r).stem): r for r in sm.input.recordings}
 with open(sm.log[0], "w") as log:
-    out = tables.make_tables(C.set_cfg(sm.config, sm.params.assumptions), run_root,
+    out = tables.make_tables(dict(sm.params.cfg), run_root,
                              Path(sm.output.tables[0]).parent, sm.output.check, recs)
     print("\n".join(f"{name}: {len(df)} rows" for name, df in out.items()), file=log)

@@ -281,13 +281,6 @@ def without_sensitivity(cfg: Mapping[str, Any]) -> dict[str, Any]:
     return {**cfg, "beyond": {**(cfg.get("beyond") or {}), "sensitivity": {}}}
 
 
-def set_cfg(config: Mapping[str, Any], assumptions: Mapping[str, Any]) -> dict[str, Any]:
-    """A workflow job's scenario-set config: the workflow config with the set's (already validated) ``scenario``
-    and ``figures`` grids, which the rule passes as a param (so that a change to them reruns the job and the
-    job reads no other file)."""
-    return {**config, "scenario": dict(assumptions["scenario"]), "figures": dict(assumptions["figures"])}
-
-
 def all_run_ids(cfg: Mapping[str, Any]) -> list[str]:
     """Every run the figures need, each once (``default`` first)."""
     ids = ["default"]
