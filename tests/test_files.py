@@ -98,3 +98,10 @@ def test_no_workflow_script_reads_the_config():
 
     bad = [p.name for p in SCRIPTS.glob("*.py") if re.search(r"\b(?:sm|snakemake)\.config\b", p.read_text())]
     assert not bad, bad
+
+
+def test_reading_tables_to_judge_or_draw_never_imports_the_solver():
+    """The claims, their merge and the figures read tables only: no solver module in their closures, so a solver
+    edit reruns the runs and what reads them, not the judging of tables by itself."""
+    for s in ("claims.py", "claims_merge.py", "figures.py", "reproduction.py"):
+        assert not {m for m in closure(s) if m.startswith("solve/")}, s

@@ -11,7 +11,7 @@ from reproisar.core.scenario import Scenario
 from reproisar.output import io
 from reproisar.output.recording import SERIES, read_series, write_recording
 from reproisar.solve.ao import run_ao
-from reproisar.study.record import record_of
+from reproisar.study.run_extras import record_of
 
 
 def rerun_cli():
@@ -74,7 +74,7 @@ def test_an_edited_or_malformed_summary_is_caught(tmp_path):
     from reproisar.core.scenario import Scenario
     from reproisar.output import io
     from reproisar.solve.ao import run_ao
-    from reproisar.study.record import record_of
+    from reproisar.study.run_extras import record_of
 
     d = tmp_path / "run"
     io.write_run(record_of(run_ao(Scenario(duration_s=3.0)), "probe", extras=False), d)

@@ -11,7 +11,7 @@ from ..output import io
 from ..solve.ao import AOOptions, AOResult, IterationRecord, run_ao
 from ..study import config as C
 from ..study.errata import table_errata
-from ..study.record import record_of
+from ..study.run_extras import record_of
 
 
 def progress_printer(stream=None, prefix: str = "") -> Callable[[IterationRecord], None]:

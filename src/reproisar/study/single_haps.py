@@ -24,9 +24,14 @@ is a sampled worst case, not a bound: a profile outside the family can drop furt
 
 from __future__ import annotations
 
+import math
+from typing import Any, Mapping
+
 import numpy as np
 import pandas as pd
 
+from ..core.scenario import Scenario
+from ..solve.bounds import beam_reach_m, max_mean_speed
 from ..solve.power import PowerCase, capped_water_filling
 
 #: the SNR_min grid below the feasibility edge [dB]: 0 to EDGE_SPAN_DB below it, in EDGE_STEP_DB steps
@@ -120,3 +125,27 @@ def table_drop_at(table: pd.DataFrame, kappa: float, spread: float) -> float | N
         return None
     k = k[(k.kappa == k.kappa.min())]
     return float(k[k.spread == k.spread.min()].largest_drop.iloc[0])
+
+
+def single_floor_step_bound(box: Mapping[str, Any]) -> float:
+    """The largest Σ d_k,n⁴ / Σ d_k+1,n⁴ of two runs of the Fig. 9 sweep on the box [1]: above it, the single-HAPs
+    floor ratio (eq 9, ∝ SNR_min Σ d_H,n⁴) could fall from one grid point to the next, whose SNR_min is that
+    factor higher.
+
+    Both runs share the HAPs positions p_n; each beam centre of slot n lies within the beam reach ρ_n of the UAV's
+    start q_0 (:func:`reproisar.solve.bounds.beam_reach_m` with the propulsion budget's mean-speed bound, at the
+    box's highest z_0), so with L_n = ‖p_n − q_0‖ ≤ the orbit radius plus the start's distance from the orbit
+    centre, d_k,n² / d_k+1,n² ≤ (H² + (L_n + ρ_n)²) / (H² + max(0, L_n − ρ_n)²), maximized over L_n. ``box`` is the
+    config's ``box`` (ranges).
+    """
+    hi = {k: max(abs(float(x)) for x in e["range"]) for k, e in box.items()}
+    scn = Scenario(**{k: hi[k] for k in ("uav_z0_m",) if k in hi})
+    start = math.hypot(hi.get("uav_x0_m", scn.uav_x0_m), hi.get("uav_y0_m", scn.uav_y0_m))
+    l_max = hi.get("haps_radius_m", scn.haps_radius_m) + start
+    n = np.arange(1, scn.n_slots + 1)
+    path = n * scn.slot_s * np.array([max_mean_speed(scn, int(k)) for k in n])
+    rho = beam_reach_m(path, scn.uav_z0_m, scn.z_max_m, math.tan(scn.observation_angle_rad))
+    dist = np.linspace(0.0, l_max, 4001)[:, None]
+    h2 = scn.haps_altitude_m ** 2
+    ratio_sq = (h2 + (dist + rho) ** 2) / (h2 + np.maximum(0.0, dist - rho) ** 2)
+    return float(ratio_sq.max() ** 2)

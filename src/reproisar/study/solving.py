@@ -10,14 +10,15 @@ import pandas as pd
 
 from ..solve.ao import run_ao
 from .config import ao_options, base_scenario, scenario_for
-from .record import RunRecord, record_of
+from .record import RunRecord
+from .run_extras import record_of
 from .tables import TABLES, build_tables
 
 
 def solve_runs(cfg: Mapping[str, Any], run_ids, progress: Callable[[str], None] | None = None,
                variants: bool = True) -> dict[str, RunRecord]:
     """Every run of ``run_ids`` solved in this process, as records (with the per-run extras; the AO variants of
-    :data:`reproisar.study.record.VARIANT_RUN` only with ``variants``: Fig. 3 alone reads them)."""
+    :data:`reproisar.study.run_extras.VARIANT_RUN` only with ``variants``: Fig. 3 alone reads them)."""
     opts = ao_options(cfg)
     out = {}
     for rid in run_ids:

@@ -3,7 +3,7 @@
 Every builder takes :class:`~reproisar.study.record.RunRecord` s (and, for Fig. 2, the scenario)
 and returns a DataFrame; nothing here solves or writes. The baselines (P9, P_H) and the upper
 bounds a table shows were computed in each run's own job and saved in its summary
-(:func:`reproisar.study.record.run_extras`).
+(:func:`reproisar.study.run_extras.run_extras`).
 """
 
 from __future__ import annotations
@@ -42,7 +42,7 @@ def fig2_haps_orbit(scn: Scenario, runs: Sequence[RunRecord] = ()) -> pd.DataFra
 
 def fig3_convergence(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
     """True sum rate at each accepted AO iterate of the one run given (variant ``safeguarded``) and of the
-    AO variants its job solved (:data:`reproisar.study.record.VARIANTS`), one row per iterate."""
+    AO variants its job solved (:data:`reproisar.study.run_extras.VARIANTS`), one row per iterate."""
     (r,) = runs
     s = r.summary
     outcomes = [h["outcome"] for h in s["history"]]
@@ -172,7 +172,8 @@ def consistency(scn: Scenario, runs: Sequence[RunRecord]) -> pd.DataFrame:
 @dataclass(frozen=True)
 class TableSpec:
     """One figure table: its name (file stem), the config grid its runs come from, its builder, and whether it
-    reads the AO variants of :func:`reproisar.study.record.ao_variants` (solved only for a table that reads them)."""
+    reads the AO variants of :func:`reproisar.study.run_extras.ao_variants` (solved only for a table that reads
+    them)."""
 
     name: str
     grid: str | None  # a key of config 'figures', 'default' (the default run), 'all' (every run) or None (no runs)

@@ -132,8 +132,8 @@ def fig9_single_floor_crosses(t: pd.DataFrame) -> Outcome:
             "centres of slot n lie within the beam reach of slot n from the UAV's start "
             "(solve.bounds.beam_reach_m with the propulsion budget's mean-speed bound), so d_k,n / d_k+1,n is "
             "bounded by the box's extremes (the orbit radius, the start's distance, z_0): "
-            "single_floor_step_bound() computes that bound to the fourth power, below the grid's factor 10^(5/10) "
-            "on the whole box, so the ratio rises at every step"),
+            "single_haps.single_floor_step_bound() computes that bound to the fourth power, below the grid's "
+            "factor 10^(5/10) on the whole box, so the ratio rises at every step"),
     changes=((1, "(no claim)",
              "single-HAPs floor ratio strictly increasing in SNR_min",
              "a rapidly increasing sensing-induced transmit-energy floor (l. 1223)"),),
