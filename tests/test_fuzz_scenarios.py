@@ -10,7 +10,8 @@ from hypothesis import strategies as st
 
 from reproisar.core import model
 from reproisar.core.feasibility import check_solution
-from reproisar.core.scenario import SPECS, Scenario, ScenarioError
+from reproisar.core.parameters import SPECS
+from reproisar.core.scenario import Scenario, ScenarioError
 from reproisar.core.status import NO_SOLUTION, SOLVED
 from reproisar.solve.ao import run_ao
 from reproisar.solve.infeasibility import certificate, power_floor_lower_bound_w

@@ -6,13 +6,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from reproisar.core.scenario import (
-    PARAMETERS,
-    SPECS,
-    Provenance,
-    Scenario,
-    ScenarioError,
-)
+from reproisar.core.parameters import PARAMETERS, SPECS, Provenance
+from reproisar.core.scenario import Scenario, ScenarioError
 
 
 def test_defaults_are_valid_and_every_parameter_has_provenance():

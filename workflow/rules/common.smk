@@ -7,7 +7,8 @@ import sys
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from reproisar.core.scenario import ScenarioError, load_yaml
+from reproisar.core.scenario import ScenarioError
+from reproisar.core.yamlfile import load_yaml
 from reproisar.solve.options import cache_memory_bytes
 from reproisar.jobs import files as F
 from reproisar.jobs import verify as R

@@ -50,7 +50,7 @@ def haps_beam_centre(scn: Scenario) -> np.ndarray:
 
 def comm_user(scn: Scenario) -> np.ndarray:
     """Ground position of the communication-only user [m], shape (3,): the HAPs beam centre (l. 1052), derived
-    (:data:`reproisar.core.scenario.DERIVED`) unless a study outside physics moved it."""
+    (:data:`reproisar.core.parameters.DERIVED`) unless a study outside physics moved it."""
     return np.array([scn.comm_user_x_m, scn.comm_user_y_m, 0.0])
 
 

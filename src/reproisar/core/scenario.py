@@ -32,22 +32,17 @@ from . import coverage
 from . import physics as ph
 from .constants import SPEED_OF_LIGHT_MPS
 from .errors import ScenarioError
-
-# the parameter table and the YAML reader are part of this module's interface
-from .parameters import (  # noqa: F401
+from .parameters import (
     DERIVED,
-    PAPER_VALUES,
     PARAMETERS,
     SPECS,
-    ParamSpec,
     Provenance,
-    Range,
     _assumed,
     _check_value,
     _db_to_linear,
     _derive,
 )
-from .yamlfile import _read_text, load_yaml  # noqa: F401
+from .yamlfile import _read_text, load_yaml
 
 
 def parse_assignment(text: str) -> tuple[str, float]:

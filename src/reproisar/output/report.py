@@ -16,7 +16,8 @@ from typing import Any, Callable, Mapping
 import pandas as pd
 
 from ..core.constants import SPEED_OF_LIGHT_MPS
-from ..core.scenario import SPECS, Scenario
+from ..core.parameters import SPECS
+from ..core.scenario import Scenario
 from ..study.claims import NOT_REPRODUCED, NOT_TESTABLE, REGISTRY, REPRODUCED
 from ..study.criteria import AUDITS, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
 from ..study.errata import ERRATA

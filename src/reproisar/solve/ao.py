@@ -40,7 +40,7 @@ from .compiled import problem_for
 from .infeasibility import Evidence, certificate, phase_one
 from .options import AOOptions, Errata, ProblemTooLarge, check_problem_size  # noqa: F401 - re-exported
 from .power import PowerAllocation, PowerCase, capped_water_filling
-from .start import ScenarioInfeasible, initial_trajectory, min_power_speed  # noqa: F401 - re-exported
+from .start import ScenarioInfeasible, initial_trajectory  # noqa: F401 - re-exported
 from .trajectory import Linearization, TrajectoryProblem
 
 

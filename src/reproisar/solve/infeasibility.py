@@ -128,13 +128,12 @@ def _floor_powers(scn: Scenario, q, gamma=None):
 
 def _start(scn: Scenario, heading_offset_deg: float, profile: str, speed_factor: float):
     """The straight start of :func:`reproisar.solve.start.initial_trajectory`, without its feasibility check."""
-    from .start import min_power_speed  # the one definition of the minimum-power speed
 
     q0 = model.uav_start(scn)
     p1 = model.haps_orbit(scn)[0]
     d = p1[:2] - q0[:2]
     gamma = (math.atan2(d[1], d[0]) if math.hypot(*d) > 1e-9 else 0.0) + math.radians(heading_offset_deg)
-    v = min(max(min_power_speed(scn) * speed_factor, _min_azimuth_speed(scn, scn.uav_z0_m)), scn.v_max_mps)
+    v = min(max(model.min_power_speed(scn) * speed_factor, _min_azimuth_speed(scn, scn.uav_z0_m)), scn.v_max_mps)
     n = model.slot_indices(scn)[:, None]
     target = {"level": scn.uav_z0_m, "descend": scn.z_min_m, "climb": scn.z_max_m}[profile]
     vh = v if profile == "level" else v / math.sqrt(2.0)

@@ -6,7 +6,7 @@ import numpy as np
 
 from ..core import model
 from ..core.feasibility import check_solution
-from ..core.model import min_power_speed  # noqa: F401 - re-exported
+from ..core.model import min_power_speed
 from ..core.scenario import Scenario
 from .power import PowerCase, capped_water_filling
 

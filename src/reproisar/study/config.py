@@ -18,14 +18,9 @@ import json
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..core.scenario import (
-    SPECS,
-    Provenance,
-    Scenario,
-    ScenarioError,
-    load_yaml,
-    parse_assignment,
-)
+from ..core.parameters import SPECS, Provenance
+from ..core.scenario import Scenario, ScenarioError, parse_assignment
+from ..core.yamlfile import load_yaml
 from ..solve.options import AOOptions, Errata, ProblemTooLarge, check_problem_size
 
 #: sweep grid key of the config -> the scenario parameter it sweeps (the paper gives none of the grids

@@ -13,7 +13,8 @@ import re
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..core.scenario import ScenarioError, load_yaml
+from ..core.scenario import ScenarioError
+from ..core.yamlfile import load_yaml
 from .config import ConfigError, validate_config, without_sensitivity
 
 LINK_BUDGET = "link_budget"
