@@ -380,3 +380,18 @@ def test_a_cpi_longer_than_an_imaged_run_is_refused_before_any_job():
     with pytest.raises(pipeline.ConfigError, match=r"cpi_s = 25 s does not fit the imaged run 'duration_s=20'"):
         pipeline.check_workflow_config(cfg, "config")
     pipeline.check_workflow_config(pipeline.validate_config({**main_cfg, "scenario": {"cpi_s": 15.0}}), "config")
+
+
+def test_the_schema_lists_the_grid_keys_once_and_as_the_library_does():
+    """The figure grids are named once in the schema ($defs/grid_key, for figures and beyond.multistart_grid) and
+    once in the library (GRIDS): the two lists are the same."""
+    from pathlib import Path
+
+    import yaml
+
+    from reproisar.study.config import GRIDS
+
+    text = (Path(__file__).resolve().parents[1] / "workflow" / "schemas" / "config.schema.yaml").read_text()
+    schema = yaml.safe_load(text)
+    assert set(schema["$defs"]["grid_key"]["enum"]) == set(GRIDS)
+    assert sum(text.count(k) for k in GRIDS) == len(GRIDS)  # each key written once

@@ -44,14 +44,10 @@ properties:
           g5_gradient: {enum: [corrected, paper]}
   figures:
     type: object
-    additionalProperties: false
-    required: [fig4_durations_s, fig5_durations_s, fig6_p_max_w, fig7_p_max_w, fig9_snr_min_db]
-    properties:
-      fig4_durations_s: {$ref: "#/$defs/grid"}
-      fig5_durations_s: {$ref: "#/$defs/grid"}
-      fig6_p_max_w: {$ref: "#/$defs/grid"}
-      fig7_p_max_w: {$ref: "#/$defs/grid"}
-      fig9_snr_min_db: {$ref: "#/$defs/grid"}
+    # the grid keys are listed once, in $defs/grid_key (and GRIDS in reproisar.study.config, tested equal); that
+    # every grid is present is checked by validate_config, which names the missing one
+    propertyNames: {$ref: "#/$defs/grid_key"}
+    additionalProperties: {$ref: "#/$defs/grid"}
   errata_variants:
     type: array
     items: {type: string}
@@ -63,7 +59,7 @@ properties:
     properties:
       crosscheck_duration_s: {type: number, exclusiveMinimum: 0}
       long_aperture_slots_s: {$ref: "#/$defs/grid"}
-      multistart_grid: {enum: [fig4_durations_s, fig5_durations_s, fig6_p_max_w, fig7_p_max_w, fig9_snr_min_db]}
+      multistart_grid: {$ref: "#/$defs/grid_key"}
       sensitivity:
         type: object
         additionalProperties:
@@ -136,6 +132,7 @@ properties:
         scale: {enum: [linear, log]}
         reason: {type: string, minLength: 1}
 $defs:
+  grid_key: {enum: [fig4_durations_s, fig5_durations_s, fig6_p_max_w, fig7_p_max_w, fig9_snr_min_db]}
   grid:
     type: array
     minItems: 1
