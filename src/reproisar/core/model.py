@@ -17,51 +17,155 @@ from .scenario import Scenario
 
 
 def slot_indices(scn: Scenario) -> np.ndarray:
-    """n = 1..N."""
+    """The slot indices n = 1..N.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+
+    Returns
+    -------
+    numpy.ndarray of int, shape (N,)
+        n [1].
+    """
     return np.arange(1, scn.n_slots + 1)
 
 
 def slot_times_s(scn: Scenario) -> np.ndarray:
-    """t_n = n δ [s] for n = 1..N."""
+    """The slot end times t_n = n δ for n = 1..N.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+
+    Returns
+    -------
+    numpy.ndarray, shape (N,)
+        t_n [s].
+    """
     return slot_indices(scn) * scn.slot_s
 
 
 def haps_orbit(scn: Scenario) -> np.ndarray:
-    """HAPs positions p_1..p_N, shape (N, 3) [m]."""
+    """The HAPs positions p_1..p_N on its circular orbit (eq 2, :func:`reproisar.core.physics.haps_position`).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3)
+        p_n [m].
+    """
     return ph.haps_position(slot_indices(scn), scn.haps_radius_m, scn.haps_speed_mps, scn.haps_theta0_rad,
                             scn.haps_altitude_m, scn.slot_s)
 
 
 def uav_start(scn: Scenario) -> np.ndarray:
-    """q_0 [m]."""
+    """The UAV's start q_0.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+
+    Returns
+    -------
+    numpy.ndarray, shape (3,)
+        q_0 [m].
+    """
     return np.array([scn.uav_x0_m, scn.uav_y0_m, scn.uav_z0_m])
 
 
 def previous_positions(scn: Scenario, uav_m) -> np.ndarray:
-    """q_{n−1} for n = 1..N, starting from the scenario's q_0 [m] (N, 3)."""
+    """q_{n−1} for n = 1..N, starting from the scenario's q_0 (C1, eq 1).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+    uav_m : (N, 3) array
+        UAV positions q_1..q_N [m].
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3)
+        q_0..q_{N−1} [m].
+    """
     return ph.previous_positions(uav_m, uav_start(scn))
 
 
 def haps_beam_centre(scn: Scenario) -> np.ndarray:
-    """The HAPs beam centre on the ground [m], shape (3,): the orbit centre, where a station-keeping HAPs
-    steers its beam (the centre of the coverage of Fig. 2)."""
+    """The HAPs beam centre on the ground: the orbit centre, where a station-keeping HAPs steers its
+    beam (the centre of the coverage of Fig. 2).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+
+    Returns
+    -------
+    numpy.ndarray, shape (3,)
+        The beam centre [m].
+    """
     return np.zeros(3)
 
 
 def comm_user(scn: Scenario) -> np.ndarray:
-    """Ground position of the communication-only user [m], shape (3,): the HAPs beam centre (l. 1052), derived
-    (:data:`reproisar.core.parameters.DERIVED`) unless a study outside physics moved it."""
+    """The ground position of the communication-only user: the HAPs beam centre (l. 1052), derived
+    (:data:`reproisar.core.parameters.DERIVED`) unless a study outside physics moved it.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+
+    Returns
+    -------
+    numpy.ndarray, shape (3,)
+        The user's position [m].
+    """
     return np.array([scn.comm_user_x_m, scn.comm_user_y_m, 0.0])
 
 
 def propulsion_power(scn: Scenario, speed_mps) -> np.ndarray:
-    """eq (4) with the scenario's rotor parameters [W]."""
+    """The UAV's propulsion power P(V) of eq (4) with the scenario's rotor parameters.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+    speed_mps : float or array
+        Flight speed V [m/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        P(V) [W], the shape of ``speed_mps``.
+    """
     return ph.propulsion_power(speed_mps, scn.p0_w, scn.p1_w, scn.u_tip_mps, scn.v0_mps, scn.fuselage_drag_ratio,
                                scn.air_density_kgpm3, scn.rotor_solidity, scn.rotor_disc_area_m2)
 
 
 def min_power_speed(scn: Scenario) -> float:
-    """argmin_V P(V) over [0, V_max] [m/s] (eq 4): the speed of least propulsion power."""
+    """The speed of least propulsion power, argmin_V P(V) over [0, V_max] (eq 4): a grid search refined
+    by a bounded scalar minimization.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+
+    Returns
+    -------
+    float
+        The minimum-power speed [m/s].
+    """
     from scipy.optimize import minimize_scalar
 
     v = np.linspace(0.0, scn.v_max_mps, 2001)
@@ -75,12 +179,41 @@ def min_power_speed(scn: Scenario) -> float:
 
 
 def comm_gain_per_watt(scn: Scenario, haps_to_user_sq_m2) -> np.ndarray:
-    """a_n = G_t G_r^c ρ0 / (‖p_n − user‖² σ̃0²) [1/W] (Prop. 1; Appendix B for a_H,n)."""
+    """The communication gain per watt a_n = G_t G_r^c ρ0 / (‖p_n − user‖² σ̃0²) (Prop. 1; Appendix B for
+    a_H,n).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+    haps_to_user_sq_m2 : float or array
+        Squared HAPs-to-user distance ‖p_n − user‖² [m²].
+
+    Returns
+    -------
+    numpy.ndarray
+        a_n [1/W].
+    """
     return scn.comm_gain_constant / np.asarray(haps_to_user_sq_m2, dtype=float)
 
 
 def rate_bps(scn: Scenario, power_w, a_per_w) -> np.ndarray:
-    """R(n) = B log2(1 + a_n P_n) [bit/s]."""
+    """The achievable rate R(n) = B log2(1 + a_n P_n) (eq 10).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+    power_w : float or array
+        Transmit power P_n [W].
+    a_per_w : float or array
+        Gain per watt a_n [1/W].
+
+    Returns
+    -------
+    numpy.ndarray
+        R(n) [bit/s].
+    """
     return ph.achievable_rate(np.asarray(power_w) * np.asarray(a_per_w), scn.comm_bandwidth_hz)
 
 
@@ -98,7 +231,23 @@ class Geometry:
 
 
 def geometry(scn: Scenario, uav_m, heading_rad=None) -> Geometry:
-    """Geometry of trajectory ``uav_m`` (N, 3); headings default to the flight direction."""
+    """The per-slot geometry of a bistatic trajectory: HAPs positions, beam centres (eq 3) and the
+    distances and grazing angle the SAR and rate equations use.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+    uav_m : (N, 3) array
+        UAV positions q_1..q_N [m].
+    heading_rad : (N,) array or float, optional
+        Beam headings γ_n [rad]; the flight direction when omitted.
+
+    Returns
+    -------
+    Geometry
+        The arrays of length N (positions [m], squared distances [m²], cos β [1]).
+    """
     q = np.asarray(uav_m, dtype=float)
     if q.shape != (scn.n_slots, 3):
         raise ValueError(f"trajectory must have shape (N, 3) = ({scn.n_slots}, 3); got {q.shape}")
@@ -111,24 +260,97 @@ def geometry(scn: Scenario, uav_m, heading_rad=None) -> Geometry:
 
 
 def bistatic_power_floor(scn: Scenario, geo: Geometry) -> np.ndarray:
-    """L̃_n [W]: the least power meeting C4 on this geometry."""
+    """The sensing floor L̃_n: the least transmit power meeting C4 (SNR_min, eq 9) on this geometry.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+    geo : Geometry
+        The trajectory's geometry (:func:`geometry`) [-].
+
+    Returns
+    -------
+    numpy.ndarray, shape (N,)
+        L̃_n [W].
+    """
     return ph.bistatic_power_floor(geo.haps_to_beam_sq_m2, geo.uav_to_beam_sq_m2, scn.snr_min,
                                    scn.sar_link_constant)
 
 
 def sar_snr(scn: Scenario, geo: Geometry, power_w) -> np.ndarray:
-    """eq (9), linear."""
+    """The bistatic SAR SNR of eq (9), linear.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+    geo : Geometry
+        The trajectory's geometry (:func:`geometry`) [-].
+    power_w : (N,) array
+        Transmit power P_n [W].
+
+    Returns
+    -------
+    numpy.ndarray, shape (N,)
+        SNR_n [1].
+    """
     return ph.sar_snr(power_w, geo.haps_to_beam_sq_m2, geo.uav_to_beam_sq_m2, scn.sar_link_constant)
 
 
 def range_resolution_m(scn: Scenario, geo: Geometry) -> np.ndarray:
+    """The bistatic ground-range resolution c / (B (sin α + cos β_n)) of C5.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+    geo : Geometry
+        The trajectory's geometry (:func:`geometry`) [-].
+
+    Returns
+    -------
+    numpy.ndarray, shape (N,)
+        δ^r_n [m].
+    """
     return ph.range_resolution(geo.cos_beta, scn.observation_angle_rad, scn.signal_bandwidth_hz)
 
 
 def azimuth_resolution_m(scn: Scenario, geo: Geometry, speed_mps) -> np.ndarray:
+    """The azimuth resolution λ z_n / (T_w V_n cos α) of C6.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+    geo : Geometry
+        The trajectory's geometry (:func:`geometry`) [-].
+    speed_mps : (N,) array
+        UAV speed V_n [m/s].
+
+    Returns
+    -------
+    numpy.ndarray, shape (N,)
+        δ^a_n [m].
+    """
     return ph.azimuth_resolution(geo.uav_m[:, 2], speed_mps, scn.wavelength_m, scn.cpi_s, scn.observation_angle_rad)
 
 
 def sum_rate_bps(scn: Scenario, geo: Geometry, power_w) -> float:
-    """Objective of (P1): Σ_n B log2(1 + P_n a_n) with a_n at the beam centre [bit/s]."""
+    """The objective of (P1): Σ_n B log2(1 + P_n a_n), with a_n at the beam centre.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario (its parameters carry their units) [-].
+    geo : Geometry
+        The trajectory's geometry (:func:`geometry`) [-].
+    power_w : (N,) array
+        Transmit power P_n [W].
+
+    Returns
+    -------
+    float
+        The sum rate [bit/s].
+    """
     return float(np.sum(rate_bps(scn, power_w, comm_gain_per_watt(scn, geo.haps_to_beam_sq_m2))))
