@@ -63,13 +63,37 @@ P838_RANGE_HZ = (1e9, 1000e9)
 
 
 def free_space_gain_at_1m(wavelength_m):
-    """Free-space channel power gain at 1 m, ρ0 = (λ / 4π)² [1] (the paper's ρ0 under its free-space model,
-    l. 383–385 with eq 10)."""
+    """Free-space channel power gain at 1 m, ρ0 = (λ / 4π)² (the paper's ρ0 under its free-space model,
+    l. 383–385 with eq 10).
+
+    Parameters
+    ----------
+    wavelength_m : float or array
+        Carrier wavelength λ [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        ρ0 [1].
+    """
     return (np.asarray(wavelength_m, dtype=float) / (4.0 * math.pi)) ** 2
 
 
 def thermal_noise_power_w(bandwidth_hz, noise_figure_lin):
-    """Receiver noise power k T0 B F [W] (T0 = 290 K; ``noise_figure_lin`` F ≥ 1 for a physical receiver)."""
+    """Receiver noise power k T0 B F, T0 = 290 K.
+
+    Parameters
+    ----------
+    bandwidth_hz : float or array
+        Noise bandwidth B [Hz].
+    noise_figure_lin : float or array
+        Noise figure F, linear (≥ 1 for a physical receiver) [1].
+
+    Returns
+    -------
+    numpy.ndarray
+        The noise power [W].
+    """
     return BOLTZMANN_JPK * T0_K * np.asarray(bandwidth_hz, dtype=float) * np.asarray(noise_figure_lin, dtype=float)
 
 
@@ -80,10 +104,22 @@ def _p838(coeffs, freq_hz):
 
 
 def rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph):
-    """γ_R = k_H R^α_H [dB/km], ITU-R P.838-3 eqs (1)–(3), horizontal polarization.
+    """Rain specific attenuation γ_R = k_H R^α_H, ITU-R P.838-3 eqs (1)–(3), horizontal polarization.
 
     ``freq_hz`` outside 1–1000 GHz is clipped to the range (below 1 GHz rain attenuation is smaller still, so
     the clipped value is an upper bound there).
+
+    Parameters
+    ----------
+    freq_hz : float or array
+        Carrier frequency f [Hz].
+    rain_rate_mmph : float or array
+        Rain rate R [mm/h].
+
+    Returns
+    -------
+    numpy.ndarray
+        γ_R [dB/km].
     """
     k = 10.0 ** _p838(_K_H, freq_hz)
     alpha = _p838(_ALPHA_H, freq_hz)
@@ -106,6 +142,26 @@ def rain_attenuation_p618_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_
     v0.01 = 1 / (1 + √(sin θ) (31 (1 − e^(−θ/(1 + χ))) √(L_R γ_R) / f² − 0.45)) with χ = 36° − |φ| for
     |φ| < 36° (else 0), and A0.01 = γ_R L_R v0.01 (f in GHz, θ in degrees). ``elevation_rad`` must lie in
     [5°, 90°], P.618's range for this method.
+
+    Parameters
+    ----------
+    freq_hz : float or array
+        Carrier frequency f [Hz].
+    elevation_rad : float or array
+        Elevation of the transmitter seen from the ground θ [rad].
+    rain_rate_mmph : float, optional
+        Rain rate R exceeded 0.01 % of an average year [mm/h].
+    rain_height_m : float, optional
+        Rain height h_R above the ground station [m].
+    platform_height_m : float, optional
+        Height of the transmitter; the rain top is the lower of it and the rain height [m].
+    latitude_deg : float, optional
+        Latitude φ of the ground station [deg].
+
+    Returns
+    -------
+    numpy.ndarray
+        A0.01 [dB].
     """
     el = np.asarray(elevation_rad, dtype=float)
     if np.any(el < math.radians(5.0) - 1e-12) or np.any(el > math.pi / 2 + 1e-12):
@@ -127,21 +183,59 @@ def rain_attenuation_p618_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_
 
 def worst_case_rain_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_RATE_MMPH,
                        rain_height_m=BUDGET_RAIN_HEIGHT_M, platform_height_m=np.inf):
-    """P.838-3 rain at ``rain_rate_mmph`` over the whole slant path below the rain top, no reduction [dB]: the
+    """P.838-3 rain at ``rain_rate_mmph`` over the whole slant path below the rain top, no reduction: the
     worst case of heavy rain at the default frequency, as if it filled the path (the budget uses
     :func:`rain_attenuation_p618_db`; P.618's vertical factor can exceed 1 in light rain and at high frequencies, so
-    this is no bound there)."""
+    this is no bound there).
+
+    Parameters
+    ----------
+    freq_hz : float or array
+        Carrier frequency f [Hz].
+    elevation_rad : float or array
+        Elevation of the transmitter seen from the ground θ [rad].
+    rain_rate_mmph : float, optional
+        Rain rate R exceeded 0.01 % of an average year [mm/h].
+    rain_height_m : float, optional
+        Rain height h_R above the ground station [m].
+    platform_height_m : float, optional
+        Height of the transmitter; the rain top is the lower of it and the rain height [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        The full-path rain attenuation [dB].
+    """
     top = _rain_top_km(rain_height_m, platform_height_m)
     return rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph) * top / np.sin(np.asarray(elevation_rad))
 
 
 def gas_cloud_allowance_db(elevation_rad, zenith_db=BUDGET_GAS_CLOUD_ZENITH_DB):
-    """The gas (P.676) and cloud (P.840) allowance on the slant path: zenith_db / sin(elevation) [dB]."""
+    """The gas (P.676) and cloud (P.840) allowance on the slant path: zenith_db / sin(elevation).
+
+    Parameters
+    ----------
+    elevation_rad : float or array
+        Elevation of the transmitter seen from the ground θ [rad].
+    zenith_db : float, optional
+        The allowance at zenith [dB].
+
+    Returns
+    -------
+    numpy.ndarray
+        The allowance [dB].
+    """
     return zenith_db / np.sin(np.asarray(elevation_rad, dtype=float))
 
 
 def deterministic_loss_db() -> float:
-    """Σ L_add: the deterministic losses the Remark allows, each at its bound (:data:`DETERMINISTIC_LOSSES_DB`)."""
+    """Σ L_add: the deterministic losses the Remark allows, each at its bound (:data:`DETERMINISTIC_LOSSES_DB`).
+
+    Returns
+    -------
+    float
+        The sum [dB].
+    """
     return float(sum(v for v, _ in DETERMINISTIC_LOSSES_DB.values()))
 
 
@@ -152,8 +246,23 @@ P618_MAX_FREQ_HZ = 55e9
 
 
 def budget_rain_db(freq_hz, elevation_rad, platform_height_m=np.inf):
-    """The rain part of the budget [dB]: P.618 at 0.01 % where its method applies (elevation ≥ 5°, frequency up to
-    :data:`P618_MAX_FREQ_HZ`); below 5° the P.838 full-path figure, above that frequency the larger of the two."""
+    """The rain part of the budget: P.618 at 0.01 % where its method applies (elevation ≥ 5°, frequency up to
+    :data:`P618_MAX_FREQ_HZ`); below 5° the P.838 full-path figure, above that frequency the larger of the two.
+
+    Parameters
+    ----------
+    freq_hz : float or array
+        Carrier frequency f [Hz].
+    elevation_rad : float or array
+        Elevation of the transmitter seen from the ground θ [rad].
+    platform_height_m : float, optional
+        Height of the transmitter; the rain top is the lower of it and the rain height [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        The rain attenuation [dB].
+    """
     el = np.asarray(elevation_rad, dtype=float)
     ok = el >= P618_MIN_ELEVATION_RAD
     p618 = rain_attenuation_p618_db(freq_hz, np.where(ok, np.minimum(el, math.pi / 2), P618_MIN_ELEVATION_RAD),
@@ -164,7 +273,22 @@ def budget_rain_db(freq_hz, elevation_rad, platform_height_m=np.inf):
 
 
 def attenuation_budget_parts_db(wavelength_m, elevation_rad, platform_height_m=np.inf) -> dict[str, float]:
-    """The parts of :func:`attenuation_budget_db` [dB], and the P.838 worst case beside them (not in the sum)."""
+    """The parts of :func:`attenuation_budget_db`, and the P.838 worst case beside them (not in the sum).
+
+    Parameters
+    ----------
+    wavelength_m : float
+        Carrier wavelength λ [m].
+    elevation_rad : float
+        Elevation of the transmitter seen from the ground θ [rad].
+    platform_height_m : float, optional
+        Height of the transmitter; the rain top is the lower of it and the rain height [m].
+
+    Returns
+    -------
+    dict of str to float
+        Each part and the ``total`` [dB].
+    """
     freq = SPEED_OF_LIGHT_MPS / float(wavelength_m)
     parts = {"rain_p618_0.01pct": float(budget_rain_db(freq, elevation_rad, platform_height_m)),
              "gases_clouds": float(gas_cloud_allowance_db(elevation_rad))}
@@ -176,9 +300,23 @@ def attenuation_budget_parts_db(wavelength_m, elevation_rad, platform_height_m=n
 
 
 def attenuation_budget_db(wavelength_m, elevation_rad, platform_height_m=np.inf):
-    """The largest loss beyond free space on a slant path to the ground [dB]: P.618 rain at 0.01 % of an average
+    """The largest loss beyond free space on a slant path to the ground: P.618 rain at 0.01 % of an average
     year, plus the gas and cloud allowance, plus the Remark's deterministic losses at their bounds.
-    ``elevation_rad`` is the elevation of the transmitter seen from the ground."""
+
+    Parameters
+    ----------
+    wavelength_m : float or array
+        Carrier wavelength λ [m].
+    elevation_rad : float or array
+        Elevation of the transmitter seen from the ground θ [rad].
+    platform_height_m : float, optional
+        Height of the transmitter; the rain top is the lower of it and the rain height [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        The budget [dB].
+    """
     freq = SPEED_OF_LIGHT_MPS / np.asarray(wavelength_m, dtype=float)
     return budget_rain_db(freq, elevation_rad, platform_height_m) + gas_cloud_allowance_db(elevation_rad) \
         + deterministic_loss_db()
