@@ -1,7 +1,6 @@
-"""The equations' modules are documented the pvlib way: every public function of core/physics.py, core/model.py
-and core/atmosphere.py has a numpydoc docstring whose Parameters section names every argument, in the signature's
-order, each with its unit in brackets ([-] for an object that carries its own), and a Returns section with its
-unit."""
+"""The core is documented the pvlib way: every public function of every module of core/ has a numpydoc docstring
+whose Parameters section names every argument, in the signature's order, each with its unit in brackets ([-] for
+an object that carries its own), and a Returns section with its unit."""
 
 import ast
 import re
@@ -10,7 +9,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-MODULES = [ROOT / "src" / "reproisar" / "core" / m for m in ("physics.py", "model.py", "atmosphere.py")]
+MODULES = sorted((ROOT / "src" / "reproisar" / "core").glob("*.py"))
 UNIT = re.compile(r"\[[^\]]+\]")
 ENTRY = re.compile(r"^(\S[^:]*?)\s:\s")  # "name : type" or "a, b : type" at the section's indentation
 

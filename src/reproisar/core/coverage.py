@@ -29,8 +29,21 @@ def half_power_beamwidth_rad(gain_lin):
 def cone_ground_footprint(apex_m, aim_m, half_angle_rad, n_points=181):
     """Ground intersection (z = 0) of the cone with apex ``apex_m`` aimed at ground point ``aim_m`` [m].
 
-    Returns an (n_points, 2) closed polygon. Requires the cone to hit the
-    ground everywhere (half angle below the aim's elevation).
+    Parameters
+    ----------
+    apex_m : (3,) array
+        The cone's apex (the antenna) [m].
+    aim_m : (2,) or (3,) array
+        The ground point it aims at [m].
+    half_angle_rad : float
+        Half angle of the cone, below the aim's elevation [rad].
+    n_points : int, optional
+        Vertices of the polygon [1].
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_points, 2)
+        A closed polygon on the ground [m].
     """
     apex = np.asarray(apex_m, dtype=float)
     aim = np.asarray(aim_m, dtype=float)
@@ -56,6 +69,20 @@ def off_boresight_rad(apex_m, aim_m, points_m):
     ``apex_m`` (N, 3) or (3,), ``aim_m`` (2,) or (3,) on the ground, ``points_m`` (N, 2) or (N, 3) on the
     ground (z = 0). A point lies inside the half-power footprint of :func:`cone_ground_footprint` when
     this angle is at most half of :func:`half_power_beamwidth_rad`.
+
+    Parameters
+    ----------
+    apex_m : (N, 3) or (3,) array
+        The antenna [m].
+    aim_m : (2,) or (3,) array
+        The boresight's ground point [m].
+    points_m : (N, 2) or (N, 3) array
+        Ground points (z = 0) [m].
+
+    Returns
+    -------
+    numpy.ndarray, shape (N,)
+        The angles [rad].
     """
     apex = np.atleast_2d(np.asarray(apex_m, dtype=float))
     aim = np.r_[np.asarray(aim_m, dtype=float)[:2], 0.0]

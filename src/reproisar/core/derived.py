@@ -10,7 +10,18 @@ from .parameters import SPECS
 
 
 def quantities(self) -> dict[str, dict[str, Any]]:
-    """Quantities derived from the scenario ``self``, with formula and unit."""
+    """Quantities derived from the scenario ``self``, with formula and unit.
+
+    Parameters
+    ----------
+    self : Scenario
+        The scenario [-].
+
+    Returns
+    -------
+    dict of str to dict
+        Name -> value, unit, symbol and formula of each derived quantity [the quantity's unit].
+    """
     return {
         "n_slots": {"value": self.n_slots, "unit": "1", "symbol": "N", "formula": "T / δ"},
         "sar_noise_power_w": {"value": self.sar_noise_power_w, "unit": "W", "symbol": "K T_b F_n B_r L_s",
@@ -47,7 +58,18 @@ def quantities(self) -> dict[str, dict[str, Any]]:
 
 
 def table(self) -> str:
-    """The parameter table of the scenario ``self`` with provenance, as fixed-width text."""
+    """The parameter table of the scenario ``self`` with provenance, as fixed-width text.
+
+    Parameters
+    ----------
+    self : Scenario
+        The scenario [-].
+
+    Returns
+    -------
+    str
+        One line per parameter with its value [its unit], provenance and source.
+    """
     rows = [("parameter", "symbol", "value", "unit", "provenance", "source / reason / formula")]
     for name, spec in SPECS.items():
         p = self.provenance[name]

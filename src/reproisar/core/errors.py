@@ -8,5 +8,18 @@ class ScenarioError(ValueError):
 
 def one_line(exc: BaseException, limit: int = 300) -> str:
     """``exc`` as one line for a table cell or a terminal: its type, then its message with whitespace folded,
-    cut at ``limit`` characters."""
+    cut at ``limit`` characters.
+
+    Parameters
+    ----------
+    exc : BaseException
+        The exception [-].
+    limit : int, optional
+        The longest line [characters].
+
+    Returns
+    -------
+    str
+        One line [characters].
+    """
     return f"{type(exc).__name__}: {' '.join(str(exc).split())[:limit]}"

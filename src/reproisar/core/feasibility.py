@@ -110,6 +110,26 @@ def check_solution(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, t
 
     ``heading_rad`` defaults to the flight direction of ``uav_m`` (eq 3 with γ_n
     the direction of q_n − q_{n−1}).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    uav_m : (N, 3) array
+        UAV positions q_n [m].
+    speed_mps : (N,) array
+        Speed variables V_n [m/s].
+    power_w : (N,) array
+        Transmit powers P_n [W].
+    heading_rad : (N,) array, optional
+        Beam headings γ_n [rad].
+    tol : float, optional
+        Tolerance on each normalized violation [1].
+
+    Returns
+    -------
+    FeasibilityReport
+        The worst normalized violation of each constraint and its slot [-].
     """
     q = np.asarray(uav_m, dtype=float)
     V = np.asarray(speed_mps, dtype=float)
@@ -142,7 +162,24 @@ def check_solution(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, t
 
 
 def check_power_only(scn: Scenario, power_w, sensing_snr=None, tol: float = DEFAULT_TOL) -> FeasibilityReport:
-    """Check a power-only benchmark: C8, C9 and, if ``sensing_snr`` is given, its SNR ≥ SNR_min (as C4)."""
+    """Check a power-only benchmark: C8, C9 and, if ``sensing_snr`` is given, its SNR ≥ SNR_min (as C4).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    power_w : (N,) array
+        Transmit powers P_n [W].
+    sensing_snr : (N,) array, optional
+        The sensing SNR of each slot, linear [1].
+    tol : float, optional
+        Tolerance on each normalized violation [1].
+
+    Returns
+    -------
+    FeasibilityReport
+        The worst normalized violation of C8, C9 (and C4) [-].
+    """
     out: dict[str, float] = {}
     slot: dict[str, int | None] = {}
     P = np.asarray(power_w, dtype=float)

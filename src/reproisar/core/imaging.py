@@ -74,15 +74,45 @@ class Sampling:
 
 
 def unit_vector(v):
-    """``v`` scaled to unit length along its last axis."""
+    """``v`` scaled to unit length along its last axis.
+
+    Parameters
+    ----------
+    v : array
+        Vectors along the last axis [any unit].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``v`` / ‖v‖, the shape of ``v`` [1].
+    """
     return v / np.linalg.norm(v, axis=-1, keepdims=True)
 
 
 def doppler_gradient_direction(tx_of, rx_of, x, t, dt=1e-3):
-    """Unit ground direction of ∇_x f_D at point ``x`` [m] and time ``t`` [s]: f_D = −(1/λ) dR_b/dt, and for
-    R = ‖x − p‖, ∇_x dR/dt = −(ṗ − (ṗ·u) u)/R with u = (x − p)/R, summed over the transmitter and the
-    receiver, whose positions [m] ``tx_of`` and ``rx_of`` give for an array of times [s] (their velocities
-    by central differences over ``dt`` [s]). The azimuth axis of a bistatic image."""
+    """Unit ground direction of ∇_x f_D at a point and a time: the azimuth axis of a bistatic image.
+
+    f_D = −(1/λ) dR_b/dt, and for R = ‖x − p‖, ∇_x dR/dt = −(ṗ − (ṗ·u) u)/R with u = (x − p)/R, summed over the
+    transmitter and the receiver (their velocities by central differences over ``dt``).
+
+    Parameters
+    ----------
+    tx_of : callable
+        Times (K,) [s] -> transmitter positions (K, 3) [m].
+    rx_of : callable
+        Times (K,) [s] -> receiver positions (K, 3) [m].
+    x : (3,) array
+        Ground point [m].
+    t : float
+        Time [s].
+    dt : float, optional
+        Central-difference step [s].
+
+    Returns
+    -------
+    numpy.ndarray, shape (3,)
+        Unit vector on the ground (z = 0) [1].
+    """
     g = np.zeros(3)
     for track in (tx_of, rx_of):
         p = track(np.array([t]))[0]
@@ -99,13 +129,17 @@ def lfm_pulse(t_s, bandwidth_hz, pulse_s):
 
     Parameters
     ----------
-    t_s : array  fast time from the pulse's start [s]
-    bandwidth_hz : float  swept bandwidth B [Hz]
-    pulse_s : float  pulse length T_p [s]
+    t_s : array
+        Fast time from the pulse's start [s].
+    bandwidth_hz : float
+        Swept bandwidth B [Hz].
+    pulse_s : float
+        Pulse length T_p [s].
 
     Returns
     -------
-    complex array, the shape of ``t_s`` [1]
+    numpy.ndarray of complex
+        The pulse, the shape of ``t_s`` [1].
     """
     t = np.asarray(t_s, dtype=float)
     k = bandwidth_hz / pulse_s
@@ -118,12 +152,17 @@ def bistatic_range_m(points_m, tx_m, rx_m):
 
     Parameters
     ----------
-    points_m : (P, 3) array  points x [m]
-    tx_m, rx_m : (K, 3) arrays  transmitter and receiver at each pulse [m]
+    points_m : (P, 3) array
+        Points x [m].
+    tx_m : (K, 3) array
+        Transmitter at each pulse [m].
+    rx_m : (K, 3) array
+        Receiver at each pulse [m].
 
     Returns
     -------
-    (K, P) array [m]
+    numpy.ndarray, shape (K, P)
+        R_b [m].
     """
     x = np.asarray(points_m, dtype=float)
     return _distance(np.asarray(tx_m, dtype=float), x) + _distance(np.asarray(rx_m, dtype=float), x)
@@ -146,14 +185,21 @@ def doppler_bandwidth_hz(points_m, tx_m, rx_m, times_s, wavelength_m):
 
     Parameters
     ----------
-    points_m : (P, 3) array  the scene's corners [m]
-    tx_m, rx_m : (K, 3) arrays  platforms at ``times_s`` [m]
-    times_s : (K,) array [s], K ≥ 2
-    wavelength_m : float  λ [m]
+    points_m : (P, 3) array
+        The scene's corners [m].
+    tx_m : (K, 3) array
+        Transmitter at ``times_s`` [m].
+    rx_m : (K, 3) array
+        Receiver at ``times_s`` [m].
+    times_s : (K,) array
+        Times, K ≥ 2 [s].
+    wavelength_m : float
+        Wavelength λ [m].
 
     Returns
     -------
-    float [Hz]
+    float
+        B_D [Hz].
     """
     rb = bistatic_range_m(points_m, tx_m, rx_m)
     fd = -np.gradient(rb, np.asarray(times_s, dtype=float), axis=0) / wavelength_m
@@ -166,18 +212,36 @@ def choose_sampling(scene_m, tx_of_t, rx_of_t, t0_s, cpi_s, wavelength_m, bandwi
 
     Parameters
     ----------
-    scene_m : (P, 3) array  points sampling the scene to image without ambiguity (its corners, and a grid
-        inside where the bistatic range may be smallest inside it) [m]
-    tx_of_t, rx_of_t : callables t [s] (K,) -> (K, 3) positions [m]
-    t0_s, cpi_s : float  start and length T_w of the CPI [s]
-    wavelength_m, bandwidth_hz, pulse_s : float  λ [m], B [Hz], T_p [s]
-    azimuth_oversampling : float  PRF / B_D [1]
-    range_oversampling : float  f_s / B [1]
-    min_pulses, max_pulses : int  bounds on the pulses per CPI (a bound reached is an error)
+    scene_m : (P, 3) array
+        Points sampling the scene to image without ambiguity (its corners, and a grid inside where the bistatic
+        range may be smallest) [m].
+    tx_of_t : callable
+        Times (K,) [s] -> transmitter positions (K, 3) [m].
+    rx_of_t : callable
+        Times (K,) [s] -> receiver positions (K, 3) [m].
+    t0_s : float
+        Start of the CPI [s].
+    cpi_s : float
+        Length T_w of the CPI [s].
+    wavelength_m : float
+        Wavelength λ [m].
+    bandwidth_hz : float
+        Swept bandwidth B [Hz].
+    pulse_s : float
+        Pulse length T_p [s].
+    azimuth_oversampling : float, optional
+        PRF / B_D [1].
+    range_oversampling : float, optional
+        f_s / B [1].
+    min_pulses : int, optional
+        Fewest pulses per CPI (a bound reached is an error) [1].
+    max_pulses : int, optional
+        Most pulses per CPI (a bound reached is an error) [1].
 
     Returns
     -------
     Sampling
+        The pulse rate [Hz], the pulse times [s] and the fast-time rate [Hz].
     """
     probe = t0_s + np.linspace(0.0, cpi_s, 201)
     bd = doppler_bandwidth_hz(scene_m, tx_of_t(probe), rx_of_t(probe), probe, wavelength_m)
@@ -201,6 +265,26 @@ def fast_time_window(scene_m, tx_m, rx_m, smp: Sampling, guard_samples=32, scene
     The window holds the scene's bistatic delays ± a guard, plus the pulse length. ``scene_spacing_m``
     is how far apart the points sampling the scene are: a point between them has a bistatic range
     within twice that of a sampled one (the gradient of R_b is at most 2), so the guard grows by it.
+
+    Parameters
+    ----------
+    scene_m : (P, 3) array
+        Points sampling the scene [m].
+    tx_m : (K, 3) array
+        Transmitter at each pulse [m].
+    rx_m : (K, 3) array
+        Receiver at each pulse [m].
+    smp : Sampling
+        The CPI's sampling (:func:`choose_sampling`) [-].
+    guard_samples : int, optional
+        Guard on each side of the scene's delays [samples].
+    scene_spacing_m : float, optional
+        Spacing of the points sampling the scene [m].
+
+    Returns
+    -------
+    tuple
+        The windows' starts (K,) [s], their length [samples] and the compressed samples that hold the scene [samples].
     """
     rb = bistatic_range_m(scene_m, tx_m, rx_m)
     guard = guard_samples + int(np.ceil(2 * scene_spacing_m / SPEED_OF_LIGHT_MPS * smp.sample_rate_hz))
@@ -216,6 +300,26 @@ def simulate_echoes(target_m, tx_m, rx_m, smp: Sampling, window_start_s, n_sampl
     s_k(t) = a_k · pulse(t − τ_k) · exp(−j 2π f_c τ_k), t = window_start_k + m / f_s, τ_k = R_b,k / c,
     a_k = R_ref² / (‖x − p_tx,k‖ ‖x − p_rx,k‖) with R_ref the mean of the two ranges (the radar
     equation's amplitude, normalised near 1).
+
+    Parameters
+    ----------
+    target_m : (3,) array
+        The point target x [m].
+    tx_m : (K, 3) array
+        Transmitter at each pulse [m].
+    rx_m : (K, 3) array
+        Receiver at each pulse [m].
+    smp : Sampling
+        The CPI's sampling (:func:`choose_sampling`) [-].
+    window_start_s : (K,) array
+        Each pulse's window start [s].
+    n_samples : int
+        Window length [samples].
+
+    Returns
+    -------
+    numpy.ndarray of complex, shape (K, n_samples)
+        The echoes [1].
     """
     x = np.asarray(target_m, dtype=float).reshape(1, 3)
     r_tx = _distance(np.asarray(tx_m, dtype=float), x)[:, 0]
@@ -234,9 +338,19 @@ def range_compress(echoes, smp: Sampling, keep):
     upsample) (the filter is aligned on the pulse's start); only the first ``keep`` samples at f_s
     (the scene's delays) are upsampled.
 
+    Parameters
+    ----------
+    echoes : (K, M) complex array
+        The echoes of :func:`simulate_echoes` [1].
+    smp : Sampling
+        The CPI's sampling (:func:`choose_sampling`) [-].
+    keep : int
+        Samples at f_s that hold the scene [samples].
+
     Returns
     -------
-    (K, keep · upsample) complex array [1], normalised to a unit peak for an isolated target
+    numpy.ndarray of complex, shape (K, keep · upsample)
+        Normalised to a unit peak for an isolated target [1].
     """
     k, m = echoes.shape
     n_ref = int(np.ceil(smp.pulse_s * smp.sample_rate_hz))
@@ -266,9 +380,27 @@ def backproject(compressed, smp: Sampling, window_start_s, tx_m, rx_m, pixels_m,
     interpolation between the upsampled samples; a pixel whose delay falls outside a pulse's
     window gets nothing from that pulse.
 
+    Parameters
+    ----------
+    compressed : (K, M) complex array, or a tuple of them
+        The output of :func:`range_compress` [1].
+    smp : Sampling
+        The CPI's sampling (:func:`choose_sampling`) [-].
+    window_start_s : (K,) array
+        Each pulse's window start [s].
+    tx_m : (K, 3) array
+        Transmitter at each pulse [m].
+    rx_m : (K, 3) array
+        Receiver at each pulse [m].
+    pixels_m : (P, 3) array
+        The image's pixels [m].
+    chunk : int, optional
+        Pulses back-projected at once (memory against speed) [1].
+
     Returns
     -------
-    (P,) complex array [1] (or a tuple of them), 1 at a focused isolated target's peak
+    numpy.ndarray of complex, shape (P,) (or a tuple of them)
+        The image, 1 at a focused isolated target's peak [1].
     """
     datas = compressed if isinstance(compressed, tuple) else (compressed,)
     px = np.asarray(pixels_m, dtype=float)
@@ -313,6 +445,18 @@ def cut_metrics(values, spacing_m) -> CutMetrics:
     The main lobe runs from the peak past the half-power points to the first local minimum on each
     side (a shoulder above −3 dB belongs to it); a cut whose main lobe reaches its end raises
     ValueError (the cut is too short for the lobe).
+
+    Parameters
+    ----------
+    values : (M,) array
+        A PSF cut, magnitude [1].
+    spacing_m : float
+        Sample spacing [m].
+
+    Returns
+    -------
+    CutMetrics
+        −3 dB and Rayleigh widths [m], PSLR and ISLR [dB].
     """
     p = np.abs(np.asarray(values)) ** 2
     n = len(p)

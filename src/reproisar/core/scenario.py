@@ -46,7 +46,18 @@ from .yamlfile import _read_text, load_yaml
 
 
 def parse_assignment(text: str) -> tuple[str, float]:
-    """``"NAME=VALUE"`` → (NAME, float(VALUE)) for a scenario parameter, or :class:`ScenarioError`."""
+    """``"NAME=VALUE"`` → (NAME, float(VALUE)) for a scenario parameter, or :class:`ScenarioError`.
+
+    Parameters
+    ----------
+    text : str
+        ``NAME=VALUE``, VALUE in the parameter's unit [its unit].
+
+    Returns
+    -------
+    tuple of str and float
+        (NAME, VALUE) [the parameter's unit].
+    """
     if "=" not in text:
         raise ScenarioError(f"expected NAME=VALUE with NAME a scenario parameter; got {text!r}")
     name, value = text.split("=", 1)

@@ -21,7 +21,18 @@ EXIT_OK, EXIT_NO_SOLUTION, EXIT_BAD_INPUT, EXIT_FAILURE = 0, 1, 2, 3
 
 
 def exit_code(status: str) -> int:
-    """The command-line exit code of a run that ended with ``status`` (see the module table)."""
+    """The command-line exit code of a run that ended with ``status`` (see the module table).
+
+    Parameters
+    ----------
+    status : str
+        A run status (``reproisar.core.status``) [-].
+
+    Returns
+    -------
+    int
+        The exit code [1].
+    """
     if status in SOLVED:
         return EXIT_OK
     if status in NO_SOLUTION:

@@ -99,6 +99,16 @@ def load_yaml(path: str | Path):
 
     Duplicate keys are refused. Note that YAML 1.1 reads ``1.5e7`` (no dot) as a string; the
     scenario and config checks then name the parameter and say so.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file [-].
+
+    Returns
+    -------
+    object
+        The parsed document [-].
     """
     path = Path(path)
     text = _read_text(path)
@@ -134,5 +144,18 @@ _Dumper.add_representer(list, lambda d, xs: d.represent_sequence(
 
 def dump_yaml(data, path: str | Path) -> None:
     """Write ``data`` as safe YAML (keys in their order, lists of numbers on one line) that :func:`load_yaml`
-    reads back."""
+    reads back.
+
+    Parameters
+    ----------
+    data : object
+        Mappings, lists and scalars [-].
+    path : str or pathlib.Path
+        The file [-].
+
+    Returns
+    -------
+    None
+        The file is written [-].
+    """
     Path(path).write_text(yaml.dump(data, Dumper=_Dumper, sort_keys=False, allow_unicode=True, width=120))
