@@ -1,6 +1,6 @@
-"""The core is documented the pvlib way: every public function of every module of core/ has a numpydoc docstring
-whose Parameters section names every argument, in the signature's order, each with its unit in brackets ([-] for
-an object that carries its own), and a Returns section with its unit."""
+"""The library is documented the pvlib way: every public function of every module of core/ and solve/ has a
+numpydoc docstring whose Parameters section names every argument, in the signature's order, each with its unit in
+brackets ([-] for an object that carries its own), and a Returns section with its unit."""
 
 import ast
 import re
@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-MODULES = sorted((ROOT / "src" / "reproisar" / "core").glob("*.py"))
+MODULES = sorted(p for layer in ("core", "solve") for p in (ROOT / "src" / "reproisar" / layer).glob("*.py"))
 UNIT = re.compile(r"\[[^\]]+\]")
 ENTRY = re.compile(r"^(\S[^:]*?)\s:\s")  # "name : type" or "a, b : type" at the section's indentation
 
@@ -52,7 +52,9 @@ CASES = [(p, f) for p in MODULES for f in public_functions(p)]
 def test_each_equation_documents_its_parameters_in_order_with_units(path, fn):
     doc = ast.get_docstring(fn) or ""
     assert doc, f"{fn.name}: no docstring"
-    args = [a.arg for a in fn.args.args + fn.args.kwonlyargs]
+    a = fn.args
+    args = [x.arg for x in a.args + a.kwonlyargs] + ([f"*{a.vararg.arg}"] if a.vararg else []) \
+        + ([f"**{a.kwarg.arg}"] if a.kwarg else [])
     found = entries(section(doc, "Parameters"))
     assert [n for names, _ in found for n in names] == args, f"{fn.name}: Parameters differ from the signature {args}"
     for names, text in found:

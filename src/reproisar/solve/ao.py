@@ -184,7 +184,20 @@ def _start(scn: Scenario, options: AOOptions, initial, heading_of, phase_progres
 
 
 def power_step(scn: Scenario, it: Iterate) -> Iterate:
-    """Step 1 of an iteration: capped water-filling (Prop. 1) at the current trajectory, kept if not worse."""
+    """Step 1 of an iteration: capped water-filling (Prop. 1) at the current trajectory, kept if not worse.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    it : Iterate
+        The current iterate (trajectory [m], speeds [m/s], powers [W]) [-].
+
+    Returns
+    -------
+    Iterate
+        The iterate with the water-filled powers if they do not lower the sum rate, else ``it`` [-].
+    """
     alloc = _water_fill(scn, it.a, it.floor_w)
     if alloc.case is PowerCase.INFEASIBLE:
         return it
@@ -198,7 +211,29 @@ def trajectory_step(scn: Scenario, options: AOOptions, prob: TrajectoryProblem, 
                     attempt: int, trust_region_m: float, heading_of) -> tuple[IterationRecord, Iterate | None]:
     """Steps 2-3: one solve of (P8) around ``it`` at its powers, judged on the true objective and C1–C9.
 
-    Returns the record of the attempt and the accepted iterate (None if the candidate was rejected).
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    options : AOOptions
+        The AO's options [-].
+    prob : TrajectoryProblem
+        The compiled (P8) [-].
+    it : Iterate
+        The current iterate [-].
+    iteration : int
+        The AO iteration [1].
+    attempt : int
+        The attempt within it (after a rejected one, with a smaller trust region) [1].
+    trust_region_m : float
+        Trust-region radius [m].
+    heading_of : callable
+        Trajectory (N, 3) [m] -> beam headings (N,) [rad].
+
+    Returns
+    -------
+    tuple of IterationRecord and Iterate or None
+        The record of the attempt and the accepted iterate (None if rejected) [-].
     """
     P = it.power_w
     step = prob.solve(Linearization(it.uav_m, it.speed_mps, _h_of(scn, it.speed_mps), it.heading_rad, P),
@@ -262,6 +297,27 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
     ``problem`` reuses an already built :class:`TrajectoryProblem` for ``scn``.
     The returned solution has passed :func:`~reproisar.core.feasibility.check_solution`;
     a violation raises :class:`~reproisar.core.feasibility.FeasibilityError`.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    options : AOOptions, optional
+        The AO's options [-].
+    progress : callable, optional
+        Called with each :class:`IterationRecord` [-].
+    initial : tuple of (N, 3) and (N,) arrays, optional
+        The initial trajectory [m] and speeds [m/s].
+    problem : TrajectoryProblem, optional
+        An already built (P8) for ``scn`` [-].
+    phase_progress : callable, optional
+        Called with a line of text as phase I goes [-].
+
+    Returns
+    -------
+    AOResult
+        The solution (positions [m], speeds [m/s], powers [W], sum rate [bit/s]) or the status and evidence of
+        why none [-].
     """
     check_problem_size(scn, options)
     t_start = time.perf_counter()

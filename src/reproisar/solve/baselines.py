@@ -54,7 +54,18 @@ def _result(system, scn, a, floor, snr_fn) -> BaselineResult:
 
 
 def communication_only(scn: Scenario) -> BaselineResult:
-    """(P9): max Σ R(n) s.t. C8, C9 with the user at the HAPs beam centre (see module doc)."""
+    """(P9): max Σ R(n) s.t. C8, C9 with the user at the HAPs beam centre (see module doc).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+
+    Returns
+    -------
+    BaselineResult
+        The powers [W], the sum rate [bit/s] and the status [-].
+    """
     d2 = ph.squared_distance(model.haps_orbit(scn), model.comm_user(scn))
     return _result("communication-only", scn, model.comm_gain_per_watt(scn, d2), np.zeros(scn.n_slots), None)
 
@@ -65,6 +76,18 @@ def single_haps_isarac(scn: Scenario, scene_m=None) -> BaselineResult:
     ``scene_m`` defaults to the communication-only user position in every
     slot; pass the bistatic beam centres q_c^n to compare on the same scene
     (Sec. IV-B: "the illuminated ground scene [is] kept the same").
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    scene_m : (N, 2) or (N, 3) array, optional
+        Scene centres [m].
+
+    Returns
+    -------
+    BaselineResult
+        The powers [W], the sum rate [bit/s], the floor's energy ratio [1] and the status [-].
     """
     p = model.haps_orbit(scn)
     if scene_m is None:

@@ -69,6 +69,18 @@ def max_mean_speed(scn: Scenario, n: int) -> float:
     lower convex envelope of eq (4) (P̆ ≤ P), Jensen gives n P̆(V̄) ≤ Σ P(V_k)
     ≤ E/δ − (N − n) P_min, so V̄ ≤ max{V ≤ V_max : P̆(V) ≤ that / n}. Using the
     envelope (not P itself) keeps the bound valid although eq (4) is not convex.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    n : int
+        The number of first slots [1].
+
+    Returns
+    -------
+    float
+        The bound [m/s].
     """
     hv, hp, p_min = _propulsion_envelope(scn)
     per_slot = (scn.uav_energy_j / scn.slot_s - (scn.n_slots - n) * p_min) / n
@@ -85,6 +97,24 @@ def beam_reach_m(path_m, z0_m, z_max_m, tan_alpha, n_grid=2001):
 
     Climbing Δz costs path but moves the beam z tan α away from the UAV:
     reach(L) = max_{0 ≤ Δz ≤ min(L, z_max − z0)} √(L² − Δz²) + (z0 + Δz) tan α.
+
+    Parameters
+    ----------
+    path_m : float or array
+        3D path length L [m].
+    z0_m : float
+        Start altitude z_0 [m].
+    z_max_m : float
+        Highest altitude z_max [m].
+    tan_alpha : float
+        tan α of the observation angle [1].
+    n_grid : int, optional
+        Grid points over the climb Δz [1].
+
+    Returns
+    -------
+    numpy.ndarray
+        The reach, the shape of ``path_m`` [m].
     """
     L = np.atleast_1d(np.asarray(path_m, dtype=float))
     frac = np.linspace(0.0, 1.0, n_grid)[None, :]
@@ -96,7 +126,20 @@ def beam_reach_m(path_m, z0_m, z_max_m, tan_alpha, n_grid=2001):
 
 
 def min_distance_sq(scn: Scenario, method: str = "reachable") -> np.ndarray:
-    """d̲_n² [m²] for ``method`` 'nadir' or 'reachable' (see the module docstring)."""
+    """d̲_n² [m²] for ``method`` 'nadir' or 'reachable' (see the module docstring).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    method : str, optional
+        'nadir' or 'reachable' [-].
+
+    Returns
+    -------
+    numpy.ndarray, shape (N,)
+        d̲_n² [m²].
+    """
     H2 = scn.haps_altitude_m ** 2
     if method == "nadir":
         return np.full(scn.n_slots, H2)
@@ -112,7 +155,20 @@ def min_distance_sq(scn: Scenario, method: str = "reachable") -> np.ndarray:
 
 
 def sum_rate_upper_bound(scn: Scenario, method: str = "reachable") -> UpperBound:
-    """Upper bound on the optimal sum rate of (P1) [bit/s] (valid for every feasible point)."""
+    """Upper bound on the optimal sum rate of (P1) [bit/s] (valid for every feasible point).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    method : str, optional
+        'nadir' or 'reachable' [-].
+
+    Returns
+    -------
+    UpperBound
+        The bound [bit/s] with its per-slot distances [m²] and powers [W].
+    """
     d2 = min_distance_sq(scn, method)
     a = model.comm_gain_per_watt(scn, d2)
     alloc = capped_water_filling(a, np.zeros(scn.n_slots), scn.p_max_w, scn.isarac_energy_j, scn.slot_s)

@@ -15,12 +15,24 @@ _CACHE: dict[tuple, TrajectoryProblem] = {}
 
 
 def clear() -> None:
-    """Forget every compiled (P8) of this process (the next run of each structure compiles again)."""
+    """Forget every compiled (P8) of this process (the next run of each structure compiles again).
+
+    Returns
+    -------
+    None
+        The cache is emptied [-].
+    """
     _CACHE.clear()
 
 
 def cached() -> int:
-    """How many compiled (P8)s this process keeps now (at most COMPILED_CACHE_SIZE)."""
+    """How many compiled (P8)s this process keeps now (at most COMPILED_CACHE_SIZE).
+
+    Returns
+    -------
+    int
+        The number of compiled problems kept [1].
+    """
     return len(_CACHE)
 
 
@@ -32,7 +44,26 @@ def problem_for(scn: Scenario, errata: Errata = Errata(), solver_options: dict |
 
     The compile (cvxpy's DPP canonicalization, tens of ms at N = 60 and growing as N²) is then paid once per
     process and structure rather than once per AO run: a sweep, a judge or a test solving many scenarios of
-    the same N shares it. Only DPP problems are kept (without DPP every solve re-canonicalizes anyway)."""
+    the same N shares it. Only DPP problems are kept (without DPP every solve re-canonicalizes anyway).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    errata : Errata, optional
+        Which printed forms (P8) uses [-].
+    solver_options : dict, optional
+        Clarabel's options [-].
+    dpp : {'auto', 'always', 'never'}, optional
+        Whether to build (P8) with cvxpy Parameters (DPP) [-].
+    heading_model : {'frozen', 'linearized'}, optional
+        How the beam heading enters the step [-].
+
+    Returns
+    -------
+    TrajectoryProblem
+        (P8), with the scenario's constants [-].
+    """
     key = structure_key(scn, errata, solver_options, dpp, heading_model)
     prob = _CACHE.pop(key, None)
     if prob is None:

@@ -64,7 +64,18 @@ def _min_azimuth_speed(scn: Scenario, z_m: float) -> float:
 
 
 def power_floor_lower_bound_w(scn: Scenario) -> np.ndarray:
-    """A lower bound on the power floor L̃_n of every slot over every allowed trajectory [W] (N,)."""
+    """A lower bound on the power floor L̃_n of every slot over every allowed trajectory [W] (N,).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+
+    Returns
+    -------
+    numpy.ndarray, shape (N,)
+        The bound on L̃_n [W].
+    """
     p = model.haps_orbit(scn)
     q0 = model.uav_start(scn)
     n = model.slot_indices(scn)
@@ -77,7 +88,18 @@ def power_floor_lower_bound_w(scn: Scenario) -> np.ndarray:
 
 
 def certificate(scn: Scenario) -> Evidence | None:
-    """A closed-form proof that ``scn`` has no feasible point, or None (see the module docstring)."""
+    """A closed-form proof that ``scn`` has no feasible point, or None (see the module docstring).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+
+    Returns
+    -------
+    Evidence or None
+        The certificate, with the constraint it proves infeasible and its margin [1], or None [-].
+    """
     v_c6 = _min_azimuth_speed(scn, scn.z_min_m)
     if v_c6 > scn.v_max_mps:
         return Evidence("certificate", "C6 with C2",
@@ -262,6 +284,25 @@ def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter:
     (and every result built on it) is the same on every machine; a refinement that reaches ``maxiter``
     is said to in the evidence. ``progress`` (a callable taking one line of text) hears of each stage, and
     of each SLSQP run every 5 s (the only use of the clock).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    tol : float, optional
+        Feasibility tolerance on each normalized violation [1].
+    refine : int, optional
+        Starts refined by SLSQP [1].
+    maxiter : int, optional
+        SLSQP iterations per refined start [1].
+    progress : callable, optional
+        Called with a line of text per stage [-].
+
+    Returns
+    -------
+    Evidence
+        Of kind 'phase_one': a feasible start point, or the smallest worst normalized violation reached [1] and
+        its constraint.
     """
     say = progress if progress is not None else (lambda _msg: None)
     t0 = time.perf_counter()

@@ -40,7 +40,20 @@ _MEM_BASE_B, _MEM_PER_SLOT_B, _MEM_DPP_PER_SLOT2_B, _MEM_MARGIN = 150 * 2 ** 20,
 
 
 def memory_estimate_bytes(n_slots: int, use_dpp: bool) -> float:
-    """Estimated peak memory of an AO run with ``n_slots`` slots [bytes] (see the model above)."""
+    """Estimated peak memory of an AO run with ``n_slots`` slots [bytes] (see the model above).
+
+    Parameters
+    ----------
+    n_slots : int
+        N [1].
+    use_dpp : bool
+        Whether (P8) is built with DPP [-].
+
+    Returns
+    -------
+    float
+        The estimate [bytes].
+    """
     n = float(n_slots)
     per = _MEM_PER_SLOT_B * n + (_MEM_DPP_PER_SLOT2_B * n * n if use_dpp else 0.0)
     return _MEM_MARGIN * (_MEM_BASE_B + per)
@@ -52,13 +65,32 @@ COMPILED_CACHE_SIZE = 2
 
 def cache_memory_bytes() -> float:
     """The most the compiled problems kept beside the one being solved can hold [bytes]: each at most the DPP
-    compile of :data:`DPP_MAX_SLOTS` slots (the model above, with its margin)."""
+    compile of :data:`DPP_MAX_SLOTS` slots (the model above, with its margin).
+
+    Returns
+    -------
+    float
+        The bound [bytes].
+    """
     one = memory_estimate_bytes(DPP_MAX_SLOTS, True) - memory_estimate_bytes(0, False)
     return (COMPILED_CACHE_SIZE - 1) * one
 
 
 def max_slots(limit_bytes: float, use_dpp: bool) -> int:
-    """The largest N whose :func:`memory_estimate_bytes` fits in ``limit_bytes``."""
+    """The largest N whose :func:`memory_estimate_bytes` fits in ``limit_bytes``.
+
+    Parameters
+    ----------
+    limit_bytes : float
+        The memory limit [bytes].
+    use_dpp : bool
+        Whether (P8) is built with DPP [-].
+
+    Returns
+    -------
+    int
+        The largest N [1].
+    """
     budget = limit_bytes / _MEM_MARGIN - _MEM_BASE_B
     if budget <= 0:
         return 0
@@ -160,9 +192,17 @@ class ProblemTooLarge(ValueError):
 def check_problem_size(scn: Scenario, options: "AOOptions") -> int:
     """Refuse, before anything is built, a scenario whose trajectory step exceeds the memory limit.
 
-    Returns the estimated peak memory [bytes]; raises :class:`ProblemTooLarge` naming N, the estimate
-    and the limit (``AOOptions.memory_limit_gib``). The estimate is
-    :func:`reproisar.solve.options.memory_estimate_bytes`.
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    options : AOOptions
+        The AO's options (its memory limit in GiB) [-].
+
+    Returns
+    -------
+    int
+        The estimated peak memory [bytes].
     """
     use_dpp = options.dpp == "always" or (options.dpp == "auto" and scn.n_slots <= DPP_MAX_SLOTS)
     need = memory_estimate_bytes(scn.n_slots, use_dpp)

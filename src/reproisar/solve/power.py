@@ -144,6 +144,30 @@ def kkt_certificate(a, lower, p_max, energy_j, slot_s, power_w, energy_multiplie
     Bound multipliers are assigned only where the bound is active (within
     ``rtol``·P_max), so a wrong water level shows up as a stationarity or a
     dual-feasibility residual.
+
+    Parameters
+    ----------
+    a : (N,) array
+        Gain per watt a_n > 0 [1/W].
+    lower : (N,) array
+        Sensing floors L̃_n [W].
+    p_max : float
+        Peak power P_max [W].
+    energy_j : float
+        Energy budget E^s [J].
+    slot_s : float
+        Slot length δ [s].
+    power_w : (N,) array
+        The allocation P_n [W].
+    energy_multiplier : float
+        The multiplier of C9 [bit/s per J].
+    rtol : float, optional
+        Relative tolerance of an active bound [1].
+
+    Returns
+    -------
+    KKTCertificate
+        The stationarity, feasibility and complementarity residuals [bit/s per W, W, J].
     """
     a = np.asarray(a, float)
     P = np.asarray(power_w, float)
@@ -170,7 +194,24 @@ def kkt_certificate(a, lower, p_max, energy_j, slot_s, power_w, energy_multiplie
 
 
 def water_level_sum(mu, a, lower, p_max):
-    """S(μ) = Σ_n [μ − 1/a_n]_{L_n}^{P_max} [W] (Prop. 1); vectorized over μ."""
+    """S(μ) = Σ_n [μ − 1/a_n]_{L_n}^{P_max} [W] (Prop. 1); vectorized over μ.
+
+    Parameters
+    ----------
+    mu : float or array
+        Water level μ [W].
+    a : (N,) array
+        Gain per watt a_n > 0 [1/W].
+    lower : (N,) array
+        Sensing floors L̃_n [W].
+    p_max : float
+        Peak power P_max [W].
+
+    Returns
+    -------
+    numpy.ndarray
+        S(μ), the shape of ``mu`` [W].
+    """
     mu = np.asarray(mu, dtype=float)
     inv = 1.0 / np.asarray(a, float)
     return np.sum(np.clip(mu[..., None] - inv, np.asarray(lower, float), p_max), axis=-1)
@@ -214,27 +255,22 @@ def capped_water_filling(a, lower_w, p_max_w, energy_j, slot_s):
 
     Parameters
     ----------
-    a : (N,) array  a_n > 0 [1/W] (SNR per watt in slot n)
-    lower_w : (N,) array or float  sensing floors L̃_n ≥ 0 [W] (0 for no sensing)
-    p_max_w : float  peak power P_max [W] (C8)
-    energy_j : float  energy budget E^s [J] (C9)
-    slot_s : float  slot length δ [s]
+    a : (N,) array
+        Gain per watt a_n > 0 [1/W].
+    lower_w : (N,) array or float
+        Sensing floors L̃_n ≥ 0 (0 for no sensing) [W].
+    p_max_w : float
+        Peak power P_max (C8) [W].
+    energy_j : float
+        Energy budget E^s (C9) [J].
+    slot_s : float
+        Slot length δ [s].
 
     Returns
     -------
     PowerAllocation
-        ``case`` ENERGY_ACTIVE (Σ P δ = E^s), ALL_AT_PMAX, or INFEASIBLE (with
-        an :class:`InfeasibilityReport`: slots with L_n > P_max and the energy
-        shortfall in J).
-
-    Notes
-    -----
-    Each slot contributes [μ − 1/a_n]_{L_n}^{P_max}, linear in μ between its
-    breakpoints lo_n = L_n + 1/a_n and hi_n = P_max + 1/a_n, so
-    S(μ) = Σ L_n + Σ_{lo_n ≤ μ} (μ − lo_n) − Σ_{hi_n ≤ μ} (μ − hi_n).
-    With lo and hi sorted and their prefix sums, S at every breakpoint costs
-    one binary search; the water level is the linear interpolation from the
-    largest breakpoint with S < E^s/δ (no breakpoint lies between it and μ).
+        The powers [W] and the case: ENERGY_ACTIVE (Σ P δ = E^s), ALL_AT_PMAX, or INFEASIBLE (with an
+        :class:`InfeasibilityReport`: slots with L_n > P_max and the energy shortfall [J]).
     """
     (a, lower, p_max, energy_j, slot_s), done = _precheck(a, lower_w, p_max_w, energy_j, slot_s)
     if done is not None:
@@ -252,7 +288,30 @@ def capped_water_filling(a, lower_w, p_max_w, energy_j, slot_s):
 
 
 def capped_water_filling_bisection(a, lower_w, p_max_w, energy_j, slot_s, rtol=1e-13, max_iter=200):
-    """The paper's bisection on S(μ) = E^s/δ (footnote to Prop. 1); O(N log(1/ε))."""
+    """The paper's bisection on S(μ) = E^s/δ (footnote to Prop. 1); O(N log(1/ε)).
+
+    Parameters
+    ----------
+    a : (N,) array
+        Gain per watt a_n > 0 [1/W].
+    lower_w : (N,) array or float
+        Sensing floors L̃_n [W].
+    p_max_w : float
+        Peak power P_max [W].
+    energy_j : float
+        Energy budget E^s [J].
+    slot_s : float
+        Slot length δ [s].
+    rtol : float, optional
+        Relative width at which the bisection stops [1].
+    max_iter : int, optional
+        Most halvings [1].
+
+    Returns
+    -------
+    PowerAllocation
+        The powers [W] and the case [-].
+    """
     (a, lower, p_max, energy_j, slot_s), done = _precheck(a, lower_w, p_max_w, energy_j, slot_s)
     if done is not None:
         return done
@@ -275,6 +334,26 @@ def capped_water_filling_cvxpy(a, lower_w, p_max_w, energy_j, slot_s, **solver_o
     case is read off the solution; KKT from the solver's dual of C9).
     Raises :class:`ReferenceSolverError` (with the status) if Clarabel raises or does not report
     ``optimal`` with either tolerance set: a reference that failed is never compared against.
+
+    Parameters
+    ----------
+    a : (N,) array
+        Gain per watt a_n > 0 [1/W].
+    lower_w : (N,) array or float
+        Sensing floors L̃_n [W].
+    p_max_w : float
+        Peak power P_max [W].
+    energy_j : float
+        Energy budget E^s [J].
+    slot_s : float
+        Slot length δ [s].
+    **solver_options : keyword arguments
+        Clarabel's options [-].
+
+    Returns
+    -------
+    PowerAllocation
+        The powers [W], the case and the KKT residuals from the solver's dual [-].
     """
     import cvxpy as cp
 

@@ -83,8 +83,16 @@ def dual_rate(scn: Scenario, horizontal_distance_m, mu_per_j: float) -> np.ndarr
     Parameters
     ----------
     scn : Scenario
-    horizontal_distance_m : array  ρ = ‖p_n − c_n‖ [m]
-    mu_per_j : float  multiplier μ ≥ 0 of C9 [bit/s per J]
+        The scenario [-].
+    horizontal_distance_m : array
+        ρ = ‖p_n − c_n‖ [m].
+    mu_per_j : float
+        Multiplier μ ≥ 0 of C9 [bit/s per J].
+
+    Returns
+    -------
+    numpy.ndarray
+        g(ρ; μ), the shape of ``horizontal_distance_m`` [bit/s].
     """
     rho = np.asarray(horizontal_distance_m, dtype=float)
     a = model.comm_gain_per_watt(scn, scn.haps_altitude_m ** 2 + rho ** 2)
@@ -99,11 +107,22 @@ def dual_rate(scn: Scenario, horizontal_distance_m, mu_per_j: float) -> np.ndarr
 def majorant_lines(scn: Scenario, mu_per_j: float, rho_max_m: float, n_grid: int = 4001):
     """Edges of a concave piecewise-linear majorant of g(·; μ) on [0, ρ_max].
 
-    Returns ``(breaks_m, slopes, intercepts)``: edge j is the line
-    intercepts[j] + slopes[j] ρ [bit/s], the hull's edge on [breaks[j], breaks[j+1]].
-    Each line lies above g on all of [0, ρ_max] (g is non-increasing, so it is
-    below the grid's step function, and the lines are edges of that step
-    function's concave hull).
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    mu_per_j : float
+        Multiplier μ ≥ 0 of C9 [bit/s per J].
+    rho_max_m : float
+        Largest ρ [m].
+    n_grid : int, optional
+        Grid points on [0, ρ_max] [1].
+
+    Returns
+    -------
+    tuple of three arrays
+        ``(breaks_m, slopes, intercepts)``: edge j is intercepts[j] + slopes[j] ρ on [breaks[j], breaks[j+1]]
+        [m, bit/s per m, bit/s].
     """
     grid = np.linspace(0.0, rho_max_m, n_grid)
     g = dual_rate(scn, grid, mu_per_j)
@@ -192,6 +211,20 @@ def relaxed_upper_bound(scn: Scenario, n_lines: int = 8, max_evals: int = 14) ->
     ------
     RelaxationError
         If no solve ended ``optimal``.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    n_lines : int, optional
+        Lines of the majorant per solve [1].
+    max_evals : int, optional
+        Most evaluations of Φ(μ) [1].
+
+    Returns
+    -------
+    RelaxedBound
+        The bound [bit/s] with the multiplier [bit/s per J] that gives it.
     """
     prob = RelaxedProblem(scn, n_lines)
     lo = np.sqrt(np.maximum(min_distance_sq(scn, "reachable") - scn.haps_altitude_m ** 2, 0.0))

@@ -31,6 +31,24 @@ def initial_trajectory(scn: Scenario, heading_rad: float | None = None, heading_
     z_min at 45°), 'climb' (to z_max at 45°), or 'auto' (level, else descend
     if C4 fails at z_0). Every candidate is checked against C1–C9 with the
     water-filling powers.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    heading_rad : float, optional
+        A fixed flight direction [rad].
+    heading_offset_rad : float, optional
+        Rotation from the direction to the HAPs [rad].
+    speed_factor : float, optional
+        Multiple of the minimum-power speed [1].
+    profile : {'auto', 'level', 'descend', 'climb'}, optional
+        The altitude profile [-].
+
+    Returns
+    -------
+    tuple of (N, 3) and (N,) arrays
+        The trajectory [m] and the speeds [m/s].
     """
     if profile not in ("auto", "level", "descend", "climb"):
         raise ValueError(f"profile must be 'auto', 'level', 'descend' or 'climb'; got {profile!r}")

@@ -19,6 +19,20 @@ def rate_slope(scn: Scenario, power_w, haps_to_beam_sq_m2):
 
     Minus the derivative of R(n) with respect to D² = ‖p_n − q_c^n‖²; with
     M^(k)(n) = R(n) at D², R̃ = M − N (D² − D_k²) ≤ R (R is convex in D²).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    power_w : float or array
+        Transmit power P_n [W].
+    haps_to_beam_sq_m2 : float or array
+        D_k² = ‖p_n − q_c^n‖² [m²].
+
+    Returns
+    -------
+    numpy.ndarray
+        N^(k)(n) [bit/s per m²].
     """
     d2 = np.asarray(haps_to_beam_sq_m2, float)
     pc = np.asarray(power_w, float) * scn.comm_gain_constant
@@ -26,14 +40,50 @@ def rate_slope(scn: Scenario, power_w, haps_to_beam_sq_m2):
 
 
 def rate_surrogate(scn: Scenario, power_w, ref_sq_m2, new_sq_m2):
-    """R̃(n) = M − N (D² − D_k²) [bit/s]: the first-order lower bound of R(n) in D² (before P4)."""
+    """R̃(n) = M − N (D² − D_k²) [bit/s]: the first-order lower bound of R(n) in D² (before P4).
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    power_w : float or array
+        Transmit power P_n [W].
+    ref_sq_m2 : float or array
+        D_k², where it is expanded [m²].
+    new_sq_m2 : float or array
+        D² [m²].
+
+    Returns
+    -------
+    numpy.ndarray
+        R̃(n) [bit/s].
+    """
     a = model.comm_gain_per_watt(scn, ref_sq_m2)
     m = model.rate_bps(scn, power_w, a)
     return m - rate_slope(scn, power_w, ref_sq_m2) * (np.asarray(new_sq_m2) - np.asarray(ref_sq_m2))
 
 
 def g4_linearization(h_k, speed_k_mps, h, speed_mps, v0_mps):
-    """g̃4 = h_k² + V_k²/v0² + 2h_k (h − h_k) + 2V_k/v0² (V − V_k): first-order lower bound of g4 (C̃3b)."""
+    """g̃4 = h_k² + V_k²/v0² + 2h_k (h − h_k) + 2V_k/v0² (V − V_k): first-order lower bound of g4 (C̃3b).
+
+    Parameters
+    ----------
+    h_k : float or array
+        h at the expansion point [1].
+    speed_k_mps : float or array
+        V_k at the expansion point [m/s].
+    h : float or array
+        h [1].
+    speed_mps : float or array
+        V [m/s].
+    v0_mps : float
+        Mean rotor induced velocity v0 [m/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        g̃4 [1].
+    """
     return (h_k ** 2 + speed_k_mps ** 2 / v0_mps ** 2 + 2 * h_k * (h - h_k)
             + 2 * speed_k_mps / v0_mps ** 2 * (speed_mps - speed_k_mps))
 
@@ -43,6 +93,24 @@ def g5_sq_gradient(haps_m, uav_m, heading_rad, alpha_rad, paper_form: bool = Fal
 
     [2(x_c − x_p), 2(y_c − y_p), 2 tan α ((x_c − x_p) sin γ − (y_c − y_p) cos γ)];
     ``paper_form`` returns eq (28) as printed (without the factor 2).
+
+    Parameters
+    ----------
+    haps_m : (N, 3) array
+        HAPs positions p_n [m].
+    uav_m : (N, 3) array
+        UAV positions q_n [m].
+    heading_rad : (N,) array
+        Headings γ_n [rad].
+    alpha_rad : float
+        Observation angle α [rad].
+    paper_form : bool, optional
+        Eq (28) as printed (without the factor 2) [-].
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3)
+        The gradient [m].
     """
     c = ph.beam_center(uav_m, heading_rad, alpha_rad)
     ex = c[:, 0] - haps_m[:, 0]
@@ -56,6 +124,26 @@ def c4_surrogate_lhs(haps_m, uav_m, heading_rad, alpha_rad, lin_uav_m, paper_gra
     """(g5 + g6)² − g̃5² − g̃6² [m²] at ``uav_m``, linearized at ``lin_uav_m`` (C̃4; both at the same heading).
 
     With the corrected gradient this upper-bounds (g5+g6)² − g5² − g6² = 2 g5 g6.
+
+    Parameters
+    ----------
+    haps_m : (N, 3) array
+        HAPs positions p_n [m].
+    uav_m : (N, 3) array
+        UAV positions q_n [m].
+    heading_rad : (N,) array
+        Headings γ_n [rad].
+    alpha_rad : float
+        Observation angle α [rad].
+    lin_uav_m : (N, 3) array
+        Where it is linearized [m].
+    paper_gradient : bool, optional
+        Use eq (28) as printed [-].
+
+    Returns
+    -------
+    numpy.ndarray, shape (N,)
+        The left-hand side [m²].
     """
     c = ph.beam_center(uav_m, heading_rad, alpha_rad)
     g5sq = ph.squared_distance(haps_m, c)

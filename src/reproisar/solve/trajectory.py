@@ -86,7 +86,26 @@ def structure_key(scn: Scenario, errata: Errata, solver_options: dict | None, dp
                   ) -> tuple:
     """What :meth:`TrajectoryProblem.set_scenario` cannot change: N, the errata, whether the DPP fast path is
     used, the heading model, whether C5 is a constraint (the corrected form needs it only for κ > 0), and the
-    solver options."""
+    solver options.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    errata : Errata
+        Which printed forms (P8) uses [-].
+    solver_options : dict or None
+        Clarabel's options [-].
+    dpp : str
+        The DPP choice [-].
+    heading_model : str
+        How the heading enters the step [-].
+
+    Returns
+    -------
+    tuple
+        The key [-].
+    """
     use_dpp = dpp == "always" or (dpp == "auto" and scn.n_slots <= DPP_MAX_SLOTS)
     has_c5 = errata.c5_form == "corrected" and scn.range_cos_beta_min > 0
     return (scn.n_slots, errata, use_dpp, heading_model, has_c5, repr(sorted((solver_options or {}).items())))

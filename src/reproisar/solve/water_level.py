@@ -20,7 +20,26 @@ def anchored_level(a, inv, lower, p_max, target):
     (2) r is that breakpoint's slot, so the level lies within P_max of 1/a_r; (3) in r's frame, d_n =
     (a_r − a_n)/(a_n a_r) is formed without the large terms, every slot with d_n > W (W = 2 P_max + max L plus
     the round-off of step 1) sits on its floor, every slot with d_n < −W at P_max, and the rest, all of one
-    magnitude, are solved by the breakpoint search. None when a check of that split fails."""
+    magnitude, are solved by the breakpoint search. None when a check of that split fails.
+
+    Parameters
+    ----------
+    a : (N,) array
+        Gain per watt a_n > 0 [1/W].
+    inv : (N,) array
+        1/a_n [W].
+    lower : (N,) array
+        Sensing floors L̃_n [W].
+    p_max : float
+        Peak power P_max [W].
+    target : float
+        Σ P_n, E^s/δ [W].
+
+    Returns
+    -------
+    tuple
+        (r, d, μ'): the anchor slot [1], d_n = 1/a_n − 1/a_r [W] and the level in r's frame [W].
+    """
     n = a.size
     owner = np.concatenate([np.arange(n), np.arange(n)])
     offset = np.concatenate([lower, np.full(n, p_max)])  # breakpoint = 1/a_owner + offset
@@ -50,7 +69,28 @@ def anchored_level(a, inv, lower, p_max, target):
 def solve_in_frame(a, r, lower, p_max, target, eps):
     """(r, d, μ') solved in slot r's frame d_n = 1/a_n − 1/a_r (see :func:`anchored_level`), or None when the
     split into floor, cap and near slots does not hold up (r is not at the water line). ``eps`` bounds how far
-    the level may be from r's band beyond 2 P_max."""
+    the level may be from r's band beyond 2 P_max.
+
+    Parameters
+    ----------
+    a : (N,) array
+        Gain per watt a_n > 0 [1/W].
+    r : int
+        The anchor slot [1].
+    lower : (N,) array
+        Sensing floors L̃_n [W].
+    p_max : float
+        Peak power P_max [W].
+    target : float
+        Σ P_n, E^s/δ [W].
+    eps : float
+        How far the level may lie from r's band beyond 2 P_max [W].
+
+    Returns
+    -------
+    tuple or None
+        (r, d, μ') as :func:`anchored_level` [1, W, W], or None.
+    """
     d = ((a[r] - a) / a) / a[r]  # 1/a_n − 1/a_r without forming 1/a_n: exact where a_n is close to a_r
     w = 2.0 * p_max + float(np.max(lower)) + 4.0 * eps
     at_floor, at_cap = d > w, d < -w
@@ -66,7 +106,24 @@ def solve_in_frame(a, r, lower, p_max, target, eps):
 
 def water_level(inv, lower, p_max, target) -> float:
     """The water level μ with Σ_n [μ − inv_n]_{L_n}^{P_max} = target, by the breakpoint search (see
-    :func:`capped_water_filling`), in the frame of ``inv`` (any shift of 1/a_n)."""
+    :func:`capped_water_filling`), in the frame of ``inv`` (any shift of 1/a_n).
+
+    Parameters
+    ----------
+    inv : (N,) array
+        1/a_n in any frame [W].
+    lower : (N,) array
+        Sensing floors L̃_n [W].
+    p_max : float
+        Peak power P_max [W].
+    target : float
+        Σ P_n, E^s/δ [W].
+
+    Returns
+    -------
+    float
+        μ [W].
+    """
     lo = np.sort(lower + inv)  # breakpoints where a slot leaves its floor (slope +1)
     hi = np.sort(inv + p_max)  # breakpoints where a slot reaches P_max (slope -1)
     n = lo.size
@@ -93,7 +150,28 @@ def water_level(inv, lower, p_max, target) -> float:
 
 def bisect_level(inv, lower, p_max, target, rtol=0.0, max_iter=200) -> float:
     """The water level by bisection on S(μ) = Σ_n [μ − inv_n]_{L_n}^{P_max} = target (the paper's footnote to
-    Prop. 1), in the frame of ``inv``; stops after ``max_iter`` halvings or at a relative width ``rtol``."""
+    Prop. 1), in the frame of ``inv``; stops after ``max_iter`` halvings or at a relative width ``rtol``.
+
+    Parameters
+    ----------
+    inv : (N,) array
+        1/a_n in any frame [W].
+    lower : (N,) array
+        Sensing floors L̃_n [W].
+    p_max : float
+        Peak power P_max [W].
+    target : float
+        Σ P_n, E^s/δ [W].
+    rtol : float, optional
+        Relative width at which it stops [1].
+    max_iter : int, optional
+        Most halvings [1].
+
+    Returns
+    -------
+    float
+        μ [W].
+    """
     lo_mu, hi_mu = float(np.min(lower + inv)), float(np.max(p_max + inv))
     for _ in range(max_iter):
         mid = 0.5 * (lo_mu + hi_mu)
