@@ -88,15 +88,17 @@ wildcard_constraints:
 SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
 
 
+def _package_path(p):
+    """A package file as a rule input: relative to the working directory when the package lies inside it (a
+    checkout's src/), so that a built tree moved with its package has nothing to do; absolute otherwise (a
+    package installed elsewhere stays where it is)."""
+    return os.path.relpath(p) if Path(p).resolve().is_relative_to(Path.cwd().resolve()) else str(p)
+
+
 def lib(script):
     """The library modules ``workflow/scripts/<script>`` can execute (its import closure, reproisar.jobs.files):
-    a rule's first input, so that editing a module reruns exactly the rules that can run it. Relative to the
-    working directory when the package lies inside it (a checkout's src/), so that a built tree moved with its
-    package has nothing to do; absolute otherwise (a package installed elsewhere stays where it is)."""
-    here = Path.cwd().resolve()
-    return [
-        os.path.relpath(p) if Path(p).resolve().is_relative_to(here) else p for p in F.script_files(SCRIPTS / script)
-    ]
+    a rule's first input, so that editing a module reruns exactly the rules that can run it."""
+    return [_package_path(p) for p in F.script_files(SCRIPTS / script)]
 
 
 RUN_FILES = ("summary.json", "slots.csv", "history.csv", "scenario.json")
@@ -263,7 +265,7 @@ def map_rounds_before(wildcards):
 def template(name):
     """A report template of the package (output/templates/<name>): an input of the rule that renders it, so that
     editing it reruns only that page."""
-    return os.path.relpath(_PKG / "output" / "templates" / name)
+    return _package_path(_PKG / "output" / "templates" / name)
 
 
 def _per_set(kind):

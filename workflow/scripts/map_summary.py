@@ -6,7 +6,7 @@ o = sm.output
 t = map_summary.summarize(map_design.map_config(sm.params.cfg), sm.input.record, dict(sm.params.sets),
                    {**{k: getattr(o, k) for k in map_summary.TABLE_NAMES},
                     "verdict_count": list(o.verdict_count), "boundaries_figure": list(o.boundaries_figure),
-                    "section": o.section},
+                    "page": o.page},
                    dict(zip(sm.params.sets, sm.input.claims)))
 with open(sm.log[0], "w") as log:
     print(f"{len(t['points'])} points; chosen: {t['chosen'].to_dict('records')}", file=log)
