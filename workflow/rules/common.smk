@@ -279,10 +279,7 @@ def _set_tables(table):
 #: page -> the files its context reads (reproisar.output.report.PAGES: one builder per page)
 PAGE_READS = {
     "summary": lambda: {"claims": "results/claims.csv"},
-    "figures": lambda: {
-        "claims": "results/claims.csv",
-        "images": [f"{ROOTS[SETS[0]]['figures']}/{f}.png" for f in FIGURES],
-    },
+    "figures": lambda: {"claims": "results/claims.csv"},  # it links the figures (rule all builds them), reads none
     "kinds": lambda: {"claims": "results/claims.csv"},
     "criteria": lambda: {},
     "sets": lambda: {"claims": "results/claims.csv", "consistency": _set_tables("consistency")},
