@@ -43,6 +43,7 @@ def tables(cfg: Mapping[str, Any], points: pd.DataFrame) -> dict[str, pd.DataFra
     pts["holding"] = sum(M.holds(pts, c).astype(int) for c in disc)
     placed = pts[pts.stage.isin(["design", *[f"refine_{r}" for r in range(len(rounds))]])]
     cands = R.candidate_rounds(map_cfg, placed, robust[:-1])
+    R.check_neighbours(map_cfg, cands, robust)
     rob = F.robustness(map_cfg, cands, pd.concat(robust, ignore_index=True))
     chosen = F.choose(rob)
     return {"points": pts, "coordinates": M.coordinate_ranges(cfg),

@@ -155,6 +155,9 @@ def pairs_after(map_cfg: Mapping[str, Any], design: pd.DataFrame, rounds: Sequen
                 raise ValueError(f"maps: refinement round {r} lacks point {idx} (pair {j}, {pr['claim_id']}): "
                                  "rerun that round")
             row = rows.iloc[[by_point[idx]]]
+            if not np.allclose(u_of(row)[0], midpoint(pr["u_hold"], pr["u_fail"]), rtol=0.0, atol=1e-9):
+                raise ValueError(f"maps: refinement point {idx} is not the midpoint of its pair {j} "
+                                 f"({pr['claim_id']}): it was drawn with another layout; rerun that round")
             if not bool(M.judged(row, pr["claim_id"]).iloc[0]):
                 pr["active"], pr["ended"] = False, f"midpoint {idx} did not judge the claim"
                 continue
@@ -208,6 +211,22 @@ def candidate_rounds(map_cfg: Mapping[str, Any], placed: pd.DataFrame, robust: S
         chosen |= set(c.point)
         rounds.append(c)
     return pd.concat(rounds, ignore_index=True)
+
+
+def check_neighbours(map_cfg: Mapping[str, Any], cands: pd.DataFrame, robust: Sequence[pd.DataFrame]) -> None:
+    """Raise ``ValueError`` unless each robustness round's rows (``robust[r]``) are the neighbours the layout
+    places around that round's candidates (``cands``, a ``round`` column): the same indices at the same
+    unit-cube points, so a record drawn with another layout is never summarized as if it were this one's."""
+    lay = layout(map_cfg)
+    for r, rows in enumerate(robust):
+        want = {i: u for job in range(lay["jobs"]) for i, _, u in neighbour_points(map_cfg, cands[cands["round"] == r],
+                                                                                  job, r)}
+        got = dict(zip(rows.point.astype(int), u_of(rows)))
+        wrong = sorted(set(want) ^ set(got)) or [i for i in sorted(want) if not np.allclose(got[i], want[i], rtol=0.0,
+                                                                                          atol=1e-9)]
+        if wrong:
+            raise ValueError(f"maps: robustness round {r}: point {wrong[0]} is not where the layout places it (it was "
+                             "drawn with another layout); rerun that round")
 
 
 def neighbour_points(map_cfg: Mapping[str, Any], cands: pd.DataFrame, job: int,
