@@ -3,6 +3,6 @@ from reproisar.jobs import map_design, maps
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 cfg = map_design.map_config(sm.params.cfg)
-r, jobs = int(sm.wildcards.round), int(cfg["maps"]["jobs"])
-rounds = [sm.input.rounds[k * jobs:(k + 1) * jobs] for k in range(r)]
+r = int(sm.wildcards.round)
+rounds = map_design.in_rounds(cfg, sm.input.rounds, r)
 maps.run_refine(cfg, r, int(sm.wildcards.job), sm.input.batches, rounds, sm.output[0], sm.log[0])

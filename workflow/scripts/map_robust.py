@@ -3,8 +3,6 @@ from reproisar.jobs import map_design, maps
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 cfg = map_design.map_config(sm.params.cfg)
-jobs = int(cfg["maps"]["jobs"])
-rounds = [sm.input.rounds[k * jobs:(k + 1) * jobs] for k in range(len(sm.input.rounds) // jobs)]
 r = int(sm.wildcards.round)
-robust = [sm.input.robust[k * jobs:(k + 1) * jobs] for k in range(r)]
+rounds, robust = map_design.in_rounds(cfg, sm.input.rounds), map_design.in_rounds(cfg, sm.input.robust, r)
 maps.run_robust(cfg, r, int(sm.wildcards.job), sm.input.batches, rounds, robust, sm.output[0], sm.log[0])

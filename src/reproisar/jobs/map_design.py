@@ -20,6 +20,14 @@ def map_config(cfg: Mapping[str, Any]) -> dict[str, Any]:
     return validate_config(dict(cfg), "the map's config")
 
 
+def in_rounds(cfg: Mapping[str, Any], files: Sequence, rounds: int | None = None) -> list[list]:
+    """A stage's flat list of job files split into its rounds, ``maps.jobs`` files each (the rules list them
+    round by round, job by job); ``rounds``: the first that many rounds, else all the list holds."""
+    jobs = int(cfg["maps"]["jobs"])
+    n = len(files) // jobs if rounds is None else rounds
+    return [list(files[k * jobs:(k + 1) * jobs]) for k in range(n)]
+
+
 def _judge(cfg, stage: str, points, out_csv, log_path, centres=None) -> pd.DataFrame:
     """Judge ``points`` ((index, unit-cube point) pairs), one log line each; write them with their stage."""
     rows = []
