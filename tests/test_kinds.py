@@ -98,7 +98,8 @@ def test_structural_claims_hold_on_the_box(scenario):
     for cid in GUARANTEED:
         v = verdicts[cid]
         if v.verdict == NOT_TESTABLE:
-            assert cid in DEPENDS_ON and DEPENDS_ON[cid] in v.evidence, (cid, scenario, v.evidence)
+            assert cid in DEPENDS_ON and v.depends_on == DEPENDS_ON[cid], (cid, scenario, v.evidence)
+            assert "the phenomenon it explains" in v.evidence, (cid, scenario, v.evidence)
             continue
         expected = REPRODUCED if REGISTRY[cid].kind == STRUCTURAL else NOT_REPRODUCED
         assert v.verdict == expected, (cid, scenario, v.evidence)

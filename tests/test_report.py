@@ -82,3 +82,14 @@ def test_verdicts_html_lists_only_that_figure(tmp_path):
          "verdict": "not reproduced"}])
     html = verdicts_html(claims, "fig9a_sum_rate_vs_snrmin")
     assert ">x<" in html and ">y<" not in html
+
+
+def test_the_committed_reproduction_md_keeps_its_limits():
+    """The REPRODUCTION.md the pipeline wrote: its first screen (to the first ## after the headline table) within
+    1 500 words, the whole within 8 000, and each claim named at most twice (its row and its figure's bullet)."""
+    from pathlib import Path
+
+    md = (Path(__file__).resolve().parents[1] / "REPRODUCTION.md").read_text(encoding="utf-8")
+    assert len(md.split("\n## ")[0].split()) <= 1500 and len(md.split()) <= 8000
+    named = {cid: len(re.findall(rf"\b{cid}\b", md)) for cid in REGISTRY}
+    assert max(named.values()) <= 2, {c: n for c, n in named.items() if n > 2}

@@ -50,7 +50,7 @@ def _with_dependency(claim: Claim, phenomenon: Claim) -> Claim:
     if phenomenon.verdict == REPRODUCED or claim.verdict == NOT_TESTABLE:
         return claim
     return replace(claim, verdict=NOT_TESTABLE, margin=float("nan"),
-                   evidence=f"not testable: it explains {phenomenon.claim_id}, which is {phenomenon.verdict} here "
+                   evidence=f"not testable: the phenomenon it explains is {phenomenon.verdict} here "
                             f"(its own test: {claim.verdict}; {claim.evidence})")
 
 
