@@ -89,7 +89,7 @@ SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
 
 
 def _package_path(p):
-    """A package file as a rule input: relative to the working directory when the package lies inside it (a
+    """A package file as an input of a rule, relative to the working directory when the package lies inside it (a
     checkout's src/), so that a built tree moved with its package has nothing to do; absolute otherwise (a
     package installed elsewhere stays where it is)."""
     return os.path.relpath(p) if Path(p).resolve().is_relative_to(Path.cwd().resolve()) else str(p)
