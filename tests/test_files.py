@@ -105,3 +105,8 @@ def test_reading_tables_to_judge_or_draw_never_imports_the_solver():
     edit reruns the runs and what reads them, not the judging of tables by itself."""
     for s in ("claims.py", "claims_merge.py", "figures.py", "reproduction.py"):
         assert not {m for m in closure(s) if m.startswith("solve/")}, s
+
+
+def test_the_guard_is_in_no_job_s_closure():
+    """The guard runs before the DAG (workflow/rules/guard.smk), never inside a job: editing it reruns nothing."""
+    assert not [p.name for p in SCRIPTS.glob("*.py") if "jobs/guard.py" in closure(p.name)]

@@ -1,0 +1,37 @@
+"""The guard as one call: before Snakemake builds its DAG, every run folder, image and table of the built tree
+whose files disagree with their checksums (truncated, edited) is invalidated, so that this invocation rebuilds
+it (``workflow/rules/guard.smk`` calls :func:`guard`; ``benchmarks/bench_guard.py`` times it on a built tree).
+Its own module, imported by no workflow script, so that editing it reruns no job."""
+
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+from ..study import config as C
+from ..study import scenario_sets as S
+from . import verify as R
+
+
+def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str = "results") -> list[str]:
+    """Invalidate what the tree of the scenario sets ``set_cfgs`` (set -> its validated config) holds corrupt:
+
+    - a run folder whose files disagree with the checksums in its summary.json, or whose recording does not
+      read back;
+    - a run's images: an edited or partial image file or a swapped recording reruns that run's imaging;
+    - an edited table (its checksum, written beside it, differs), in every folder of ``results`` that holds a
+      table, the run folders aside.
+
+    Under ``dry_run`` (Snakemake executes no job: -n, --lint, --report, --dag, --unlock, ...) it only names what
+    a real run would rebuild and changes no file. Returns the lines it printed."""
+    lines = []
+    for s, cfg in set_cfgs.items():
+        roots, ids = S.roots(s), C.all_run_ids(cfg)
+        lines += R.invalidate_corrupt_runs([f"{roots['runs']}/{r}" for r in ids],
+                                           {f"{roots['runs']}/{r}": f"{roots['recordings']}/{r}.rrd" for r in ids},
+                                           dry_run=dry_run, downstream=roots["check"])
+    lines += R.invalidate_corrupt_images(
+        [(f"{S.roots(s)['imaging']}/{r}.csv", f"{S.roots(s)['imaging']}/{r}.npz",
+          f"{S.roots(s)['recordings']}/imaging/{r}.rrd") for s, cfg in set_cfgs.items() for r in C.imaged_run_ids(cfg)],
+        dry_run=dry_run)
+    lines += R.invalidate_edited_tables(R.table_folders(results), dry_run=dry_run)
+    return lines
