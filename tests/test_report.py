@@ -40,8 +40,9 @@ def test_the_figure_page_names_each_claim_once_with_its_quote_and_figure(claims_
 
 
 def test_reproduction_md_names_each_claim_at_most_twice(claims_csv, tmp_path):
-    parts = [write_page(p, {"claims": claims_csv}, PARAMS, tmp_path / f"{p}.md") and tmp_path / f"{p}.md"
-             for p in ("summary", "figures")]
+    parts = [tmp_path / f"{p}.md" for p in ("summary", "figures")]
+    for part in parts:
+        write_page(part.stem, {"claims": claims_csv}, PARAMS, part)
     md = concatenate(parts, tmp_path / "REPRODUCTION.md")
     named = {cid: len(re.findall(rf"\b{cid}\b", md)) for cid in REGISTRY}
     assert max(named.values()) <= 2, {c: n for c, n in named.items() if n > 2}
