@@ -328,17 +328,19 @@ def test_run_ids_keep_close_grid_points_apart_and_refuse_empty_or_huge_names():
 def test_phase_one_stops_at_its_work_bound_and_says_so(monkeypatch):
     import reproisar.solve.infeasibility as inf
 
-    real = inf._worst
+    real = inf._floor_check
 
-    def never_feasible(scn, q, v, tol):  # every start and every SLSQP point reported infeasible
-        rep, worst = real(scn, q, v, tol)
+    def never_feasible(scn, q, v, tol):  # every start and every SCA point reported infeasible, and improving
+        rep, worst, merit = real(scn, q, v, tol)
         rep.violation[worst] = max(rep.violation[worst], 1.0)
-        return rep, worst
+        never_feasible.calls += 1
+        return rep, worst, 1.0 - 1e-6 * never_feasible.calls
 
-    monkeypatch.setattr(inf, "_worst", never_feasible)
+    never_feasible.calls = 0
+    monkeypatch.setattr(inf, "_floor_check", never_feasible)
     lines = []
     ev = inf.phase_one(Scenario(duration_s=10.0), maxiter=1, progress=lines.append)
-    assert ev.start_point is None and "3 of them stopped at the iteration bound of 1" in ev.message
+    assert ev.start_point is None and "3 of them stopped at the work bound of 1 solves" in ev.message
     assert lines and lines[0].startswith("phase I: 24 starts infeasible")
 
 

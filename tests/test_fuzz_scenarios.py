@@ -14,7 +14,7 @@ from reproisar.core.parameters import SPECS
 from reproisar.core.scenario import Scenario, ScenarioError
 from reproisar.core.status import NO_SOLUTION, SOLVED
 from reproisar.solve.ao import run_ao
-from reproisar.solve.infeasibility import certificate, power_floor_lower_bound_w
+from reproisar.solve.infeasibility import certificate, first_slot_speed_bound_mps, phase_one, power_floor_lower_bound_w
 
 #: the parameters the fuzz varies (the others stay at their defaults), each over its whole documented range
 #: (log-uniform where the range spans decades); N is kept small (T ≤ 4 s) so that each run is quick
@@ -87,7 +87,9 @@ def test_power_floor_bound_holds_on_random_reachable_trajectories(seed, x0, z0):
 def test_certificates_agree_with_their_constraint():
     for kw, name in ((dict(isarac_energy_j=0.01), "C4 with C9"), (dict(snr_min_db=60.0), "C4 with C8"),
                      (dict(uav_energy_j=100.0), "C3 with C6"), (dict(v_max_mps=0.5, z_min_m=400.0, uav_z0_m=400.0),
-                                                                "C6 with C2")):
+                                                                "C6 with C2"),
+                     (dict(azimuth_resolution_min_m=0.2, z_max_m=1000.0, uav_z0_m=1000.0, snr_min_db=-10.0,
+                           slot_s=0.05), "C6 with C1 and C2")):
         c = certificate(Scenario(**kw))
         assert c is not None and c.constraint == name and c.constraint.split()[-1] in c.message
     assert certificate(Scenario()) is None
@@ -104,34 +106,56 @@ def test_a_start_the_heuristic_misses_is_found_by_phase_one():
     assert check_solution(s, r.uav_m, r.speed_mps, r.power_w, r.heading_rad).feasible
 
 
-@settings(max_examples=20, deadline=None)
-@given(seed=st.integers(0, 2**32 - 1), heading=st.sampled_from((0, 90, 180, 270)),
-       profile=st.sampled_from(("level", "descend", "climb")), stop=st.booleans())
-def test_phase_one_jacobian_equals_the_one_variable_at_a_time_differences(seed, heading, profile, stop):
-    """Phase I's grouped forward differences (eight evaluations) give the Jacobian that stepping one variable at a
-    time gives, also at the bounds and with a hovering slot (whose heading reaches further back: the fallback)."""
-    import reproisar.solve.infeasibility as inf
+@given(st.sampled_from([0.05, 0.1, 0.25, 0.5, 1.0]), st.floats(10.0, 500.0), st.floats(0.1, 2.0),
+       st.floats(-0.999, 0.999))
+def test_the_first_slot_speed_bound_is_tight(slot_s, z0, d_az, shortfall):
+    """Slot 1 at the bound, flown straight down, meets C6 (so the bound is no larger than needed); any slower
+    first slot fails C6 even with the deepest descent C1 allows (so it is a bound)."""
+    s = Scenario(slot_s=slot_s, uav_z0_m=z0, azimuth_resolution_min_m=d_az, duration_s=2.0)
+    bound = first_slot_speed_bound_mps(s)
+    q0 = model.uav_start(s)
 
-    scn = Scenario(duration_s=6.0)
-    N = scn.n_slots
-    unpack, violations, constraints, constraints_jac, bounds = inf._merit_functions(scn)
-    q, v = inf._start(scn, heading, profile, 1.0)
+    def c6_first_slot(v1):
+        q = np.tile(q0, (s.n_slots, 1))
+        q[0, 2] = max(q0[2] - v1 * s.slot_s, s.z_min_m)
+        q[1:, 2] = q[0, 2]
+        geo = model.geometry(s, q, np.zeros(s.n_slots))
+        return model.azimuth_resolution_m(s, geo, np.full(s.n_slots, v1))[0] / s.azimuth_resolution_min_m - 1
+
+    assert c6_first_slot(bound) <= 1e-9
+    slower = bound * (1 - 1e-3 * (1 + shortfall))
+    assert c6_first_slot(slower) > 0
+
+
+@settings(max_examples=10, deadline=None)
+@given(st.integers(0, 2 ** 32 - 1), st.floats(0.0, 50.0))
+def test_phase_ones_problem_is_solved_at_any_linearization_point(seed, jitter_m):
+    """Phase I's form of (P8) puts its slack on every constraint that can fail, so Clarabel returns a point
+    ('optimal', or 'optimal_inaccurate', which phase I also judges on C1–C9) around any point, feasible or not."""
+    from reproisar.core import physics as ph
+    from reproisar.solve.compiled import problem_for
+    from reproisar.solve.trajectory import Linearization
+
+    s = Scenario(duration_s=6.0, snr_min_db=18.0)
     rng = np.random.default_rng(seed)
-    q = q + rng.normal(0.0, 5.0, q.shape)
-    if stop:
-        q[N // 2] = q[N // 2 - 1]  # hovering in one slot: no flight direction of its own
-    q[:, 2] = np.clip(q[:, 2], scn.z_min_m, scn.z_max_m)
-    x = np.concatenate([q.ravel() / 1000.0, np.clip(v / scn.v_max_mps + rng.normal(0, 0.1, N), 0.0, 1.0), [0.1]])
-    jac = constraints_jac(x)
-    h = np.sqrt(np.finfo(float).eps) * np.where(x >= 0, 1.0, -1.0) * np.maximum(1.0, np.abs(x))
-    lo = np.array([-np.inf if b[0] is None else b[0] for b in bounds])
-    hi = np.array([np.inf if b[1] is None else b[1] for b in bounds])
-    h = np.where((x + h > hi) | (x + h < lo), -h, h)
-    f0 = constraints(x)
-    dense = np.empty_like(jac)
-    for j in range(x.size):
-        xj = x.copy()
-        xj[j] += h[j]
-        dense[:, j] = (constraints(xj) - f0) / h[j]
-    # the same differences, up to the C8/C9 rows' log taken after (not before) the difference: O(h) relative
-    np.testing.assert_allclose(jac, dense, rtol=1e-5, atol=1e-6 * np.abs(dense).max())
+    q = model.uav_start(s) + np.cumsum(rng.normal(0.0, 20.0, (s.n_slots, 3)), axis=0)
+    q[:, 2] = np.clip(q[:, 2] + rng.normal(0.0, jitter_m, s.n_slots), s.z_min_m, s.z_max_m)
+    v = rng.uniform(0.0, s.v_max_mps, s.n_slots)
+    prob = problem_for(s, phase_one=True)
+    lin = Linearization(q, v, ph.induced_velocity_ratio(v, s.v0_mps), ph.flight_heading(q, model.uav_start(s)),
+                        np.full(s.n_slots, s.p_max_w))
+    step = prob.solve(lin, 200.0)
+    assert step.status in ("optimal", "optimal_inaccurate") and np.isfinite(step.worst_bound)
+    assert np.all(np.abs(step.uav_m - q) <= 200.0 + 1e-6)
+
+
+@pytest.mark.slow
+def test_phase_one_finds_a_start_at_600_slots():
+    """At N = 600 phase I solves problems of (P8)'s size (a dense SLSQP took about 22 s per iteration there)."""
+    s = Scenario(duration_s=60.0, slot_s=0.1, snr_min_db=15.0, p_max_w=76.0, uav_z0_m=286.0)
+    assert certificate(s) is None
+    ev = phase_one(s)
+    assert ev.start_point is not None
+    q, v = ev.start_point
+    floor = model.bistatic_power_floor(s, model.geometry(s, q))
+    assert check_solution(s, q, v, floor).feasible

@@ -292,7 +292,8 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
 
     ``progress`` is called with each :class:`IterationRecord` as it happens, ``phase_progress`` with a line
     of text as phase I goes (it runs only when the start heuristic fails, for at most 3 ×
-    ``options.phase_one_max_iter`` SLSQP iterations). At most ``options.max_solves`` (P8) solves are made in all.
+    ``options.phase_one_max_iter`` solves of a problem of (P8)'s size). At most ``options.max_solves`` (P8)
+    solves are made in all.
     ``initial`` overrides the initial (q, V) (it is checked like any iterate).
     ``problem`` reuses an already built :class:`TrajectoryProblem` for ``scn``.
     The returned solution has passed :func:`~reproisar.core.feasibility.check_solution`;

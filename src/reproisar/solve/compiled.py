@@ -10,7 +10,8 @@ from ..core.scenario import Scenario
 from .options import COMPILED_CACHE_SIZE, Errata
 from .trajectory import TrajectoryProblem, structure_key
 
-#: compiled (P8)s of this process, by structure (most recently used last); at most COMPILED_CACHE_SIZE are kept
+#: compiled (P8)s (and phase I forms) of this process, by structure (most recently used last); at most
+#: COMPILED_CACHE_SIZE are kept
 _CACHE: dict[tuple, TrajectoryProblem] = {}
 
 
@@ -38,7 +39,8 @@ def cached() -> int:
 
 def problem_for(scn: Scenario, errata: Errata = Errata(), solver_options: dict | None = None,
                 dpp: Literal["auto", "always", "never"] = "auto",
-                heading_model: Literal["frozen", "linearized"] = "frozen") -> TrajectoryProblem:
+                heading_model: Literal["frozen", "linearized"] = "frozen", phase_one: bool = False
+                ) -> TrajectoryProblem:
     """(P8) for ``scn``: the process's compiled problem of the same structure with the scenario's constants
     filled in (:meth:`TrajectoryProblem.set_scenario`), or a new one.
 
@@ -58,16 +60,20 @@ def problem_for(scn: Scenario, errata: Errata = Errata(), solver_options: dict |
         Whether to build (P8) with cvxpy Parameters (DPP) [-].
     heading_model : {'frozen', 'linearized'}, optional
         How the beam heading enters the step [-].
+    phase_one : bool, optional
+        Phase I's form of the problem (:class:`TrajectoryProblem`) [-].
 
     Returns
     -------
     TrajectoryProblem
         (P8), with the scenario's constants [-].
     """
-    key = structure_key(scn, errata, solver_options, dpp, heading_model)
+    if phase_one:
+        errata = Errata()  # phase I's form always has the corrected errata
+    key = structure_key(scn, errata, solver_options, dpp, heading_model, phase_one)
     prob = _CACHE.pop(key, None)
     if prob is None:
-        prob = TrajectoryProblem(scn, errata, solver_options, dpp, heading_model)
+        prob = TrajectoryProblem(scn, errata, solver_options, dpp, heading_model, phase_one)
     else:
         prob.set_scenario(scn)
     if prob.use_dpp:

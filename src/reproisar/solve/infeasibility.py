@@ -9,8 +9,9 @@ normalized violation it reached (the number a reader needs to judge how close it
 
 Certificates (each a lower bound over every trajectory allowed by C1, C2 and C7):
 
-* **C6 with C2 and C7** -- C6 needs V_n ≥ λ z_n / (d_min^a T_w cos α) ≥ that at z_min; above V
-  no speed is allowed.
+* **C6 with C1, C2 and C7 at slot 1** -- C6 needs V_n ≥ c z_n with c = λ / (d_min^a T_w cos α), and
+  z_n ≥ z_min (C7); in slot 1, C1 also gives z_1 ≥ z_0 − V_1 δ, so V_1 ≥ c (z_0 − V_1 δ), i.e.
+  V_1 ≥ c z_0 / (1 + c δ). Above V (C2) no first slot is allowed. (The bound at z_min holds in every slot.)
 * **C3 with C6** -- the propulsion energy is at least N δ min P(V) over the speeds C6 allows at
   z_min (eq 4), so above E no trajectory is allowed.
 * **C4 with C8 / C9** -- the power floor of slot n is L̃_n = SNR_min ‖p_n − q_c^n‖² ‖q_n − q_c^n‖² / K
@@ -19,13 +20,13 @@ Certificates (each a lower bound over every trajectory allowed by C1, C2 and C7)
   (‖q_0 − p_n‖_xy − n δ V − z_max tan α, at least 0). A floor above P_max in some slot (C8), or a
   floor energy Σ L_n δ above E^s (C9), is a certificate.
 
-Phase I minimizes, over (q, V) inside the bounds of C2 and C7, the largest violation of C1, C3,
-C5, C6 and, with the powers set to their floor L̃_n (so C4 holds), of C8 and C9 in log form. It
-runs scipy's SLSQP from the start family of :data:`PHASE_ONE_STARTS` and keeps the best point,
-judged by :func:`reproisar.core.feasibility.check_solution` on the original constraints. SLSQP gets the
-merit's Jacobian from grouped forward differences: each violation of slot n depends on slots n and n − 1
-only, so stepping one kind of variable in every other slot at once gives the whole Jacobian in eight
-evaluations at any N (the same numbers as stepping one variable at a time; 4N + 1 evaluations before).
+Phase I judges the straight starts of :data:`PHASE_ONE_STARTS`, then refines the best three by an SCA:
+phase I's form of (P8) (:class:`reproisar.solve.trajectory.TrajectoryProblem` with ``phase_one=True``)
+minimizes the largest normalized violation w of C1, C3, C5, C6, C8 and C9 over the trajectory, the speeds
+and the powers, with C4's surrogate met exactly, inside a trust region. A step is kept when it lowers the
+largest violation other than C4's, judged by :func:`reproisar.core.feasibility.check_solution` on the
+original constraints with the powers at their floor L̃_n (so C4 holds). Each solve is a cone program of
+(P8)'s size solved by Clarabel, so phase I's cost grows like (P8)'s; its work bound is a count of solves.
 """
 
 from __future__ import annotations
@@ -35,7 +36,6 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import minimize
 
 from ..core import model
 from ..core import physics as ph
@@ -87,6 +87,26 @@ def power_floor_lower_bound_w(scn: Scenario) -> np.ndarray:
     return ph.bistatic_power_floor(d_p2, d_q2, scn.snr_min, scn.sar_link_constant)
 
 
+def first_slot_speed_bound_mps(scn: Scenario) -> float:
+    """The least speed C6 and C1 allow in slot 1: V_1 ≥ max(c z_min, c z_0 / (1 + c δ)) [m/s].
+
+    C6 is λ z_1 ≤ d_min^a T_w cos α V_1, i.e. V_1 ≥ c z_1 with c = λ / (d_min^a T_w cos α); C1 bounds the
+    descent of slot 1 by its own speed, z_1 ≥ z_0 − V_1 δ, and C7 gives z_1 ≥ z_min.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+
+    Returns
+    -------
+    float
+        The bound on V_1 [m/s].
+    """
+    c = scn.min_speed_for_azimuth_per_m
+    return max(c * scn.z_min_m, c * scn.uav_z0_m / (1.0 + c * scn.slot_s))
+
+
 def certificate(scn: Scenario) -> Evidence | None:
     """A closed-form proof that ``scn`` has no feasible point, or None (see the module docstring).
 
@@ -105,6 +125,13 @@ def certificate(scn: Scenario) -> Evidence | None:
         return Evidence("certificate", "C6 with C2",
                         f"C6 (azimuth resolution) needs V ≥ {v_c6:.6g} m/s even at z_min = {scn.z_min_m:g} m, above "
                         f"the speed limit V = {scn.v_max_mps:g} m/s (C2)", (v_c6 - scn.v_max_mps) / scn.v_max_mps)
+    v_first = first_slot_speed_bound_mps(scn)
+    if v_first > scn.v_max_mps:
+        return Evidence("certificate", "C6 with C1 and C2",
+                        f"C6 (azimuth resolution) with C1 needs V_1 ≥ c z_0 / (1 + c δ) = {v_first:.6g} m/s in the "
+                        f"first slot (c = {scn.min_speed_for_azimuth_per_m:.6g} s⁻¹, z_0 = {scn.uav_z0_m:g} m, "
+                        f"δ = {scn.slot_s:g} s: the UAV cannot descend far enough in one slot), above the speed "
+                        f"limit V = {scn.v_max_mps:g} m/s (C2)", (v_first - scn.v_max_mps) / scn.v_max_mps)
     # eq (4) has one minimum (V*), so its least value over [v_c6, V] is at V* clipped to the interval: exact,
     # not the smallest value of a grid (which overestimates it and could call a feasible scenario infeasible)
     v_best = min(max(model.min_power_speed(scn), v_c6), scn.v_max_mps)
@@ -141,6 +168,11 @@ def certificate(scn: Scenario) -> Evidence | None:
 #: altitude profile, speed factor × the minimum-power speed)
 PHASE_ONE_STARTS = tuple((h, prof, f) for prof in ("level", "descend", "climb") for h in (0, 90, 180, 270)
                          for f in (1.0, 3.0))
+#: phase I's SCA stops once every normalized violation but C4's (which the floor powers meet) is below −this:
+#: a start with a margin, not one on the boundary of the feasible set [1]
+PHASE_ONE_MARGIN = 1e-3
+#: phase I's trust region: the first radius and its range [m] (the AO's defaults, AOOptions)
+PHASE_ONE_TRUST_REGION_M, PHASE_ONE_TRUST_REGION_RANGE_M = 200.0, (0.05, 5000.0)
 
 
 def _floor_powers(scn: Scenario, q, gamma=None):
@@ -166,124 +198,62 @@ def _start(scn: Scenario, heading_offset_deg: float, profile: str, speed_factor:
     return q, np.full(scn.n_slots, v)
 
 
-def _merit_functions(scn: Scenario):
-    """Phase I's merit: ``unpack``, ``violations`` (the vector bounded by t), ``constraints`` (t − violations ≥ 0),
-    its Jacobian ``constraints_jac`` and the ``bounds``, over x = (q [km], V/V_max, t)."""
-    N = scn.n_slots
-    KM = 1000.0
-    q0 = model.uav_start(scn)
-    vd = scn.v_max_mps * scn.slot_s
-    lo = np.r_[np.tile([-np.inf, -np.inf, scn.z_min_m / KM], N), np.zeros(N), -np.inf]
-    hi = np.r_[np.tile([np.inf, np.inf, scn.z_max_m / KM], N), np.ones(N), np.inf]
-
-    def unpack(x):
-        return x[: 3 * N].reshape(N, 3) * KM, x[3 * N: 4 * N] * scn.v_max_mps, x[-1]
-
-    def slot_terms(x):
-        """Every per-slot term of the violations: row n depends on slots n and n − 1 only (their positions
-        through C1 and the flight heading, its own speed), as long as every horizontal step is longer than the
-        heading's ε (``ph.flight_heading``)."""
-        q, v, _ = unpack(x)
-        prev = ph.previous_positions(q, q0)
-        c1 = (np.linalg.norm(q - prev, axis=1) - v * scn.slot_s) / vd
-        prop = model.propulsion_power(scn, np.maximum(v, 0.0)) * scn.slot_s / scn.uav_energy_j
-        geo = model.geometry(scn, q)
-        c5 = model.range_resolution_m(scn, geo) / scn.range_resolution_min_m - 1
-        c6 = (scn.wavelength_m * q[:, 2] - scn.azimuth_resolution_min_m * scn.cpi_s
-              * math.cos(scn.observation_angle_rad) * v) / (scn.azimuth_resolution_min_m * scn.v_max_mps)
-        floor = model.bistatic_power_floor(scn, geo)
-        return np.stack([c1, prop, c5, c6, floor]), float(np.hypot(*(q - prev)[:, :2].T).min())
-
-    def assemble(terms):
-        c1, prop, c5, c6, floor = terms
-        c3 = float(np.sum(prop)) - 1
-        c8 = np.log(floor / scn.p_max_w)
-        c9 = math.log(float(np.sum(floor)) * scn.slot_s / scn.isarac_energy_j)
-        return np.concatenate([c1, [c3], c5, c6, c8, [c9]])
-
-    def violations(x):
-        return assemble(slot_terms(x)[0])
-
-    def constraints(x):  # t − violation ≥ 0
-        return x[-1] - violations(x)
-
-    def step(x):
-        """scipy's 2-point step (√ε · max(1, |x|), with the sign of x), reversed where it would leave the bounds."""
-        h = math.sqrt(np.finfo(float).eps) * np.where(x >= 0, 1.0, -1.0) * np.maximum(1.0, np.abs(x))
-        return np.where((x + h > hi) | (x + h < lo), -h, h)
-
-    def constraints_jac(x):
-        """∂(t − violations)/∂x by forward differences, eight evaluations at any N: the variables of one kind
-        (x, y, z or V) in every other slot are stepped together, since row n sees slots n and n − 1 only;
-        C3 and C9, the sums over slots, follow from the per-slot terms. A horizontal step too short for a
-        flight heading (which then reaches further back) falls back to one variable at a time."""
-        x = np.asarray(x, dtype=float)
-        f0, shortest = slot_terms(x)
-        n_rows = 4 * N + 2
-        h = step(x)
-        jac = np.zeros((n_rows, x.size))
-        jac[:, -1] = 1.0
-        if shortest <= 1e-9 + 2.0 * abs(h[: 3 * N]).max() * KM:  # a stop within reach of the step: dense
-            v0 = assemble(f0)
-            for j in range(x.size - 1):
-                xj = x.copy()
-                xj[j] += h[j]
-                jac[:, j] = -(assemble(slot_terms(xj)[0]) - v0) / h[j]
-            return jac
-        slots = np.arange(N)
-        floor0 = f0[4]
-        for kind in range(4):
-            for parity in (0, 1):
-                group = slots[slots % 2 == parity]
-                cols = 3 * group + kind if kind < 3 else 3 * N + group
-                xj = x.copy()
-                xj[cols] += h[cols]
-                d = (slot_terms(xj)[0] - f0)  # (5, N)
-                for rows_of, owner in ((slots, slots), (slots[1:], slots[:-1])):  # row m from slot m and m − 1
-                    sel = owner % 2 == parity
-                    m, s = rows_of[sel], owner[sel]
-                    col = 3 * s + kind if kind < 3 else 3 * N + s
-                    dd = d[:, m] / h[col]
-                    jac[m, col] = -dd[0]  # C1
-                    jac[N, col] -= dd[1]  # C3: Σ of the per-slot propulsion terms
-                    jac[N + 1 + m, col] = -dd[2]  # C5
-                    jac[2 * N + 1 + m, col] = -dd[3]  # C6
-                    jac[3 * N + 1 + m, col] = -dd[4] / floor0[m]  # C8 = log(L_n / P_max)
-                    jac[-1, col] -= dd[4] / floor0.sum()  # C9 = log(Σ L_n δ / E^s)
-        return jac
-
-    bounds = ([(None, None), (None, None), (scn.z_min_m / KM, scn.z_max_m / KM)] * N + [(0.0, 1.0)] * N
-              + [(None, None)])
-    return unpack, violations, constraints, constraints_jac, bounds
-
-
-def _last_unit(x):
-    """The gradient of Phase I's objective t (the last variable)."""
-    g = np.zeros_like(x)
-    g[-1] = 1.0
-    return g
-
-
-def _worst(scn: Scenario, q, v, tol: float):
+def _floor_check(scn: Scenario, q, v, tol: float):
+    """C1–C9 at the floor powers (so C4 holds) and the flight headings: the report, the worst constraint and the
+    merit, the worst normalized violation other than C4's."""
     rep = check_solution(scn, q, v, np.minimum(_floor_powers(scn, q), np.finfo(float).max), None, tol)
     worst = max(rep.violation, key=rep.violation.get)
-    return rep, worst
+    merit = max(val for name, val in rep.violation.items() if name != "C4")
+    return rep, worst, merit
+
+
+def _refine(scn: Scenario, q, v, tol: float, maxiter: int, tick):
+    """Phase I's SCA from (q, V): at most ``maxiter`` solves of phase I's form of (P8), each step kept only if
+    it lowers the merit of :func:`_floor_check` (its trust region then grows, else it shrinks). Stops when the
+    merit reaches −:data:`PHASE_ONE_MARGIN`, when the trust region falls below its smallest value, or at
+    ``maxiter``. Returns (q, V, report, worst, solves, whether it stopped at ``maxiter``)."""
+    from .compiled import problem_for  # cvxpy is imported only when phase I runs
+    from .trajectory import Linearization
+
+    prob = problem_for(scn, phase_one=True)
+    rep, worst, merit = _floor_check(scn, q, v, tol)
+    tr, (tr_min, tr_max) = PHASE_ONE_TRUST_REGION_M, PHASE_ONE_TRUST_REGION_RANGE_M
+    solves = 0
+    while merit > -PHASE_ONE_MARGIN and tr >= tr_min:
+        if solves >= maxiter:
+            return q, v, rep, worst, solves, True
+        lin = Linearization(q, v, ph.induced_velocity_ratio(v, scn.v0_mps), ph.flight_heading(q, model.uav_start(scn)),
+                            np.full(scn.n_slots, scn.p_max_w))
+        step = prob.solve(lin, tr)
+        solves += 1
+        tick(solves)
+        if step.uav_m is not None:  # 'optimal' or 'optimal_inaccurate': the check below judges it
+            vv = np.clip(step.speed_mps, 0.0, scn.v_max_mps)
+            rep_c, worst_c, merit_c = _floor_check(scn, step.uav_m, vv, tol)
+            if merit_c < merit:
+                q, v, rep, worst, merit = step.uav_m, vv, rep_c, worst_c, merit_c
+                tr = min(tr * 2.0, tr_max)
+                continue
+        tr /= 4.0
+    return q, v, rep, worst, solves, False
 
 
 def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter: int = 100,
               progress=None) -> Evidence:
-    """Search for a feasible (q, V): every start of :data:`PHASE_ONE_STARTS`, then SLSQP from the best.
+    """Search for a feasible (q, V): every start of :data:`PHASE_ONE_STARTS`, then phase I's SCA from the best.
 
     Every start is judged by :func:`~reproisar.core.feasibility.check_solution` at the floor powers; the
-    ``refine`` starts with the smallest worst violation are then refined by SLSQP on the Phase-I
-    merit (``maxiter`` iterations each). Returns an :class:`Evidence` of kind 'phase_one': with
-    ``start_point`` set (worst violation ≤ ``tol``) when a feasible point was found, else with the
-    smallest worst normalized violation reached and its constraint.
+    ``refine`` starts with the smallest worst violation are then refined by the SCA of phase I's form of (P8)
+    (:class:`~reproisar.solve.trajectory.TrajectoryProblem` with ``phase_one=True``, solved by Clarabel: the
+    largest normalized violation minimized over the same surrogates), at most ``maxiter`` solves each.
+    Returns an :class:`Evidence` of kind 'phase_one': with ``start_point`` set (worst violation ≤ ``tol``)
+    when a feasible point was found, else with the smallest worst normalized violation reached and its
+    constraint.
 
-    Work bound: ``refine`` × ``maxiter`` SLSQP iterations, a count and not a time, so that the evidence
-    (and every result built on it) is the same on every machine; a refinement that reaches ``maxiter``
-    is said to in the evidence. ``progress`` (a callable taking one line of text) hears of each stage, and
-    of each SLSQP run every 5 s (the only use of the clock).
+    Work bound: ``refine`` × ``maxiter`` solves of a problem of (P8)'s size, a count and not a time, so
+    that the evidence (and every result built on it) is the same on every machine; a refinement that
+    reaches ``maxiter`` is said to in the evidence. ``progress`` (a callable taking one line of text) hears
+    of each stage, and of each refinement every 5 s (the only use of the clock).
 
     Parameters
     ----------
@@ -292,9 +262,9 @@ def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter:
     tol : float, optional
         Feasibility tolerance on each normalized violation [1].
     refine : int, optional
-        Starts refined by SLSQP [1].
+        Starts refined by the SCA [1].
     maxiter : int, optional
-        SLSQP iterations per refined start [1].
+        Solves per refined start [1].
     progress : callable, optional
         Called with a line of text per stage [-].
 
@@ -306,55 +276,41 @@ def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter:
     """
     say = progress if progress is not None else (lambda _msg: None)
     t0 = time.perf_counter()
-    unpack, violations, constraints, constraints_jac, bounds = _merit_functions(scn)
     n_starts = len(PHASE_ONE_STARTS)
     best = (math.inf, "", None)
     scored = []
     for k, (h, prof, f) in enumerate(PHASE_ONE_STARTS, start=1):
         q, v = _start(scn, h, prof, f)
         with np.errstate(all="ignore"):
-            rep, worst = _worst(scn, q, v, tol)
+            rep, worst, _ = _floor_check(scn, q, v, tol)
         if rep.violation[worst] <= tol:
             return Evidence("phase_one", "", f"phase I: start {k} of {n_starts} (heading {h:+d}°, {prof}, "
                             f"×{f:g} speed) is feasible", rep.violation[worst], k, (q, v))
-        scored.append((rep.violation[worst], worst, q, v))
+        scored.append((rep.violation[worst], k, q, v))
         best = min(best, (rep.violation[worst], worst, (q, v)), key=lambda b: b[0])
-    scored.sort(key=lambda r: r[0])
-    say(f"phase I: {n_starts} starts infeasible (best worst violation {best[0]:.3e} in {best[1]}); SLSQP from the "
-        f"best {refine} ({4 * scn.n_slots + 1} variables, at most {maxiter} iterations each)")
+    scored.sort(key=lambda r: (r[0], r[1]))
+    say(f"phase I: {n_starts} starts infeasible (best worst violation {best[0]:.3e} in {best[1]}); the SCA from "
+        f"the best {refine} (phase I's form of (P8), at most {maxiter} solves each)")
     at_bound = 0
     for j, (_, _, q, v) in enumerate(scored[:refine], start=1):
-        last = [time.perf_counter(), 0]
+        last = [time.perf_counter()]
 
-        def tick(*_args, j=j, last=last):
-            last[1] += 1
+        def tick(solves, j=j, last=last):
             now = time.perf_counter()
             if now - last[0] >= 5.0:
                 last[0] = now
-                say(f"phase I: SLSQP {j} of {refine}, iteration {last[1]} of at most {maxiter}, "
-                    f"{now - t0:.0f} s")
-        x0 = np.concatenate([q.ravel() / 1000.0, v / scn.v_max_mps, [0.0]])
+                say(f"phase I: SCA {j} of {refine}, solve {solves} of at most {maxiter}, {now - t0:.0f} s")
         with np.errstate(all="ignore"):
-            x0[-1] = float(np.nanmax(violations(x0)))
-            if not math.isfinite(x0[-1]):
-                continue
-            res = minimize(lambda x: x[-1], x0, jac=_last_unit, method="SLSQP", bounds=bounds, callback=tick,
-                           constraints=[{"type": "ineq", "fun": constraints, "jac": constraints_jac}],
-                           options={"maxiter": maxiter})
-            at_bound += int(res.nit >= maxiter)
-            qq, vv, _ = unpack(res.x)
-            if not np.all(np.isfinite(qq)):
-                continue
-            vv = np.clip(vv, 0.0, scn.v_max_mps)
-            rep, worst = _worst(scn, qq, vv, tol)
+            qq, vv, rep, worst, _, stopped = _refine(scn, q, v, tol, maxiter, tick)
+        at_bound += int(stopped)
         if rep.violation[worst] < best[0]:
             best = (rep.violation[worst], worst, (qq, vv))
         if best[0] <= tol:
-            return Evidence("phase_one", "", f"phase I: SLSQP from the {n_starts} starts' best found a feasible "
+            return Evidence("phase_one", "", f"phase I: the SCA from the {n_starts} starts' best found a feasible "
                             "start", best[0], n_starts, best[2])
-    bound = f", {at_bound} of them stopped at the iteration bound of {maxiter}" if at_bound else ""
+    bound = f", {at_bound} of them stopped at the work bound of {maxiter} solves" if at_bound else ""
     return Evidence("phase_one", best[1] or "initial trajectory",
-                    f"phase I ({n_starts} starts, SLSQP from the best {refine}{bound}) reached a worst normalized "
+                    f"phase I ({n_starts} starts, the SCA from the best {refine}{bound}) reached a worst normalized "
                     "violation "
                     f"of {best[0]:.3e} in {best[1] or '?'} (tol {tol:g}); no certificate of infeasibility applies, "
                     "so the scenario may still be feasible", best[0], n_starts)

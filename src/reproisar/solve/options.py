@@ -32,10 +32,13 @@ class Errata:
                 raise ValueError(f"Errata.{name} must be 'corrected' or 'paper'; got {v!r}")
 
 
-#: peak-memory model of one AO run [bytes], fitted to peak RSS measured on 2026-12-13 (Python 3.11, cvxpy
-#: 1.9.3, Clarabel 0.11.1): 150 MiB of interpreter and libraries, 0.047 MiB per slot when (P8) is
+#: peak-memory model of one AO run, phase I included [bytes], fitted to peak RSS measured on 2026-12-13 (Python
+#: 3.11, cvxpy 1.9.3, Clarabel 0.11.1): 150 MiB of interpreter and libraries, 0.047 MiB per slot when (P8) is
 #: re-canonicalized per solve (N = 240..2400: 151..251 MiB), and 0.0024 MiB per slot² for the one-time DPP
-#: compile (N = 200: 236 MiB; N = 1200: 3.6 GB). The estimate adds a 50 % margin.
+#: compile (N = 200: 236 MiB; N = 1200: 3.6 GB). Phase I solves a problem of (P8)'s size
+#: (:mod:`reproisar.solve.infeasibility`); with DPP the process keeps its compile beside (P8)'s, so the DPP term
+#: counts twice, and without DPP one problem is built at a time. Measured on 2026-12-18 (runs that went through
+#: phase I): N = 200 (DPP) 250 MiB, N = 2400 245 MiB. The estimate adds a 50 % margin.
 _MEM_BASE_B, _MEM_PER_SLOT_B, _MEM_DPP_PER_SLOT2_B, _MEM_MARGIN = 150 * 2 ** 20, 0.047 * 2 ** 20, 0.0024 * 2 ** 20, 1.5
 
 
@@ -55,25 +58,15 @@ def memory_estimate_bytes(n_slots: int, use_dpp: bool) -> float:
         The estimate [bytes].
     """
     n = float(n_slots)
-    per = _MEM_PER_SLOT_B * n + (_MEM_DPP_PER_SLOT2_B * n * n if use_dpp else 0.0)
+    per = _MEM_PER_SLOT_B * n + (_DPP_PROBLEMS * _MEM_DPP_PER_SLOT2_B * n * n if use_dpp else 0.0)
     return _MEM_MARGIN * (_MEM_BASE_B + per)
 
 
-#: how many compiled (P8)s a process keeps (reproisar.solve.compiled); only DPP problems (N ≤ DPP_MAX_SLOTS) are kept
+#: how many compiled problems a process keeps (reproisar.solve.compiled): (P8) and phase I's form of it; only
+#: DPP problems (N ≤ DPP_MAX_SLOTS) are kept
 COMPILED_CACHE_SIZE = 2
-
-
-def cache_memory_bytes() -> float:
-    """The most the compiled problems kept beside the one being solved can hold [bytes]: each at most the DPP
-    compile of :data:`DPP_MAX_SLOTS` slots (the model above, with its margin).
-
-    Returns
-    -------
-    float
-        The bound [bytes].
-    """
-    one = memory_estimate_bytes(DPP_MAX_SLOTS, True) - memory_estimate_bytes(0, False)
-    return (COMPILED_CACHE_SIZE - 1) * one
+#: the DPP compiles a process may hold at once: the cache's, e.g. (P8)'s and phase I's
+_DPP_PROBLEMS = COMPILED_CACHE_SIZE
 
 
 def max_slots(limit_bytes: float, use_dpp: bool) -> int:
@@ -95,7 +88,7 @@ def max_slots(limit_bytes: float, use_dpp: bool) -> int:
     if budget <= 0:
         return 0
     if use_dpp:
-        a, b = _MEM_DPP_PER_SLOT2_B, _MEM_PER_SLOT_B
+        a, b = _DPP_PROBLEMS * _MEM_DPP_PER_SLOT2_B, _MEM_PER_SLOT_B
         return int((-b + math.sqrt(b * b + 4 * a * budget)) / (2 * a))
     return int(budget / _MEM_PER_SLOT_B)
 
@@ -135,9 +128,9 @@ class AOOptions:
     #: shrink factor near 1 with a small tol could otherwise try thousands per iteration); reached, the run
     #: stops with status iteration_cap and says so
     max_solves: int = 2000
-    #: work bound of phase I: SLSQP iterations of each of its 3 refinements, a count rather than seconds so
-    #: that the same scenario gives the same evidence on every machine; spent, the best violation reached
-    #: is the evidence (no_feasible_start, "may still be feasible")
+    #: work bound of phase I: solves of each of its 3 refinements (a problem of (P8)'s size each), a count
+    #: rather than seconds so that the same scenario gives the same evidence on every machine; spent, the best
+    #: violation reached is the evidence (no_feasible_start, "may still be feasible")
     phase_one_max_iter: int = 100
 
     def __post_init__(self) -> None:

@@ -38,6 +38,20 @@ Surrogates (k = linearization point):
   t_n ≥ ‖p_n − q_c^n‖², [u_n H; H t_n] ⪰ 0, u_n ≤ 1 − κ², which t_n can
   satisfy by growing: the constraint is then vacuous;
 * C1, C2, C6, C7: exact (C6 is linear: λ z_n ≤ d_min^a T_w cos α V_n).
+
+Phase I's form (``phase_one=True``, used by :func:`reproisar.solve.infeasibility.phase_one`): the same
+variables, surrogates and trust region with the powers as variables too (ϖ_n = P_n / P_max, with
+ς_n ≤ √ϖ_n so that C̃4's right side 2 √(ζ P_max) ς_n is concave), and one slack w, the largest normalized
+violation, minimized:
+
+* C1: ‖q_n − q_{n−1}‖ ≤ V δ (ν_n + w); C3a: Σ P̃_n δ / E ≤ 1 + w; C6: λ z_n ≤ d_min^a T_w cos α V (ν_n + w);
+* C5 (κ > 0): the affine lower bound of ‖p_n − q_c^n‖² ≥ (1 − w) H²/(1 − κ²);
+* C8: ϖ_n ≤ 1 + w; C9: δ P_max Σ ϖ_n / E^s ≤ 1 + w;
+* C2, C3b, C̃4 and C7 exact, with the corrected errata whatever the run's (phase I looks for a point of (P1)).
+
+Every constraint either holds exactly or carries w, so the problem is feasible at any linearization point;
+C1, C3, C8 and C9 carry w with the normalization of :mod:`reproisar.core.feasibility`, C5 and C6 with their
+own (the check judges every step on C1–C9 anyway).
 """
 
 from __future__ import annotations
@@ -80,13 +94,15 @@ class StepResult:
     surrogate_bps: float | None  # Σ R̃ at the new point [bit/s]
     compile_s: float
     solve_s: float
+    #: phase I's form only: w at the solution, the surrogate's largest normalized violation [1]
+    worst_bound: float | None = None
 
 
-def structure_key(scn: Scenario, errata: Errata, solver_options: dict | None, dpp: str, heading_model: str
-                  ) -> tuple:
+def structure_key(scn: Scenario, errata: Errata, solver_options: dict | None, dpp: str, heading_model: str,
+                  phase_one: bool = False) -> tuple:
     """What :meth:`TrajectoryProblem.set_scenario` cannot change: N, the errata, whether the DPP fast path is
-    used, the heading model, whether C5 is a constraint (the corrected form needs it only for κ > 0), and the
-    solver options.
+    used, the heading model, whether C5 is a constraint (the corrected form needs it only for κ > 0), the
+    solver options and whether it is phase I's form.
 
     Parameters
     ----------
@@ -100,6 +116,8 @@ def structure_key(scn: Scenario, errata: Errata, solver_options: dict | None, dp
         The DPP choice [-].
     heading_model : str
         How the heading enters the step [-].
+    phase_one : bool, optional
+        Phase I's form (:class:`TrajectoryProblem`) [-].
 
     Returns
     -------
@@ -108,7 +126,8 @@ def structure_key(scn: Scenario, errata: Errata, solver_options: dict | None, dp
     """
     use_dpp = dpp == "always" or (dpp == "auto" and scn.n_slots <= DPP_MAX_SLOTS)
     has_c5 = errata.c5_form == "corrected" and scn.range_cos_beta_min > 0
-    return (scn.n_slots, errata, use_dpp, heading_model, has_c5, repr(sorted((solver_options or {}).items())))
+    return (scn.n_slots, errata, use_dpp, heading_model, has_c5, repr(sorted((solver_options or {}).items())),
+            bool(phase_one))
 
 
 def _steps(v, v0):
@@ -124,14 +143,18 @@ class TrajectoryProblem:
 
     def __init__(self, scn: Scenario, errata: Errata = Errata(), solver_options: dict | None = None,
                  dpp: Literal["auto", "always", "never"] = "auto",
-                 heading_model: Literal["frozen", "linearized"] = "frozen"):
+                 heading_model: Literal["frozen", "linearized"] = "frozen", phase_one: bool = False):
         if dpp not in ("auto", "always", "never"):
             raise ValueError(f"dpp must be 'auto', 'always' or 'never'; got {dpp!r}")
         if heading_model not in ("frozen", "linearized"):
             raise ValueError(f"heading_model must be 'frozen' or 'linearized'; got {heading_model!r}")
         self.heading_model = heading_model
+        #: phase I's form (see the module docstring): the powers are variables and w is minimized
+        self.phase_one = bool(phase_one)
+        if self.phase_one:
+            errata = Errata()
         #: what fixes the compiled problem (:func:`structure_key`): a scenario with the same key reuses it
-        self.key = structure_key(scn, errata, solver_options, dpp, heading_model)
+        self.key = structure_key(scn, errata, solver_options, dpp, heading_model, self.phase_one)
         self.use_dpp = self.key[2]
         self.errata = errata
         self.solver_options = dict(solver_options or {})
@@ -146,8 +169,9 @@ class TrajectoryProblem:
         flat = []
         for c in self.constraints.values():
             flat.extend(c if isinstance(c, list) else [c])
-        # objective: Σ w_n ‖p_n − q_c^n‖² in km² (constant H² dropped), w_n = N_n / max N
-        self.problem = cp.Problem(cp.Minimize(self.p_w @ self.r), flat)
+        # objective: Σ w_n ‖p_n − q_c^n‖² in km² (constant H² dropped), w_n = N_n / max N; phase I: w
+        objective = self.worst if self.phase_one else self.p_w @ self.r
+        self.problem = cp.Problem(cp.Minimize(objective), flat)
         if not self.problem.is_dpp():
             raise RuntimeError("internal error: (P8) is not DPP")
         self.set_scenario(scn)
@@ -157,7 +181,7 @@ class TrajectoryProblem:
         bound): the problem built for one scenario is re-solved for another of the same :meth:`structure`
         without a new compile."""
         key = structure_key(scn, self.errata, self.solver_options, "always" if self.use_dpp else "never",
-                            self.heading_model)
+                            self.heading_model, self.phase_one)
         if key != self.key:
             raise ValueError(f"(P8) was built for (N, C5 present) = {self.key[0], self.key[4]}; the scenario has "
                              f"{key[0], key[4]}")
@@ -190,6 +214,9 @@ class TrajectoryProblem:
             self.s_H2.value = np.full(N, hk ** 2)
         elif self.has_c5:
             self.s_c5b.value = hk ** 2 / (1 - self.kappa ** 2)
+        if self.phase_one:
+            self.s_c4p.value = 2.0 * math.sqrt(scn.zeta * scn.p_max_w) / KM ** 2
+            self.s_c9.value = scn.slot_s * scn.p_max_w / scn.isarac_energy_j
 
     def constraint(self, label: str) -> list:
         """The cvxpy constraints of one label of :attr:`constraints` (a cone label gives the shared SOC
@@ -211,7 +238,12 @@ class TrajectoryProblem:
         self.z = cp.Variable(N, name="z_km")
         self.cx = cp.Variable(N, name="beam_x_km")  # q_c^n, tied to q_n by the frozen heading
         self.cy = cp.Variable(N, name="beam_y_km")
-        self.r = cp.Variable(N, name="horizontal_sq_km2")  # epigraph of ‖p_n − q_c^n‖² − H²
+        if self.phase_one:
+            self.worst = cp.Variable(name="worst_violation")  # w
+            self.pw = cp.Variable(N, nonneg=True, name="power_over_pmax")  # ϖ_n = P_n / P_max
+            self.sp = cp.Variable(N, name="sqrt_power")  # ς_n ≤ √ϖ_n
+        else:
+            self.r = cp.Variable(N, name="horizontal_sq_km2")  # epigraph of ‖p_n − q_c^n‖² − H²
         self.nu = cp.Variable(N, name="speed_over_vmax")
         self.nu2 = cp.Variable(N, name="speed_sq")  # ≥ ν²
         self.nu3 = cp.Variable(N, name="speed_cube")  # ≥ ν³
@@ -259,17 +291,25 @@ class TrajectoryProblem:
             self.s_H2 = P("haps_altitude_sq_km2", nonneg=True)
         elif self.has_c5:
             self.s_c5b = S("c5_bound_km2")
+        if self.phase_one:
+            self.s_c4p = S("c4_power_coefficient", nonneg=True)
+            self.s_c9 = S("c9_coefficient", nonneg=True)
 
     def _build_constraints(self) -> dict:
         """C1–C7 of (P8) (C8, C9 belong to the power step), keyed by label, in a fixed order."""
         N, errata = self.N, self.errata
-        x, y, z, cx, cy, r, nu, h, s = self.x, self.y, self.z, self.cx, self.cy, self.r, self.nu, self.h, self.s
+        x, y, z, cx, cy, nu, h, s = self.x, self.y, self.z, self.cx, self.cy, self.nu, self.h, self.s
+        # phase I's slack w enters only phase I's form, so (P8) is compiled exactly as without it
+        nu_w = nu + self.worst if self.phase_one else nu
+        one_w = 1 + self.worst if self.phase_one else 1
         ex, ey = cx - self.s_xp, cy - self.s_yp
         Hv = self.s_H
         dx, dy, dz = (_steps(v, v0) for v, v0 in ((x, self.s_x0), (y, self.s_y0), (z, self.s_z0)))
         zero, one = np.zeros(N), np.ones(N)
         # C̃4 right side minus left side's linear part: s² ≤ A4
         a4 = self.p_c4c + cp.multiply(self.p_g5x, cx) + cp.multiply(self.p_g5y, cy) + cp.multiply(self.p_g6a, z)
+        if self.phase_one:
+            a4 = a4 + self.s_c4p * self.sp
         # g̃4 (C̃3b): h⁻² ≤ G
         g4 = cp.multiply(self.p_g4h, h) + cp.multiply(self.p_g4v, nu) + self.p_g4c
 
@@ -278,9 +318,14 @@ class TrajectoryProblem:
         # O(#variables · #parameters) each, so one object keeps the one-time compile small.
         # Rotated cones use a² ≤ b·c ⇔ ‖(2a, b − c)‖ ≤ b + c (b, c ≥ 0).
         cones = [
-            ("C1", self.s_vd * nu, (dx, dy, dz)),  # ‖q_n − q_{n−1}‖ ≤ V_n δ
+            ("C1", self.s_vd * nu_w, (dx, dy, dz)),  # ‖q_n − q_{n−1}‖ ≤ V_n δ
             ("C4_epi", s - self.s_c6 * z, (ex, ey, Hv)),  # g5 + g6 ≤ s
-            ("objective_epi", r + 1, (2 * ex, 2 * ey, r - 1)),  # ex² + ey² ≤ r
+        ]
+        if self.phase_one:  # ς² ≤ ϖ
+            cones.append(("sqrt_power", self.pw + 1, (2 * self.sp, self.pw - 1, zero)))
+        else:  # ex² + ey² ≤ r
+            cones.append(("objective_epi", self.r + 1, (2 * ex, 2 * ey, self.r - 1)))
+        cones += [
             ("C4", a4 + 1, (2 * s, a4 - 1, zero)),  # s² ≤ A4
             ("nu_sq", self.nu2 + 1, (2 * nu, self.nu2 - 1, zero)),  # ν² ≤ ν2
             ("nu_cube", nu + self.nu3, (2 * self.nu2, nu - self.nu3, zero)),  # ν2² ≤ ν ν3 ⇒ ν³ ≤ ν3
@@ -308,8 +353,8 @@ class TrajectoryProblem:
             "beam_y": cy == beam_y,
             "C2": [nu >= 0, nu <= 1],
             "C3a": self.s_k0 + self.s_k2 * cp.sum(self.nu2) + self.s_k3 * cp.sum(self.nu3) + self.s_k1 * cp.sum(h)
-            <= 1,
-            "C6": self.s_lam * z <= self.s_c6rhs * nu,
+            <= one_w,
+            "C6": self.s_lam * z <= self.s_c6rhs * nu_w,
             "C7": [z >= self.s_zmin, z <= self.s_zmax],
             "trust_region": [x - self.p_xk <= self.p_tr, self.p_xk - x <= self.p_tr,
                              y - self.p_yk <= self.p_tr, self.p_yk - y <= self.p_tr,
@@ -319,7 +364,10 @@ class TrajectoryProblem:
             cons["C5a"] = self.u <= self.s_c5u
         elif self.has_c5:  # g̃5² ≥ H²/(1−κ²), affine in the beam centre
             cons["C5"] = (self.p_c5c + cp.multiply(self.p_g5x, cx) + cp.multiply(self.p_g5y, cy)
-                          >= self.s_c5b)
+                          >= (self.s_c5b - self.s_c5b * self.worst if self.phase_one else self.s_c5b))
+        if self.phase_one:
+            cons["C8"] = self.pw <= one_w
+            cons["C9"] = self.s_c9 * cp.sum(self.pw) <= one_w
         return cons
 
     # ------------------------------------------------------------------ parameters
@@ -360,6 +408,8 @@ class TrajectoryProblem:
         self.p_g6a.value = 2 * self.c6 ** 2 * zk  # g̃6² = c6² (2 z_k z − z_k²)
         factor = 2.0 if self.errata.c4_form == "corrected" else 1.0
         rhs = factor * np.sqrt(np.asarray(lin.power_w, float) * scn.zeta) / KM ** 2
+        if self.phase_one:  # the powers are variables: C̃4's right side is s_c4p ς_n
+            rhs = np.zeros(self.N)
         self.p_c4c.value = rhs + g5c - self.c6 ** 2 * zk ** 2
         if hasattr(self, "p_c5c"):
             self.p_c5c.value = g5c
@@ -403,14 +453,19 @@ class TrajectoryProblem:
         except cp.error.SolverError as exc:  # reported as a non-optimal status, never raised to the user
             status = f"solver_error: {exc}"
         wall = time.perf_counter() - t0
-        stats = self.problem.solver_stats if status == cp.OPTIMAL else None
+        # phase I also takes Clarabel's 'almost solved' point: it is a search whose every step is judged on the
+        # original constraints (reproisar.solve.infeasibility), so the solver's accuracy cannot make it wrong
+        usable = (cp.OPTIMAL, cp.OPTIMAL_INACCURATE) if self.phase_one else (cp.OPTIMAL,)
+        stats = self.problem.solver_stats if status in usable else None
         solve_s = float(stats.solve_time) if stats is not None and stats.solve_time is not None else 0.0
         comp = self.problem.compilation_time if self.problem.compilation_time is not None else wall - solve_s
-        if status != cp.OPTIMAL:
+        if status not in usable:
             return StepResult(str(status), None, None, None, None, float(comp), solve_s)
         q = np.stack([self.x.value, self.y.value, self.z.value], axis=1) * KM
         v = np.asarray(self.nu.value, float) * self.scn.v_max_mps
         h = np.asarray(self.h.value, float)
+        if self.phase_one:
+            return StepResult(str(status), q, v, h, None, float(comp), solve_s, float(self.worst.value))
         c_frozen = ph.beam_center(q, lin.heading_rad, self.scn.observation_angle_rad)
         new_d2 = ph.squared_distance(self.haps_m, c_frozen)
         sur = float(np.sum(rate_surrogate(self.scn, lin.power_w, self._d2, new_d2)))
