@@ -69,6 +69,19 @@ COMPILED_CACHE_SIZE = 2
 _DPP_PROBLEMS = COMPILED_CACHE_SIZE
 
 
+def cache_memory_bytes() -> float:
+    """The most the compiled problems kept from earlier runs of a process can hold beside the current run's
+    [bytes]: the cache's COMPILED_CACHE_SIZE problems, each at most the DPP compile of :data:`DPP_MAX_SLOTS`
+    slots (the model above, with its margin).
+
+    Returns
+    -------
+    float
+        The bound [bytes].
+    """
+    return COMPILED_CACHE_SIZE * _MEM_MARGIN * _MEM_DPP_PER_SLOT2_B * DPP_MAX_SLOTS ** 2
+
+
 def max_slots(limit_bytes: float, use_dpp: bool) -> int:
     """The largest N whose :func:`memory_estimate_bytes` fits in ``limit_bytes``.
 
