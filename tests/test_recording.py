@@ -134,3 +134,57 @@ def test_a_checksum_whose_size_is_not_an_integer_is_a_malformed_checksum_not_a_c
     with pytest.raises(io.RunOutputError, match="malformed"):
         io.read_table(t)
     assert invalidate_edited_tables([tmp_path])[0].startswith("rebuilding") and not t.exists()
+
+
+def _copy_run(recorded, tmp_path):
+    _, d = recorded
+    run = tmp_path / "run"
+    shutil.copytree(d / "run", run)
+    return run
+
+
+def test_a_summary_without_a_status_is_a_malformed_run_rebuilt_not_a_key_error(recorded, tmp_path):
+    """A summary.json whose 'status' was removed and whose self-checksum was recomputed passes the checksum: the
+    guard and the CI check still name it as malformed (one line), and the guard rebuilds it."""
+    import json
+
+    from reproisar.jobs.verify import check_outputs, invalidate_corrupt_runs
+
+    run = _copy_run(recorded, tmp_path)
+    s = json.loads((run / "summary.json").read_text())
+    del s["status"]
+    s[io.SELF_KEY] = io.summary_checksum(s)
+    (run / "summary.json").write_text(json.dumps(s))
+    problems = check_outputs([run])
+    assert len(problems) == 1 and "'status' is missing" in problems[0] and "summary.json" in problems[0]
+    lines = invalidate_corrupt_runs([run], dry_run=True)
+    assert lines[0].startswith("would rebuild") and (run / "summary.json").exists()
+    assert invalidate_corrupt_runs([run])[0].startswith("rebuilding") and not (run / "summary.json").exists()
+
+
+def test_a_corrupt_output_the_guard_may_not_delete_is_one_line_naming_it(recorded, tmp_path, monkeypatch):
+    """A corrupt run or an edited table in a folder the user may not write: GuardError names the file (the guard's
+    rule turns it into one line and exit code 1), never a PermissionError's traceback."""
+    import pathlib
+
+    from reproisar.jobs.verify import GuardError, invalidate_corrupt_runs, invalidate_edited_tables
+
+    run = _copy_run(recorded, tmp_path)
+    (run / "slots.csv").write_text("edited\n")
+    t = tmp_path / "tables" / "t.csv"
+    t.parent.mkdir()
+    io.write_table(pd.DataFrame({"x": [1.0]}), t)
+    t.write_text("x\n2.0\n")
+    real = pathlib.Path.unlink
+
+    def read_only(self, missing_ok=False):  # what a folder without write permission does (tests may run as root)
+        if tmp_path in self.parents:
+            raise PermissionError(13, "Permission denied", str(self))
+        return real(self, missing_ok=missing_ok)
+
+    monkeypatch.setattr(pathlib.Path, "unlink", read_only)
+    with pytest.raises(GuardError, match=r"run/summary\.json needs rebuilding but cannot be deleted"):
+        invalidate_corrupt_runs([run])
+    with pytest.raises(GuardError, match=r"t\.csv needs rebuilding but cannot be deleted \(Permission denied\)"):
+        invalidate_edited_tables([t.parent])
+    assert len(str(GuardError("x")).splitlines()) == 1

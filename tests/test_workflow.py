@@ -301,6 +301,35 @@ def test_a_foreign_package_is_refused_in_one_line_before_any_job(tmp_path):
     assert "Traceback" not in out.stderr and not any(tmp_path.iterdir())
 
 
+def test_a_built_checkout_can_move(tmp_path):
+    """A checkout (its Snakefile, workflow, config, src/ and the tiny config's data together) built, then copied
+    elsewhere with its timestamps: the copy, importing its own src/, has nothing to do (rule inputs are relative
+    to the checkout, not absolute paths of the first one)."""
+    first = tmp_path / "first"
+    for name in ("Snakefile", "workflow", "config", "src", "tests/data"):
+        src, dst = REPO / name, first / name
+        if src.is_dir():
+            shutil.copytree(src, dst, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
+        else:
+            dst.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(src, dst)
+    exe = Path(sys.executable).with_name("snakemake")
+    env = {k: v for k, v in os.environ.items() if k != "REPROISAR_PACKAGE"}
+    targets = ["report/parameters.md", "report/criteria.md"]
+
+    def run(where, *args):
+        cmd = [str(exe) if exe.exists() else "snakemake", "--configfile", str(TINY), *args, *targets]
+        return subprocess.run(cmd, cwd=where, capture_output=True, text=True, timeout=300,
+                              env={**env, "PYTHONPATH": str(where / "src")})
+
+    out = run(first, "-c1")
+    assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]
+    moved = tmp_path / "elsewhere" / "moved"
+    shutil.copytree(first, moved, symlinks=True)  # copy2: the timestamps travel with the files
+    out = run(moved, "-n")
+    assert out.returncode == 0 and "Nothing to be done" in out.stdout + out.stderr, (out.stdout + out.stderr)[-3000:]
+
+
 def test_a_dry_run_changes_no_file(copy_of_built):
     """`snakemake -n` on a built tree, even one with an edited run, writes and deletes nothing: it names the run
     a real invocation would rebuild. Nor do --lint, --dag, --rulegraph, --unlock, --summary, -np or --report (its

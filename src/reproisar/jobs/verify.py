@@ -11,6 +11,33 @@ import numpy as np
 from ..core.status import NO_SOLUTION, SOLVED
 from ..output import io
 
+#: what every summary.json holds, and the type of each (a summary without them is malformed, whatever its
+#: self-checksum says)
+SUMMARY_KEYS = {"status": str, "stop_reason": str, "files": dict}
+
+
+class GuardError(RuntimeError):
+    """The guard cannot invalidate a corrupt output (a folder it may not write): one line naming the file."""
+
+
+def _unlink(path: Path) -> None:
+    """Delete ``path`` for a rebuild, or raise :class:`GuardError` naming it (never a traceback)."""
+    try:
+        path.unlink(missing_ok=True)
+    except OSError as exc:
+        raise GuardError(f"{path} needs rebuilding but cannot be deleted ({exc.strerror or exc}): make its folder "
+                         "writable, or delete it by hand") from None
+
+
+def _summary_problem(d: Path, s: Mapping) -> str | None:
+    """Why a summary that passed its checksum is still unusable (a key missing or of the wrong type), or None."""
+    for key, kind in SUMMARY_KEYS.items():
+        if not isinstance(s.get(key), kind):
+            return f"{d / 'summary.json'}: {key!r} is missing or not a {kind.__name__} (malformed)"
+    if s["status"] in SOLVED and not isinstance(s["files"].get("slots.csv", {}).get("rows"), int):
+        return f"{d / 'summary.json'}: a solved run without the row count of slots.csv (malformed)"
+    return None
+
 
 def _file_problems(d: Path, recording) -> tuple[dict | None, list[str]]:
     """The run's summary (None if unreadable) and what is wrong with its files or its recording."""
@@ -18,6 +45,11 @@ def _file_problems(d: Path, recording) -> tuple[dict | None, list[str]]:
         s = io.verify_run(d)
     except io.RunOutputError as exc:
         return None, [str(exc)]
+    except OSError as exc:  # a file the run's folder holds but this user may not read
+        return None, [f"{exc.filename or d}: cannot be read ({exc.strerror or exc})"]
+    bad = _summary_problem(d, s)
+    if bad:
+        return None, [bad]
     if recording is not None:
         from ..output.recording import RecordingError, verify_recording
 
@@ -70,10 +102,10 @@ def invalidate_corrupt_runs(run_dirs: Iterable, recordings: Mapping[str, Any] | 
         if bad and dry_run:
             lines.append(f"would rebuild {d} (not invalidated under -n, which changes no file): {bad[0]}")
         elif bad:
-            (d / "summary.json").unlink()
+            _unlink(d / "summary.json")
             lines.append(f"rebuilding {d}: {bad[0]}")
     if lines and built and not dry_run:
-        Path(downstream).unlink()
+        _unlink(Path(downstream))
     for line in lines:
         print(line, file=out if out is not None else sys.stderr)
     return lines
@@ -96,14 +128,18 @@ def invalidate_edited_tables(folders: Iterable, out=None, dry_run: bool = False)
     lines = []
     for folder in map(Path, folders):
         for table in sorted(folder.glob("*.csv")) if folder.is_dir() else ():
-            bad = io.table_problem(table)
+            try:
+                bad = io.table_problem(table)
+            except OSError as exc:
+                raise GuardError(f"{table}: cannot be read ({exc.strerror or exc}), so the guard cannot tell "
+                                 "whether it was edited: make it readable") from None
             if bad is None:
                 continue
             if dry_run:
                 lines.append(f"would rebuild {table} (not deleted under -n): {bad}")
                 continue
-            table.unlink(missing_ok=True)
-            io.checksum_path(table).unlink(missing_ok=True)
+            _unlink(table)
+            _unlink(io.checksum_path(table))
             lines.append(f"rebuilding {table}: {bad}")
     for line in lines:
         print(line, file=out if out is not None else sys.stderr)
@@ -143,8 +179,8 @@ def invalidate_corrupt_images(entries: Iterable, out=None, dry_run: bool = False
         if dry_run:
             lines.append(f"would rebuild the imaging of {table} (not deleted under -n): {bad}")
             continue
-        Path(table).unlink(missing_ok=True)
-        io.checksum_path(table).unlink(missing_ok=True)
+        _unlink(Path(table))
+        _unlink(io.checksum_path(table))
         lines.append(f"rebuilding the imaging of {table}: {bad}")
     for line in lines:
         print(line, file=out if out is not None else sys.stderr)
