@@ -397,3 +397,13 @@ def test_the_schema_lists_the_grid_keys_once_and_as_the_library_does():
     schema = yaml.safe_load(text)
     assert set(schema["$defs"]["grid_key"]["enum"]) == set(GRIDS)
     assert sum(text.count(k) for k in GRIDS) == len(GRIDS)  # each key written once
+
+
+@pytest.mark.parametrize("make", [lambda: Scenario(snr_min_db=10 ** 400), lambda: Scenario(p_max_w=-10 ** 400),
+                                  lambda: AOOptions(tol=10 ** 400), lambda: AOOptions(max_iter=10 ** 400)])
+def test_an_integer_beyond_any_float_is_a_value_error_naming_the_parameter(make):
+    """Through the Python API an integer too large for a float is out of range (one line, the value cut short),
+    not an OverflowError."""
+    with pytest.raises(ValueError, match=r"(snr_min_db|p_max_w|tol|max_iter).*characters\)") as exc:
+        make()
+    assert len(str(exc.value).splitlines()) == 1 and len(str(exc.value)) < 300

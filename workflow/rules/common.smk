@@ -4,14 +4,13 @@
 import os
 import sys
 
-from snakemake.exceptions import WorkflowError
-from snakemake.utils import validate
 
 from reproisar.core.scenario import ScenarioError
 from reproisar.core.yamlfile import load_yaml
 from reproisar.solve.options import cache_memory_bytes
 from reproisar.jobs import files as F
 from reproisar.jobs import verify as R
+from reproisar.jobs.workflow_config import check_workflow_config
 from reproisar.jobs.figures import write_captions
 from reproisar.output.figures import FIGURES
 from reproisar.output.report import PAGES
@@ -43,18 +42,10 @@ if _PKG != _OWN and os.environ.get("REPROISAR_PACKAGE", "") != str(_PKG):
 try:
     for _f in workflow.configfiles:  # Snakemake's own YAML loading keeps the last of two equal keys silently
         load_yaml(_f)
-    validate(config, "../schemas/config.schema.yaml")
-    CFG = C.validate_config(config, "config")
-    C.check_workflow_config(CFG, "config")
-    SETS = S.set_names(CFG)
-    #: scenario set -> its validated config (each set's overrides on top of CFG)
-    SET_CFG = {s: S.set_config(CFG, s, workflow.basedir) for s in SETS}
-    for _s in SETS:
-        C.check_workflow_config(SET_CFG[_s], f"scenario set {_s}")
+    #: the validated config, the scenario sets, and set -> its validated config (its overrides on top of CFG)
+    CFG, SETS, SET_CFG = check_workflow_config(config, workflow.basedir)
 except (C.ConfigError, ScenarioError) as exc:
     _bad_config(exc)
-except WorkflowError:  # the schema refused it: name the key (Snakemake's message does not)
-    _bad_config(C.schema_error(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml"))
 
 ROOTS = {s: S.roots(s) for s in SETS}
 #: the same layout as path patterns over the {scenario_set} wildcard (the rules' inputs and outputs)

@@ -1,6 +1,8 @@
 """The error every bad input of the library raises: one line naming the parameter (or file), the value
 and what is allowed."""
 
+from typing import Any
+
 
 class ScenarioError(ValueError):
     """A scenario value is invalid; the message names parameter, value and expectation."""
@@ -23,3 +25,23 @@ def one_line(exc: BaseException, limit: int = 300) -> str:
         One line [characters].
     """
     return f"{type(exc).__name__}: {' '.join(str(exc).split())[:limit]}"
+
+
+def short_repr(value: Any, limit: int = 40) -> str:
+    """``repr(value)``, cut to ``limit`` characters with its length named when longer (a 400-digit integer
+    stays one readable line).
+
+    Parameters
+    ----------
+    value : object
+        The value [-].
+    limit : int, optional
+        The longest text kept [characters].
+
+    Returns
+    -------
+    str
+        The text [characters].
+    """
+    text = repr(value)
+    return text if len(text) <= limit else f"{text[:limit]}… ({len(text)} characters)"

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from typing import Any, Literal, Mapping
 
 from . import atmosphere as atm
-from .errors import ScenarioError
+from .errors import ScenarioError, short_repr
 
 ProvenanceKind = Literal["paper", "assumed", "derived"]
 
@@ -278,10 +278,13 @@ def _check_value(spec: ParamSpec, value: Any) -> float:
             f"parameter {spec.name!r} ({spec.symbol}) must be a real number in {spec.unit}; "
             f"got {value!r} of type {type(value).__name__}"
         )
-    v = float(value)
+    try:
+        v = float(value)
+    except OverflowError:  # an integer beyond any float: outside every range
+        v = math.inf
     if not math.isfinite(v) or not spec.valid.contains(v):
         raise ScenarioError(
-            f"parameter {spec.name!r} ({spec.symbol}) = {value!r} {spec.unit} is outside its allowed range "
+            f"parameter {spec.name!r} ({spec.symbol}) = {short_repr(value)} {spec.unit} is outside its allowed range "
             f"{spec.valid.text()} {spec.unit} ({spec.valid.reason})"
         )
     return v

@@ -10,6 +10,7 @@ import numbers
 from dataclasses import dataclass, field
 from typing import Literal
 
+from ..core.errors import short_repr
 from ..core.feasibility import DEFAULT_TOL
 from ..core.scenario import Scenario
 
@@ -149,17 +150,20 @@ class AOOptions:
     def __post_init__(self) -> None:
         def real(name, lo, hi, lo_open=True):
             v = getattr(self, name)
-            ok = isinstance(v, numbers.Real) and not isinstance(v, bool) and math.isfinite(v)
-            ok = ok and (v > lo if lo_open else v >= lo) and v <= hi
+            ok = isinstance(v, numbers.Real) and not isinstance(v, bool)
+            try:
+                ok = ok and math.isfinite(v) and (v > lo if lo_open else v >= lo) and v <= hi
+            except OverflowError:  # an integer beyond any float
+                ok = False
             if not ok:
-                raise ValueError(f"AOOptions.{name} = {v!r} is outside its allowed range "
+                raise ValueError(f"AOOptions.{name} = {short_repr(v)} is outside its allowed range "
                                  f"{'(' if lo_open else '['}{lo:g}, {hi:g}]")
             object.__setattr__(self, name, float(v))
 
         def integer(name, lo, hi):
             v = getattr(self, name)
             if not (isinstance(v, numbers.Integral) and not isinstance(v, bool) and lo <= v <= hi):
-                raise ValueError(f"AOOptions.{name} = {v!r} must be an integer in [{lo}, {hi}]")
+                raise ValueError(f"AOOptions.{name} = {short_repr(v)} must be an integer in [{lo}, {hi}]")
             object.__setattr__(self, name, int(v))
 
         real("tol", 0.0, 0.1)
