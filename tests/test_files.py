@@ -24,9 +24,10 @@ def test_report_code_reruns_only_the_report():
     for m in ("output/report.py", "output/verdicts.py", "output/certificates.py", "output/imaging_report.py",
               "output/thresholds_report.py", "jobs/report.py"):
         assert users(m) == {"report_page.py"}, (m, users(m))
-    assert users("output/markdown.py") == {"report_page.py", "reproduction.py"}
-    assert closure("reproduction.py") >= {"jobs/reproduction.py", "output/markdown.py"}
-    assert "output/report.py" not in closure("reproduction.py")  # it concatenates: no page builder
+    assert users("output/markdown.py") == {"report_page.py"}
+    assert "jobs/reproduction.py" in closure("reproduction.py")
+    # it concatenates: no page builder, no renderer
+    assert not {"output/report.py", "output/markdown.py"} & closure("reproduction.py")
 
 
 def test_report_code_reruns_no_beyond_point():
@@ -60,7 +61,7 @@ def test_claims_and_criteria_never_rerun_a_solve():
 def test_every_script_depends_on_what_it_imports_lazily(tmp_path):
     # a new import, even one inside a function, can never be missed
     script = tmp_path / "probe.py"
-    script.write_text("def main():\n    from reproisar.output.report import write_page\n")
+    script.write_text("def main():\n    from reproisar.output.report import page_text\n")
     got = {str(Path(p).relative_to(PKG)) for p in script_files(script)}
     assert {"output/report.py", "output/verdicts.py", "output/__init__.py", "__init__.py"} <= got
     assert "output/plotting.py" not in got
@@ -110,3 +111,17 @@ def test_reading_tables_to_judge_or_draw_never_imports_the_solver():
 def test_the_guard_is_in_no_job_s_closure():
     """The guard runs before the DAG (workflow/rules/guard.smk), never inside a job: editing it reruns nothing."""
     assert not [p.name for p in SCRIPTS.glob("*.py") if "jobs/guard.py" in closure(p.name)]
+
+
+def test_every_rendered_page_names_what_it_reads():
+    """common.smk's PAGE_READS has one entry per page rule report_page renders (a page of PAGES with a context
+    builder), so a page added to PAGES cannot fail at DAG build with a KeyError."""
+    import re
+
+    from reproisar.output.report import PAGES
+
+    text = (ROOT / "workflow" / "rules" / "common.smk").read_text()
+    block = text[text.index("PAGE_READS = {"):]
+    block = block[: block.index("\n}\n")]
+    keys = re.findall(r'^    "(\w+)": lambda', block, flags=re.M)
+    assert sorted(keys) == sorted(p for p, spec in PAGES.items() if spec.context is not None)

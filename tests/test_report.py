@@ -4,10 +4,11 @@ import pandas as pd
 import pytest
 
 from reproisar.jobs.judging import verdicts_html
+from reproisar.jobs.report import write_page
+from reproisar.jobs.reproduction import concatenate
 from reproisar.output import io
 from reproisar.output.figures import FIGURES
-from reproisar.output.markdown import concatenate
-from reproisar.output.report import PAGES, write_page
+from reproisar.output.report import PAGES
 from reproisar.study.claims import REGISTRY, evaluate
 
 SETS = {"link_budget": {}, "other": {"p_max_w": 55.0}}

@@ -3,6 +3,15 @@ reruns only the report, never a solve)."""
 
 from __future__ import annotations
 
-from ..output.report import write_page
+from pathlib import Path
+from typing import Any, Mapping
 
-__all__ = ["write_page"]
+from ..output.report import page_text
+
+
+def write_page(page: str, inputs: Mapping[str, Any], params: Mapping[str, Any], out_md) -> str:
+    """Render ``page`` of :data:`reproisar.output.report.PAGES` from its ``inputs`` (name -> path or paths) and
+    ``params`` into ``out_md``; returns the text."""
+    text = page_text(page, inputs, params)
+    Path(out_md).write_text(text, encoding="utf-8")
+    return text

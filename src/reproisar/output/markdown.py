@@ -30,19 +30,3 @@ def render(template: str, **context) -> str:
                              undefined=jinja2.StrictUndefined, keep_trailing_newline=True, trim_blocks=True,
                              lstrip_blocks=True)
     return env.get_template(template).render(**context)
-
-
-def concatenate(parts, out_md) -> str:
-    """``parts`` (rendered Markdown files) joined in order into ``out_md``, each checked non-empty first: how
-    REPRODUCTION.md is assembled from its summary and figure pages."""
-    from pathlib import Path
-
-    texts = []
-    for p in parts:
-        t = Path(p).read_text(encoding="utf-8").strip()
-        if not t:
-            raise ValueError(f"{p}: an empty report part; rerun the rule that renders it")
-        texts.append(t)
-    text = "\n\n".join(texts) + "\n"
-    Path(out_md).write_text(text)
-    return text

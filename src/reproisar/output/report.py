@@ -3,14 +3,13 @@
 
 A builder formats numbers and tables; it holds no prose (the templates do). :data:`PAGES` is the one list of
 pages: the workflow renders each with rule ``report_page`` and the ``reproduction`` rule concatenates the summary
-and the figures into REPRODUCTION.md (:func:`reproisar.output.markdown.concatenate`).
+and the figures into REPRODUCTION.md (:func:`reproisar.jobs.reproduction.concatenate`).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any, Callable, Mapping
 
 import pandas as pd
@@ -239,12 +238,10 @@ PAGES: dict[str, Page] = {
 }
 
 
-def write_page(page: str, inputs: Mapping[str, Any], params: Mapping[str, Any], out_md) -> str:
-    """Render ``page`` of :data:`PAGES` from its ``inputs`` (name -> path or paths) and ``params`` into ``out_md``."""
+def page_text(page: str, inputs: Mapping[str, Any], params: Mapping[str, Any]) -> str:
+    """``page`` of :data:`PAGES` rendered from its ``inputs`` (name -> path or paths) and ``params``."""
     if page not in PAGES or PAGES[page].context is None:
         raise ValueError(f"report: no page {page!r} rendered here; the pages are "
                          f"{', '.join(p for p, s in PAGES.items() if s.context)}")
     spec = PAGES[page]
-    text = render(f"{page}.md.j2", title=spec.title, **spec.context(inputs, params))
-    Path(out_md).write_text(text)
-    return text
+    return render(f"{page}.md.j2", title=spec.title, **spec.context(inputs, params))
