@@ -67,6 +67,15 @@ def test_every_script_depends_on_what_it_imports_lazily(tmp_path):
     assert "output/plotting.py" not in got
 
 
+def test_an_import_for_annotations_only_is_no_dependency(tmp_path):
+    """``if TYPE_CHECKING:`` imports never run: they are not in the closure, the ``else`` branch is."""
+    script = tmp_path / "probe.py"
+    script.write_text("from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    from reproisar.solve import ao\n"
+                      "else:\n    from reproisar.core import status\n")
+    got = {str(Path(p).relative_to(PKG)) for p in script_files(script)}
+    assert "core/status.py" in got and not {m for m in got if m.startswith("solve/")}
+
+
 MAP_JUDGING = ("map_batch.py", "map_refine.py", "map_robust.py", "map_dependence.py")
 
 
@@ -102,9 +111,9 @@ def test_no_workflow_script_reads_the_config():
 
 
 def test_reading_tables_to_judge_or_draw_never_imports_the_solver():
-    """The claims, their merge and the figures read tables only: no solver module in their closures, so a solver
-    edit reruns the runs and what reads them, not the judging of tables by itself."""
-    for s in ("claims.py", "claims_merge.py", "figures.py", "reproduction.py"):
+    """The claims, their merge, the figures and the imaging read tables and run outputs only: no solver module in
+    their closures, so a solver edit reruns the runs and what reads them, not the judging of tables by itself."""
+    for s in ("claims.py", "claims_merge.py", "figures.py", "reproduction.py", "imaging_run.py", "imaging_table.py"):
         assert not {m for m in closure(s) if m.startswith("solve/")}, s
 
 

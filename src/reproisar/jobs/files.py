@@ -2,7 +2,8 @@
 script the rule runs, so that Snakemake reruns a rule when a module it can execute changes, and only then.
 
 A script's closure is every ``reproisar`` module it imports, and every module those import, lazy imports
-inside functions included (read with :mod:`ast`, nothing is executed). Nothing here is kept by hand: a new
+inside functions included, imports under ``if TYPE_CHECKING:`` (for annotations, never run) left out (read with
+:mod:`ast`, nothing is executed). Nothing here is kept by hand: a new
 import can never be missed.
 """
 
@@ -25,11 +26,32 @@ def _module_path(name: str) -> Path | None:
     return None
 
 
+def _is_type_checking(node: ast.AST) -> bool:
+    """``if TYPE_CHECKING:`` (or ``typing.TYPE_CHECKING``): a block that never runs."""
+    test = node.test if isinstance(node, ast.If) else None
+    return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or (
+        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING")
+
+
+def _executed_nodes(tree: ast.AST):
+    """Every node of ``tree`` except the bodies of ``if TYPE_CHECKING:`` blocks (imports for annotations only,
+    which never execute; their ``else`` branch does)."""
+    todo = [tree]
+    while todo:
+        node = todo.pop()
+        yield node
+        if _is_type_checking(node):
+            todo.extend(node.orelse)
+            continue
+        todo.extend(ast.iter_child_nodes(node))
+
+
 def _imported(path: Path, package: str) -> set[str]:
-    """The ``reproisar`` modules ``path`` imports (``from m import x`` counts ``m.x`` when it is a module)."""
+    """The ``reproisar`` modules ``path`` imports (``from m import x`` counts ``m.x`` when it is a module); an
+    import under ``if TYPE_CHECKING:`` is not one (it never runs)."""
     out: set[str] = set()
     base = package.split(".") if package else []
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+    for node in _executed_nodes(ast.parse(path.read_text(encoding="utf-8"))):
         if isinstance(node, ast.Import):
             names = [a.name for a in node.names]
         elif isinstance(node, ast.ImportFrom):

@@ -27,11 +27,14 @@ from __future__ import annotations
 import os
 import warnings
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..core import model
-from ..solve.ao import AOResult
+
+if TYPE_CHECKING:  # annotations only: reading a recording back never imports the solver
+    from ..solve.ao import AOResult
 
 SERIES = ("power_w", "speed_mps", "altitude_m", "sar_snr_db", "sar_snr_min_db", "rate_mbps")
 
