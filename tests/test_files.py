@@ -28,6 +28,8 @@ def test_report_code_reruns_only_the_report():
     assert "jobs/reproduction.py" in closure("reproduction.py")
     # it concatenates: no page builder, no renderer
     assert not {"output/report.py", "output/markdown.py"} & closure("reproduction.py")
+    # the pages read tables: no AO, no cvxpy problem (the single-HAPs page's closed forms only)
+    assert not {"solve/ao.py", "solve/trajectory.py", "solve/compiled.py"} & closure("report_page.py")
 
 
 def test_report_code_reruns_no_beyond_point():

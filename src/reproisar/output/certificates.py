@@ -7,7 +7,7 @@ from typing import Any, Mapping
 
 import pandas as pd
 
-from ..study.certify import TARGET_GAP_REL
+from ..study.criteria import TARGET_GAP_REL
 from . import io
 from .markdown import fmt_rate, md_table
 

@@ -24,8 +24,6 @@ from .tables import TABLES
 
 #: the figure tables whose sweep points are certified (the certified-gap target)
 CERTIFIED_TABLES = ("fig5_sum_rate_vs_T", "fig6_sum_rate_vs_pmax")
-#: the certified-gap target
-TARGET_GAP_REL = 0.005
 
 
 def certified_points(cfg: Mapping[str, Any]) -> list[tuple[str, str]]:

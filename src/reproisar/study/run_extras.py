@@ -14,7 +14,7 @@ import pandas as pd
 from .. import __version__
 from ..core import model
 from .consistency import consistency
-from .record import SLOT_COLUMNS, RunRecord, _clean, clean_tree
+from .record import SLOT_COLUMNS, RunRecord, clean_tree
 
 if TYPE_CHECKING:
     from ..solve.ao import AOResult
@@ -75,7 +75,7 @@ def summary_dict(res: AOResult, run_id: str) -> dict[str, Any]:
         "floor_energy_ratio": res.floor_energy_ratio,
         "feasibility": None if res.feasibility is None else {
             "feasible": res.feasibility.feasible, "tol": res.feasibility.tol,
-            "worst_normalized_violation": {k: _clean(v) for k, v in res.feasibility.violation.items()}},
+            "worst_normalized_violation": {k: clean_tree(v) for k, v in res.feasibility.violation.items()}},
         "timings_s": {"wall": res.wall_s, "compile": res.compile_s, "solve": res.solve_s},
         "options": {"tol": o.tol, "max_iter": o.max_iter, "trust_region_m": o.trust_region_m,
                     "trust_region_grow": o.trust_region_grow, "trust_region_shrink": o.trust_region_shrink,
@@ -83,7 +83,7 @@ def summary_dict(res: AOResult, run_id: str) -> dict[str, Any]:
                     "heading_rad": o.heading_rad, "heading_model": o.heading_model, "dpp": o.dpp,
                     "errata": vars(o.errata).copy(),
                     "enforce_feasibility": o.enforce_feasibility},
-        "history": [{k: _clean(v) for k, v in row.items()} for row in history_frame(res).to_dict("records")],
+        "history": [{k: clean_tree(v) for k, v in row.items()} for row in history_frame(res).to_dict("records")],
         # is the scenario physical, and where does the solution sit (reproisar.study.consistency)
         "consistency": clean_tree(consistency(res.scenario, slots_frame(res) if res.uav_m is not None else None)),
     }
