@@ -7,7 +7,7 @@ Usage: python benchmarks/bench_map_point.py [--points 0 1 2 3 4 5]
 Both ways must give the same verdicts and margins bit for bit (each run starts a new Clarabel solver), and the
 same as the record; the script says so or exits 1. Core-seconds are this process's CPU time
 (time.process_time) around the judge: the interpreter and imports are not in them. Run it with
-OMP_NUM_THREADS=1 (as Snakemake's jobs run): BLAS threads inside phase I's SLSQP otherwise add CPU time.
+OMP_NUM_THREADS=1, as Snakemake's jobs run (BLAS threads would otherwise add CPU time).
 """
 
 import argparse
