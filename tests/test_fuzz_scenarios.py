@@ -159,3 +159,22 @@ def test_phase_one_finds_a_start_at_600_slots():
     q, v = ev.start_point
     floor = model.bistatic_power_floor(s, model.geometry(s, q))
     assert check_solution(s, q, v, floor).feasible
+
+
+@pytest.mark.parametrize("excess", [1e-7, 1e-5])
+def test_a_speed_certificate_never_refuses_what_the_check_accepts(excess):
+    """C6 is accepted within the check's tolerance (1e-6, normalized): a first-slot bound above V by less than
+    that is not certified, since a straight descent at V then passes check_solution; above it, it is."""
+    base = dict(azimuth_resolution_min_m=0.2, z_max_m=1000.0, uav_z0_m=1000.0, snr_min_db=-10.0, slot_s=0.05,
+                duration_s=1.0)
+    v = first_slot_speed_bound_mps(Scenario(**base)) / (1 + excess)
+    s = Scenario(**base, v_max_mps=v)
+    c = certificate(s)
+    q = np.tile(model.uav_start(s), (s.n_slots, 1))
+    q[:, 2] -= np.arange(1, s.n_slots + 1) * v * s.slot_s  # straight down at V in every slot
+    floor = model.bistatic_power_floor(s, model.geometry(s, q, np.zeros(s.n_slots)))
+    rep = check_solution(s, q, np.full(s.n_slots, v), floor, np.zeros(s.n_slots))
+    if excess < 1e-6:
+        assert (c is None or c.constraint != "C6 with C1 and C2") and rep.violation["C6"] <= rep.tol
+    else:
+        assert c is not None and c.constraint == "C6 with C1 and C2" and rep.violation["C6"] > rep.tol

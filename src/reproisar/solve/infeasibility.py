@@ -121,12 +121,12 @@ def certificate(scn: Scenario) -> Evidence | None:
         The certificate, with the constraint it proves infeasible and its margin [1], or None [-].
     """
     v_c6 = _min_azimuth_speed(scn, scn.z_min_m)
-    if v_c6 > scn.v_max_mps:
+    if v_c6 > scn.v_max_mps * (1 + DEFAULT_TOL):  # check_solution accepts C6 within DEFAULT_TOL
         return Evidence("certificate", "C6 with C2",
                         f"C6 (azimuth resolution) needs V ≥ {v_c6:.6g} m/s even at z_min = {scn.z_min_m:g} m, above "
                         f"the speed limit V = {scn.v_max_mps:g} m/s (C2)", (v_c6 - scn.v_max_mps) / scn.v_max_mps)
     v_first = first_slot_speed_bound_mps(scn)
-    if v_first > scn.v_max_mps:
+    if v_first > scn.v_max_mps * (1 + DEFAULT_TOL):
         return Evidence("certificate", "C6 with C1 and C2",
                         f"C6 (azimuth resolution) with C1 needs V_1 ≥ c z_0 / (1 + c δ) = {v_first:.6g} m/s in the "
                         f"first slot (c = {scn.min_speed_for_azimuth_per_m:.6g} s⁻¹, z_0 = {scn.uav_z0_m:g} m, "
