@@ -437,10 +437,12 @@ def test_the_map_builds_refines_is_adopted_and_a_batch_rerun_gives_its_rows(tmp_
     that is not the map's choice; a batch deleted and asked for again comes back with the same rows."""
     import yaml
 
-    phys = tmp_path / "physical.yaml"
-    shutil.copy(REPO / "tests" / "data" / "tiny_physical.yaml", phys)
+    committed = {p.name: p.read_bytes() for p in (REPO / "config").glob("*.yaml")}
+    phys, free = tmp_path / "physical.yaml", tmp_path / "free_space.yaml"
+    for p in (phys, free):  # map_adopt rewrites them; named here, so that it never writes the checkout's config/
+        shutil.copy(REPO / "tests" / "data" / "tiny_physical.yaml", p)
     body = yaml.safe_load(TINY.read_text())
-    body["scenario_sets"] = {"link_budget": None, "physical": str(phys)}
+    body["scenario_sets"] = {"link_budget": None, "physical": str(phys), "free_space": str(free)}
     body["maps"] = {"seed": 3, "points": 3, "batch_size": 2, "jobs": 2, "refine": {"pairs_per_claim": 1, "steps": 1},
                     "robustness": {"candidates": 1, "neighbours": 1, "radius": 0.05, "rounds": 2},
                     "dependence": {"points": 1}}
@@ -462,6 +464,8 @@ def test_the_map_builds_refines_is_adopted_and_a_batch_rerun_gives_its_rows(tmp_
     pd.testing.assert_frame_equal(record, points)
     chosen = yaml.safe_load(phys.read_text())["map_point"]
     assert chosen["seed"] == 3 and chosen["point"] in set(points.point)
+    # a set the config does not name (free_space, when the choice needs loss) goes into the working directory
+    assert {p.name: p.read_bytes() for p in (REPO / "config").glob("*.yaml")} == committed
     out = snakemake(tmp_path, "-c2", "report/maps.md", config=cfg)
     assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]
     assert (tmp_path / "report" / "maps.md").read_text().startswith("# Where each claim holds")

@@ -111,7 +111,9 @@ rule map_adopt:
         cfg=MAP_CFG,
         record=MAP_RECORD,
         sets=MAP_SETS,
-        fallback_dir=str(Path(workflow.basedir) / "config"),
+        # a set the config does not name goes into the working directory's config/ (the checkout's own when
+        # run there), never into the checkout of a workflow run elsewhere with --directory
+        fallback_dir="config",
     script:
         "../scripts/map_adopt.py"
 
