@@ -10,7 +10,7 @@ from reproisar.core.yamlfile import load_yaml
 from reproisar.solve.options import cache_memory_bytes
 from reproisar.jobs import files as F
 from reproisar.jobs import verify as R
-from reproisar.jobs.workflow_config import check_workflow_config
+from reproisar.jobs.workflow_config import validated_workflow_config
 from reproisar.jobs.figures import write_captions
 from reproisar.output.figures import FIGURES
 from reproisar.output.report import PAGES
@@ -43,7 +43,7 @@ try:
     for _f in workflow.configfiles:  # Snakemake's own YAML loading keeps the last of two equal keys silently
         load_yaml(_f)
     #: the validated config, the scenario sets, and set -> its validated config (its overrides on top of CFG)
-    CFG, SETS, SET_CFG = check_workflow_config(config, workflow.basedir)
+    CFG, SETS, SET_CFG = validated_workflow_config(config, workflow.basedir)
 except (C.ConfigError, ScenarioError) as exc:
     _bad_config(exc)
 

@@ -24,7 +24,7 @@ from ..study import scenario_sets as S
 SCHEMA = Path("workflow") / "schemas" / "config.schema.yaml"
 
 
-def check_workflow_config(config: dict, base_dir: str | Path) -> tuple[dict, list[str], dict[str, dict]]:
+def validated_workflow_config(config: dict, base_dir: str | Path) -> tuple[dict, list[str], dict[str, dict]]:
     """Every check of the workflow's config: the JSON schema (with its defaults filled in, as Snakemake's
     ``validate`` does), :func:`reproisar.study.config.validate_config`, what the workflow needs beyond it, and
     each scenario set's config. Returns (the validated config, the set names, set -> its config); raises
@@ -45,19 +45,11 @@ def check_workflow_config(config: dict, base_dir: str | Path) -> tuple[dict, lis
     return cfg, sets, set_cfg
 
 
-def _merge(base: dict, over: Mapping) -> dict:
-    """``over`` merged into ``base`` key by key, nested mappings recursively (Snakemake's ``update_config``)."""
-    for key, value in over.items():
-        if isinstance(value, Mapping) and isinstance(base.get(key), dict):
-            _merge(base[key], value)
-        else:
-            base[key] = value
-    return base
-
-
 def merged_config(paths: Sequence[str | Path], base_dir: str | Path) -> dict:
     """``config/config.yaml`` with each file of ``paths`` merged over it in turn, each read by the project's
-    reader (:class:`ScenarioError` naming the file)."""
+    reader (:class:`ScenarioError` naming the file), merged as Snakemake merges ``--configfile``s."""
+    from snakemake.utils import update_config
+
     config = load_yaml(Path(base_dir) / "config" / "config.yaml") or {}
     for p in paths:
         data = load_yaml(Path(p))
@@ -65,7 +57,7 @@ def merged_config(paths: Sequence[str | Path], base_dir: str | Path) -> dict:
             continue
         if not isinstance(data, Mapping):
             raise C.ConfigError(f"{p}: a config file must be a mapping of keys; got {type(data).__name__}")
-        _merge(config, data)
+        update_config(config, data)
     return config
 
 
@@ -88,7 +80,7 @@ def main(argv: Sequence[str] | None = None) -> int:
               "checkout; exit 0 valid, 2 bad input)", file=sys.stderr)
         return 2
     try:
-        _, sets, _ = check_workflow_config(merged_config(paths, Path.cwd()), Path.cwd())
+        _, sets, _ = validated_workflow_config(merged_config(paths, Path.cwd()), Path.cwd())
     except (C.ConfigError, ScenarioError) as exc:
         print(f"error: bad config: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2

@@ -68,8 +68,6 @@ def problem_for(scn: Scenario, errata: Errata = Errata(), solver_options: dict |
     TrajectoryProblem
         (P8), with the scenario's constants [-].
     """
-    if phase_one:
-        errata = Errata()  # phase I's form always has the corrected errata
     key = structure_key(scn, errata, solver_options, dpp, heading_model, phase_one)
     prob = _CACHE.pop(key, None)
     if prob is None:

@@ -41,6 +41,7 @@ from ..core import model
 from ..core import physics as ph
 from ..core.feasibility import DEFAULT_TOL, check_solution
 from ..core.scenario import Scenario
+from .options import AOOptions
 
 
 @dataclass(frozen=True)
@@ -171,8 +172,8 @@ PHASE_ONE_STARTS = tuple((h, prof, f) for prof in ("level", "descend", "climb") 
 #: phase I's SCA stops once every normalized violation but C4's (which the floor powers meet) is below −this:
 #: a start with a margin, not one on the boundary of the feasible set [1]
 PHASE_ONE_MARGIN = 1e-3
-#: phase I's trust region: the first radius and its range [m] (the AO's defaults, AOOptions)
-PHASE_ONE_TRUST_REGION_M, PHASE_ONE_TRUST_REGION_RANGE_M = 200.0, (0.05, 5000.0)
+#: phase I's trust region: the AO's default radii [m] and factors (AOOptions)
+_TRUST = AOOptions()
 
 
 def _floor_powers(scn: Scenario, q, gamma=None):
@@ -217,9 +218,9 @@ def _refine(scn: Scenario, q, v, tol: float, maxiter: int, tick):
 
     prob = problem_for(scn, phase_one=True)
     rep, worst, merit = _floor_check(scn, q, v, tol)
-    tr, (tr_min, tr_max) = PHASE_ONE_TRUST_REGION_M, PHASE_ONE_TRUST_REGION_RANGE_M
+    tr = _TRUST.trust_region_m
     solves = 0
-    while merit > -PHASE_ONE_MARGIN and tr >= tr_min:
+    while merit > -PHASE_ONE_MARGIN and tr >= _TRUST.trust_region_min_m:
         if solves >= maxiter:
             return q, v, rep, worst, solves, True
         lin = Linearization(q, v, ph.induced_velocity_ratio(v, scn.v0_mps), ph.flight_heading(q, model.uav_start(scn)),
@@ -232,9 +233,9 @@ def _refine(scn: Scenario, q, v, tol: float, maxiter: int, tick):
             rep_c, worst_c, merit_c = _floor_check(scn, step.uav_m, vv, tol)
             if merit_c < merit:
                 q, v, rep, worst, merit = step.uav_m, vv, rep_c, worst_c, merit_c
-                tr = min(tr * 2.0, tr_max)
+                tr = min(tr * _TRUST.trust_region_grow, _TRUST.trust_region_max_m)
                 continue
-        tr /= 4.0
+        tr /= _TRUST.trust_region_shrink
     return q, v, rep, worst, solves, False
 
 

@@ -59,15 +59,13 @@ def memory_estimate_bytes(n_slots: int, use_dpp: bool) -> float:
         The estimate [bytes].
     """
     n = float(n_slots)
-    per = _MEM_PER_SLOT_B * n + (_DPP_PROBLEMS * _MEM_DPP_PER_SLOT2_B * n * n if use_dpp else 0.0)
+    per = _MEM_PER_SLOT_B * n + (COMPILED_CACHE_SIZE * _MEM_DPP_PER_SLOT2_B * n * n if use_dpp else 0.0)
     return _MEM_MARGIN * (_MEM_BASE_B + per)
 
 
 #: how many compiled problems a process keeps (reproisar.solve.compiled): (P8) and phase I's form of it; only
 #: DPP problems (N ≤ DPP_MAX_SLOTS) are kept
 COMPILED_CACHE_SIZE = 2
-#: the DPP compiles a process may hold at once: the cache's, e.g. (P8)'s and phase I's
-_DPP_PROBLEMS = COMPILED_CACHE_SIZE
 
 
 def cache_memory_bytes() -> float:
@@ -102,7 +100,7 @@ def max_slots(limit_bytes: float, use_dpp: bool) -> int:
     if budget <= 0:
         return 0
     if use_dpp:
-        a, b = _DPP_PROBLEMS * _MEM_DPP_PER_SLOT2_B, _MEM_PER_SLOT_B
+        a, b = COMPILED_CACHE_SIZE * _MEM_DPP_PER_SLOT2_B, _MEM_PER_SLOT_B
         return int((-b + math.sqrt(b * b + 4 * a * budget)) / (2 * a))
     return int(budget / _MEM_PER_SLOT_B)
 

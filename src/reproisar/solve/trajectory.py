@@ -124,6 +124,8 @@ def structure_key(scn: Scenario, errata: Errata, solver_options: dict | None, dp
     tuple
         The key [-].
     """
+    if phase_one:
+        errata = Errata()  # phase I's form always has the corrected errata, whatever the run's
     use_dpp = dpp == "always" or (dpp == "auto" and scn.n_slots <= DPP_MAX_SLOTS)
     has_c5 = errata.c5_form == "corrected" and scn.range_cos_beta_min > 0
     return (scn.n_slots, errata, use_dpp, heading_model, has_c5, repr(sorted((solver_options or {}).items())),
