@@ -136,3 +136,12 @@ def test_every_rendered_page_names_what_it_reads():
     block = block[: block.index("\n}\n")]
     keys = re.findall(r'^    "(\w+)": lambda', block, flags=re.M)
     assert sorted(keys) == sorted(p for p, spec in PAGES.items() if spec.context is not None)
+
+
+def test_the_imaging_simulator_reruns_only_the_imaging():
+    """Checking a config needs which slots the CPIs are centred on, not the simulator: editing the simulation
+    (core/imaging, study/imaging) reruns the imaging jobs, never a solve, a judge or a map point."""
+    for m in ("core/imaging.py", "study/imaging.py"):
+        assert not users(m) - {"report_page.py"}, (m, users(m))
+        assert not {s for s in MAP_JUDGING if m in closure(s)}, m
+        assert m in closure("imaging_run.py"), m

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from reproisar.core import imaging as im
 from reproisar.core.constants import SPEED_OF_LIGHT_MPS as C
-from reproisar.study import imaging as si
+from reproisar.study.imaging_settings import ImagingSettings
 
 LAM = 0.03
 
@@ -121,15 +121,15 @@ def test_too_many_pulses_is_refused_with_the_numbers():
 
 
 def test_settings_are_checked_with_the_key_value_and_range():
-    assert si.ImagingSettings.from_mapping({"pixels": 64}).pixels == 64
+    assert ImagingSettings.from_mapping({"pixels": 64}).pixels == 64
     with pytest.raises(ValueError, match=r"imaging\.pixel_fraction = 0\.9: must be a number in \[0\.05, 0\.5\]"):
-        si.ImagingSettings.from_mapping({"pixel_fraction": 0.9})
+        ImagingSettings.from_mapping({"pixel_fraction": 0.9})
     with pytest.raises(ValueError, match="unknown key"):
-        si.ImagingSettings.from_mapping({"pixel": 64})
+        ImagingSettings.from_mapping({"pixel": 64})
     with pytest.raises(ValueError, match="integer"):
-        si.ImagingSettings.from_mapping({"pixels": 64.5})
+        ImagingSettings.from_mapping({"pixels": 64.5})
     with pytest.raises(ValueError, match="must be a number"):
-        si.ImagingSettings.from_mapping({"pixels": True})
+        ImagingSettings.from_mapping({"pixels": True})
 
 
 @settings(max_examples=25, deadline=None)

@@ -70,7 +70,7 @@ properties:
             values: {$ref: "#/$defs/grid"}
             reason: {type: string, minLength: 1}
   imaging:
-    description: how the bistatic SAR images are simulated and measured (reproisar.study.imaging.ImagingSettings)
+    description: how the bistatic SAR images are simulated and measured (reproisar.study.imaging_settings.ImagingSettings)
     type: object
     additionalProperties: false
     properties:

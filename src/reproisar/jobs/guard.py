@@ -9,6 +9,7 @@ from typing import Any, Mapping
 
 from ..study import config as C
 from ..study import scenario_sets as S
+from . import imaging as I
 from . import verify as R
 
 
@@ -29,7 +30,7 @@ def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str
         lines += R.invalidate_corrupt_runs([f"{roots['runs']}/{r}" for r in ids],
                                            {f"{roots['runs']}/{r}": f"{roots['recordings']}/{r}.rrd" for r in ids},
                                            dry_run=dry_run, downstream=roots["check"])
-    lines += R.invalidate_corrupt_images(
+    lines += I.invalidate_corrupt_images(
         [(f"{S.roots(s)['imaging']}/{r}.csv", f"{S.roots(s)['imaging']}/{r}.npz",
           f"{S.roots(s)['recordings']}/imaging/{r}.rrd") for s, cfg in set_cfgs.items() for r in C.imaged_run_ids(cfg)],
         dry_run=dry_run)

@@ -3,7 +3,9 @@ scenario set, the imaging table (every run's output checked first) and the figur
 
 from __future__ import annotations
 
-from typing import Any, Mapping, Sequence
+import sys
+from pathlib import Path
+from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 import pandas as pd
@@ -12,7 +14,8 @@ from ..core import model
 from ..output import imaging as out
 from ..output import io
 from ..study import imaging as si
-from .verify import image_problem
+from ..study.imaging_settings import ImagingSettings
+from .verify import unlink_for_rebuild
 
 
 def image_one_run(run_dir, settings: Mapping[str, Any] | None, table_csv, images_npz, recording, log) -> pd.DataFrame:
@@ -22,7 +25,7 @@ def image_one_run(run_dir, settings: Mapping[str, Any] | None, table_csv, images
     if len(rec.slots) == 0:
         raise SystemExit(f"{run_dir}: the run is {rec.summary['status']} ({rec.summary.get('stop_reason', '')}): "
                          "it has no trajectory to image")
-    cfg = si.ImagingSettings.from_mapping(settings)
+    cfg = ImagingSettings.from_mapping(settings)
     images = si.image_run(rec.scenario, rec.slots, cfg)
     table = out.check_table(si.run_table(rec.run_id, images), f"{table_csv} (computed)", 9 * len(si.CPIS))
     for w in si.CPIS:
@@ -41,7 +44,7 @@ def make_imaging_table(run_ids: Sequence[str], tables: Sequence, images: Sequenc
                        settings: Mapping[str, Any] | None, out_csv) -> pd.DataFrame:
     """Check every run's imaging outputs (its rows, its images, its recording read back), then write the
     set's imaging table; ``SystemExit`` naming each problem, and nothing written, if any is wrong."""
-    pixels = si.ImagingSettings.from_mapping(settings).pixels
+    pixels = ImagingSettings.from_mapping(settings).pixels
     frames, problems = [], []
     for rid, t, npz, rrd in zip(run_ids, tables, images, recordings):
         bad = image_problem(t, npz, rrd, pixels)  # the files, and the recording's images against the .npz
@@ -58,3 +61,42 @@ def make_imaging_table(run_ids: Sequence[str], tables: Sequence, images: Sequenc
     if problems:
         raise SystemExit("imaging check failed:\n" + "\n".join(problems))
     return io.write_table(pd.concat(frames, ignore_index=True), out_csv)
+
+
+def image_problem(table_csv, images_npz, recording, pixels: int | None = None) -> str | None:
+    """Why one run's imaging outputs cannot be used (a missing, edited or partial file, images of another size
+    than ``pixels``, a recording whose images differ from the image file's), or None."""
+    bad = io.table_problem(table_csv)
+    if bad:
+        return bad
+    try:
+        imgs = out.read_images(images_npz, pixels)
+        back = out.verify_imaging_recording(recording, {w: d["image_db"].shape for w, d in imgs.items()})
+    except out.ImagingOutputError as exc:
+        return str(exc)
+    for w, d in imgs.items():
+        if not np.array_equal(back[w], d["image_db"]):
+            return f"{recording}: its {w} image differs from {images_npz}'s (another run's recording, or edited)"
+    return None
+
+
+def invalidate_corrupt_images(entries: Iterable, out=None, dry_run: bool = False) -> list[str]:
+    """Rebuild every run's imaging outputs (``entries``: (table, images, recording) paths) of which one is edited,
+    partial or swapped: its table is deleted, so the imaging job reruns. Missing outputs Snakemake rebuilds by
+    itself. One line each; under ``dry_run`` only named."""
+    lines = []
+    for table, images, recording in entries:
+        if not all(Path(p).exists() for p in (table, images, recording)):
+            continue
+        bad = image_problem(table, images, recording)
+        if bad is None:
+            continue
+        if dry_run:
+            lines.append(f"would rebuild the imaging of {table} (not deleted under -n): {bad}")
+            continue
+        unlink_for_rebuild(Path(table))
+        unlink_for_rebuild(io.checksum_path(table))
+        lines.append(f"rebuilding the imaging of {table}: {bad}")
+    for line in lines:
+        print(line, file=out if out is not None else sys.stderr)
+    return lines

@@ -6,8 +6,6 @@ import sys
 from pathlib import Path
 from typing import Any, Iterable, Mapping
 
-import numpy as np
-
 from ..core.status import NO_SOLUTION, SOLVED
 from ..output import io
 
@@ -20,7 +18,7 @@ class GuardError(RuntimeError):
     """The guard cannot invalidate a corrupt output (a folder it may not write): one line naming the file."""
 
 
-def _unlink(path: Path) -> None:
+def unlink_for_rebuild(path: Path) -> None:
     """Delete ``path`` for a rebuild, or raise :class:`GuardError` naming it (never a traceback)."""
     try:
         path.unlink(missing_ok=True)
@@ -102,10 +100,10 @@ def invalidate_corrupt_runs(run_dirs: Iterable, recordings: Mapping[str, Any] | 
         if bad and dry_run:
             lines.append(f"would rebuild {d} (not invalidated under -n, which changes no file): {bad[0]}")
         elif bad:
-            _unlink(d / "summary.json")
+            unlink_for_rebuild(d / "summary.json")
             lines.append(f"rebuilding {d}: {bad[0]}")
     if lines and built and not dry_run:
-        _unlink(Path(downstream))
+        unlink_for_rebuild(Path(downstream))
     for line in lines:
         print(line, file=out if out is not None else sys.stderr)
     return lines
@@ -138,50 +136,9 @@ def invalidate_edited_tables(folders: Iterable, out=None, dry_run: bool = False)
             if dry_run:
                 lines.append(f"would rebuild {table} (not deleted under -n): {bad}")
                 continue
-            _unlink(table)
-            _unlink(io.checksum_path(table))
+            unlink_for_rebuild(table)
+            unlink_for_rebuild(io.checksum_path(table))
             lines.append(f"rebuilding {table}: {bad}")
-    for line in lines:
-        print(line, file=out if out is not None else sys.stderr)
-    return lines
-
-
-def image_problem(table_csv, images_npz, recording, pixels: int | None = None) -> str | None:
-    """Why one run's imaging outputs cannot be used (a missing, edited or partial file, images of another size
-    than ``pixels``, a recording whose images differ from the image file's), or None."""
-    from ..output import imaging as out
-
-    bad = io.table_problem(table_csv)
-    if bad:
-        return bad
-    try:
-        imgs = out.read_images(images_npz, pixels)
-        back = out.verify_imaging_recording(recording, {w: d["image_db"].shape for w, d in imgs.items()})
-    except out.ImagingOutputError as exc:
-        return str(exc)
-    for w, d in imgs.items():
-        if not np.array_equal(back[w], d["image_db"]):
-            return f"{recording}: its {w} image differs from {images_npz}'s (another run's recording, or edited)"
-    return None
-
-
-def invalidate_corrupt_images(entries: Iterable, out=None, dry_run: bool = False) -> list[str]:
-    """Rebuild every run's imaging outputs (``entries``: (table, images, recording) paths) of which one is edited,
-    partial or swapped: its table is deleted, so the imaging job reruns. Missing outputs Snakemake rebuilds by
-    itself. One line each; under ``dry_run`` only named."""
-    lines = []
-    for table, images, recording in entries:
-        if not all(Path(p).exists() for p in (table, images, recording)):
-            continue
-        bad = image_problem(table, images, recording)
-        if bad is None:
-            continue
-        if dry_run:
-            lines.append(f"would rebuild the imaging of {table} (not deleted under -n): {bad}")
-            continue
-        _unlink(Path(table))
-        _unlink(io.checksum_path(table))
-        lines.append(f"rebuilding the imaging of {table}: {bad}")
     for line in lines:
         print(line, file=out if out is not None else sys.stderr)
     return lines

@@ -22,7 +22,7 @@ from scipy.optimize import minimize
 
 from ..core import model
 from ..core import physics as ph
-from ..core.feasibility import FeasibilityReport, check_solution
+from ..core.feasibility import FeasibilityReport, check_solution, residuals
 from ..core.scenario import Scenario
 from ..solve.ao import (
     AOOptions,
@@ -86,7 +86,6 @@ def _p3_functions(scn: Scenario, power_w: np.ndarray):
     KM = 1000.0
     q0 = model.uav_start(scn)
     p = model.haps_orbit(scn)
-    ta = math.tan(scn.observation_angle_rad)
     c_rate = scn.comm_gain_constant
     ref = float(np.sum(model.rate_bps(scn, power_w, c_rate / scn.haps_altitude_m ** 2)))
 
@@ -95,32 +94,16 @@ def _p3_functions(scn: Scenario, power_w: np.ndarray):
         v = x[3 * N:] * scn.v_max_mps
         return q, v
 
-    def geometry(q):
-        g = ph.flight_heading(q, q0)
-        c = ph.beam_center(q, g, scn.observation_angle_rad)
-        return g, c
-
     def objective(x):
         q, _ = unpack(x)
-        _, c = geometry(q)
+        c = ph.beam_center(q, ph.flight_heading(q, q0), scn.observation_angle_rad)
         d2 = ph.squared_distance(p, c)
         return -float(np.sum(model.rate_bps(scn, power_w, c_rate / d2))) / ref
 
-    def constraints(x):
+    def constraints(x):  # C1, C3-C6 as SLSQP's g(x) ≥ 0, in their smooth forms; C2 and C7 are the bounds
         q, v = unpack(x)
-        prev = ph.previous_positions(q, q0)
-        c1 = (v * scn.slot_s - np.linalg.norm(q - prev, axis=1)) / (scn.v_max_mps * scn.slot_s)
-        c3 = (scn.uav_energy_j - float(np.sum(model.propulsion_power(scn, np.maximum(v, 0))) * scn.slot_s)) \
-            / scn.uav_energy_j
-        _, c = geometry(q)
-        d_p2, d_q2 = ph.squared_distance(p, c), q[:, 2] ** 2 * (1 + ta ** 2)
-        c4 = np.log(power_w * scn.zeta / (d_p2 * d_q2))  # ≥ 0 ⇔ SNR ≥ SNR_min
-        cosb = ph.cos_grazing_angle(p, c)
-        c5 = 1 - ph.range_resolution(cosb, scn.observation_angle_rad, scn.signal_bandwidth_hz) \
-            / scn.range_resolution_min_m
-        c6 = (scn.azimuth_resolution_min_m * scn.cpi_s * math.cos(scn.observation_angle_rad) * v
-              - scn.wavelength_m * q[:, 2]) / (scn.azimuth_resolution_min_m * scn.v_max_mps)
-        return np.concatenate([c1, [c3], c4, c5, c6])
+        r = residuals(scn, q, v, power_w, smooth=True)
+        return -np.concatenate([r[c] for c in ("C1", "C3", "C4", "C5", "C6")])
 
     bounds = ([(None, None), (None, None), (scn.z_min_m / KM, scn.z_max_m / KM)] * N + [(0.0, 1.0)] * N)
     return unpack, objective, constraints, bounds, ref

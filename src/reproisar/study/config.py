@@ -103,7 +103,7 @@ def check_workflow_config(cfg: Mapping[str, Any], origin: str = "config") -> Non
     if not cfg.get("errata_variants"):
         raise ConfigError(f"{origin}: errata_variants is empty; name at least one of {sorted(ERRATA_VARIANTS)} "
                           "(the errata runs are part of REPRODUCTION.md)")
-    from .imaging import cpi_slots
+    from .imaging_settings import cpi_slots
 
     for rid in imaged_run_ids(cfg):  # every imaged run must hold its first, middle and last CPI
         scn = scenario_for(cfg, rid)

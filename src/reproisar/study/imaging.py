@@ -5,7 +5,7 @@ Geometry of one CPI (a coherent processing interval of T_w = ``cpi_s``, Table II
 
 * it is centred on a slot time t_n = n δ and lies inside [0, T]: the first CPI is centred on the
   first slot with t_n ≥ T_w/2, the last on the last slot with t_n ≤ T − T_w/2, the middle one
-  half-way (:func:`cpi_slots`);
+  half-way (:func:`reproisar.study.imaging_settings.cpi_slots`);
 * the UAV moves on straight lines between its slot positions q_0, q_1, ..., q_N (the paper's
   constant velocity over a slot, eq (1)); the HAPs moves on its circle (Sec. II-B), exactly;
 * the scene centre is the slot's beam centre q_c^n (eq 3) on the ground; the image axes are the
@@ -46,20 +46,9 @@ from ..core import model
 from ..core import physics as ph
 from ..core.constants import SPEED_OF_LIGHT_MPS
 from ..core.scenario import Scenario
-from .imaging_settings import SETTING_RANGES, ImagingSettings  # noqa: F401 - re-exported
+from .imaging_settings import ImagingSettings, cpi_slots
 
 CPIS = ("first", "middle", "last")
-
-
-def cpi_slots(scn: Scenario) -> dict[str, int]:
-    """The slot n (1-based) at the centre of the first, middle and last CPI, each inside [0, T]."""
-    half, dt, n_slots = scn.cpi_s / 2, scn.slot_s, scn.n_slots
-    first = max(1, math.ceil(half / dt - 1e-9))
-    last = min(n_slots, math.floor((scn.duration_s - half) / dt + 1e-9))
-    if last < first:
-        raise ValueError(f"duration_s = {scn.duration_s} s holds no CPI of cpi_s = {scn.cpi_s} s centred on a slot "
-                         f"(slot_s = {dt} s): nothing to image")
-    return {"first": first, "middle": (first + last) // 2, "last": last}
 
 
 def platform_tracks(scn: Scenario, uav_m: np.ndarray):

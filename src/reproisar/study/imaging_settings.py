@@ -4,8 +4,12 @@ simulator reruns the imaging jobs, not the AO runs."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
+
+if TYPE_CHECKING:
+    from ..core.scenario import Scenario
 
 
 @dataclass(frozen=True)
@@ -52,3 +56,14 @@ SETTING_RANGES: dict[str, tuple[float, float, str]] = {
     "cut_half_cells": (4.0, 40.0, "a cut holds the main lobe and at least three sidelobes each side"),
     "max_pulses": (100, 200000, "a bound on the work of one CPI"),
 }
+
+
+def cpi_slots(scn: "Scenario") -> dict[str, int]:
+    """The slot n (1-based) at the centre of the first, middle and last CPI, each inside [0, T]."""
+    half, dt, n_slots = scn.cpi_s / 2, scn.slot_s, scn.n_slots
+    first = max(1, math.ceil(half / dt - 1e-9))
+    last = min(n_slots, math.floor((scn.duration_s - half) / dt + 1e-9))
+    if last < first:
+        raise ValueError(f"duration_s = {scn.duration_s} s holds no CPI of cpi_s = {scn.cpi_s} s centred on a slot "
+                         f"(slot_s = {dt} s): nothing to image")
+    return {"first": first, "middle": (first + last) // 2, "last": last}
