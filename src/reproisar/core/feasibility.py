@@ -98,18 +98,16 @@ def _worst(v: np.ndarray) -> tuple[float, int]:
     return float(v[i]), i
 
 
-def _power_checks(scn: Scenario, power_w: np.ndarray, out: dict, slot: dict) -> None:
-    P = np.asarray(power_w, dtype=float)
-    out["C8"], slot["C8"] = _worst(np.maximum(-P, P - scn.p_max_w) / scn.p_max_w)
-    out["C9"], slot["C9"] = (float(np.sum(P) * scn.slot_s - scn.isarac_energy_j) / scn.isarac_energy_j, None)
+#: the constraints summed over the slots (one residual each); the others have one residual per slot
+TOTALS = ("C3", "C9")
 
 
-def check_solution(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, tol: float = DEFAULT_TOL
-                   ) -> FeasibilityReport:
-    """Check (q, V, P, γ) against C1–C9 of (P1); see the module docstring for the tolerance.
+def residuals(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, smooth: bool = False
+              ) -> dict[str, np.ndarray]:
+    """The normalized violation of each constraint C1–C9 of (P1), per slot (C3, C9: one value): ≤ 0 where met.
 
-    ``heading_rad`` defaults to the flight direction of ``uav_m`` (eq 3 with γ_n
-    the direction of q_n − q_{n−1}).
+    The one home of (P1)'s constraints as numbers: :func:`check_solution` takes their worst, and the SLSQP
+    cross-check of (P3) (:mod:`reproisar.study.beyond`) their negatives with ``smooth``.
 
     Parameters
     ----------
@@ -122,7 +120,71 @@ def check_solution(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, t
     power_w : (N,) array
         Transmit powers P_n [W].
     heading_rad : (N,) array, optional
-        Beam headings γ_n [rad].
+        Beam headings γ_n [rad]; by default the flight direction of ``uav_m`` (eq 3).
+    smooth : bool, optional
+        [-] Write C4 and C6 in forms with the same sign that are smooth where a gradient method needs them:
+        C4 as ln(SNR_min / SNR_n) (+inf where SNR_n ≤ 0) instead of the linear ratio, C6 as
+        (λ z_n − d_min^a T_w cos α V_n) / (d_min^a V), without the resolution's pole at V_n = 0.
+
+    Returns
+    -------
+    dict of str to ndarray
+        Constraint name -> its normalized violations [1], in the forms of the module docstring's table.
+    """
+    q = np.asarray(uav_m, dtype=float)
+    V = np.asarray(speed_mps, dtype=float)
+    P = np.asarray(power_w, dtype=float)
+    geo = model.geometry(scn, q, heading_rad)
+    step = np.linalg.norm(q - model.previous_positions(scn, q), axis=1)
+    e_uav = float(np.sum(model.propulsion_power(scn, np.maximum(V, 0.0))) * scn.slot_s)
+    snr = model.sar_snr(scn, geo, P)
+    z, d_a = q[:, 2], scn.azimuth_resolution_min_m
+    out = {
+        "C1": (step - V * scn.slot_s) / (scn.v_max_mps * scn.slot_s),
+        "C2": np.maximum(-V, V - scn.v_max_mps) / scn.v_max_mps,
+        "C3": np.array([(e_uav - scn.uav_energy_j) / scn.uav_energy_j]),
+        "C4": _log_ratio(scn.snr_min, snr) if smooth else (scn.snr_min - snr) / scn.snr_min,
+        "C5": (model.range_resolution_m(scn, geo) - scn.range_resolution_min_m) / scn.range_resolution_min_m,
+    }
+    if smooth:
+        out["C6"] = (scn.wavelength_m * z - d_a * scn.cpi_s * np.cos(scn.observation_angle_rad) * V) \
+            / (d_a * scn.v_max_mps)
+    else:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            out["C6"] = (model.azimuth_resolution_m(scn, geo, V) - d_a) / d_a
+    out["C7"] = np.maximum(scn.z_min_m - z, z - scn.z_max_m) / (scn.z_max_m - scn.z_min_m)
+    return {**out, **_power_residuals(scn, P)}
+
+
+def _log_ratio(floor: float, value: np.ndarray) -> np.ndarray:
+    """ln(floor / value), +inf where value ≤ 0 (no SNR at all: violated)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(value > 0, np.log(floor / np.where(value > 0, value, 1.0)), np.inf)
+
+
+def _power_residuals(scn: Scenario, P: np.ndarray) -> dict[str, np.ndarray]:
+    """C8 per slot and C9 (one value) of the powers ``P`` [W], as in :func:`residuals`."""
+    return {"C8": np.maximum(-P, P - scn.p_max_w) / scn.p_max_w,
+            "C9": np.array([float(np.sum(P) * scn.slot_s - scn.isarac_energy_j) / scn.isarac_energy_j])}
+
+
+def check_solution(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, tol: float = DEFAULT_TOL
+                   ) -> FeasibilityReport:
+    """Check (q, V, P, γ) against C1–C9 of (P1): the worst of each constraint's :func:`residuals`; see the
+    module docstring for the tolerance.
+
+    Parameters
+    ----------
+    scn : Scenario
+        The scenario [-].
+    uav_m : (N, 3) array
+        UAV positions q_n [m].
+    speed_mps : (N,) array
+        Speed variables V_n [m/s].
+    power_w : (N,) array
+        Transmit powers P_n [W].
+    heading_rad : (N,) array, optional
+        Beam headings γ_n [rad]; by default the flight direction of ``uav_m`` (eq 3).
     tol : float, optional
         Tolerance on each normalized violation [1].
 
@@ -131,33 +193,15 @@ def check_solution(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, t
     FeasibilityReport
         The worst normalized violation of each constraint and its slot [-].
     """
-    q = np.asarray(uav_m, dtype=float)
-    V = np.asarray(speed_mps, dtype=float)
-    P = np.asarray(power_w, dtype=float)
     N = scn.n_slots
-    for name, arr, shape in (("uav_m", q, (N, 3)), ("speed_mps", V, (N,)), ("power_w", P, (N,))):
-        if arr.shape != shape:
-            raise ValueError(f"{name} must have shape {shape}; got {arr.shape}")
-    geo = model.geometry(scn, q, heading_rad)
+    for name, arr, shape in (("uav_m", uav_m, (N, 3)), ("speed_mps", speed_mps, (N,)), ("power_w", power_w, (N,))):
+        if np.shape(arr) != shape:
+            raise ValueError(f"{name} must have shape {shape}; got {np.shape(arr)}")
     out: dict[str, float] = {}
     slot: dict[str, int | None] = {}
-    prev = model.previous_positions(scn, q)
-    step = np.linalg.norm(q - prev, axis=1)
-    vd = scn.v_max_mps * scn.slot_s
-    out["C1"], slot["C1"] = _worst((step - V * scn.slot_s) / vd)
-    out["C2"], slot["C2"] = _worst(np.maximum(-V, V - scn.v_max_mps) / scn.v_max_mps)
-    e_uav = float(np.sum(model.propulsion_power(scn, np.maximum(V, 0.0))) * scn.slot_s)
-    out["C3"], slot["C3"] = (e_uav - scn.uav_energy_j) / scn.uav_energy_j, None
-    snr = model.sar_snr(scn, geo, P)
-    out["C4"], slot["C4"] = _worst((scn.snr_min - snr) / scn.snr_min)
-    out["C5"], slot["C5"] = _worst((model.range_resolution_m(scn, geo) - scn.range_resolution_min_m)
-                                   / scn.range_resolution_min_m)
-    with np.errstate(invalid="ignore"):
-        out["C6"], slot["C6"] = _worst((model.azimuth_resolution_m(scn, geo, V) - scn.azimuth_resolution_min_m)
-                                       / scn.azimuth_resolution_min_m)
-    z = q[:, 2]
-    out["C7"], slot["C7"] = _worst(np.maximum(scn.z_min_m - z, z - scn.z_max_m) / (scn.z_max_m - scn.z_min_m))
-    _power_checks(scn, P, out, slot)
+    for name, r in residuals(scn, uav_m, speed_mps, power_w, heading_rad).items():
+        out[name], i = _worst(r)
+        slot[name] = None if name in TOTALS else i
     return FeasibilityReport(out, slot, tol)
 
 
@@ -187,5 +231,7 @@ def check_power_only(scn: Scenario, power_w, sensing_snr=None, tol: float = DEFA
         raise ValueError(f"power_w must have shape ({scn.n_slots},); got {P.shape}")
     if sensing_snr is not None:
         out["C4"], slot["C4"] = _worst((scn.snr_min - np.asarray(sensing_snr, float)) / scn.snr_min)
-    _power_checks(scn, P, out, slot)
+    for name, r in _power_residuals(scn, P).items():
+        out[name], i = _worst(r)
+        slot[name] = None if name in TOTALS else i
     return FeasibilityReport(out, slot, tol)
