@@ -173,3 +173,55 @@ def test_the_imaging_figure_carries_no_timestamp(tmp_path):
     pdf = (tmp_path / "imaging.pdf").read_bytes()
     assert pdf[:5] == b"%PDF-"
     assert b"CreationDate" not in pdf
+
+
+@pytest.fixture(scope="module")
+def psf_past_the_scene():
+    """A solved 5 s run whose predicted azimuth cell is made 50× too small: the formed PSF then reaches past the
+    imaged scene (24 predicted cells each side), as it does where the paper's formula fails by that much."""
+    import pandas as pd
+
+    from reproisar.core.scenario import Scenario
+    from reproisar.solve.ao import run_ao
+    from reproisar.solve.options import AOOptions
+    from reproisar.study import imaging as si
+    from reproisar.study.run_extras import slots_frame
+
+    scn = Scenario(duration_s=5.0)
+    slots = slots_frame(run_ao(scn, AOOptions()))
+    slots["azimuth_res_m"] /= 50.0
+    img = si.image_cpi(scn, slots, "first")
+    return img, pd.DataFrame([{"run_id": "default", **r} for r in img.rows], columns=list(si.COLUMNS))
+
+
+def test_a_psf_past_the_scene_is_a_finding_not_a_failure(psf_past_the_scene):
+    from reproisar.output.imaging import check_table
+    from reproisar.study.imaging import MEASURED
+
+    img, df = psf_past_the_scene
+    assert img.image_db.shape == (ImagingSettings().pixels,) * 2  # the image is still formed
+    assert (df.psf_beyond_scene == "azimuth").all() and not df.meets_d_min.any()
+    assert df[list(MEASURED)].isna().all().all()
+    assert np.isfinite(df[["prf_hz", "n_pulses", "skew_deg", "range_res_paper_m"]].to_numpy(float)).all()
+    check_table(df, "tampered", 9)
+
+
+def test_the_imaging_table_refuses_a_nan_a_measured_row_cannot_have(psf_past_the_scene):
+    from reproisar.output.imaging import ImagingOutputError, check_table
+
+    _, df = psf_past_the_scene
+    for bad in (df.assign(psf_beyond_scene="no"),  # NaN widths on a row said to be measured
+                df.assign(prf_hz=np.nan),  # NaN outside the measured columns
+                df.assign(psf_beyond_scene="sideways"),
+                df.assign(meets_d_min=True)):
+        with pytest.raises(ImagingOutputError):
+            check_table(bad, "edited", 9)
+
+
+def test_the_report_counts_the_targets_past_the_scene(psf_past_the_scene):
+    from reproisar.output.imaging_report import _findings
+
+    _, df = psf_past_the_scene
+    f = _findings(df)
+    assert f["beyond"] == {"n": 9, "total": 9, "axes": ["azimuth"]}
+    assert f["meets"] == "0 of 9" and f["azimuth_centre"] == f["margin"] == "not measured"

@@ -26,7 +26,7 @@ from typing import Mapping
 import numpy as np
 import pandas as pd
 
-from ..study.imaging import COLUMNS, CPIS, CpiImage
+from ..study.imaging import COLUMNS, CPIS, MEASURED, CpiImage
 from .io import _atomic_write
 
 #: the 8-bit image of the recording maps DB_FLOOR..0 dB to black..white
@@ -70,14 +70,25 @@ def read_images(path: str | Path, pixels: int | None = None) -> dict[str, dict[s
 
 
 def check_table(df: pd.DataFrame, origin: str, rows: int | None = None) -> pd.DataFrame:
-    """An imaging table has :data:`COLUMNS`, finite numbers and (when given) ``rows`` rows."""
+    """An imaging table has :data:`COLUMNS`, (when given) ``rows`` rows and finite numbers, except the
+    :data:`MEASURED` columns of a row whose PSF reaches past the imaged scene (NaN there, and nowhere else)."""
     if list(df.columns) != list(COLUMNS):
         raise ImagingOutputError(f"{origin}: columns differ from reproisar.study.imaging.COLUMNS; rerun it")
     if rows is not None and len(df) != rows:
         raise ImagingOutputError(f"{origin}: {len(df)} rows, expected {rows} (3 CPIs × 9 targets)")
-    num = df.select_dtypes("number")
-    if not np.all(np.isfinite(num.to_numpy(dtype=float))):
-        raise ImagingOutputError(f"{origin}: holds a NaN or an infinite value; rerun it")
+    flag = df["psf_beyond_scene"].astype(str)
+    if not flag.isin(["no", "range", "azimuth"]).all():
+        raise ImagingOutputError(f"{origin}: psf_beyond_scene holds {sorted(set(flag) - {'no', 'range', 'azimuth'})}, "
+                                 "expected 'no', 'range' or 'azimuth'; rerun it")
+    beyond = (flag != "no").to_numpy()
+    vals = df.select_dtypes("number")
+    finite = np.isfinite(vals.to_numpy(dtype=float))
+    measured = np.isin(vals.columns, MEASURED)
+    unmeasured = ~finite[beyond][:, measured] if beyond.any() else np.zeros((0, 0), bool)
+    if not (finite[~beyond].all() and finite[beyond][:, ~measured].all() and not (~unmeasured).any()):
+        raise ImagingOutputError(f"{origin}: holds a NaN or an infinite value where a number belongs; rerun it")
+    if beyond.any() and df.loc[beyond, "meets_d_min"].astype(bool).any():
+        raise ImagingOutputError(f"{origin}: a target whose PSF reaches past the scene is said to meet d_min; rerun it")
     return df
 
 

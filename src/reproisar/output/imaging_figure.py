@@ -37,8 +37,10 @@ def imaging_figure(table: pd.DataFrame, images: Mapping[str, Mapping[str, Mappin
             ax.add_patch(plt.Rectangle((-0.5, -0.5), 1.0, 1.0, fill=False, ls="--", lw=0.8, color="red"))
             ax.set_xlim(-zoom_cells, zoom_cells)
             ax.set_ylim(-zoom_cells, zoom_cells)
-            ax.set_title(f"{rid} · {w} CPI (slot {int(row.slot)})\nmeasured/predicted: r {row.range_ratio:.2f}, "
-                         f"a {row.azimuth_ratio:.2f}", fontsize=6)
+            measured = (f"measured/predicted: r {row.range_ratio:.2f}, a {row.azimuth_ratio:.2f}"
+                        if row.get("psf_beyond_scene", "no") == "no"
+                        else f"PSF past the imaged scene along {row.psf_beyond_scene}: not measured")
+            ax.set_title(f"{rid} · {w} CPI (slot {int(row.slot)})\n{measured}", fontsize=6)
             ax.set_xlabel(f"azimuth / δ^a ({da:.3g} m)", fontsize=6)
             ax.set_ylabel(f"range / δ^r ({dr:.3g} m)", fontsize=6)
             ax.tick_params(labelsize=6)

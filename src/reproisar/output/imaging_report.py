@@ -13,8 +13,17 @@ from .markdown import md_table
 
 
 def _span(s: pd.Series, fmt: str = "{:.2f}") -> str:
+    """The range of ``s`` over the targets measured (a PSF past the scene has NaN there: left out)."""
+    s = s.dropna()
+    if s.empty:
+        return "not measured"
     lo, hi = float(s.min()), float(s.max())
     return fmt.format(lo) if np.isclose(lo, hi, rtol=5e-3) else f"{fmt.format(lo)}–{fmt.format(hi)}"
+
+
+def _num(x: float) -> str:
+    """A measured width, or '—' where the PSF reaches past the scene (NaN)."""
+    return "—" if np.isnan(x) else f"{x:.3g}"
 
 
 def _findings(df: pd.DataFrame) -> dict[str, Any]:
@@ -22,17 +31,20 @@ def _findings(df: pd.DataFrame) -> dict[str, Any]:
     wide = df[df.wide_angle_index >= 0.5]
     narrow = df[df.wide_angle_index < 0.5]
     centre, grid = df[df.target == "centre"], df[df.target != "centre"]
-    margin = min((df.d_min_range_m / df.range_width_3db_m).min(), (df.d_min_azimuth_m / df.azimuth_width_3db_m).min())
+    margin = np.nanmin(np.r_[df.d_min_range_m / df.range_width_3db_m, df.d_min_azimuth_m / df.azimuth_width_3db_m,
+                             np.inf])
     return {
         "meets": "every" if df.meets_d_min.all() else f"{int(df.meets_d_min.sum())} of {len(df)}",
-        "margin": f"{margin:.1f}",
+        "margin": f"{margin:.1f}" if np.isfinite(margin) else "not measured",
         "azimuth_centre": _span(centre.azimuth_ratio), "azimuth_grid": _span(grid.azimuth_ratio),
         "paper_vs_gradient": _span((df.range_res_gradient_m / df.range_res_paper_m - 1) * 100, "{:+.1f}"),
         "narrow": {"n": len(narrow), "ratio": _span(narrow.range_ratio)} if len(narrow) else None,
         "wide": {"n": len(wide), "angle": _span(wide.aperture_angle_deg, "{:.1f}"),
                  "index": _span(wide.wide_angle_index), "ratio": _span(wide.range_ratio)} if len(wide) else None,
         "haps_angle": f"{df.haps_aperture_angle_deg.max():.2f}", "uav_angle": f"{df.aperture_angle_deg.min():.1f}",
-        "skew": f"{df.skew_deg.max():.1f}"}
+        "skew": f"{df.skew_deg.max():.1f}",
+        "beyond": {"n": int((df.psf_beyond_scene != "no").sum()), "total": len(df),
+                   "axes": sorted(set(df.psf_beyond_scene) - {"no"})}}
 
 
 def imaging_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
@@ -53,15 +65,17 @@ def imaging_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dic
             "PSLR range / azimuth [dB]": f"{_span(df.pslr_range_db, '{:.1f}')} / {_span(df.pslr_azimuth_db, '{:.1f}')}",
             "ISLR range / azimuth [dB]": f"{_span(df.islr_range_db, '{:.1f}')} / {_span(df.islr_azimuth_db, '{:.1f}')}",
             "largest peak offset [pixels]": f"{df.peak_offset_px.max():.2f}",
+            "PSF past the scene": f"{int((df.psf_beyond_scene != 'no').sum())} of {len(df)}",
         })
         for _, r in c.iterrows():
             detail.append({"set": s, "run": r.run_id, "CPI": r.cpi, "slot": int(r.slot),
                            "δ^r paper / gradient [m]": f"{r.range_res_paper_m:.3g} / {r.range_res_gradient_m:.3g}",
-                           "−3 dB range [m]": f"{r.range_width_3db_m:.3g}",
+                           "−3 dB range [m]": _num(r.range_width_3db_m),
                            "δ^a paper [m]": f"{r.azimuth_res_paper_m:.3g}",
-                           "−3 dB azimuth [m]": f"{r.azimuth_width_3db_m:.3g}",
-                           "ratio r / a": f"{r.range_ratio:.2f} / {r.azimuth_ratio:.2f}",
-                           "cut along u_r, −3 dB [m]": f"{r.range_cut_width_3db_m:.3g}",
+                           "−3 dB azimuth [m]": _num(r.azimuth_width_3db_m),
+                           "ratio r / a": (f"{r.range_ratio:.2f} / {r.azimuth_ratio:.2f}" if r.psf_beyond_scene == "no"
+                                           else f"PSF past the scene ({r.psf_beyond_scene})"),
+                           "cut along u_r, −3 dB [m]": _num(r.range_cut_width_3db_m),
                            "skew [deg]": f"{r.skew_deg:.1f}", "bistatic angle [deg]": f"{r.bistatic_angle_deg:.1f}",
                            "speed [m/s]": f"{r.uav_speed_min_mps:.1f}–{r.uav_speed_max_mps:.1f}",
                            "heading change [deg]": f"{r.heading_change_deg:.1f}",

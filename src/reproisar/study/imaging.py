@@ -19,6 +19,9 @@ Geometry of one CPI (a coherent processing interval of T_w = ``cpi_s``, Table II
   the measured resolution is the −3 dB width of the formed PSF, and ``range_ratio``, ``azimuth_ratio``
   are measured / (0.886 δ): 1 where the formula holds (the peak-to-first-null widths are kept beside,
   ``*_rayleigh_m``, though a PSF with a shoulder has no clean first null);
+* a target whose formed main lobe reaches past the imaged scene (the paper's cell far smaller than what the
+  aperture forms) is a finding, not a failure: its row names the axis (``psf_beyond_scene``), its measured
+  columns (:data:`MEASURED`) are NaN and it does not meet d_min;
 * the pixel spacing is ``pixel_fraction`` of the predicted resolutions, per axis; the scene whose
   Doppler bandwidth sets the PRF and whose bistatic range swath sets the fast-time window is the
   region the image, the grid targets and their cuts cover (``reach`` predicted cells each side),
@@ -49,6 +52,15 @@ from ..core.scenario import Scenario
 from .imaging_settings import ImagingSettings, cpi_slots
 
 CPIS = ("first", "middle", "last")
+
+
+class PsfBeyondScene(ValueError):
+    """A target's formed PSF whose main lobe along ``axis`` ('range' or 'azimuth') reaches past the imaged scene:
+    the paper's predicted cell is far smaller than what the aperture forms, so the PSF cannot be measured there."""
+
+    def __init__(self, axis: str, message: str):
+        super().__init__(message)
+        self.axis = axis
 
 
 def platform_tracks(scn: Scenario, uav_m: np.ndarray):
@@ -135,9 +147,9 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
     e_r = e_r if np.dot(e_r, u_r) >= 0 else -e_r
     cos_skew = float(np.dot(e_r, u_r))
 
-    def line(d, peak, direction, spacing, m, cell):
+    def line(d, peak, direction, spacing, m, cell, axis):
         """A cut of 2m + 1 samples; widened 4× (same samples) while the main lobe reaches its ends: the
-        formed PSF may be far wider than predicted."""
+        formed PSF may be far wider than predicted (:class:`PsfBeyondScene` once it reaches past the scene)."""
         k = np.arange(-m, m + 1)
         while True:
             vals = im.backproject(d, smp, start, tx, rx, peak + (k * spacing)[:, None] * direction)
@@ -145,32 +157,32 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
                 return im.cut_metrics(vals, spacing)
             except ValueError as exc:
                 if "main lobe reaches" not in str(exc) or 4 * m * spacing > reach * cell:
-                    raise ValueError(f"{which} CPI, slot {n}: {exc}; the PSF is wider than the imaged scene "
-                                     f"({reach:g} predicted cells of {cell:.3g} m each side) along "
-                                     f"{np.round(direction, 3).tolist()}") from None
+                    raise PsfBeyondScene(axis, f"{which} CPI, slot {n}: {exc}; the PSF is wider than the imaged "
+                                         f"scene ({reach:g} predicted cells of {cell:.3g} m each side) along "
+                                         f"{np.round(direction, 3).tolist()}") from None
                 spacing *= 4.0
 
-    def measure(d, peak, direction, cell):
+    def measure(d, peak, direction, cell, axis):
         """A coarse cut (±4 predicted cells), then a fine one through its peak: 1/16 of the smaller of the
         predicted and the coarse width per sample, ``cut_half_cells`` cells or 12 measured widths each side."""
         m = int(round(4.0 / settings.pixel_fraction))
-        coarse = line(d, peak, direction, 4.0 * cell / m, m, cell)
+        coarse = line(d, peak, direction, 4.0 * cell / m, m, cell, axis)
         spacing = min(settings.cut_fraction * cell, coarse.rayleigh_m / 16)
         reach = max(settings.cut_half_cells * cell, 12 * coarse.rayleigh_m)
         fine = line(d, peak + coarse.peak_offset_m * direction, direction, spacing, int(min(reach / spacing, 1200)),
-                    cell)
+                    cell, axis)
         return replace(fine, peak_offset_m=coarse.peak_offset_m + fine.peak_offset_m)  # from ``peak``
 
     def cuts(d, target, refine):
         """Both responses through the PSF peak (the coarse pass of each locates it first); ``refine``: the
         range response once more through the peak the azimuth cut found (the centre target)."""
         peak = np.array(target, dtype=float)
-        mr = measure(d, peak, e_r, dr / cos_skew)
+        mr = measure(d, peak, e_r, dr / cos_skew, "range")
         peak = peak + mr.peak_offset_m * e_r
-        ma = measure(d, peak, u_a, da)
+        ma = measure(d, peak, u_a, da, "azimuth")
         peak = peak + ma.peak_offset_m * u_a
         if refine:
-            mr = measure(d, peak, e_r, dr / cos_skew)
+            mr = measure(d, peak, e_r, dr / cos_skew, "range")
             peak = peak + mr.peak_offset_m * e_r
         return mr, ma, peak
 
@@ -182,9 +194,14 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
     for (a, b), target in zip(offsets, targets):
         d = data(target)
         label = "centre" if (a, b) == (0.0, 0.0) else f"r{int(np.sign(a)):+d}a{int(np.sign(b)):+d}"
-        mr, ma, peak = cuts(d, target, refine=label == "centre")
-        off = peak - target
-        cut_u_r = measure(d, peak, u_r, dr).width_3db_m
+        try:
+            mr, ma, peak = cuts(d, target, refine=label == "centre")
+            cut_u_r = measure(d, peak, u_r, dr, "range").width_3db_m
+        except PsfBeyondScene as exc:  # a finding, not a failure: the row says which axis, its numbers are NaN
+            rows.append({**common, "target": label, "offset_range_m": a, "offset_azimuth_m": b,
+                         **dict.fromkeys(MEASURED, math.nan), "skew_deg": math.degrees(math.acos(min(1.0, cos_skew))),
+                         "meets_d_min": False, "psf_beyond_scene": exc.axis})
+            peak = None
         if label == "centre":
             pix = target + (axis_r[:, None, None] * u_r + axis_a[None, :, None] * u_a).reshape(-1, 3)
             img = np.abs(im.backproject(d, smp, start, tx, rx, pix)).reshape(settings.pixels, settings.pixels) ** 2
@@ -192,7 +209,10 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
             i, j = np.unravel_index(int(np.argmax(img)), img.shape)
             peak_px = max(abs(axis_r[i]) / (settings.pixel_fraction * dr),
                           abs(axis_a[j]) / (settings.pixel_fraction * da))
-        else:
+        if peak is None:
+            continue
+        off = peak - target
+        if label != "centre":
             peak_px = max(abs(np.dot(off, u_r)) / (settings.pixel_fraction * dr),
                           abs(np.dot(off, u_a)) / (settings.pixel_fraction * da))
         rows.append({
@@ -208,6 +228,7 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
             "peak_offset_px": float(peak_px),
             "meets_d_min": bool(mr.width_3db_m * cos_skew <= scn.range_resolution_min_m
                                 and ma.width_3db_m <= scn.azimuth_resolution_min_m),
+            "psf_beyond_scene": "no",
         })
     return CpiImage(rows, image_db, axis_r, axis_a, aperture, targets)
 
@@ -267,13 +288,20 @@ COLUMNS = (
     "range_res_paper_m", "azimuth_res_paper_m", "range_rayleigh_m", "azimuth_rayleigh_m", "range_ratio",
     "azimuth_ratio", "range_width_3db_m", "azimuth_width_3db_m", "range_cut_width_3db_m", "skew_deg",
     "d_min_range_m", "d_min_azimuth_m",
-    "meets_d_min", "pslr_range_db", "pslr_azimuth_db", "islr_range_db", "islr_azimuth_db",
+    "meets_d_min", "psf_beyond_scene", "pslr_range_db", "pslr_azimuth_db", "islr_range_db", "islr_azimuth_db",
     "peak_offset_range_m", "peak_offset_azimuth_m", "peak_offset_px", "range_res_gradient_m", "range_gradient",
     "paper_gradient", "bistatic_angle_deg", "uav_speed_min_mps", "uav_speed_max_mps", "heading_change_deg",
     "aperture_angle_deg", "haps_aperture_angle_deg", "wide_angle_index",
     "prf_hz", "n_pulses", "sample_rate_hz", "pulse_s", "doppler_bandwidth_hz", "swath_m", "pixel_range_m",
     "pixel_azimuth_m",
 )
+
+
+#: the columns measured on a target's PSF: NaN on a row whose PSF reaches past the imaged scene
+#: (``psf_beyond_scene`` 'range' or 'azimuth'; 'no' where it was measured), and ``meets_d_min`` is then false
+MEASURED = ("range_rayleigh_m", "azimuth_rayleigh_m", "range_ratio", "azimuth_ratio", "range_width_3db_m",
+            "azimuth_width_3db_m", "range_cut_width_3db_m", "pslr_range_db", "pslr_azimuth_db", "islr_range_db",
+            "islr_azimuth_db", "peak_offset_range_m", "peak_offset_azimuth_m", "peak_offset_px")
 
 
 def run_table(run_id: str, images: Mapping[str, CpiImage]) -> pd.DataFrame:
