@@ -370,6 +370,11 @@ def test_a_derived_value_written_by_hand_is_refused_not_dropped():
 
     with pytest.raises(ScenarioError, match=r"'rho0_db' = -30 dB is labelled derived, but physics derives -52.44"):
         Scenario.from_dict({"rho0_db": {"value": -30, "provenance": "derived", "source": "by hand"}})
+    # without a source it is still judged as derived (the old code refused it for the missing source, unnamed)
+    with pytest.raises(ScenarioError, match=r"'noise_power_dbm' = -100 dBm is labelled derived.*allow_unphysical"):
+        Scenario.from_dict({"noise_power_dbm": {"value": -100, "provenance": "derived"}})
+    with pytest.raises(ScenarioError, match=r"the entry of 'rho0_db' in .*provenance kind 'guessed' is unknown"):
+        Scenario.from_dict({"rho0_db": {"value": -30, "provenance": "guessed", "source": "x"}})
     s = Scenario(p_max_w=45.0)
     back = Scenario.from_dict(json.loads(json.dumps(s.to_dict())))
     assert back.values() == s.values()

@@ -226,7 +226,12 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
                     )
                 values[name] = entry["value"]
                 if "provenance" in entry:
-                    prov[name] = Provenance(entry["provenance"], entry.get("source", ""))
+                    # a value labelled derived without a source is judged as derived (refused unless physics gives it)
+                    default = f"labelled derived in {origin}" if entry["provenance"] == "derived" else ""
+                    try:
+                        prov[name] = Provenance(entry["provenance"], entry.get("source", default))
+                    except ScenarioError as exc:
+                        raise ScenarioError(f"the entry of {name!r} in {origin}: {exc}") from None
                 else:
                     prov[name] = _assumed(f"set in {origin}")
             else:
