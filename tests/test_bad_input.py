@@ -312,6 +312,19 @@ def test_scenario_set_names_that_would_escape_or_clash_are_refused():
     assert set_names({"scenario_sets": {"link_budget": None, "physical-1": "p.yaml"}}) == ["link_budget", "physical-1"]
 
 
+def test_a_scenario_set_file_that_is_not_a_mapping_is_named(tmp_path):
+    """A set file holding a list or a bare string (any text file, such as /etc/passwd, reads as one) is one line
+    naming the set and the file; the old code listed the string's characters as unknown keys."""
+    from reproisar.study.config import ConfigError
+    from reproisar.study.scenario_sets import set_config
+
+    for name, text in (("list", "- 1\n- 2\n"), ("text", "root:x:0:0:root:/root:/bin/bash\n")):
+        (tmp_path / f"{name}.yaml").write_text(text)
+        cfg = {"scenario_sets": {"link_budget": None, name: str(tmp_path / f"{name}.yaml")}}
+        with pytest.raises(ConfigError, match=rf"scenario_sets.{name}: .*{name}.yaml holds a .*, not a mapping"):
+            set_config(cfg, name, tmp_path)
+
+
 def test_run_ids_keep_close_grid_points_apart_and_refuse_empty_or_huge_names():
     from reproisar.study import config as C
 

@@ -68,6 +68,9 @@ def set_config(cfg: Mapping[str, Any], name: str, base_dir: str | Path) -> dict[
         over = load_yaml(path) or {}
     except ScenarioError as exc:
         raise ConfigError(f"scenario_sets.{name}: {exc}") from None
+    if not isinstance(over, Mapping):
+        raise ConfigError(f"scenario_sets.{name}: {path} holds a {type(over).__name__}, not a mapping of description, "
+                          "scenario, figures and map_point")
     bad = sorted(set(over) - {"description", "scenario", "figures", "map_point"})
     if bad:
         raise ConfigError(f"{path}: unknown key(s) {bad}; a scenario set holds description, scenario, figures "
