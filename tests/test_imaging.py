@@ -225,3 +225,16 @@ def test_the_report_counts_the_targets_past_the_scene(psf_past_the_scene):
     f = _findings(df)
     assert f["beyond"] == {"n": 9, "total": 9, "axes": ["azimuth"]}
     assert f["meets"] == "0 of 9" and f["azimuth_centre"] == f["margin"] == "not measured"
+
+
+def test_the_imaging_page_says_where_a_psf_reaches_past_the_scene(psf_past_the_scene, tmp_path):
+    from reproisar.output import io
+    from reproisar.output.report import page_text
+
+    _, df = psf_past_the_scene
+    io.write_table(df, tmp_path / "a.csv")
+    io.write_table(df.assign(run_id="other"), tmp_path / "b.csv")
+    text = page_text("imaging", {"imaging": [tmp_path / "a.csv", tmp_path / "b.csv"]}, {"sets": ["one", "two"]})
+    assert text.count("On 9 of 9 targets the formed PSF's main lobe reaches past the imaged scene") == 2
+    assert "\n- *two*:" in text  # each set's finding is its own bullet
+    assert "nan" not in text.lower().replace("nanometre", "")

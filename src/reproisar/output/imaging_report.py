@@ -21,9 +21,9 @@ def _span(s: pd.Series, fmt: str = "{:.2f}") -> str:
     return fmt.format(lo) if np.isclose(lo, hi, rtol=5e-3) else f"{fmt.format(lo)}–{fmt.format(hi)}"
 
 
-def _num(x: float) -> str:
-    """A measured width, or '—' where the PSF reaches past the scene (NaN)."""
-    return "—" if np.isnan(x) else f"{x:.3g}"
+def _num(x: float, fmt: str = "{:.3g}") -> str:
+    """A measured number, or '—' where the PSF reaches past the scene (NaN)."""
+    return "—" if np.isnan(x) else fmt.format(x)
 
 
 def _findings(df: pd.DataFrame) -> dict[str, Any]:
@@ -64,7 +64,7 @@ def imaging_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dic
             "azimuth measured/predicted": _span(df.azimuth_ratio),
             "PSLR range / azimuth [dB]": f"{_span(df.pslr_range_db, '{:.1f}')} / {_span(df.pslr_azimuth_db, '{:.1f}')}",
             "ISLR range / azimuth [dB]": f"{_span(df.islr_range_db, '{:.1f}')} / {_span(df.islr_azimuth_db, '{:.1f}')}",
-            "largest peak offset [pixels]": f"{df.peak_offset_px.max():.2f}",
+            "largest peak offset [pixels]": _num(df.peak_offset_px.max(), "{:.2f}"),
             "PSF past the scene": f"{int((df.psf_beyond_scene != 'no').sum())} of {len(df)}",
         })
         for _, r in c.iterrows():
