@@ -188,3 +188,23 @@ def test_a_corrupt_output_the_guard_may_not_delete_is_one_line_naming_it(recorde
     with pytest.raises(GuardError, match=r"t\.csv needs rebuilding but cannot be deleted \(Permission denied\)"):
         invalidate_edited_tables([t.parent])
     assert len(str(GuardError("x")).splitlines()) == 1
+
+
+def test_an_edited_committed_record_is_refused_before_any_job(tmp_path):
+    """The claim map's record is committed and no rule rebuilds it: edited, a job reading it would fail and Snakemake
+    would delete that job's committed outputs (report/maps.md, figures/maps/). The guard refuses it first, in one line
+    naming it and the way back, even on a dry run; an intact or missing record passes (Snakemake names a missing
+    input itself)."""
+    from reproisar.jobs.guard import guard
+    from reproisar.jobs.verify import GuardError
+
+    rec = tmp_path / "map_points.csv"
+    assert guard({}, dry_run=True, results=str(tmp_path / "results"), records=[str(rec)]) == []  # missing
+    io.write_table(pd.DataFrame({"point": [0, 1]}), rec)
+    assert guard({}, dry_run=False, results=str(tmp_path / "results"), records=[str(rec)]) == []
+    rec.write_text(rec.read_text() + "2\n")
+    for dry in (True, False):
+        with pytest.raises(GuardError, match=r"map_points\.csv: .* edited; a committed record no rule rebuilds: "
+                                              r"restore it \(git checkout -- .*map_points\.csv"):
+            guard({}, dry_run=dry, results=str(tmp_path / "results"), records=[str(rec)])
+    assert rec.exists() and io.checksum_path(rec).exists()  # nothing deleted

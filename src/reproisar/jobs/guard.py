@@ -5,15 +5,18 @@ Its own module, imported by no workflow script, so that editing it reruns no job
 
 from __future__ import annotations
 
-from typing import Any, Mapping
+from pathlib import Path
+from typing import Any, Mapping, Sequence
 
+from ..output import io
 from ..study import config as C
 from ..study import scenario_sets as S
 from . import imaging as I
 from . import verify as R
 
 
-def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str = "results") -> list[str]:
+def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str = "results",
+          records: Sequence[str] = ()) -> list[str]:
     """Invalidate what the tree of the scenario sets ``set_cfgs`` (set -> its validated config) holds corrupt:
 
     - a run folder whose files disagree with the checksums in its summary.json, or whose recording does not
@@ -22,8 +25,17 @@ def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str
     - an edited table (its checksum, written beside it, differs), in every folder of ``results`` that holds a
       table, the run folders aside.
 
+    ``records`` are committed tables that jobs read and no rule rebuilds (the claim map's record): one present
+    that disagrees with its checksum is :class:`~reproisar.jobs.verify.GuardError` naming it, in every invocation,
+    since a job reading it would fail and Snakemake would then delete that job's committed outputs.
+
     Under ``dry_run`` (Snakemake executes no job: -n, --lint, --report, --dag, --unlock, ...) it only names what
     a real run would rebuild and changes no file. Returns the lines it printed."""
+    for path in records:  # a missing one Snakemake names itself (a missing input), before any job
+        bad = io.table_problem(path) if Path(path).exists() else None
+        if bad:
+            raise R.GuardError(f"{bad}; a committed record no rule rebuilds: restore it (git checkout -- {path} "
+                               f"{io.checksum_path(path)}); snakemake -c2 map_adopt rewrites both from a new map")
     lines = []
     for s, cfg in set_cfgs.items():
         roots, ids = S.roots(s), C.all_run_ids(cfg)
