@@ -84,10 +84,13 @@ MAP_JUDGING = ("map_batch.py", "map_refine.py", "map_robust.py", "map_dependence
 def test_what_the_map_says_never_makes_its_judged_points_out_of_date():
     """The summary, its figures, its report section and the choice live apart from the judging: editing them
     reruns no map batch, refinement or robustness job (each a solve per claim per point)."""
-    for m in ("study/map_findings.py", "jobs/map_summary.py", "output/maps_figure.py", "output/maps_report.py",
+    for m in ("study/map_findings.py", "jobs/map_summary.py", "jobs/map_page.py", "output/maps_figure.py",
+              "output/maps_report.py",
               "output/report.py"):
         assert not {s for s in MAP_JUDGING if m in closure(s)}, m
-    assert "output/maps_report.py" in closure("map_summary.py")
+    assert {"output/maps_report.py", "output/maps_figure.py"} <= closure("map_page.py")
+    # the tables' job (whose check may fail) draws nothing: the committed page and figures are the page job's
+    assert not {"output/maps_report.py", "output/maps_figure.py"} & closure("map_summary.py")
     for m in ("study/map_refine.py", "jobs/maps.py"):  # the refinement's points: not the design's batches
         assert m not in closure("map_batch.py") and m in closure("map_refine.py"), m
 
@@ -96,7 +99,7 @@ def test_every_workflow_script_is_named_by_a_closure_test():
     """Each script under workflow/scripts is one of the default target's or the map's, or named by its study's
     closure test above (beyond, imaging): a new script is classified when it is added."""
     known = set(DEFAULT_TARGET) | set(MAP_JUDGING) | {
-        "map_points.py", "map_adopt.py", "map_summary.py", "map_replay.py", "single_haps_drop.py",
+        "map_points.py", "map_adopt.py", "map_summary.py", "map_page.py", "map_replay.py", "single_haps_drop.py",
         "multistart_point.py", "multistart_table.py", "crosscheck.py", "long_apertures.py", "sensitivity_point.py",
         "sensitivity_table.py", "beyond_figure.py", "beyond_report.py", "imaging_run.py", "imaging_table.py",
         "imaging_figure.py"}

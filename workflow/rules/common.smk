@@ -61,7 +61,7 @@ ERRATA = CFG["errata_variants"]
 MAPS = CFG["maps"]
 #: the map's committed record, from which the default target builds what the map says
 MAP_RECORD = "config/map_points.csv"
-#: the study pages of the report (report/<page>.md): the map's (rule map_summary) only when the config has a map
+#: the study pages of the report (report/<page>.md): the map's (rule map_page) only when the config has a map
 STUDY_PAGES = [p for p, spec in PAGES.items() if spec.study and (p != "maps" or MAPS)]
 #: the pages rule report_page renders (the map's has its own rule)
 RENDERED_PAGES = [p for p, spec in PAGES.items() if spec.context is not None]

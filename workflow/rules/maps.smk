@@ -3,7 +3,7 @@
 # follow from their index alone, then bisection rounds along each claim's boundary and the robustness of the
 # largest holding sets (reproisar.study.map_refine), each a fixed number of jobs whose points follow from the
 # stages before them. `snakemake -c2 map_adopt` makes the map the committed record (config/map_points.csv) and
-# writes the scenario sets chosen from it; the default target reads only that record (rule map_summary).
+# writes the scenario sets chosen from it; the default target reads only that record (rules map_summary, map_page).
 rule map_batch:
     """One batch of the map's design: every point's coordinates, raw parameters, verdicts and margins."""
     input:
@@ -119,19 +119,15 @@ rule map_adopt:
 
 
 rule map_summary:
-    """What the committed map says: each claim's region and boundaries, the largest sets and their robustness,
-    every pair, the chosen points (checked against the scenario sets' files), the figures."""
+    """What the committed map says, as tables: each claim's region and boundaries, the largest sets and their
+    robustness, every pair, the chosen points (checked against the scenario sets' files)."""
     input:
         lib("map_summary.py"),
-        template=[template("maps.md.j2"), template("macros.md.j2")],
         record=MAP_RECORD,
         sets=list(MAP_SETS.values()),
         claims=[ROOTS[s]["claims"] for s in MAP_SETS],
     output:
         **{t: f"results/maps/{t}.csv" for t in MAP_TABLES},
-        verdict_count=multiext("figures/maps/verdict_count", ".png", ".pdf"),
-        boundaries_figure=multiext("figures/maps/boundaries", ".png", ".pdf"),
-        page="report/maps.md",
     log:
         "logs/maps/summary.log",
     benchmark:
@@ -141,6 +137,26 @@ rule map_summary:
         sets=MAP_SETS,
     script:
         "../scripts/map_summary.py"
+
+
+rule map_page:
+    """The map's figures and report section, from its tables: a job of its own, so a failing check above never
+    deletes the committed page and figures."""
+    input:
+        lib("map_page.py"),
+        **rules.map_summary.output,
+        template=[template("maps.md.j2"), template("macros.md.j2")],
+        record=MAP_RECORD,
+    output:
+        verdict_count=multiext("figures/maps/verdict_count", ".png", ".pdf"),
+        boundaries_figure=multiext("figures/maps/boundaries", ".png", ".pdf"),
+        page="report/maps.md",
+    log:
+        "logs/maps/page.log",
+    params:
+        cfg=MAP_CFG,
+    script:
+        "../scripts/map_page.py"
 
 
 rule map_replay:

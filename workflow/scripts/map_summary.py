@@ -1,12 +1,9 @@
-"""What the committed claim map says: its tables and figures (see reproisar.jobs.map_summary.summarize)."""
+"""What the committed claim map says: its tables (see reproisar.jobs.map_summary.summarize)."""
 from reproisar.jobs import map_design, map_summary
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-o = sm.output
 t = map_summary.summarize(map_design.map_config(sm.params.cfg), sm.input.record, dict(sm.params.sets),
-                   {**{k: getattr(o, k) for k in map_summary.TABLE_NAMES},
-                    "verdict_count": list(o.verdict_count), "boundaries_figure": list(o.boundaries_figure),
-                    "page": o.page},
-                   dict(zip(sm.params.sets, sm.input.claims)))
+                          {k: getattr(sm.output, k) for k in map_summary.TABLE_NAMES},
+                          dict(zip(sm.params.sets, sm.input.claims)))
 with open(sm.log[0], "w") as log:
     print(f"{len(t['points'])} points; chosen: {t['chosen'].to_dict('records')}", file=log)

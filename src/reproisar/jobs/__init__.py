@@ -10,8 +10,8 @@ call into this package. No math here (the study layer computes; the output layer
 * :mod:`.certify` -- the certified optimality gaps of Figs. 5-6;
 * :mod:`.thresholds` -- what each claim a set does not reproduce needs, in the quantity that decides it;
 * :mod:`.beyond` -- multi-start, the SLSQP cross-check, long apertures, sensitivity;
-* :mod:`.map_design`, :mod:`.maps`, :mod:`.map_summary` -- the claim map: its design, its other stages, what
-  it says;
+* :mod:`.map_design`, :mod:`.maps`, :mod:`.map_summary`, :mod:`.map_page` -- the claim map: its design, its other
+  stages, what it says, its figures and page;
 * :mod:`.imaging` -- the bistatic SAR images of a run and a set's imaging table;
 * :mod:`.imaging_figure` -- a set's imaging figure;
 * :mod:`.files` -- each rule's library inputs, derived from its script's import closure.

@@ -1,6 +1,7 @@
 """What the claim map says, as workflow jobs: whether the map just built is the committed record (:func:`check`),
 making it the record with the scenario sets chosen from it (:func:`adopt`, ``snakemake -c2 map_adopt``), the
-map's tables, figures and report section from the record (:func:`summarize`, in the default target), and the
+map's tables from the record (:func:`summarize`, in the default target; its figures and report section are
+:mod:`.map_page`'s), and the
 first batch judged again against the record (:func:`replay`, in CI). Every table is read back and verified first.
 """
 
@@ -31,6 +32,11 @@ def stages(map_cfg: Mapping[str, Any], points: pd.DataFrame):
     return design, rounds, robust
 
 
+def with_holding(points: pd.DataFrame) -> pd.DataFrame:
+    """The map's points with ``holding``: how many discriminating claims each reproduces."""
+    return points.assign(holding=sum(M.holds(points, c).astype(int) for c in R.discriminating()))
+
+
 def tables(cfg: Mapping[str, Any], points: pd.DataFrame) -> dict[str, pd.DataFrame]:
     """What the map says, as tables: the coordinates' ranges, each claim's region, the boundaries, the largest
     sets, their robustness, every pair of discriminating claims, and the chosen points."""
@@ -39,8 +45,7 @@ def tables(cfg: Mapping[str, Any], points: pd.DataFrame) -> dict[str, pd.DataFra
     map_cfg = cfg["maps"]
     design, rounds, robust = stages(map_cfg, points)
     disc = R.discriminating()
-    pts = points.copy()
-    pts["holding"] = sum(M.holds(pts, c).astype(int) for c in disc)
+    pts = with_holding(points)
     placed = pts[pts.stage.isin(["design", *[f"refine_{r}" for r in range(len(rounds))]])]
     cands = R.candidate_rounds(map_cfg, placed, robust[:-1])
     R.check_neighbours(map_cfg, cands, robust)
@@ -93,13 +98,12 @@ def adopt(cfg: Mapping[str, Any], built_csv, record_csv, set_paths: Mapping[str,
 
 def summarize(cfg: Mapping[str, Any], record_csv, set_yamls: Mapping[str, Any], outputs: Mapping[str, Any],
               set_claims: Mapping[str, Any] | None = None) -> dict:
-    """The map's tables, figures and report page from the committed record, after checking that every
-    scenario set chosen from the map (``set_yamls``: set -> its overrides file) is the map's choice. With
-    ``set_claims`` (set -> its claims.csv from the pipeline's own runs), ``chosen`` gains, per set, the claims
-    whose pipeline verdict differs from the map's at its point (none expected: one judge, one numerics)."""
-    from ..output.maps_figure import boundaries_figure, verdict_count
-    from ..output.maps_report import map_section
-
+    """The map's tables from the committed record, after checking that every scenario set chosen from the map
+    (``set_yamls``: set -> its overrides file) is the map's choice. With ``set_claims`` (set -> its claims.csv from
+    the pipeline's own runs), ``chosen`` gains, per set, the claims whose pipeline verdict differs from the map's at
+    its point (none expected: one judge, one numerics). The figures and the report page are
+    :mod:`reproisar.jobs.map_page`'s, a job of their own: a failing check here leaves the committed page and
+    figures in place (Snakemake deletes a failed job's outputs)."""
     points = io.read_table(record_csv)
     t = tables(cfg, points)
     for name, body in set_files(cfg, t).items():
@@ -120,11 +124,6 @@ def summarize(cfg: Mapping[str, Any], record_csv, set_yamls: Mapping[str, Any], 
         t["chosen"] = t["chosen"].assign(pipeline_differs=differ)
     for name in TABLE_NAMES:
         io.write_table(t[name], outputs[name])
-    n_disc = len(R.discriminating())
-    placed = t["points"][t["points"].stage != "dependence"]  # the dependence moves sit on design points
-    verdict_count(placed, n_disc, outputs["verdict_count"])
-    boundaries_figure(placed, t["boundaries"], outputs["boundaries_figure"])
-    Path(outputs["page"]).write_text(map_section(t, cfg["maps"], points, n_disc, F.NEAR_K))
     return t
 
 

@@ -217,7 +217,7 @@ class Page:
 
 
 #: the report's pages, in the order REPRODUCTION.md lists them. The claim map's page has no context here: its own
-#: rule renders it from the map's tables (rule ``map_summary``, :mod:`reproisar.output.maps_report`)
+#: rule renders it from the map's tables (rule ``map_page``, :mod:`reproisar.output.maps_report`)
 PAGES: dict[str, Page] = {
     "summary": Page("Summary", summary_context, study=False),
     "figures": Page("Figure by figure", figures_context, study=False),
