@@ -10,6 +10,12 @@ figures:
   fig6_p_max_w: [40, 50]
   fig7_p_max_w: [45, 50]
   fig9_snr_min_db: [-30, 20]
+# the images at a quarter of the pixels, shorter cuts and a shorter pulse: the tests check the files and
+# their checks, not the PSF's last digit (a third of the imaging jobs' time)
+imaging:
+  pixels: 32
+  cut_half_cells: 6.0
+  time_bandwidth: 100.0
 scenario_sets:
   link_budget: null
   physical: tests/data/tiny_physical.yaml
