@@ -140,7 +140,11 @@ def read_scenario(path: str | Path) -> Scenario:
 
 
 def checksum_path(path: str | Path) -> Path:
-    """Where a table's checksum lives: ``<table>.csv.sha256`` beside it."""
+    """Where a table's checksum lives: ``<table>.csv.sha256`` beside it.
+
+    One file per table, not one manifest per folder: the job that writes a table writes its checksum, atomically,
+    and nothing else does. Several jobs write into one folder at once (the imaging runs, the map's batches, jobs of
+    a cluster profile on a shared file system), so a shared manifest would need a lock around every update."""
     return Path(f"{path}.sha256")
 
 
