@@ -196,7 +196,7 @@ def test_problem_size_is_refused_up_front_with_the_limit():
 def test_one_slot_is_supported():
     from reproisar.solve.ao import run_ao
 
-    r = run_ao(Scenario(duration_s=0.5, slot_s=0.5))
+    r = run_ao(Scenario(duration_s=0.5, slot_s=0.5, cpi_s=0.5))
     assert r.status == "converged" and r.uav_m.shape == (1, 3) and r.feasibility.feasible
 
 
@@ -394,12 +394,21 @@ def test_a_derived_value_written_by_hand_is_refused_not_dropped():
 
 
 def test_a_cpi_longer_than_an_imaged_run_is_refused_before_any_job():
-    """cpi_s = 25 s against Fig. 4's 20 s run: the imaging jobs could not form its first, middle and last CPI."""
+    """cpi_s = 25 s against Fig. 4's 20 s run: no CPI can outlast the flight that forms it (the scenario refuses
+    it, naming the run), so the imaging jobs could not form its first, middle and last CPI either."""
     main_cfg = pipeline.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
-    cfg = pipeline.validate_config({**main_cfg, "scenario": {"cpi_s": 25.0}})
-    with pytest.raises(pipeline.ConfigError, match=r"cpi_s = 25 s does not fit the imaged run 'duration_s=20'"):
-        pipeline.check_workflow_config(cfg, "config")
-    pipeline.check_workflow_config(pipeline.validate_config({**main_cfg, "scenario": {"cpi_s": 15.0}}), "config")
+    with pytest.raises(pipeline.ConfigError, match=r"run duration_s=\d+: cpi_s = 25.0 s exceeds duration_s = \d+.0 s"):
+        pipeline.validate_config({**main_cfg, "scenario": {"cpi_s": 25.0}})
+    pipeline.check_workflow_config(pipeline.validate_config({**main_cfg, "scenario": {"cpi_s": 4.0}}), "config")
+
+
+def test_a_cpi_longer_than_the_flight_is_unphysical():
+    """A scenario whose CPI outlasts its flight is refused in one line naming both (C6's T_w cannot exceed T),
+    unless allow_unphysical; a CPI of the whole flight is accepted."""
+    with pytest.raises(ScenarioError, match=r"cpi_s = 40.0 s exceeds duration_s = 30.0 s.*allow_unphysical"):
+        Scenario(cpi_s=40.0, duration_s=30.0)
+    assert Scenario(cpi_s=30.0, duration_s=30.0).cpi_s == 30.0
+    assert Scenario(cpi_s=40.0, duration_s=30.0, allow_unphysical=True).cpi_s == 40.0
 
 
 def test_the_schema_lists_the_grid_keys_once_and_as_the_library_does():

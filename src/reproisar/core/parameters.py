@@ -163,7 +163,8 @@ PARAMETERS: tuple[ParamSpec, ...] = (
               Range(-60.0, 60.0, "[]", "any image-quality threshold in use lies well inside"), 10.0,
               _assumed("not given; 10 dB is a common image-quality threshold; Fig. 9 sweeps it")),
     ParamSpec("cpi_s", "T_w", "s", "coherent processing interval",
-              Range(0.001, 100.0, "[]", "1 ms to 100 s of coherent integration"), 1.0, _paper(_T2)),
+              Range(0.001, 100.0, "[]", "1 ms to 100 s of coherent integration, at most the flight (duration_s)"), 1.0,
+              _paper(_T2)),
     ParamSpec("signal_bandwidth_hz", "B", "Hz", "ISARAC waveform bandwidth in the range resolution",
               Range(1000.0, 10000000000.0, "[]", "1 kHz to 10 GHz"), 150e6,
               _assumed("the paper writes B for both the range-resolution bandwidth and the rate; for the "

@@ -163,6 +163,12 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
                 f"duration_s must be a positive integer multiple of slot_s; got duration_s="
                 f"{self.duration_s!r}, slot_s={self.slot_s!r} (ratio {ratio!r})"
             )
+        if not self.allow_unphysical and self.cpi_s > self.duration_s:
+            raise ScenarioError(
+                f"cpi_s = {self.cpi_s!r} s exceeds duration_s = {self.duration_s!r} s: a coherent processing interval "
+                "of the UAV's echoes cannot outlast the flight that forms it (C6's T_w); set cpi_s <= duration_s, "
+                "or allow_unphysical: true"
+            )
         if self.haps_altitude_m <= self.z_max_m:
             raise ScenarioError(
                 f"haps_altitude_m must exceed z_max_m = {self.z_max_m} m; got {self.haps_altitude_m!r}"
