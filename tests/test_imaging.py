@@ -238,3 +238,24 @@ def test_the_imaging_page_says_where_a_psf_reaches_past_the_scene(psf_past_the_s
     assert text.count("On 9 of 9 targets the formed PSF's main lobe reaches past the imaged scene") == 2
     assert "\n- *two*:" in text  # each set's finding is its own bullet
     assert "nan" not in text.lower().replace("nanometre", "")
+
+
+def test_a_target_that_was_not_imaged_is_an_error_not_a_finding(monkeypatch):
+    """Only a main lobe reaching past the scene is recorded as a finding; a cut without energy (the target was not
+    imaged: a simulation fault) still fails the job."""
+    from reproisar.core.scenario import Scenario
+    from reproisar.solve.ao import run_ao
+    from reproisar.solve.options import AOOptions
+    from reproisar.study import imaging as si
+    from reproisar.study.run_extras import slots_frame
+
+    scn = Scenario(duration_s=5.0)
+    slots = slots_frame(run_ao(scn, AOOptions()))
+
+    def no_energy(values, spacing_m):
+        raise ValueError("the cut holds no energy: the target was not imaged")
+
+    monkeypatch.setattr(si.im, "cut_metrics", no_energy)
+    with pytest.raises(ValueError, match="first CPI, slot .*: the cut holds no energy") as err:
+        si.image_cpi(scn, slots, "first", ImagingSettings(pixels=16))
+    assert not isinstance(err.value, si.PsfBeyondScene)

@@ -156,7 +156,9 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
             try:
                 return im.cut_metrics(vals, spacing)
             except ValueError as exc:
-                if "main lobe reaches" not in str(exc) or 4 * m * spacing > reach * cell:
+                if "main lobe reaches" not in str(exc):  # not a wide PSF (no energy: the target was not imaged)
+                    raise ValueError(f"{which} CPI, slot {n}: {exc}") from None
+                if 4 * m * spacing > reach * cell:
                     raise PsfBeyondScene(axis, f"{which} CPI, slot {n}: {exc}; the PSF is wider than the imaged "
                                          f"scene ({reach:g} predicted cells of {cell:.3g} m each side) along "
                                          f"{np.round(direction, 3).tolist()}") from None
