@@ -168,6 +168,13 @@ def _power_residuals(scn: Scenario, P: np.ndarray) -> dict[str, np.ndarray]:
             "C9": np.array([float(np.sum(P) * scn.slot_s - scn.isarac_energy_j) / scn.isarac_energy_j])}
 
 
+def _report(res: dict[str, np.ndarray], tol: float) -> "FeasibilityReport":
+    """Each constraint's worst residual and its slot (None for the totals of :data:`TOTALS`)."""
+    worst = {name: _worst(r) for name, r in res.items()}
+    return FeasibilityReport({n: w for n, (w, _) in worst.items()},
+                             {n: None if n in TOTALS else i for n, (_, i) in worst.items()}, tol)
+
+
 def check_solution(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, tol: float = DEFAULT_TOL
                    ) -> FeasibilityReport:
     """Check (q, V, P, γ) against C1–C9 of (P1): the worst of each constraint's :func:`residuals`; see the
@@ -197,12 +204,7 @@ def check_solution(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, t
     for name, arr, shape in (("uav_m", uav_m, (N, 3)), ("speed_mps", speed_mps, (N,)), ("power_w", power_w, (N,))):
         if np.shape(arr) != shape:
             raise ValueError(f"{name} must have shape {shape}; got {np.shape(arr)}")
-    out: dict[str, float] = {}
-    slot: dict[str, int | None] = {}
-    for name, r in residuals(scn, uav_m, speed_mps, power_w, heading_rad).items():
-        out[name], i = _worst(r)
-        slot[name] = None if name in TOTALS else i
-    return FeasibilityReport(out, slot, tol)
+    return _report(residuals(scn, uav_m, speed_mps, power_w, heading_rad), tol)
 
 
 def check_power_only(scn: Scenario, power_w, sensing_snr=None, tol: float = DEFAULT_TOL) -> FeasibilityReport:
@@ -224,14 +226,8 @@ def check_power_only(scn: Scenario, power_w, sensing_snr=None, tol: float = DEFA
     FeasibilityReport
         The worst normalized violation of C8, C9 (and C4) [-].
     """
-    out: dict[str, float] = {}
-    slot: dict[str, int | None] = {}
     P = np.asarray(power_w, dtype=float)
     if P.shape != (scn.n_slots,):
         raise ValueError(f"power_w must have shape ({scn.n_slots},); got {P.shape}")
-    if sensing_snr is not None:
-        out["C4"], slot["C4"] = _worst((scn.snr_min - np.asarray(sensing_snr, float)) / scn.snr_min)
-    for name, r in _power_residuals(scn, P).items():
-        out[name], i = _worst(r)
-        slot[name] = None if name in TOTALS else i
-    return FeasibilityReport(out, slot, tol)
+    res = {} if sensing_snr is None else {"C4": (scn.snr_min - np.asarray(sensing_snr, float)) / scn.snr_min}
+    return _report({**res, **_power_residuals(scn, P)}, tol)
