@@ -15,7 +15,7 @@ from ..output import imaging as out
 from ..output import io
 from ..study import imaging as si
 from ..study.imaging_settings import ImagingSettings
-from .verify import unlink_for_rebuild
+from .verify import unlink_table_for_rebuild
 
 
 def image_one_run(run_dir, settings: Mapping[str, Any] | None, table_csv, images_npz, recording, log) -> pd.DataFrame:
@@ -94,8 +94,7 @@ def invalidate_corrupt_images(entries: Iterable, out=None, dry_run: bool = False
         if dry_run:
             lines.append(f"would rebuild the imaging of {table} (not deleted under -n): {bad}")
             continue
-        unlink_for_rebuild(Path(table))
-        unlink_for_rebuild(io.checksum_path(table))
+        unlink_table_for_rebuild(table)
         lines.append(f"rebuilding the imaging of {table}: {bad}")
     for line in lines:
         print(line, file=out if out is not None else sys.stderr)

@@ -27,6 +27,12 @@ def unlink_for_rebuild(path: Path) -> None:
                          "writable, or delete it by hand") from None
 
 
+def unlink_table_for_rebuild(table) -> None:
+    """Delete a table and its checksum so that the job writing it reruns (:func:`unlink_for_rebuild` each)."""
+    unlink_for_rebuild(Path(table))
+    unlink_for_rebuild(io.checksum_path(table))
+
+
 def _summary_problem(d: Path, s: Mapping) -> str | None:
     """Why a summary that passed its checksum is still unusable (a key missing or of the wrong type), or None."""
     for key, kind in SUMMARY_KEYS.items():
@@ -136,8 +142,7 @@ def invalidate_edited_tables(folders: Iterable, out=None, dry_run: bool = False)
             if dry_run:
                 lines.append(f"would rebuild {table} (not deleted under -n): {bad}")
                 continue
-            unlink_for_rebuild(table)
-            unlink_for_rebuild(io.checksum_path(table))
+            unlink_table_for_rebuild(table)
             lines.append(f"rebuilding {table}: {bad}")
     for line in lines:
         print(line, file=out if out is not None else sys.stderr)

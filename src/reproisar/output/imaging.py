@@ -26,7 +26,7 @@ from typing import Mapping
 import numpy as np
 import pandas as pd
 
-from ..study.imaging import COLUMNS, CPIS, MEASURED, CpiImage
+from ..study.imaging import COLUMNS, CPIS, MEASURED, PSF_FLAGS, CpiImage
 from .io import _atomic_write
 
 #: the 8-bit image of the recording maps DB_FLOOR..0 dB to black..white
@@ -77,9 +77,9 @@ def check_table(df: pd.DataFrame, origin: str, rows: int | None = None) -> pd.Da
     if rows is not None and len(df) != rows:
         raise ImagingOutputError(f"{origin}: {len(df)} rows, expected {rows} (3 CPIs × 9 targets)")
     flag = df["psf_beyond_scene"].astype(str)
-    if not flag.isin(["no", "range", "azimuth"]).all():
-        raise ImagingOutputError(f"{origin}: psf_beyond_scene holds {sorted(set(flag) - {'no', 'range', 'azimuth'})}, "
-                                 "expected 'no', 'range' or 'azimuth'; rerun it")
+    if not flag.isin(PSF_FLAGS).all():
+        raise ImagingOutputError(f"{origin}: psf_beyond_scene holds {sorted(set(flag) - set(PSF_FLAGS))}, "
+                                 f"expected one of {list(PSF_FLAGS)}; rerun it")
     beyond = (flag != "no").to_numpy()
     vals = df.select_dtypes("number")
     finite = np.isfinite(vals.to_numpy(dtype=float))

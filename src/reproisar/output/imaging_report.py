@@ -65,7 +65,7 @@ def imaging_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dic
             "PSLR range / azimuth [dB]": f"{_span(df.pslr_range_db, '{:.1f}')} / {_span(df.pslr_azimuth_db, '{:.1f}')}",
             "ISLR range / azimuth [dB]": f"{_span(df.islr_range_db, '{:.1f}')} / {_span(df.islr_azimuth_db, '{:.1f}')}",
             "largest peak offset [pixels]": _num(df.peak_offset_px.max(), "{:.2f}"),
-            "PSF past the scene": f"{int((df.psf_beyond_scene != 'no').sum())} of {len(df)}",
+            "PSF past the scene": f"{findings[s]['beyond']['n']} of {len(df)}",
         })
         for _, r in c.iterrows():
             detail.append({"set": s, "run": r.run_id, "CPI": r.cpi, "slot": int(r.slot),

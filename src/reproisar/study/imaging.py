@@ -299,6 +299,9 @@ COLUMNS = (
 )
 
 
+#: the values of ``psf_beyond_scene``: measured, or the axis along which the main lobe reaches past the scene
+PSF_FLAGS = ("no", "range", "azimuth")
+
 #: the columns measured on a target's PSF: NaN on a row whose PSF reaches past the imaged scene
 #: (``psf_beyond_scene`` 'range' or 'azimuth'; 'no' where it was measured), and ``meets_d_min`` is then false
 MEASURED = ("range_rayleigh_m", "azimuth_rayleigh_m", "range_ratio", "azimuth_ratio", "range_width_3db_m",
