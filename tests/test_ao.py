@@ -163,3 +163,59 @@ def test_bad_options_are_rejected():
         AOOptions(tol=0)
     with pytest.raises(ValueError, match="max_iter"):
         AOOptions(max_iter=0)
+
+
+def test_no_solve_repeats_a_rejected_step_inside_its_radius():
+    """After a rejected step, the next radius of the same iteration is below that step's length: a radius that
+    still contains the step would return it again ((P8) is convex), so solving it is wasted."""
+    hist = run_ao(Scenario(duration_s=5.0)).history
+    # this run's last iteration rejects a 17 m step solved at 1 600 m (measured): the old rule solved 400, 100, 25 m
+    assert any(not h.accepted and h.step_m is not None and h.step_m < h.trust_region_m / 4 for h in hist)
+    for prev, nxt in zip(hist, hist[1:]):
+        if not prev.accepted and nxt.iteration == prev.iteration and prev.step_m is not None:
+            assert nxt.trust_region_m < prev.step_m, (prev, nxt)
+
+
+def test_the_skipped_radius_returns_the_rejected_step():
+    """What the rule above rests on: (P8) solved again at a radius that contains the step it returned gives
+    that step again (to the solver's precision)."""
+    from reproisar.solve.ao import Linearization, _h_of
+    from reproisar.solve.compiled import problem_for
+
+    r = run_ao(Scenario(duration_s=5.0))
+    s = r.scenario
+    prob = problem_for(s, r.options.errata, r.options.solver_options, r.options.dpp, r.options.heading_model)
+    lin = Linearization(r.uav_m, r.speed_mps, _h_of(s, r.speed_mps), r.heading_rad, r.power_w)
+    wide = prob.solve(lin, 3200.0)
+    step_m = float(np.max(np.abs(wide.uav_m - r.uav_m)))
+    assert 0 < step_m < 800.0
+    again = prob.solve(lin, max(step_m * 1.01, 1.0))
+    assert np.max(np.abs(again.uav_m - wide.uav_m)) < 1e-3 * max(step_m, 1.0)
+
+
+@pytest.mark.parametrize("tr, step, expect", [(3200.0, 68.4, 50.0), (200.0, 200.0, 50.0), (400.0, None, 100.0),
+                                              (800.0, 1.0, 0.78125)])
+def test_shrunk_radius(tr, step, expect):
+    from reproisar.solve.ao import shrunk_radius_m
+
+    assert shrunk_radius_m(tr, 4.0, step) == pytest.approx(expect)
+
+
+def test_an_almost_solved_step_is_judged_like_any_other(monkeypatch):
+    """Clarabel's optimal_inaccurate point is a candidate: accepted when it passes C1–C9 and raises the true
+    objective (the AO used to reject it and stop with solver_failure on large N)."""
+    import dataclasses
+
+    from reproisar.solve import trajectory as T
+
+    real = T.TrajectoryProblem.solve
+
+    def almost(self, lin, tr):
+        return dataclasses.replace(real(self, lin, tr), status="optimal_inaccurate")
+
+    monkeypatch.setattr(T.TrajectoryProblem, "solve", almost)
+    r = run_ao(Scenario(duration_s=5.0))
+    assert r.status == "converged", r.stop_reason
+    acc = [h for h in r.history if h.accepted]
+    assert acc and all(h.solver_status == "optimal_inaccurate" and "verified on C1–C9" in h.note for h in acc)
+    assert r.feasibility.feasible

@@ -6,10 +6,15 @@ Each iteration k:
 2. (P8) around q^(k−1) at the powers P^(k) → candidate q^(k), V^(k);
 3. the candidate's headings are recomputed from its flight direction, and the
    **true** objective of (P1) and the **original** constraints C1–C9 are
-   evaluated; the candidate is accepted only if the solver said ``optimal``,
-   it is feasible and its true sum rate is not lower than that of
+   evaluated; the candidate is accepted only if the solver returned a point
+   (``optimal``, or ``optimal_inaccurate``: Clarabel's almost-solved point, judged by
+   the same checks), it is feasible and its true sum rate is not lower than that of
    (q^(k−1), P^(k)). Otherwise the trust region shrinks (÷ ``trust_region_shrink``, 4) and P8 is
-   solved again; it grows (× ``trust_region_grow``, 2) after an accepted step.
+   solved again; it grows (× ``trust_region_grow``, 2) after an accepted step. A rejected step shorter
+   than the shrunk radius would be solved again to the same answer (it is feasible in the smaller box and
+   optimal in the larger one), so the radius keeps shrinking until it is below the rejected step's
+   length (:func:`shrunk_radius_m`): the radii solved are the same as dividing by 4 once per solve, without
+   the solves that cannot change the step.
 
 So the objective history is nondecreasing by construction (``AOOptions.monotone_safeguard``; with it
 off, every feasible optimal step is accepted, as Algorithm 1 is printed, outcome ``accepted_worse``). The loop stops
@@ -63,6 +68,9 @@ class IterationRecord:
     #: runs only), 'rejected_solver',
     #: 'rejected_infeasible' or 'rejected_worse'
     outcome: str = "accepted"
+    #: the candidate's largest position change from the linearization point, max over slots and x, y, z [m]
+    #: (the trust region's norm; None if the solver failed)
+    step_m: float | None = None
 
 
 @dataclass(frozen=True)
@@ -238,10 +246,11 @@ def trajectory_step(scn: Scenario, options: AOOptions, prob: TrajectoryProblem, 
     P = it.power_w
     step = prob.solve(Linearization(it.uav_m, it.speed_mps, _h_of(scn, it.speed_mps), it.heading_rad, P),
                       trust_region_m)
-    note, cand_R, new, outcome = "", None, None, "rejected_solver"
-    if step.status != "optimal":
+    note, cand_R, new, outcome, step_m = "", None, None, "rejected_solver", None
+    if step.uav_m is None:  # neither 'optimal' nor 'optimal_inaccurate': no point to judge
         note = f"solver status {step.status}"
     else:
+        step_m = float(np.max(np.abs(step.uav_m - it.uav_m)))
         g_new = heading_of(step.uav_m)
         geo_n, a_n, floor_n = _true_state(scn, step.uav_m, g_new)
         cand_R = model.sum_rate_bps(scn, geo_n, P)
@@ -253,13 +262,43 @@ def trajectory_step(scn: Scenario, options: AOOptions, prob: TrajectoryProblem, 
         else:
             outcome = "accepted" if rep.feasible else "accepted_infeasible"
             note = "" if rep.feasible else "accepted although " + rep.summary()
+            if step.status != "optimal":
+                note = (note + "; " if note else "") + f"solver status {step.status}, the step verified on C1–C9"
             if cand_R < it.sum_rate_bps:  # only without the safeguard
                 outcome, note = "accepted_worse", f"true objective decreased by {it.sum_rate_bps - cand_R:.6g} bit/s"
             new = Iterate(step.uav_m, step.speed_mps, g_new, geo_n, a_n, floor_n, it.alloc, cand_R)
     rate = new.sum_rate_bps if new is not None else it.sum_rate_bps
     rec = IterationRecord(iteration, attempt, rate, cand_R, step.surrogate_bps, step.status, step.compile_s,
-                          step.solve_s, new is not None, trust_region_m, note, outcome)
+                          step.solve_s, new is not None, trust_region_m, note, outcome, step_m)
     return rec, new
+
+
+def shrunk_radius_m(trust_region_m: float, shrink: float, step_m: float | None) -> float:
+    """The trust region after a rejected step: ÷ ``shrink`` until it is below the rejected step's length.
+
+    (P8) is convex, so its solution in a radius that still contains the rejected step (every slot's x, y, z
+    within ``step_m`` of the linearization point) is that step again: solving it would be rejected again.
+    Dividing until the radius binds skips those solves and keeps the radii that are solved.
+
+    Parameters
+    ----------
+    trust_region_m : float
+        The radius the step was solved in [m].
+    shrink : float
+        The divisor, > 1 (``AOOptions.trust_region_shrink``) [-].
+    step_m : float or None
+        The rejected step's length in the trust region's norm (None: the solver failed, divide once) [m].
+
+    Returns
+    -------
+    float
+        The next radius [m] (not clipped to the smallest; the caller stops there).
+    """
+    tr = trust_region_m / shrink
+    if step_m is not None:
+        while tr >= step_m and tr > 0:
+            tr /= shrink
+    return tr
 
 
 def _finalize(scn: Scenario, options: AOOptions, it: Iterate, status: str, reason: str, k: int, history,
@@ -348,7 +387,7 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
             if new is not None:
                 tr = min(tr * options.trust_region_grow, options.trust_region_max_m)
                 break
-            tr /= options.trust_region_shrink
+            tr = shrunk_radius_m(tr, options.trust_region_shrink, rec.step_m)
             if tr < options.trust_region_min_m:
                 tr = options.trust_region_min_m
                 break
@@ -364,8 +403,9 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
                 objective.append(it.sum_rate_bps)
                 iterates.append(it.uav_m.copy())
             tried = [r for r in history if r.iteration == k]
-            if all(r.solver_status != "optimal" for r in tried):
-                status, reason = "solver_failure", ("(P8) did not reach status optimal at any trust region in "
+            if all(r.candidate_bps is None for r in tried):
+                status, reason = "solver_failure", ("(P8) returned no point (neither optimal nor optimal_inaccurate) "
+                                                    "at any trust region in "
                                                     f"iteration {k} (last: {tried[-1].solver_status}); the "
                                                     "returned iterate is the last accepted one")
             else:

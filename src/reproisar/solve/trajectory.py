@@ -448,16 +448,17 @@ class TrajectoryProblem:
         try:
             with warnings.catch_warnings():
                 # cvxpy warns "Solution may be inaccurate" for status optimal_inaccurate; that status is
-                # checked below and the step rejected, so the warning carries no extra information
+                # returned with the step, which is then judged on C1–C9, so the warning carries no extra information
                 warnings.filterwarnings("ignore", message="Solution may be inaccurate")
                 self.problem.solve(**opts)
             status = self.problem.status
         except cp.error.SolverError as exc:  # reported as a non-optimal status, never raised to the user
             status = f"solver_error: {exc}"
         wall = time.perf_counter() - t0
-        # phase I also takes Clarabel's 'almost solved' point: it is a search whose every step is judged on the
-        # original constraints (reproisar.solve.infeasibility), so the solver's accuracy cannot make it wrong
-        usable = (cp.OPTIMAL, cp.OPTIMAL_INACCURATE) if self.phase_one else (cp.OPTIMAL,)
+        # Clarabel's 'almost solved' point is a candidate like any other: the AO (and phase I) judge every step on
+        # the original constraints C1–C9 and the true objective (reproisar.solve.ao.trajectory_step), so the
+        # solver's accuracy cannot make an accepted step wrong, only a rejected one more likely
+        usable = (cp.OPTIMAL, cp.OPTIMAL_INACCURATE)
         stats = self.problem.solver_stats if status in usable else None
         solve_s = float(stats.solve_time) if stats is not None and stats.solve_time is not None else 0.0
         comp = self.problem.compilation_time if self.problem.compilation_time is not None else wall - solve_s

@@ -53,9 +53,9 @@ def history_frame(res: AOResult) -> pd.DataFrame:
         "iteration": h.iteration, "attempt": h.attempt, "objective_bps": h.objective_bps,
         "candidate_bps": h.candidate_bps, "surrogate_bps": h.surrogate_bps, "solver_status": h.solver_status,
         "accepted": h.accepted, "trust_region_m": h.trust_region_m, "compile_s": h.compile_s, "solve_s": h.solve_s,
-        "outcome": h.outcome, "note": h.note} for h in res.history],
+        "step_m": h.step_m, "outcome": h.outcome, "note": h.note} for h in res.history],
         columns=["iteration", "attempt", "objective_bps", "candidate_bps", "surrogate_bps", "solver_status",
-                 "accepted", "trust_region_m", "compile_s", "solve_s", "outcome", "note"])
+                 "accepted", "trust_region_m", "step_m", "compile_s", "solve_s", "outcome", "note"])
 
 
 def summary_dict(res: AOResult, run_id: str) -> dict[str, Any]:
