@@ -219,3 +219,15 @@ def test_an_almost_solved_step_is_judged_like_any_other(monkeypatch):
     acc = [h for h in r.history if h.accepted]
     assert acc and all(h.solver_status == "optimal_inaccurate" and "verified on C1–C9" in h.note for h in acc)
     assert r.feasibility.feasible
+
+
+def test_the_start_rotation_gives_another_feasible_start_and_zero_is_the_documented_one():
+    s = Scenario(duration_s=5.0)
+    base, same, turned = (run_ao(s, AOOptions(start_heading_offset_deg=d, max_iter=1)) for d in (0.0, 0.0, 120.0))
+    q0 = initial_trajectory(s)[0]
+    assert np.array_equal(base.iterates_m[0], q0) and np.array_equal(same.iterates_m[0], q0)
+    assert not np.allclose(turned.iterates_m[0], q0)
+    assert turned.feasibility.feasible
+    for bad in (400.0, float("nan"), "90"):
+        with pytest.raises(ValueError, match="start_heading_offset_deg"):
+            AOOptions(start_heading_offset_deg=bad)

@@ -285,7 +285,8 @@ def test_the_dependence_moves_follow_from_the_settings_each_held_parameter_both_
     map_cfg = {**CFG["maps"], "dependence": {"points": 2}}
     moves = D.moves(map_cfg, BOX)
     assert [m[0] for m in moves] == list(range(D.first_index(map_cfg), D.first_index(map_cfg) + len(moves)))
-    assert len(moves) == 2 * (len(D.HELD) + 1) * 2 and {m[1] for m in moves} == {0, 1}
+    assert len(moves) == 2 * (len(D.HELD) + 2) * 2 and {m[1] for m in moves} == {0, 1}
+    assert [v for _, p, n, v in moves if n == D.START and p == 0] == [120.0, 240.0]
     theta = [v for _, _, n, v in moves if n == "haps_theta0_rad"][:2]
     assert theta == [0.0, pytest.approx(math.pi)]  # the periodic phase: its low end and half-way, not 0 and 2π
 
@@ -308,6 +309,14 @@ def test_a_move_holds_the_six_coordinates_or_says_which_it_cannot(name):
             if name in D.HELD:
                 assert getattr(scn, name) == pytest.approx(value)
             assert not scn.allow_unphysical
+
+
+def test_the_start_control_keeps_the_scenario_and_rotates_the_ao_start():
+    cfg = {**CFG, "box": BOX}
+    u = M.design(11, 0, 1)[0]
+    cfg2, u2 = D.held_point(cfg, u, D.START, 120.0)
+    assert np.array_equal(u2, u) and cfg2["scenario"] == cfg["scenario"]
+    assert C.ao_options(cfg2).start_heading_offset_deg == 120.0 and C.ao_options(cfg).start_heading_offset_deg == 0
 
 
 def test_a_record_drawn_with_another_layout_is_refused():

@@ -33,6 +33,7 @@ properties:
       max_solves: {type: integer, minimum: 1}
       phase_one_max_iter: {type: integer, minimum: 1}
       heading_rad: {type: [number, "null"]}
+      start_heading_offset_deg: {type: number, minimum: -360, maximum: 360}
       heading_model: {enum: [frozen, linearized]}
       dpp: {enum: [auto, always, never]}
       errata:

@@ -7,7 +7,7 @@ from typing import Any, Mapping
 
 import pandas as pd
 
-from ..study.map_dependence import ROUND_OFF
+from ..study.map_dependence import ROUND_OFF, START
 from .markdown import md_table, render
 from .report import PAGES
 
@@ -64,11 +64,7 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
     never = never[["claim_a", "claim_b", "a_holds", "b_holds", "near_both", "closest"]].rename(
         columns={"a_holds": "a holds at", "b_holds": "b holds at", "near_both": "near both", "closest": "closest miss"})
     dep = t["dependence"]
-    control = None
-    if ROUND_OFF in set(dep.parameter):
-        r = dep.set_index("parameter").loc[ROUND_OFF]
-        control = {"pct": _pct(r.share_changed) if pd.notna(r.share_changed) else "—", "changed": int(r.changed),
-                   "judged": int(r.moves - r.not_held), "claims": r.claims_changed or "none"}
+    control, start = (_control(dep, name) for name in (ROUND_OFF, START))
     shown = dep.assign(share=[f"{x:.0%}" if pd.notna(x) else "—" for x in dep.share_changed])[
         ["parameter", "moves", "not_held", "changed", "share", "claims_changed"]].rename(
         columns={"not_held": "not held", "share": "share changed", "claims_changed": "claims changed (moves)"})
@@ -85,5 +81,14 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
                    for r in t["chosen"].itertuples()} if "pipeline_differs" in t["chosen"] else None),
         regions=md_table(pd.DataFrame(regions)), nowhere=nowhere, near_k=near_k,
         never=md_table(never) if len(never) else "",
-        dep_points=int(map_cfg["dependence"]["points"]), round_off=ROUND_OFF,
-        dependence=md_table(shown) if len(shown) else "No move was judged.", control=control)
+        dep_points=int(map_cfg["dependence"]["points"]), round_off=ROUND_OFF, start_name=START,
+        dependence=md_table(shown) if len(shown) else "No move was judged.", control=control, start=start)
+
+
+def _control(dep: pd.DataFrame, name: str) -> dict[str, Any] | None:
+    """A control's row of the dependence table as the page shows it (None if the map has no such move)."""
+    if name not in set(dep.parameter):
+        return None
+    r = dep.set_index("parameter").loc[name]
+    return {"pct": _pct(r.share_changed) if pd.notna(r.share_changed) else "—", "changed": int(r.changed),
+            "judged": int(r.moves - r.not_held), "claims": r.claims_changed or "none"}

@@ -166,7 +166,8 @@ def _start(scn: Scenario, options: AOOptions, initial, heading_of, phase_progres
         if cert is not None:
             return None, cert, cert.message
         try:
-            q, V = initial_trajectory(scn, options.heading_rad)
+            q, V = initial_trajectory(scn, options.heading_rad,
+                                      heading_offset_rad=math.radians(options.start_heading_offset_deg))
         except ScenarioInfeasible as exc:
             if options.heading_rad is not None:  # phase I steers the heading freely; a fixed one is reported
                 return None, Evidence("phase_one", exc.constraint, str(exc), math.inf), str(exc)

@@ -118,6 +118,10 @@ class AOOptions:
     trust_region_shrink: float = 4.0  # divisor after a rejected step
     errata: Errata = Errata()
     heading_rad: float | None = None  # fixed heading γ for every slot; None: flight direction
+    #: the start heuristic's flight direction rotated by this angle from the direction to the HAPs [deg]
+    #: (:func:`reproisar.solve.start.initial_trajectory`); 0 is the documented start. Another value is a
+    #: different feasible start of the same scenario: a verdict that moves with it is the AO's local optimum
+    start_heading_offset_deg: float = 0.0
     solver_options: dict = field(default_factory=dict)
     dpp: str = "auto"  # 'auto' | 'always' | 'never': see TrajectoryProblem.solve
     #: 'frozen' (the paper's reading: γ_n fixed inside a step) or 'linearized' (an extension: the beam
@@ -176,6 +180,7 @@ class AOOptions:
         integer("phase_one_max_iter", 1, 100000)
         if self.heading_rad is not None:
             real("heading_rad", -4 * math.pi, 4 * math.pi, lo_open=False)
+        real("start_heading_offset_deg", -360.0, 360.0, lo_open=False)
         if self.heading_model not in ("frozen", "linearized"):
             raise ValueError(f"AOOptions.heading_model = {self.heading_model!r} must be 'frozen' or 'linearized'")
         if self.dpp not in ("auto", "always", "never"):

@@ -10,7 +10,10 @@ of its range (:func:`values`) are judged with every coordinate held at the point
 * ``snr_min_db`` also sets the floor scale SNR_min / G_p, so the processing gain moves with it;
 * ``haps_speed_mps``, ``haps_theta0_rad`` and ``uav_z0_m`` enter no coordinate;
 * the round-off control (:data:`ROUND_OFF`) moves the processing gain by one part in 10^12: a verdict that changes
-  under it is decided by rounding at that point, and no parameter's share of changes is evidence below its share.
+  under it is decided by rounding at that point, and no parameter's share of changes is evidence below its share;
+* the start control (:data:`START`) keeps the scenario and starts the AO from the start heuristic rotated by 120°
+  and 240° (``AOOptions.start_heading_offset_deg``): a verdict that changes under it is the AO's local optimum
+  at that point, not the scenario's.
 
 An end the coordinates cannot be held at (the carried value would leave its range) is kept with the reason, never
 dropped. The share of moves that change a discriminating claim's verdict is the measured dependence on that
@@ -26,7 +29,7 @@ import numpy as np
 
 from . import maps as M
 from .config import base_scenario
-from .map_refine import HELD, ROUND_OFF, ROUND_OFF_REL, layout
+from .map_refine import HELD, ROUND_OFF, ROUND_OFF_REL, START, START_OFFSETS_DEG, layout
 
 
 def first_index(map_cfg: Mapping[str, Any]) -> int:
@@ -41,20 +44,23 @@ PERIODIC = ("haps_theta0_rad",)
 
 def values(box: Mapping[str, Any], name: str) -> tuple[float, float]:
     """The two values a held parameter is moved to: its range's ends (for a periodic one, its low end and half-way;
-    for the round-off control, the relative moves −1e-12 and +1e-12)."""
+    for the round-off control, the relative moves −1e-12 and +1e-12; for the start control, the heading offsets
+    [deg])."""
     if name == ROUND_OFF:
         return -ROUND_OFF_REL, ROUND_OFF_REL
+    if name == START:
+        return START_OFFSETS_DEG
     lo, hi = (float(x) for x in box[name]["range"])
     return (lo, (lo + hi) / 2) if name in PERIODIC else (lo, hi)
 
 
 def moves(map_cfg: Mapping[str, Any], box: Mapping[str, Any]) -> list[tuple[int, int, str, float]]:
     """(index, design point, parameter, value) of every move: the design's first ``dependence.points`` points, each
-    held parameter of the box at its two :func:`values`."""
+    held parameter of the box and each control at its two :func:`values`."""
     first = first_index(map_cfg)
     out = []
     for p in range(min(int(map_cfg["dependence"]["points"]), int(map_cfg["points"]))):
-        for name in (*HELD, ROUND_OFF):
+        for name in (*HELD, ROUND_OFF, START):
             for value in values(box, name):
                 out.append((first + len(out), p, name, value))
     return out
@@ -64,6 +70,8 @@ def held_point(cfg: Mapping[str, Any], u, name: str, value: float) -> tuple[dict
     """(config, unit-cube point) judging design point ``u`` with ``name`` at ``value`` and the six coordinates held;
     raises ValueError naming the coordinate that cannot be held (its carrier would leave its range)."""
     u = np.asarray(u, float).copy()
+    if name == START:
+        return {**cfg, "ao": {**(cfg.get("ao") or {}), "start_heading_offset_deg": float(value)}}, u
     if name == ROUND_OFF:
         g_lo, g_hi = (float(x) for x in cfg["box"]["processing_gain"]["range"])
         u[2] += math.log1p(value) / (math.log(g_hi) - math.log(g_lo))

@@ -68,11 +68,16 @@ HELD = ("signal_bandwidth_hz", "haps_speed_mps", "haps_theta0_rad", "uav_z0_m", 
 #: point: the solver does not resolve it there, and a held parameter's share of changes is evidence only above it
 ROUND_OFF = "processing_gain_round_off"
 ROUND_OFF_REL = 1e-12
+#: the start control: the same scenario solved from two other feasible starts, the start heuristic's heading rotated
+#: by these angles (``AOOptions.start_heading_offset_deg``). A verdict it changes is the AO's local optimum at that
+#: point, not a property of the scenario
+START = "ao_start_heading_offset_deg"
+START_OFFSETS_DEG = (120.0, 240.0)
 
 
 def moves_per_point() -> int:
-    """How many moves each design point of the dependence stage gets: two per held parameter and the control."""
-    return 2 * (len(HELD) + 1)
+    """How many moves each design point of the dependence stage gets: two per held parameter and per control."""
+    return 2 * (len(HELD) + 2)
 
 
 def discriminating() -> list[str]:
