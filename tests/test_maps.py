@@ -336,3 +336,21 @@ def test_a_record_drawn_with_another_layout_is_refused():
         moved.loc[i, col] = (moved.loc[i, col] + 0.01) % 1.0
         with pytest.raises(ValueError, match="another layout"):
             S.tables(cfg, moved)
+
+
+def test_a_share_is_dependence_only_beyond_both_controls():
+    def row(name, moves, not_held, changed):
+        return {"parameter": name, "moves": moves, "not_held": not_held, "coordinates_drifted": 0, "changed": changed,
+                "share_changed": changed / (moves - not_held) if moves > not_held else float("nan"),
+                "claims_changed": ""}
+
+    dep = pd.DataFrame([row("uav_z0_m", 16, 0, 16), row("haps_speed_mps", 16, 0, 11), row("snr_min_db", 16, 16, 0),
+                        row(D.ROUND_OFF, 16, 0, 0), row(D.START, 16, 0, 10)])
+    got = F.beyond_controls(dep).set_index("parameter")
+    assert got.loc["uav_z0_m", "beyond_controls"] == "yes"  # 16/16 against 10/16: p ≈ 0.009
+    assert got.loc["haps_speed_mps", "beyond_controls"] == "no"  # 11/16 against the start's 10/16
+    assert got.loc["snr_min_db", "beyond_controls"] == ""  # nothing judged: no test
+    assert (got.loc[[D.ROUND_OFF, D.START], "beyond_controls"] == "").all()
+    # without the start control, the round-off alone (0/16) makes 11/16 evidence
+    assert F.beyond_controls(dep[dep.parameter != D.START]).set_index("parameter").loc[
+        "haps_speed_mps", "beyond_controls"] == "yes"

@@ -7,6 +7,7 @@ from typing import Any, Mapping
 
 import pandas as pd
 
+from ..study import map_findings as F
 from ..study.map_dependence import ROUND_OFF, START
 from .markdown import md_table, render
 from .report import PAGES
@@ -65,9 +66,14 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
         columns={"a_holds": "a holds at", "b_holds": "b holds at", "near_both": "near both", "closest": "closest miss"})
     dep = t["dependence"]
     control, start = (_control(dep, name) for name in (ROUND_OFF, START))
-    shown = dep.assign(share=[f"{x:.0%}" if pd.notna(x) else "—" for x in dep.share_changed])[
-        ["parameter", "moves", "not_held", "changed", "share", "claims_changed"]].rename(
-        columns={"not_held": "not held", "share": "share changed", "claims_changed": "claims changed (moves)"})
+    shown = dep.assign(share=[f"{x:.0%}" if pd.notna(x) else "—" for x in dep.share_changed],
+                       p=[f"{x:.2g}" if pd.notna(x) else "—" for x in dep.p_vs_controls],
+                       beyond=[b if isinstance(b, str) and b else "—" for b in dep.beyond_controls])[
+        ["parameter", "moves", "not_held", "changed", "share", "p", "beyond", "claims_changed"]].rename(
+        columns={"not_held": "not held", "share": "share changed", "p": "p vs controls",
+                 "beyond": "beyond the controls", "claims_changed": "claims changed (moves)"})
+    raw = dep[~dep.parameter.isin(F.CONTROLS)]
+    beyond = [r.parameter for r in raw.itertuples() if r.beyond_controls == "yes"]
     stages = points.stage.value_counts()
     return render("maps.md.j2", title=PAGES["maps"].title,
 
@@ -82,7 +88,9 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
         regions=md_table(pd.DataFrame(regions)), nowhere=nowhere, near_k=near_k,
         never=md_table(never) if len(never) else "",
         dep_points=int(map_cfg["dependence"]["points"]), round_off=ROUND_OFF, start_name=START,
-        dependence=md_table(shown) if len(shown) else "No move was judged.", control=control, start=start)
+        dependence=md_table(shown) if len(shown) else "No move was judged.", control=control, start=start,
+        compared=len(raw) > 0 and (control is not None or start is not None),
+        beyond=", ".join(f"`{b}`" for b in beyond), level=F.EXCEEDS_LEVEL)
 
 
 def _control(dep: pd.DataFrame, name: str) -> dict[str, Any] | None:

@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 
 from .claims import REPRODUCED
-from .map_refine import cube_distance, discriminating, pairs_after, u_of
+from .map_refine import ROUND_OFF, START, cube_distance, discriminating, pairs_after, u_of
 from .maps import NAMES, holds, judged, no_error
 
 
@@ -235,4 +235,34 @@ def dependence(points: pd.DataFrame, tol: float = 1e-6) -> pd.DataFrame:
                      "share_changed": float(changed / len(ok)) if len(ok) else float("nan"),
                      "claims_changed": "; ".join(f"{c} ({k})" for c, k in sorted(counts.items(), key=lambda x: -x[1]))})
     cols = ["parameter", "moves", "not_held", "coordinates_drifted", "changed", "share_changed", "claims_changed"]
-    return pd.DataFrame(rows, columns=cols)
+    return beyond_controls(pd.DataFrame(rows, columns=cols))
+
+
+#: the level at which a raw parameter's share of changed moves is said to exceed a control's
+EXCEEDS_LEVEL = 0.05
+#: the dependence stage's controls: moves no verdict of the scenario should follow (the round-off), or that keep the
+#: scenario and change only the AO's start (:mod:`reproisar.study.map_dependence`)
+CONTROLS = (ROUND_OFF, START)
+
+
+def beyond_controls(dep: pd.DataFrame, level: float = EXCEEDS_LEVEL) -> pd.DataFrame:
+    """``dep`` (:func:`dependence`) with, per raw parameter, the largest one-sided p-value of its share of changed
+    moves against each control's (Fisher's exact test on the two rows' changed and unchanged judged moves) and
+    whether it is below ``level``: only then is the share evidence of a dependence beyond the coordinates rather
+    than of rounding or of the AO's start. Empty for the controls themselves, and where no control was judged."""
+    from scipy.stats import fisher_exact
+
+    ctrl = dep[dep.parameter.isin(CONTROLS)]
+    p_vals, beyond = [], []
+    for r in dep.itertuples():
+        judged_r = r.moves - r.not_held
+        ps = [fisher_exact([[r.changed, judged_r - r.changed], [c.changed, (c.moves - c.not_held) - c.changed]],
+                           alternative="greater").pvalue
+              for c in ctrl.itertuples() if c.moves - c.not_held > 0]
+        if r.parameter in CONTROLS or not ps or judged_r <= 0:
+            p_vals.append(float("nan"))
+            beyond.append("")
+        else:
+            p_vals.append(float(max(ps)))
+            beyond.append("yes" if max(ps) < level else "no")
+    return dep.assign(p_vs_controls=p_vals, beyond_controls=beyond)
