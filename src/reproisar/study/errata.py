@@ -77,8 +77,8 @@ ERRATA: tuple[Erratum, ...] = (
     Erratum("Algorithm 1", "reuses δ as the tolerance 10⁻¹⁰, below interior-point accuracy", "`AOOptions.tol = 1e-6`",
             "tol_paper"),
     Erratum("Sec. III-B text", "'each iteration monotonically improves the objective' needs exact solves and fixed "
-            "headings", "a candidate is accepted only if optimal, feasible for C1–C9 and not worse (trust region "
-            "shrinks otherwise)"),
+            "headings", "a candidate is accepted only if the solver returned a point (optimal or optimal_inaccurate), "
+            "it is feasible for C1–C9 and not worse (trust region shrinks otherwise)"),
     Erratum("eq (3) vs eq (28)", "γ is one angle but indexed γ_n; with γ_n the flight direction q_c is not affine in q",
             "γ_n frozen at the previous iterate inside a step; `AOOptions(heading_rad=...)` for a fixed heading"),
     Erratum("Table II", "E^s = '1.5 kW' and E = '10 kW' are energies", "read as 1.5 kJ and 10 kJ"),
