@@ -17,6 +17,7 @@ from reproisar.jobs import verify as R
 from reproisar.output import io
 from reproisar.output.figures import FIGURES
 from reproisar.study import config as C
+from reproisar.study import map_refine as MR
 from reproisar.study import maps as M
 from reproisar.study import scenario_sets as S
 from reproisar.study.claims import REGISTRY
@@ -455,7 +456,9 @@ def test_the_map_builds_refines_is_adopted_and_a_batch_rerun_gives_its_rows(tmp_
     assert points.point.is_unique and points[points.stage == "design"].point.tolist() == [0, 1, 2]
     assert set(points.stage) <= {"design", "refine_0", "robust_0", "robust_1", "dependence"}
     assert (points.stage == "robust_0").any() and (points.stage == "robust_1").any()
-    assert (points.stage == "dependence").sum() == 12  # one design point: five held parameters and the control, twice
+    # one design point: five held parameters and the two controls (round-off, the AO's start), twice
+    assert (points.stage == "dependence").sum() == 14
+    assert set(points[points.stage == "dependence"].moved) >= {MR.ROUND_OFF, MR.START}
     assert M.no_error(points).all() and all(f"verdict_{c}" in points for c in REGISTRY)
     assert "no committed record" in (maps / "check.txt").read_text()
     out = snakemake(tmp_path, "-c2", "map_adopt", config=cfg)
