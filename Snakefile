@@ -22,15 +22,13 @@ configfile: Path(workflow.basedir) / "config" / "config.yaml"
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/guard.smk"
-include: "workflow/rules/runs.smk"
-include: "workflow/rules/tables.smk"
-include: "workflow/rules/figures.smk"
-include: "workflow/rules/claims.smk"
-include: "workflow/rules/certify.smk"
-include: "workflow/rules/imaging.smk"
-include: "workflow/rules/thresholds.smk"
-include: "workflow/rules/beyond.smk"
-include: "workflow/rules/maps.smk"
+
+
+# every other rule file, each a study's rules over {scenario_set} (a new study adds its file, no line here)
+for _rules in sorted(Path(workflow.basedir, "workflow", "rules").glob("*.smk")):
+    if _rules.name not in ("common.smk", "guard.smk"):
+
+        include: _rules
 
 
 report: "workflow/report/workflow.rst"

@@ -17,9 +17,8 @@ RESULT = re.compile(r"(?<![\w.^/-])[−-]?\d+(?:[.,·]\d+)?(?:\s?(?:%|Mbit/s|kbi
                     r"(?:claims|discriminating|structural))")
 PROSE = [ROOT / "README.md", ROOT / "CONTRIBUTING.md",
          *sorted(p for p in (ROOT / "docs").glob("*.md") if p.name != "benchmarks.md")]
-REPORT_CODE = [ROOT / "src/reproisar/output" / f for f in ("report.py", "verdicts.py", "certificates.py",
-                                                          "thresholds_report.py", "imaging_report.py",
-                                                          "maps_report.py", "beyond_report.py")] + \
+REPORT_CODE = sorted((ROOT / "src/reproisar/output/pages").glob("*.py")) + \
+    [ROOT / "src/reproisar/output" / f for f in ("maps_report.py", "beyond_report.py")] + \
     [ROOT / "src/reproisar/study/kinds.py"]
 #: definitions that look like results: the −3 dB (half-power) width of a PSF, an n × n grid
 DEFINITIONS = re.compile(r"[−-]3 dB (?:width|range|azimuth|\[m\])|, [−-]3 dB|\b(\d+) × \1\b")

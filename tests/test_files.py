@@ -21,13 +21,13 @@ def users(module):
 
 
 def test_report_code_reruns_only_the_report():
-    for m in ("output/report.py", "output/verdicts.py", "output/certificates.py", "output/imaging_report.py",
-              "output/thresholds_report.py", "jobs/report.py"):
+    for m in (*(f"output/pages/{p.name}" for p in (PKG / "output" / "pages").glob("*.py") if p.stem != "maps"),
+              "jobs/report.py"):
         assert users(m) == {"report_page.py"}, (m, users(m))
     assert users("output/markdown.py") == {"report_page.py"}
     assert "jobs/reproduction.py" in closure("reproduction.py")
     # it concatenates: no page builder, no renderer
-    assert not {"output/report.py", "output/markdown.py"} & closure("reproduction.py")
+    assert not {"output/pages/__init__.py", "output/markdown.py"} & closure("reproduction.py")
     # the pages read tables: no AO, no cvxpy problem (the single-HAPs page's closed forms only)
     assert not {"solve/ao.py", "solve/trajectory.py", "solve/compiled.py"} & closure("report_page.py")
 
@@ -37,7 +37,8 @@ def test_report_code_reruns_no_beyond_point():
     beyond = {"multistart_point.py", "multistart_table.py", "crosscheck.py", "long_apertures.py",
               "sensitivity_point.py", "sensitivity_table.py", "beyond_figure.py", "beyond_report.py"}
     assert beyond <= {p.name for p in SCRIPTS.glob("*.py")}
-    for m in ("output/report.py", "output/verdicts.py", "output/certificates.py", "jobs/report.py"):
+    for m in ("output/pages/reproduction.py", "output/pages/single_haps.py", "output/pages/certificates.py",
+              "jobs/report.py"):
         assert not {s for s in beyond if m in closure(s)}, m
     for m in ("output/beyond_report.py", "jobs/beyond_report.py", "output/markdown.py"):
         assert {s for s in beyond if m in closure(s)} == {"beyond_report.py"}, m
@@ -63,9 +64,9 @@ def test_claims_and_criteria_never_rerun_a_solve():
 def test_every_script_depends_on_what_it_imports_lazily(tmp_path):
     # a new import, even one inside a function, can never be missed
     script = tmp_path / "probe.py"
-    script.write_text("def main():\n    from reproisar.output.report import page_text\n")
+    script.write_text("def main():\n    from reproisar.output.pages import page_text\n")
     got = {str(Path(p).relative_to(PKG)) for p in script_files(script)}
-    assert {"output/report.py", "output/verdicts.py", "output/__init__.py", "__init__.py"} <= got
+    assert {"output/pages/reproduction.py", "output/pages/single_haps.py", "output/__init__.py", "__init__.py"} <= got
     assert "output/plotting.py" not in got
 
 
@@ -85,25 +86,33 @@ def test_what_the_map_says_never_makes_its_judged_points_out_of_date():
     """The summary, its figures, its report section and the choice live apart from the judging: editing them
     reruns no map batch, refinement or robustness job (each a solve per claim per point)."""
     for m in ("study/map_findings.py", "jobs/map_summary.py", "jobs/map_page.py", "output/maps_figure.py",
-              "output/maps_report.py",
-              "output/report.py"):
+              "output/maps_report.py", "output/pages/reproduction.py"):
         assert not {s for s in MAP_JUDGING if m in closure(s)}, m
-    assert {"output/maps_report.py", "output/maps_figure.py"} <= closure("map_page.py")
+    assert {"output/maps_report.py", "output/pages/maps.py", "output/maps_figure.py"} <= closure("map_page.py")
     # the tables' job (whose check may fail) draws nothing: the committed page and figures are the page job's
     assert not {"output/maps_report.py", "output/maps_figure.py"} & closure("map_summary.py")
     for m in ("study/map_refine.py", "jobs/maps.py"):  # the refinement's points: not the design's batches
         assert m not in closure("map_batch.py") and m in closure("map_refine.py"), m
 
 
+def test_the_map_s_record_never_draws_and_the_single_haps_drop_runs_no_ao():
+    """The map's design, adoption and replay read and write tables: a plot or page edit reruns none of them; the
+    single-HAPs drop is closed forms and water-filling, so an AO edit does not rerun it."""
+    for s in ("map_points.py", "map_adopt.py", "map_replay.py"):
+        assert not {m for m in closure(s) if m == "output/plotting.py" or m.startswith("output/pages/")}, s
+    assert not {"solve/ao.py", "solve/trajectory.py", "solve/compiled.py"} & closure("single_haps_drop.py")
+    assert "solve/power.py" in closure("single_haps_drop.py")
+
+
 def test_every_workflow_script_is_named_by_a_closure_test():
-    """Each script under workflow/scripts is one of the default target's or the map's, or named by its study's
-    closure test above (beyond, imaging): a new script is classified when it is added."""
-    known = set(DEFAULT_TARGET) | set(MAP_JUDGING) | {
-        "map_points.py", "map_adopt.py", "map_summary.py", "map_page.py", "map_replay.py", "single_haps_drop.py",
-        "multistart_point.py", "multistart_table.py", "crosscheck.py", "long_apertures.py", "sensitivity_point.py",
-        "sensitivity_table.py", "beyond_figure.py", "beyond_report.py", "imaging_run.py", "imaging_table.py",
-        "imaging_figure.py"}
-    assert {p.name for p in SCRIPTS.glob("*.py")} == known
+    """Each script under workflow/scripts is named (``"<script>.py"``) in a test module that checks import
+    closures (here, or its study's own test module, which imports ``script_files``): a new script is classified
+    when it is added, by whoever adds it."""
+    checking = [p.read_text(encoding="utf-8") for p in Path(__file__).parent.glob("test_*.py")]
+    checking = [t for t in checking if "script_files" in t]
+    unnamed = [p.name for p in SCRIPTS.glob("*.py") if not any(f'"{p.name}"' in t for t in checking)]
+    assert not unnamed, f"workflow scripts no closure test names: {unnamed}"
+    assert set(DEFAULT_TARGET) | set(MAP_JUDGING) <= {p.name for p in SCRIPTS.glob("*.py")}
 
 
 def test_no_workflow_script_reads_the_config():
@@ -127,18 +136,30 @@ def test_the_guard_is_in_no_job_s_closure():
     assert not [p.name for p in SCRIPTS.glob("*.py") if "jobs/guard.py" in closure(p.name)]
 
 
-def test_every_rendered_page_names_what_it_reads():
-    """common.smk's PAGE_READS has one entry per page rule report_page renders (a page of PAGES with a context
-    builder), so a page added to PAGES cannot fail at DAG build with a KeyError."""
-    import re
+def test_every_page_module_is_in_the_report_s_closure():
+    """The pages register themselves (reproisar.output.pages imports every module beside it at run time): the
+    closure counts each of them, so that editing a page's builder reruns its page."""
+    pages = {f"output/pages/{p.name}" for p in (PKG / "output" / "pages").glob("*.py")}
+    assert len(pages) > 5 and pages <= closure("report_page.py")
+    assert "output/pages/maps.py" in closure("map_page.py")
 
-    from reproisar.output.report import PAGES
 
-    text = (ROOT / "workflow" / "rules" / "common.smk").read_text()
-    block = text[text.index("PAGE_READS = {"):]
-    block = block[: block.index("\n}\n")]
-    keys = re.findall(r'^    "(\w+)": lambda', block, flags=re.M)
-    assert sorted(keys) == sorted(p for p, spec in PAGES.items() if spec.context is not None)
+def test_every_page_reads_only_what_the_workflow_can_name():
+    """Each page's ``reads``: a fixed path, or a pattern over the roots of a scenario set (one file per set); a
+    field no root has would fail at DAG build."""
+    import string
+
+    from reproisar.output.pages import pages, resolve_reads
+    from reproisar.study.scenario_sets import roots
+
+    fields = set(roots("x"))
+    for name, spec in pages().items():
+        for key, pattern in spec.reads.items():
+            used = {f for _, f, _, _ in string.Formatter().parse(pattern) if f}
+            assert used <= fields, (name, key, pattern)
+        for key, paths in resolve_reads(spec.reads, {s: roots(s) for s in ("a", "b")}).items():
+            assert isinstance(paths, str) or [p.split("/")[1] for p in paths] == ["a", "b"], (name, key, paths)
+            assert all(p.endswith(".csv") for p in ([paths] if isinstance(paths, str) else paths)), (name, key)
 
 
 def test_the_imaging_simulator_reruns_only_the_imaging():

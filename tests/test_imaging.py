@@ -219,7 +219,7 @@ def test_the_imaging_table_refuses_a_nan_a_measured_row_cannot_have(psf_past_the
 
 
 def test_the_report_counts_the_targets_past_the_scene(psf_past_the_scene):
-    from reproisar.output.imaging_report import _findings
+    from reproisar.output.pages.imaging import _findings
 
     _, df = psf_past_the_scene
     f = _findings(df)
@@ -229,7 +229,7 @@ def test_the_report_counts_the_targets_past_the_scene(psf_past_the_scene):
 
 def test_the_imaging_page_says_where_a_psf_reaches_past_the_scene(psf_past_the_scene, tmp_path):
     from reproisar.output import io
-    from reproisar.output.report import page_text
+    from reproisar.output.pages import page_text
 
     _, df = psf_past_the_scene
     io.write_table(df, tmp_path / "a.csv")

@@ -8,10 +8,11 @@ from reproisar.jobs.report import write_page
 from reproisar.jobs.reproduction import concatenate
 from reproisar.output import io
 from reproisar.output.figures import FIGURES
-from reproisar.output.report import PAGES
+from reproisar.output.pages import pages
 from reproisar.study.claims import REGISTRY, evaluate
 
 SETS = {"link_budget": {}, "other": {"p_max_w": 55.0}}
+PAGES = pages()
 PARAMS = {"sets": SETS, "pages": [p for p, s in PAGES.items() if s.study], "scenario": {}}
 
 

@@ -418,7 +418,7 @@ def test_a_deleted_or_silently_edited_run_is_rebuilt(copy_of_built):
 @pytest.mark.parametrize("module,expected", [
     # report code reruns the report only: every page (the tiny config has no map page) and their concatenation
     ("output/markdown.py", {"report_page": 11, "reproduction": 1, "all": 1}),
-    ("output/report.py", {"report_page": 11, "reproduction": 1, "all": 1}),
+    ("output/pages/reproduction.py", {"report_page": 11, "reproduction": 1, "all": 1}),
     ("output/templates/errata.md.j2", {"report_page": 1, "reproduction": 1, "all": 1}),  # a template: its page
     ("output/plotting.py", {"figures": 2, "all": 1}),  # plot code the figures of each set only
     # no run or table job; the thresholds' bisections judge the claims along the way, so they rerun

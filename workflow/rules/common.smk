@@ -13,7 +13,7 @@ from reproisar.jobs import verify as R
 from reproisar.jobs.workflow_config import validated_workflow_config
 from reproisar.jobs.figures import write_captions
 from reproisar.output.figures import FIGURES
-from reproisar.output.report import PAGES
+from reproisar.output.pages import pages, resolve_reads
 from reproisar.study import config as C
 from reproisar.study import scenario_sets as S
 from reproisar.study.certify import certified_points
@@ -62,6 +62,8 @@ MAPS = CFG["maps"]
 #: the map's committed record, from which the default target builds what the map says
 MAP_RECORD = "config/map_points.csv"
 #: the study pages of the report (report/<page>.md): the map's (rule map_page) only when the config has a map
+#: the report's pages, each registered beside its context builder (reproisar.output.pages)
+PAGES = pages()
 STUDY_PAGES = [p for p, spec in PAGES.items() if spec.study and (p != "maps" or MAPS)]
 #: the pages rule report_page renders (the map's has its own rule)
 RENDERED_PAGES = [p for p, spec in PAGES.items() if spec.context is not None]
@@ -259,36 +261,12 @@ def template(name):
     return _package_path(_PKG / "output" / "templates" / name)
 
 
-def _per_set(kind):
-    return [ROOTS[s][kind] for s in SETS]
-
-
-def _set_tables(table):
-    return [f"{ROOTS[s]['tables']}/{table}.csv" for s in SETS]
-
-
-#: page -> the files its context reads (reproisar.output.report.PAGES: one builder per page)
-PAGE_READS = {
-    "summary": lambda: {"claims": "results/claims.csv"},
-    "figures": lambda: {"claims": "results/claims.csv"},  # it links the figures (rule all builds them), reads none
-    "kinds": lambda: {"claims": "results/claims.csv"},
-    "criteria": lambda: {},
-    "sets": lambda: {"claims": "results/claims.csv", "consistency": _set_tables("consistency")},
-    "thresholds": lambda: {"thresholds": [f"{t}.csv" for t in _per_set("thresholds")]},
-    "single_haps": lambda: {"drop": "results/single_haps_drop.csv", "fig9": _set_tables("fig9_single_haps")},
-    "imaging": lambda: {"imaging": _set_tables("imaging")},
-    "certificates": lambda: {"certificates": _per_set("certificates")},
-    "errata": lambda: {"errata": "results/errata/errata_effects.csv"},
-    "parameters": lambda: {},
-}
-
-
 def page_inputs(wildcards):
     """A page's inputs: the library it runs, its template (and the shared macros) and the files it reads."""
     return {
         "lib": lib("report_page.py"),
         "template": [template(f"{wildcards.page}.md.j2"), template("macros.md.j2")],
-        **PAGE_READS[wildcards.page](),
+        **resolve_reads(PAGES[wildcards.page].reads, ROOTS),
     }
 
 

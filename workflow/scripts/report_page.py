@@ -1,4 +1,4 @@
-"""Render one page of the report (see reproisar.output.report.PAGES)."""
+"""Render one page of the report (see reproisar.output.pages)."""
 from reproisar.jobs import report
 
 sm = snakemake  # noqa: F821 - injected by Snakemake

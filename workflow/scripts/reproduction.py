@@ -1,4 +1,4 @@
-"""Write REPRODUCTION.md: the rendered summary and figure pages, concatenated (see reproisar.output.report)."""
+"""Write REPRODUCTION.md: the rendered summary and figure pages, concatenated (see reproisar.output.pages)."""
 from reproisar.jobs import reproduction
 
 sm = snakemake  # noqa: F821 - injected by Snakemake

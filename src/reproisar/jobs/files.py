@@ -2,9 +2,9 @@
 script the rule runs, so that Snakemake reruns a rule when a module it can execute changes, and only then.
 
 A script's closure is every ``reproisar`` module it imports, and every module those import, lazy imports
-inside functions included, imports under ``if TYPE_CHECKING:`` (for annotations, never run) left out (read with
-:mod:`ast`, nothing is executed). Nothing here is kept by hand: a new
-import can never be missed.
+inside functions included, imports under ``if TYPE_CHECKING:`` (for annotations, never run) left out, and every
+module of a package that imports its modules by discovery (read with :mod:`ast`, nothing is executed). Nothing
+here is kept by hand: a new import can never be missed.
 """
 
 from __future__ import annotations
@@ -46,12 +46,25 @@ def _executed_nodes(tree: ast.AST):
         todo.extend(ast.iter_child_nodes(node))
 
 
+def _discovers_submodules(tree: ast.Module) -> bool:
+    """A package ``__init__`` that imports every module beside it by name at run time (``pkgutil``; a registry
+    whose entries register themselves, as :mod:`reproisar.output.pages`) says so with a module-level
+    ``DISCOVERS_SUBMODULES = True``."""
+    return any(isinstance(n, ast.Assign) and any(isinstance(t, ast.Name) and t.id == "DISCOVERS_SUBMODULES"
+                                                  for t in n.targets)
+               and isinstance(n.value, ast.Constant) and n.value.value is True for n in tree.body)
+
+
 def _imported(path: Path, package: str) -> set[str]:
     """The ``reproisar`` modules ``path`` imports (``from m import x`` counts ``m.x`` when it is a module); an
-    import under ``if TYPE_CHECKING:`` is not one (it never runs)."""
+    import under ``if TYPE_CHECKING:`` is not one (it never runs); a package that discovers its modules
+    (:func:`_discovers_submodules`) imports each of them."""
     out: set[str] = set()
     base = package.split(".") if package else []
-    for node in _executed_nodes(ast.parse(path.read_text(encoding="utf-8"))):
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    if path.name == "__init__.py" and _discovers_submodules(tree):
+        out |= {f"{package}.{p.stem}" for p in path.parent.glob("*.py") if p.stem != "__init__"}
+    for node in _executed_nodes(tree):
         if isinstance(node, ast.Import):
             names = [a.name for a in node.names]
         elif isinstance(node, ast.ImportFrom):

@@ -6,11 +6,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Mapping
 
-from ..output.report import page_text
+from ..output.pages import page_text
 
 
 def write_page(page: str, inputs: Mapping[str, Any], params: Mapping[str, Any], out_md) -> str:
-    """Render ``page`` of :data:`reproisar.output.report.PAGES` from its ``inputs`` (name -> path or paths) and
+    """Render ``page`` of :func:`reproisar.output.pages.pages` from its ``inputs`` (name -> path or paths) and
     ``params`` into ``out_md``; returns the text."""
     text = page_text(page, inputs, params)
     Path(out_md).write_text(text, encoding="utf-8")

@@ -1,6 +1,6 @@
 """Imaging outputs (:mod:`reproisar.study.imaging`): the images of a run (``.npz``), its table rows and its
 imaging recording, each checked on read (the figure is :mod:`.imaging_figure`, the REPRODUCTION.md section
-:mod:`.imaging_report`).
+:mod:`.pages.imaging`).
 
 The imaging recording ``recordings/<set>/imaging/<run_id>.rrd`` has the run's recording id, so
 ``rerun recordings/<set>/<run_id>.rrd recordings/<set>/imaging/<run_id>.rrd`` shows the images beside

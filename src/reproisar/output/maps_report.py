@@ -1,5 +1,7 @@
 """The claim map's page of the report (report/maps.md): the template ``templates/maps.md.j2`` filled from the
-map's tables (every number comes from a table; the prose lives in the template)."""
+map's tables (every number comes from a table; the prose lives in the template). Its own rule (``map_page``)
+renders it, so its builder lives here, beside the map's other output code, and out of the closure of the other
+pages (it reads the map's findings, whose module imports the map's judge)."""
 
 from __future__ import annotations
 
@@ -10,7 +12,7 @@ import pandas as pd
 from ..study import map_findings as F
 from ..study.map_dependence import ROUND_OFF, START
 from .markdown import md_table, render
-from .report import PAGES
+from .pages.maps import PAGE
 
 
 def _where(r: Mapping[str, Any]) -> str:
@@ -75,7 +77,7 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
     raw = dep[~dep.parameter.isin(F.CONTROLS)]
     beyond = [r.parameter for r in raw.itertuples() if r.beyond_controls == "yes"]
     stages = points.stage.value_counts()
-    return render("maps.md.j2", title=PAGES["maps"].title,
+    return render("maps.md.j2", title=PAGE.title,
 
         n_points=len(points), design=int(stages.get("design", 0)), seed=map_cfg["seed"],
         rounds=int(map_cfg["refine"]["steps"]), n_pairs=int(t["boundaries"].shape[0]),

@@ -1,33 +1,30 @@
-"""The report's pages: REPRODUCTION.md (its summary and the figure-by-figure section) and the study pages under
-``report/``, each a template of ``output/templates`` filled by a context builder here from the pipeline's tables.
+"""REPRODUCTION.md's two pages (the summary and the figure-by-figure section) and the study pages on the claims
+themselves (their kinds, criteria and errata, the parameters, the sets side by side), each a template of
+``output/templates`` filled by a context builder here from the pipeline's tables.
 
-A builder formats numbers and tables; it holds no prose (the templates do). :data:`PAGES` is the one list of
-pages: the workflow renders each with rule ``report_page`` and the ``reproduction`` rule concatenates the summary
-and the figures into REPRODUCTION.md (:func:`reproisar.jobs.reproduction.concatenate`).
+A builder formats numbers and tables; it holds no prose (the templates do). The ``reproduction`` rule
+concatenates the summary and the figures into REPRODUCTION.md (:func:`reproisar.jobs.reproduction.concatenate`).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Any, Callable, Mapping
+from typing import Any, Mapping
 
 import pandas as pd
 
-from ..core.constants import SPEED_OF_LIGHT_MPS
-from ..core.parameters import SPECS
-from ..core.scenario import Scenario
-from ..study.claims import NOT_REPRODUCED, NOT_TESTABLE, REGISTRY, REPRODUCED
-from ..study.criteria import AUDITS, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
-from ..study.errata import ERRATA
-from ..study.thresholds import user_snr_at_pmax_db
-from . import io
-from .certificates import certificates_context
-from .figures import FIGURES, figures_of
-from .imaging_report import imaging_context
-from .markdown import fmt_rate, md_table, render
-from .thresholds_report import thresholds_context
-from .verdicts import counts, single_haps_context
+from ...core.constants import SPEED_OF_LIGHT_MPS
+from ...core.parameters import SPECS
+from ...core.scenario import Scenario
+from ...study.claims import NOT_REPRODUCED, NOT_TESTABLE, REGISTRY, REPRODUCED
+from ...study.criteria import AUDITS, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
+from ...study.errata import ERRATA
+from ...study.kinds import DISCRIMINATING, STRUCTURAL, UNCLASSIFIED, UNREACHABLE
+from ...study.thresholds import user_snr_at_pmax_db
+from .. import io
+from ..figures import FIGURES, figures_of
+from ..markdown import fmt_rate, md_table
+from . import page, pages
 
 #: the verdict marks of the summary table
 MARKS = {REPRODUCED: "✓", NOT_REPRODUCED: "✗", NOT_TESTABLE: "–", "error": "!"}
@@ -49,7 +46,19 @@ def _short(evidence: str) -> str:
     return " ".join(words[:EVIDENCE_WORDS]) + (" …" if len(words) > EVIDENCE_WORDS else "")
 
 
+def counts(claims: pd.DataFrame) -> dict[str, Any]:
+    """How many claims of each kind are testable and how many reproduced (the headline; its prose is the
+    ``headline`` macro of ``templates/macros.md.j2``)."""
+    ok = claims.verdict == "reproduced"
+    testable = claims.verdict != "not testable"
+    kind = claims.kind if "kind" in claims else pd.Series(UNCLASSIFIED, index=claims.index)
+    n = {k: int((testable & (kind == k)).sum()) for k in (DISCRIMINATING, STRUCTURAL, UNREACHABLE, UNCLASSIFIED)}
+    r = {k: int((ok & (kind == k)).sum()) for k in n}
+    return {"n": n, "reproduced": r, "not_testable": int((~testable).sum()), "total": len(claims)}
+
+
 # ------------------------------------------------------------------------------------------ REPRODUCTION.md
+@page("summary", "Summary", 0, reads={"claims": "results/claims.csv"}, study=False)
 def summary_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
     """The first screen: each set's headline counts, one row per claim, and the study pages."""
     claims = _claims(inputs["claims"])
@@ -64,9 +73,11 @@ def summary_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dic
                      "margin": "" if pd.isna(c.margin) else f"{c.margin:.3g}", "evidence": _short(c.evidence)})
     return {"sets": sets, "headlines": {s: counts(by_set[s].reset_index()) for s in sets},
             "table": md_table(pd.DataFrame(rows)), "marks": MARKS,
-            "pages": [(p, PAGES[p].title) for p in params["pages"]]}
+            "pages": [(p, pages()[p].title) for p in params["pages"]]}
 
 
+# it links the figures (rule all builds them) and reads none of them
+@page("figures", "Figure by figure", 1, reads={"claims": "results/claims.csv"}, study=False)
 def figures_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
     """Figure by figure: what the paper says, the figure, and each claim with its sentence, criterion, verdict."""
     sets = list(params["sets"])
@@ -84,9 +95,10 @@ def figures_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dic
 
 
 # ------------------------------------------------------------------------------------------------ study pages
+@page("kinds", "What kind of evidence each claim is", 10, reads={"claims": "results/claims.csv"})
 def kinds_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
     """Every claim's kind with its derivation or its demonstration scenarios, and those scenarios."""
-    from ..study.demonstrations import DEMO_SCENARIOS
+    from ...study.demonstrations import DEMO_SCENARIOS
 
     claims = _claims(inputs["claims"], next(iter(params["sets"]))).set_index("claim_id")
     rows = [{"claim": cid, "kind": r.kind, "verdict here": claims.loc[cid, "verdict"],
@@ -98,6 +110,7 @@ def kinds_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[
     return {"kinds": md_table(pd.DataFrame(rows)), "scenarios": md_table(scen)}
 
 
+@page("criteria", "The criteria and the sentences they encode", 20)
 def criteria_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
     """The sentence each claim encodes, the strength words, and every audit's changes."""
     quotes = pd.DataFrame([{"claim": cid, "quote": r.quote, "criterion": r.criterion} for cid, r in REGISTRY.items()])
@@ -114,6 +127,7 @@ def criteria_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> di
             "readings": md_table(readings), "audits": audits}
 
 
+@page("errata", "The paper's errata", 90, reads={"errata": "results/errata/errata_effects.csv"})
 def errata_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
     """Each erratum with the measured effect of its printed form, and every errata run."""
     errata = io.read_table(inputs["errata"])
@@ -141,9 +155,10 @@ def errata_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict
     return {"errata": md_table(pd.DataFrame(rows)), "runs": md_table(runs)}
 
 
+@page("parameters", "Parameters, their provenance, and which results depend on them", 100)
 def parameters_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
     """Every parameter with its provenance, the numbers of the dependence notes, and the modelling notes'."""
-    from ..study.config import base_scenario
+    from ...study.config import base_scenario
 
     scn: Scenario = base_scenario({"scenario": dict(params["scenario"])})
     rows = [{"parameter": n, "symbol": d["symbol"], "value": f"{d['value']:.6g}", "unit": d["unit"],
@@ -166,10 +181,12 @@ def _span(x: pd.Series) -> str:
     return f"{x.min():.2f}..{x.max():.2f}"
 
 
+@page("sets", "The scenario sets side by side, and the physical consistency of every run", 30,
+      reads={"claims": "results/claims.csv", "consistency": "{tables}/consistency.csv"})
 def sets_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
     """The scenario sets side by side (verdicts, the parameters in which they differ) and every run's physical
     consistency, per set."""
-    from ..study.config import base_scenario
+    from ...study.config import base_scenario
 
     claims = _claims(inputs["claims"])
     sets = list(params["sets"])
@@ -204,44 +221,3 @@ def sets_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[s
     return {"headlines": {s: counts(claims[claims.scenario_set == s]) for s in sets},
             "verdicts": md_table(wide.reset_index()), "differ": md_table(pd.DataFrame(rows)) if rows else "",
             "consistency": md_table(pd.DataFrame(consistency))}
-
-
-# ------------------------------------------------------------------------------------------------- the pages
-@dataclass(frozen=True)
-class Page:
-    """One page of the report: its title, its template and the builder of its context."""
-
-    title: str
-    context: Callable[[Mapping[str, Any], Mapping[str, Any]], dict[str, Any]] | None  # None: its own rule renders it
-    study: bool = True  # a study page under report/ (else a part of REPRODUCTION.md)
-
-
-#: the report's pages, in the order REPRODUCTION.md lists them. The claim map's page has no context here: its own
-#: rule renders it from the map's tables (rule ``map_page``, :mod:`reproisar.output.maps_report`)
-PAGES: dict[str, Page] = {
-    "summary": Page("Summary", summary_context, study=False),
-    "figures": Page("Figure by figure", figures_context, study=False),
-    "kinds": Page("What kind of evidence each claim is", kinds_context),
-    "criteria": Page("The criteria and the sentences they encode", criteria_context),
-    "sets": Page("The scenario sets side by side, and the physical consistency of every run", sets_context),
-    "maps": Page("Where each claim holds: the claim map", None),
-    "thresholds": Page("What each claim not reproduced needs, in the quantity that decides it",
-                       thresholds_context),
-    "single_haps": Page("The single-HAPs rate of Fig. 9(a): a cliff for κ ≤ 1, a narrow degradation for κ > 1",
-                        single_haps_context),
-    "imaging": Page("Do the optimized trajectories form the images C5–C6 promise?",
-                    imaging_context),
-    "certificates": Page("How far from optimal: certified gaps at the sweep points of Figs. 5–6",
-                         certificates_context),
-    "errata": Page("The paper's errata", errata_context),
-    "parameters": Page("Parameters, their provenance, and which results depend on them", parameters_context),
-}
-
-
-def page_text(page: str, inputs: Mapping[str, Any], params: Mapping[str, Any]) -> str:
-    """``page`` of :data:`PAGES` rendered from its ``inputs`` (name -> path or paths) and ``params``."""
-    if page not in PAGES or PAGES[page].context is None:
-        raise ValueError(f"report: no page {page!r} rendered here; the pages are "
-                         f"{', '.join(p for p, s in PAGES.items() if s.context)}")
-    spec = PAGES[page]
-    return render(f"{page}.md.j2", title=spec.title, **spec.context(inputs, params))

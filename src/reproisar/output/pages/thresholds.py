@@ -7,20 +7,23 @@ from typing import Any, Mapping
 
 import pandas as pd
 
-from . import io
-from .markdown import md_table
+from .. import io
+from ..markdown import md_table
+from . import page
 
 
 def _v(x: float, unit: str) -> str:
     return f"{x:.2f}" + ("" if unit == "1" else f" {unit}")
 
 
+@page("thresholds", "What each claim not reproduced needs, in the quantity that decides it", 50,
+      reads={"thresholds": "{thresholds}.csv"})
 def thresholds_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
     """For each set and each claim it does not reproduce that one coordinate decides: the threshold found by
     bisection, the range of that coordinate the box reaches from the set (its extremes named) and, for the user
     SNR, the set's value under the paper's free-space model; the other claims it does not reproduce with what
     decides them."""
-    from ..study.thresholds import COORDINATES, RESOLUTION_DB
+    from ...study.thresholds import COORDINATES, RESOLUTION_DB
 
     sets = []
     for s, path in zip(params["sets"], inputs["thresholds"]):

@@ -8,8 +8,9 @@ from typing import Any, Mapping
 import numpy as np
 import pandas as pd
 
-from . import io
-from .markdown import md_table
+from .. import io
+from ..markdown import md_table
+from . import page
 
 
 def _span(s: pd.Series, fmt: str = "{:.2f}") -> str:
@@ -47,6 +48,8 @@ def _findings(df: pd.DataFrame) -> dict[str, Any]:
                    "axes": sorted(set(df.psf_beyond_scene) - {"no"})}}
 
 
+@page("imaging", "Do the optimized trajectories form the images C5–C6 promise?", 70,
+      reads={"imaging": "{tables}/imaging.csv"})
 def imaging_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
     """Per set: do the formed images meet d_min, and how far are the paper's formulas from the measured PSF."""
     rows, detail, findings = [], [], {}

@@ -7,9 +7,10 @@ from typing import Any, Mapping
 
 import pandas as pd
 
-from ..study.criteria import TARGET_GAP_REL
-from . import io
-from .markdown import fmt_rate, md_table
+from ...study.criteria import TARGET_GAP_REL
+from .. import io
+from ..markdown import fmt_rate, md_table
+from . import page
 
 CERTIFICATE_COLUMNS = ("table", "run_id", "frozen_sum_rate_bps", "linearized_sum_rate_bps", "reachable_bound_bps",
                        "relaxed_bound_bps", "upper_bound_bps", "tighter_bound", "best_from", "frozen_gap_rel",
@@ -26,6 +27,8 @@ def read_certificates(path) -> pd.DataFrame:
     return df
 
 
+@page("certificates", "How far from optimal: certified gaps at the sweep points of Figs. 5–6", 80,
+      reads={"certificates": "{certificates}"})
 def certificates_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
     """The certified gap at every sweep point of Figs. 5–6, per scenario set, against the target; and what
     limits it (the linearized headings' gain, where the closed-form bound is the tighter)."""

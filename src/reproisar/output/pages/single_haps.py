@@ -1,4 +1,4 @@
-"""The verdicts counted by kind, and the numbers of the single-HAPs derivation's page."""
+"""The numbers of the single-HAPs derivation's page (:mod:`reproisar.study.single_haps`)."""
 
 from __future__ import annotations
 
@@ -6,29 +6,27 @@ from typing import Any, Mapping
 
 import pandas as pd
 
-from ..core.status import NO_SOLUTION
-from ..study.criteria import CLEAR
-from ..study.kinds import DISCRIMINATING, STRUCTURAL, UNCLASSIFIED, UNREACHABLE
-from . import io
-from .markdown import md_table
+from ...core.status import NO_SOLUTION
+from ...study.criteria import CLEAR
+from .. import io
+from ..markdown import md_table
+from . import page
 
 
-def counts(claims: pd.DataFrame) -> dict[str, Any]:
-    """How many claims of each kind are testable and how many reproduced (the headline; its prose is the
-    ``headline`` macro of ``templates/macros.md.j2``)."""
-    ok = claims.verdict == "reproduced"
-    testable = claims.verdict != "not testable"
-    kind = claims.kind if "kind" in claims else pd.Series(UNCLASSIFIED, index=claims.index)
-    n = {k: int((testable & (kind == k)).sum()) for k in (DISCRIMINATING, STRUCTURAL, UNREACHABLE, UNCLASSIFIED)}
-    r = {k: int((ok & (kind == k)).sum()) for k in n}
-    return {"n": n, "reproduced": r, "not_testable": int((~testable).sum()), "total": len(claims)}
-
-
+@page("single_haps", "The single-HAPs rate of Fig. 9(a): a cliff for κ ≤ 1, a narrow degradation for κ > 1", 60,
+      reads={"drop": "results/single_haps_drop.csv", "fig9": "{tables}/fig9_single_haps.csv"})
 def single_haps_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
     """The single-HAPs derivation's numbers (:mod:`reproisar.study.single_haps`): the largest drop before
     infeasibility per κ and spread, what a clear drop needs, and what applies to each scenario set (its largest
     κ and spread of d_H,n over its Fig. 9 runs)."""
-    from ..study.single_haps import EDGE_SPAN_DB, EDGE_STEP_DB, OUTSIDE_THE_FAMILY, PROFILES, USER_SNR_DB, table_drop_at
+    from ...study.single_haps import (
+        EDGE_SPAN_DB,
+        EDGE_STEP_DB,
+        OUTSIDE_THE_FAMILY,
+        PROFILES,
+        USER_SNR_DB,
+        table_drop_at,
+    )
 
     drop = io.read_table(inputs["drop"])
     wide = drop.pivot(index="kappa", columns="spread", values="largest_drop")
