@@ -97,7 +97,6 @@ def built(shared):
     return work
 
 
-@pytest.mark.xdist_group("tiny_dag")  # one worker builds the tiny DAG and runs what reads it
 def test_every_target_exists_and_is_valid(built):
     cfg = C.load_config(TINY)
     for fig in FIGURES:
@@ -167,7 +166,6 @@ def test_every_target_exists_and_is_valid(built):
         assert (bench / f"{job}.tsv").is_file() and (logs / f"{job}.log").is_file(), job
 
 
-@pytest.mark.xdist_group("tiny_dag")  # one worker builds the tiny DAG and runs what reads it
 def test_html_report_is_self_contained(built, tmp_path):
     out = snakemake(built, "--nolock", "--report", str(tmp_path / "report.html"))
     assert out.returncode == 0, (out.stdout + out.stderr)[-2000:]
@@ -175,14 +173,12 @@ def test_html_report_is_self_contained(built, tmp_path):
     assert len(html) > 100_000 and "fig5_sum_rate_vs_T" in html
 
 
-@pytest.mark.xdist_group("tiny_dag")  # one worker builds the tiny DAG and runs what reads it
 def test_second_run_does_nothing(built):
     out = snakemake(built, "-n", "--nolock")
     assert out.returncode == 0
     assert "Nothing to be done" in out.stdout + out.stderr
 
 
-@pytest.mark.xdist_group("tiny_dag")  # one worker builds the tiny DAG and runs what reads it
 def test_changing_a_config_value_reruns_what_depends_on_it(built, tmp_path):
     changed = tmp_path / "changed.yaml"
     changed.write_text(TINY.read_text().replace("duration_s: 3.0", "duration_s: 3.0\n  snr_min_db: 9.0"))
@@ -226,7 +222,6 @@ def _rerun_log(work):
     return snakemake(work, "-c2", CHECK)
 
 
-@pytest.mark.xdist_group("tiny_dag")  # one worker builds the tiny DAG and runs what reads it
 def test_a_truncated_run_output_is_detected_and_rebuilt(copy_of_built):
     work = copy_of_built
     slots = work / RUNS / "default" / "slots.csv"
@@ -242,7 +237,6 @@ def test_a_truncated_run_output_is_detected_and_rebuilt(copy_of_built):
     assert "Nothing to be done" in (lambda o: o.stdout + o.stderr)(snakemake(work, "-n", CHECK))
 
 
-@pytest.mark.xdist_group("tiny_dag")  # one worker builds the tiny DAG and runs what reads it
 def test_deleted_outputs_and_an_empty_recording_are_rebuilt(copy_of_built):
     work = copy_of_built
     cfg = C.load_config(TINY)
@@ -258,7 +252,6 @@ def test_deleted_outputs_and_an_empty_recording_are_rebuilt(copy_of_built):
         {str(work / RUNS / r): work / RECS / f"{r}.rrd" for r in C.all_run_ids(cfg)})
 
 
-@pytest.mark.xdist_group("tiny_dag")  # one worker builds the tiny DAG and runs what reads it
 def test_table_builders_refuse_a_partial_run(copy_of_built, tmp_path):
     work = copy_of_built
     run = work / RUNS / "default"
@@ -338,7 +331,6 @@ def test_a_built_checkout_can_move(tmp_path):
     assert out.returncode == 0 and "Nothing to be done" in out.stdout + out.stderr, (out.stdout + out.stderr)[-3000:]
 
 
-@pytest.mark.xdist_group("tiny_dag")  # one worker builds the tiny DAG and runs what reads it
 def test_a_dry_run_changes_no_file(copy_of_built):
     """`snakemake -n` on a built tree, even one with an edited run, writes and deletes nothing: it names the run
     a real invocation would rebuild. Nor do --lint, --dag, --rulegraph, --unlock, --summary, -np or --report (its
@@ -377,7 +369,6 @@ def test_a_dry_run_changes_no_file(copy_of_built):
         assert state() == before, args  # the guard ran under none of them: nothing deleted, nothing written
 
 
-@pytest.mark.xdist_group("tiny_dag")  # one worker builds the tiny DAG and runs what reads it
 def test_an_edited_table_in_any_folder_is_rebuilt_and_nothing_committed_is_deleted(copy_of_built):
     """A set's claims.csv (results/<set>/, a folder the guard once skipped) edited by hand: the next invocation
     deletes it and rebuilds it from its job (Snakemake rebuilds a deleted file asked for, or needed by a job that
@@ -392,7 +383,6 @@ def test_an_edited_table_in_any_folder_is_rebuilt_and_nothing_committed_is_delet
     assert (work / "REPRODUCTION.md").stat().st_size > 0
 
 
-@pytest.mark.xdist_group("tiny_dag")  # one worker builds the tiny DAG and runs what reads it
 def test_a_deleted_or_silently_edited_run_is_rebuilt(copy_of_built):
     """Snakemake alone does not rebuild a missing intermediate file while its consumers are up to date, nor an
     edited one whose modification time was kept: the guard makes both rerun."""
@@ -425,7 +415,6 @@ def test_a_deleted_or_silently_edited_run_is_rebuilt(copy_of_built):
     ("study/claims/fig9.py", {"verdicts": 2, "thresholds": 2, "claims": 1, "report_page": 11, "reproduction": 1,
                               "all": 1}),
 ])
-@pytest.mark.xdist_group("tiny_dag")  # one worker builds the tiny DAG and runs what reads it
 def test_editing_a_library_module_reruns_exactly_what_can_run_it(copy_of_built, shared, module, expected):
     """A comment appended to one module of the package (the shared copy, under the exclusive lock, restored
     with its modification time afterwards): `snakemake -n` lists exactly the jobs whose scripts import it."""
