@@ -55,10 +55,12 @@ def _discovers_submodules(tree: ast.Module) -> bool:
                and isinstance(n.value, ast.Constant) and n.value.value is True for n in tree.body)
 
 
-def _imported(path: Path, package: str) -> set[str]:
+@lru_cache(maxsize=None)
+def _imported(path: Path, package: str) -> frozenset[str]:
     """The ``reproisar`` modules ``path`` imports (``from m import x`` counts ``m.x`` when it is a module); an
     import under ``if TYPE_CHECKING:`` is not one (it never runs); a package that discovers its modules
-    (:func:`_discovers_submodules`) imports each of them."""
+    (:func:`_discovers_submodules`) imports each of them. Each file is read once per process: the closures of
+    the workflow's scripts share most of their modules, and Snakemake computes them at every invocation."""
     out: set[str] = set()
     base = package.split(".") if package else []
     tree = ast.parse(path.read_text(encoding="utf-8"))
@@ -81,7 +83,7 @@ def _imported(path: Path, package: str) -> set[str]:
                 n = n.rpartition(".")[0]
             if n.startswith("reproisar"):
                 out.add(n)
-    return out
+    return frozenset(out)
 
 
 @lru_cache(maxsize=None)
