@@ -152,7 +152,7 @@ def test_every_page_reads_only_what_the_workflow_can_name():
     from reproisar.output.pages import pages, resolve_reads
     from reproisar.study.scenario_sets import roots
 
-    fields = set(roots("x"))
+    fields = set(roots("x")) | {"scenario_set"}
     for name, spec in pages().items():
         for key, pattern in spec.reads.items():
             used = {f for _, f, _, _ in string.Formatter().parse(pattern) if f}

@@ -16,6 +16,7 @@ from reproisar.jobs import tables as J
 from reproisar.jobs import verify as R
 from reproisar.output import io
 from reproisar.output.figures import FIGURES
+from reproisar.output.pages import pages
 from reproisar.study import config as C
 from reproisar.study import map_refine as MR
 from reproisar.study import maps as M
@@ -405,15 +406,19 @@ def test_a_deleted_or_silently_edited_run_is_rebuilt(copy_of_built):
     assert "Nothing to be done" in (lambda o: o.stdout + o.stderr)(snakemake(work, "-n", CHECK))
 
 
+#: the pages rule report_page renders on the tiny config (it has no map page)
+RENDERED = sum(spec.context is not None for spec in pages().values())
+
+
 @pytest.mark.parametrize("module,expected", [
-    # report code reruns the report only: every page (the tiny config has no map page) and their concatenation
-    ("output/markdown.py", {"report_page": 11, "reproduction": 1, "all": 1}),
-    ("output/pages/reproduction.py", {"report_page": 11, "reproduction": 1, "all": 1}),
+    # report code reruns the report only: every page and their concatenation
+    ("output/markdown.py", {"report_page": RENDERED, "reproduction": 1, "all": 1}),
+    ("output/pages/reproduction.py", {"report_page": RENDERED, "reproduction": 1, "all": 1}),
     ("output/templates/errata.md.j2", {"report_page": 1, "reproduction": 1, "all": 1}),  # a template: its page
     ("output/plotting.py", {"figures": 2, "all": 1}),  # plot code the figures of each set only
-    # no run or table job; the thresholds' bisections judge the claims along the way, so they rerun
-    ("study/claims/fig9.py", {"verdicts": 2, "thresholds": 2, "claims": 1, "report_page": 11, "reproduction": 1,
-                              "all": 1}),
+    # no run or table job; the thresholds' bisections and the start control judge the claims, so they rerun
+    ("study/claims/fig9.py", {"verdicts": 2, "thresholds": 2, "start_control": 2, "claims": 1,
+                              "report_page": RENDERED, "reproduction": 1, "all": 1}),
 ])
 def test_editing_a_library_module_reruns_exactly_what_can_run_it(copy_of_built, shared, module, expected):
     """A comment appended to one module of the package (the shared copy, under the exclusive lock, restored

@@ -3,10 +3,11 @@
 A page is its template ``output/templates/<name>.md.j2`` (all its prose) and a context builder
 ``(inputs, params) -> dict`` in a module of this package, registered with :func:`page`: its title, its place in
 the report, and the files it reads. ``reads`` maps each input name to a path: a pattern with a field of
-:func:`reproisar.study.scenario_sets.roots` (``"{tables}/imaging.csv"``) stands for one file per scenario set,
-in the sets' order; a path without a field is one file (``"results/claims.csv"``). The workflow derives
-rule ``report_page``'s inputs from ``reads`` and nothing else, so a page added here needs no line in the
-workflow. A page its own rule renders (the claim map's) registers with :func:`register_page` and no builder.
+:func:`reproisar.study.scenario_sets.roots` (``"{tables}/imaging.csv"``) or the set's name
+(``"results/{scenario_set}/start_control.csv"``) stands for one file per scenario set, in the sets' order; a
+path without a field is one file (``"results/claims.csv"``). The workflow derives rule ``report_page``'s inputs
+from ``reads`` and nothing else, so a page added here needs no line in the workflow. A page its own rule
+renders (the claim map's) registers with :func:`register_page` and no builder.
 
 :func:`pages` imports every module of this package, so that adding a page touches only its module and its
 template; the workflow's closure analysis (:mod:`reproisar.jobs.files`) counts them all as imports of this one.
@@ -71,9 +72,11 @@ def pages() -> dict[str, Page]:
 
 
 def resolve_reads(reads: Mapping[str, str], roots: Mapping[str, Mapping[str, str]]) -> dict[str, Any]:
-    """A page's ``reads`` as paths: a pattern with a field of the sets' ``roots`` (set -> root name -> path) as
-    one path per set, in the sets' order; a path without a field as itself."""
-    return {k: [v.format(**r) for r in roots.values()] if "{" in v else v for k, v in reads.items()}
+    """A page's ``reads`` as paths: a pattern with a field of the sets' ``roots`` (set -> root name -> path), or
+    ``{scenario_set}`` (the set's name), as one path per set, in the sets' order; a path without a field as
+    itself."""
+    return {k: [v.format(scenario_set=s, **r) for s, r in roots.items()] if "{" in v else v
+            for k, v in reads.items()}
 
 
 def page_text(name: str, inputs: Mapping[str, Any], params: Mapping[str, Any]) -> str:
