@@ -24,11 +24,31 @@ def claims_csv(tmp_path):
     return path
 
 
-def test_the_summary_has_one_row_per_claim_and_each_set_s_verdict(claims_csv, tmp_path):
-    md = write_page("summary", {"claims": claims_csv}, PARAMS, tmp_path / "summary.md")
+@pytest.fixture
+def start_csvs(tmp_path):
+    """Each set's start-control table: in the second set, the first claim's verdict moves from one start."""
+    from reproisar.study.start_control import start_control
+
+    base = evaluate({})
+    first = base.claim_id.iloc[0]
+    paths = []
+    for i, s in enumerate(SETS):
+        moved = base.assign(verdict=[("reproduced" if c == first and i else v) for c, v in zip(base.claim_id,
+                                                                                                base.verdict)])
+        io.write_table(start_control({}, base, lambda cfg: moved), tmp_path / f"start_{s}.csv")
+        paths.append(tmp_path / f"start_{s}.csv")
+    return paths, first
+
+
+def test_the_summary_has_one_row_per_claim_and_each_set_s_verdict(claims_csv, start_csvs, tmp_path):
+    md = write_page("summary", {"claims": claims_csv, "start": start_csvs[0]}, PARAMS, tmp_path / "summary.md")
     assert f"({len(REGISTRY)} claims in all)" in md and "discriminating claims reproduced" in md
     rows = [line for line in md.splitlines() if line.startswith("| Fig.")]
     assert len(rows) == len(REGISTRY) and all(line.count("–") >= 2 for line in rows)  # not testable in both sets
+    # the second set's first claim moves with the start: marked there only, and counted in its headline
+    assert [line.count("†") for line in rows] == [1] + [0] * (len(rows) - 1)
+    assert f"`{start_csvs[1]}` | " in rows[0] and "| –† |" in rows[0]
+    assert "0 of its verdicts rest on the AO's start" in md and "1 of its verdicts rest on the AO's start" in md
     for p in PARAMS["pages"]:
         assert f"(report/{p}.md)" in md
 
@@ -41,10 +61,10 @@ def test_the_figure_page_names_each_claim_once_with_its_quote_and_figure(claims_
         assert md.count(f"`{cid}`") == 1 and r.quotes[0][1] in md, cid
 
 
-def test_reproduction_md_names_each_claim_at_most_twice(claims_csv, tmp_path):
+def test_reproduction_md_names_each_claim_at_most_twice(claims_csv, start_csvs, tmp_path):
     parts = [tmp_path / f"{p}.md" for p in ("summary", "figures")]
     for part in parts:
-        write_page(part.stem, {"claims": claims_csv}, PARAMS, part)
+        write_page(part.stem, {"claims": claims_csv, "start": start_csvs[0]}, PARAMS, part)
     md = concatenate(parts, tmp_path / "REPRODUCTION.md")
     named = {cid: len(re.findall(rf"\b{cid}\b", md)) for cid in REGISTRY}
     assert max(named.values()) <= 2, {c: n for c, n in named.items() if n > 2}

@@ -28,6 +28,8 @@ from . import page, pages
 
 #: the verdict marks of the summary table
 MARKS = {REPRODUCED: "✓", NOT_REPRODUCED: "✗", NOT_TESTABLE: "–", "error": "!"}
+#: the summary table's mark of a verdict that another AO start moves (report/start_control.md)
+START_MARK = "†"
 #: the summary table's evidence: its first clause, at most this many words
 EVIDENCE_WORDS = 12
 
@@ -58,20 +60,29 @@ def counts(claims: pd.DataFrame) -> dict[str, Any]:
 
 
 # ------------------------------------------------------------------------------------------ REPRODUCTION.md
-@page("summary", "Summary", 0, reads={"claims": "results/claims.csv"}, study=False)
+@page("summary", "Summary", 0, reads={"claims": "results/claims.csv",
+                                      "start": "results/{scenario_set}/start_control.csv"}, study=False)
 def summary_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
-    """The first screen: each set's headline counts, one row per claim, and the study pages."""
+    """The first screen: each set's headline counts and how many of its verdicts rest on the AO's start, one row
+    per claim (a verdict that another start moves marked), and the study pages."""
     claims = _claims(inputs["claims"])
     sets = list(params["sets"])
     by_set = {s: claims[claims.scenario_set == s].set_index("claim_id") for s in sets}
+    on_start, offsets = {}, []
+    for s, path in zip(sets, inputs["start"]):
+        t = io.read_table(path)
+        on_start[s] = set(t.claim_id[t.rests_on_start.astype(bool)])
+        offsets = [c[len("verdict_start_"):-len("deg")] for c in t.columns if c.startswith("verdict_start_")]
     main = by_set[sets[0]]
     rows = []
     for cid, r in REGISTRY.items():
         c = main.loc[cid]
         rows.append({"figure": r.figure, "claim": f"`{cid}`", "kind": r.kind,
-                     **{s: MARKS.get(by_set[s].verdict.get(cid, "error"), "!") for s in sets},
+                     **{s: MARKS.get(by_set[s].verdict.get(cid, "error"), "!") + (START_MARK if cid in on_start[s]
+                                                                                  else "") for s in sets},
                      "margin": "" if pd.isna(c.margin) else f"{c.margin:.3g}", "evidence": _short(c.evidence)})
     return {"sets": sets, "headlines": {s: counts(by_set[s].reset_index()) for s in sets},
+            "on_start": {s: len(on_start[s]) for s in sets}, "start_mark": START_MARK, "offsets": offsets,
             "table": md_table(pd.DataFrame(rows)), "marks": MARKS,
             "pages": [(p, pages()[p].title) for p in params["pages"]]}
 
