@@ -231,3 +231,15 @@ def test_the_start_rotation_gives_another_feasible_start_and_zero_is_the_documen
     for bad in (400.0, float("nan"), "90"):
         with pytest.raises(ValueError, match="start_heading_offset_deg"):
             AOOptions(start_heading_offset_deg=bad)
+
+
+def test_a_solver_error_on_the_updated_solver_is_retried_from_a_new_one():
+    """Two slots far outside physics (λ = 1 m, G_p = 10⁹, SNR_min = −49 dB): Clarabel fails on the data cvxpy
+    updated in place after an almost-solved step, at every radius of the next iteration. Solved once more from a
+    new solver, the run ends converged and feasible instead of in solver_failure (the old behaviour)."""
+    scn = Scenario(allow_unphysical=True, duration_s=1.0, slot_s=0.5, snr_min_db=-49.0, wavelength_m=1.0,
+                   processing_gain=1e9)
+    r = run_ao(scn)
+    assert r.status == "converged", (r.status, r.stop_reason)
+    assert any("also from a new solver" in h.solver_status for h in r.history)  # the retry ran (and may fail)
+    check_solution(scn, r.uav_m, r.speed_mps, r.power_w, r.heading_rad).raise_if_infeasible()

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import event, given, settings
+from hypothesis import event, example, given, settings
 from hypothesis import strategies as st
 
 from reproisar.core import model
@@ -40,6 +40,8 @@ scenarios = st.fixed_dictionaries(
 @pytest.mark.slow
 @settings(max_examples=30)
 @given(scenarios)
+# found by the randomized profile: Clarabel fails on the data updated in place after an almost-solved step
+@example({"duration_s": 1.0, "slot_s": 0.5, "snr_min_db": -49.0, "wavelength_m": 1.0, "processing_gain": 1e9})
 def test_every_scenario_in_range_is_solved_or_refused_with_evidence(kw):
     try:  # the whole documented ranges, derived parameters included: a solver test, outside physics on purpose
         s = Scenario(allow_unphysical=True, **kw)

@@ -425,6 +425,19 @@ class TrajectoryProblem:
         self._d2 = d2
 
     # ------------------------------------------------------------------ solve
+    def _solve_once(self, opts: dict, note: str = "") -> str:
+        """One Clarabel solve of the problem as set; its status (a solver error as ``solver_error: ...``, never
+        raised to the user)."""
+        try:
+            with warnings.catch_warnings():
+                # cvxpy warns "Solution may be inaccurate" for status optimal_inaccurate; that status is
+                # returned with the step, which is then judged on C1–C9, so the warning carries no extra information
+                warnings.filterwarnings("ignore", message="Solution may be inaccurate")
+                self.problem.solve(**opts)
+            return str(self.problem.status)
+        except cp.error.SolverError as exc:
+            return f"solver_error: {note}{exc}"
+
     def solve(self, lin: Linearization, trust_region_m: float) -> StepResult:
         """Solve (P8) around ``lin``; returns values in SI units and the timings.
 
@@ -445,15 +458,11 @@ class TrajectoryProblem:
         self.set_point(lin, trust_region_m)
         t0 = time.perf_counter()
         opts = {"solver": cp.CLARABEL, "ignore_dpp": not self.use_dpp, **self.solver_options}
-        try:
-            with warnings.catch_warnings():
-                # cvxpy warns "Solution may be inaccurate" for status optimal_inaccurate; that status is
-                # returned with the step, which is then judged on C1–C9, so the warning carries no extra information
-                warnings.filterwarnings("ignore", message="Solution may be inaccurate")
-                self.problem.solve(**opts)
-            status = self.problem.status
-        except cp.error.SolverError as exc:  # reported as a non-optimal status, never raised to the user
-            status = f"solver_error: {exc}"
+        status = self._solve_once(opts)
+        if status.startswith("solver_error"):
+            # Clarabel failed on the data cvxpy updated in place in the solver of the previous solves: once more
+            # from a new solver. Only this failure path differs; a solve that succeeds the first time is untouched
+            status = self._solve_once({**opts, "warm_start": False}, "also from a new solver: ")
         wall = time.perf_counter() - t0
         # Clarabel's 'almost solved' point is a candidate like any other: the AO (and phase I) judge every step on
         # the original constraints C1–C9 and the true objective (reproisar.solve.ao.trajectory_step), so the
