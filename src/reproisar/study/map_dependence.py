@@ -29,7 +29,7 @@ import numpy as np
 
 from . import maps as M
 from .config import base_scenario
-from .map_refine import HELD, ROUND_OFF, ROUND_OFF_REL, START, START_OFFSETS_DEG, layout
+from .map_refine import HELD, ROUND_OFF, ROUND_OFF_REL, START, START_OFFSETS_DEG, at_start, layout
 
 
 def first_index(map_cfg: Mapping[str, Any]) -> int:
@@ -71,7 +71,7 @@ def held_point(cfg: Mapping[str, Any], u, name: str, value: float) -> tuple[dict
     raises ValueError naming the coordinate that cannot be held (its carrier would leave its range)."""
     u = np.asarray(u, float).copy()
     if name == START:
-        return {**cfg, "ao": {**(cfg.get("ao") or {}), "start_heading_offset_deg": float(value)}}, u
+        return at_start(cfg, value), u
     if name == ROUND_OFF:
         g_lo, g_hi = (float(x) for x in cfg["box"]["processing_gain"]["range"])
         u[2] += math.log1p(value) / (math.log(g_hi) - math.log(g_lo))

@@ -75,6 +75,11 @@ START = "ao_start_heading_offset_deg"
 START_OFFSETS_DEG = (120.0, 240.0)
 
 
+def at_start(cfg: Mapping[str, Any], offset_deg: float) -> dict[str, Any]:
+    """``cfg`` with the AO started from the start heuristic's heading turned by ``offset_deg`` [deg]."""
+    return {**cfg, "ao": {**(cfg.get("ao") or {}), "start_heading_offset_deg": float(offset_deg)}}
+
+
 def moves_per_point() -> int:
     """How many moves each design point of the dependence stage gets: two per held parameter and per control."""
     return 2 * (len(HELD) + 2)

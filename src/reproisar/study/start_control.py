@@ -18,16 +18,11 @@ from typing import Any, Callable, Mapping
 import pandas as pd
 
 from .claims import REGISTRY
-from .map_refine import START_OFFSETS_DEG
+from .map_refine import START_OFFSETS_DEG, at_start
 
 #: the columns of a set's start-control table: one row per claim
 COLUMNS = ("claim_id", "figure", "kind", "verdict", *(f"verdict_start_{int(o)}deg" for o in START_OFFSETS_DEG),
            "margin", *(f"margin_start_{int(o)}deg" for o in START_OFFSETS_DEG), "rests_on_start")
-
-
-def at_start(cfg: Mapping[str, Any], offset_deg: float) -> dict[str, Any]:
-    """The set's config ``cfg`` with the AO started from the start heuristic's heading turned by ``offset_deg``."""
-    return {**cfg, "ao": {**(cfg.get("ao") or {}), "start_heading_offset_deg": float(offset_deg)}}
 
 
 def start_control(cfg: Mapping[str, Any], claims: pd.DataFrame,

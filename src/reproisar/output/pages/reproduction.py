@@ -25,6 +25,7 @@ from .. import io
 from ..figures import FIGURES, figures_of
 from ..markdown import fmt_rate, md_table
 from . import page, pages
+from .start_control import start_offsets
 
 #: the verdict marks of the summary table
 MARKS = {REPRODUCED: "✓", NOT_REPRODUCED: "✗", NOT_TESTABLE: "–", "error": "!"}
@@ -72,7 +73,7 @@ def summary_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dic
     for s, path in zip(sets, inputs["start"]):
         t = io.read_table(path)
         on_start[s] = set(t.claim_id[t.rests_on_start.astype(bool)])
-        offsets = [c[len("verdict_start_"):-len("deg")] for c in t.columns if c.startswith("verdict_start_")]
+        offsets = start_offsets(t)
     main = by_set[sets[0]]
     rows = []
     for cid, r in REGISTRY.items():

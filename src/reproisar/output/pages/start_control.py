@@ -12,6 +12,12 @@ from ..markdown import md_table
 from . import page
 
 
+def start_offsets(table: pd.DataFrame) -> list[int]:
+    """The starts of a start-control table [deg], from its columns ``verdict_start_<offset>deg`` (the table's,
+    so that no solver module is imported here)."""
+    return [int(c[len("verdict_start_"):-len("deg")]) for c in table.columns if c.startswith("verdict_start_")]
+
+
 def _m(x) -> str:
     return "" if pd.isna(x) else f"{x:.3g}"
 
@@ -24,8 +30,7 @@ def start_control_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) 
     sets, offsets = [], []
     for name, path in zip(params["sets"], inputs["start"]):
         t = io.read_table(path)
-        # the starts are the table's (its columns verdict_start_<offset>deg): no solver module imported here
-        offsets = [int(c[len("verdict_start_"):-len("deg")]) for c in t.columns if c.startswith("verdict_start_")]
+        offsets = start_offsets(t)
         moved = t[t.rests_on_start.astype(bool)]
         rows = [{"claim": f"`{r.claim_id}`", "kind": r.kind, "documented start": f"{r.verdict} ({_m(r.margin)})",
                  **{f"turned {o}°": f"{getattr(r, f'verdict_start_{o}deg')} ({_m(getattr(r, f'margin_start_{o}deg'))})"
