@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 import numbers
+import sys
 from dataclasses import dataclass
 from typing import Any, Literal, Mapping
 
@@ -269,6 +270,12 @@ def _looks_numeric(text: str) -> bool:
 
 
 def _check_value(spec: ParamSpec, value: Any) -> float:
+    if isinstance(value, str) and _looks_numeric(value) and math.isinf(float(value)) and "inf" not in value.lower():
+        raise ScenarioError(
+            f"parameter {spec.name!r} ({spec.symbol}) = {value!r} {spec.unit} is beyond a float's range (at most "
+            f"{sys.float_info.max:.4g}) and outside its allowed range {spec.valid.text()} {spec.unit} "
+            f"({spec.valid.reason})"
+        )
     if isinstance(value, str) and _looks_numeric(value):
         raise ScenarioError(
             f"parameter {spec.name!r} ({spec.symbol}) must be a real number in {spec.unit}, not the string "

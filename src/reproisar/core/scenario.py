@@ -31,7 +31,7 @@ from . import atmosphere as atm
 from . import coverage
 from . import physics as ph
 from .constants import SPEED_OF_LIGHT_MPS
-from .errors import ScenarioError
+from .errors import ScenarioError, short_repr
 from .parameters import (
     DERIVED,
     PARAMETERS,
@@ -285,8 +285,15 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
             data = json.loads(_read_text(path))
         except ValueError as exc:
             raise ScenarioError(f"{path}: not valid JSON ({exc})") from None
+        except (RecursionError, MemoryError) as exc:
+            raise ScenarioError(f"{path}: cannot be parsed ({type(exc).__name__}: nested too deeply or too "
+                                "large)") from None
         if isinstance(data, Mapping) and "parameters" in data:
-            data = {**data["parameters"], "allow_unphysical": bool(data.get("allow_unphysical", False))}
+            allow = data.get("allow_unphysical", False)
+            if not isinstance(allow, bool):  # bool("false") is True: a JSON boolean or nothing
+                raise ScenarioError(f"{path}: allow_unphysical must be a JSON boolean (true or false); got "
+                                    f"{short_repr(allow)}")
+            data = {**data["parameters"], "allow_unphysical": allow}
         return cls.from_dict(data, origin=str(path))
 
     def to_json(self, path: str | Path | None = None) -> str:

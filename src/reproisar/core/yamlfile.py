@@ -37,6 +37,7 @@ class _UniqueKeyLoader(yaml.SafeLoader):
         return super().construct_mapping(node, deep)
 
     def construct_yaml_int(self, node):
+        _refuse_yaml11_numeral(node, integer=True)
         value = super().construct_yaml_int(node)
         if abs(value) > MAX_INT:
             raise yaml.constructor.ConstructorError(
@@ -45,7 +46,31 @@ class _UniqueKeyLoader(yaml.SafeLoader):
         return value
 
 
+    def construct_yaml_float(self, node):
+        _refuse_yaml11_numeral(node, integer=False)
+        return super().construct_yaml_float(node)
+
+
+def _refuse_yaml11_numeral(node, integer: bool) -> None:
+    """Refuse the numerals only YAML 1.1 reads as numbers (sexagesimal ``1:30`` = 90, hexadecimal ``0x2d`` = 45,
+    binary ``0b11``, octal ``017`` = 15, digit groups ``4_5`` = 45): a config value that a reader, or a YAML 1.2
+    parser, reads otherwise is never taken silently."""
+    text = str(node.value)
+    digits = text.lstrip("+-")
+    kind = ("a sexagesimal (base-60) numeral" if ":" in digits
+            else "a numeral with digit-group underscores" if "_" in digits
+            else None if not integer
+            else "a hexadecimal numeral" if digits[:2].lower() == "0x"
+            else "a binary numeral" if digits[:2].lower() == "0b"
+            else "an octal numeral" if len(digits) > 1 and digits[0] == "0" else None)
+    if kind:
+        raise yaml.constructor.ConstructorError(
+            None, None, f"{text!r} (line {node.start_mark.line + 1}) is {kind} of YAML 1.1, which other YAML "
+            "readers read differently: write the number in plain decimal (e.g. 45 or 45.0)", node.start_mark)
+
+
 _UniqueKeyLoader.add_constructor("tag:yaml.org,2002:int", _UniqueKeyLoader.construct_yaml_int)
+_UniqueKeyLoader.add_constructor("tag:yaml.org,2002:float", _UniqueKeyLoader.construct_yaml_float)
 
 
 def _expanded_nodes(node, memo=None) -> int:
@@ -97,8 +122,9 @@ def _read_text(path: Path) -> str:
 def load_yaml(path: str | Path):
     """Parse a YAML file; every failure is a one-line :class:`ScenarioError` naming the file.
 
-    Duplicate keys are refused. Note that YAML 1.1 reads ``1.5e7`` (no dot) as a string; the
-    scenario and config checks then name the parameter and say so.
+    Duplicate keys are refused, and so are the numerals only YAML 1.1 reads as numbers (sexagesimal ``1:30``,
+    hexadecimal ``0x2d``, binary, octal ``017``, digit groups ``4_5``). Note that YAML 1.1 reads ``1.5e7`` (no dot)
+    as a string; the scenario and config checks then name the parameter and say so.
 
     Parameters
     ----------

@@ -49,6 +49,8 @@ def _file_problems(d: Path, recording) -> tuple[dict | None, list[str]]:
         s = io.verify_run(d)
     except io.RunOutputError as exc:
         return None, [str(exc)]
+    except (RecursionError, MemoryError) as exc:  # the last net: a parse no reader above caught, named here
+        return None, [f"{d}: a file of this run cannot be parsed ({type(exc).__name__}); rerun the run"]
     except OSError as exc:  # a file the run's folder holds but this user may not read
         return None, [f"{exc.filename or d}: cannot be read ({exc.strerror or exc})"]
     bad = _summary_problem(d, s)

@@ -38,11 +38,31 @@ def validated_workflow_config(config: dict, base_dir: str | Path) -> tuple[dict,
         raise C.ConfigError(C.schema_error(config, Path(base_dir) / SCHEMA)) from None
     cfg = C.validate_config(config, "config")
     C.check_workflow_config(cfg, "config")
+    _check_map_size(cfg["maps"], "config")
     sets = S.set_names(cfg)
     set_cfg = {s: S.set_config(cfg, s, base_dir) for s in sets}
     for s in sets:
         C.check_workflow_config(set_cfg[s], f"scenario set {s}")
     return cfg, sets, set_cfg
+
+
+def _check_map_size(m: Mapping, origin: str) -> None:
+    """A map estimated to take more than :data:`reproisar.study.map_refine.MAX_MAP_CPU_S` (from the per-point cost in
+    docs/benchmarks.md), or with more design batches than a DAG builds in reasonable time, is refused."""
+    if not m:
+        return
+    from ..study.map_refine import MAP_POINT_CPU_S, MAX_MAP_BATCHES, MAX_MAP_CPU_S, map_size
+
+    points, batches = map_size(m)
+    if batches > MAX_MAP_BATCHES:
+        raise C.ConfigError(f"{origin}: maps.points / maps.batch_size = {batches} design batches, more than the "
+                            f"{MAX_MAP_BATCHES} jobs a map's design may have (the DAG alone would take minutes to "
+                            "build): raise maps.batch_size")
+    if points * MAP_POINT_CPU_S > MAX_MAP_CPU_S:
+        raise C.ConfigError(f"{origin}: maps: up to {points} points (design, refinement, robustness and dependence) "
+                            f"at about {MAP_POINT_CPU_S} CPU-s each (docs/benchmarks.md) is an estimated "
+                            f"{points * MAP_POINT_CPU_S / 3600:.0f} CPU-h, more than the {MAX_MAP_CPU_S / 3600:.0f} "
+                            "CPU-h (a day on 2 cores) a map may take: fewer points, pairs, steps or neighbours")
 
 
 def merged_config(paths: Sequence[str | Path], base_dir: str | Path) -> dict:

@@ -20,6 +20,7 @@ from __future__ import annotations
 import io as _io
 import os
 import warnings
+import zipfile
 from pathlib import Path
 from typing import Mapping
 
@@ -56,7 +57,7 @@ def read_images(path: str | Path, pixels: int | None = None) -> dict[str, dict[s
     try:
         with np.load(path, allow_pickle=False) as z:
             out = {w: {k: z[f"{w}_{k}"] for k in ("image_db", "range_axis_m", "azimuth_axis_m")} for w in CPIS}
-    except (OSError, KeyError, ValueError) as exc:
+    except (OSError, KeyError, ValueError, EOFError, zipfile.BadZipFile, RecursionError, MemoryError) as exc:
         raise ImagingOutputError(f"{path}: not a complete image file ({type(exc).__name__}: {exc}); rerun it") from None
     for w, d in out.items():
         img = d["image_db"]

@@ -95,6 +95,9 @@ def verify_run(run_dir: str | Path) -> dict[str, Any]:
         summary = json.loads((d / "summary.json").read_text(encoding="utf-8"))
     except (ValueError, UnicodeDecodeError) as exc:
         raise RunOutputError(f"{d / 'summary.json'}: not valid JSON ({exc})") from None
+    except (RecursionError, MemoryError) as exc:  # a document nested too deeply, or too large, to parse
+        raise RunOutputError(f"{d / 'summary.json'}: cannot be parsed ({type(exc).__name__}: nested too deeply "
+                             "or too large; not a summary this project writes): rerun the run") from None
     files = summary.get("files") if isinstance(summary, dict) else None
     if not isinstance(files, dict) or set(files) != set(RECORDED_FILES):
         raise RunOutputError(f"{d / 'summary.json'}: has no checksums of {', '.join(RECORDED_FILES)} "
@@ -166,7 +169,10 @@ def table_problem(path: str | Path) -> str | None:
     if not path.is_file():
         return f"{path}: missing"
     try:
-        digest, size = side.read_text(encoding="utf-8").split()
+        if not side.is_file():  # missing, a folder, or a FIFO (which would block a read)
+            raise ValueError
+        with open(side, "rb") as fh:  # a checksum line is under 100 bytes: a larger file is not one
+            digest, size = fh.read(256).decode("utf-8").split()
         size = int(size)
     except (OSError, ValueError, UnicodeDecodeError):  # missing, unreadable, or a size that is not an integer
         return f"{path}: its checksum file {side.name} is missing or malformed (edited, or an older version)"

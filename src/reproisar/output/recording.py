@@ -70,50 +70,54 @@ def write_recording(res: AOResult, path: str | Path, run_id: str, run_checksum: 
     final = Path(path)
     final.parent.mkdir(parents=True, exist_ok=True)
     path = final.with_name(f".{final.name}.tmp{os.getpid()}")  # renamed once it reads back complete
-    rec = rr.RecordingStream("reproisar", recording_id=run_id)
-    rec.save(str(path))
-    rec.send_blueprint(_blueprint(), make_active=True, make_default=True)
-    rec.log("/world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-    rec.log("/status", rr.TextDocument(f"run {run_id}: {res.status} -- {res.stop_reason}"), static=True)
-    if run_checksum is not None:
-        rec.log("/run/summary_sha256", rr.TextDocument(run_checksum), static=True)
-    if res.uav_m is None:
-        return _finish(rec, path, final, 0)
-    scn = res.scenario
-    theta = np.linspace(0, 2 * np.pi, 361)
-    orbit = np.c_[scn.haps_radius_m * np.cos(theta), scn.haps_radius_m * np.sin(theta),
-                  np.full_like(theta, scn.haps_altitude_m)]
-    rec.log("/world/haps/orbit", rr.LineStrips3D([orbit], colors=[[220, 40, 40]]), static=True)
-    rec.log("/world/haps/sensing_arc", rr.LineStrips3D([res.haps_m], colors=[[40, 80, 230]], radii=[8.0]),
-            static=True)
-    start = model.uav_start(scn)
-    rec.log("/world/uav/trajectory", rr.LineStrips3D([np.vstack([start, res.uav_m])], colors=[[30, 30, 30]]),
-            static=True)
-    rec.log("/world/uav/start", rr.Points3D([start], colors=[[0, 160, 0]], radii=[6.0]), static=True)
-    rec.log("/world/beam/ground_track", rr.LineStrips3D([res.beam_m], colors=[[230, 30, 30]]), static=True)
-    t = model.slot_times_s(scn)
-    snr_db = 10 * np.log10(res.sar_snr)
-    values = {
-        "power_w": res.power_w, "speed_mps": res.speed_mps, "altitude_m": res.uav_m[:, 2],
-        "sar_snr_db": snr_db, "sar_snr_min_db": np.full(scn.n_slots, scn.snr_min_db),
-        "rate_mbps": res.rate_bps / 1e6,
-    }
-    for n in range(scn.n_slots):
-        rec.set_time("slot", sequence=n + 1)
-        rec.set_time("time", duration=float(t[n]))
-        rec.log("/world/haps/position", rr.Points3D([res.haps_m[n]], colors=[[40, 80, 230]], radii=[20.0]))
-        rec.log("/world/uav/position", rr.Points3D([res.uav_m[n]], colors=[[0, 0, 0]], radii=[5.0]))
-        rec.log("/world/beam/center", rr.Points3D([res.beam_m[n]], colors=[[230, 30, 30]], radii=[5.0]))
-        rec.log("/world/beam/uav_ray", rr.LineStrips3D([[res.uav_m[n], res.beam_m[n]]], colors=[[250, 150, 0]]))
-        rec.log("/world/beam/haps_ray", rr.LineStrips3D([[res.haps_m[n], res.beam_m[n]]], colors=[[120, 120, 250]]))
-        for name, v in values.items():
-            rec.log(f"/series/{name}", rr.Scalars(float(v[n])))
-    rec.reset_time()
-    for k, (q, obj) in enumerate(zip(res.iterates_m, res.objective_history_bps)):
-        rec.set_time("ao_iteration", sequence=k)
-        rec.log("/world/ao/trajectory", rr.LineStrips3D([np.vstack([start, q])], colors=[[120, 120, 120]]))
-        rec.log("/series/ao/sum_rate_mbps", rr.Scalars(obj / 1e6))
-    return _finish(rec, path, final, scn.n_slots)
+    try:  # a full disk, a failed read-back: no temporary file left behind
+        rec = rr.RecordingStream("reproisar", recording_id=run_id)
+        rec.save(str(path))
+        rec.send_blueprint(_blueprint(), make_active=True, make_default=True)
+        rec.log("/world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+        rec.log("/status", rr.TextDocument(f"run {run_id}: {res.status} -- {res.stop_reason}"), static=True)
+        if run_checksum is not None:
+            rec.log("/run/summary_sha256", rr.TextDocument(run_checksum), static=True)
+        if res.uav_m is None:
+            return _finish(rec, path, final, 0)
+        scn = res.scenario
+        theta = np.linspace(0, 2 * np.pi, 361)
+        orbit = np.c_[scn.haps_radius_m * np.cos(theta), scn.haps_radius_m * np.sin(theta),
+                      np.full_like(theta, scn.haps_altitude_m)]
+        rec.log("/world/haps/orbit", rr.LineStrips3D([orbit], colors=[[220, 40, 40]]), static=True)
+        rec.log("/world/haps/sensing_arc", rr.LineStrips3D([res.haps_m], colors=[[40, 80, 230]], radii=[8.0]),
+                static=True)
+        start = model.uav_start(scn)
+        rec.log("/world/uav/trajectory", rr.LineStrips3D([np.vstack([start, res.uav_m])], colors=[[30, 30, 30]]),
+                static=True)
+        rec.log("/world/uav/start", rr.Points3D([start], colors=[[0, 160, 0]], radii=[6.0]), static=True)
+        rec.log("/world/beam/ground_track", rr.LineStrips3D([res.beam_m], colors=[[230, 30, 30]]), static=True)
+        t = model.slot_times_s(scn)
+        snr_db = 10 * np.log10(res.sar_snr)
+        values = {
+            "power_w": res.power_w, "speed_mps": res.speed_mps, "altitude_m": res.uav_m[:, 2],
+            "sar_snr_db": snr_db, "sar_snr_min_db": np.full(scn.n_slots, scn.snr_min_db),
+            "rate_mbps": res.rate_bps / 1e6,
+        }
+        for n in range(scn.n_slots):
+            rec.set_time("slot", sequence=n + 1)
+            rec.set_time("time", duration=float(t[n]))
+            rec.log("/world/haps/position", rr.Points3D([res.haps_m[n]], colors=[[40, 80, 230]], radii=[20.0]))
+            rec.log("/world/uav/position", rr.Points3D([res.uav_m[n]], colors=[[0, 0, 0]], radii=[5.0]))
+            rec.log("/world/beam/center", rr.Points3D([res.beam_m[n]], colors=[[230, 30, 30]], radii=[5.0]))
+            rec.log("/world/beam/uav_ray", rr.LineStrips3D([[res.uav_m[n], res.beam_m[n]]], colors=[[250, 150, 0]]))
+            rec.log("/world/beam/haps_ray", rr.LineStrips3D([[res.haps_m[n], res.beam_m[n]]], colors=[[120, 120, 250]]))
+            for name, v in values.items():
+                rec.log(f"/series/{name}", rr.Scalars(float(v[n])))
+        rec.reset_time()
+        for k, (q, obj) in enumerate(zip(res.iterates_m, res.objective_history_bps)):
+            rec.set_time("ao_iteration", sequence=k)
+            rec.log("/world/ao/trajectory", rr.LineStrips3D([np.vstack([start, q])], colors=[[120, 120, 120]]))
+            rec.log("/series/ao/sum_rate_mbps", rr.Scalars(obj / 1e6))
+        return _finish(rec, path, final, scn.n_slots)
+    except BaseException:
+        path.unlink(missing_ok=True)
+        raise
 
 
 class RecordingError(ValueError):

@@ -189,6 +189,10 @@ class AOOptions:
             raise ValueError(f"AOOptions.errata must be an Errata; got {self.errata!r}")
         if not isinstance(self.solver_options, dict):
             raise ValueError(f"AOOptions.solver_options must be a dict; got {self.solver_options!r}")
+        for key, value in self.solver_options.items():
+            bad = _clarabel_setting_problem(key, value)
+            if bad:
+                raise ValueError(f"AOOptions.solver_options: {bad}")
         for name in ("keep_iterates", "enforce_feasibility", "monotone_safeguard"):
             if not isinstance(getattr(self, name), bool):
                 raise ValueError(f"AOOptions.{name} must be true or false; got {getattr(self, name)!r}")
@@ -196,6 +200,50 @@ class AOOptions:
             raise ValueError("AOOptions trust regions must satisfy 0 < trust_region_min_m <= trust_region_m <= "
                              f"trust_region_max_m; got {self.trust_region_min_m}, {self.trust_region_m}, "
                              f"{self.trust_region_max_m}")
+
+
+#: Clarabel's settings this project never lets a caller set: the solve's own output, and the fixed-size array
+_FIXED_SETTINGS = ("verbose", "pardiso_iparm")
+
+
+def _clarabel_setting_problem(key, value) -> str | None:
+    """Why ``key = value`` is not a setting Clarabel takes (None if it is): ``key`` must be a field of
+    ``clarabel.DefaultSettings`` (cvxpy passes every key on, and would take a key such as ``solver`` as its own),
+    ``value`` of that field's type (an integer where Clarabel keeps an integer, ``true``/``false`` for a switch),
+    a number finite and non-negative (``time_limit`` may be infinite), and the whole accepted by Clarabel's own
+    settings check (it names a bad choice such as ``direct_solve_method``), tried on a one-variable problem."""
+    import clarabel
+    import numpy as np
+    import scipy.sparse as sp
+
+    defaults = clarabel.DefaultSettings()
+    names = sorted(a for a in dir(defaults) if not a.startswith("_") and a != "default" and a not in _FIXED_SETTINGS)
+    if not isinstance(key, str) or key not in names:
+        return f"{short_repr(key)} is not a Clarabel setting this project passes on; allowed: {', '.join(names)}"
+    default = getattr(defaults, key)
+    kind = type(default)
+    if kind is bool:
+        ok = isinstance(value, bool)
+    elif kind is int:
+        ok = isinstance(value, int) and not isinstance(value, bool) and 0 <= value < 2**32
+    elif kind is float:
+        ok = (isinstance(value, numbers.Real) and not isinstance(value, bool) and value >= 0
+              and (math.isfinite(value) or key == "time_limit") and not math.isnan(value))
+    else:
+        ok = isinstance(value, kind)
+    if not ok:
+        rng = {bool: "true or false", int: "an integer in [0, 2**32)", float: "a finite number >= 0"}.get(kind,
+                                                                                                   kind.__name__)
+        return f"{key} = {short_repr(value)}: Clarabel's {key} is {rng} (default {default!r})"
+    settings = clarabel.DefaultSettings()
+    settings.verbose = False
+    try:
+        setattr(settings, key, float(value) if kind is float else value)
+        clarabel.DefaultSolver(sp.csc_matrix((1, 1)), np.ones(1), sp.csc_matrix(-np.ones((1, 1))), np.zeros(1),
+                               [clarabel.NonnegativeConeT(1)], settings)
+    except Exception as exc:  # noqa: BLE001 - Clarabel's settings check raises a bare Exception
+        return f"{key} = {short_repr(value)}: refused by Clarabel ({' '.join(str(exc).split())})"
+    return None
 
 
 class ProblemTooLarge(ValueError):

@@ -60,6 +60,7 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     except ValueError as exc:
         raise ConfigError(str(exc)) from None
     base_scenario(out)
+    _check_box_budget(out, origin)
     opts = ao_options(out)
     bad = sorted(set(out["figures"]) ^ set(GRIDS))
     if bad:
@@ -138,6 +139,34 @@ def _check_box_ranges(params: Mapping[str, Any], origin: str) -> None:
                               f"got {lo:g}")
 
 
+def _check_box_budget(cfg: Mapping[str, Any], origin: str) -> None:
+    """The box's extra loss stays inside the attenuation budget (:mod:`reproisar.core.atmosphere`) at every orbit
+    radius of the box: the budget depends on the path's elevation atan(H / r) alone among the box's parameters,
+    so it is evaluated over the radius range (65 log-spaced radii, the ends included)."""
+    import numpy as np
+
+    box = cfg["box"]
+    if "extra_loss_db" not in box:
+        return
+    top = float(box["extra_loss_db"]["range"][1])
+    base = base_scenario(cfg)
+    r_lo, r_hi = (box.get("haps_radius_m") or {}).get("range", [base.haps_radius_m] * 2)
+    radii = np.unique(np.geomspace(float(r_lo), float(r_hi), 65))
+    budgets = [base.replace(haps_radius_m=float(r), extra_loss_db=0.0).attenuation_budget_db for r in radii]
+    k = int(np.argmin(budgets))
+    if 0 < k < len(radii) - 1:  # the least between the grid's neighbours of its least point
+        from scipy.optimize import minimize_scalar
+
+        best = minimize_scalar(lambda r: base.replace(haps_radius_m=float(r), extra_loss_db=0.0).attenuation_budget_db,
+                               bounds=(radii[k - 1], radii[k + 1]), method="bounded", options={"xatol": 1e-3})
+        if best.fun < budgets[k]:
+            radii, budgets, k = [float(best.x)], [float(best.fun)], 0
+    if top > budgets[k]:
+        raise ConfigError(f"{origin}: box.extra_loss_db.range reaches {top:g} dB, above the attenuation budget "
+                          f"{budgets[k]:.2f} dB at haps_radius_m = {radii[k]:.6g} m (the least over the box's radii "
+                          f"[{float(r_lo):g}, {float(r_hi):g}] m): lower its high end to at most {budgets[k]:.2f} dB")
+
+
 def _check_beyond(cfg: Mapping[str, Any], opts: AOOptions, origin: str) -> None:
     """The beyond-the-paper settings: each value a valid scenario that fits in memory."""
     beyond = cfg["beyond"]
@@ -200,8 +229,10 @@ def _check_maps(m: Mapping[str, Any], origin: str) -> None:
         v = where.get(key.split(".")[-1])
         if isinstance(v, bool) or not isinstance(v, int) or not lo <= v <= hi:
             raise ConfigError(f"{origin}: maps.{key} = {v!r}; expected an integer in [{lo}, {hi}]")
-    if isinstance(m.get("seed"), bool) or not isinstance(m.get("seed"), int):
-        raise ConfigError(f"{origin}: maps.seed = {m.get('seed')!r}; expected an integer")
+    seed = m.get("seed")
+    if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63:
+        raise ConfigError(f"{origin}: maps.seed = {seed!r}; expected an integer in [0, 2**63) (the Sobol "
+                          "scrambling's seed)")
     r = m["robustness"].get("radius")
     if isinstance(r, bool) or not isinstance(r, (int, float)) or not 0 < r <= 0.5:
         raise ConfigError(f"{origin}: maps.robustness.radius = {r!r}; expected a number in (0, 0.5] (a share of each "

@@ -18,8 +18,9 @@ from ..core.yamlfile import load_yaml
 from .config import ConfigError, validate_config, without_sensitivity
 
 LINK_BUDGET = "link_budget"
-#: folders of results/ and figures/ that are not scenario sets (results/runs/: python -m reproisar)
-RESERVED = frozenset({"beyond", "maps", "errata", "benchmarks", "runs"})
+#: folders of results/, figures/ and recordings/ that are not scenario sets (results/runs/: python -m reproisar;
+#: results/report/: the report pages' staging and tables)
+RESERVED = frozenset({"beyond", "maps", "errata", "benchmarks", "runs", "report"})
 
 
 def roots(name: str) -> dict[str, str]:

@@ -1,0 +1,177 @@
+"""The reliability classes: what is refused up front, in one line naming the file, key or value (no silent
+reading, no traceback, no hang), and what a failure leaves behind (no temporary file)."""
+
+import io as io_
+import json
+import os
+from pathlib import Path
+
+import pytest
+
+from reproisar.core.scenario import Scenario, ScenarioError
+from reproisar.core.yamlfile import load_yaml
+from reproisar.jobs import verify as R
+from reproisar.jobs import workflow_config as W
+from reproisar.output import io
+from reproisar.solve.options import AOOptions
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+# --------------------------------------------------------------------------- no silent readings
+@pytest.mark.parametrize("numeral, kind", [("1:30", "sexagesimal"), ("-2:05", "sexagesimal"), ("0x2d", "hexadecimal"),
+                                           ("0b101", "binary"), ("017", "octal"),
+                                           ("-055", "octal"), ("4_5", "underscores"), ("1_0.5", "underscores"),
+                                           ("190:20:30.15", "sexagesimal")])
+def test_yaml_1_1_numerals_are_refused_naming_the_file_and_line(tmp_path, numeral, kind):
+    path = tmp_path / "s.yaml"
+    path.write_text(f"duration_s: 5\np_max_w: {numeral}\n")
+    with pytest.raises(ScenarioError) as err:
+        load_yaml(path)
+    msg = str(err.value)
+    assert str(path) in msg and "line 2" in msg and kind in msg and repr(numeral) in msg and "\n" not in msg
+
+
+@pytest.mark.parametrize("text, value", [("45", 45), ("45.0", 45.0), ("0", 0), ("-0.5", -0.5), ("1.5e+7", 1.5e7),
+                                         ("0.25", 0.25), ("-3", -3), (".5", 0.5), ("10", 10)])
+def test_plain_decimal_numerals_still_read_as_numbers(tmp_path, text, value):
+    path = tmp_path / "s.yaml"
+    path.write_text(f"x: {text}\n")
+    got = load_yaml(path)["x"]
+    assert got == value and type(got) is type(value)
+
+
+def test_a_numeral_beyond_a_float_gets_the_right_hint(tmp_path):
+    """YAML 1.1 reads ``1e+400`` (no dot) as text: the hint names the float's range, not 'write inf'."""
+    path = tmp_path / "s.yaml"
+    path.write_text("p_max_w: 1e+400\n")
+    with pytest.raises(ScenarioError) as err:
+        Scenario.from_yaml(path)
+    msg = str(err.value)
+    assert "p_max_w" in msg and "beyond a float's range" in msg and "write inf" not in msg
+    path.write_text("p_max_w: 1.5e7\n")  # a finite one keeps the 'write it with a dot' hint
+    with pytest.raises(ScenarioError, match=r"write 15000000\.0"):
+        Scenario.from_yaml(path)
+
+
+@pytest.mark.parametrize("flag", ["false", "true", 0, 1, None, [], "no"])
+def test_allow_unphysical_from_json_must_be_a_json_boolean(tmp_path, flag):
+    path = tmp_path / "scenario.json"
+    path.write_text(json.dumps({"parameters": {"duration_s": 5.0}, "allow_unphysical": flag}))
+    with pytest.raises(ScenarioError, match="allow_unphysical must be a JSON boolean"):
+        Scenario.from_json(path)
+
+
+@pytest.mark.parametrize("flag", [True, False])
+def test_json_booleans_are_read_as_written(tmp_path, flag):
+    path = tmp_path / "scenario.json"
+    path.write_text(json.dumps({"parameters": {"duration_s": 5.0}, "allow_unphysical": flag}))
+    assert Scenario.from_json(path).allow_unphysical is flag
+
+
+def test_a_failed_recording_leaves_no_temporary_file(tmp_path, monkeypatch):
+    from reproisar.output import recording
+    from reproisar.solve.ao import run_ao
+
+    res = run_ao(Scenario(duration_s=2.0), AOOptions(max_iter=1))
+
+    def cut_short(path, *a, **k):
+        raise recording.RecordingError(f"{path}: cut short (a full disk)")
+
+    monkeypatch.setattr(recording, "verify_recording", cut_short)
+    with pytest.raises(recording.RecordingError):
+        recording.write_recording(res, tmp_path / "r.rrd", "r")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+# --------------------------------------------------------------------------- guard errors name the file
+def _run_folder(tmp_path) -> Path:
+    d = tmp_path / "runs" / "r"
+    d.mkdir(parents=True)
+    for f in ("scenario.json", "history.csv", "slots.csv"):
+        (d / f).write_text("x\n")
+    return d
+
+
+@pytest.mark.parametrize("body", ["[" * 100_000 + "]" * 100_000, '{"a":' * 50_000 + "1" + "}" * 50_000])
+def test_a_summary_nested_too_deep_is_one_line_naming_it(tmp_path, body):
+    d = _run_folder(tmp_path)
+    (d / "summary.json").write_text(body)
+    lines = R.invalidate_corrupt_runs([d], dry_run=True, out=io_.StringIO())
+    assert len(lines) == 1 and str(d / "summary.json") in lines[0] and "cannot be parsed" in lines[0]
+    assert (d / "summary.json").exists()  # a dry run deletes nothing
+    assert R.invalidate_corrupt_runs([d], out=io_.StringIO()) and not (d / "summary.json").exists()
+
+
+def test_a_scenario_json_nested_too_deep_is_a_scenario_error_naming_it(tmp_path):
+    path = tmp_path / "scenario.json"
+    path.write_text("[" * 100_000 + "]" * 100_000)
+    with pytest.raises(ScenarioError, match="scenario.json: cannot be parsed"):
+        Scenario.from_json(path)
+
+
+@pytest.mark.parametrize("side", ["fifo", "huge", "folder", "binary"])
+def test_a_checksum_file_that_is_not_one_is_named_without_blocking(tmp_path, side):
+    table = tmp_path / "t.csv"
+    io.write_table(__import__("pandas").DataFrame({"a": [1]}), table)
+    cs = io.checksum_path(table)
+    cs.unlink()
+    if side == "fifo":
+        os.mkfifo(cs)  # a read would block forever
+    elif side == "huge":
+        cs.write_text("0" * 10_000_000)
+    elif side == "folder":
+        cs.mkdir()
+    else:
+        cs.write_bytes(b"\xff\xfe" * 10)
+    bad = io.table_problem(table)
+    assert bad and str(table) in bad and "missing or malformed" in bad
+
+
+# --------------------------------------------------------------------------- checked up front
+@pytest.fixture
+def in_checkout(monkeypatch):
+    monkeypatch.chdir(REPO)
+
+
+@pytest.mark.parametrize("body, needle", [
+    ("maps: {seed: -5}", "maps.seed = -5"),
+    ("maps: {seed: 18446744073709551616}", "maps.seed"),
+    ("box: {extra_loss_db: {range: [0, 100]}}", "box.extra_loss_db.range reaches 100 dB"),
+    ("box: {extra_loss_db: {range: [0, 17.9]}}", "above the attenuation budget"),
+    ("maps: {points: 100000, batch_size: 100, jobs: 1000, refine: {pairs_per_claim: 2, steps: 20}}", "CPU-h"),
+    ("maps: {points: 60000, batch_size: 10000, robustness: {neighbours: 10000, candidates: 100}}", "CPU-h"),
+    ("maps: {points: 100000, batch_size: 1}", "design batches"),
+    ("scenario_sets: {report: config/physical.yaml}", "'report'"),
+])
+def test_what_would_fail_or_hang_in_a_job_is_refused_before_any(in_checkout, tmp_path, capsys, body, needle):
+    path = tmp_path / "c.yaml"
+    path.write_text(body + "\n")
+    assert W.main([str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: bad config:") and needle in err[0], err
+
+
+def test_the_box_as_configured_is_inside_the_budget(in_checkout, capsys):
+    """The committed box's extra-loss cap passes the budget check (the check is not vacuous: above)."""
+    assert W.main([str(REPO / "config" / "config.yaml")]) == 0
+
+
+@pytest.mark.parametrize("options, needle", [
+    ({"max_iter": "x"}, "max_iter = 'x'"), ({"max_iter": True}, "max_iter = True"), ({"max_iter": -1}, "max_iter"),
+    ({"solver": "SCS"}, "'solver' is not a Clarabel setting"), ({"verbose": True}, "'verbose'"),
+    ({"tol_gap_abs": -1.0}, "tol_gap_abs"), ({"tol_feas": float("nan")}, "tol_feas"),
+    ({"equilibrate_enable": 1}, "true or false"), ({"direct_solve_method": "bogus"}, "refused by Clarabel"),
+    ({1: 2}, "1 is not a Clarabel setting"),
+])
+def test_solver_options_are_checked_against_clarabel_s_settings(options, needle):
+    with pytest.raises(ValueError) as err:
+        AOOptions(solver_options=options)
+    assert str(err.value).startswith("AOOptions.solver_options:") and needle in str(err.value)
+
+
+@pytest.mark.parametrize("options", [{"max_iter": 5}, {"tol_gap_abs": 1e-9, "tol_gap_rel": 1e-9},
+                                     {"time_limit": float("inf")}, {"iterative_refinement_enable": False},
+                                     {"direct_solve_method": "qdldl"}])
+def test_clarabel_s_own_settings_are_accepted(options):
+    assert AOOptions(solver_options=options).solver_options == options
