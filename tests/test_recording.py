@@ -193,13 +193,15 @@ def test_a_corrupt_output_the_guard_may_not_delete_is_one_line_naming_it(recorde
 def test_an_edited_committed_record_is_refused_before_any_job(tmp_path):
     """The claim map's record is committed and no rule rebuilds it: edited, a job reading it would fail and Snakemake
     would delete that job's committed outputs (report/maps.md, figures/maps/). The guard refuses it first, in one line
-    naming it and the way back, even on a dry run; an intact or missing record passes (Snakemake names a missing
-    input itself)."""
+    naming it and the way back, even on a dry run; so is a missing one (no job asks for it while what was built from
+    it is up to date, so Snakemake alone would say nothing). An intact record passes."""
     from reproisar.jobs.guard import guard
     from reproisar.jobs.verify import GuardError
 
     rec = tmp_path / "map_points.csv"
-    assert guard({}, dry_run=True, results=str(tmp_path / "results"), records=[str(rec)]) == []  # missing
+    for dry in (True, False):
+        with pytest.raises(GuardError, match=r"map_points\.csv: missing; a committed record no rule rebuilds"):
+            guard({}, dry_run=dry, results=str(tmp_path / "results"), records=[str(rec)])
     io.write_table(pd.DataFrame({"point": [0, 1]}), rec)
     assert guard({}, dry_run=False, results=str(tmp_path / "results"), records=[str(rec)]) == []
     rec.write_text(rec.read_text() + "2\n")

@@ -175,3 +175,43 @@ def test_solver_options_are_checked_against_clarabel_s_settings(options, needle)
                                      {"direct_solve_method": "qdldl"}])
 def test_clarabel_s_own_settings_are_accepted(options):
     assert AOOptions(solver_options=options).solver_options == options
+
+
+# --------------------------------------------------------------------------- a set is its map point
+def _committed_sets():
+    from reproisar.study import config as C
+    from reproisar.study import scenario_sets as S
+
+    cfg = C.load_config(REPO / "config" / "config.yaml")
+    return cfg["maps"]["seed"], {s: S.overrides_path(cfg, s, REPO) for s in ("physical", "free_space")}
+
+
+@pytest.mark.parametrize("edit, needle", [
+    (lambda b: b["scenario"]["p_max_w"].update(value=54.5), "p_max_w = 54.5, but map point"),
+    (lambda b: b["scenario"]["haps_radius_m"].update(value=b["scenario"]["haps_radius_m"]["value"] * (1 + 1e-9)),
+     "haps_radius_m"),
+    (lambda b: b["scenario"].pop("uav_y0_m"), "no override of uav_y0_m"),
+    (lambda b: b["scenario"].update(snr_min_db={"value": 12.0}), "snr_min_db = 12.0 is not a parameter"),
+    (lambda b: b["map_point"].update(seed=1), "map_point.seed = 1"),
+    (lambda b: b["map_point"].update(point=10**6), "is not a point of"),
+    (lambda b: b.update(figures={"fig6_p_max_w": [40, 50]}), "figures ['fig6_p_max_w']"),
+    (lambda b: b.pop("map_point"), "has no map_point"),
+])
+def test_a_set_chosen_from_the_map_that_is_not_its_point_is_refused(tmp_path, edit, needle):
+    import copy
+
+    from reproisar.core.yamlfile import dump_yaml
+    from reproisar.jobs.guard import check_map_sets
+
+    seed, paths = _committed_sets()
+    record = str(REPO / "config" / "map_points.csv")
+    check_map_sets(record, paths, seed)  # the committed sets are their points
+    for name, path in paths.items():
+        body = copy.deepcopy(load_yaml(path))
+        edit(body)
+        dump_yaml(body, tmp_path / f"{name}.yaml")
+        with pytest.raises(R.GuardError) as err:
+            check_map_sets(record, {name: tmp_path / f"{name}.yaml"}, seed)
+        msg = str(err.value)
+        assert needle in msg and str(tmp_path / f"{name}.yaml") in msg and "map_adopt" in msg and "\n" not in msg
+

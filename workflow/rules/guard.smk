@@ -2,14 +2,22 @@
 # (truncated, edited) is invalidated so that this invocation rebuilds it (reproisar.jobs.guard.guard). It deletes
 # only when this invocation executes jobs (EXECUTES, common.smk); under -n, --lint, --report, --dag, --unlock and
 # the other options that execute none it only names what a real run would rebuild, and changes no file. A file it
-# must delete or read and cannot (permissions), or an edited committed record (the claim map's, which no rule
-# rebuilds; not when this invocation adopts a new one), is one line naming it and exit code 1, before any job.
+# must delete or read and cannot (permissions), a missing or edited committed record (the claim map's, which no rule
+# rebuilds; not when this invocation adopts a new one), or a set chosen from the map that is not exactly its point
+# (an override edited by hand), is one line naming it and exit code 1, before any job.
 from reproisar.jobs.guard import guard
 from reproisar.jobs.verify import GuardError
 
 if workflow.is_main_process:
     try:
-        guard(SET_CFG, dry_run=not EXECUTES, records=[MAP_RECORD] if MAPS and "map_adopt" not in sys.argv else [])
+        _adopting = "map_adopt" in sys.argv  # map_adopt writes the record and the sets anew
+        guard(
+            SET_CFG,
+            dry_run=not EXECUTES,
+            records=[MAP_RECORD] if MAPS and not _adopting else [],
+            map_sets=MAP_SETS if not _adopting else {},
+            map_seed=MAPS.get("seed") if MAPS else None,
+        )
     except GuardError as exc:
         print(f"error: guard: {exc}", file=sys.stderr)
         sys.exit(1)

@@ -5,7 +5,6 @@ Its own module, imported by no workflow script, so that editing it reruns no job
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 from ..output import io
@@ -15,8 +14,28 @@ from . import imaging as I
 from . import verify as R
 
 
+def check_map_sets(record: str, set_yamls: Mapping[str, Any], seed: int) -> None:
+    """Every scenario set chosen from the claim map (``set_yamls``: set -> its overrides file) is exactly the point
+    of the committed ``record`` that it names (:func:`reproisar.study.map_findings.set_file_problem`), else
+    :class:`~reproisar.jobs.verify.GuardError` in one line naming the file, the key and both values."""
+    from ..core.yamlfile import load_yaml
+    from ..study.map_findings import set_file_problem
+
+    points = None
+    for name, path in set_yamls.items():
+        if points is None:
+            try:
+                points = io.read_table(record)
+            except (io.RunOutputError, OSError, ValueError) as exc:
+                raise R.GuardError(f"{' '.join(str(exc).split())}") from None
+        bad = set_file_problem(path, load_yaml(path), points, record, seed)
+        if bad:
+            raise R.GuardError(f"scenario set {name}: {bad}")
+
+
 def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str = "results",
-          records: Sequence[str] = ()) -> list[str]:
+          records: Sequence[str] = (), map_sets: Mapping[str, Any] | None = None,
+          map_seed: int | None = None) -> list[str]:
     """Invalidate what the tree of the scenario sets ``set_cfgs`` (set -> its validated config) holds corrupt:
 
     - a run folder whose files disagree with the checksums in its summary.json, or whose recording does not
@@ -29,13 +48,18 @@ def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str
     that disagrees with its checksum is :class:`~reproisar.jobs.verify.GuardError` naming it, in every invocation,
     since a job reading it would fail and Snakemake would then delete that job's committed outputs.
 
+    ``map_sets`` (set -> its overrides file, the sets chosen from the map) must each be exactly the point of the
+    record (``records[0]``) it names, with the map's ``map_seed`` (:func:`check_map_sets`), in every invocation.
+
     Under ``dry_run`` (Snakemake executes no job: -n, --lint, --report, --dag, --unlock, ...) it only names what
     a real run would rebuild and changes no file. Returns the lines it printed."""
-    for path in records:  # a missing one Snakemake names itself (a missing input), before any job
-        bad = io.table_problem(path) if Path(path).exists() else None
+    for path in records:  # missing or edited: no rule rebuilds it (a job reading it would fail, or none asks)
+        bad = io.table_problem(path)
         if bad:
             raise R.GuardError(f"{bad}; a committed record no rule rebuilds: restore it (git checkout -- {path} "
                                f"{io.checksum_path(path)}); snakemake -c2 map_adopt rewrites both from a new map")
+    if map_sets and records:
+        check_map_sets(records[0], map_sets, map_seed)
     lines = []
     for s, cfg in set_cfgs.items():
         roots, ids = S.roots(s), C.all_run_ids(cfg)

@@ -203,6 +203,46 @@ def set_file(map_cfg: Mapping[str, Any], name: str, row: pd.Series, rob_row: pd.
                           "keep_every_verdict": float(f"{rob_row.keep_every_verdict:.6g}")}}
 
 
+#: how close a set file's override must be to the record's value: the record holds each value at full (repr)
+#: precision, and the set file is written from it (:func:`set_file`), so anything beyond round-off is an edit
+SET_FILE_REL_TOL = 1e-12
+
+
+def set_file_problem(path, body: Any, record: pd.DataFrame, record_path, seed: int) -> str | None:
+    """Why the overrides file ``path`` (its parsed ``body``) of a scenario set chosen from the map is not exactly
+    the record's point it names (None if it is): the map's ``seed``, a point of the record, every raw parameter
+    the point carries (:func:`set_file`) with its value to :data:`SET_FILE_REL_TOL`, and no other override."""
+    fix = f"restore it (git checkout -- {path}), or snakemake -c2 map_adopt to write it from the record"
+    if not isinstance(body, Mapping) or not isinstance(body.get("map_point"), Mapping):
+        return f"{path}: has no map_point (a set chosen from the claim map names its point): {fix}"
+    mp = body["map_point"]
+    if mp.get("seed") != seed:
+        return f"{path}: map_point.seed = {mp.get('seed')!r}, but the claim map's seed is {seed}: {fix}"
+    rows = record[record.point == mp.get("point")] if "point" in record else record.iloc[:0]
+    if len(rows) != 1:
+        return f"{path}: map_point.point = {mp.get('point')!r} is not a point of {record_path}: {fix}"
+    row = rows.iloc[0]
+    want = {k: float(row[k]) for k in _raw(row)}
+    given = body.get("scenario") or {}
+    if not isinstance(given, Mapping):
+        return f"{path}: scenario is not a mapping of overrides: {fix}"
+    if body.get("figures"):
+        return f"{path}: figures {sorted(body['figures'])}: a set chosen from the map has the config's grids: {fix}"
+    for key in sorted(set(want) | set(given)):
+        entry = given.get(key)
+        have = entry.get("value") if isinstance(entry, Mapping) else entry
+        if key not in given:
+            return f"{path}: no override of {key} (map point {int(row.point)} has {key} = {want[key]!r}): {fix}"
+        if key not in want:
+            return f"{path}: {key} = {have!r} is not a parameter map point {int(row.point)} sets: {fix}"
+        ok = isinstance(have, (int, float)) and not isinstance(have, bool) and abs(have - want[key]) <= (
+            SET_FILE_REL_TOL * abs(want[key]))
+        if not ok:
+            return (f"{path}: {key} = {have!r}, but map point {int(row.point)} of {record_path} has {want[key]!r}: "
+                    f"a set chosen from the map is exactly its point; {fix}")
+    return None
+
+
 def _raw(row: pd.Series) -> list[str]:
     """The raw parameters a map point carries (the design's overrides), in the order of the coordinates."""
     names = ["user_noise_figure_db", "user_rx_gain_dbi", "extra_loss_db", "p_max_w", "processing_gain", "uav_x0_m",
