@@ -215,3 +215,73 @@ def test_a_set_chosen_from_the_map_that_is_not_its_point_is_refused(tmp_path, ed
         msg = str(err.value)
         assert needle in msg and str(tmp_path / f"{name}.yaml") in msg and "map_adopt" in msg and "\n" not in msg
 
+
+
+# --------------------------------------------------------------------------- a failure loses nothing
+def test_a_folder_the_rebuild_cannot_write_is_refused_before_anything_is_deleted(tmp_path, monkeypatch):
+    """One damaged table in a folder that is not writable, beside one in a writable folder: the guard deletes
+    neither (it checks every folder first), and says which folder in one line."""
+    import pandas as pd
+
+    ok, ro = tmp_path / "ok", tmp_path / "ro"
+    for d in (ok, ro):
+        d.mkdir()
+        io.write_table(pd.DataFrame({"a": [1]}), d / "t.csv")
+        (d / "t.csv").write_text("a\n2\n")  # edited
+    real = os.access
+    monkeypatch.setattr(os, "access", lambda p, mode: False if Path(p) == ro else real(p, mode))
+    with pytest.raises(R.GuardError) as err:
+        R.apply_rebuilds(R.edited_tables([ok, ro]), dry_run=False, out=io_.StringIO())
+    assert f"{ro} is not writable" in str(err.value) and "nothing was deleted" in str(err.value)
+    assert (ok / "t.csv").exists() and (ro / "t.csv").exists()
+    lines = R.apply_rebuilds(R.edited_tables([ok, ro]), dry_run=True, out=io_.StringIO())  # -n names both
+    assert len(lines) == 2 and all(line.startswith("would rebuild") for line in lines)
+
+
+def test_a_run_whose_sweep_writes_a_read_only_recordings_folder_is_refused(tmp_path, monkeypatch):
+    """The guard checks every folder the run's sweep job writes (its run folders and the recordings), since
+    Snakemake deletes all of that job's outputs before it runs."""
+    d = _run_folder(tmp_path)
+    (d / "summary.json").write_text("{}")
+    recs = tmp_path / "recordings"
+    recs.mkdir()
+    real = os.access
+    monkeypatch.setattr(os, "access", lambda p, mode: False if Path(p) == recs else real(p, mode))
+    plans = R.corrupt_runs([d], {str(d): str(recs / "r.rrd")}, writes={str(d): [d, d.parent, recs]})
+    with pytest.raises(R.GuardError, match=f"{recs} is not writable"):
+        R.apply_rebuilds(plans, dry_run=False, out=io_.StringIO())
+    assert (d / "summary.json").exists()
+
+
+@pytest.mark.parametrize("damage", ["truncate", "edit", "no_checksum", "checksum_edited"])
+def test_a_damaged_committed_output_is_deleted_for_its_job_to_rebuild(tmp_path, damage):
+    from reproisar.output import checked
+
+    page = tmp_path / "report" / "p.md"
+    checked.write_text_with_checksum(page, "# a page\n\nwith a line\n")
+    assert R.damaged_committed([page, tmp_path / "report" / "missing.md"]) == []  # a missing one: Snakemake's
+    side = checked.checksum_path(page)
+    {"truncate": lambda: page.write_bytes(page.read_bytes()[:5]),
+     "edit": lambda: page.write_text(page.read_text().replace("line", "lime")),
+     "no_checksum": side.unlink,
+     "checksum_edited": lambda: side.write_text("0" * 64 + "  24\n")}[damage]()
+    plans = R.damaged_committed([page])
+    assert [p.target for p in plans] == [str(page)]
+    lines = R.apply_rebuilds(plans, dry_run=False, out=io_.StringIO())
+    assert lines[0].startswith(f"rebuilding {page}") and not page.exists() and not side.exists()
+
+
+def test_figures_and_pages_are_written_with_their_checksum(tmp_path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from reproisar.output import checked
+
+    fig = plt.figure()
+    for ext in ("png", "pdf"):
+        checked.save_figure(fig, tmp_path / f"f.{ext}", metadata={"CreationDate": None} if ext == "pdf" else {})
+        assert checked.file_problem(tmp_path / f"f.{ext}") is None
+    plt.close(fig)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f.pdf", "f.pdf.sha256", "f.png", "f.png.sha256"]

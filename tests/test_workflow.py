@@ -384,6 +384,84 @@ def test_an_edited_table_in_any_folder_is_rebuilt_and_nothing_committed_is_delet
     assert (work / "REPRODUCTION.md").stat().st_size > 0
 
 
+def _ours(work):
+    """Every file the pipeline wrote into ``work`` (Snakemake's bookkeeping, logs and benchmarks aside)."""
+    skip = (".snakemake", "logs")
+    return {str(p.relative_to(work)) for p in work.rglob("*") if p.is_file()
+            and p.relative_to(work).parts[0] not in skip and "benchmarks" not in p.relative_to(work).parts}
+
+
+def test_a_damaged_file_of_every_kind_is_rebuilt_and_nothing_else_is_lost(copy_of_built):
+    """One file of every kind the pipeline writes, each truncated, edited or deleted (its modification time kept
+    where it stays): one `snakemake -c2` rebuilds each to the bytes it had (the solves are bit for bit), every other
+    file is still there, and a second invocation has nothing to do. (The claim map's record and the sets chosen
+    from it are refused instead: tests/test_reliability.py.)"""
+    from reproisar.output import checked
+    from reproisar.output.recording import verify_recording
+
+    work = copy_of_built
+    cfg = C.load_config(TINY)
+    imaged = C.imaged_run_ids(cfg)[0]
+    lb, ph = S.roots("link_budget"), S.roots("physical")
+    page = next(f"report/{p}.md" for p, spec in pages().items() if spec.study and p != "maps")
+    damage = {  # path -> how
+        f"{lb['runs']}/default/slots.csv": "truncate", f"{lb['recordings']}/default.rrd": "truncate",
+        f"{lb['tables']}/fig5_sum_rate_vs_T.csv": "edit", f"{ph['certificates']}": "edit",
+        "results/physical/start_control.csv": "delete", f"{lb['imaging']}/{imaged}.csv": "delete",
+        f"{ph['imaging']}/{imaged}.npz": "truncate", f"{lb['thresholds']}.csv": "delete",
+        f"{lb['figures']}/fig3_convergence.png": "truncate", f"{ph['figures']}/fig6_sum_rate_vs_pmax.pdf": "delete",
+        f"{ph['figures']}/imaging.png": "edit", page: "edit", "REPRODUCTION.md": "truncate",
+    }
+    before = _ours(work)
+    original = {p: (work / p).read_bytes() for p in damage}
+    for p, how in damage.items():
+        f, st = work / p, (work / p).stat()
+        if how == "delete":
+            f.unlink()
+            continue
+        data = f.read_bytes()
+        f.write_bytes(data[: len(data) // 2] if how == "truncate" else data[:-3] + bytes([data[-3] ^ 1]) + data[-2:])
+        os.utime(f, ns=(st.st_atime_ns, st.st_mtime_ns))  # an edit that kept the time: Snakemake alone is blind
+    out = snakemake(work, "-c2")
+    text = out.stdout + out.stderr
+    assert out.returncode == 0, text[-3000:]
+    assert _ours(work) >= before, sorted(before - _ours(work))  # nothing lost
+    for p in damage:
+        if p.endswith(".rrd"):
+            verify_recording(work / p, io.verify_run(work / lb["runs"] / "default")["files"]["slots.csv"]["rows"])
+        elif "/runs/" in p:
+            io.verify_run((work / p).parent)
+        elif not p.endswith(".npz"):
+            assert checked.file_problem(work / p) is None, p
+        if not p.endswith((".rrd", ".csv")) or "/tables/" in p or "/imaging/" in p:  # deterministic bytes
+            assert (work / p).read_bytes() == original[p], p
+    assert "Nothing to be done" in (lambda o: o.stdout + o.stderr)(snakemake(work, "-n"))
+
+
+def test_a_failing_job_keeps_the_committed_files(copy_of_built, shared):
+    """A report page whose template fails to render, and REPRODUCTION.md whose part is empty: both jobs fail, and the
+    committed page and REPRODUCTION.md are the files they were (Snakemake restores an update() output)."""
+    work = copy_of_built
+    errata = work / "report" / "errata.md"
+    page_before, repro_before = errata.read_bytes(), (work / "REPRODUCTION.md").read_bytes()
+    tpl = shared / "pkg" / "reproisar" / "output" / "templates" / "errata.md.j2"
+    text, st = tpl.read_text(), tpl.stat()
+    with _locked(shared, fcntl.LOCK_EX):
+        try:
+            tpl.write_text(text + "\n{{ no_such_macro() }}\n")
+            out = snakemake(work, "-c2", "report/errata.md", lock=False)
+        finally:
+            tpl.write_text(text)
+            os.utime(tpl, ns=(st.st_atime_ns, st.st_mtime_ns))
+    assert out.returncode != 0 and "report_page" in out.stdout + out.stderr
+    assert errata.read_bytes() == page_before
+    part = work / "results" / "report" / "summary.md"
+    part.write_text("")  # newer than REPRODUCTION.md: its job reruns, and refuses an empty part
+    out = snakemake(work, "-c2", "REPRODUCTION.md")
+    assert out.returncode != 0 and "an empty report part" in out.stdout + out.stderr
+    assert (work / "REPRODUCTION.md").read_bytes() == repro_before
+
+
 def test_a_deleted_or_silently_edited_run_is_rebuilt(copy_of_built):
     """Snakemake alone does not rebuild a missing intermediate file while its consumers are up to date, nor an
     edited one whose modification time was kept: the guard makes both rerun."""

@@ -132,9 +132,7 @@ rule beyond_figures:
         points=expand("results/beyond/sensitivity/{parameter}.csv", parameter=SENSITIVITY_PARAMS),
         default=LB["claims"],
     output:
-        multistart=report("figures/beyond/multistart.png", category="Beyond the paper"),
-        long_apertures=report("figures/beyond/long_apertures.png", category="Beyond the paper"),
-        sensitivity=report("figures/beyond/sensitivity.png", category="Beyond the paper"),
+        **{k: report(update(f), category="Beyond the paper") for k, f in BEYOND_FIGURES.items()},
     log:
         "logs/beyond_figures.log",
     benchmark:
@@ -154,9 +152,9 @@ rule beyond_report:
         crosscheck="results/beyond/crosscheck.csv",
         long="results/beyond/long_apertures.csv",
         sensitivity="results/beyond/sensitivity.csv",
-        figures=[f"figures/beyond/{k}.png" for k in ("multistart", "long_apertures", "sensitivity")],
+        figures=list(BEYOND_FIGURES.values()),
     output:
-        "BEYOND.md",
+        update("BEYOND.md"),
     log:
         "logs/beyond_report.log",
     benchmark:

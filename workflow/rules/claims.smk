@@ -45,7 +45,7 @@ rule report_page:
     input:
         unpack(page_inputs),
     output:
-        "{folder}/{page}.md",
+        update("{folder}/{page}.md"),
     log:
         "logs/report/{folder}/{page}.log",
     benchmark:
@@ -66,7 +66,7 @@ rule reproduction:
         parts=["results/report/summary.md", "results/report/figures.md"],
         pages=[f"report/{p}.md" for p in STUDY_PAGES],
     output:
-        "REPRODUCTION.md",
+        update("REPRODUCTION.md"),
     log:
         "logs/reproduction.log",
     benchmark:

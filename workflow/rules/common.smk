@@ -215,8 +215,33 @@ def set_targets(s):
         + expand(f"{r['figures']}/imaging.{{ext}}", ext=("png", "pdf"))
         + expand(f"{r['recordings']}/imaging/{{run_id}}.rrd", run_id=IMAGED[s])
         + expand(f"{r['verdicts']}/{{fig}}.html", fig=FIGURES)
-        + [f"{r['thresholds']}.csv"]
+        + [f"{r['thresholds']}.csv", f"results/{s}/start_control.csv"]
+        # the files the guard checks are targets, so that a deleted or invalidated one is rebuilt (Snakemake does
+        # not rebuild a missing intermediate file while what was built from it is up to date)
+        + expand(f"{r['imaging']}/{{run_id}}.{{ext}}", run_id=IMAGED[s], ext=("csv", "npz"))
     )
+
+
+#: the figures of the studies beyond the paper (snakemake -c2 beyond): name -> file
+BEYOND_FIGURES = {k: f"figures/beyond/{k}.png" for k in ("multistart", "long_apertures", "sensitivity")}
+
+
+#: True when this invocation names a target of the studies beyond the paper (rule beyond and its outputs): only
+#: then does the guard check BEYOND.md and its figures, which the default target does not rebuild
+BEYOND_ASKED = any(
+    a in ("beyond", "beyond_report", "beyond_figures", "BEYOND.md") or a.startswith("figures/beyond/")
+    for a in sys.argv[1:]
+)
+
+
+def committed_outputs():
+    """Every committed output this invocation's targets write, each with its checksum beside it (the guard checks
+    them, and a damaged one is rebuilt): every set's figures, the map's figures and page, the report's study pages,
+    REPRODUCTION.md, and (when a beyond target is named, :data:`BEYOND_ASKED`) BEYOND.md with its figures."""
+    figs = [f"{ROOTS[s]['figures']}/{f}.{e}" for s in SETS for f in [*FIGURES, "imaging"] for e in ("png", "pdf")]
+    maps = [f"figures/maps/{f}.{e}" for f in ("verdict_count", "boundaries") for e in ("png", "pdf")] if MAPS else []
+    beyond = ["BEYOND.md", *BEYOND_FIGURES.values()] if BEYOND_ASKED else []
+    return [*figs, *maps, *(f"report/{p}.md" for p in STUDY_PAGES), "REPRODUCTION.md", *beyond]
 
 
 def batch_mem_mb(s, run_ids):

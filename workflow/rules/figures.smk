@@ -1,12 +1,13 @@
 rule figures:
-    """Draw every figure of one scenario set (PNG and PDF), each from its table only, in one job."""
+    """Draw every figure of one scenario set (PNG and PDF), each from its table only, in one job. Committed
+    outputs are update(): Snakemake keeps them while the job runs and restores them if it fails."""
     input:
         lib("figures.py"),
         tables=[f"{P['tables']}/{t}.csv" for t in sorted({f.table for f in FIGURES.values()})],
     output:
         png=[
             report(
-                f"{P['figures']}/{fig}.png",
+                update(f"{P['figures']}/{fig}.png"),
                 caption=CAPTIONS[fig],
                 category="Figures ({scenario_set})",
                 subcategory=fig,
@@ -14,7 +15,7 @@ rule figures:
             )
             for fig in FIGURES
         ],
-        pdf=[f"{P['figures']}/{fig}.pdf" for fig in FIGURES],
+        pdf=[update(f"{P['figures']}/{fig}.pdf") for fig in FIGURES],
     log:
         "logs/figures/{scenario_set}.log",
     benchmark:

@@ -17,6 +17,7 @@ if workflow.is_main_process:
             records=[MAP_RECORD] if MAPS and not _adopting else [],
             map_sets=MAP_SETS if not _adopting else {},
             map_seed=MAPS.get("seed") if MAPS else None,
+            committed=committed_outputs(),
         )
     except GuardError as exc:
         print(f"error: guard: {exc}", file=sys.stderr)

@@ -45,13 +45,13 @@ rule imaging_figure:
         images=imaging_images,
     output:
         png=report(
-            f"{P['figures']}/imaging.png",
+            update(f"{P['figures']}/imaging.png"),
             caption="../report/imaging.rst",
             category="Figures ({scenario_set})",
             subcategory="imaging",
             labels={"figure": "imaging", "scenario set": "{scenario_set}", "item": "figure"},
         ),
-        pdf=f"{P['figures']}/imaging.pdf",
+        pdf=update(f"{P['figures']}/imaging.pdf"),
     log:
         "logs/imaging_figure/{scenario_set}.log",
     params:

@@ -148,9 +148,9 @@ rule map_page:
         template=[template("maps.md.j2"), template("macros.md.j2")],
         record=MAP_RECORD,
     output:
-        verdict_count=multiext("figures/maps/verdict_count", ".png", ".pdf"),
-        boundaries_figure=multiext("figures/maps/boundaries", ".png", ".pdf"),
-        page="report/maps.md",
+        verdict_count=[update(f) for f in multiext("figures/maps/verdict_count", ".png", ".pdf")],
+        boundaries_figure=[update(f) for f in multiext("figures/maps/boundaries", ".png", ".pdf")],
+        page=update("report/maps.md"),
     log:
         "logs/maps/page.log",
     params:

@@ -3,11 +3,11 @@ only, never a beyond-the-paper point)."""
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any, Mapping
 
 from ..output import io
 from ..output.beyond_report import beyond_context
+from ..output.checked import write_text_with_checksum
 from ..output.markdown import render
 
 
@@ -15,5 +15,4 @@ def write_beyond(inputs: Mapping[str, Any], out_md) -> str:
     """BEYOND.md from the beyond-the-paper tables (``inputs``: bounds, multistart, crosscheck, long, sensitivity)."""
     tables = {k: io.read_table(inputs[k]) for k in ("bounds", "multistart", "crosscheck", "long", "sensitivity")}
     text = render("beyond.md.j2", **beyond_context(tables))
-    Path(out_md).write_text(text)
-    return text
+    return write_text_with_checksum(out_md, text)

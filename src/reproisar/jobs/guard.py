@@ -35,14 +35,18 @@ def check_map_sets(record: str, set_yamls: Mapping[str, Any], seed: int) -> None
 
 def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str = "results",
           records: Sequence[str] = (), map_sets: Mapping[str, Any] | None = None,
-          map_seed: int | None = None) -> list[str]:
-    """Invalidate what the tree of the scenario sets ``set_cfgs`` (set -> its validated config) holds corrupt:
+          map_seed: int | None = None, committed: Sequence[str] = ()) -> list[str]:
+    """Invalidate what the tree of the scenario sets ``set_cfgs`` (set -> its validated config) holds corrupt,
+    after checking that every folder the rebuilds write is writable (one line naming it otherwise, nothing
+    deleted):
 
     - a run folder whose files disagree with the checksums in its summary.json, or whose recording does not
       read back;
     - a run's images: an edited or partial image file or a swapped recording reruns that run's imaging;
     - an edited table (its checksum, written beside it, differs), in every folder of ``results`` that holds a
-      table, the run folders aside.
+      table, the run folders aside;
+    - a committed output of ``committed`` (the figures, the report pages, REPRODUCTION.md, BEYOND.md) that is
+      truncated or edited (its checksum, committed beside it, differs, or is missing).
 
     ``records`` are committed tables that jobs read and no rule rebuilds (the claim map's record): one present
     that disagrees with its checksum is :class:`~reproisar.jobs.verify.GuardError` naming it, in every invocation,
@@ -60,15 +64,18 @@ def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str
                                f"{io.checksum_path(path)}); snakemake -c2 map_adopt rewrites both from a new map")
     if map_sets and records:
         check_map_sets(records[0], map_sets, map_seed)
-    lines = []
+    plans = []
     for s, cfg in set_cfgs.items():
         roots, ids = S.roots(s), C.all_run_ids(cfg)
-        lines += R.invalidate_corrupt_runs([f"{roots['runs']}/{r}" for r in ids],
-                                           {f"{roots['runs']}/{r}": f"{roots['recordings']}/{r}.rrd" for r in ids},
-                                           dry_run=dry_run, downstream=roots["check"])
-    lines += I.invalidate_corrupt_images(
+        sweep_of = {r: sweep for sweep, rs in C.run_batches(cfg).items() for r in rs}
+        writes = {f"{roots['runs']}/{r}": [*(f"{roots['runs']}/{q}" for q in C.run_batches(cfg)[sweep_of[r]]),
+                                           roots["runs"], roots["recordings"]] for r in ids if r in sweep_of}
+        plans += R.corrupt_runs([f"{roots['runs']}/{r}" for r in ids],
+                                {f"{roots['runs']}/{r}": f"{roots['recordings']}/{r}.rrd" for r in ids},
+                                downstream=roots["check"], writes=writes)
+    plans += I.corrupt_images(
         [(f"{S.roots(s)['imaging']}/{r}.csv", f"{S.roots(s)['imaging']}/{r}.npz",
-          f"{S.roots(s)['recordings']}/imaging/{r}.rrd") for s, cfg in set_cfgs.items() for r in C.imaged_run_ids(cfg)],
-        dry_run=dry_run)
-    lines += R.invalidate_edited_tables(R.table_folders(results), dry_run=dry_run)
-    return lines
+          f"{S.roots(s)['recordings']}/imaging/{r}.rrd") for s, cfg in set_cfgs.items() for r in C.imaged_run_ids(cfg)])
+    plans += R.edited_tables(R.table_folders(results))
+    plans += R.damaged_committed(committed)
+    return R.apply_rebuilds(plans, dry_run)

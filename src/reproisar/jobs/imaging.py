@@ -3,7 +3,6 @@ scenario set, the imaging table (every run's output checked first) and the figur
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
@@ -15,7 +14,7 @@ from ..output import imaging as out
 from ..output import io
 from ..study import imaging as si
 from ..study.imaging_settings import ImagingSettings
-from .verify import unlink_table_for_rebuild
+from .verify import Rebuild, apply_rebuilds
 
 
 def image_one_run(run_dir, settings: Mapping[str, Any] | None, table_csv, images_npz, recording, log) -> pd.DataFrame:
@@ -80,22 +79,23 @@ def image_problem(table_csv, images_npz, recording, pixels: int | None = None) -
     return None
 
 
-def invalidate_corrupt_images(entries: Iterable, out=None, dry_run: bool = False) -> list[str]:
-    """Rebuild every run's imaging outputs (``entries``: (table, images, recording) paths) of which one is edited,
-    partial or swapped: its table is deleted, so the imaging job reruns. Missing outputs Snakemake rebuilds by
-    itself. One line each; under ``dry_run`` only named."""
-    lines = []
+def corrupt_images(entries: Iterable) -> list:
+    """What :func:`invalidate_corrupt_images` would rebuild (:class:`reproisar.jobs.verify.Rebuild` plans): a run's
+    imaging outputs (``entries``: (table, images, recording) paths) of which one is edited, partial or swapped,
+    deleting its table so that the imaging job reruns. Missing outputs Snakemake rebuilds by itself (targets)."""
+    plans = []
     for table, images, recording in entries:
         if not all(Path(p).exists() for p in (table, images, recording)):
             continue
         bad = image_problem(table, images, recording)
-        if bad is None:
-            continue
-        if dry_run:
-            lines.append(f"would rebuild the imaging of {table} (not deleted under -n): {bad}")
-            continue
-        unlink_table_for_rebuild(table)
-        lines.append(f"rebuilding the imaging of {table}: {bad}")
-    for line in lines:
-        print(line, file=out if out is not None else sys.stderr)
-    return lines
+        if bad is not None:
+            plans.append(Rebuild(f"the imaging of {table}", bad, (Path(table), io.checksum_path(table)),
+                                 tuple(Path(p).parent for p in (table, images, recording))))
+    return plans
+
+
+def invalidate_corrupt_images(entries: Iterable, out=None, dry_run: bool = False) -> list[str]:
+    """Rebuild every run's imaging outputs (``entries``: (table, images, recording) paths) of which one is edited,
+    partial or swapped: its table is deleted, so the imaging job reruns. Missing outputs Snakemake rebuilds by
+    itself. One line each; under ``dry_run`` only named."""
+    return apply_rebuilds(corrupt_images(entries), dry_run, out)

@@ -4,12 +4,12 @@ the scenario sets never deletes the committed page and figures, and restyling th
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any, Mapping
 
 import pandas as pd
 
 from ..output import io
+from ..output.checked import write_text_with_checksum
 from ..output.maps_figure import boundaries_figure, verdict_count
 from ..output.maps_report import map_section
 from ..study import map_findings as F
@@ -37,5 +37,4 @@ def draw(cfg: Mapping[str, Any], record_csv, table_csvs: Mapping[str, Any], outp
     verdict_count(placed, n_disc, outputs["verdict_count"])
     boundaries_figure(placed, t["boundaries"], outputs["boundaries_figure"])
     text = map_section(t, cfg["maps"], points, n_disc, F.NEAR_K)
-    Path(outputs["page"]).write_text(text)
-    return text
+    return write_text_with_checksum(outputs["page"], text)

@@ -3,9 +3,9 @@ reruns only the report, never a solve)."""
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Any, Mapping
 
+from ..output.checked import write_text_with_checksum
 from ..output.pages import page_text
 
 
@@ -13,5 +13,4 @@ def write_page(page: str, inputs: Mapping[str, Any], params: Mapping[str, Any], 
     """Render ``page`` of :func:`reproisar.output.pages.pages` from its ``inputs`` (name -> path or paths) and
     ``params`` into ``out_md``; returns the text."""
     text = page_text(page, inputs, params)
-    Path(out_md).write_text(text, encoding="utf-8")
-    return text
+    return write_text_with_checksum(out_md, text)

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..output.checked import write_text_with_checksum
+
 
 def concatenate(parts, out_md) -> str:
     """``parts`` (rendered Markdown files) joined in order into ``out_md``, each checked non-empty first: how
@@ -16,5 +18,4 @@ def concatenate(parts, out_md) -> str:
             raise ValueError(f"{p}: an empty report part; rerun the rule that renders it")
         texts.append(t)
     text = "\n\n".join(texts) + "\n"
-    Path(out_md).write_text(text, encoding="utf-8")
-    return text
+    return write_text_with_checksum(out_md, text)

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import os
 import sys
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable, Mapping
+from typing import Any, Iterable, Mapping, Sequence
 
 from ..core.status import NO_SOLUTION, SOLVED
-from ..output import io
+from ..output import checked, io
 
 #: what every summary.json holds, and the type of each (a summary without them is malformed, whatever its
 #: self-checksum says)
@@ -18,6 +20,52 @@ class GuardError(RuntimeError):
     """The guard cannot invalidate a corrupt output (a folder it may not write): one line naming the file."""
 
 
+@dataclass(frozen=True)
+class Rebuild:
+    """One output the guard found damaged: what it names (``target``), why (``problem``), the files it deletes so
+    that the job writing them reruns (``delete``), and the folders that job writes (``writes``), each checked
+    writable before anything is deleted."""
+
+    target: str
+    problem: str
+    delete: tuple[Path, ...] = ()
+    writes: tuple[Path, ...] = ()
+
+
+def check_writable(plans: Iterable[Rebuild]) -> None:
+    """:class:`GuardError` in one line if a folder a rebuild writes (or deletes in) exists and this user may not
+    write it: checked for every plan before the guard deletes anything, since a job that cannot write its outputs
+    fails after Snakemake has deleted every output of it (a sweep's valid run folders with the damaged one)."""
+    seen = set()
+    for plan in plans:
+        for folder in (*plan.writes, *(p.parent for p in plan.delete)):
+            folder = Path(folder)
+            if folder in seen or not folder.exists():
+                continue
+            seen.add(folder)
+            if not os.access(folder, os.W_OK | os.X_OK):
+                raise GuardError(f"{plan.target} needs rebuilding ({plan.problem}), but {folder} is not writable: make "
+                                 "it writable (chmod u+w), then run again; nothing was deleted")
+
+
+def apply_rebuilds(plans: Sequence[Rebuild], dry_run: bool, out=None) -> list[str]:
+    """Carry out ``plans`` after :func:`check_writable` (under ``dry_run`` only name them): one line each."""
+    plans = list(plans)
+    if not dry_run:
+        check_writable(plans)
+    lines = []
+    for plan in plans:
+        if dry_run:
+            lines.append(f"would rebuild {plan.target} (not deleted under -n, which changes no file): {plan.problem}")
+            continue
+        for path in plan.delete:
+            unlink_for_rebuild(Path(path))
+        lines.append(f"rebuilding {plan.target}: {plan.problem}")
+    for line in lines:
+        print(line, file=out if out is not None else sys.stderr)
+    return lines
+
+
 def unlink_for_rebuild(path: Path) -> None:
     """Delete ``path`` for a rebuild, or raise :class:`GuardError` naming it (never a traceback)."""
     try:
@@ -25,12 +73,6 @@ def unlink_for_rebuild(path: Path) -> None:
     except OSError as exc:
         raise GuardError(f"{path} needs rebuilding but cannot be deleted ({exc.strerror or exc}): make its folder "
                          "writable, or delete it by hand") from None
-
-
-def unlink_table_for_rebuild(table) -> None:
-    """Delete a table and its checksum so that the job writing it reruns (:func:`unlink_for_rebuild` each)."""
-    unlink_for_rebuild(Path(table))
-    unlink_for_rebuild(io.checksum_path(table))
 
 
 def _summary_problem(d: Path, s: Mapping) -> str | None:
@@ -86,6 +128,30 @@ def check_outputs(run_dirs: Iterable, recordings: Mapping[str, Any] | None = Non
     return problems
 
 
+def corrupt_runs(run_dirs: Iterable, recordings: Mapping[str, Any] | None = None,
+                 downstream: str | Path | None = None, writes: Mapping[str, Sequence] | None = None) -> list[Rebuild]:
+    """What :func:`invalidate_corrupt_runs` would rebuild: a plan per run folder that is missing (after the runs'
+    first consumer ``downstream`` was built), partial, edited, or whose recording fails verification; when any,
+    ``downstream`` is deleted too. ``writes``: run folder -> the folders its job writes (the sweep's run folders
+    and recordings; default: the run's folder, its parent and its recording's folder)."""
+    plans = []
+    built = downstream is not None and Path(downstream).exists()
+    for d in map(Path, run_dirs):
+        rec = (recordings or {}).get(str(d))
+        folders = tuple(map(Path, (writes or {}).get(str(d)) or
+                            (d, d.parent, *((Path(rec).parent,) if rec is not None else ()))))
+        if not (d / "summary.json").exists():
+            if built:  # deleted or partial after the tables were built: Snakemake alone would not notice
+                plans.append(Rebuild(str(d), "summary.json or the folder is missing", (), folders))
+            continue
+        _, bad = _file_problems(d, rec if rec is not None and Path(rec).exists() else None)
+        if bad:
+            plans.append(Rebuild(str(d), bad[0], (d / "summary.json",), folders))
+    if plans and built:
+        plans.append(Rebuild(str(downstream), f"built from the runs rebuilt ({len(plans)})", (Path(downstream),)))
+    return plans
+
+
 def invalidate_corrupt_runs(run_dirs: Iterable, recordings: Mapping[str, Any] | None = None, out=None,
                             dry_run: bool = False, downstream: str | Path | None = None) -> list[str]:
     """Make this ``snakemake`` invocation rebuild every run folder that is missing, partial, edited, or whose
@@ -95,26 +161,7 @@ def invalidate_corrupt_runs(run_dirs: Iterable, recordings: Mapping[str, Any] | 
     what was built from it is up to date, so when any run needs rebuilding and ``downstream`` (the file the
     runs' first consumer writes, e.g. the set's check.txt) exists, it is deleted too: the chain from the runs
     reruns. ``dry_run`` (``snakemake -n``): delete nothing, only name them."""
-    lines = []
-    built = downstream is not None and Path(downstream).exists()
-    for d in map(Path, run_dirs):
-        if not (d / "summary.json").exists():
-            if built:  # deleted or partial after the tables were built: Snakemake alone would not notice
-                lines.append(f"{'would rebuild' if dry_run else 'rebuilding'} {d}: summary.json or the folder is "
-                             "missing")
-            continue
-        rec = (recordings or {}).get(str(d))
-        _, bad = _file_problems(d, rec if rec is not None and Path(rec).exists() else None)
-        if bad and dry_run:
-            lines.append(f"would rebuild {d} (not invalidated under -n, which changes no file): {bad[0]}")
-        elif bad:
-            unlink_for_rebuild(d / "summary.json")
-            lines.append(f"rebuilding {d}: {bad[0]}")
-    if lines and built and not dry_run:
-        unlink_for_rebuild(Path(downstream))
-    for line in lines:
-        print(line, file=out if out is not None else sys.stderr)
-    return lines
+    return apply_rebuilds(corrupt_runs(run_dirs, recordings, downstream), dry_run, out)
 
 
 def table_folders(root) -> list[Path]:
@@ -126,12 +173,10 @@ def table_folders(root) -> list[Path]:
     return sorted({p.parent for p in root.rglob("*.csv") if "runs" not in p.relative_to(root).parts[:-1]})
 
 
-def invalidate_edited_tables(folders: Iterable, out=None, dry_run: bool = False) -> list[str]:
-    """Make this ``snakemake`` invocation rebuild every table in ``folders`` whose content no longer matches the
-    checksum :func:`reproisar.output.io.write_table` wrote beside it (or that has none): the table and its
-    checksum are deleted, so the job that writes it reruns, and everything built from it. One line each;
-    under ``dry_run`` only named."""
-    lines = []
+def edited_tables(folders: Iterable) -> list[Rebuild]:
+    """What :func:`invalidate_edited_tables` would rebuild: a plan per table of ``folders`` that disagrees with its
+    checksum (or has none), deleting the table and its checksum."""
+    plans = []
     for folder in map(Path, folders):
         for table in sorted(folder.glob("*.csv")) if folder.is_dir() else ():
             try:
@@ -139,16 +184,33 @@ def invalidate_edited_tables(folders: Iterable, out=None, dry_run: bool = False)
             except OSError as exc:
                 raise GuardError(f"{table}: cannot be read ({exc.strerror or exc}), so the guard cannot tell "
                                  "whether it was edited: make it readable") from None
-            if bad is None:
-                continue
-            if dry_run:
-                lines.append(f"would rebuild {table} (not deleted under -n): {bad}")
-                continue
-            unlink_table_for_rebuild(table)
-            lines.append(f"rebuilding {table}: {bad}")
-    for line in lines:
-        print(line, file=out if out is not None else sys.stderr)
-    return lines
+            if bad is not None:
+                plans.append(Rebuild(str(table), bad, (table, io.checksum_path(table)), (folder,)))
+    return plans
+
+
+def invalidate_edited_tables(folders: Iterable, out=None, dry_run: bool = False) -> list[str]:
+    """Make this ``snakemake`` invocation rebuild every table in ``folders`` whose content no longer matches the
+    checksum :func:`reproisar.output.io.write_table` wrote beside it (or that has none): the table and its
+    checksum are deleted, so the job that writes it reruns, and everything built from it. One line each;
+    under ``dry_run`` only named."""
+    return apply_rebuilds(edited_tables(folders), dry_run, out)
+
+
+def damaged_committed(files: Iterable) -> list[Rebuild]:
+    """A plan per committed output of ``files`` that disagrees with its checksum (truncated, edited) or has none:
+    it and its checksum are deleted, so that the job writing it (a target) rebuilds it. A missing one is left to
+    Snakemake (a missing target)."""
+    plans = []
+    for f in map(Path, files):
+        try:
+            bad = checked.file_problem(f)
+        except OSError as exc:
+            raise GuardError(f"{f}: cannot be read ({exc.strerror or exc}), so the guard cannot tell whether it "
+                             "was damaged: make it readable") from None
+        if bad is not None and f.exists():
+            plans.append(Rebuild(str(f), bad, (f, checked.checksum_path(f)), (f.parent,)))
+    return plans
 
 
 def run_status_report(run_dirs: Iterable) -> str:

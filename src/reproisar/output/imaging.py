@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 
 from ..study.imaging import COLUMNS, CPIS, MEASURED, PSF_FLAGS, CpiImage
-from .io import _atomic_write
+from .checked import atomic_write as _atomic_write
 
 #: the 8-bit image of the recording maps DB_FLOOR..0 dB to black..white
 DB_FLOOR = -40.0

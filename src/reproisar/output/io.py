@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 from pathlib import Path
 from typing import Any
 
@@ -18,20 +17,12 @@ import pandas as pd
 
 from ..core.scenario import Scenario
 from ..study.record import RunRecord, clean_tree
-
-
-def _atomic_write(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary name in the same folder, then rename."""
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    try:
-        with open(tmp, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:  # a full disk, a read-only folder: no temporary file left behind
-        tmp.unlink(missing_ok=True)
-        raise
+from .checked import atomic_write as _atomic_write
+from .checked import (
+    checksum_path,  # noqa: F401 - where a table's checksum lives, for the readers of this module
+    file_problem,
+    write_with_checksum,
+)
 
 
 def _csv_bytes(df: pd.DataFrame) -> bytes:
@@ -142,44 +133,23 @@ def read_scenario(path: str | Path) -> Scenario:
     return Scenario.from_json(path)
 
 
-def checksum_path(path: str | Path) -> Path:
-    """Where a table's checksum lives: ``<table>.csv.sha256`` beside it.
-
-    One file per table, not one manifest per folder: the job that writes a table writes its checksum, atomically,
-    and nothing else does. Several jobs write into one folder at once (the imaging runs, the map's batches, jobs of
-    a cluster profile on a shared file system), so a shared manifest would need a lock around every update."""
-    return Path(f"{path}.sha256")
-
-
 def write_table(df: pd.DataFrame, path: str | Path, checksum: bool = True) -> pd.DataFrame:
     """Write one aggregate table atomically (the one writer of results/<set>/tables and results/beyond), with
     its SHA-256 beside it (:func:`checksum_path`) so that an edit is caught by :func:`read_table` and by the
     workflow's guard (``checksum=False`` for a file committed to the repository, e.g. the claim map's record
     candidates)."""
     data = _csv_bytes(df)
-    _atomic_write(Path(path), data)
     if checksum:
-        _atomic_write(checksum_path(path), f"{hashlib.sha256(data).hexdigest()}  {len(data)}\n".encode())
+        write_with_checksum(path, data)
+    else:
+        _atomic_write(Path(path), data)
     return df
 
 
 def table_problem(path: str | Path) -> str | None:
-    """Why a table written by :func:`write_table` cannot be used (missing, edited), or None."""
-    path, side = Path(path), checksum_path(path)
-    if not path.is_file():
-        return f"{path}: missing"
-    try:
-        if not side.is_file():  # missing, a folder, or a FIFO (which would block a read)
-            raise ValueError
-        with open(side, "rb") as fh:  # a checksum line is under 100 bytes: a larger file is not one
-            digest, size = fh.read(256).decode("utf-8").split()
-        size = int(size)
-    except (OSError, ValueError, UnicodeDecodeError):  # missing, unreadable, or a size that is not an integer
-        return f"{path}: its checksum file {side.name} is missing or malformed (edited, or an older version)"
-    data = path.read_bytes()
-    if len(data) != size or hashlib.sha256(data).hexdigest() != digest:
-        return f"{path}: {len(data)} bytes whose SHA-256 differs from the {size} bytes recorded in {side.name}: edited"
-    return None
+    """Why a table written by :func:`write_table` cannot be used (missing, edited), or None
+    (:func:`reproisar.output.checked.file_problem`)."""
+    return file_problem(path)
 
 
 def read_table(path: str | Path) -> pd.DataFrame:

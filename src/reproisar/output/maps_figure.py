@@ -11,11 +11,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from .checked import save_figure  # noqa: E402
+
 
 def _save(fig, outputs: Sequence[str], dpi: int) -> None:
     """Each output, with no timestamp in a PDF (the same table gives the same bytes)."""
     for out in outputs:
-        fig.savefig(out, dpi=dpi, metadata={"CreationDate": None} if str(out).endswith(".pdf") else {})
+        save_figure(fig, out, dpi=dpi, metadata={"CreationDate": None} if str(out).endswith(".pdf") else {})
     plt.close(fig)
 
 

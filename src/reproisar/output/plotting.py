@@ -21,6 +21,7 @@ import pandas as pd  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
 from ..core.status import NO_SOLUTION  # noqa: E402
+from .checked import save_figure  # noqa: E402
 
 COLUMN_IN = 3.5
 STYLE = {"font.size": 8, "axes.labelsize": 8, "legend.fontsize": 7, "xtick.labelsize": 7, "ytick.labelsize": 7,
@@ -30,10 +31,9 @@ STYLE = {"font.size": 8, "axes.labelsize": 8, "legend.fontsize": 7, "xtick.label
 
 def _save(fig, outputs: Sequence[str | Path]) -> None:
     for out in outputs:
-        Path(out).parent.mkdir(parents=True, exist_ok=True)
-        # no timestamps in the files: the same table gives the same bytes
+        # no timestamps in the files: the same table gives the same bytes; each with its checksum beside it
         meta = {"CreationDate": None} if str(out).endswith(".pdf") else {}
-        fig.savefig(out, bbox_inches="tight", metadata=meta)
+        save_figure(fig, out, bbox_inches="tight", metadata=meta)
     plt.close(fig)
 
 
