@@ -557,14 +557,16 @@ def test_the_map_builds_refines_is_adopted_and_a_batch_rerun_gives_its_rows(tmp_
     assert (tmp_path / "report" / "maps.md").read_text().startswith("# Where each claim holds")
     assert (tmp_path / "figures" / "maps" / "boundaries.png").stat().st_size > 0
     assert io.read_table(maps / "chosen.csv").set_index("scenario_set").point["physical"] == chosen["point"]
-    text = phys.read_text().replace(f"point: {chosen['point']}\n", f"point: {chosen['point'] + 1000}\n")
-    phys.write_text(text)
+    adopted = phys.read_text()
+    phys.write_text(adopted.replace(f"point: {chosen['point']}\n", f"point: {chosen['point'] + 1000}\n"))
     page = (tmp_path / "report" / "maps.md").read_bytes()
     out = snakemake(tmp_path, "-c2", "report/maps.md", "--forcerun", "map_summary", config=cfg)
-    assert out.returncode != 0 and "snakemake -c2 map_adopt" in out.stdout + out.stderr
-    # the check failed in the tables' job: the page and the figures (committed in the repository) are still there
+    assert out.returncode == 1 and "snakemake -c2 map_adopt" in out.stdout + out.stderr
+    assert "is not a point of config/map_points.csv" in out.stdout + out.stderr  # the guard, before any job
+    # refused before any job: the page and the figures (committed in the repository) are still there
     assert (tmp_path / "report" / "maps.md").read_bytes() == page
     assert (tmp_path / "figures" / "maps" / "boundaries.png").stat().st_size > 0
+    phys.write_text(adopted)
     batch = maps / "batches" / "batch_1.csv"
     before = io.read_table(batch).drop(columns="cpu_s")
     batch.unlink()  # Snakemake leaves a missing intermediate alone while its downstream is up to date: ask for it

@@ -18,6 +18,7 @@ if workflow.is_main_process:
             map_sets=MAP_SETS if not _adopting else {},
             map_seed=MAPS.get("seed") if MAPS else None,
             committed=committed_outputs(),
+            records_missing_ok=MAP_DRAWING,
         )
     except GuardError as exc:
         print(f"error: guard: {exc}", file=sys.stderr)

@@ -5,6 +5,7 @@ Its own module, imported by no workflow script, so that editing it reruns no job
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 from ..output import io
@@ -35,7 +36,7 @@ def check_map_sets(record: str, set_yamls: Mapping[str, Any], seed: int) -> None
 
 def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str = "results",
           records: Sequence[str] = (), map_sets: Mapping[str, Any] | None = None,
-          map_seed: int | None = None, committed: Sequence[str] = ()) -> list[str]:
+          map_seed: int | None = None, committed: Sequence[str] = (), records_missing_ok: bool = False) -> list[str]:
     """Invalidate what the tree of the scenario sets ``set_cfgs`` (set -> its validated config) holds corrupt,
     after checking that every folder the rebuilds write is writable (one line naming it otherwise, nothing
     deleted):
@@ -48,15 +49,17 @@ def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str
     - a committed output of ``committed`` (the figures, the report pages, REPRODUCTION.md, BEYOND.md) that is
       truncated or edited (its checksum, committed beside it, differs, or is missing).
 
-    ``records`` are committed tables that jobs read and no rule rebuilds (the claim map's record): one present
-    that disagrees with its checksum is :class:`~reproisar.jobs.verify.GuardError` naming it, in every invocation,
-    since a job reading it would fail and Snakemake would then delete that job's committed outputs.
+    ``records`` are committed tables that jobs read and no rule rebuilds (the claim map's record): one missing, or
+    present and disagreeing with its checksum, is :class:`~reproisar.jobs.verify.GuardError` naming it, in every
+    invocation, since a job reading it would fail (or none would ask for it); ``records_missing_ok``: an invocation
+    that draws a new map, which needs no record yet.
 
     ``map_sets`` (set -> its overrides file, the sets chosen from the map) must each be exactly the point of the
     record (``records[0]``) it names, with the map's ``map_seed`` (:func:`check_map_sets`), in every invocation.
 
     Under ``dry_run`` (Snakemake executes no job: -n, --lint, --report, --dag, --unlock, ...) it only names what
     a real run would rebuild and changes no file. Returns the lines it printed."""
+    records = [p for p in records if Path(p).exists() or not records_missing_ok]
     for path in records:  # missing or edited: no rule rebuilds it (a job reading it would fail, or none asks)
         bad = io.table_problem(path)
         if bad:
