@@ -11,17 +11,25 @@ the free-space (λ/4π)², the user's noise is k T0 B F (F ≥ 1), and any extra
   R0.01 runs from a few mm/h in dry climates to about 150 mm/h in the wettest; the value chosen is exceeded only
   in rain zones N–Q), the rain height :data:`BUDGET_RAIN_HEIGHT_M` (P.839) and the latitude term χ at its worst
   (the equator), the path ending at the HAPs where it flies below the rain height;
-* gases and clouds: an allowance of :data:`BUDGET_GAS_CLOUD_ZENITH_DB` at zenith, scaled by 1/sin(elevation)
-  (ITU-R P.676 gives well under 0.1 dB of zenith gaseous attenuation below 15 GHz outside the 22 GHz water
-  line, and P.840 under about 1 dB of cloud attenuation at 10 GHz even for heavy clouds);
+* gases and clouds: an allowance of :data:`BUDGET_GAS_CLOUD_ZENITH_DB` at zenith, scaled by the path's length
+  through a layer of height :data:`GAS_CLOUD_LAYER_HEIGHT_M` over a spherical Earth (:func:`slant_path_m`), which
+  is 1/sin(elevation) at high elevations and stays finite at the horizon (ITU-R P.676 gives well under 0.1 dB of
+  zenith gaseous attenuation below 15 GHz outside the 22 GHz water line, and P.840 under about 1 dB of cloud
+  attenuation at 10 GHz even for heavy clouds);
 * the deterministic losses L_add the Remark allows, each with its bound (:data:`DETERMINISTIC_LOSSES_DB`).
 
 The P.838-3 rain over the whole slant path below the rain height without P.618's reduction factors
 (:func:`worst_case_rain_db`, the former budget) stays beside it: the worst case of heavy rain at the default
 frequency, not the budget. P.618's vertical factor can exceed 1 at high frequencies, where the order of the two
-reverses; its method is stated up to :data:`P618_MAX_FREQ_HZ`, and above it (or below 5° of elevation) the budget
-takes the larger of the two. One vectorized function per
-equation, SI units in the names.
+reverses.
+
+P.618's rain method is stated for elevations from 5° and frequencies up to :data:`P618_MAX_FREQ_HZ`. Outside that
+domain the budget's rain term is P.618's at the domain's edge, the elevation raised to 5° and the frequency lowered
+to 55 GHz (:func:`budget_rain_db`): rain attenuation grows as the path lowers and as the frequency rises past 55 GHz
+towards 100 GHz, so the edge value is at most what the rain gives there, and a loss the budget accepts is one the
+atmosphere can produce. The budget is continuous over every wavelength, altitude and radius a scenario accepts (no
+switch between methods), and at most :func:`budget_ceiling_db` (tests/test_atmosphere.py checks both over the
+accepted ranges). One vectorized function per equation, SI units in the names.
 """
 
 from __future__ import annotations
@@ -41,6 +49,11 @@ BUDGET_RAIN_RATE_MMPH = 100.0
 BUDGET_RAIN_HEIGHT_M = 5_500.0
 #: the allowance for gases and clouds at zenith [dB]
 BUDGET_GAS_CLOUD_ZENITH_DB = 1.0
+#: the height of the layer the gas and cloud allowance is spread over [m]: the equivalent height of oxygen's
+#: absorption below 50 GHz (ITU-R P.676-13 Annex 2, about 6 km), above water vapour's (about 2 km) and the clouds'
+GAS_CLOUD_LAYER_HEIGHT_M = 6_000.0
+#: the Earth's mean radius [m], for the slant paths through the atmosphere's layers
+EARTH_RADIUS_M = 6_371_000.0
 #: the exceedance of the rain attenuation [% of an average year]
 BUDGET_EXCEEDANCE_PERCENT = 0.01
 #: L_add of the Remark: name -> (bound [dB], why that bound)
@@ -210,22 +223,58 @@ def worst_case_rain_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_RATE_M
     return rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph) * top / np.sin(np.asarray(elevation_rad))
 
 
-def gas_cloud_allowance_db(elevation_rad, zenith_db=BUDGET_GAS_CLOUD_ZENITH_DB):
-    """The gas (P.676) and cloud (P.840) allowance on the slant path: zenith_db / sin(elevation).
+def slant_path_m(elevation_rad, top_height_m, earth_radius_m=EARTH_RADIUS_M):
+    """Length of the straight path from the ground up to the height ``top_height_m`` at the elevation θ over a
+    spherical Earth of radius R: L = √((R + h)² − R² cos² θ) − R sin θ, written as (2 R h + h²) / (√(2 R h + h² +
+    R² sin² θ) + R sin θ) (no cancellation at any elevation). L = h at zenith, h / sin θ while h ≪ R tan² θ, and
+    √(2 R h + h²) at the horizon.
+
+    Parameters
+    ----------
+    elevation_rad : float or array
+        Elevation θ of the path at the ground, in [0, π/2] [rad].
+    top_height_m : float or array
+        Height h at which the path ends (the top of a layer, or the platform) [m].
+    earth_radius_m : float, optional
+        The Earth's radius R [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        L [m].
+    """
+    el = np.asarray(elevation_rad, dtype=float)
+    h = np.asarray(top_height_m, dtype=float)
+    rad, sin_el = float(earth_radius_m), np.sin(el)
+    rise = 2.0 * rad * h + h * h  # (R + h)² − R², without the cancellation
+    return rise / (np.sqrt(rise + (rad * sin_el) ** 2) + rad * sin_el)
+
+
+def gas_cloud_allowance_db(elevation_rad, zenith_db=BUDGET_GAS_CLOUD_ZENITH_DB, platform_height_m=np.inf,
+                           layer_height_m=GAS_CLOUD_LAYER_HEIGHT_M):
+    """The gas (P.676) and cloud (P.840) allowance on the slant path: ``zenith_db`` over a layer of height
+    ``layer_height_m``, times the path's length through it over the layer's height, the path ending at the platform
+    where it flies lower (:func:`slant_path_m`): ``zenith_db`` / sin θ at high elevations, at most
+    ``zenith_db`` √(2R/h + 1) (about 46 ``zenith_db`` at the horizon for h = 6 km).
 
     Parameters
     ----------
     elevation_rad : float or array
         Elevation of the transmitter seen from the ground θ [rad].
     zenith_db : float, optional
-        The allowance at zenith [dB].
+        The allowance at zenith through the whole layer [dB].
+    platform_height_m : float, optional
+        Height of the transmitter [m].
+    layer_height_m : float, optional
+        Height of the layer the allowance is spread over [m].
 
     Returns
     -------
     numpy.ndarray
         The allowance [dB].
     """
-    return zenith_db / np.sin(np.asarray(elevation_rad, dtype=float))
+    top = np.minimum(np.asarray(platform_height_m, dtype=float), float(layer_height_m))
+    return zenith_db * slant_path_m(elevation_rad, top) / float(layer_height_m)
 
 
 def deterministic_loss_db() -> float:
@@ -239,15 +288,17 @@ def deterministic_loss_db() -> float:
     return float(sum(v for v, _ in DETERMINISTIC_LOSSES_DB.values()))
 
 
-#: the lowest elevation of P.618's rain method [rad]; below it the budget takes the P.838 full-path figure
+#: the lowest elevation of P.618's rain method [rad]; below it the budget takes P.618's value at 5°
 P618_MIN_ELEVATION_RAD = math.radians(5.0)
-#: the highest frequency of P.618's rain method [Hz]; above it the budget takes the larger of the two figures
+#: the highest frequency of P.618's rain method [Hz]; above it the budget takes P.618's value at 55 GHz
 P618_MAX_FREQ_HZ = 55e9
 
 
 def budget_rain_db(freq_hz, elevation_rad, platform_height_m=np.inf):
-    """The rain part of the budget: P.618 at 0.01 % where its method applies (elevation ≥ 5°, frequency up to
-    :data:`P618_MAX_FREQ_HZ`); below 5° the P.838 full-path figure, above that frequency the larger of the two.
+    """The rain part of the budget: P.618 at 0.01 % (:func:`rain_attenuation_p618_db`) at the elevation and
+    frequency clamped to its method's domain, [5°, 90°] and at most :data:`P618_MAX_FREQ_HZ`: at a lower path or a
+    higher frequency the rain attenuates more, so the clamped value is at most the rain there, and the budget stays
+    continuous where the method ends.
 
     Parameters
     ----------
@@ -263,13 +314,31 @@ def budget_rain_db(freq_hz, elevation_rad, platform_height_m=np.inf):
     numpy.ndarray
         The rain attenuation [dB].
     """
-    el = np.asarray(elevation_rad, dtype=float)
-    ok = el >= P618_MIN_ELEVATION_RAD
-    p618 = rain_attenuation_p618_db(freq_hz, np.where(ok, np.minimum(el, math.pi / 2), P618_MIN_ELEVATION_RAD),
-                                    platform_height_m=platform_height_m)
-    full = worst_case_rain_db(freq_hz, el, platform_height_m=platform_height_m)
-    beyond = np.asarray(freq_hz, dtype=float) > P618_MAX_FREQ_HZ
-    return np.where(ok, np.where(beyond, np.maximum(p618, full), p618), full)
+    el = np.clip(np.asarray(elevation_rad, dtype=float), P618_MIN_ELEVATION_RAD, math.pi / 2)
+    freq = np.minimum(np.asarray(freq_hz, dtype=float), P618_MAX_FREQ_HZ)
+    return rain_attenuation_p618_db(freq, el, platform_height_m=platform_height_m)
+
+
+def budget_ceiling_db(freq_hz):
+    """The most the budget can be at frequency ``freq_hz`` on any path [dB]: P.618's 0.01 % rain at the frequency
+    clamped as in :func:`budget_rain_db`, maximized over the method's elevations (a 256-point grid from 5° to 90°,
+    the rain top at the rain height), plus the gas and cloud allowance along a horizontal path through its whole
+    layer, plus the deterministic losses. A statement of what the budget allows, for its tests: no path through the
+    atmosphere is longer than the horizontal one, and no rain heavier than the budget's rain rate is assumed.
+
+    Parameters
+    ----------
+    freq_hz : float
+        Carrier frequency f [Hz].
+
+    Returns
+    -------
+    float
+        The ceiling [dB].
+    """
+    els = np.linspace(P618_MIN_ELEVATION_RAD, math.pi / 2, 256)
+    rain = float(np.max(budget_rain_db(float(freq_hz), els)))
+    return rain + float(gas_cloud_allowance_db(0.0)) + deterministic_loss_db()
 
 
 def attenuation_budget_parts_db(wavelength_m, elevation_rad, platform_height_m=np.inf) -> dict[str, float]:
@@ -291,7 +360,7 @@ def attenuation_budget_parts_db(wavelength_m, elevation_rad, platform_height_m=n
     """
     freq = SPEED_OF_LIGHT_MPS / float(wavelength_m)
     parts = {"rain_p618_0.01pct": float(budget_rain_db(freq, elevation_rad, platform_height_m)),
-             "gases_clouds": float(gas_cloud_allowance_db(elevation_rad))}
+             "gases_clouds": float(gas_cloud_allowance_db(elevation_rad, platform_height_m=platform_height_m))}
     parts.update({name: v for name, (v, _) in DETERMINISTIC_LOSSES_DB.items()})
     parts["total"] = float(sum(parts.values()))
     parts["worst_case_rain_p838_full_path"] = float(worst_case_rain_db(freq, elevation_rad,
@@ -318,5 +387,5 @@ def attenuation_budget_db(wavelength_m, elevation_rad, platform_height_m=np.inf)
         The budget [dB].
     """
     freq = SPEED_OF_LIGHT_MPS / np.asarray(wavelength_m, dtype=float)
-    return budget_rain_db(freq, elevation_rad, platform_height_m) + gas_cloud_allowance_db(elevation_rad) \
-        + deterministic_loss_db()
+    return budget_rain_db(freq, elevation_rad, platform_height_m) \
+        + gas_cloud_allowance_db(elevation_rad, platform_height_m=platform_height_m) + deterministic_loss_db()

@@ -48,7 +48,8 @@ def quantities(self) -> dict[str, dict[str, Any]]:
                                     "formula": "H tan(θ_3dB / 2), θ_3dB² = 41253 deg² / G_t"},
         "attenuation_budget_db": {"value": self.attenuation_budget_db, "unit": "dB", "symbol": "L_max",
                                   "formula": "P.618 rain at 0.01 % + gases/clouds + L_add (polarization, "
-                                             "pointing, implementation), at the elevation atan(H/(r + R_fp))"},
+                                             "pointing, implementation), at the elevation atan(H/r) of the user at the "
+                                             "beam centre, the orbit's centre"},
         **{f"budget_{k}_db": {"value": v, "unit": "dB", "symbol": "L_max part",
                               "formula": "the P.838 full-path worst case, beside the budget (not in it)"
                               if k.startswith("worst") else "a part of the attenuation budget"}
