@@ -54,3 +54,17 @@ def test_each_cli_line_of_the_readme_runs(cmd, comment, tmp_path):
         assert (tmp_path / "recordings" / f"{rid}.rrd").stat().st_size > 0
     if "--show-defaults" in args:
         assert "provenance" in out.stdout or "paper" in out.stdout
+
+
+def test_every_test_the_readme_names_for_what_is_refused_or_rebuilt_exists():
+    """The README's table of what is refused and what is rebuilt names, per row, the test that checks it."""
+    import ast
+
+    text = (ROOT / "README.md").read_text()
+    table = text[text.index("**What is refused and what is rebuilt.**"):]
+    table = table[: table.index("\n\n", table.index("| what |"))]
+    named = re.findall(r"`(test_\w+\.py)::(test_\w+)`", table)
+    assert len(named) >= 10
+    for module, name in named:
+        tree = ast.parse((ROOT / "tests" / module).read_text())
+        assert name in {n.name for n in tree.body if isinstance(n, ast.FunctionDef)}, f"{module}::{name}"
