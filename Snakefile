@@ -42,6 +42,8 @@ rule all:
         "results/single_haps_drop.csv",
         "results/errata/errata_effects.csv",
         "REPRODUCTION.md",
-        # the study pages and the map's tables are targets too: a deleted or damaged one is rebuilt
+        # the study pages, the parts of REPRODUCTION.md and the map's tables are targets too: a deleted or damaged
+        # one is rebuilt
         [f"report/{p}.md" for p in STUDY_PAGES],
+        REPORT_PARTS,
         [f"results/maps/{t}.csv" for t in MAP_TABLES] if MAPS else [],

@@ -32,6 +32,19 @@ def test_yaml_1_1_numerals_are_refused_naming_the_file_and_line(tmp_path, numera
     assert str(path) in msg and "line 2" in msg and kind in msg and repr(numeral) in msg and "\n" not in msg
 
 
+@pytest.mark.parametrize("word", ["yes", "No", "on", "OFF", "y", "n"])
+def test_yaml_1_1_booleans_are_refused(tmp_path, word):
+    path = tmp_path / "s.yaml"
+    path.write_text(f"ao:\n  keep_iterates: {word}\n")
+    if word in ("y", "n"):  # PyYAML reads these as strings already: the option's own check names them
+        assert load_yaml(path)["ao"]["keep_iterates"] == word
+        return
+    with pytest.raises(ScenarioError, match=f"'{word}' .*line 2.* a boolean only in YAML 1.1"):
+        load_yaml(path)
+    path.write_text("a: true\nb: False\nc: 'yes'\n")
+    assert load_yaml(path) == {"a": True, "b": False, "c": "yes"}
+
+
 @pytest.mark.parametrize("text, value", [("45", 45), ("45.0", 45.0), ("0", 0), ("-0.5", -0.5), ("1.5e+7", 1.5e7),
                                          ("0.25", 0.25), ("-3", -3), (".5", 0.5), ("10", 10)])
 def test_plain_decimal_numerals_still_read_as_numbers(tmp_path, text, value):
@@ -128,6 +141,47 @@ def test_a_checksum_file_that_is_not_one_is_named_without_blocking(tmp_path, sid
     assert bad and str(table) in bad and "missing or malformed" in bad
 
 
+def test_a_huge_summary_is_named_not_read(tmp_path):
+    d = _run_folder(tmp_path)
+    with open(d / "summary.json", "wb") as fh:
+        fh.truncate(io.MAX_SUMMARY_BYTES + 1)  # sparse: no disk used
+    lines = R.invalidate_corrupt_runs([d], dry_run=True, out=io_.StringIO())
+    assert len(lines) == 1 and "more than the" in lines[0] and str(d / "summary.json") in lines[0]
+
+
+@pytest.mark.parametrize("which", ["npz", "rrd"])
+def test_an_image_file_or_imaging_recording_that_is_a_fifo_is_named_without_blocking(tmp_path, which):
+    import pandas as pd
+
+    from reproisar.jobs.imaging import corrupt_images
+
+    table, npz, rrd = tmp_path / "r.csv", tmp_path / "r.npz", tmp_path / "r.rrd"
+    io.write_table(pd.DataFrame({"a": [1]}), table)
+    for p in (npz, rrd):
+        p.write_bytes(b"x")
+    target = npz if which == "npz" else rrd
+    target.unlink()
+    os.mkfifo(target)
+    plans = corrupt_images([(table, npz, rrd)])
+    assert len(plans) == 1 and str(npz if which == "npz" else npz) in plans[0].problem
+
+
+def test_a_corrupt_errata_run_is_rebuilt_with_its_table(tmp_path, monkeypatch):
+    """The errata runs are guarded like the sets' runs: a damaged one deletes its summary and the errata table (the
+    same job's target), so that the job reruns."""
+    from reproisar.jobs.guard import guard
+
+    monkeypatch.chdir(tmp_path)
+    results = tmp_path / "results"
+    d = _run_folder(results / "errata")
+    (d / "summary.json").write_text("{}")
+    table = results / "errata" / "errata_effects.csv"
+    io.write_table(__import__("pandas").DataFrame({"a": [1]}), table)
+    lines = guard({}, dry_run=False, results=str(results), errata=["r"])
+    assert any(line.startswith(f"rebuilding {results}/errata/runs/r") for line in lines)
+    assert not (d / "summary.json").exists() and not table.exists()
+
+
 # --------------------------------------------------------------------------- checked up front
 @pytest.fixture
 def in_checkout(monkeypatch):
@@ -139,9 +193,11 @@ def in_checkout(monkeypatch):
     ("maps: {seed: 18446744073709551616}", "maps.seed"),
     ("box: {extra_loss_db: {range: [0, 100]}}", "box.extra_loss_db.range reaches 100 dB"),
     ("box: {extra_loss_db: {range: [0, 17.9]}}", "above the attenuation budget"),
-    ("maps: {points: 100000, batch_size: 100, jobs: 1000, refine: {pairs_per_claim: 2, steps: 20}}", "CPU-h"),
+    ("maps: {points: 100000, batch_size: 100, jobs: 2, refine: {pairs_per_claim: 2, steps: 20}}", "CPU-h"),
     ("maps: {points: 60000, batch_size: 10000, robustness: {neighbours: 10000, candidates: 100}}", "CPU-h"),
-    ("maps: {points: 100000, batch_size: 1}", "design batches"),
+    ("maps: {points: 100000, batch_size: 1}", "jobs"),
+    ("maps: {points: 16, batch_size: 16, jobs: 1000, refine: {steps: 20}}", "jobs"),
+    ("maps: {robustness: {radius: 0.9}}", "maps.robustness.radius"),
     ("scenario_sets: {report: config/physical.yaml}", "'report'"),
 ])
 def test_what_would_fail_or_hang_in_a_job_is_refused_before_any(in_checkout, tmp_path, capsys, body, needle):

@@ -455,8 +455,11 @@ def test_a_failing_job_keeps_the_committed_files(copy_of_built, shared):
             os.utime(tpl, ns=(st.st_atime_ns, st.st_mtime_ns))
     assert out.returncode != 0 and "report_page" in out.stdout + out.stderr
     assert errata.read_bytes() == page_before
-    part = work / "results" / "report" / "summary.md"
-    part.write_text("")  # newer than REPRODUCTION.md: its job reruns, and refuses an empty part
+    from reproisar.output.checked import write_text_with_checksum
+
+    # an empty part with its checksum (as a faulty page builder would write it; a damaged part the guard rebuilds),
+    # newer than REPRODUCTION.md: its job reruns, and refuses an empty part
+    write_text_with_checksum(work / "results" / "report" / "summary.md", "")
     out = snakemake(work, "-c2", "REPRODUCTION.md")
     assert out.returncode != 0 and "an empty report part" in out.stdout + out.stderr
     assert (work / "REPRODUCTION.md").read_bytes() == repro_before

@@ -63,7 +63,7 @@ rule reproduction:
     """REPRODUCTION.md: the summary and the figure-by-figure pages, concatenated (nothing rendered here)."""
     input:
         lib("reproduction.py"),
-        parts=["results/report/summary.md", "results/report/figures.md"],
+        parts=REPORT_PARTS,
         pages=[f"report/{p}.md" for p in STUDY_PAGES],
     output:
         update("REPRODUCTION.md"),

@@ -236,14 +236,28 @@ BEYOND_ASKED = any(
 )
 
 
-def committed_outputs():
-    """Every committed output this invocation's targets write, each with its checksum beside it (the guard checks
-    them, and a damaged one is rebuilt): every set's figures, the map's figures and page, the report's study pages,
-    REPRODUCTION.md, and (when a beyond target is named, :data:`BEYOND_ASKED`) BEYOND.md with its figures."""
+#: the two parts REPRODUCTION.md is concatenated from (rule reproduction)
+REPORT_PARTS = ["results/report/summary.md", "results/report/figures.md"]
+
+
+def checked_outputs():
+    """Every output this invocation's targets write with its checksum beside it (the guard checks them, and a
+    damaged one is rebuilt): the committed ones (every set's figures, the map's figures and page, the report's
+    study pages, REPRODUCTION.md, and, when a beyond target is named, :data:`BEYOND_ASKED`, BEYOND.md with its
+    figures), the parts of REPRODUCTION.md and each set's verdicts beside its figures."""
     figs = [f"{ROOTS[s]['figures']}/{f}.{e}" for s in SETS for f in [*FIGURES, "imaging"] for e in ("png", "pdf")]
     maps = [f"figures/maps/{f}.{e}" for f in ("verdict_count", "boundaries") for e in ("png", "pdf")] if MAPS else []
     beyond = ["BEYOND.md", *BEYOND_FIGURES.values()] if BEYOND_ASKED else []
-    return [*figs, *maps, *(f"report/{p}.md" for p in STUDY_PAGES), "REPRODUCTION.md", *beyond]
+    verdicts = [f"{ROOTS[s]['verdicts']}/{f}.html" for s in SETS for f in FIGURES]
+    return [
+        *figs,
+        *maps,
+        *(f"report/{p}.md" for p in STUDY_PAGES),
+        "REPRODUCTION.md",
+        *beyond,
+        *REPORT_PARTS,
+        *verdicts,
+    ]
 
 
 def batch_mem_mb(s, run_ids):

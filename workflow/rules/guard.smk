@@ -17,8 +17,9 @@ if workflow.is_main_process:
             records=[MAP_RECORD] if MAPS and not _adopting else [],
             map_sets=MAP_SETS if not _adopting else {},
             map_seed=MAPS.get("seed") if MAPS else None,
-            committed=committed_outputs(),
+            checked=checked_outputs(),
             records_missing_ok=MAP_DRAWING,
+            errata=ERRATA,
         )
     except GuardError as exc:
         print(f"error: guard: {exc}", file=sys.stderr)

@@ -46,6 +46,13 @@ class _UniqueKeyLoader(yaml.SafeLoader):
         return value
 
 
+    def construct_yaml_bool(self, node):
+        if str(node.value).lower() not in ("true", "false"):  # yes/no/on/off: booleans only in YAML 1.1
+            raise yaml.constructor.ConstructorError(
+                None, None, f"{node.value!r} (line {node.start_mark.line + 1}) is a boolean only in YAML 1.1 (a "
+                "string in YAML 1.2): write true or false, or quote it for the text", node.start_mark)
+        return super().construct_yaml_bool(node)
+
     def construct_yaml_float(self, node):
         _refuse_yaml11_numeral(node, integer=False)
         return super().construct_yaml_float(node)
@@ -71,6 +78,7 @@ def _refuse_yaml11_numeral(node, integer: bool) -> None:
 
 _UniqueKeyLoader.add_constructor("tag:yaml.org,2002:int", _UniqueKeyLoader.construct_yaml_int)
 _UniqueKeyLoader.add_constructor("tag:yaml.org,2002:float", _UniqueKeyLoader.construct_yaml_float)
+_UniqueKeyLoader.add_constructor("tag:yaml.org,2002:bool", _UniqueKeyLoader.construct_yaml_bool)
 
 
 def _expanded_nodes(node, memo=None) -> int:
@@ -123,7 +131,8 @@ def load_yaml(path: str | Path):
     """Parse a YAML file; every failure is a one-line :class:`ScenarioError` naming the file.
 
     Duplicate keys are refused, and so are the numerals only YAML 1.1 reads as numbers (sexagesimal ``1:30``,
-    hexadecimal ``0x2d``, binary, octal ``017``, digit groups ``4_5``). Note that YAML 1.1 reads ``1.5e7`` (no dot)
+    hexadecimal ``0x2d``, binary, octal ``017``, digit groups ``4_5``) and the words only it reads as booleans
+    (``yes``, ``no``, ``on``, ``off``). Note that YAML 1.1 reads ``1.5e7`` (no dot)
     as a string; the scenario and config checks then name the parameter and say so.
 
     Parameters

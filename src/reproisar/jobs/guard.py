@@ -36,18 +36,20 @@ def check_map_sets(record: str, set_yamls: Mapping[str, Any], seed: int) -> None
 
 def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str = "results",
           records: Sequence[str] = (), map_sets: Mapping[str, Any] | None = None,
-          map_seed: int | None = None, committed: Sequence[str] = (), records_missing_ok: bool = False) -> list[str]:
+          map_seed: int | None = None, checked: Sequence[str] = (), records_missing_ok: bool = False,
+          errata: Sequence[str] = ()) -> list[str]:
     """Invalidate what the tree of the scenario sets ``set_cfgs`` (set -> its validated config) holds corrupt,
     after checking that every folder the rebuilds write is writable (one line naming it otherwise, nothing
     deleted):
 
-    - a run folder whose files disagree with the checksums in its summary.json, or whose recording does not
-      read back;
+    - a run folder (of each set, and of the ``errata`` variants) whose files disagree with the checksums in its
+      summary.json, or whose recording does not read back;
     - a run's images: an edited or partial image file or a swapped recording reruns that run's imaging;
     - an edited table (its checksum, written beside it, differs), in every folder of ``results`` that holds a
       table, the run folders aside;
-    - a committed output of ``committed`` (the figures, the report pages, REPRODUCTION.md, BEYOND.md) that is
-      truncated or edited (its checksum, committed beside it, differs, or is missing).
+    - an output of ``checked`` written with its checksum beside it (the committed figures, report pages,
+      REPRODUCTION.md and BEYOND.md, whose checksums are committed too; the parts of REPRODUCTION.md; the verdict
+      pages) that is truncated or edited (its checksum differs, or is missing).
 
     ``records`` are committed tables that jobs read and no rule rebuilds (the claim map's record): one missing, or
     present and disagreeing with its checksum, is :class:`~reproisar.jobs.verify.GuardError` naming it, in every
@@ -76,9 +78,14 @@ def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str
         plans += R.corrupt_runs([f"{roots['runs']}/{r}" for r in ids],
                                 {f"{roots['runs']}/{r}": f"{roots['recordings']}/{r}.rrd" for r in ids},
                                 downstream=roots["check"], writes=writes)
+    if errata:  # the errata runs: one job writes them, their recordings and their table
+        runs = [f"{results}/errata/runs/{v}" for v in errata]
+        plans += R.corrupt_runs(runs, {d: f"recordings/errata/{Path(d).name}.rrd" for d in runs},
+                                downstream=f"{results}/errata/errata_effects.csv",
+                                writes={d: [*runs, f"{results}/errata/runs", "recordings/errata"] for d in runs})
     plans += I.corrupt_images(
         [(f"{S.roots(s)['imaging']}/{r}.csv", f"{S.roots(s)['imaging']}/{r}.npz",
           f"{S.roots(s)['recordings']}/imaging/{r}.rrd") for s, cfg in set_cfgs.items() for r in C.imaged_run_ids(cfg)])
     plans += R.edited_tables(R.table_folders(results))
-    plans += R.damaged_committed(committed)
+    plans += R.damaged_committed(checked)
     return R.apply_rebuilds(plans, dry_run)

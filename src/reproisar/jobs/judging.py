@@ -11,6 +11,7 @@ from typing import Any, Mapping
 import pandas as pd
 
 from ..output import io
+from ..output.checked import write_text_with_checksum
 from ..output.figures import FIGURES
 from ..study.claims import CLAIM_TABLES, evaluate
 
@@ -40,9 +41,8 @@ def make_claims(cfg: Mapping[str, Any], table_dir, out_csv, verdict_dir=None, sc
     df.insert(0, "scenario_set", scenario_set)
     io.write_table(df, out_csv)
     if verdict_dir is not None:
-        Path(verdict_dir).mkdir(parents=True, exist_ok=True)
         for stem in FIGURES:
-            (Path(verdict_dir) / f"{stem}.html").write_text(verdicts_html(df, stem))
+            write_text_with_checksum(Path(verdict_dir) / f"{stem}.html", verdicts_html(df, stem))
     return df
 
 

@@ -48,16 +48,17 @@ def validated_workflow_config(config: dict, base_dir: str | Path) -> tuple[dict,
 
 def _check_map_size(m: Mapping, origin: str) -> None:
     """A map estimated to take more than :data:`reproisar.study.map_refine.MAX_MAP_CPU_S` (from the per-point cost in
-    docs/benchmarks.md), or with more design batches than a DAG builds in reasonable time, is refused."""
+    docs/benchmarks.md), or with more jobs than a DAG builds in reasonable time, is refused."""
     if not m:
         return
-    from ..study.map_refine import MAP_POINT_CPU_S, MAX_MAP_BATCHES, MAX_MAP_CPU_S, map_size
+    from ..study.map_refine import MAP_POINT_CPU_S, MAX_MAP_CPU_S, MAX_MAP_JOBS, map_size
 
-    points, batches = map_size(m)
-    if batches > MAX_MAP_BATCHES:
-        raise C.ConfigError(f"{origin}: maps.points / maps.batch_size = {batches} design batches, more than the "
-                            f"{MAX_MAP_BATCHES} jobs a map's design may have (the DAG alone would take minutes to "
-                            "build): raise maps.batch_size")
+    points, jobs = map_size(m)
+    if jobs > MAX_MAP_JOBS:
+        raise C.ConfigError(f"{origin}: maps: {jobs} jobs (maps.points / maps.batch_size design batches, and maps.jobs "
+                            "per refinement step, robustness round and the dependence stage), more than the "
+                            f"{MAX_MAP_JOBS} a map may have (the DAG alone would take minutes to build): raise "
+                            "maps.batch_size or lower maps.jobs")
     if points * MAP_POINT_CPU_S > MAX_MAP_CPU_S:
         raise C.ConfigError(f"{origin}: maps: up to {points} points (design, refinement, robustness and dependence) "
                             f"at about {MAP_POINT_CPU_S} CPU-s each (docs/benchmarks.md) is an estimated "

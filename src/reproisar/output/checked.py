@@ -63,6 +63,16 @@ def save_figure(fig, path: str | Path, **savefig_kwargs) -> None:
     write_with_checksum(path, buf.getvalue())
 
 
+def file_digest(path: str | Path) -> tuple[int, str]:
+    """(size [bytes], SHA-256 hex digest) of a file, read in blocks (a huge file is hashed, not held in memory)."""
+    h, n = hashlib.sha256(), 0
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+            n += len(block)
+    return n, h.hexdigest()
+
+
 def file_problem(path: str | Path) -> str | None:
     """Why a file written by :func:`write_with_checksum` cannot be used (missing, or its checksum file missing,
     malformed, or differing from the file: edited or truncated), or None."""
@@ -77,11 +87,7 @@ def file_problem(path: str | Path) -> str | None:
         size = int(size)
     except (OSError, ValueError, UnicodeDecodeError):  # missing, unreadable, or a size that is not an integer
         return f"{path}: its checksum file {side.name} is missing or malformed (edited, or an older version)"
-    h, n = hashlib.sha256(), 0
-    with open(path, "rb") as fh:
-        for block in iter(lambda: fh.read(1 << 20), b""):
-            h.update(block)
-            n += len(block)
-    if n != size or h.hexdigest() != digest:
+    n, got = file_digest(path)
+    if n != size or got != digest:
         return f"{path}: {n} bytes whose SHA-256 differs from the {size} bytes recorded in {side.name}: edited"
     return None

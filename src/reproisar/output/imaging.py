@@ -54,6 +54,8 @@ def write_images(images: Mapping[str, CpiImage], path: str | Path) -> Path:
 
 def read_images(path: str | Path, pixels: int | None = None) -> dict[str, dict[str, np.ndarray]]:
     """cpi -> {image_db, range_axis_m, azimuth_axis_m}; :class:`ImagingOutputError` names what is wrong."""
+    if not Path(path).is_file():  # missing, a folder, or a FIFO (which np.load would block on)
+        raise ImagingOutputError(f"{path}: missing or not a regular file; rerun it")
     try:
         with np.load(path, allow_pickle=False) as z:
             out = {w: {k: z[f"{w}_{k}"] for k in ("image_db", "range_axis_m", "azimuth_axis_m")} for w in CPIS}
@@ -102,22 +104,22 @@ def write_imaging_recording(path: str | Path, run_id: str, uav_with_start_m: np.
     final = Path(path)
     final.parent.mkdir(parents=True, exist_ok=True)
     tmp = final.with_name(f".{final.name}.tmp{os.getpid()}")
-    rec = rr.RecordingStream("reproisar", recording_id=run_id)
-    rec.save(str(tmp))
-    rec.log("/world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-    rec.log("/world/uav/trajectory", rr.LineStrips3D([uav_with_start_m], colors=[[30, 30, 30]]), static=True)
-    for w in CPIS:
-        c = images[w]
-        rec.log(f"/world/imaging/{w}/aperture", rr.LineStrips3D([c.aperture_m], colors=[[250, 150, 0]],
-                                                                   radii=[1.5]), static=True)
-        rec.log(f"/world/imaging/{w}/targets", rr.Points3D(c.targets_m, colors=[[230, 30, 30]], radii=[0.5]),
-                static=True)
-        rec.log(f"/imaging/{w}/psf_db", rr.Tensor(c.image_db, dim_names=["range", "azimuth"]), static=True)
-        gray = np.clip((c.image_db - DB_FLOOR) / -DB_FLOOR * 255, 0, 255).astype(np.uint8)
-        rec.log(f"/imaging/{w}/psf", rr.Image(gray), static=True)
-    rec.flush()
-    rec.disconnect()
-    try:
+    try:  # a full disk, a failed read-back: no temporary file left behind
+        rec = rr.RecordingStream("reproisar", recording_id=run_id)
+        rec.save(str(tmp))
+        rec.log("/world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+        rec.log("/world/uav/trajectory", rr.LineStrips3D([uav_with_start_m], colors=[[30, 30, 30]]), static=True)
+        for w in CPIS:
+            c = images[w]
+            rec.log(f"/world/imaging/{w}/aperture", rr.LineStrips3D([c.aperture_m], colors=[[250, 150, 0]],
+                                                                       radii=[1.5]), static=True)
+            rec.log(f"/world/imaging/{w}/targets", rr.Points3D(c.targets_m, colors=[[230, 30, 30]], radii=[0.5]),
+                    static=True)
+            rec.log(f"/imaging/{w}/psf_db", rr.Tensor(c.image_db, dim_names=["range", "azimuth"]), static=True)
+            gray = np.clip((c.image_db - DB_FLOOR) / -DB_FLOOR * 255, 0, 255).astype(np.uint8)
+            rec.log(f"/imaging/{w}/psf", rr.Image(gray), static=True)
+        rec.flush()
+        rec.disconnect()
         back = verify_imaging_recording(tmp, {w: images[w].image_db.shape for w in CPIS})
         for w in CPIS:
             if not np.array_equal(back[w], images[w].image_db):

@@ -20,6 +20,7 @@ from ..study.record import RunRecord, clean_tree
 from .checked import atomic_write as _atomic_write
 from .checked import (
     checksum_path,  # noqa: F401 - where a table's checksum lives, for the readers of this module
+    file_digest,
     file_problem,
     write_with_checksum,
 )
@@ -76,12 +77,19 @@ def write_run(record: RunRecord, outdir: str | Path) -> dict[str, Path]:
     return paths
 
 
+#: the largest summary.json read [bytes]: a run's summary is a few kB
+MAX_SUMMARY_BYTES = 16 << 20
+
+
 def verify_run(run_dir: str | Path) -> dict[str, Any]:
     """The run's summary, after checking every file it records; :class:`RunOutputError` names the file."""
     d = Path(run_dir)
     for f in ("summary.json", "scenario.json", "history.csv", "slots.csv"):
         if not (d / f).is_file() or (d / f).stat().st_size == 0:
             raise RunOutputError(f"{d / f}: missing or empty (the run did not finish; rerun it)")
+    if (d / "summary.json").stat().st_size > MAX_SUMMARY_BYTES:
+        raise RunOutputError(f"{d / 'summary.json'}: {(d / 'summary.json').stat().st_size} bytes, more than the "
+                             f"{MAX_SUMMARY_BYTES} a run summary may have: not one this project writes; rerun the run")
     try:
         summary = json.loads((d / "summary.json").read_text(encoding="utf-8"))
     except (ValueError, UnicodeDecodeError) as exc:
@@ -97,14 +105,14 @@ def verify_run(run_dir: str | Path) -> dict[str, Any]:
         raise RunOutputError(f"{d / 'summary.json'}: its values do not match its own checksum ({SELF_KEY}): "
                              "edited, or written by an older version; rerun the run")
     for name, rec in files.items():
-        data = (d / name).read_bytes()
+        size, digest = file_digest(d / name)
         try:
-            ok = len(data) == rec["bytes"] and hashlib.sha256(data).hexdigest() == rec["sha256"]
+            ok = size == rec["bytes"] and digest == rec["sha256"]
             expected = f"{rec['bytes']} bytes ({rec['rows']} rows)"
         except (KeyError, TypeError):
             raise RunOutputError(f"{d / 'summary.json'}: malformed record of {name}; rerun the run") from None
         if not ok:
-            raise RunOutputError(f"{d / name}: {len(data)} bytes whose SHA-256 differs from the {expected} "
+            raise RunOutputError(f"{d / name}: {size} bytes whose SHA-256 differs from the {expected} "
                                  "recorded in summary.json: truncated or edited")
     try:
         read_scenario(d / "scenario.json")

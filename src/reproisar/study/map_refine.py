@@ -115,16 +115,19 @@ def layout(map_cfg: Mapping[str, Any]) -> dict[str, int]:
 MAP_POINT_CPU_S = 6.3
 #: the most a map may be estimated to take [CPU-s]: a day on 2 cores
 MAX_MAP_CPU_S = 48 * 3600.0
-#: the most design batches (jobs) a map may have: the DAG of 10 000 jobs takes minutes to build
-MAX_MAP_BATCHES = 2000
+#: the most jobs a map may have (its design batches and its stages' jobs): a DAG of 10 000 jobs takes minutes to
+#: build
+MAX_MAP_JOBS = 2000
 
 
 def map_size(map_cfg: Mapping[str, Any]) -> tuple[int, int]:
-    """(the most points the map judges, its design batches): the design, every refinement round's pairs, every
-    robustness round's neighbours and the dependence moves (:func:`layout`)."""
+    """(the most points the map judges, its jobs): the design, every refinement round's pairs, every robustness
+    round's neighbours and the dependence moves (:func:`layout`); the design's batches and ``jobs`` per refinement
+    round, robustness round and the dependence stage."""
     at = layout(map_cfg)
     points = at["first_later_robust"] + (at["robust_rounds"] - 1) * at["robust_slots"]
-    return points, -(-int(map_cfg["points"]) // int(map_cfg["batch_size"]))
+    batches = -(-int(map_cfg["points"]) // int(map_cfg["batch_size"]))
+    return points, batches + at["jobs"] * (at["steps"] + at["robust_rounds"] + 1)
 
 
 def robust_first(map_cfg: Mapping[str, Any], round_: int) -> int:
