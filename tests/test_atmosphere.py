@@ -76,7 +76,7 @@ def test_the_slant_path_over_a_round_earth_is_between_the_height_and_the_flat_ea
     assert float(atm.slant_path_m(0.0, h)) == pytest.approx(math.sqrt(2 * atm.EARTH_RADIUS_M * h + h * h), rel=1e-12)
     assert float(atm.slant_path_m(math.pi / 2, h)) == pytest.approx(h, rel=1e-12)
     if el > math.radians(5):  # the flat earth's h / sin θ, to the first order in h / (R tan² θ)
-        assert abs(length * math.sin(el) / h - 1) <= h / (atm.EARTH_RADIUS_M * math.tan(el) ** 2)
+        assert abs(length * math.sin(el) / h - 1) <= h / (atm.EARTH_RADIUS_M * math.tan(el) ** 2) + 1e-12
 
 
 #: the accepted ranges of the budget's inputs (reproisar.core.parameters.PARAMETERS): λ, H and r

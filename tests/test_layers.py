@@ -29,7 +29,7 @@ def _layer(module: str) -> int | None:
     parts = module.split(".")
     if parts[0] != "reproisar" or len(parts) == 1:
         return None  # third-party, or the package root (its __version__)
-    if parts[1] == "__main__":
+    if parts[1] in ("__main__", "api"):
         return len(LAYERS)
     return LAYERS.index(parts[1]) if parts[1] in LAYERS else None  # e.g. reproisar.__version__
 
@@ -54,12 +54,21 @@ def _imports(path: Path, root: Path = SRC.parent):
 
 
 MODULES = sorted(p for p in SRC.rglob("*.py"))
+#: the modules above every layer: the command line, and the public face that names what the examples use
+TOP = ("__main__.py", "api.py")
+
+
+def test_nothing_in_the_package_imports_its_public_face():
+    """reproisar.api only gathers names for users: a module importing it would run the layers backwards."""
+    for path in MODULES:
+        assert "reproisar.api" not in set(_imports(path)), path
 
 
 @pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(SRC)))
 def test_imports_point_one_way(path):
     rel = path.relative_to(SRC)
-    own = len(LAYERS) if rel.name == "__main__.py" else (None if len(rel.parts) == 1 else LAYERS.index(rel.parts[0]))
+    # the command line and the public face (reproisar.api) sit above every layer
+    own = len(LAYERS) if rel.name in TOP else (None if len(rel.parts) == 1 else LAYERS.index(rel.parts[0]))
     if own is None:  # the package root: it may import only core (Scenario) and its version
         assert all(_layer(m) in (None, 0) for m in _imports(path)), path
         return
@@ -71,7 +80,7 @@ def test_imports_point_one_way(path):
 def test_every_module_is_in_a_layer_and_short():
     for path in MODULES:
         rel = path.relative_to(SRC)
-        assert len(rel.parts) == 1 and rel.name in ("__init__.py", "__main__.py") or rel.parts[0] in LAYERS, rel
+        assert len(rel.parts) == 1 and rel.name in ("__init__.py", *TOP) or rel.parts[0] in LAYERS, rel
         assert code_lines(path) <= MAX_LINES, f"{rel} is over {MAX_LINES} lines of code"
 
 
