@@ -228,7 +228,7 @@ BEYOND_FIGURES = {k: f"figures/beyond/{k}.png" for k in ("multistart", "long_ape
 
 #: True when this invocation draws or adopts a claim map (which needs no committed record yet)
 MAP_DRAWING = any(a in ("maps", "map_adopt") or a.startswith("results/maps/points") for a in sys.argv[1:])
-#: True when this invocation names a target of the studies beyond the paper (rule beyond and its outputs): only
+#: True when this invocation names a target of the studies beyond the paper (the beyond target and its outputs): only
 #: then does the guard check BEYOND.md and its figures, which the default target does not rebuild
 BEYOND_ASKED = any(
     a in ("beyond", "beyond_report", "beyond_figures", "BEYOND.md") or a.startswith("figures/beyond/")
