@@ -92,7 +92,7 @@ def fig3_monotone(t: pd.DataFrame) -> Outcome:
     quotes=((1071, "the sum rate monotonically increases"),),
     kind=DISCRIMINATING,
     reason="whether (P8)'s surrogate ever proposes a step the true objective rejects",
-    demonstrations=("link_budget", "candidate_403"),
+    demonstrations=("documented_defaults", "near_start_slow_haps_low_floor"),
 )
 def fig3_monotone_unguarded(t: pd.DataFrame) -> Outcome:
     u = _variant(t, "unguarded")
@@ -111,7 +111,7 @@ def fig3_monotone_unguarded(t: pd.DataFrame) -> Outcome:
     quotes=((1071, "converges after approximately five iterations"),),
     kind=DISCRIMINATING,
     reason="the stopping tolerance ξ and the start; at the paper's ξ the count differs (evidence)",
-    demonstrations=("link_budget", "candidate_139"),
+    demonstrations=("documented_defaults", "wide_orbit_weak_link_low_floor"),
     changes=((2, "converged in 3..8 iterations at the config's ξ",
              "unchanged, with the iterations at the paper's ξ = 1e-10 reported beside the verdict",
              "converges after approximately five iterations (l. 1071)"),),
@@ -141,7 +141,7 @@ def fig3_five_iterations(t: pd.DataFrame) -> Outcome:
     kind=DISCRIMINATING,
     reason=("as fig3_monotone_unguarded and fig3_five_iterations together: whether Algorithm 1 as printed ever "
             "accepts a step the true objective rejects, and how many iterations the start needs"),
-    demonstrations=("link_budget", "candidate_403"),
+    demonstrations=("documented_defaults", "near_start_slow_haps_low_floor"),
 )
 def fig3_stable_and_fast(t: pd.DataFrame) -> Outcome:
     u = _variant(t, "unguarded")
@@ -163,7 +163,7 @@ def fig3_stable_and_fast(t: pd.DataFrame) -> Outcome:
     quotes=((1085, "as the sensing time increases from 20s to 40s, the UAV spans a larger horizontal range"),),
     kind=DISCRIMINATING,
     reason="the start and the orbit: a longer T need not leave a larger bounding box",
-    demonstrations=("link_budget", "candidate_58"),
+    demonstrations=("documented_defaults", "far_start_small_orbit_weak_link_high_floor"),
 )
 def fig4_range(t: pd.DataFrame) -> Outcome:
     return _grows(t, ("x_m", "y_m"))
@@ -176,7 +176,7 @@ def fig4_range(t: pd.DataFrame) -> Outcome:
     quotes=((1085, "Correspondingly, the ground projections (red curves) expand"),),
     kind=DISCRIMINATING,
     reason="as fig4_range, for the beam centres",
-    demonstrations=("link_budget", "candidate_58"),
+    demonstrations=("documented_defaults", "far_start_small_orbit_weak_link_high_floor"),
 )
 def fig4_projection_expands(t: pd.DataFrame) -> Outcome:
     return _grows(t, ("beam_x_m", "beam_y_m"))
@@ -191,7 +191,7 @@ def fig4_projection_expands(t: pd.DataFrame) -> Outcome:
             (1085, "rather than by simply extending a previously optimized path"),),
     kind=DISCRIMINATING,
     reason="whether the optimum for T1 is the beginning of the optimum for T2",
-    demonstrations=("link_budget", "candidate_18"),
+    demonstrations=("documented_defaults", "far_low_start_slow_haps_low_floor"),
 )
 def fig4_distinct_shapes(t: pd.DataFrame) -> Outcome:
     ok_t = _ok(t)
@@ -219,7 +219,7 @@ def fig4_distinct_shapes(t: pd.DataFrame) -> Outcome:
     kind=DISCRIMINATING,
     reason=("the start against the orbit: a start near the orbit centre with a fast HAPs bends the beam centre's "
             "path into about half a circle; a far start gives a nearly straight dash"),
-    demonstrations=("near_start_fast_haps", "link_budget"),
+    demonstrations=("near_start_fast_haps", "documented_defaults"),
     reading=("'approximately' read as the strength word 'small'",
              "the beam-centre projection is not close to half a circle"),
 )
@@ -245,7 +245,7 @@ def fig4_semicircular(t: pd.DataFrame) -> Outcome:
     kind=DISCRIMINATING,
     reason=("whether the longer optimum keeps flying: where the UAV can loiter near its best beam point the 40 s "
             "path can be shorter than the 30 s one"),
-    demonstrations=("link_budget", "candidate_58"),
+    demonstrations=("documented_defaults", "far_start_small_orbit_weak_link_high_floor"),
 )
 def fig4_longer_paths(t: pd.DataFrame) -> Outcome:
     ok_t = _ok(t)
@@ -269,7 +269,7 @@ def fig4_longer_paths(t: pd.DataFrame) -> Outcome:
                     "demonstrates the correctness of the three-dimensional trajectory planning")),),
     kind=DISCRIMINATING,
     reason="whether C4 or C6 binds: the objective depends on z only through the beam centre",
-    demonstrations=("kappa_1.2_far_weak", "link_budget"),
+    demonstrations=("kappa_1.2_far_weak", "documented_defaults"),
     reading=(("'clearly demonstrates the correctness of the three-dimensional trajectory planning' read as: "
               "planning the altitude pays, holding it at z_0 costs a clear share of the rate"),
              "the third dimension is not needed here: a fixed-altitude trajectory does as well"),
@@ -301,7 +301,7 @@ def fig4_altitude_matters(t: pd.DataFrame) -> Outcome:
                     "received by the UAV")),),
     kind=DISCRIMINATING,
     reason="where the scene lies against the HAPs beam (aimed at the communication-only user)",
-    demonstrations=("link_budget", "candidate_58"),
+    demonstrations=("documented_defaults", "far_start_small_orbit_weak_link_high_floor"),
 )
 def fig4_scene_in_beam(t: pd.DataFrame) -> Outcome:
     ok_t = _ok(t).dropna(subset=["scene_off_boresight_rad"]) if "scene_off_boresight_rad" in t else t.iloc[:0]

@@ -63,7 +63,7 @@ def _resolvable_drops(f: pd.DataFrame, col: str, gap_col: str | None) -> tuple[n
                     "communication-only case")),),
     kind=DISCRIMINATING,
     reason="the communication-only user's distance to the HAPs nadir against the beam centre's",
-    demonstrations=("candidate_248", "kappa_1.2_far_weak"),
+    demonstrations=("far_start_wide_orbit_slow_haps_low_floor", "kappa_1.2_far_weak"),
 )
 def fig5_beats_comm_only(t: pd.DataFrame) -> Outcome:
     return _beats(t, 0.0)  # 'surpasses': any gain
@@ -78,7 +78,7 @@ def fig5_beats_comm_only(t: pd.DataFrame) -> Outcome:
                     "projection of the HAPs")),),
     kind=DISCRIMINATING,
     reason="the communication-only user's placement and the UAV's reach",
-    demonstrations=("link_budget", "candidate_58"),
+    demonstrations=("documented_defaults", "far_start_small_orbit_weak_link_high_floor"),
 )
 def fig5_user_nearer_nadir(t: pd.DataFrame) -> Outcome:
     f = _feasible(t)
@@ -99,7 +99,7 @@ def fig5_user_nearer_nadir(t: pd.DataFrame) -> Outcome:
                     "aperture time exceeds a certain threshold, further extensions yield negligible improvement")),),
     kind=DISCRIMINATING,
     reason="the user SNR at P_max: the closed form (T/δ) B log2(1 + a E^s/T) saturates only on a weak link",
-    demonstrations=("weak_link", "link_budget"),
+    demonstrations=("weak_link", "documented_defaults"),
     decided_by=("user_snr_at_pmax_db", -1),
 )
 def fig5_rises_then_saturates(t: pd.DataFrame) -> Outcome:
@@ -155,7 +155,7 @@ def fig5_saturation_from_c9(t: pd.DataFrame) -> Outcome:
     quotes=((1105, "with the ISARAC system consistently maintaining a clear advantage across the entire range"),),
     kind=DISCRIMINATING,
     reason="as fig5_beats_comm_only, with the 'clear' threshold",
-    demonstrations=("candidate_248", "link_budget"),
+    demonstrations=("far_start_wide_orbit_slow_haps_low_floor", "documented_defaults"),
     changes=((1, "ISARAC > communication-only at every P_max (any positive gain)",
              "ISARAC ≥ (1 + 1 %) × communication-only at every P_max ('clear')",
              "consistently maintaining a clear advantage across the entire range (l. 1105)"),),
@@ -181,7 +181,7 @@ def fig6_beats_comm_only(t: pd.DataFrame) -> Outcome:
             "the knee C9 fixes the energy and the communication-only rate (a fixed user, nearly equal a_n) is "
             "flat: where C4 makes every point below the knee infeasible (a far start with a high floor), the "
             "rates do not improve"),
-    demonstrations=("link_budget", "strong_far_60W"),
+    demonstrations=("documented_defaults", "strong_far_60W"),
     changes=((1, "(no claim)",
              "communication-only rate nondecreasing in P_max and rising overall",
              "the sum rate of both systems improves (l. 1105)"),
@@ -218,7 +218,7 @@ def fig6_both_improve(t: pd.DataFrame) -> Outcome:
     reason=("above the knee E^s/T the energy is fixed and a larger cap only lets the water-filling move E^s "
             "between slots whose a_n differ by the spread of d_H,n: a second-order gain that stays under the "
             "'small' threshold on strong links and near starts, and passes it where the spread is large"),
-    demonstrations=("link_budget", "candidate_58"),
+    demonstrations=("documented_defaults", "far_start_small_orbit_weak_link_high_floor"),
     changes=((3, "nondecreasing to 1e-6 of the rate, and the gain above 50 W < 10 % of the gain up to it",
              "the same saturation test, drops judged as in fig6_both_improve",
              "the performance gain begins to saturate (l. 1106)"),),
@@ -249,7 +249,7 @@ def fig6_rises_then_saturates(t: pd.DataFrame) -> Outcome:
     reason=("whether the low-power points are feasible (C4 with a far start and a high floor); where they are, P "
             "≡ P_max below the knee (Prop. 1) and the gain is that of log(1 + a P): a few % on the strongest "
             "links of the box, tens of % on weak ones"),
-    demonstrations=("link_budget", "candidate_58"),
+    demonstrations=("documented_defaults", "far_start_small_orbit_weak_link_high_floor"),
 )
 def fig6_rapid_low_power(t: pd.DataFrame) -> Outcome:
     low = t[t.p_max_w <= KNEE_P_MAX_W].sort_values("p_max_w")

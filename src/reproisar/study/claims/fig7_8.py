@@ -77,7 +77,7 @@ def fig7_hugs_cap(t: pd.DataFrame, p_values=(45.0, 50.0)) -> Outcome:
                     "constraint) and $C8$")),),
     kind=DISCRIMINATING,
     reason="whether a sensing floor reaches P_max at 45 or 50 W (near the C4 feasibility edge)",
-    demonstrations=("candidate_58", "link_budget"),
+    demonstrations=("far_start_small_orbit_weak_link_high_floor", "documented_defaults"),
     decided_by=("floor_scale_db", +1),
     depends_on=fig7_hugs_cap,
     reading=(("'mainly governed by C4 (the SNR constraint) and C8' read as: C4 binds in some slot at 45 and 50 W, "
@@ -137,7 +137,7 @@ def fig7_c9_binds(t: pd.DataFrame, p_values=(55.0, 60.0)) -> Outcome:
             (1122, "the system must dynamically regulate its transmit power over time"),),
     kind=DISCRIMINATING,
     reason="the spread of 1/a_n: the water-filled power varies only on a weak link",
-    demonstrations=("kappa_1.2_far_weak", "link_budget"),
+    demonstrations=("kappa_1.2_far_weak", "documented_defaults"),
     decided_by=("user_snr_at_pmax_db", -1),
     changes=((1, "max P < P_max (never touching the cap) and (max − min)/mean ≥ 5 %",
              ("fewer than 90 % of slots within 1 % of P_max (not 'throughout', the complement of 'almost always') "
@@ -169,7 +169,7 @@ def fig7_varies_below_cap(t: pd.DataFrame, p_values=(55.0, 60.0)) -> Outcome:
     kind=DISCRIMINATING,
     reason=("whether a sensing floor reaches the water-filled power in some slot at 55 and 60 W while another "
             "slot sits at the cap: a weak link with a far start and a high floor"),
-    demonstrations=("kappa_1.2_far_weak_high_floor", "link_budget"),
+    demonstrations=("kappa_1.2_far_weak_high_floor", "documented_defaults"),
     decided_by=("floor_scale_db", +1),
 )
 def fig7_c4_c8_c9_together(t: pd.DataFrame, p_values=(55.0, 60.0)) -> Outcome:
@@ -198,7 +198,7 @@ def fig7_c4_c8_c9_together(t: pd.DataFrame, p_values=(55.0, 60.0)) -> Outcome:
     quotes=((1136, "the UAV velocity exhibits a consistent decline–stabilization trend"),),
     kind=DISCRIMINATING,
     reason="the start: a far start gives a dash, a near one a flat profile",
-    demonstrations=("link_budget", "kappa_1.2_far_weak"),
+    demonstrations=("documented_defaults", "kappa_1.2_far_weak"),
     changes=((2, "first-20 % mean ≥ 1.01 × last-50 % mean, plateau cv ≤ 0.1 (a 1 % drop passed)",
              "the same, and the drop larger than the plateau's own peak-to-peak variation",
              "a consistent decline–stabilization trend (l. 1136)"),),
@@ -227,7 +227,7 @@ def fig8_declines_then_stabilizes(t: pd.DataFrame) -> Outcome:
             (1136, "regulates velocity to balance propulsion energy with mission endurance"),),
     kind=DISCRIMINATING,
     reason="whether the plateau is set by the propulsion optimum or by the geometry",
-    demonstrations=("link_budget", "candidate_58"),
+    demonstrations=("documented_defaults", "far_start_small_orbit_weak_link_high_floor"),
     depends_on=fig8_declines_then_stabilizes,
     reading=(("'balance propulsion energy with mission endurance' read as: the plateau sits at the speed of least "
               "propulsion power (eq 4)"),
@@ -258,7 +258,7 @@ def fig8_plateau_min_power(t: pd.DataFrame) -> Outcome:
     quotes=((1136, "balance propulsion energy with mission endurance"),),
     kind=DISCRIMINATING,
     reason="whether the trajectory has a use for more speed than the budget allows",
-    demonstrations=("link_budget", "candidate_58"),
+    demonstrations=("documented_defaults", "far_start_small_orbit_weak_link_high_floor"),
     depends_on=fig8_declines_then_stabilizes,
     reading=("'balance propulsion energy with mission endurance' read as: the propulsion budget C3 is spent",
              "the flight leaves propulsion energy unused: endurance does not limit it here"),
@@ -285,7 +285,7 @@ def fig8_c3_binds(t: pd.DataFrame) -> Outcome:
     quotes=((1135, "variations in $P_{\\max}$ exert only a marginal influence on the overall velocity profile"),),
     kind=DISCRIMINATING,
     reason="whether P_max changes which slots the water-filling favours",
-    demonstrations=("link_budget", "candidate_58"),
+    demonstrations=("documented_defaults", "far_start_small_orbit_weak_link_high_floor"),
 )
 def fig8_pmax_marginal(t: pd.DataFrame) -> Outcome:
     traces = {p: d.speed_mps.to_numpy() for p, d in _all_traces(t).items()}
@@ -309,7 +309,7 @@ def fig8_pmax_marginal(t: pd.DataFrame) -> Outcome:
     reason=("whether P_max moves the plateau at all: at 45 and 50 W P ≡ P_max (Prop. 1) and the trajectory step's "
             "maximizer of Σ log(1 + a_n P_max) hardly depends on P_max; where C9 binds (55, 60 W) on a weak link "
             "the water-filling moves power between slots and the plateau shifts"),
-    demonstrations=("link_budget_to_58_at_0.6", "link_budget"),
+    demonstrations=("defaults_toward_far_start_small_orbit_at_0.6", "documented_defaults"),
     decided_by=("user_snr_at_pmax_db", -1),
     changes=((3, ("plateau strictly monotone in P_max, each step ≥ 0.1 % (an order the sentence does not state, no "
               "bound for 'small')"),
@@ -339,7 +339,7 @@ def fig8_ordered_shifts(t: pd.DataFrame) -> Outcome:
     quotes=((1137, "values slightly reduce the UAV’s adjustment margin"),),
     kind=DISCRIMINATING,
     reason="whether P_max moves the speed profile at all (as fig8_ordered_shifts), and by how much",
-    demonstrations=("link_budget_to_58_at_0.6", "link_budget"),
+    demonstrations=("defaults_toward_far_start_small_orbit_at_0.6", "documented_defaults"),
     decided_by=("user_snr_at_pmax_db", -1),
     reading=("'adjustment margin' read as: the range of speeds the trace uses (max − min)",
              "the lowest P_max does not narrow the speed range, or narrows it by more than 'slightly'"),

@@ -28,7 +28,7 @@ def _crossing_db(s: pd.DataFrame, col: str) -> np.ndarray:
                     "$\\mathrm{SNR}_{\\min}$ thresholds")),),
     kind=DISCRIMINATING,
     reason="whether the bistatic floor reaches P_max inside the grid (then infeasible points)",
-    demonstrations=("link_budget", "candidate_58"),
+    demonstrations=("documented_defaults", "far_start_small_orbit_weak_link_high_floor"),
     changes=((1, "(max − min)/max ≤ 1 %",
              "(max − min)/max ≤ 10 % ('almost', as every small word)",
              "maintains an almost stable sensing-constrained sum rate (l. 1220)"),),
@@ -53,7 +53,7 @@ def fig9_bistatic_flat(t: pd.DataFrame) -> Outcome:
                     "eventually becomes infeasible")),),
     kind=DISCRIMINATING,
     reason=CLIFF,
-    demonstrations=("kappa_1.2_far_weak", "link_budget"),
+    demonstrations=("kappa_1.2_far_weak", "documented_defaults"),
     decided_by=("kappa", +1),
     changes=((1, "some step between feasible points drops by > 0.1 %",
              ("the single-HAPs rate falls by ≥ 1 % from its first to its last feasible point ('clear'), then "
@@ -85,7 +85,7 @@ def fig9_single_degrades_then_infeasible(t: pd.DataFrame) -> Outcome:
     kind=DISCRIMINATING,
     reason=CLIFF + ("; where both are feasible and κ ≤ 1 the two rates are equal, so the single-HAPs "
                     "rate cannot fall by the 'clear' threshold there"),
-    demonstrations=("kappa_1.2_far_weak", "link_budget"),
+    demonstrations=("kappa_1.2_far_weak", "documented_defaults"),
     decided_by=("kappa", +1),
 )
 def fig9_less_sensitive(t: pd.DataFrame) -> Outcome:
@@ -109,7 +109,7 @@ def fig9_less_sensitive(t: pd.DataFrame) -> Outcome:
                     "energy budget")),),
     kind=DISCRIMINATING,
     reason="where the grid ends against the crossing SNR_min (linear in SNR_min, eq 9)",
-    demonstrations=("link_budget", "candidate_3"),
+    demonstrations=("documented_defaults", "far_start_narrow_band_high_floor"),
 )
 def fig9_single_floor_crosses(t: pd.DataFrame) -> Outcome:
     s = t.sort_values("snr_min_db")
@@ -156,7 +156,7 @@ def fig9_single_floor_rises(t: pd.DataFrame) -> Outcome:
     kind=DISCRIMINATING,
     reason=("the floor scale: SNR_min at the grid's top over the bistatic ζ (processing gain, wavelength) and "
             "d_H,n² d_U,n², against E^s/T"),
-    demonstrations=("candidate_18", "link_budget"),
+    demonstrations=("far_low_start_slow_haps_low_floor", "documented_defaults"),
     decided_by=("floor_scale_db", -1),
     changes=((2, "bistatic floor ratio ≤ 0.1 at every point of the grid (decided by where the grid ends)",
              ("grid-free: single-HAPs floor ≥ 10 × the bistatic floor at every point (both scale with SNR_min, eq "
@@ -215,7 +215,7 @@ def fig9_wider_feasible_region(t: pd.DataFrame) -> Outcome:
                     "decrease and approach a lower performance floor")),),
     kind=DISCRIMINATING,
     reason="whether C4 binds in (P8) near the bistatic feasibility edge inside the grid",
-    demonstrations=("candidate_139", "link_budget"),
+    demonstrations=("wide_orbit_weak_link_low_floor", "documented_defaults"),
     decided_by=("floor_scale_db", +1),
 )
 def conclusion_monotone_decrease(t: pd.DataFrame) -> Outcome:
