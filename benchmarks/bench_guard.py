@@ -21,7 +21,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--imports-only", action="store_true", help="import what the guard needs and stop")
     args = ap.parse_args()
-    from reproisar.jobs import verify as R
+    from reproisar.jobs import verify
     from reproisar.jobs.guard import guard
     from reproisar.study import config as C
     from reproisar.study import scenario_sets as S
@@ -36,7 +36,7 @@ def main() -> int:
     lines = guard(sets, dry_run=True)
     runs = sum(len(C.all_run_ids(c)) for c in sets.values())
     images = sum(len(C.imaged_run_ids(c)) for c in sets.values())
-    print(f"{runs} runs, {images} imaged runs, {len(R.table_folders('results'))} table folders checked; "
+    print(f"{runs} runs, {images} imaged runs, {len(verify.table_folders('results'))} table folders checked; "
           f"{len(lines)} would be rebuilt", file=sys.stderr)
     return 0
 

@@ -206,14 +206,14 @@ def test_an_almost_solved_step_is_judged_like_any_other(monkeypatch):
     objective (the AO used to reject it and stop with solver_failure on large N)."""
     import dataclasses
 
-    from reproisar.solve import trajectory as T
+    from reproisar.solve import trajectory
 
-    real = T.TrajectoryProblem.solve
+    real = trajectory.TrajectoryProblem.solve
 
     def almost(self, lin, tr):
         return dataclasses.replace(real(self, lin, tr), status="optimal_inaccurate")
 
-    monkeypatch.setattr(T.TrajectoryProblem, "solve", almost)
+    monkeypatch.setattr(trajectory.TrajectoryProblem, "solve", almost)
     r = run_ao(Scenario(duration_s=5.0))
     assert r.status == "converged", r.stop_reason
     acc = [h for h in r.history if h.accepted]

@@ -9,7 +9,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from reproisar.core import imaging as im
-from reproisar.core.constants import SPEED_OF_LIGHT_MPS as C
+from reproisar.core.constants import SPEED_OF_LIGHT_MPS as C_MPS
 from reproisar.study.imaging_settings import ImagingSettings
 
 LAM = 0.03
@@ -27,7 +27,7 @@ def _monostatic(bandwidth_hz=150e6, cpi_s=1.0, speed_mps=100.0, slant_m=5000.0, 
     u_r = target - track(cpi_s / 2)[0]
     u_r /= np.linalg.norm(u_r)
     u_a = np.array([1.0, 0.0, 0.0])
-    dr, da = C / (2 * bandwidth_hz), LAM * slant_m / (2 * speed_mps * cpi_s)
+    dr, da = C_MPS / (2 * bandwidth_hz), LAM * slant_m / (2 * speed_mps * cpi_s)
     scene = np.array([target + a * 20 * dr * u_r + b * 20 * da * u_a for a in (-1, 1) for b in (-1, 1)])
     smp = im.choose_sampling(scene, track, track, 0.0, cpi_s, LAM, bandwidth_hz, tb / bandwidth_hz)
     p = track(smp.pulse_times_s)
@@ -78,7 +78,7 @@ def test_psf_peak_lands_on_the_target_within_one_pixel():
 def test_range_resolution_scales_as_one_over_b(bandwidth_hz):
     target, u_r, _, dr, _, image = _monostatic(bandwidth_hz=bandwidth_hz)
     r = _cut(image, target, u_r, dr)
-    assert r.rayleigh_m * bandwidth_hz == pytest.approx(C / 2, rel=0.05)
+    assert r.rayleigh_m * bandwidth_hz == pytest.approx(C_MPS / 2, rel=0.05)
 
 
 @settings(max_examples=4)

@@ -176,3 +176,24 @@ def test_the_cycle_check_sees_a_planted_cycle(tmp_path):
     (pkg / "b.py").write_text("from .a import f\n")
     (pkg / "c.py").write_text("from .a import f\n")
     assert cycles(import_graph(tmp_path)) == [["reproisar.study.a", "reproisar.study.b"]]
+
+
+def test_no_short_alias_names_two_modules():
+    """An alias of one or two letters (``import ... as R``) names one module across the whole project: the source,
+    the workflow's scripts and rules, the tests and the benchmarks."""
+    import collections
+    import re
+
+    root = SRC.parents[1]
+    files = [*SRC.rglob("*.py"), *(root / "workflow").rglob("*.py"), *(root / "workflow").rglob("*.smk"),
+             *(root / "tests").glob("*.py"), *(root / "benchmarks").glob("*.py"), root / "Snakefile"]
+    bound = collections.defaultdict(set)
+    for path in files:
+        rel = path.relative_to(SRC.parent).with_suffix("").parts if path.is_relative_to(SRC) else ()
+        for frm, name, alias in re.findall(r"^\s*(?:from ([\w.]+) )?import ([\w.]+) as (\w+)", path.read_text(), re.M):
+            if frm.startswith("."):  # a relative import: resolve it against the module's package
+                level = len(frm) - len(frm.lstrip("."))
+                frm = ".".join([*rel[:len(rel) - level], *([frm.lstrip(".")] if frm.lstrip(".") else [])])
+            if len(alias) <= 2:
+                bound[alias].add(f"{frm}.{name}" if frm else name)
+    assert {a: sorted(m) for a, m in bound.items() if len(m) > 1} == {}

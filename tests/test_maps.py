@@ -322,20 +322,20 @@ def test_the_start_control_keeps_the_scenario_and_rotates_the_ao_start():
 def test_a_record_drawn_with_another_layout_is_refused():
     """A refinement point that is not its pair's midpoint, or a neighbour not where the layout places it, is
     named: the summary never reads a record as if another layout had drawn it."""
-    from reproisar.jobs import map_summary as S
+    from reproisar.jobs import map_summary
     from reproisar.output import io
     from reproisar.study import map_refine as R
 
     root = Path(__file__).resolve().parents[1]
     cfg = C.load_config(root / "config" / "config.yaml")
     points = io.read_table(root / "config" / "map_points.csv")
-    S.tables(cfg, points)  # the committed record is this layout's
+    map_summary.tables(cfg, points)  # the committed record is this layout's
     for stage, col in (("refine_1", R.U_COLS[0]), ("robust_1", R.U_COLS[2])):
         moved = points.copy()
         i = moved.index[moved.stage == stage][0]
         moved.loc[i, col] = (moved.loc[i, col] + 0.01) % 1.0
         with pytest.raises(ValueError, match="another layout"):
-            S.tables(cfg, moved)
+            map_summary.tables(cfg, moved)
 
 
 def test_a_share_is_dependence_only_beyond_both_controls():

@@ -10,7 +10,7 @@ import pytest
 
 from reproisar.core.scenario import Scenario, ScenarioError
 from reproisar.core.yamlfile import load_yaml
-from reproisar.jobs import verify as R
+from reproisar.jobs import verify
 from reproisar.jobs import workflow_config as W
 from reproisar.output import io
 from reproisar.solve.options import AOOptions
@@ -110,10 +110,10 @@ def _run_folder(tmp_path) -> Path:
 def test_a_summary_nested_too_deep_is_one_line_naming_it(tmp_path, body):
     d = _run_folder(tmp_path)
     (d / "summary.json").write_text(body)
-    lines = R.invalidate_corrupt_runs([d], dry_run=True, out=io_.StringIO())
+    lines = verify.invalidate_corrupt_runs([d], dry_run=True, out=io_.StringIO())
     assert len(lines) == 1 and str(d / "summary.json") in lines[0] and "cannot be parsed" in lines[0]
     assert (d / "summary.json").exists()  # a dry run deletes nothing
-    assert R.invalidate_corrupt_runs([d], out=io_.StringIO()) and not (d / "summary.json").exists()
+    assert verify.invalidate_corrupt_runs([d], out=io_.StringIO()) and not (d / "summary.json").exists()
 
 
 def test_a_scenario_json_nested_too_deep_is_a_scenario_error_naming_it(tmp_path):
@@ -145,7 +145,7 @@ def test_a_huge_summary_is_named_not_read(tmp_path):
     d = _run_folder(tmp_path)
     with open(d / "summary.json", "wb") as fh:
         fh.truncate(io.MAX_SUMMARY_BYTES + 1)  # sparse: no disk used
-    lines = R.invalidate_corrupt_runs([d], dry_run=True, out=io_.StringIO())
+    lines = verify.invalidate_corrupt_runs([d], dry_run=True, out=io_.StringIO())
     assert len(lines) == 1 and "more than the" in lines[0] and str(d / "summary.json") in lines[0]
 
 
@@ -266,7 +266,7 @@ def test_a_set_chosen_from_the_map_that_is_not_its_point_is_refused(tmp_path, ed
         body = copy.deepcopy(load_yaml(path))
         edit(body)
         dump_yaml(body, tmp_path / f"{name}.yaml")
-        with pytest.raises(R.GuardError) as err:
+        with pytest.raises(verify.GuardError) as err:
             check_map_sets(record, {name: tmp_path / f"{name}.yaml"}, seed)
         msg = str(err.value)
         assert needle in msg and str(tmp_path / f"{name}.yaml") in msg and "map_adopt" in msg and "\n" not in msg
@@ -286,11 +286,11 @@ def test_a_folder_the_rebuild_cannot_write_is_refused_before_anything_is_deleted
         (d / "t.csv").write_text("a\n2\n")  # edited
     real = os.access
     monkeypatch.setattr(os, "access", lambda p, mode: False if Path(p) == ro else real(p, mode))
-    with pytest.raises(R.GuardError) as err:
-        R.apply_rebuilds(R.edited_tables([ok, ro]), dry_run=False, out=io_.StringIO())
+    with pytest.raises(verify.GuardError) as err:
+        verify.apply_rebuilds(verify.edited_tables([ok, ro]), dry_run=False, out=io_.StringIO())
     assert f"{ro} is not writable" in str(err.value) and "nothing was deleted" in str(err.value)
     assert (ok / "t.csv").exists() and (ro / "t.csv").exists()
-    lines = R.apply_rebuilds(R.edited_tables([ok, ro]), dry_run=True, out=io_.StringIO())  # -n names both
+    lines = verify.apply_rebuilds(verify.edited_tables([ok, ro]), dry_run=True, out=io_.StringIO())  # -n names both
     assert len(lines) == 2 and all(line.startswith("would rebuild") for line in lines)
 
 
@@ -303,9 +303,9 @@ def test_a_run_whose_sweep_writes_a_read_only_recordings_folder_is_refused(tmp_p
     recs.mkdir()
     real = os.access
     monkeypatch.setattr(os, "access", lambda p, mode: False if Path(p) == recs else real(p, mode))
-    plans = R.corrupt_runs([d], {str(d): str(recs / "r.rrd")}, writes={str(d): [d, d.parent, recs]})
-    with pytest.raises(R.GuardError, match=f"{recs} is not writable"):
-        R.apply_rebuilds(plans, dry_run=False, out=io_.StringIO())
+    plans = verify.corrupt_runs([d], {str(d): str(recs / "r.rrd")}, writes={str(d): [d, d.parent, recs]})
+    with pytest.raises(verify.GuardError, match=f"{recs} is not writable"):
+        verify.apply_rebuilds(plans, dry_run=False, out=io_.StringIO())
     assert (d / "summary.json").exists()
 
 
@@ -315,15 +315,15 @@ def test_a_damaged_committed_output_is_deleted_for_its_job_to_rebuild(tmp_path, 
 
     page = tmp_path / "report" / "p.md"
     checked.write_text_with_checksum(page, "# a page\n\nwith a line\n")
-    assert R.damaged_committed([page, tmp_path / "report" / "missing.md"]) == []  # a missing one: Snakemake's
+    assert verify.damaged_committed([page, tmp_path / "report" / "missing.md"]) == []  # a missing one: Snakemake's
     side = checked.checksum_path(page)
     {"truncate": lambda: page.write_bytes(page.read_bytes()[:5]),
      "edit": lambda: page.write_text(page.read_text().replace("line", "lime")),
      "no_checksum": side.unlink,
      "checksum_edited": lambda: side.write_text("0" * 64 + "  24\n")}[damage]()
-    plans = R.damaged_committed([page])
+    plans = verify.damaged_committed([page])
     assert [p.target for p in plans] == [str(page)]
-    lines = R.apply_rebuilds(plans, dry_run=False, out=io_.StringIO())
+    lines = verify.apply_rebuilds(plans, dry_run=False, out=io_.StringIO())
     assert lines[0].startswith(f"rebuilding {page}") and not page.exists() and not side.exists()
 
 

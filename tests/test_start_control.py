@@ -9,7 +9,7 @@ import pytest
 from reproisar.jobs.files import script_files
 from reproisar.output import io
 from reproisar.output.pages import page_text
-from reproisar.study import start_control as S
+from reproisar.study import start_control
 from reproisar.study.claims import REGISTRY
 from reproisar.study.map_refine import START_OFFSETS_DEG
 
@@ -36,25 +36,25 @@ def fake_judge(seen):
 def test_a_verdict_that_moves_from_one_start_rests_on_the_start():
     seen = []
     cfg = {"scenario": {}, "ao": {"max_iterations": 3}}
-    t = S.start_control(cfg, claims_table(), fake_judge(seen))
+    t = start_control.start_control(cfg, claims_table(), fake_judge(seen))
     assert seen == list(START_OFFSETS_DEG) and cfg["ao"] == {"max_iterations": 3}  # the set's config untouched
-    assert list(t.columns) == list(S.COLUMNS) and list(t.claim_id) == list(REGISTRY)
+    assert list(t.columns) == list(start_control.COLUMNS) and list(t.claim_id) == list(REGISTRY)
     assert t.set_index("claim_id").rests_on_start.to_dict() == {c: c == MOVED for c in REGISTRY}
     last = f"verdict_start_{int(START_OFFSETS_DEG[-1])}deg"
     assert t.set_index("claim_id").loc[MOVED, last] == "not reproduced"
-    assert S.at_start(cfg, 120)["ao"] == {"max_iterations": 3, "start_heading_offset_deg": 120.0}
+    assert start_control.at_start(cfg, 120)["ao"] == {"max_iterations": 3, "start_heading_offset_deg": 120.0}
 
 
 def test_a_claims_table_without_every_claim_is_refused():
     with pytest.raises(ValueError, match="lacks"):
-        S.start_control({}, claims_table().iloc[1:], fake_judge([]))
+        start_control.start_control({}, claims_table().iloc[1:], fake_judge([]))
 
 
 def test_the_page_counts_the_verdicts_that_rest_on_the_start(tmp_path):
     paths = []
     for name in ("one", "two"):
         judge = fake_judge([]) if name == "one" else (lambda cfg: claims_table())
-        io.write_table(S.start_control({}, claims_table(), judge), tmp_path / f"{name}.csv")
+        io.write_table(start_control.start_control({}, claims_table(), judge), tmp_path / f"{name}.csv")
         paths.append(tmp_path / f"{name}.csv")
     text = page_text("start_control", {"start": paths}, {"sets": ["one", "two"]})
     assert f"**1 of {len(REGISTRY)} verdicts differ from another start**" in text

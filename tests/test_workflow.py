@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 
 from reproisar.jobs import tables as J
-from reproisar.jobs import verify as R
+from reproisar.jobs import verify
 from reproisar.output import io
 from reproisar.output.figures import FIGURES
 from reproisar.output.pages import pages
@@ -143,7 +143,7 @@ def test_every_target_exists_and_is_valid(built):
         assert len(pd.read_csv(cal / "tables" / f"{table}.csv")) > 0
     cal_cfg = S.set_config(C.load_config(TINY), "physical", REPO)
     runs = [cal / "runs" / r for r in C.all_run_ids(cal_cfg)]
-    assert not R.check_outputs(runs, {str(d): built / "recordings" / "physical" / f"{d.name}.rrd" for d in runs})
+    assert not verify.check_outputs(runs, {str(d): built / "recordings" / "physical" / f"{d.name}.rrd" for d in runs})
     assert json.loads((runs[0] / "scenario.json").read_text())["parameters"]["extra_loss_db"]["value"] == 15.0
     report = (built / "REPRODUCTION.md").read_text()
     assert "## Figure by figure" in report and "(report/sets.md)" in report and "(report/maps.md)" not in report
@@ -153,7 +153,7 @@ def test_every_target_exists_and_is_valid(built):
     assert set(errata.variant) == set(ERRATA_VARIANTS)
     # the errata runs pass the check CI applies (a diagnostic run's options allow its violations)
     ed = [built / "results" / "errata" / "runs" / v for v in ERRATA_VARIANTS]
-    assert not R.check_outputs(ed, {str(d): built / "recordings" / "errata" / f"{d.name}.rrd" for d in ed})
+    assert not verify.check_outputs(ed, {str(d): built / "recordings" / "errata" / f"{d.name}.rrd" for d in ed})
     for fig in FIGURES:
         assert (built / "results" / "link_budget" / "verdicts" / f"{fig}.html").stat().st_size > 0
     bench, logs = built / "results" / "benchmarks", built / "logs"
@@ -248,7 +248,7 @@ def test_deleted_outputs_and_an_empty_recording_are_rebuilt(copy_of_built):
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-3000:]
     assert "rebuilding results/link_budget/runs/default" in text
-    assert not R.check_outputs(
+    assert not verify.check_outputs(
         [work / RUNS / r for r in C.all_run_ids(cfg)],
         {str(work / RUNS / r): work / RECS / f"{r}.rrd" for r in C.all_run_ids(cfg)})
 
@@ -263,7 +263,7 @@ def test_table_builders_refuse_a_partial_run(copy_of_built, tmp_path):
     with pytest.raises(SystemExit, match="slots.csv"):
         J.make_tables(cfg, work / RUNS, tmp_path, tmp_path / "check.txt")
     assert not list(tmp_path.glob("*.csv"))
-    assert any("slots.csv" in p for p in R.check_outputs([run]))
+    assert any("slots.csv" in p for p in verify.check_outputs([run]))
 
 
 def test_the_dag_runs_through_a_cluster_executor(tmp_path):
@@ -284,7 +284,7 @@ def test_the_dag_runs_through_a_cluster_executor(tmp_path):
     assert sum(n.startswith("snakejob.ao_runs_") for n in submitted) == len(C.run_batches(C.load_config(cfg)))
     assert sum(n.startswith("snakejob.figures.") for n in submitted) == 1
     runs = [tmp_path / RUNS / r for r in C.all_run_ids(C.load_config(cfg))]
-    assert not R.check_outputs(runs, {str(d): tmp_path / RECS / f"{d.name}.rrd" for d in runs})
+    assert not verify.check_outputs(runs, {str(d): tmp_path / RECS / f"{d.name}.rrd" for d in runs})
     assert len(pd.read_csv(tmp_path / targets[0])) == len(REGISTRY)  # every claim judged
 
 

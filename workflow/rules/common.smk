@@ -8,8 +8,8 @@ import sys
 from reproisar.core.scenario import ScenarioError
 from reproisar.core.yamlfile import load_yaml
 from reproisar.solve.options import cache_memory_bytes
-from reproisar.jobs import files as F
-from reproisar.jobs import verify as R
+from reproisar.jobs import files
+from reproisar.jobs import verify
 from reproisar.jobs.workflow_config import validated_workflow_config
 from reproisar.jobs.figures import write_captions
 from reproisar.output.figures import FIGURES
@@ -91,7 +91,7 @@ def _package_path(p):
 def lib(script):
     """The library modules ``workflow/scripts/<script>`` can execute (its import closure, reproisar.jobs.files):
     a rule's first input, so that editing a module reruns exactly the rules that can run it."""
-    return [_package_path(p) for p in F.script_files(SCRIPTS / script)]
+    return [_package_path(p) for p in files.script_files(SCRIPTS / script)]
 
 
 RUN_FILES = ("summary.json", "slots.csv", "history.csv", "scenario.json")

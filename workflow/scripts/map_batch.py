@@ -1,5 +1,5 @@
 """One batch of the claim map judged (see reproisar.jobs.map_design.run_batch)."""
-from reproisar.jobs import map_design as maps
+from reproisar.jobs import map_design
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-maps.run_batch(maps.map_config(sm.params.cfg), int(sm.wildcards.batch), sm.output[0], sm.log[0])
+map_design.run_batch(map_design.map_config(sm.params.cfg), int(sm.wildcards.batch), sm.output[0], sm.log[0])

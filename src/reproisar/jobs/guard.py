@@ -12,7 +12,7 @@ from ..output import io
 from ..study import config as C
 from ..study import scenario_sets as S
 from . import imaging as I
-from . import verify as R
+from . import verify
 
 
 def check_map_sets(record: str, set_yamls: Mapping[str, Any], seed: int) -> None:
@@ -28,10 +28,10 @@ def check_map_sets(record: str, set_yamls: Mapping[str, Any], seed: int) -> None
             try:
                 points = io.read_table(record)
             except (io.RunOutputError, OSError, ValueError) as exc:
-                raise R.GuardError(f"{' '.join(str(exc).split())}") from None
+                raise verify.GuardError(f"{' '.join(str(exc).split())}") from None
         bad = set_file_problem(path, load_yaml(path), points, record, seed)
         if bad:
-            raise R.GuardError(f"scenario set {name}: {bad}")
+            raise verify.GuardError(f"scenario set {name}: {bad}")
 
 
 def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str = "results",
@@ -65,7 +65,7 @@ def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str
     for path in records:  # missing or edited: no rule rebuilds it (a job reading it would fail, or none asks)
         bad = io.table_problem(path)
         if bad:
-            raise R.GuardError(f"{bad}; a committed record no rule rebuilds: restore it (git checkout -- {path} "
+            raise verify.GuardError(f"{bad}; a committed record no rule rebuilds: restore it (git checkout -- {path} "
                                f"{io.checksum_path(path)}); snakemake -c2 map_adopt rewrites both from a new map")
     if map_sets and records:
         check_map_sets(records[0], map_sets, map_seed)
@@ -75,17 +75,17 @@ def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str
         sweep_of = {r: sweep for sweep, rs in C.run_batches(cfg).items() for r in rs}
         writes = {f"{roots['runs']}/{r}": [*(f"{roots['runs']}/{q}" for q in C.run_batches(cfg)[sweep_of[r]]),
                                            roots["runs"], roots["recordings"]] for r in ids if r in sweep_of}
-        plans += R.corrupt_runs([f"{roots['runs']}/{r}" for r in ids],
+        plans += verify.corrupt_runs([f"{roots['runs']}/{r}" for r in ids],
                                 {f"{roots['runs']}/{r}": f"{roots['recordings']}/{r}.rrd" for r in ids},
                                 downstream=roots["check"], writes=writes)
     if errata:  # the errata runs: one job writes them, their recordings and their table
         runs = [f"{results}/errata/runs/{v}" for v in errata]
-        plans += R.corrupt_runs(runs, {d: f"recordings/errata/{Path(d).name}.rrd" for d in runs},
+        plans += verify.corrupt_runs(runs, {d: f"recordings/errata/{Path(d).name}.rrd" for d in runs},
                                 downstream=f"{results}/errata/errata_effects.csv",
                                 writes={d: [*runs, f"{results}/errata/runs", "recordings/errata"] for d in runs})
     plans += I.corrupt_images(
         [(f"{S.roots(s)['imaging']}/{r}.csv", f"{S.roots(s)['imaging']}/{r}.npz",
           f"{S.roots(s)['recordings']}/imaging/{r}.rrd") for s, cfg in set_cfgs.items() for r in C.imaged_run_ids(cfg)])
-    plans += R.edited_tables(R.table_folders(results))
-    plans += R.damaged_committed(checked)
-    return R.apply_rebuilds(plans, dry_run)
+    plans += verify.edited_tables(verify.table_folders(results))
+    plans += verify.damaged_committed(checked)
+    return verify.apply_rebuilds(plans, dry_run)
