@@ -1,8 +1,9 @@
 """The guard's cost per Snakemake invocation on a built tree, against the imports it needs.
 
 Runs :func:`reproisar.jobs.guard.guard` on this checkout's built tree (``snakemake -c2`` first) in dry-run mode,
-as ``snakemake -n`` does: every run folder's checksums and recording, every image and every table checked, no file
-changed. Time it from outside, side by side with the imports alone:
+as ``snakemake -n`` does: the claim map's record and the sets chosen from it, every run folder's checksums and
+recording (the errata runs' too), every image, every table and every checked output (figures, pages) checked, no
+file changed. Time it from outside, side by side with the imports alone:
 
     farm-bench -n 5 --timeout 600 -- python benchmarks/bench_guard.py \
         --vs "python benchmarks/bench_guard.py --imports-only"
@@ -31,9 +32,17 @@ def main() -> int:
     import os
 
     os.chdir(ROOT)
+    from reproisar.jobs.guard import checked_files
+    from reproisar.output.pages import pages
+
     cfg = C.load_config(ROOT / "config" / "config.yaml")
     sets = {s: S.set_config(cfg, s, ROOT) for s in S.set_names(cfg)}
-    lines = guard(sets, dry_run=True)
+    study = [p for p, spec in pages().items() if spec.study]
+    # what workflow/rules/guard.smk passes under the default target
+    lines = guard(sets, dry_run=True, records=["config/map_points.csv"],
+                  map_sets={s: S.overrides_path(cfg, s, ROOT) for s in ("physical", "free_space") if s in sets},
+                  map_seed=cfg["maps"]["seed"], errata=cfg["errata_variants"],
+                  checked=checked_files({s: S.roots(s) for s in sets}, study, True, False))
     runs = sum(len(C.all_run_ids(c)) for c in sets.values())
     images = sum(len(C.imaged_run_ids(c)) for c in sets.values())
     print(f"{runs} runs, {images} imaged runs, {len(verify.table_folders('results'))} table folders checked; "

@@ -1,11 +1,13 @@
 """`snakemake -c2` from clean against the in-process floor, measured side by side in one run.
 
-The floor: every AO run the pipeline makes (all figure runs of every scenario set and the errata runs) and the
-certify jobs' solves (the linearized-heading AO and the relaxed bound at each point of Figs. 5-6), solved one after
-another in one Python process that has already imported the library -- the least any workflow could
-take. The ratio (pipeline wall / floor) is what the DAG costs beyond its solves (interpreter start-up,
-imports, files, figures, recordings, DAG building). Prints medians over ``--repeats`` alternating
-repeats, the per-rule times of the last pipeline run, the machine and the date.
+The floor: every solve the pipeline makes, one after another in one Python process that has already imported the
+library -- the least any workflow could take: every AO run of every scenario set (with the per-run extras the run
+jobs add) and the errata runs, the certify jobs' solves (the linearized-heading AO and the relaxed bound at each
+point of Figs. 5-6), the images of every imaged run, the claims judged on the tables built from those runs, and
+each set's thresholds (their bisections) and start control (every claim's tables from two other starts). The
+ratio (pipeline wall / floor) is what the DAG costs beyond its work (interpreter start-up, imports, files, figures,
+recordings, report pages, DAG building). Prints medians over ``--repeats`` alternating repeats, the per-rule times
+of the last pipeline run, the machine and the date.
 
 Usage: python benchmarks/bench_pipeline.py [--repeats 3] [--cores 2]
 """
@@ -22,26 +24,46 @@ from pathlib import Path
 import pandas as pd
 from _machine import machine, today
 
+from reproisar.jobs.thresholds import cached_judge
 from reproisar.solve.ao import run_ao
 from reproisar.study import config as C
 from reproisar.study import scenario_sets as S
+from reproisar.study import start_control
+from reproisar.study import thresholds as T
 from reproisar.study.certify import certificate, certified_points
+from reproisar.study.claims import CLAIM_TABLES, evaluate
+from reproisar.study.imaging import image_run
+from reproisar.study.imaging_settings import ImagingSettings
+from reproisar.study.judge import judge
+from reproisar.study.solving import solve_runs
+from reproisar.study.tables import build_tables
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def floor_s(cfg) -> float:
     t = time.perf_counter()
-    opts = C.ao_options(cfg)
-    for s in S.set_names(cfg):  # every run of every scenario set
+    opts, settings = C.ao_options(cfg), ImagingSettings.from_mapping(cfg["imaging"])
+    for s in S.set_names(cfg):  # every scenario set
         scfg = S.set_config(cfg, s, ROOT)
-        solved = {rid: run_ao(C.scenario_for(scfg, rid), opts) for rid in C.all_run_ids(scfg)}
+        records = solve_runs(scfg, C.all_run_ids(scfg))  # the run jobs' solves, with their extras
         for _, rid in certified_points(scfg):  # the certify job's solves: linearized AO and the relaxed bound
-            certificate(C.scenario_for(scfg, rid), solved[rid].status, solved[rid].sum_rate_bps, opts)
+            summary = records[rid].summary
+            certificate(C.scenario_for(scfg, rid), summary["status"], summary["sum_rate_bps"], opts)
+        for rid in C.imaged_run_ids(scfg):  # the imaging jobs
+            image_run(C.scenario_for(scfg, rid), records[rid].slots, settings)
+        claims = evaluate(build_tables(C.base_scenario(scfg), scfg, records, CLAIM_TABLES))  # the verdicts
+        T.thresholds(scfg, dict(zip(claims.claim_id, claims.verdict)), cached_judge())  # the thresholds job
+        start_control.start_control(scfg, claims, lambda c: judge(C.validate_config(c, "start control"))[0])
     for v in cfg["errata_variants"]:
         scn, o = C.errata_options(cfg, v)
         run_ao(scn, o)
     return time.perf_counter() - t
+
+
+def warm(cfg) -> None:
+    """Imports and compiled problems, as a long-lived process would have them: one default run."""
+    run_ao(C.scenario_for(cfg, "default"), C.ao_options(cfg))
 
 
 def pipeline_s(cores: int, work: Path) -> float:
@@ -49,8 +71,13 @@ def pipeline_s(cores: int, work: Path) -> float:
     work.mkdir(parents=True)
     exe = Path(sys.executable).with_name("snakemake")
     t = time.perf_counter()
-    subprocess.run([str(exe), "-s", str(ROOT / "Snakefile"), "--directory", str(work), f"-c{cores}", "--quiet",
-                    "rules"], check=True, capture_output=True)
+    (work / "config").mkdir()
+    for f in ("map_points.csv", "map_points.csv.sha256"):  # the committed record the default target reads
+        shutil.copy(ROOT / "config" / f, work / "config" / f)
+    out = subprocess.run([str(exe), "-s", str(ROOT / "Snakefile"), "--directory", str(work), f"-c{cores}", "--quiet",
+                          "rules"], capture_output=True, text=True)
+    if out.returncode:
+        sys.exit(f"snakemake failed ({out.returncode}):\n{(out.stdout + out.stderr)[-3000:]}")
     return time.perf_counter() - t
 
 
@@ -60,7 +87,7 @@ def main() -> None:
     ap.add_argument("--cores", type=int, default=2)
     args = ap.parse_args()
     cfg = C.load_config(ROOT / "config" / "config.yaml")
-    floor_s(cfg)  # warm: imports and caches, as a long-lived process would have them
+    warm(cfg)
     work = Path(tempfile.mkdtemp()) / "wf"
     floors, walls = [], []
     for _ in range(args.repeats):
@@ -70,7 +97,7 @@ def main() -> None:
     print(f"machine: {machine()}; date: {today()}; medians of {args.repeats}, alternating")
     n = sum(len(C.all_run_ids(S.set_config(cfg, s, ROOT))) for s in S.set_names(cfg))
     print(f"in-process floor ({n} figure runs of {len(S.set_names(cfg))} scenario sets + "
-          f"{len(cfg['errata_variants'])} errata runs + the certificates): "
+          f"{len(cfg['errata_variants'])} errata runs + the certificates, images, thresholds and start control): "
           f"{f:.1f} s [{', '.join(f'{x:.1f}' for x in floors)}]")
     print(f"snakemake -c{args.cores} from clean: {w:.1f} s [{', '.join(f'{x:.1f}' for x in walls)}]")
     print(f"ratio: {w / f:.2f}\n")

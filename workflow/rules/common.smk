@@ -9,6 +9,7 @@ from reproisar.core.scenario import ScenarioError
 from reproisar.core.yamlfile import load_yaml
 from reproisar.solve.options import cache_memory_bytes
 from reproisar.jobs import files
+from reproisar.jobs import guard as guard_files
 from reproisar.jobs import verify
 from reproisar.jobs.workflow_config import validated_workflow_config
 from reproisar.jobs.figures import write_captions
@@ -223,41 +224,19 @@ def set_targets(s):
 
 
 #: the figures of the studies beyond the paper (snakemake -c2 beyond): name -> file
-BEYOND_FIGURES = {k: f"figures/beyond/{k}.png" for k in ("multistart", "long_apertures", "sensitivity")}
-
-
-#: True when this invocation draws or adopts a claim map (which needs no committed record yet)
-MAP_DRAWING = any(a in ("maps", "map_adopt") or a.startswith("results/maps/points") for a in sys.argv[1:])
+BEYOND_FIGURES = guard_files.BEYOND_FIGURES
+#: the two parts REPRODUCTION.md is concatenated from (rule reproduction)
+REPORT_PARTS = list(guard_files.REPORT_PARTS)
 #: True when this invocation names a target of the studies beyond the paper (the beyond target and its outputs): only
 #: then does the guard check BEYOND.md and its figures, which the default target does not rebuild
-BEYOND_ASKED = any(
-    a in ("beyond", "beyond_report", "beyond_figures", "BEYOND.md") or a.startswith("figures/beyond/")
-    for a in sys.argv[1:]
-)
-
-
-#: the two parts REPRODUCTION.md is concatenated from (rule reproduction)
-REPORT_PARTS = ["results/report/summary.md", "results/report/figures.md"]
+BEYOND_ASKED = guard_files.beyond_asked(sys.argv[1:])
+#: True when this invocation draws or adopts a claim map (which needs no committed record yet)
+MAP_DRAWING = guard_files.map_drawing(sys.argv[1:])
 
 
 def checked_outputs():
-    """Every output this invocation's targets write with its checksum beside it (the guard checks them, and a
-    damaged one is rebuilt): the committed ones (every set's figures, the map's figures and page, the report's
-    study pages, REPRODUCTION.md, and, when a beyond target is named, :data:`BEYOND_ASKED`, BEYOND.md with its
-    figures), the parts of REPRODUCTION.md and each set's verdicts beside its figures."""
-    figs = [f"{ROOTS[s]['figures']}/{f}.{e}" for s in SETS for f in [*FIGURES, "imaging"] for e in ("png", "pdf")]
-    maps = [f"figures/maps/{f}.{e}" for f in ("verdict_count", "boundaries") for e in ("png", "pdf")] if MAPS else []
-    beyond = ["BEYOND.md", *BEYOND_FIGURES.values()] if BEYOND_ASKED else []
-    verdicts = [f"{ROOTS[s]['verdicts']}/{f}.html" for s in SETS for f in FIGURES]
-    return [
-        *figs,
-        *maps,
-        *(f"report/{p}.md" for p in STUDY_PAGES),
-        "REPRODUCTION.md",
-        *beyond,
-        *REPORT_PARTS,
-        *verdicts,
-    ]
+    """Every output this invocation's targets write with its checksum beside it (reproisar.jobs.guard.checked_files)."""
+    return guard_files.checked_files({s: ROOTS[s] for s in SETS}, STUDY_PAGES, bool(MAPS), BEYOND_ASKED)
 
 
 def batch_mem_mb(s, run_ids):

@@ -14,6 +14,40 @@ from ..study import scenario_sets as S
 from . import imaging as I
 from . import verify
 
+#: the figures of the studies beyond the paper (``snakemake -c2 beyond``): name -> file
+BEYOND_FIGURES = {k: f"figures/beyond/{k}.png" for k in ("multistart", "long_apertures", "sensitivity")}
+#: the two parts REPRODUCTION.md is concatenated from (rule ``reproduction``)
+REPORT_PARTS = ("results/report/summary.md", "results/report/figures.md")
+
+
+def beyond_asked(argv: Sequence[str]) -> bool:
+    """Whether a Snakemake command line (``argv``, without the program) names a target of the studies beyond the
+    paper: only then does the guard check BEYOND.md and its figures, which the default target does not rebuild."""
+    return any(a in ("beyond", "beyond_report", "beyond_figures", "BEYOND.md") or a.startswith("figures/beyond/")
+               for a in argv)
+
+
+def map_drawing(argv: Sequence[str]) -> bool:
+    """Whether a Snakemake command line draws or adopts a claim map (which needs no committed record yet)."""
+    return any(a in ("maps", "map_adopt") or a.startswith("results/maps/points") for a in argv)
+
+
+def checked_files(set_roots: Mapping[str, Mapping[str, str]], study_pages: Sequence[str], maps: bool,
+                  beyond: bool) -> list[str]:
+    """Every output an invocation's targets write with its checksum beside it, which the guard checks: the
+    committed ones (every set's figures, the map's figures and page when the config has a map, the report's study
+    pages, REPRODUCTION.md, and BEYOND.md with its figures when ``beyond``), the parts of REPRODUCTION.md and each
+    set's verdict pages. ``set_roots``: set -> its roots (:func:`reproisar.study.scenario_sets.roots`)."""
+    from ..output.figures import FIGURES
+
+    ext = ("png", "pdf")
+    figs = [f"{r['figures']}/{f}.{e}" for r in set_roots.values() for f in [*FIGURES, "imaging"] for e in ext]
+    map_figs = [f"figures/maps/{f}.{e}" for f in ("verdict_count", "boundaries") for e in ext] if maps else []
+    beyond_files = ["BEYOND.md", *BEYOND_FIGURES.values()] if beyond else []
+    verdicts = [f"{r['verdicts']}/{f}.html" for r in set_roots.values() for f in FIGURES]
+    return [*figs, *map_figs, *(f"report/{p}.md" for p in study_pages), "REPRODUCTION.md", *beyond_files,
+            *REPORT_PARTS, *verdicts]
+
 
 def check_map_sets(record: str, set_yamls: Mapping[str, Any], seed: int) -> None:
     """Every scenario set chosen from the claim map (``set_yamls``: set -> its overrides file) is exactly the point
