@@ -13,6 +13,7 @@ Usage: python benchmarks/bench_pipeline.py [--repeats 3] [--cores 2]
 """
 
 import argparse
+import resource
 import shutil
 import statistics
 import subprocess
@@ -41,8 +42,9 @@ from reproisar.study.tables import build_tables
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def floor_s(cfg) -> float:
-    t = time.perf_counter()
+def floor_s(cfg) -> tuple[float, float]:
+    """(wall [s], CPU [s]) of every solve the pipeline makes, one after another in this process."""
+    t, c = time.perf_counter(), time.process_time()
     opts, settings = C.ao_options(cfg), ImagingSettings.from_mapping(cfg["imaging"])
     for s in S.set_names(cfg):  # every scenario set
         scfg = S.set_config(cfg, s, ROOT)
@@ -58,7 +60,7 @@ def floor_s(cfg) -> float:
     for v in cfg["errata_variants"]:
         scn, o = C.errata_options(cfg, v)
         run_ao(scn, o)
-    return time.perf_counter() - t
+    return time.perf_counter() - t, time.process_time() - c
 
 
 def warm(cfg) -> None:
@@ -66,10 +68,11 @@ def warm(cfg) -> None:
     run_ao(C.scenario_for(cfg, "default"), C.ao_options(cfg))
 
 
-def pipeline_s(cores: int, work: Path) -> float:
+def pipeline_s(cores: int, work: Path) -> tuple[float, float]:
     shutil.rmtree(work, ignore_errors=True)
     work.mkdir(parents=True)
     exe = Path(sys.executable).with_name("snakemake")
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     (work / "config").mkdir()
     for f in ("map_points.csv", "map_points.csv.sha256"):  # the committed record the default target reads
@@ -78,7 +81,10 @@ def pipeline_s(cores: int, work: Path) -> float:
                           "rules"], capture_output=True, text=True)
     if out.returncode:
         sys.exit(f"snakemake failed ({out.returncode}):\n{(out.stdout + out.stderr)[-3000:]}")
-    return time.perf_counter() - t
+    wall = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, cpu
 
 
 def main() -> None:
@@ -89,21 +95,25 @@ def main() -> None:
     cfg = C.load_config(ROOT / "config" / "config.yaml")
     warm(cfg)
     work = Path(tempfile.mkdtemp()) / "wf"
-    floors, walls = [], []
+    floors, pipes = [], []
     for _ in range(args.repeats):
-        walls.append(pipeline_s(args.cores, work))
+        pipes.append(pipeline_s(args.cores, work))
         floors.append(floor_s(cfg))
-    f, w = statistics.median(floors), statistics.median(walls)
+    f, fc = (statistics.median(x) for x in zip(*floors))
+    w, wc = (statistics.median(x) for x in zip(*pipes))
     print(f"machine: {machine()}; date: {today()}; medians of {args.repeats}, alternating")
     n = sum(len(C.all_run_ids(S.set_config(cfg, s, ROOT))) for s in S.set_names(cfg))
     print(f"in-process floor ({n} figure runs of {len(S.set_names(cfg))} scenario sets + "
-          f"{len(cfg['errata_variants'])} errata runs + the certificates, images, thresholds and start control): "
-          f"{f:.1f} s [{', '.join(f'{x:.1f}' for x in floors)}]")
-    print(f"snakemake -c{args.cores} from clean: {w:.1f} s [{', '.join(f'{x:.1f}' for x in walls)}]")
-    print(f"ratio: {w / f:.2f}\n")
+          f"{len(cfg['errata_variants'])} errata runs + the certificates, images, thresholds and start control), one "
+          f"process in series: {f:.1f} s wall, {fc:.1f} CPU-s [{', '.join(f'{x:.1f}' for x, _ in floors)}]")
+    print(f"snakemake -c{args.cores} from clean: {w:.1f} s wall, {wc:.1f} CPU-s with every job "
+          f"[{', '.join(f'{x:.1f}' for x, _ in pipes)}]")
+    print(f"ratio, wall (the DAG on {args.cores} cores against one process): {w / f:.2f}; ratio, CPU (what the DAG "
+          f"costs beyond its work): {wc / fc:.2f}\n")
     rows = []
     for tsv in (work / "results" / "benchmarks").rglob("*.tsv"):
-        rule = tsv.parent.name if tsv.parent.name != "benchmarks" else tsv.stem
+        rel = tsv.relative_to(work / "results" / "benchmarks")
+        rule = rel.parts[0] if len(rel.parts) > 1 else rel.stem  # ao_runs/<set>/<sweep>.tsv: rule ao_runs
         b = pd.read_csv(tsv, sep="\t")
         rows.append({"rule": rule, "s": float(b["s"].iloc[0]), "max_rss_mb": float(b["max_rss"].iloc[0])})
     df = pd.DataFrame(rows)

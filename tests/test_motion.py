@@ -1,0 +1,173 @@
+"""Positioning errors on the image (the paper's l. 434 and l. 1236): the error model (reproisar.core.motion), and the
+bistatic imaging simulator (reproisar.core.imaging) checked against the closed forms of a phase error on a uniform
+aperture: echoes follow the true receiver, the image is formed with the believed one.
+
+The references are computed here, independently of the simulator, as the 1-D Fourier transform of a uniform
+aperture with the same phase error, measured with the same cut metrics (so PSLR means the same on both sides); the
+radar literature's values (Richards, Scheer & Holm, Principles of Modern Radar Vol. 2 §6.7; Brown, IEEE TAES 1988)
+are checked against that reference where their definitions agree."""
+
+import functools
+import math
+
+import numpy as np
+import pytest
+
+from reproisar.core import imaging as im
+from reproisar.core import motion as mo
+
+LAM, B = 0.03, 150e6  # X band, the default bandwidth
+CPI_S = 2.0
+
+
+@functools.lru_cache(maxsize=1)
+def _geometry():
+    """A bistatic CPI: a HAPs 10 km up and 2 km off, a UAV 150 m up flying at 20 m/s past a target at the origin
+    800 m away: its pulses, echoes' window and the azimuth direction (perpendicular to the range gradient)."""
+    tx0 = np.array([-2000.0, 0.0, 10000.0])
+
+    def tx_of(t):
+        t = np.atleast_1d(t)
+        return tx0 + np.outer(t, [0.0, 30.0, 0.0])
+
+    def rx_of(t):
+        t = np.atleast_1d(t)
+        return np.column_stack([np.full(len(t), 800.0), 20.0 * t, np.full(len(t), 150.0)])
+
+    g = np.linspace(-1, 1, 9)
+    scene = np.array([[a * 20, b * 20, 0.0] for a in g for b in g])
+    smp = im.choose_sampling(scene, tx_of, rx_of, -CPI_S / 2, CPI_S, LAM, B, 300 / B)
+    tx, rx = tx_of(smp.pulse_times_s), rx_of(smp.pulse_times_s)
+    start, n, keep = im.fast_time_window(scene, tx, rx, smp, scene_spacing_m=5.0)
+    grad = im.unit_vector(-tx_of(0.0)[0]) + im.unit_vector(-rx_of(0.0)[0])
+    u_r = np.array([grad[0], grad[1], 0.0]) / math.hypot(grad[0], grad[1])
+    return smp, tx, rx, start, n, keep, np.array([-u_r[1], u_r[0], 0.0])
+
+
+def _x():
+    """Each pulse's place in the aperture, −1 at its start and +1 at its end."""
+    t = _geometry()[0].pulse_times_s
+    return (t - t.mean()) / (CPI_S / 2)
+
+
+def _azimuth_cut(range_error_m):
+    """The azimuth cut through the target of the image formed with the believed receiver when the true one is
+    ``range_error_m`` farther from the target at each pulse; (its metrics, its peak amplitude)."""
+    smp, tx, rx, start, n, keep, u_a = _geometry()
+    target = np.zeros(3)
+    rx_true = rx + np.asarray(range_error_m)[:, None] * im.unit_vector(rx - target)  # r_rx grows by the error
+    data = im.range_compress(im.simulate_echoes(target, tx, rx_true, smp, start, n), smp, keep)
+    spacing, k = 0.02, np.arange(-1500, 1501)
+    vals = im.backproject(data, smp, start, tx, rx, target + (k * spacing)[:, None] * u_a)
+    return im.cut_metrics(vals, spacing), float(np.abs(vals).max())
+
+
+def _phase_to_range_m(phase_rad):
+    """The one-way range error that gives ``phase_rad`` (2π δR / λ)."""
+    return np.asarray(phase_rad) * LAM / (2 * math.pi)
+
+
+def _uniform_aperture_reference(edge_phase_rad, samples=4096, pad=64):
+    """The 1-D reference: |FT| of a uniform aperture with the phase φ_e x² (x in [−1, 1]), sampled finely."""
+    x = np.linspace(-1.0, 1.0, samples)
+    spec = np.fft.fftshift(np.fft.fft(np.exp(1j * edge_phase_rad * x ** 2), samples * pad))
+    mid = len(spec) // 2
+    return im.cut_metrics(spec[mid - 40 * pad:mid + 40 * pad + 1], 1.0)
+
+
+@pytest.mark.parametrize("edge_phase, lit_pslr_db, lit_broadening", [
+    (math.pi / 4, -12.0, None), (math.pi / 2, -9.0, 1.07), (math.pi, None, 2.9)])
+def test_a_quadratic_phase_error_degrades_the_image_as_on_a_uniform_aperture(edge_phase, lit_pslr_db, lit_broadening):
+    """Edge QPE of π/4, π/2, π: the simulator's PSLR within 0.3 dB and its −3 dB broadening within 5 % of the
+    uniform aperture's; the literature's π/4 and π/2 PSLRs (−12.0, −9.0 dB) and broadenings (7 % at π/2, 2.9× at π)
+    within the same tolerances of that reference. (At π the literature's −2.2 dB PSLR counts the main lobe's
+    shoulders as sidelobes; the cut metrics keep a shoulder above −3 dB in the main lobe, so the two differ by
+    definition and only the broadening is compared there.)"""
+    clean, _ = _azimuth_cut(np.zeros(len(_x())))
+    got, _ = _azimuth_cut(_phase_to_range_m(edge_phase * _x() ** 2))
+    ref0, ref = _uniform_aperture_reference(0.0), _uniform_aperture_reference(edge_phase)
+    assert got.pslr_db == pytest.approx(ref.pslr_db, abs=0.3)
+    assert got.width_3db_m / clean.width_3db_m == pytest.approx(ref.width_3db_m / ref0.width_3db_m, rel=0.05)
+    if lit_pslr_db is not None:
+        assert ref.pslr_db == pytest.approx(lit_pslr_db, abs=0.3)
+    if lit_broadening is not None:
+        assert ref.width_3db_m / ref0.width_3db_m == pytest.approx(lit_broadening, rel=0.05)
+
+
+def test_the_clean_image_is_the_unweighted_sinc():
+    clean, peak = _azimuth_cut(np.zeros(len(_x())))
+    assert clean.pslr_db == pytest.approx(-13.26, abs=0.1) and peak == pytest.approx(1.0, abs=0.01)
+
+
+@pytest.mark.parametrize("sigma_rad", [0.3, 0.6, 1.0])
+def test_a_white_phase_error_lowers_the_peak_by_exp_minus_sigma_squared(sigma_rad):
+    """A white Gaussian phase error of rms σ_φ: the mean peak power over 12 seeded draws within 10 % of
+    exp(−σ_φ²), the Monte Carlo error (the draws' standard error) well inside that."""
+    rng = np.random.default_rng(20261224)
+    _, clean = _azimuth_cut(np.zeros(len(_x())))
+    peaks = np.array([(_azimuth_cut(_phase_to_range_m(sigma_rad * rng.standard_normal(len(_x()))))[1] / clean) ** 2
+                      for _ in range(12)])
+    expected = math.exp(-sigma_rad ** 2)
+    assert peaks.mean() == pytest.approx(expected, rel=0.10)
+    assert peaks.std(ddof=1) / math.sqrt(len(peaks)) < 0.05 * expected
+
+
+def test_a_constant_or_linear_error_moves_only_the_peak():
+    """A constant range error is a phase; a linear one shifts the peak: neither changes the PSLR or the width."""
+    clean, _ = _azimuth_cut(np.zeros(len(_x())))
+    const, _ = _azimuth_cut(np.full(len(_x()), 0.37 * LAM))
+    lin, _ = _azimuth_cut(_phase_to_range_m(3.0 * _x()))
+    for m in (const, lin):
+        assert m.pslr_db == pytest.approx(clean.pslr_db, abs=0.05)
+        assert m.width_3db_m == pytest.approx(clean.width_3db_m, rel=0.01)
+    assert abs(const.peak_offset_m) < 0.02 and abs(lin.peak_offset_m) > 5 * clean.width_3db_m / 100
+
+
+def test_lambda_over_eight_is_the_pi_over_four_edge_phase():
+    """A one-way quadratic range residual of λ/8 at the aperture's edges is π/4 (λ/16 two-way)."""
+    x = np.linspace(-1, 1, 501)
+    assert mo.quadratic_edge_phase_rad(LAM / 8 * x ** 2, LAM) == pytest.approx(math.pi / 4, rel=1e-9)
+    assert mo.quadratic_edge_phase_rad(LAM / 16 * x ** 2, LAM, one_way=False) == pytest.approx(math.pi / 4, rel=1e-9)
+
+
+def test_the_constant_and_linear_parts_are_removed_exactly():
+    t = np.linspace(0, 2, 200)
+    quad = 0.01 * (t - 1) ** 2
+    res = mo.residual_after_linear_m(t, 0.3 + 2.0 * t + quad)
+    assert np.allclose(res, mo.residual_after_linear_m(t, quad), atol=1e-12)
+    assert abs(res.mean()) < 1e-12 and abs(np.polyfit(t, res, 1)[0]) < 1e-12
+
+
+def test_the_drift_has_its_variance_and_correlation():
+    """The Gauss–Markov drift's sample variance and lag correlation against σ² and exp(−Δ/τ), within four times
+    the Monte Carlo error (seeded; 400 draws of 50 samples, a stationary start)."""
+    rng = np.random.default_rng(7)
+    t = np.linspace(0, 5, 50)
+    d = np.stack([mo.gauss_markov_m(rng, t, 2.0, 1.5) for _ in range(400)])
+    var = d.var(axis=0).mean()
+    assert var == pytest.approx(4.0, abs=4 * 4.0 * math.sqrt(2 / 400))
+    lag = 10
+    rho = np.mean(d[:, :-lag] * d[:, lag:]) / 4.0
+    assert rho == pytest.approx(math.exp(-(t[lag] - t[0]) / 1.5), abs=4 / math.sqrt(400))
+
+
+def test_the_presets_and_the_error_at_each_pulse():
+    rng = np.random.default_rng(1)
+    t = np.linspace(0, 10, 2000)
+    for name, model in mo.POSITIONING_PRESETS.items():
+        e = mo.position_error_m(rng, t, model)
+        assert e.shape == (2000, 3) and np.all(np.isfinite(e)), name
+        assert model.reason
+    rtk = mo.position_error_m(np.random.default_rng(2), t, mo.POSITIONING_PRESETS["rtk"])
+    # even RTK is several times λ/8 = 3.75 mm at X band (the image needs autofocus or it defocuses)
+    assert np.sqrt((rtk ** 2).mean(axis=0)).max() > 2 * LAM / 8
+
+
+@pytest.mark.parametrize("kw, name", [({"drift_tau_s": 0.0}, "drift_tau_s"), ({"drift_tau_s": -1.0}, "drift_tau_s"),
+                                      ({"white_sigma_m": (-1.0, 0.0, 0.0)}, "white_sigma_m"),
+                                      ({"drift_sigma_m": (0.1, 0.1)}, "drift_sigma_m"),
+                                      ({"drift_sigma_m": (math.nan, 0.0, 0.0)}, "drift_sigma_m")])
+def test_a_bad_error_model_is_refused_naming_the_parameter(kw, name):
+    base = {"white_sigma_m": (0.0, 0.0, 0.0), "drift_sigma_m": (0.0, 0.0, 0.0), "drift_tau_s": 1.0}
+    with pytest.raises(ValueError, match=f"PositioningError.{name}"):
+        mo.PositioningError(**{**base, **kw})
