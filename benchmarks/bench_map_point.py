@@ -23,7 +23,7 @@ from _machine import machine, today
 from reproisar.solve import compiled
 from reproisar.study import config as C
 from reproisar.study import maps as M
-from reproisar.study.judge import judge
+from reproisar.study.judge import judge_scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -33,7 +33,7 @@ def judged(cfg, size: int):
     compiled.clear()
     compiled.COMPILED_CACHE_SIZE = size
     t = time.process_time()
-    claims, _ = judge(cfg)
+    claims, _ = judge_scenario(cfg)
     return time.process_time() - t, claims
 
 

@@ -35,7 +35,7 @@ from reproisar.study.certify import certificate, certified_points
 from reproisar.study.claims import CLAIM_TABLES, evaluate
 from reproisar.study.imaging import image_run
 from reproisar.study.imaging_settings import ImagingSettings
-from reproisar.study.judge import judge
+from reproisar.study.judge import judge_scenario
 from reproisar.study.solving import solve_runs
 from reproisar.study.tables import build_tables
 
@@ -56,7 +56,7 @@ def floor_s(cfg) -> tuple[float, float]:
             image_run(C.scenario_for(scfg, rid), records[rid].slots, settings)
         claims = evaluate(build_tables(C.base_scenario(scfg), scfg, records, CLAIM_TABLES))  # the verdicts
         T.thresholds(scfg, dict(zip(claims.claim_id, claims.verdict)), cached_judge())  # the thresholds job
-        start_control.start_control(scfg, claims, lambda c: judge(C.validate_config(c, "start control"))[0])
+        start_control.start_control(scfg, claims, lambda c: judge_scenario(C.validate_config(c, "start control"))[0])
     for v in cfg["errata_variants"]:
         scn, o = C.errata_options(cfg, v)
         run_ao(scn, o)

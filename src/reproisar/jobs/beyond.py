@@ -9,7 +9,7 @@ import pandas as pd
 from ..output import io
 from ..study import beyond as B
 from ..study import config as C
-from ..study.judge import judge
+from ..study.judge import judge_scenario
 
 
 def multistart_point(cfg: Mapping[str, Any], rid: str, out_csv, out_traj_csv) -> pd.DataFrame:
@@ -38,7 +38,8 @@ def long_aperture_table(cfg: Mapping[str, Any], out_csv) -> pd.DataFrame:
 def sensitivity_point(cfg: Mapping[str, Any], name: str, value: float, log) -> pd.DataFrame:
     """Every claim with one assumed parameter changed, judged in this process (no run files)."""
     changed = C.validate_config({**C.without_sensitivity(cfg), "scenario": {**cfg["scenario"], name: value}})
-    df, _ = judge(changed, progress=lambda rid: print(f"{name}={value:g}: run {rid} done", file=log, flush=True))
+    df, _ = judge_scenario(changed,
+                           progress=lambda rid: print(f"{name}={value:g}: run {rid} done", file=log, flush=True))
     df.insert(0, "parameter", name)
     df.insert(1, "value", value)
     return df

@@ -22,9 +22,11 @@ def claim_tables(cfg: Mapping[str, Any], progress: Callable[[str], None] | None 
     return solve_tables(cfg, CLAIM_TABLES, progress)
 
 
-def judge(cfg: Mapping[str, Any], progress: Callable[[str], None] | None = None
-          ) -> tuple[pd.DataFrame, dict[str, pd.DataFrame]]:
-    """(claims, tables) of configuration ``cfg`` (already validated), all computed in this process."""
+def judge_scenario(cfg: Mapping[str, Any], progress: Callable[[str], None] | None = None
+                   ) -> tuple[pd.DataFrame, dict[str, pd.DataFrame]]:
+    """(claims, tables) of configuration ``cfg`` (already validated), all computed in this process: the in-process
+    judge of one scenario (its runs solved, its tables built, every claim judged on them by
+    :func:`reproisar.study.claims.judge`, which judges tables only)."""
     tables = claim_tables(cfg, progress)
     return evaluate(tables), tables
 

@@ -206,7 +206,7 @@ def n_batches(map_cfg: Mapping[str, Any]) -> int:
 def judge_point(cfg: Mapping[str, Any], index: int, u) -> dict[str, Any]:
     """One map point: its unit-cube point, coordinates, raw overrides, every claim's verdict and margin, the
     CPU time of its judging, and an error (never raises: a point that cannot be judged keeps its reason)."""
-    from .judge import judge
+    from .judge import judge_scenario
 
     row: dict[str, Any] = {"point": index, **{f"u_{n}": float(x) for n, x in zip(NAMES, u)}}
     t = time.process_time()
@@ -215,7 +215,7 @@ def judge_point(cfg: Mapping[str, Any], index: int, u) -> dict[str, Any]:
         c = validate_config({**without_sensitivity(cfg), "scenario": {**cfg["scenario"], **over}}, f"map point {index}")
         row.update({k: float(v) for k, v in coordinates(base_scenario(c)).items()})
         row.update(over)
-        claims, _ = judge(c)
+        claims, _ = judge_scenario(c)
         row["error"] = ""
         for r in claims.itertuples():
             row[f"verdict_{r.claim_id}"], row[f"margin_{r.claim_id}"] = r.verdict, float(r.margin)

@@ -31,7 +31,7 @@ def start_control(cfg: Mapping[str, Any], claims: pd.DataFrame,
     """One row per claim of the set ``cfg``: its verdict and margin at the documented start (``claims``, the set's
     claims.csv) and from each start of :data:`START_OFFSETS_DEG`, and whether any of them differs
     (``rests_on_start``). ``judge(cfg)`` returns the claims table of a validated config
-    (:func:`reproisar.study.judge.judge`'s first item)."""
+    (:func:`reproisar.study.judge.judge_scenario`'s first item)."""
     base = claims.set_index("claim_id")
     missing = [c for c in REGISTRY if c not in base.index]
     if missing:
