@@ -126,9 +126,9 @@ def test_every_target_exists_and_is_valid(built):
         assert all({"value", "unit", "provenance"} <= set(v) for v in scn["parameters"].values())
         rec = built / RECS / f"{rid}.rrd"
         assert rec.stat().st_size > 0
-        verify = subprocess.run([str(Path(sys.executable).with_name("rerun")), "rrd", "verify", str(rec)],
-                                capture_output=True, text=True, timeout=120)
-        assert verify.returncode == 0, verify.stderr
+        rrd = subprocess.run([str(Path(sys.executable).with_name("rerun")), "rrd", "verify", str(rec)],
+                             capture_output=True, text=True, timeout=120)
+        assert rrd.returncode == 0, rrd.stderr
     assert (built / "results" / "link_budget" / "check.txt").read_text().startswith("run_id")
     claims = pd.read_csv(built / "results" / "claims.csv")
     assert set(claims.verdict) <= {"reproduced", "not reproduced", "not testable"}
