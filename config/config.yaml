@@ -37,6 +37,17 @@ imaging:
   azimuth_oversampling: 1.25
   range_oversampling: 1.25
 
+# Positioning errors on the image (reproisar.study.motion_errors; the paper's future work, l. 434 and l. 1236): each
+# set's default run, its middle CPI's centre target imaged with the echoes from the true positions (planned + a
+# white or a Gauss-Markov drift error of rms sigma per axis, on the UAV or on the HAPs) and the image from the
+# planned ones; `draws` seeded draws per sigma, log-spaced from 1 mm to 2 m
+motion_errors:
+  sigmas_m: [0.001, 0.002, 0.004, 0.008, 0.016, 0.032, 0.064, 0.125, 0.25, 0.5, 1.0, 2.0]
+  draws: 10
+  seed: 20261224
+  drift_tau_s: 10.0  # the drift's correlation time: minutes for standalone GNSS, seconds for RTK
+  cpi: middle
+
 # The scenario sets the pipeline builds, side by side (reproisar.study.scenario_sets): each maps to its
 # overrides file on top of this config; link_budget is the documented defaults, physical (and free_space when
 # built) the claim map's choice (snakemake -c2 map_adopt writes their files). Every set's outputs: results/<set>/, figures/<set>/,

@@ -171,3 +171,81 @@ def test_a_bad_error_model_is_refused_naming_the_parameter(kw, name):
     base = {"white_sigma_m": (0.0, 0.0, 0.0), "drift_sigma_m": (0.0, 0.0, 0.0), "drift_tau_s": 1.0}
     with pytest.raises(ValueError, match=f"PositioningError.{name}"):
         mo.PositioningError(**{**base, **kw})
+
+
+# --------------------------------------------------------------------------- the study (reproisar.study.motion_errors)
+def test_the_study_s_job_runs_the_imaging_and_never_a_solve():
+    from reproisar.jobs.files import script_files
+
+    root = __import__("pathlib").Path(__file__).resolve().parents[1]
+    pkg = root / "src" / "reproisar"
+    closure = {str(p.relative_to(pkg)) for p in map(__import__("pathlib").Path,
+                                                     script_files(root / "workflow" / "scripts" / "motion_errors.py"))}
+    assert {"study/motion_errors.py", "study/imaging.py", "core/imaging.py", "core/motion.py"} <= closure
+    assert not {"solve/ao.py", "solve/trajectory.py", "study/claims/__init__.py"} & closure
+
+
+def test_wilson_interval_against_its_closed_form():
+    from reproisar.study.motion_errors import wilson_interval
+
+    lo, hi = wilson_interval(5, 10)
+    assert lo == pytest.approx(0.2366, abs=1e-4) and hi == pytest.approx(0.7634, abs=1e-4)
+    assert wilson_interval(0, 10)[0] == 0.0 and wilson_interval(10, 10)[1] == 1.0
+
+
+def test_sigma_star_is_the_first_sigma_where_more_than_half_fail():
+    import pandas as pd
+
+    from reproisar.study.motion_errors import tolerances
+
+    rows = []
+    for sigma, fails in ((0.001, [0, 0, 0, 0]), (0.01, [1, 1, 0, 0]), (0.1, [1, 1, 1, 0]), (1.0, [1, 1, 1, 1])):
+        for d, f in enumerate(fails):
+            rows.append({"run_id": "r", "kind": "white", "platform": "uav", "sigma_m": sigma, "draw": d,
+                         "fails_d_min": False, "loses_pslr": bool(f), "wavelength_m": 0.03})
+    tol = tolerances(pd.DataFrame(rows)).set_index("criterion")
+    p = tol.loc["loses_pslr"]
+    assert p.sigma_star_m == 0.1 and p.sigma_below_m == 0.01 and p.share_failing == 0.75 and not p.beyond_grid
+    assert p.share_low < 0.75 < p.share_high and p.lambda_over_8_m == pytest.approx(0.00375)
+    d = tol.loc["fails_d_min"]  # exactly half is not "more than half": no σ of the grid fails
+    assert d.beyond_grid and math.isnan(d.sigma_star_m)
+
+
+@pytest.mark.parametrize("values, name", [
+    ({"sigmas_m": [-0.1, 1.0]}, "sigmas_m"), ({"sigmas_m": [1.0, 0.1]}, "sigmas_m"), ({"sigmas_m": []}, "sigmas_m"),
+    ({"draws": 0}, "draws"), ({"draws": 1.5}, "draws"), ({"drift_tau_s": 0}, "drift_tau_s"), ({"seed": -1}, "seed"),
+    ({"cpi": "centre"}, "cpi"), ({"sigma": 1}, "unknown")])
+def test_bad_study_settings_are_one_line_naming_the_key(values, name):
+    from reproisar.study.motion_settings import MotionSettings
+
+    with pytest.raises(ValueError, match=name) as err:
+        MotionSettings.from_mapping(values)
+    assert "\n" not in str(err.value)
+
+
+@functools.lru_cache(maxsize=1)
+def _solved_default():
+    from reproisar.api import AOOptions, Scenario, run_ao
+    from reproisar.study.run_extras import record_of
+
+    scn = Scenario(duration_s=10.0)
+    return scn, record_of(run_ao(scn, AOOptions(max_iter=5)), "default", extras=False).slots
+
+
+def test_the_degradation_sweep_is_seeded_and_grows_with_sigma():
+    """Every (kind, platform, σ, draw) once, the same rows from the same seed, and the centre target's peak loss
+    larger at 5 cm than at 0.5 mm for every kind and platform (and the error-free image itself unchanged)."""
+    from reproisar.study.motion_errors import KINDS, PLATFORMS, degradation
+    from reproisar.study.motion_settings import MotionSettings
+
+    scn, slots = _solved_default()
+    settings = MotionSettings(sigmas_m=(0.0005, 0.05), draws=2)
+    df = degradation(scn, slots, "default", settings)
+    assert len(df) == len(KINDS) * len(PLATFORMS) * 2 * 2 and df.seed.is_unique
+    again = degradation(scn, slots, "default", settings)
+    __import__("pandas").testing.assert_frame_equal(df, again)
+    mean = df.groupby(["kind", "platform", "sigma_m"]).peak_loss_db.mean()
+    for kind in KINDS:
+        for plat in PLATFORMS:
+            assert mean[(kind, plat, 0.05)] > mean[(kind, plat, 0.0005)] + 1.0, (kind, plat)
+    assert (df.clean_pslr_azimuth_db.round(9).nunique() == 1) and (df[df.sigma_m == 0.0005].peak_loss_db < 0.5).all()

@@ -16,6 +16,10 @@ imaging:
   pixels: 32
   cut_half_cells: 6.0
   time_bandwidth: 100.0
+# two error rms values and two draws: the study's files and checks, not its numbers
+motion_errors:
+  sigmas_m: [0.001, 0.5]
+  draws: 2
 scenario_sets:
   link_budget: null
   physical: tests/data/tiny_physical.yaml

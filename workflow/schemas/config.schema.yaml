@@ -84,6 +84,16 @@ properties:
       cut_fraction: {type: number}
       cut_half_cells: {type: number}
       max_pulses: {type: integer}
+  motion_errors:
+    description: the positioning-error sweep of each set's default run (reproisar.study.motion_errors.MotionSettings)
+    type: object
+    additionalProperties: false
+    properties:
+      sigmas_m: {type: array, items: {type: number}, minItems: 1}
+      draws: {type: integer}
+      seed: {type: integer}
+      drift_tau_s: {type: number}
+      cpi: {type: string}
   scenario_sets:
     description: scenario set -> its overrides file (null for link_budget, the documented defaults; null for another set drops it)
     type: object

@@ -437,6 +437,7 @@ class CutMetrics:
     pslr_db: float  # largest sidelobe over the peak [dB]
     islr_db: float  # sidelobe energy over main-lobe energy, on the cut [dB]
     peak_offset_m: float  # the peak's position along the cut (0 = the cut's centre) [m]
+    peak: float = float("nan")  # the cut's largest magnitude, before its normalization [1]
 
 
 def cut_metrics(values, spacing_m) -> CutMetrics:
@@ -456,13 +457,14 @@ def cut_metrics(values, spacing_m) -> CutMetrics:
     Returns
     -------
     CutMetrics
-        −3 dB and Rayleigh widths [m], PSLR and ISLR [dB].
+        −3 dB and Rayleigh widths [m], PSLR and ISLR [dB], the peak's offset [m] and magnitude [1].
     """
     p = np.abs(np.asarray(values)) ** 2
     n = len(p)
     i = int(np.argmax(p))
     if p[i] <= 0.0:
         raise ValueError("the cut holds no energy: the target was not imaged")
+    peak_value = float(np.sqrt(p[i]))
     p = p / p[i]
 
     def half_power(step):  # from the peak to the first sample below 1/2 (a shoulder above it is main lobe)
@@ -488,7 +490,7 @@ def cut_metrics(values, spacing_m) -> CutMetrics:
     main = p[left:right + 1].sum()
     side = np.concatenate([p[:left], p[right + 1:]])
     return CutMetrics(float(width), float(rayleigh), float(10 * np.log10(side.max())),
-                      float(10 * np.log10(side.sum() / main)), float((peak - (n - 1) / 2) * spacing_m))
+                      float(10 * np.log10(side.sum() / main)), float((peak - (n - 1) / 2) * spacing_m), peak_value)
 
 
 def _parabolic_offset(p, i):

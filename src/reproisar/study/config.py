@@ -39,7 +39,7 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"{origin}: the config must be a mapping; got {type(cfg).__name__}")
     known = {"scenario", "ao", "figures", "errata_variants", "beyond", "box", "scenario_sets", "imaging",
-             "maps"}
+             "motion_errors", "maps"}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
@@ -57,6 +57,9 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
 
     try:
         ImagingSettings.from_mapping(out["imaging"], f"{origin}: imaging")
+        from .motion_settings import MotionSettings
+
+        MotionSettings.from_mapping(out["motion_errors"], f"{origin}: motion_errors")
     except ValueError as exc:
         raise ConfigError(str(exc)) from None
     base_scenario(out)

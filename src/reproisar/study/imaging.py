@@ -39,7 +39,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import Any, Mapping
+from typing import Any, Callable, Mapping
 
 import numpy as np
 import pandas as pd
@@ -49,9 +49,7 @@ from ..core import model
 from ..core import physics as ph
 from ..core.constants import SPEED_OF_LIGHT_MPS
 from ..core.scenario import Scenario
-from .imaging_settings import ImagingSettings, cpi_slots
-
-CPIS = ("first", "middle", "last")
+from .imaging_settings import CPIS, ImagingSettings, cpi_slots
 
 
 class PsfBeyondScene(ValueError):
@@ -91,12 +89,18 @@ class CpiImage:
     targets_m: np.ndarray  # (9, 3) [m]
 
 
-def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingSettings = ImagingSettings()
-              ) -> CpiImage:
+def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingSettings = ImagingSettings(),
+              errors: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]] | None = None,
+              centre_only: bool = False) -> CpiImage:
     """Simulate, form and measure the images of the CPI ``which`` (one of :data:`CPIS`) of a solved run.
 
     ``slots`` is the run's per-slot table (``slots.csv``); the predicted resolutions are its
     ``range_res_m`` and ``azimuth_res_m`` at the CPI's centre slot.
+
+    ``errors`` (pulse times [s] -> the HAPs' and the UAV's position errors (K, 3) each [m]) makes the echoes
+    follow the true positions (planned + error) while the image is formed with the planned ones
+    (:mod:`reproisar.core.motion`); the sampling is chosen on the planned tracks. ``centre_only``: the centre
+    target alone, no image (its row's ``peak_amplitude`` is the azimuth cut's peak, 1 for a focused target).
     """
     n = cpi_slots(scn)[which]
     row = slots.iloc[n - 1]
@@ -134,9 +138,11 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
     tx, rx = tx_of(smp.pulse_times_s), rx_of(smp.pulse_times_s)
     start, n_samples, keep = im.fast_time_window(scene, tx, rx, smp,
                                                  scene_spacing_m=math.hypot(ext_r, ext_a) * (gs[1] - gs[0]))
+    e_tx, e_rx = (0.0, 0.0) if errors is None else errors(smp.pulse_times_s)
+    tx_true, rx_true = tx + e_tx, rx + e_rx
 
     def data(target):
-        return im.range_compress(im.simulate_echoes(target, tx, rx, smp, start, n_samples), smp, keep)
+        return im.range_compress(im.simulate_echoes(target, tx_true, rx_true, smp, start, n_samples), smp, keep)
 
     # The iso-range lines are perpendicular to u_r, the iso-Doppler lines to the Doppler gradient u_d; in a
     # bistatic geometry they need not be perpendicular to each other (skew ε). The range response is measured
@@ -193,7 +199,7 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
     axis_r, axis_a = g * settings.pixel_fraction * dr, g * settings.pixel_fraction * da
     aperture = rx
     common = _cpi_columns(scn, which, n, t0, smp, centre, p_tx, p_rx, g_h, dr, da, settings, rx_of)
-    for (a, b), target in zip(offsets, targets):
+    for (a, b), target in zip(offsets[:1] if centre_only else offsets, targets):
         d = data(target)
         label = "centre" if (a, b) == (0.0, 0.0) else f"r{int(np.sign(a)):+d}a{int(np.sign(b)):+d}"
         try:
@@ -204,7 +210,7 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
                          **dict.fromkeys(MEASURED, math.nan), "skew_deg": math.degrees(math.acos(min(1.0, cos_skew))),
                          "meets_d_min": False, "psf_beyond_scene": exc.axis})
             peak = None
-        if label == "centre":
+        if label == "centre" and not centre_only:
             pix = target + (axis_r[:, None, None] * u_r + axis_a[None, :, None] * u_a).reshape(-1, 3)
             img = np.abs(im.backproject(d, smp, start, tx, rx, pix)).reshape(settings.pixels, settings.pixels) ** 2
             image_db = (10 * np.log10(np.maximum(img / img.max(), 1e-12))).astype(np.float32)
@@ -214,7 +220,7 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
         if peak is None:
             continue
         off = peak - target
-        if label != "centre":
+        if label != "centre" or centre_only:
             peak_px = max(abs(np.dot(off, u_r)) / (settings.pixel_fraction * dr),
                           abs(np.dot(off, u_a)) / (settings.pixel_fraction * da))
         rows.append({
@@ -230,7 +236,7 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
             "peak_offset_px": float(peak_px),
             "meets_d_min": bool(mr.width_3db_m * cos_skew <= scn.range_resolution_min_m
                                 and ma.width_3db_m <= scn.azimuth_resolution_min_m),
-            "psf_beyond_scene": "no",
+            "psf_beyond_scene": "no", "peak_amplitude": ma.peak,
         })
     return CpiImage(rows, image_db, axis_r, axis_a, aperture, targets)
 

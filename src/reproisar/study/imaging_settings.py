@@ -12,6 +12,10 @@ if TYPE_CHECKING:
     from ..core.scenario import Scenario
 
 
+#: the CPIs imaged per run, in time order (:func:`cpi_slots`)
+CPIS = ("first", "middle", "last")
+
+
 @dataclass(frozen=True)
 class ImagingSettings:
     """How the images are simulated and measured (``imaging:`` in config/config.yaml); none of these is

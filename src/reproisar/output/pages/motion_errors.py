@@ -1,0 +1,57 @@
+"""The numbers of the report's page on positioning errors (:mod:`reproisar.study.motion_errors`), every number from
+each set's ``motion_errors.csv`` and ``motion_tolerances.csv`` (no imaging code imported here)."""
+
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+import numpy as np
+import pandas as pd
+
+from ...study.motion_settings import CONFIDENCE, PSLR_LOSS_DB
+from .. import io
+from ..markdown import md_table
+from . import page
+
+_CRITERIA = {"fails_d_min": "the −3 dB width above d_min (C5–C6's promise)",
+             "loses_pslr": f"{PSLR_LOSS_DB:g} dB of azimuth PSLR"}
+
+
+_PLATFORM = {"uav": "UAV", "haps": "HAPs"}
+
+
+def _mm(x) -> str:
+    return "beyond the grid" if pd.isna(x) else f"{x:.3g} m" if x >= 1 else f"{1e3 * x:.3g} mm"
+
+
+@page("motion_errors", "What positioning errors do to the image, and how much the trajectories tolerate", 75,
+      reads={"table": "results/{scenario_set}/motion_errors.csv",
+             "tolerances": "results/{scenario_set}/motion_tolerances.csv"})
+def motion_errors_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
+    """Per set: σ* per error kind, platform and criterion with its interval, and the centre target's mean peak loss
+    and azimuth PSLR against σ (with the standard error of the mean over the draws)."""
+    sets, meta = [], {}
+    for name, t_path, s_path in zip(params["sets"], inputs["table"], inputs["tolerances"]):
+        t, tol = io.read_table(t_path), io.read_table(s_path)
+        meta = {"draws": int(t.draw.max()) + 1, "cpi": t.cpi.iloc[0], "tau": f"{t.drift_tau_s.iloc[0]:g}",
+                "sigmas": f"{1e3 * t.sigma_m.min():g} mm to {t.sigma_m.max():g} m ({t.sigma_m.nunique()} values)",
+                "lambda8": _mm(t.wavelength_m.iloc[0] / 8)}
+        star = [{"error": f"{r.kind} on the {_PLATFORM[r.platform]}", "criterion": _CRITERIA[r.criterion],
+                 "σ*": _mm(r.sigma_star_m),
+                 "interval": ("—" if r.beyond_grid else f"({_mm(r.sigma_below_m)}, {_mm(r.sigma_star_m)}]; failing "
+                              f"{r.share_failing:.0%} ({CONFIDENCE:.0%}: {r.share_low:.0%}–{r.share_high:.0%})")}
+                for r in tol.itertuples()]
+        curve = []
+        for (kind, plat, sigma), g in t.groupby(["kind", "platform", "sigma_m"], sort=True):
+            loss = g.peak_loss_db.dropna()
+            curve.append({"error": f"{kind} on the {_PLATFORM[plat]}", "σ": _mm(sigma),
+                          "peak loss [dB]": (f"{loss.mean():.2f} ± {loss.std(ddof=1) / np.sqrt(len(loss)):.2f}"
+                                             if len(loss) > 1 else "—"),
+                          "azimuth PSLR [dB]": f"{g.pslr_azimuth_db.mean():.1f}" if g.pslr_azimuth_db.notna().all()
+                          else f"{g.pslr_azimuth_db.mean():.1f} ({g.pslr_azimuth_db.isna().sum()} past the scene)",
+                          "LOS residual rms": _mm(g.los_residual_rms_m.mean()),
+                          "fail d_min": f"{g.fails_d_min.astype(bool).mean():.0%}",
+                          f"lose {PSLR_LOSS_DB:g} dB PSLR": f"{g.loses_pslr.astype(bool).mean():.0%}"})
+        sets.append({"name": name, "run": t.run_id.iloc[0], "clean_pslr": f"{t.clean_pslr_azimuth_db.iloc[0]:.2f}",
+                     "star": md_table(pd.DataFrame(star)), "curve": md_table(pd.DataFrame(curve))})
+    return {**meta, "sets": sets, "pslr_loss": f"{PSLR_LOSS_DB:g} dB", "confidence": f"{CONFIDENCE:.0%}"}

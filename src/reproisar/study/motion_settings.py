@@ -1,0 +1,54 @@
+"""The settings of the positioning-error study (``motion_errors:`` in config/config.yaml; the study is
+:mod:`reproisar.study.motion_errors`), apart from it so that checking a config imports no imaging code."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+from .imaging_settings import CPIS
+
+#: a PSLR rise above the error-free image's that counts as a loss [dB] (a criterion of the study, fixed before it ran)
+PSLR_LOSS_DB = 1.0
+#: the confidence of the intervals of a failing share (Wilson score interval) [1]
+CONFIDENCE = 0.95
+
+
+@dataclass(frozen=True)
+class MotionSettings:
+    """The sweep (``motion_errors:`` in config/config.yaml): the error rms grid, the draws per point, the seed, the
+    drift's correlation time and the CPI imaged."""
+
+    sigmas_m: tuple[float, ...] = (0.001, 0.002, 0.004, 0.008, 0.016, 0.032, 0.064, 0.125, 0.25, 0.5, 1.0, 2.0)
+    draws: int = 10
+    seed: int = 20261224
+    drift_tau_s: float = 10.0
+    cpi: str = "middle"
+
+    @classmethod
+    def from_mapping(cls, values: Mapping[str, Any] | None, origin: str = "motion_errors") -> "MotionSettings":
+        """Settings from a config mapping; ValueError in one line naming the key, the value and the allowed range."""
+        v = dict(values or {})
+        unknown = sorted(set(v) - {"sigmas_m", "draws", "seed", "drift_tau_s", "cpi"})
+        if unknown:
+            raise ValueError(f"{origin}: unknown key(s) {unknown}; expected some of cpi, draws, drift_tau_s, seed, "
+                             "sigmas_m")
+        s = v.get("sigmas_m", cls.sigmas_m)
+        if (not isinstance(s, (list, tuple)) or not s
+                or not all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) and 0 < x <= 100
+                           for x in s) or list(s) != sorted(set(s))):
+            raise ValueError(f"{origin}.sigmas_m = {s!r}: must be increasing error rms values in (0, 100] m")
+        d = v.get("draws", cls.draws)
+        if isinstance(d, bool) or not isinstance(d, int) or not 1 <= d <= 1000:
+            raise ValueError(f"{origin}.draws = {d!r}: must be an integer in [1, 1000] (draws per error rms)")
+        seed = v.get("seed", cls.seed)
+        if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63:
+            raise ValueError(f"{origin}.seed = {seed!r}: must be an integer in [0, 2**63)")
+        tau = v.get("drift_tau_s", cls.drift_tau_s)
+        if isinstance(tau, bool) or not isinstance(tau, (int, float)) or not (math.isfinite(tau) and 0 < tau <= 1e5):
+            raise ValueError(f"{origin}.drift_tau_s = {tau!r}: must be a correlation time in (0, 1e5] s")
+        cpi = v.get("cpi", cls.cpi)
+        if cpi not in CPIS:
+            raise ValueError(f"{origin}.cpi = {cpi!r}: must be one of {list(CPIS)}")
+        return cls(tuple(float(x) for x in s), d, seed, float(tau), cpi)
