@@ -3,8 +3,9 @@
 The floor: every solve the pipeline makes, one after another in one Python process that has already imported the
 library -- the least any workflow could take: every AO run of every scenario set (with the per-run extras the run
 jobs add) and the errata runs, the certify jobs' solves (the linearized-heading AO and the relaxed bound at each
-point of Figs. 5-6), the images of every imaged run, the claims judged on the tables built from those runs, and
-each set's thresholds (their bisections) and start control (every claim's tables from two other starts). The
+point of Figs. 5-6), the images of every imaged run and of the default run under positioning errors, the claims
+judged on the tables built from those runs, and each set's thresholds (their bisections) and start control (every
+claim's tables from two other starts). The
 ratio (pipeline wall / floor) is what the DAG costs beyond its work (interpreter start-up, imports, files, figures,
 recordings, report pages, DAG building). Prints medians over ``--repeats`` alternating repeats, the per-rule times
 of the last pipeline run, the machine and the date.
@@ -36,6 +37,8 @@ from reproisar.study.claims import CLAIM_TABLES, evaluate
 from reproisar.study.imaging import image_run
 from reproisar.study.imaging_settings import ImagingSettings
 from reproisar.study.judge import judge_scenario
+from reproisar.study.motion_errors import degradation
+from reproisar.study.motion_settings import MotionSettings
 from reproisar.study.solving import solve_runs
 from reproisar.study.tables import build_tables
 
@@ -54,6 +57,8 @@ def floor_s(cfg) -> tuple[float, float]:
             certificate(C.scenario_for(scfg, rid), summary["status"], summary["sum_rate_bps"], opts)
         for rid in C.imaged_run_ids(scfg):  # the imaging jobs
             image_run(C.scenario_for(scfg, rid), records[rid].slots, settings)
+        degradation(C.scenario_for(scfg, "default"), records["default"].slots, "default",  # the motion_errors job
+                    MotionSettings.from_mapping(cfg["motion_errors"]), settings)
         claims = evaluate(build_tables(C.base_scenario(scfg), scfg, records, CLAIM_TABLES))  # the verdicts
         T.thresholds(scfg, dict(zip(claims.claim_id, claims.verdict)), cached_judge())  # the thresholds job
         start_control.start_control(scfg, claims, lambda c: judge_scenario(C.validate_config(c, "start control"))[0])
