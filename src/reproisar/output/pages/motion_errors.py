@@ -24,7 +24,7 @@ def _mm(x) -> str:
     return "beyond the grid" if pd.isna(x) else f"{x:.3g} m" if x >= 1 else f"{1e3 * x:.3g} mm"
 
 
-@page("motion_errors", "What positioning errors do to the image, and how much the trajectories tolerate", 75,
+@page("motion_errors", "Positioning errors on the image", 75,
       reads={"table": "results/{scenario_set}/motion_errors.csv",
              "tolerances": "results/{scenario_set}/motion_tolerances.csv"})
 def motion_errors_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
