@@ -10,7 +10,6 @@ from reproisar.core.yamlfile import load_yaml
 from reproisar.solve.options import cache_memory_bytes
 from reproisar.jobs import files
 from reproisar.jobs import guard as guard_files
-from reproisar.jobs import verify
 from reproisar.jobs.workflow_config import validated_workflow_config
 from reproisar.jobs.figures import write_captions
 from reproisar.output.figures import FIGURES

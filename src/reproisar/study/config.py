@@ -142,32 +142,51 @@ def _check_box_ranges(params: Mapping[str, Any], origin: str) -> None:
                               f"got {lo:g}")
 
 
+#: the least attenuation budget over a radius range, by (λ [m], H [m], r_lo [m], r_hi [m]): (radius [m], budget [dB])
+_LEAST_BUDGET: dict[tuple[float, float, float, float], tuple[float, float]] = {}
+
+
+def _least_budget(base: Scenario, r_lo: float, r_hi: float) -> tuple[float, float]:
+    """(radius, budget) where the attenuation budget of ``base`` is least over the orbit radii [r_lo, r_hi]: 65
+    log-spaced radii, the ends included, then a bounded minimization between the least one's neighbours. The budget
+    depends on λ, H and the elevation atan(H / r) alone, so the answer is kept by those (validating a config runs
+    this, and the judges validate many configs of one set)."""
+    key = (base.wavelength_m, base.haps_altitude_m, float(r_lo), float(r_hi))
+    if key not in _LEAST_BUDGET:
+        import numpy as np
+
+        def budget(r):
+            return base.replace(haps_radius_m=float(r), extra_loss_db=0.0).attenuation_budget_db
+
+        radii = np.unique(np.geomspace(float(r_lo), float(r_hi), 65))
+        budgets = [budget(r) for r in radii]
+        k = int(np.argmin(budgets))
+        least = (float(radii[k]), float(budgets[k]))
+        if 0 < k < len(radii) - 1:  # the least between the grid's neighbours of its least point
+            from scipy.optimize import minimize_scalar
+
+            best = minimize_scalar(budget, bounds=(radii[k - 1], radii[k + 1]), method="bounded",
+                                   options={"xatol": 1e-3})
+            if best.fun < least[1]:
+                least = (float(best.x), float(best.fun))
+        _LEAST_BUDGET[key] = least
+    return _LEAST_BUDGET[key]
+
+
 def _check_box_budget(cfg: Mapping[str, Any], origin: str) -> None:
     """The box's extra loss stays inside the attenuation budget (:mod:`reproisar.core.atmosphere`) at every orbit
-    radius of the box: the budget depends on the path's elevation atan(H / r) alone among the box's parameters,
-    so it is evaluated over the radius range (65 log-spaced radii, the ends included)."""
-    import numpy as np
-
+    radius of the box (:func:`_least_budget`)."""
     box = cfg["box"]
     if "extra_loss_db" not in box:
         return
     top = float(box["extra_loss_db"]["range"][1])
     base = base_scenario(cfg)
     r_lo, r_hi = (box.get("haps_radius_m") or {}).get("range", [base.haps_radius_m] * 2)
-    radii = np.unique(np.geomspace(float(r_lo), float(r_hi), 65))
-    budgets = [base.replace(haps_radius_m=float(r), extra_loss_db=0.0).attenuation_budget_db for r in radii]
-    k = int(np.argmin(budgets))
-    if 0 < k < len(radii) - 1:  # the least between the grid's neighbours of its least point
-        from scipy.optimize import minimize_scalar
-
-        best = minimize_scalar(lambda r: base.replace(haps_radius_m=float(r), extra_loss_db=0.0).attenuation_budget_db,
-                               bounds=(radii[k - 1], radii[k + 1]), method="bounded", options={"xatol": 1e-3})
-        if best.fun < budgets[k]:
-            radii, budgets, k = [float(best.x)], [float(best.fun)], 0
-    if top > budgets[k]:
+    radius, least = _least_budget(base, r_lo, r_hi)
+    if top > least:
         raise ConfigError(f"{origin}: box.extra_loss_db.range reaches {top:g} dB, above the attenuation budget "
-                          f"{budgets[k]:.2f} dB at haps_radius_m = {radii[k]:.6g} m (the least over the box's radii "
-                          f"[{float(r_lo):g}, {float(r_hi):g}] m): lower its high end to at most {budgets[k]:.2f} dB")
+                          f"{least:.2f} dB at haps_radius_m = {radius:.6g} m (the least over the box's radii "
+                          f"[{float(r_lo):g}, {float(r_hi):g}] m): lower its high end to at most {least:.2f} dB")
 
 
 def _check_beyond(cfg: Mapping[str, Any], opts: AOOptions, origin: str) -> None:
