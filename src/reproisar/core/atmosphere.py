@@ -10,7 +10,9 @@ the free-space (λ/4π)², the user's noise is k T0 B F (F ≥ 1), and any extra
   (:func:`rain_attenuation_p618_db`), with the rain rate R0.01 = :data:`BUDGET_RAIN_RATE_MMPH` (ITU-R P.837:
   R0.01 runs from a few mm/h in dry climates to about 150 mm/h in the wettest; the value chosen is exceeded only
   in rain zones N–Q), the rain height :data:`BUDGET_RAIN_HEIGHT_M` (P.839) and the latitude term χ at its worst
-  (the equator), the path ending at the HAPs where it flies below the rain height;
+  (the equator), the path ending at the HAPs where it flies below the rain height; the specific attenuation is
+  P.838-3's for the path's elevation and circular polarization (τ = 45°, :data:`BUDGET_POLARIZATION_TILT_RAD`: the
+  HAPs antenna the polarization-mismatch term assumes), :func:`rain_coefficients`;
 * gases and clouds: an allowance of :data:`BUDGET_GAS_CLOUD_ZENITH_DB` at zenith, scaled by the path's length
   through a layer of height :data:`GAS_CLOUD_LAYER_HEIGHT_M` over a spherical Earth (:func:`slant_path_m`), which
   is 1/sin(elevation) at high elevations and stays finite at the horizon (ITU-R P.676 gives well under 0.1 dB of
@@ -45,7 +47,9 @@ T0_K = 290.0
 #: R0.01, the rain rate exceeded 0.01 % of an average year [mm/h]: an assumption; ITU-R P.837 puts it between a
 #: few mm/h (dry climates) and about 150 mm/h, and 100 mm/h is reached only in the wettest rain zones (N–Q)
 BUDGET_RAIN_RATE_MMPH = 100.0
-#: the rain height of the budget [m]: ITU-R P.839's h_R = h_0 + 0.36 km stays below 5.5 km at every latitude
+#: the rain height of the budget [m]: ITU-R P.839-4's h_R = h_0 + 0.36 km, with h_0 the annual mean 0 °C isotherm
+#: height of its digital map; 5.5 km is an assumption near the map's top (P.839-4 reaches 5.585 km at 27° N
+#: 85.5° E), not a bound at every latitude
 BUDGET_RAIN_HEIGHT_M = 5_500.0
 #: the allowance for gases and clouds at zenith [dB]
 BUDGET_GAS_CLOUD_ZENITH_DB = 1.0
@@ -66,11 +70,20 @@ DETERMINISTIC_LOSSES_DB: dict[str, tuple[float, str]] = {
                             "allowance of link-budget practice"),
 }
 
-# ITU-R P.838-3, Tables 1 and 3: log10 k_H and α_H as sums of Gaussians in log10 f [GHz] plus a line
+# ITU-R P.838-3, Tables 1–4: log10 k and α of each linear polarization (H, V) as sums of Gaussians in log10 f
+# [GHz] plus a line: (a_j, b_j, c_j, m, c)
 _K_H = ((-5.33980, -0.35351, -0.23789, -0.94158), (-0.10008, 1.26970, 0.86036, 0.64552),
         (1.13098, 0.45400, 0.15354, 0.16817), -0.18961, 0.71147)
+_K_V = ((-3.80595, -3.44965, -0.39902, 0.50167), (0.56934, -0.22911, 0.73042, 1.07319),
+        (0.81061, 0.51059, 0.11899, 0.27195), -0.16398, 0.63297)
 _ALPHA_H = ((-0.14318, 0.29591, 0.32177, -5.37610, 16.1721), (1.82442, 0.77564, 0.63773, -0.96230, -3.29980),
             (-0.55187, 0.19822, 0.13164, 1.47828, 3.43990), 0.67849, -1.95537)
+_ALPHA_V = ((-0.07771, 0.56727, -0.20238, -48.2991, 48.5833), (2.33840, 0.95545, 1.14520, 0.791669, 0.791459),
+            (-0.76284, 0.54039, 0.26809, 0.116226, 0.116479), -0.053739, 0.83433)
+#: the polarization tilt angle τ of the budget's link relative to the horizontal [rad]: circular polarization
+#: (τ = 45°, P.838-3 §1), the HAPs antenna the budget's polarization-mismatch term assumes
+#: (:data:`DETERMINISTIC_LOSSES_DB`)
+BUDGET_POLARIZATION_TILT_RAD = math.pi / 4
 #: the frequency range of P.838-3 [Hz]
 P838_RANGE_HZ = (1e9, 1000e9)
 
@@ -116,8 +129,12 @@ def _p838(coeffs, freq_hz):
     return sum(aj * np.exp(-(((x - bj) / cj) ** 2)) for aj, bj, cj in zip(a, b, c)) + m * x + c0
 
 
-def rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph):
-    """Rain specific attenuation γ_R = k_H R^α_H, ITU-R P.838-3 eqs (1)–(3), horizontal polarization.
+def rain_coefficients(freq_hz, elevation_rad=0.0, tilt_rad=BUDGET_POLARIZATION_TILT_RAD):
+    """The power-law coefficients k and α of rain's specific attenuation, ITU-R P.838-3 eqs (2)–(5): k_H, k_V, α_H,
+    α_V of Tables 1–4 (eqs 2–3), combined for the path elevation θ and the polarization tilt τ,
+    k = [k_H + k_V + (k_H − k_V) cos² θ cos 2τ] / 2 and α = [k_H α_H + k_V α_V + (k_H α_H − k_V α_V) cos² θ cos 2τ]
+    / (2k). A horizontal path with τ = 0 gives (k_H, α_H), τ = 90° gives (k_V, α_V); circular polarization
+    (τ = 45°) gives the means, whatever the elevation.
 
     ``freq_hz`` outside 1–1000 GHz is clipped to the range (below 1 GHz rain attenuation is smaller still, so
     the clipped value is an upper bound there).
@@ -126,16 +143,45 @@ def rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph):
     ----------
     freq_hz : float or array
         Carrier frequency f [Hz].
+    elevation_rad : float or array, optional
+        Path elevation θ [rad].
+    tilt_rad : float or array, optional
+        Polarization tilt angle τ relative to the horizontal [rad]; circular polarization is τ = π/4.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (k [dB/km per (mm/h)^α], α [1]).
+    """
+    k_h, k_v = 10.0 ** _p838(_K_H, freq_hz), 10.0 ** _p838(_K_V, freq_hz)
+    a_h, a_v = _p838(_ALPHA_H, freq_hz), _p838(_ALPHA_V, freq_hz)
+    w = np.cos(np.asarray(elevation_rad, dtype=float)) ** 2 * np.cos(2.0 * np.asarray(tilt_rad, dtype=float))
+    k = (k_h + k_v + (k_h - k_v) * w) / 2.0
+    return k, (k_h * a_h + k_v * a_v + (k_h * a_h - k_v * a_v) * w) / (2.0 * k)
+
+
+def rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph, elevation_rad=0.0,
+                                        tilt_rad=BUDGET_POLARIZATION_TILT_RAD):
+    """Rain specific attenuation γ_R = k R^α, ITU-R P.838-3 eq (1), with k and α for the path elevation and the
+    polarization tilt (:func:`rain_coefficients`; circular polarization by default).
+
+    Parameters
+    ----------
+    freq_hz : float or array
+        Carrier frequency f [Hz].
     rain_rate_mmph : float or array
         Rain rate R [mm/h].
+    elevation_rad : float or array, optional
+        Path elevation θ [rad].
+    tilt_rad : float or array, optional
+        Polarization tilt angle τ relative to the horizontal [rad].
 
     Returns
     -------
     numpy.ndarray
         γ_R [dB/km].
     """
-    k = 10.0 ** _p838(_K_H, freq_hz)
-    alpha = _p838(_ALPHA_H, freq_hz)
+    k, alpha = rain_coefficients(freq_hz, elevation_rad, tilt_rad)
     return k * np.asarray(rain_rate_mmph, dtype=float) ** alpha
 
 
@@ -145,12 +191,14 @@ def _rain_top_km(rain_height_m, platform_height_m):
 
 
 def rain_attenuation_p618_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_RATE_MMPH,
-                             rain_height_m=BUDGET_RAIN_HEIGHT_M, platform_height_m=np.inf, latitude_deg=0.0):
+                             rain_height_m=BUDGET_RAIN_HEIGHT_M, platform_height_m=np.inf, latitude_deg=0.0,
+                             tilt_rad=BUDGET_POLARIZATION_TILT_RAD):
     """Rain attenuation exceeded 0.01 % of an average year on a slant path, A0.01 [dB] (ITU-R P.618-13 §2.2.1.1,
     steps 2–9, the ground station at sea level).
 
     The slant path below the rain top (the rain height, or the platform where it flies below it) L_s = h / sin θ
-    [km], its horizontal projection L_G = L_s cos θ, the specific attenuation γ_R of P.838-3, the horizontal
+    [km], its horizontal projection L_G = L_s cos θ, the specific attenuation γ_R of P.838-3 at the path's
+    elevation and polarization tilt (:func:`rain_specific_attenuation_db_per_km`), the horizontal
     reduction factor r0.01 = 1 / (1 + 0.78 √(L_G γ_R / f) − 0.38 (1 − e^(−2 L_G))), the vertical adjustment
     v0.01 = 1 / (1 + √(sin θ) (31 (1 − e^(−θ/(1 + χ))) √(L_R γ_R) / f² − 0.45)) with χ = 36° − |φ| for
     |φ| < 36° (else 0), and A0.01 = γ_R L_R v0.01 (f in GHz, θ in degrees). ``elevation_rad`` must lie in
@@ -170,6 +218,8 @@ def rain_attenuation_p618_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_
         Height of the transmitter; the rain top is the lower of it and the rain height [m].
     latitude_deg : float, optional
         Latitude φ of the ground station [deg].
+    tilt_rad : float, optional
+        Polarization tilt angle τ relative to the horizontal [rad]; circular polarization is τ = π/4.
 
     Returns
     -------
@@ -181,7 +231,7 @@ def rain_attenuation_p618_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_
         raise ValueError(f"elevation_rad = {el!r} is outside P.618's range [5, 90] deg for the rain method")
     f_ghz = np.asarray(freq_hz, dtype=float) / 1e9
     top = _rain_top_km(rain_height_m, platform_height_m)
-    gamma = rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph)
+    gamma = rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph, el, tilt_rad)
     slant = top / np.sin(el)
     ground = slant * np.cos(el)
     r = 1.0 / (1.0 + 0.78 * np.sqrt(ground * gamma / f_ghz) - 0.38 * (1.0 - np.exp(-2.0 * ground)))
@@ -195,7 +245,8 @@ def rain_attenuation_p618_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_
 
 
 def worst_case_rain_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_RATE_MMPH,
-                       rain_height_m=BUDGET_RAIN_HEIGHT_M, platform_height_m=np.inf):
+                       rain_height_m=BUDGET_RAIN_HEIGHT_M, platform_height_m=np.inf,
+                       tilt_rad=BUDGET_POLARIZATION_TILT_RAD):
     """P.838-3 rain at ``rain_rate_mmph`` over the whole slant path below the rain top, no reduction: the
     worst case of heavy rain at the default frequency, as if it filled the path (the budget uses
     :func:`rain_attenuation_p618_db`; P.618's vertical factor can exceed 1 in light rain and at high frequencies, so
@@ -213,6 +264,8 @@ def worst_case_rain_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_RATE_M
         Rain height h_R above the ground station [m].
     platform_height_m : float, optional
         Height of the transmitter; the rain top is the lower of it and the rain height [m].
+    tilt_rad : float, optional
+        Polarization tilt angle τ relative to the horizontal [rad].
 
     Returns
     -------
@@ -220,7 +273,8 @@ def worst_case_rain_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_RATE_M
         The full-path rain attenuation [dB].
     """
     top = _rain_top_km(rain_height_m, platform_height_m)
-    return rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph) * top / np.sin(np.asarray(elevation_rad))
+    el = np.asarray(elevation_rad, dtype=float)
+    return rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph, el, tilt_rad) * top / np.sin(el)
 
 
 def slant_path_m(elevation_rad, top_height_m, earth_radius_m=EARTH_RADIUS_M):
