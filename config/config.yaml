@@ -104,7 +104,7 @@ beyond:
     wavelength_m: {values: [0.0125, 0.06, 0.1], reason: "Ku (24 GHz) to S band (3 GHz)"}
     processing_gain: {values: [1.5e+4, 1.5e+5, 1.5e+7], reason: "100× fewer to 10× more integrated samples"}
     snr_min_db: {values: [0.0, 5.0, 15.0], reason: "image-quality thresholds in use"}
-    extra_loss_db: {values: [5.0, 10.0, 17.5], reason: "moderate to heavy rain fades, inside the attenuation budget"}
+    extra_loss_db: {values: [5.0, 10.0, 17.1], reason: "moderate to heavy rain fades, up to the box's top"}
     user_noise_figure_db: {values: [0.0, 8.0, 12.0], reason: "an ideal receiver to a poor handset"}
     user_rx_gain_dbi: {values: [-3.0, 6.0, 12.0], reason: "handset to directional terminal"}
     signal_bandwidth_hz: {values: [2.0e+7, 5.0e+7, 3.0e+8], reason: "the one B of C5 and the rate, narrow to wide"}
@@ -120,7 +120,7 @@ beyond:
 # communication-only user at the HAPs beam centre) are not in it (reproisar.core.scenario). The claims'
 # criteria (reproisar.study.criteria) were fixed before any map was drawn.
 box:
-  extra_loss_db: {range: [0.0, 17.5], reason: "Sec. II Remark: rain (ITU-R P.618 at 0.01 % of the year), gases, clouds and the deterministic losses beyond free space, inside the attenuation budget at every orbit radius of the box (reproisar.core.atmosphere; tests/test_kinds.py checks it)"}
+  extra_loss_db: {range: [0.0, 17.1], reason: "Sec. II Remark: rain (ITU-R P.618 at 0.01 % of the year, P.838 for circular polarization), gases, clouds and the deterministic losses beyond free space: the attenuation budget's least value over the box's orbit radii (17.14 dB) rounded down to 0.1 dB (reproisar.core.atmosphere; the config check and tests/test_kinds.py keep it)"}
   user_noise_figure_db: {range: [0.0, 10.0], reason: "an ideal receiver (0 dB) to a poor handset"}
   user_rx_gain_dbi: {range: [-3.0, 10.0], reason: "handset to a small directional terminal"}
   signal_bandwidth_hz: {range: [2.0e+7, 3.0e+8], scale: log, reason: "the one B of C5 and the rate: narrow SAR waveforms to twice B_r"}

@@ -64,6 +64,15 @@ def test_the_box_extra_loss_lies_inside_the_attenuation_budget_at_every_orbit_ra
         assert scn.extra_loss_db <= scn.attenuation_budget_db
 
 
+def test_the_box_extra_loss_cap_is_the_least_budget_rounded_down():
+    """The cap is derived, not chosen: the attenuation budget's least value over the box's orbit radii, rounded down
+    to 0.1 dB. A change of the budget (P.618/P.838) that moves its least value moves the cap with it."""
+    top = max(BOX["extra_loss_db"]["range"])
+    radii = np.geomspace(*BOX["haps_radius_m"]["range"], 400)
+    least = min(C.base_scenario(with_scenario(CFG, {"haps_radius_m": float(r)})).attenuation_budget_db for r in radii)
+    assert top == pytest.approx(np.floor(least * 10.0) / 10.0, abs=1e-12), (top, least)
+
+
 def test_the_box_sample_reaches_the_corners():
     """κ on both sides of 1 (P_max at both ends of its range), far and near starts, weak and strong links, both ends
     of the orbit radius and of the floor scale (processing gain)."""

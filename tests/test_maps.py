@@ -41,15 +41,15 @@ def test_every_corner_is_a_physical_scenario_of_the_box_at_its_coordinates(u):
     assert co["kappa"] == pytest.approx(0.8 + 0.4 * u[1])
     assert co["start_distance_m"] == pytest.approx(3000.0 * u[3], abs=1e-6)
     assert co["haps_radius_m"] == pytest.approx(500.0 * 10 ** u[5])
-    assert co["floor_scale_db"] == pytest.approx(CFG["scenario"].get("snr_min_db", 10.0) - 10 * math.log10(
-        1.5e4 * 1e4 ** u[2]))
+    assert co["snr_min_db"] == pytest.approx(20.0 * u[6])
+    assert co["floor_scale_db"] == pytest.approx(20.0 * u[6] - 10 * math.log10(1.5e4 * 1e4 ** u[2]))
     fixed = {k: o[k] for k in ("p_max_w", "processing_gain", "uav_x0_m", "uav_y0_m", "haps_radius_m")}
     lo, hi = M.snr_range_db(CFG, fixed)
     assert co["user_snr_at_pmax_db"] == pytest.approx(lo + u[0] * (hi - lo), abs=1e-9)
 
 
 @settings(max_examples=40, deadline=None)
-@given(st.lists(st.floats(0.0, 1.0), min_size=6, max_size=6))
+@given(st.lists(st.floats(0.0, 1.0), min_size=7, max_size=7))
 def test_any_point_of_the_cube_is_physical_and_lands_on_its_snr(u):
     u = np.array(u)
     scn = scenario_of(u)
@@ -90,10 +90,10 @@ def test_a_batch_follows_from_its_index_alone():
 
 
 def test_a_point_off_the_cube_is_refused_with_its_values():
-    with pytest.raises(ValueError, match=r"6 values in \[0, 1\]"):
-        M.point_overrides(CFG, [0.5] * 5 + [1.5])
-    row = M.judge_point(CFG, 3, [0.5] * 5 + [1.5])  # a map job keeps the point, with the reason
-    assert row["point"] == 3 and "6 values in [0, 1]" in row["error"] and row["reproduced"] == 0
+    with pytest.raises(ValueError, match=r"7 values in \[0, 1\]"):
+        M.point_overrides(CFG, [0.5] * 6 + [1.5])
+    row = M.judge_point(CFG, 3, [0.5] * 6 + [1.5])  # a map job keeps the point, with the reason
+    assert row["point"] == 3 and "7 values in [0, 1]" in row["error"] and row["reproduced"] == 0
 
 
 @pytest.mark.parametrize("value", [0, -3, 2.5, True, None])
@@ -187,7 +187,7 @@ def cube_rows(us, claim_holds, start=0, stage="design"):
 
 
 def test_the_unit_cube_is_periodic_in_the_bearing_only():
-    a, b = np.full(6, 0.5), np.full(6, 0.5)
+    a, b = np.full(7, 0.5), np.full(7, 0.5)
     a[R.BEARING], b[R.BEARING] = 0.95, 0.05
     assert R.cube_distance(a, b) == pytest.approx(0.1)
     assert R.midpoint(a, b)[R.BEARING] == pytest.approx(0.0)
@@ -199,7 +199,7 @@ def test_bisection_halves_each_pair_toward_the_boundary_and_replays_from_the_row
     """The claim holds where u0 < 0.3: one pair (0.1 holds, 0.9 fails); after three rounds its ends bracket 0.3,
     an eighth of the first distance apart, every midpoint at the index the layout gives it."""
     rule = lambda u: bool(u[0] < 0.3)  # noqa: E731
-    design = cube_rows([[0.1] + [0.5] * 5, [0.9] + [0.5] * 5, [0.95] + [0.5] * 5, [0.99] + [0.5] * 5], rule)
+    design = cube_rows([[0.1] + [0.5] * 6, [0.9] + [0.5] * 6, [0.95] + [0.5] * 6, [0.99] + [0.5] * 6], rule)
     lay = R.layout(MAP)
     rounds = []
     for r in range(3):
@@ -220,7 +220,7 @@ def test_bisection_halves_each_pair_toward_the_boundary_and_replays_from_the_row
 
 def test_a_midpoint_that_does_not_judge_the_claim_ends_its_pair():
     rule = lambda u: None if 0.4 < u[0] < 0.6 else bool(u[0] < 0.3)  # noqa: E731
-    design = cube_rows([[0.1] + [0.5] * 5, [0.9] + [0.5] * 5], rule)
+    design = cube_rows([[0.1] + [0.5] * 6, [0.9] + [0.5] * 6], rule)
     pts = R.round_points(MAP, design, [], 0) + R.round_points(MAP, design, [], 1)
     first = cube_rows([u for _, u in pts], rule, start=pts[0][0], stage="refine_0")
     (pair,) = R.pairs_after(MAP, design, [first])
@@ -230,7 +230,7 @@ def test_a_midpoint_that_does_not_judge_the_claim_ends_its_pair():
 
 def test_robustness_neighbours_follow_from_the_seed_and_stay_in_the_cube():
     rule = lambda u: bool(u[0] < 0.3)  # noqa: E731
-    design = cube_rows([[0.1, 0.5, 0.5, 0.5, 0.99, 0.0], [0.9] + [0.5] * 5], rule).assign(extra_loss_db=[3.0, 0.0])
+    design = cube_rows([[0.1, 0.5, 0.5, 0.5, 0.99, 0.0, 0.5], [0.9] + [0.5] * 6], rule).assign(extra_loss_db=[3.0, 0.0])
     cands = R.candidates(MAP, design)
     assert cands.point.tolist() == [0, 1] and cands.pool.tolist() == ["all", "free_space"]
     both = R.neighbour_points(MAP, cands, 0) + R.neighbour_points(MAP, cands, 1)
@@ -240,16 +240,32 @@ def test_robustness_neighbours_follow_from_the_seed_and_stay_in_the_cube():
     assert [i for i, _, _ in again] == [i for i, _, _ in R.neighbour_points(MAP, cands, 0)]
     for _, c, u in both:
         assert np.all((u >= 0) & (u <= 1))
-        assert R.cube_distance(u, R.u_of(design[design.point == c])[0]) <= 0.05 * math.sqrt(6) + 1e-12
+        assert R.cube_distance(u, R.u_of(design[design.point == c])[0]) <= 0.05 * math.sqrt(7) + 1e-12
 
 
-def test_the_choice_takes_the_most_claims_then_the_most_robust_and_a_free_space_point_beside_a_lossy_one():
-    rob = pd.DataFrame({"point": [7, 3, 9, 4, 1], "holding": [5, 5, 4, 4, 6],
-                        "extra_loss_db": [2.0, 1.0, 0.0, 0.0, 0.0],
-                        "keep_every_verdict": [0.5, 0.75, 0.25, 0.25, float("nan")], "neighbours": [8, 8, 8, 8, 0]})
-    assert F.choose(rob) == {"physical": 3, "free_space": 4}  # ties in robustness: the lower index; point 1 (more
-    # claims, but its neighbourhood never judged) is not chosen
-    assert F.choose(rob.assign(extra_loss_db=0.0)) == {"physical": 3}
+def test_the_choice_takes_the_region_with_the_most_claims_holding_from_every_start():
+    """Among the candidates whose neighbourhood keeps their claims at REGION_SHARE, the most claims holding from
+    every start, then the larger share, then the lower index; a free-space point beside a lossy one; a held-back
+    point never chosen; the knife-edge best (most claims from the documented start) reported beside it."""
+    rob = pd.DataFrame({"point": [7, 3, 9, 4, 1, 5, 11], "holding": [9, 5, 4, 4, 6, 3, 8],
+                        "holds_every_start": [8, 5, 4, 4, 6, 3, 7], "region_share": [0.5, 0.75, 0.875, 0.875, 1.0, 1.0,
+                                                                                   1.0],
+                        "extra_loss_db": [2.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+                        "keep_every_verdict": [0.5, 0.75, 0.25, 0.25, float("nan"), 1.0, 1.0],
+                        "neighbours": [8, 8, 8, 8, 0, 8, 8], "ensemble_judged": True,
+                        "pool": ["all", "all", "free_space", "free_space", "all", "free_space", "held_out"]})
+    rob["region"] = (rob.region_share >= F.REGION_SHARE) & (rob.neighbours > 0)
+    # 7 holds most from every start but its neighbourhood keeps them at 50 %: not a region; 1 was never judged
+    # around; 11 is held back
+    assert F.choose(rob) == {"physical": 3, "free_space": 4}  # 9 and 4 tie on everything: the lower index
+    assert F.choose(rob.assign(extra_loss_db=0.0)) == {"physical": 3, "free_space": 3}  # the same point: both sets
+    k = F.knife_edge(rob, {"physical": 3}).iloc[0]
+    assert k.knife_edge == 7 and k.knife_edge_holding == 9 and k.chosen_holds_every_start == 5
+    h = F.hold_out_check(rob, {"physical": 3}).iloc[0]
+    assert h.point == 11 and bool(h.beats_chosen)  # a held-back region point holding more: named, not hidden
+    assert not F.hold_out_check(rob.assign(holds_every_start=[8, 5, 4, 4, 6, 3, 4]), {"physical": 3}).beats_chosen.any()
+    none = rob.assign(region=False)  # no region anywhere: the largest share, then the most claims
+    assert F.choose(none) == {"physical": 5, "free_space": 5}
 
 
 def test_points_near_both_boundaries_are_counted():
@@ -266,10 +282,11 @@ def test_a_chosen_point_becomes_a_set_that_the_pipeline_accepts(tmp_path):
     from reproisar.core.yamlfile import dump_yaml
     from reproisar.study import scenario_sets as S
 
-    u = np.array([0.1, 0.6, 0.4, 0.3, 0.7, 0.2])
+    u = np.array([0.1, 0.6, 0.4, 0.3, 0.7, 0.2, 0.8])
     over = M.point_overrides(CFG, u)
     row = pd.Series({"point": 12, **over, **M.coordinates(scenario_of(u))})
-    rob = pd.Series({"holding": 20, "radius": 0.03, "neighbours": 8, "keep_every_verdict": 0.875})
+    rob = pd.Series({"holding": 20, "holds_every_start": 18, "region_share": 0.875, "radius": 0.03, "neighbours": 8,
+                     "keep_every_verdict": 0.5})
     body = F.set_file(CFG["maps"], "physical", row, rob, BOX)
     assert body["map_point"]["point"] == 12 and set(body["scenario"]) == set(over)
     dump_yaml(body, tmp_path / "physical.yaml")

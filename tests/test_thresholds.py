@@ -34,7 +34,7 @@ def _judge_by(coordinate, limit, direction, seen):
 
 
 @pytest.mark.parametrize("claim_id,limit", [("fig5_rises_then_saturates", 5.0),
-                                            ("fig9_bistatic_floor_far_below", -60.0),
+                                            ("fig9_bistatic_floor_far_below", 70.0),
                                             ("fig9_less_sensitive", 1.1)])
 def test_the_bisection_brackets_the_boundary_inside_the_box(claim_id, limit):
     coord, direction = T.DECIDED_BY[claim_id]

@@ -542,10 +542,15 @@ def test_the_map_builds_refines_is_adopted_and_a_batch_rerun_gives_its_rows(tmp_
     maps = tmp_path / "results" / "maps"
     points = io.read_table(maps / "points.csv")
     assert points.point.is_unique and points[points.stage == "design"].point.tolist() == [0, 1, 2]
-    assert set(points.stage) <= {"design", "refine_0", "robust_0", "robust_1", "dependence"}
+    assert set(points.stage) <= {"design", "refine_0", "robust_0", "robust_1", "dependence", "centre"}
     assert (points.stage == "robust_0").any() and (points.stage == "robust_1").any()
-    # one design point: five held parameters and the two controls (round-off, the AO's start), twice
-    assert (points.stage == "dependence").sum() == 14
+    # one design point: four held parameters and the two controls (round-off, the AO's start), twice
+    assert (points.stage == "dependence").sum() == 12
+    # every robustness candidate (one per pool and round) judged over the start ensemble and both round-off moves
+    centre = points[points.stage == "centre"]
+    assert len(centre) == 3 * len(set(centre.centre)) and set(centre.check) == {"ensemble", "round_off_minus",
+                                                                              "round_off_plus"}
+    assert all(f"class_{c}" in centre for c in REGISTRY)
     assert set(points[points.stage == "dependence"].moved) >= {MR.ROUND_OFF, MR.START}
     assert M.no_error(points).all() and all(f"verdict_{c}" in points for c in REGISTRY)
     assert "no committed record" in (maps / "check.txt").read_text()

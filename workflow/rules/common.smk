@@ -296,7 +296,7 @@ MAP_JOBS = list(range(int(MAPS["jobs"]))) if MAPS else []
 MAP_ROUNDS = list(range(int(MAPS["refine"]["steps"]))) if MAPS else []
 MAP_ROBUST_ROUNDS = list(range(int(MAPS["robustness"]["rounds"]))) if MAPS else []
 #: what a map job reads (its one param): the link-budget scenario, the grids, the AO options, the box, the map
-MAP_CFG = {k: CFG[k] for k in ("scenario", "figures", "ao", "box", "maps")}
+MAP_CFG = {k: CFG[k] for k in ("scenario", "figures", "ao", "box", "maps", "start_ensemble")}
 #: the scenario sets chosen from the map and their overrides files (physical, and free_space when built)
 MAP_SETS = {
     s: os.path.relpath(S.overrides_path(CFG, s, workflow.basedir))

@@ -74,6 +74,26 @@ rule map_dependence:
         "../scripts/map_dependence.py"
 
 
+rule map_centre:
+    """One job of the centre stage: its share of the robustness candidates judged over the start ensemble and
+    under the round-off control, and of the held-back points measured as they are."""
+    input:
+        lib("map_centre.py"),
+        batches=expand("results/maps/batches/batch_{batch}.csv", batch=MAP_BATCHES),
+        rounds=expand("results/maps/refine/round_{r}_job_{j}.csv", r=MAP_ROUNDS, j=MAP_JOBS),
+        robust=expand("results/maps/robust/round_{r}_job_{j}.csv", r=MAP_ROBUST_ROUNDS, j=MAP_JOBS),
+    output:
+        "results/maps/centre/job_{job}.csv",
+    log:
+        "logs/maps/centre_{job}.log",
+    benchmark:
+        "results/benchmarks/maps/centre_{job}.tsv"
+    params:
+        cfg=MAP_CFG,
+    script:
+        "../scripts/map_centre.py"
+
+
 rule map_points:
     """Every point of the map, each once, then whether it is the committed record."""
     input:
@@ -82,6 +102,7 @@ rule map_points:
         rounds=expand("results/maps/refine/round_{r}_job_{j}.csv", r=MAP_ROUNDS, j=MAP_JOBS),
         robust=expand("results/maps/robust/round_{r}_job_{j}.csv", r=MAP_ROBUST_ROUNDS, j=MAP_JOBS),
         dependence=expand("results/maps/dependence/job_{j}.csv", j=MAP_JOBS),
+        centre=expand("results/maps/centre/job_{j}.csv", j=MAP_JOBS),
     output:
         points="results/maps/points.csv",
         check="results/maps/check.txt",
@@ -126,6 +147,7 @@ rule map_summary:
         record=MAP_RECORD,
         sets=list(MAP_SETS.values()),
         claims=[ROOTS[s]["claims"] for s in MAP_SETS],
+        ensemble=[ROOTS[s]["ensemble"] for s in MAP_SETS],
     output:
         **{t: f"results/maps/{t}.csv" for t in MAP_TABLES},
     log:

@@ -14,12 +14,17 @@ import pandas as pd
 
 from ..core.yamlfile import dump_yaml, load_yaml
 from ..output import io
+from ..study import map_centre as Z
 from ..study import map_findings as F
 from ..study import map_refine as R
 from ..study import maps as M
+from ..study.start_settings import FAILS, HOLDS
 
+#: the classes the report's headline counts (a round-off move must change none of them at a chosen point)
+COUNTED = (HOLDS, FAILS)
 #: the tables of what the map says (results/maps/<name>.csv)
-TABLE_NAMES = ("coordinates", "claims", "boundaries", "largest", "robustness", "pairs", "chosen", "dependence")
+TABLE_NAMES = ("coordinates", "claims", "boundaries", "largest", "robustness", "pairs", "chosen", "dependence",
+               "knife_edge", "hold_out")
 
 
 def stages(map_cfg: Mapping[str, Any], points: pd.DataFrame):
@@ -47,16 +52,37 @@ def tables(cfg: Mapping[str, Any], points: pd.DataFrame) -> dict[str, pd.DataFra
     disc = R.discriminating()
     pts = with_holding(points)
     placed = pts[pts.stage.isin(["design", *[f"refine_{r}" for r in range(len(rounds))]])]
-    cands = R.candidate_rounds(map_cfg, placed, robust[:-1])
-    R.check_neighbours(map_cfg, cands, robust)
-    rob = F.robustness(map_cfg, cands, pd.concat(robust, ignore_index=True))
+    cents = Z.centres(map_cfg, placed, robust)
+    R.check_neighbours(map_cfg, cents[cents["round"] >= 0], robust)
+    centre = pts[pts.stage == "centre"]
+    check_centre(map_cfg, cents, centre)
+    neighbours = pd.concat([*robust, centre[centre.check == Z.NEIGHBOUR]], ignore_index=True)
+    rob = F.robustness(map_cfg, cents, neighbours, centre)
     chosen = F.choose(rob)
     return {"points": pts, "coordinates": M.coordinate_ranges(cfg),
+            "knife_edge": F.knife_edge(rob, chosen), "hold_out": F.hold_out_check(rob, chosen),
             "claims": F.claim_regions(pts, list(REGISTRY)),
             "boundaries": F.boundaries(map_cfg, design, rounds, pts),
             "largest": F.largest_sets(pts, disc), "robustness": rob, "pairs": F.pairs(pts, disc),
             "dependence": F.dependence(pts),
             "chosen": pd.DataFrame([{"scenario_set": s, "point": p} for s, p in chosen.items()])}
+
+
+def check_centre(map_cfg: Mapping[str, Any], cents: pd.DataFrame, centre: pd.DataFrame) -> None:
+    """Raise ``ValueError`` unless the centre stage's rows are the tasks the layout places (the same indices,
+    centres, checks and unit-cube points): a record drawn with another layout is never summarized as this one."""
+    import numpy as np
+
+    want = {i: (c, k, u) for i, c, k, u in Z.tasks(map_cfg, cents)}
+    got = {int(r.point): r for r in centre.itertuples()}
+    wrong = sorted(set(want) ^ set(got))
+    if not wrong:
+        u = R.u_of(centre.set_index(centre.point.astype(int)).loc[sorted(want)].reset_index(drop=True))
+        wrong = [i for j, i in enumerate(sorted(want)) if int(got[i].centre) != want[i][0]
+                 or str(got[i].check) != want[i][1] or not np.allclose(u[j], want[i][2], rtol=0.0, atol=1e-9)]
+    if wrong:
+        raise ValueError(f"maps: centre point {wrong[0]} is not where the layout places it (it was drawn with "
+                         "another layout, or the stage is missing): rerun the centre stage")
 
 
 def set_files(cfg: Mapping[str, Any], t: Mapping[str, pd.DataFrame]) -> dict[str, dict]:
@@ -97,11 +123,13 @@ def adopt(cfg: Mapping[str, Any], built_csv, record_csv, set_paths: Mapping[str,
 
 
 def summarize(cfg: Mapping[str, Any], record_csv, set_yamls: Mapping[str, Any], outputs: Mapping[str, Any],
-              set_claims: Mapping[str, Any] | None = None) -> dict:
+              set_claims: Mapping[str, Any] | None = None, set_classes: Mapping[str, Any] | None = None) -> dict:
     """The map's tables from the committed record, after checking that every scenario set chosen from the map
     (``set_yamls``: set -> its overrides file) is the map's choice. With ``set_claims`` (set -> its claims.csv from
     the pipeline's own runs), ``chosen`` gains, per set, the claims whose pipeline verdict differs from the map's at
-    its point (none expected: one judge, one numerics). The figures and the report page are
+    its point (none expected: one judge, one numerics); with ``set_classes`` (set -> its start_ensemble.csv), the
+    claims a round-off move changes at its point that the headline counts (holds or fails; none expected). The
+    figures and the report page are
     :mod:`reproisar.jobs.map_page`'s, a job of their own: a failing check here leaves the committed page and
     figures in place (Snakemake deletes a failed job's outputs)."""
     points = io.read_table(record_csv)
@@ -116,12 +144,19 @@ def summarize(cfg: Mapping[str, Any], record_csv, set_yamls: Mapping[str, Any], 
                              f"committed map chooses point {body['map_point']['point']}: snakemake -c2 map_adopt")
     if set_claims:
         rec = t["points"].set_index("point")
-        differ = []
+        rob = t["robustness"].set_index("point")
+        differ, headline = [], []
         for r in t["chosen"].itertuples():
             got = io.read_table(set_claims[r.scenario_set]).set_index("claim_id").verdict
             differ.append("; ".join(f"{c} ({rec.loc[r.point].get(f'verdict_{c}')} in the map, {v} in the pipeline)"
                                     for c, v in got.items() if str(rec.loc[r.point].get(f"verdict_{c}")) != v))
+            if set_classes:
+                cls = io.read_table(set_classes[r.scenario_set]).set_index("claim_id")["class"]
+                moved = [c for c in str(rob.loc[r.point, "round_off_changed"] or "").split("; ") if c]
+                headline.append("; ".join(f"{c} ({cls[c]})" for c in moved if cls.get(c) in COUNTED))
         t["chosen"] = t["chosen"].assign(pipeline_differs=differ)
+        if set_classes:
+            t["chosen"] = t["chosen"].assign(round_off_counted=headline)
     for name in TABLE_NAMES:
         io.write_table(t[name], outputs[name])
     return t

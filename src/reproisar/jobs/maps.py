@@ -10,6 +10,7 @@ from typing import Any, Mapping, Sequence
 import pandas as pd
 
 from ..output import io
+from ..study import map_centre as Z
 from ..study import map_dependence as D
 from ..study import map_refine as R
 from .map_design import U_COLS, _design, _judge, _read_all
@@ -55,11 +56,31 @@ def run_dependence(cfg: Mapping[str, Any], job: int, batch_csvs, out_csv, log_pa
     return io.write_table(pd.DataFrame(rows) if rows else pd.DataFrame(columns=cols), out_csv)
 
 
-def collect(cfg: Mapping[str, Any], batch_csvs, round_csvs, robust_csvs, dependence_csvs, out_csv) -> pd.DataFrame:
-    """Every point of the map (design, refinement rounds, robustness rounds, dependence), each once, in index
-    order (``round_csvs``, ``robust_csvs``: each round's jobs)."""
+def run_centre(cfg: Mapping[str, Any], job: int, batch_csvs, round_csvs, robust_csvs, out_csv,
+               log_path) -> pd.DataFrame:
+    """Job ``job`` of the centre stage: its share of the candidates' ensemble and round-off checks and of the
+    held-back points' (:mod:`reproisar.study.map_centre`), one log line each."""
+    placed = pd.concat([_design(cfg, batch_csvs), *[_read_all(r) for r in round_csvs]], ignore_index=True)
+    cents = Z.centres(cfg["maps"], placed, [_read_all(r) for r in robust_csvs])
+    mine = Z.job_tasks(cfg["maps"], cents, job)
+    rows = []
+    with open(log_path, "w") as log:
+        print(f"centre: {len(mine)} tasks", file=log, flush=True)
+        for index, centre, check, u in mine:
+            row = Z.judge_task(cfg, index, centre, check, u)
+            rows.append({"stage": "centre", **row})
+            print(f"point {index} (centre {centre}, {check}): {row['cpu_s']:.1f} CPU-s"
+                  + (f"; error: {row['error']}" if row["error"] else ""), file=log, flush=True)
+    cols = ["stage", "point", *U_COLS, "error", "centre", "check"]
+    return io.write_table(pd.DataFrame(rows) if rows else pd.DataFrame(columns=cols), out_csv)
+
+
+def collect(cfg: Mapping[str, Any], batch_csvs, round_csvs, robust_csvs, dependence_csvs, centre_csvs,
+            out_csv) -> pd.DataFrame:
+    """Every point of the map (design, refinement rounds, robustness rounds, dependence, centre), each once, in
+    index order (``round_csvs``, ``robust_csvs``: each round's jobs)."""
     parts = [_design(cfg, batch_csvs), *[_read_all(r) for r in round_csvs], *[_read_all(r) for r in robust_csvs],
-             _read_all(dependence_csvs)]
+             _read_all(dependence_csvs), _read_all(centre_csvs)]
     points = pd.concat([p for p in parts if len(p)], ignore_index=True).sort_values("point").reset_index(drop=True)
     if points.point.duplicated().any():
         raise ValueError(f"the map holds point {int(points.point[points.point.duplicated()].iloc[0])} twice")

@@ -10,7 +10,9 @@ from typing import Any, Mapping
 import pandas as pd
 
 from ..study import map_findings as F
+from ..study import map_refine as R
 from ..study.map_dependence import ROUND_OFF, START
+from ..study.maps import NAMES
 from .markdown import md_table, render
 from .pages.maps import PAGE
 
@@ -18,7 +20,7 @@ from .pages.maps import PAGE
 def _where(r: Mapping[str, Any]) -> str:
     return (f"user SNR at P_max {r['user_snr_at_pmax_db']:.1f} dB, κ = {r['kappa']:.3f}, floor scale "
             f"{r['floor_scale_db']:.1f} dB, start {r['start_distance_m']:.0f} m from the orbit centre at "
-            f"{r['start_bearing_rad']:.2f} rad, r = {r['haps_radius_m']:.0f} m")
+            f"{r['start_bearing_rad']:.2f} rad, r = {r['haps_radius_m']:.0f} m, SNR_min {r['snr_min_db']:.1f} dB")
 
 
 def _pct(x: float) -> str:
@@ -31,15 +33,35 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
     pairs, chosen) and its points."""
     rob, chosen = t["robustness"].set_index("point"), dict(zip(t["chosen"].scenario_set, t["chosen"].point))
     at = points.set_index("point")
-    largest = t["largest"].set_index("point")
 
-    def about(p: int) -> dict[str, Any]:
+    counted = ({r.scenario_set: r.round_off_counted if isinstance(r.round_off_counted, str) else ""
+                for r in t["chosen"].itertuples()} if "round_off_counted" in t["chosen"] else {})
+
+    def about(p: int, name: str | None = None) -> dict[str, Any]:
         r, row = rob.loc[p], at.loc[p]
-        fail = largest.failing.get(p) if p in largest.index else None
         return {"point": p, "holding": int(r.holding), "where": _where(row), "neighbours": int(r.neighbours),
                 "radius_pct": f"{100 * r.radius:g}", "keep_pct": _pct(r.keep_every_verdict),
                 "count_pct": _pct(r.keep_count), "loss": f"{r.extra_loss_db:.1f}",
-                "failing": fail if isinstance(fail, str) and fail else "(see results/maps/largest.csv)"}
+                "every_start": int(r.holds_every_start), "region_pct": _pct(r.region_share),
+                "region": bool(r.region), "fails": int(r.fails_every_start), "within": int(r.within_resolution),
+                "rests": int(r.rests_on_start),
+                "round_off": r.round_off_changed if isinstance(r.round_off_changed, str) and r.round_off_changed
+                else "", "counted": counted.get(name, "") if name else "", "counted_known": name in counted,
+                "claims": r.region_claims if isinstance(r.region_claims, str) else ""}
+
+    edge = {r.scenario_set: {**about(int(r.knife_edge)), "same": int(r.knife_edge) == int(r.chosen)}
+            for r in t["knife_edge"].itertuples()}
+    held = [{**about(int(r.point)), "against": r.against, "beats": bool(r.beats_chosen)}
+            for r in t["hold_out"].itertuples()]
+    cand = rob.reset_index()
+    cand_table = cand.assign(
+        share=[_pct(x) + " %" if pd.notna(x) else "—" for x in cand.region_share],
+        every=[int(x) if x >= 0 else "—" for x in cand.holds_every_start],
+        changed=[x if isinstance(x, str) and x else "none" for x in cand.round_off_changed])[
+        ["point", "pool", "round", "holding", "every", "share", "region", "changed"]].rename(
+        columns={"holding": "hold (documented start)", "every": "hold (every start)",
+                 "share": "neighbours keeping them", "region": f"region (≥ {_pct(F.REGION_SHARE)} %)",
+                 "changed": "changed by round-off"})
 
     coords = t["coordinates"].assign(lowest=lambda d: [f"{v:.4g}" for v in d["min"]],
                                      highest=lambda d: [f"{v:.4g}" for v in d["max"]])
@@ -83,8 +105,10 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
         rounds=int(map_cfg["refine"]["steps"]), n_pairs=int(t["boundaries"].shape[0]),
         n_robust=int(points.stage.str.startswith("robust").sum()), n_candidates=len(rob), n_disc=n_disc,
         robust_rounds=int(map_cfg["robustness"]["rounds"]),
-        coordinates=md_table(coords), best=about(int(chosen["physical"])),
-        free=about(int(chosen["free_space"])) if "free_space" in chosen else None,
+        coordinates=md_table(coords), best=about(int(chosen["physical"]), "physical"),
+        free=about(int(chosen["free_space"]), "free_space") if "free_space" in chosen else None,
+        edge=edge, held=held, hold_every=R.HOLD_OUT_EVERY, region_pct=_pct(F.REGION_SHARE),
+        candidates=md_table(cand_table), n_coords=len(NAMES),
         pipeline=({r.scenario_set: (r.pipeline_differs if isinstance(r.pipeline_differs, str) else "")
                    for r in t["chosen"].itertuples()} if "pipeline_differs" in t["chosen"] else None),
         regions=md_table(pd.DataFrame(regions)), nowhere=nowhere, near_k=near_k,

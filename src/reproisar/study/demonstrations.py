@@ -17,7 +17,7 @@ from .config import base_scenario, validate_config, without_sensitivity
 #: set by a bisection on the single-HAPs feasibility edge so that the grid's last feasible SNR_min (−15 dB) lies
 #: within the window where the single-HAPs rate has dropped by more than 1 %
 KAPPA_12_FAR_WEAK = {
-    "extra_loss_db": 17.5, "user_noise_figure_db": 10.0, "user_rx_gain_dbi": -3.0, "signal_bandwidth_hz": 3.0e8,
+    "extra_loss_db": 17.1, "user_noise_figure_db": 10.0, "user_rx_gain_dbi": -3.0, "signal_bandwidth_hz": 3.0e8,
     "p_max_w": 60.0, "uav_x0_m": -3000.0, "uav_y0_m": -3000.0, "haps_radius_m": 5000.0, "haps_theta0_rad": 1.57,
     "haps_speed_mps": 60.0, "processing_gain": 3.48e6,
 }
@@ -43,7 +43,7 @@ DEMO_SCENARIOS: dict[str, dict[str, Any]] = {
     "strong_far_60W": STRONG_FAR_60W,
     "kappa_1.2_far_weak_high_floor": {**KAPPA_12_FAR_WEAK, "processing_gain": 1.5e6, "snr_min_db": 20.0},
     # the weak-link corner of the link parameters (loss at the box's top, the worst receiver), the rest defaults
-    "weak_link": {"extra_loss_db": 17.5, "user_noise_figure_db": 10.0, "user_rx_gain_dbi": -3.0,
+    "weak_link": {"extra_loss_db": 17.1, "user_noise_figure_db": 10.0, "user_rx_gain_dbi": -3.0,
                   "signal_bandwidth_hz": 3.0e8},
     # a start 300 m from the orbit centre at 60 m altitude, a fast HAPs: the beam centre sweeps about half a circle
     "near_start_fast_haps": {"uav_x0_m": 300.0, "uav_y0_m": 0.0, "uav_z0_m": 60.0, "haps_speed_mps": 60.0},
@@ -109,7 +109,7 @@ BOX_SAMPLE: dict[str, dict[str, Any]] = {
         "p_max_w": 60.0, "uav_x0_m": 0.0, "uav_y0_m": 0.0, "uav_z0_m": 480.0, "processing_gain": 1.5e8,
         "snr_min_db": 20.0, "haps_radius_m": 500.0, "haps_speed_mps": 15.0, "haps_theta0_rad": 0.0},
     "weak_near_high_floor_40W": {
-        "extra_loss_db": 17.5, "user_noise_figure_db": 10.0, "user_rx_gain_dbi": -3.0, "signal_bandwidth_hz": 3.0e8,
+        "extra_loss_db": 17.1, "user_noise_figure_db": 10.0, "user_rx_gain_dbi": -3.0, "signal_bandwidth_hz": 3.0e8,
         "p_max_w": 40.0, "uav_x0_m": 0.0, "uav_y0_m": 0.0, "uav_z0_m": 20.0, "processing_gain": 1.5e4,
         "snr_min_db": 0.0, "haps_radius_m": 5000.0, "haps_speed_mps": 60.0, "haps_theta0_rad": 0.0},
     "strong_far_low_floor_60W": {**STRONG_FAR_60W, "processing_gain": 1.5e8, "snr_min_db": 0.0},

@@ -1,13 +1,12 @@
 """Whether a verdict depends on more than the map's coordinates: each raw parameter that no coordinate carries moved
-to its range's ends, with the six coordinates held.
+to its range's ends, with the seven coordinates held.
 
-The map's coordinates (:mod:`reproisar.study.maps`) leave five raw parameters of the box at their link-budget values
+The map's coordinates (:mod:`reproisar.study.maps`) leave four raw parameters of the box at their link-budget values
 (:data:`HELD`). For each of the design's first ``maps.dependence.points`` points and each held parameter, both ends
 of its range (:func:`values`) are judged with every coordinate held at the point's value:
 
 * ``signal_bandwidth_hz`` also sets the user's noise k T0 B F_u, so the user SNR is carried back to the point's value
   by the SNR carriers (the unit-cube value u0 re-solved in the range the carriers reach at the new B);
-* ``snr_min_db`` also sets the floor scale SNR_min / G_p, so the processing gain moves with it;
 * ``haps_speed_mps``, ``haps_theta0_rad`` and ``uav_z0_m`` enter no coordinate;
 * the round-off control (:data:`ROUND_OFF`) moves the processing gain by one part in 10^12: a verdict that changes
   under it is decided by rounding at that point, and no parameter's share of changes is evidence below its share;
@@ -67,7 +66,7 @@ def moves(map_cfg: Mapping[str, Any], box: Mapping[str, Any]) -> list[tuple[int,
 
 
 def held_point(cfg: Mapping[str, Any], u, name: str, value: float) -> tuple[dict[str, Any], np.ndarray]:
-    """(config, unit-cube point) judging design point ``u`` with ``name`` at ``value`` and the six coordinates held;
+    """(config, unit-cube point) judging design point ``u`` with ``name`` at ``value`` and the seven coordinates held;
     raises ValueError naming the coordinate that cannot be held (its carrier would leave its range)."""
     u = np.asarray(u, float).copy()
     if name == START:
@@ -87,13 +86,6 @@ def held_point(cfg: Mapping[str, Any], u, name: str, value: float) -> tuple[dict
         if not 0.0 <= u[0] <= 1.0:
             raise ValueError(f"signal_bandwidth_hz = {value:g}: the user SNR {target['user_snr_at_pmax_db']:.2f} dB "
                              f"is outside the {lo:.2f}..{hi:.2f} dB its carriers reach there")
-    if name == "snr_min_db":
-        g_lo, g_hi = (float(x) for x in cfg["box"]["processing_gain"]["range"])
-        gain = 10 ** ((value - target["floor_scale_db"]) / 10)
-        u[2] = (math.log(gain) - math.log(g_lo)) / (math.log(g_hi) - math.log(g_lo))
-        if not 0.0 <= u[2] <= 1.0:
-            raise ValueError(f"snr_min_db = {value:g}: holding the floor scale {target['floor_scale_db']:.2f} dB "
-                             f"needs processing_gain = {gain:.4g}, outside {g_lo:g}..{g_hi:g}")
     return cfg2, np.clip(u, 0.0, 1.0)
 
 

@@ -138,47 +138,148 @@ def boundaries(map_cfg: Mapping[str, Any], design: pd.DataFrame, rounds: Sequenc
     return pd.DataFrame(rows, columns=cols)
 
 
-def robustness(map_cfg: Mapping[str, Any], cands: pd.DataFrame, neighbours: pd.DataFrame) -> pd.DataFrame:
-    """Per candidate: its claims holding, its pool, the neighbours judged, and the shares that keep every
-    discriminating verdict and that keep the count holding (the neighbourhood: ``radius`` in the unit cube)."""
+#: the share of a candidate's neighbours that must keep every claim it holds from every start for the candidate to
+#: be a region's point (issue 43: "whose neighbourhood keeps every holding verdict at ≥ 75 % of its points"; fixed
+#: before the map that uses it was drawn)
+REGION_SHARE = 0.75
+#: the robustness table's pools of candidates that may be chosen (the held-back points are measured, never chosen)
+CHOICE_POOLS = ("all", "free_space")
+
+
+def _verdicts_same(rows: pd.DataFrame, centre: pd.Series, claims) -> np.ndarray:
+    """Whether each row gives every claim of ``claims`` the verdict ``centre`` gives it (a missing one as '')."""
+    same = np.ones(len(rows), bool)
+    for cl in claims:
+        want = "" if pd.isna(centre.get(f"verdict_{cl}")) else str(centre[f"verdict_{cl}"])
+        same &= (rows.get(f"verdict_{cl}", pd.Series("", index=rows.index)).fillna("").astype(str) == want).to_numpy()
+    return same
+
+
+def robustness(map_cfg: Mapping[str, Any], cands: pd.DataFrame, neighbours: pd.DataFrame,
+               centre: pd.DataFrame | None = None) -> pd.DataFrame:
+    """Per candidate: its claims holding from the documented start, its pool, the neighbours judged, and the shares
+    that keep every discriminating verdict and that keep the count holding (the neighbourhood: ``radius`` in the
+    unit cube); with the centre stage's rows (``centre``, :mod:`reproisar.study.map_centre`), also the region:
+    the claims in the class "holds" over the start ensemble whose verdict neither round-off move changes
+    (``holds_every_start``, named in ``region_claims``), the share of neighbours at which every one of them holds
+    (``region_share``), whether that share reaches :data:`REGION_SHARE` (``region``), the claims a round-off move
+    changes, and how many claims fall in each other class."""
+    from .start_settings import FAILS, HOLDS, RESTS, WITHIN
+
     disc = discriminating()
     radius = float(map_cfg["robustness"]["radius"])
+    centre = centre if centre is not None else pd.DataFrame(columns=["centre", "check"])
     rows = []
     for _, c in cands.iterrows():
         near = neighbours[neighbours.centre == c.point]
         ok = near[no_error(near)]
-        same = np.ones(len(ok), bool)
-        for cl in disc:
-            same &= (ok.get(f"verdict_{cl}", pd.Series("", index=ok.index)).fillna("").astype(str)
-                     == ("" if pd.isna(c.get(f"verdict_{cl}")) else str(c[f"verdict_{cl}"]))).to_numpy()
+        same = _verdicts_same(ok, c, disc)
         count = sum(holds(ok, cl).astype(int) for cl in disc) if len(ok) else pd.Series(dtype=int)
         n = len(near)
-        rows.append({"point": int(c.point), "round": int(c.get("round", 0)), "pool": c.pool, "holding": int(c.holding),
-                     "extra_loss_db": float(c.extra_loss_db) if "extra_loss_db" in c and pd.notna(c.extra_loss_db)
-                     else 0.0, "radius": radius, "neighbours": n, "not_judged": int(n - len(ok)),
-                     "keep_every_verdict": float(same.sum() / n) if n else float("nan"),
-                     "keep_count": float((np.asarray(count) == c.holding).sum() / n) if n else float("nan"),
-                     "most_nearby": int(np.max(count)) if len(ok) else -1,
-                     **{name: float(c[name]) for name in NAMES}})
+        row = {"point": int(c.point), "round": int(c.get("round", 0)), "pool": c.pool, "holding": int(c.holding),
+               "extra_loss_db": float(c.extra_loss_db) if "extra_loss_db" in c and pd.notna(c.extra_loss_db)
+               else 0.0, "radius": radius, "neighbours": n, "not_judged": int(n - len(ok)),
+               "keep_every_verdict": float(same.sum() / n) if n else float("nan"),
+               "keep_count": float((np.asarray(count) == c.holding).sum() / n) if n else float("nan"),
+               "most_nearby": int(np.max(count)) if len(ok) else -1,
+               **{name: float(c[name]) for name in NAMES}}
+        mine = centre[centre.centre == c.point]
+        ens = mine[mine.check == "ensemble"]
+        moved = mine[mine.check.isin(["round_off_minus", "round_off_plus"])]
+        judged_ens = len(ens) == 1 and bool(no_error(ens).iloc[0])
+        changed = [cl for cl in disc if len(moved) and not _verdicts_same(moved, c, [cl]).all()]
+        cls = {cl: str(ens[f"class_{cl}"].iloc[0]) if judged_ens and f"class_{cl}" in ens else "" for cl in disc}
+        region = [cl for cl in disc if cls[cl] == HOLDS and cl not in changed]
+        keep = np.ones(len(ok), bool)
+        for cl in region:
+            keep &= holds(ok, cl).to_numpy()
+        row.update({"ensemble_judged": judged_ens,
+                    "ensemble_error": "" if judged_ens else (str(ens.error.iloc[0]) if len(ens) else "not judged"),
+                    "round_off_judged": int(no_error(moved).sum()) if len(moved) else 0,
+                    "holds_every_start": len(region) if judged_ens else -1,
+                    "region_share": float(keep.sum() / n) if n and judged_ens else float("nan"),
+                    "fails_every_start": sum(v == FAILS for v in cls.values()),
+                    "rests_on_start": sum(v == RESTS for v in cls.values()),
+                    "within_resolution": sum(v == WITHIN for v in cls.values()),
+                    "region_claims": "; ".join(region), "round_off_changed": "; ".join(changed)})
+        row["region"] = bool(judged_ens and n and row["region_share"] >= REGION_SHARE)
+        rows.append(row)
     return pd.DataFrame(rows)
 
 
+def _best_region(df: pd.DataFrame) -> int:
+    """The region's point of ``df``: among the candidates whose neighbourhood keeps their claims at
+    :data:`REGION_SHARE` (``region``), the most claims holding from every start, then the larger share, then the
+    lower index; where none does, the larger share, then the most claims, then the lower index."""
+    ok = df[df.region]
+    if len(ok):
+        return int(ok.sort_values(["holds_every_start", "region_share", "point"],
+                                  ascending=[False, False, True]).point.iloc[0])
+    return int(df.sort_values(["region_share", "holds_every_start", "point"], ascending=[False, False, True],
+                              na_position="last").point.iloc[0])
+
+
+def _knife_edge(df: pd.DataFrame) -> int:
+    """The knife-edge best of ``df``: the most claims holding from the documented start, then the share of its
+    neighbourhood keeping every verdict, then the lower index (the map's choice before the region)."""
+    df = df[df.holding == df.holding.max()]
+    return int(df.sort_values(["keep_every_verdict", "point"], ascending=[False, True]).point.iloc[0])
+
+
 def choose(rob: pd.DataFrame) -> dict[str, int]:
-    """The chosen points: ``physical`` the most robust candidate (share keeping every verdict) among those with the
-    most claims holding whose neighbourhood was judged, then the lower index; ``free_space`` likewise among the
-    free-space candidates, when ``physical`` carries loss beyond free space."""
-    rob = rob[rob.neighbours > 0]  # a candidate whose neighbourhood was judged
-
-    def best(df):
-        df = df[df.holding == df.holding.max()]
-        return int(df.sort_values(["keep_every_verdict", "point"], ascending=[False, True]).point.iloc[0])
-
-    out = {"physical": best(rob)}
-    if float(rob.set_index("point").loc[out["physical"], "extra_loss_db"]) > 0.0:
-        free = rob[rob.extra_loss_db == 0.0]
-        if len(free):
-            out["free_space"] = best(free)
+    """The chosen points: ``physical`` the region's point (:func:`_best_region`) among the candidates of the
+    choice's pools whose neighbourhood and ensemble were judged; ``free_space`` likewise among the free-space
+    candidates (the paper's own model), whenever the map has one: the same point as ``physical`` when that needs
+    no loss beyond free space, so that the config's scenario sets never depend on where the choice falls."""
+    rob = rob[(rob.neighbours > 0) & rob.pool.isin(CHOICE_POOLS) & rob.ensemble_judged.astype(bool)]
+    out = {"physical": _best_region(rob)}
+    free = rob[rob.extra_loss_db == 0.0]
+    if len(free):
+        out["free_space"] = _best_region(free)
     return out
+
+
+def knife_edge(rob: pd.DataFrame, chosen: Mapping[str, int]) -> pd.DataFrame:
+    """Beside each chosen point, the knife-edge best of the same pool (:func:`_knife_edge`: ``physical`` among every
+    candidate, ``free_space`` among the free-space ones) with its region columns, and whether it beats the chosen
+    point on the claims holding from every start (never expected: then it would have been chosen)."""
+    rob = rob[(rob.neighbours > 0) & rob.pool.isin(CHOICE_POOLS)]
+    at = rob.set_index("point", drop=False)
+    rows = []
+    for name, point in chosen.items():
+        pool = rob if name == "physical" else rob[rob.extra_loss_db == 0.0]
+        k = _knife_edge(pool)
+        rows.append({"scenario_set": name, "chosen": point, "knife_edge": k,
+                     "chosen_holds_every_start": int(at.loc[point, "holds_every_start"]),
+                     "chosen_region_share": float(at.loc[point, "region_share"]),
+                     "chosen_holding": int(at.loc[point, "holding"]),
+                     "knife_edge_holding": int(at.loc[k, "holding"]),
+                     "knife_edge_holds_every_start": int(at.loc[k, "holds_every_start"]),
+                     "knife_edge_region_share": float(at.loc[k, "region_share"]),
+                     "knife_edge_keep_every_verdict": float(at.loc[k, "keep_every_verdict"])})
+    return pd.DataFrame(rows)
+
+
+def hold_out_check(rob: pd.DataFrame, chosen: Mapping[str, int]) -> pd.DataFrame:
+    """The held-back points against the chosen: per pool's best held-back point (``held_out`` against
+    ``physical``, ``held_out_free_space`` against ``free_space``), its claims holding from every start, its
+    region share, and whether it beats the chosen point (a region point with more claims holding from every
+    start, or as many and a larger share)."""
+    at = rob.set_index("point", drop=False)
+    rows = []
+    for pool, against in (("held_out", "physical"), ("held_out_free_space", "free_space")):
+        mine = rob[rob.pool == pool]
+        if not len(mine) or against not in chosen:
+            continue
+        h, c = mine.iloc[0], at.loc[chosen[against]]
+        beats = bool(h.region) and (int(h.holds_every_start) > int(c.holds_every_start) or (
+            int(h.holds_every_start) == int(c.holds_every_start) and float(h.region_share) > float(c.region_share)))
+        rows.append({"pool": pool, "point": int(h.point), "against": against, "chosen": int(c.point),
+                     "holding": int(h.holding), "holds_every_start": int(h.holds_every_start),
+                     "region_share": float(h.region_share), "region": bool(h.region),
+                     "chosen_holds_every_start": int(c.holds_every_start), "beats_chosen": beats})
+    return pd.DataFrame(rows, columns=["pool", "point", "against", "chosen", "holding", "holds_every_start",
+                                       "region_share", "region", "chosen_holds_every_start", "beats_chosen"])
 
 
 def set_file(map_cfg: Mapping[str, Any], name: str, row: pd.Series, rob_row: pd.Series,
@@ -193,12 +294,13 @@ def set_file(map_cfg: Mapping[str, Any], name: str, row: pd.Series, rob_row: pd.
                 for k, v in over.items()}
     coords = {n: float(f"{float(row[n]):.10g}") for n in NAMES}
     return {"description": f"{name} scenario set: the claim map's point {int(row.point)} (seed {map_cfg['seed']}), "
-                           f"{int(rob_row.holding)} discriminating claims holding, "
-                           f"{rob_row.keep_every_verdict:.0%} of its neighbourhood keeping every verdict; generated "
+                           f"{int(rob_row.holds_every_start)} discriminating claims holding from every start, "
+                           f"{rob_row.region_share:.0%} of its neighbourhood keeping them; generated "
                            "by snakemake -c2 map_adopt, do not edit by hand",
             "scenario": scenario,
             "map_point": {"seed": int(map_cfg["seed"]), "point": int(row.point), "coordinates": coords,
-                          "holding": int(rob_row.holding), "radius": float(rob_row.radius),
+                          "holding": int(rob_row.holding), "holds_every_start": int(rob_row.holds_every_start),
+                          "region_share": float(f"{rob_row.region_share:.6g}"), "radius": float(rob_row.radius),
                           "neighbours": int(rob_row.neighbours),
                           "keep_every_verdict": float(f"{rob_row.keep_every_verdict:.6g}")}}
 
@@ -246,7 +348,7 @@ def set_file_problem(path, body: Any, record: pd.DataFrame, record_path, seed: i
 def _raw(row: pd.Series) -> list[str]:
     """The raw parameters a map point carries (the design's overrides), in the order of the coordinates."""
     names = ["user_noise_figure_db", "user_rx_gain_dbi", "extra_loss_db", "p_max_w", "processing_gain", "uav_x0_m",
-             "uav_y0_m", "haps_radius_m"]
+             "uav_y0_m", "haps_radius_m", "snr_min_db"]
     return [n for n in names if n in row and pd.notna(row[n])]
 
 

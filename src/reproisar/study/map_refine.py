@@ -16,9 +16,15 @@ Point indices follow from the settings alone (:func:`layout`), so a round's job 
   of half-width ``radius`` (unit-cube units: a share of each coordinate's drawn range) around it. The share of
   neighbours that keep every discriminating claim's verdict is the point's robustness. A neighbour may hold more
   claims than its centre, so ``rounds`` rounds are run, each on the best points not yet measured.
-* **Choice.** ``physical`` is the most robust of the candidates with the most claims holding (then the lower
-  index); ``free_space`` the same among the free-space candidates, built beside it when ``physical`` needs loss
-  beyond free space.
+* **Hold-out.** Every :data:`HOLD_OUT_EVERY`-th design point is held back: never a candidate, so that the best of
+  them, measured as the candidates are (:mod:`reproisar.study.map_centre`), checks that the choice is not an
+  artefact of the points it was chosen from.
+* **Choice** (:func:`reproisar.study.map_findings.choose`, from the centre stage of
+  :mod:`reproisar.study.map_centre`): each candidate judged over the start ensemble and under the round-off control;
+  ``physical`` is the region's point: the candidate with the most discriminating claims in the class "holds" whose
+  neighbourhood keeps all of them at :data:`reproisar.study.map_findings.REGION_SHARE` of its points;
+  ``free_space`` the same among the free-space candidates (the same point when ``physical`` needs no loss beyond
+  free space). The knife-edge best (the most claims holding from the documented start) is reported beside it.
 """
 
 from __future__ import annotations
@@ -35,6 +41,9 @@ from .start_settings import at_start as start_at
 
 U_COLS = tuple(f"u_{n}" for n in M.NAMES)
 BEARING = M.NAMES.index("start_bearing_rad")
+#: every this-many-th design point (indices k with k mod HOLD_OUT_EVERY = HOLD_OUT_EVERY − 1) is held back from the
+#: robustness candidates, for the hold-out check of the choice
+HOLD_OUT_EVERY = 8
 
 
 # ------------------------------------------------------------------------------------------- unit-cube geometry
@@ -64,7 +73,7 @@ def u_of(df: pd.DataFrame) -> np.ndarray:
 # ------------------------------------------------------------------------------------------------ the layout
 #: the box's raw parameters that no map coordinate carries (the dependence stage moves them,
 #: :mod:`reproisar.study.map_dependence`)
-HELD = ("signal_bandwidth_hz", "haps_speed_mps", "haps_theta0_rad", "uav_z0_m", "snr_min_db")
+HELD = ("signal_bandwidth_hz", "haps_speed_mps", "haps_theta0_rad", "uav_z0_m")
 #: the round-off control: the processing gain moved by one part in 10^12 either way (the floor scale by about
 #: 4e-12 dB), a move no verdict can physically depend on. A verdict it changes is decided by rounding at that
 #: point: the solver does not resolve it there, and a held parameter's share of changes is evidence only above it
@@ -81,8 +90,10 @@ START_OFFSETS_DEG = (120.0, 240.0)
 
 def at_start(cfg: Mapping[str, Any], offset_deg: float) -> dict[str, Any]:
     """``cfg`` with the AO started from the start heuristic's heading turned by ``offset_deg`` [deg] (the start
-    ensemble's :func:`reproisar.study.start_settings.at_start`)."""
-    return start_at(cfg, Start(f"heading_{offset_deg:g}", float(offset_deg)))
+    ensemble's :func:`reproisar.study.start_settings.at_start`), without its start ensemble: a point judged from
+    one other start is no set whose documented start the ensemble names."""
+    moved = start_at(cfg, Start(f"heading_{offset_deg:g}", float(offset_deg)))
+    return {k: v for k, v in moved.items() if k != "start_ensemble"}
 
 
 def moves_per_point() -> int:
@@ -222,12 +233,19 @@ def free_space(df: pd.DataFrame) -> pd.Series:
     return df.extra_loss_db.isna() | (df.extra_loss_db == 0.0)
 
 
+def held_out(map_cfg: Mapping[str, Any], df: pd.DataFrame) -> pd.Series:
+    """Whether each point of ``df`` is a held-back design point (:data:`HOLD_OUT_EVERY`)."""
+    design = df.point < int(map_cfg["points"])
+    return design & (df.point % HOLD_OUT_EVERY == HOLD_OUT_EVERY - 1)
+
+
 def candidates(map_cfg: Mapping[str, Any], judged_so_far: pd.DataFrame, exclude=()) -> pd.DataFrame:
     """The robustness candidates: the ``robustness.candidates`` points with the most discriminating claims holding
     (then the lower index), then as many among the free-space points not already chosen, each once; never a point
-    of ``exclude`` (an earlier round's candidates)."""
+    of ``exclude`` (an earlier round's candidates) nor a held-back design point (:func:`held_out`)."""
     k = int(map_cfg["robustness"]["candidates"])
-    df = judged_so_far[M.no_error(judged_so_far) & ~judged_so_far.point.isin(list(exclude))].copy()
+    ok = M.no_error(judged_so_far) & ~judged_so_far.point.isin(list(exclude)) & ~held_out(map_cfg, judged_so_far)
+    df = judged_so_far[ok].copy()
     df["holding"] = sum(M.holds(df, c).astype(int) for c in discriminating())
     df = df.sort_values(["holding", "point"], ascending=[False, True])
     top = df.head(k)
@@ -265,26 +283,35 @@ def check_neighbours(map_cfg: Mapping[str, Any], cands: pd.DataFrame, robust: Se
 
 def neighbour_points(map_cfg: Mapping[str, Any], cands: pd.DataFrame, job: int,
                      round_: int = 0) -> list[tuple[int, int, np.ndarray]]:
-    """(index, centre point, unit-cube point) of the neighbours job ``job`` judges: ``neighbours`` scrambled Sobol
-    points per candidate (seeded by the map's seed and the centre's index) in the cube of half-width ``radius``,
-    clipped to the unit cube (the bearing wrapped); neighbour k of candidate c in job (c · neighbours + k) mod
-    ``jobs``."""
-    from scipy.stats import qmc
-
-    lay, radius = layout(map_cfg), float(map_cfg["robustness"]["radius"])
+    """(index, centre point, unit-cube point) of the neighbours job ``job`` judges: each candidate's
+    :func:`neighbourhood`; neighbour k of candidate c in job (c · neighbours + k) mod ``jobs``."""
+    lay = layout(map_cfg)
     out = []
     for c, (centre, u0) in enumerate(zip(cands.point, u_of(cands))):
         if c >= lay["candidates"]:
             raise ValueError(f"maps: {len(cands)} robustness candidates, more than the {lay['candidates']} laid out")
-        s = qmc.Sobol(d=len(M.NAMES), scramble=True, seed=int(map_cfg["seed"]) + 1 + int(centre))
-        with warnings.catch_warnings():  # a neighbourhood's few points: their balance is not the claim
-            warnings.filterwarnings("ignore", message="The balance properties of Sobol")
-            offsets = 2.0 * s.random(lay["neighbours"]) - 1.0
-        for k, off in enumerate(offsets):
+        for k, u in enumerate(neighbourhood(map_cfg, int(centre), u0)):
             flat = c * lay["neighbours"] + k
             if flat % lay["jobs"] != job:
                 continue
-            u = u0 + radius * off
-            u[BEARING] %= 1.0
-            out.append((robust_first(map_cfg, round_) + flat, int(centre), np.clip(u, 0.0, 1.0)))
+            out.append((robust_first(map_cfg, round_) + flat, int(centre), u))
+    return out
+
+
+def neighbourhood(map_cfg: Mapping[str, Any], centre: int, u0) -> list[np.ndarray]:
+    """The ``neighbours`` unit-cube points around map point ``centre`` (at ``u0``): scrambled Sobol points seeded by
+    the map's seed and the centre's index, in the cube of half-width ``radius``, clipped to the unit cube (the
+    bearing wrapped)."""
+    from scipy.stats import qmc
+
+    radius = float(map_cfg["robustness"]["radius"])
+    s = qmc.Sobol(d=len(M.NAMES), scramble=True, seed=int(map_cfg["seed"]) + 1 + int(centre))
+    with warnings.catch_warnings():  # a neighbourhood's few points: their balance is not the claim
+        warnings.filterwarnings("ignore", message="The balance properties of Sobol")
+        offsets = 2.0 * s.random(int(map_cfg["robustness"]["neighbours"])) - 1.0
+    out = []
+    for off in offsets:
+        u = np.asarray(u0, float) + radius * off
+        u[BEARING] %= 1.0
+        out.append(np.clip(u, 0.0, 1.0))
     return out

@@ -1,6 +1,6 @@
 """Maps of the box in the few effective coordinates that decide the verdicts: where each claim holds.
 
-The raw box (``box``: 13 dimensions) collapses, for the claims, into six coordinates
+The raw box (``box``: 13 dimensions) collapses, for the claims, into seven coordinates
 (:data:`MAP_COORDINATES`), each with its derivation from the model:
 
 * ``user_snr_at_pmax_db`` = 10 log10(G_t G_r^c ρ0 10^(−L/10) P_max / (k T0 B F_u (H² + r²))) [dB]: the
@@ -15,7 +15,10 @@ The raw box (``box``: 13 dimensions) collapses, for the claims, into six coordin
 * ``kappa`` = P_max T / E^s [1]: above 1 the energy budget C9 binds before the cap C8. It is carried by
   P_max (T and E^s are fixed by the paper).
 * ``floor_scale_db`` = 10 log10(SNR_min / G_p) [dB]: every sensing floor of eq (9) scales with it. It is carried
-  by the processing gain G_p (SNR_min held, being Fig. 9's swept variable).
+  by the processing gain G_p at the point's SNR_min (drawn as G_p's log share of its range).
+* ``snr_min_db``: the image-quality threshold SNR_min [dB], carried by itself. At a fixed floor scale it still
+  matters: the Fig. 9 sweep sets SNR_min itself along its grid (so there only G_p moves the floors), and the
+  default runs' floors are SNR_min / G_p, so a point is the pair (SNR_min, G_p), not their ratio alone.
 * ``start_distance_m``, ``start_bearing_rad``: the UAV start relative to the orbit centre, around which the
   HAPs nadir circles at radius r. They are carried by (x_0, y_0) = d (cos φ, sin φ), with d up to the box's
   half-width, so every bearing stays inside the square.
@@ -66,6 +69,7 @@ MAP_COORDINATES = (
     MapCoordinate("start_distance_m", "UAV start from the orbit centre", "m", "uav_x0_m, uav_y0_m"),
     MapCoordinate("start_bearing_rad", "bearing of the UAV start", "rad", "uav_x0_m, uav_y0_m"),
     MapCoordinate("haps_radius_m", "HAPs orbit radius", "m", "haps_radius_m"),
+    MapCoordinate("snr_min_db", "image-quality threshold SNR_min", "dB", "snr_min_db"),
 )
 NAMES = tuple(c.name for c in MAP_COORDINATES)
 
@@ -122,13 +126,15 @@ def point_overrides(cfg: Mapping[str, Any], u) -> dict[str, float]:
     p_lo, p_hi = _range(box, "p_max_w")
     g_lo, g_hi = _range(box, "processing_gain")
     r_lo, r_hi = _range(box, "haps_radius_m")
+    s_lo, s_hi = _range(box, "snr_min_db")
     d_max = min(max(abs(x) for x in _range(box, "uav_x0_m")), max(abs(y) for y in _range(box, "uav_y0_m")))
     distance, bearing = u[3] * d_max, u[4] * 2 * math.pi
     out = {"p_max_w": float(p_lo + u[1] * (p_hi - p_lo)),
            "processing_gain": _log(u[2], g_lo, g_hi),
            "uav_x0_m": float(np.clip(distance * math.cos(bearing), -d_max, d_max)),
            "uav_y0_m": float(np.clip(distance * math.sin(bearing), -d_max, d_max)),
-           "haps_radius_m": _log(u[5], r_lo, r_hi)}
+           "haps_radius_m": _log(u[5], r_lo, r_hi),
+           "snr_min_db": float(s_lo + u[6] * (s_hi - s_lo))}
     lo, hi = snr_range_db(cfg, out)
     out.update(_carry_snr(cfg, out, lo + u[0] * (hi - lo)))
     return out
@@ -142,15 +148,15 @@ def _bearing(x: float, y: float) -> float:
 
 
 def coordinates(scn) -> dict[str, float]:
-    """The six coordinates of a scenario (their definitions above)."""
+    """The seven coordinates of a scenario (their definitions above)."""
     return {"user_snr_at_pmax_db": user_snr_at_pmax_db(scn), "kappa": kappa(scn), "floor_scale_db": floor_scale_db(scn),
             "start_distance_m": float(math.hypot(scn.uav_x0_m, scn.uav_y0_m)),
             "start_bearing_rad": _bearing(scn.uav_x0_m, scn.uav_y0_m),
-            "haps_radius_m": float(scn.haps_radius_m)}
+            "haps_radius_m": float(scn.haps_radius_m), "snr_min_db": float(scn.snr_min_db)}
 
 
 def coordinate_ranges(cfg: Mapping[str, Any]) -> pd.DataFrame:
-    """Each coordinate's lowest and highest value over the map (at the unit cube's 64 corners, where every
+    """Each coordinate's lowest and highest value over the map (at the unit cube's 128 corners, where every
     coordinate is monotone in its carriers), with the raw overrides of the corner that reaches it."""
     corners = [np.array([(k >> i) & 1 for i in range(len(NAMES))], float) for k in range(2 ** len(NAMES))]
     found = []

@@ -10,7 +10,10 @@ else the claim reads, from the set's value to the box's end in the direction the
   each moved in step from the set's value to its range's end (linearly, the bandwidth in log);
 * ``kappa``: κ = P_max T / E^s [1], moved by ``p_max_w``;
 * ``floor_scale_db``: 10 log10(SNR_min / G_p) [dB], the scale of every sensing floor of eq (9) against the budget,
-  moved by the processing gain (log).
+  moved by the processing gain (log);
+* ``processing_gain_db``: 10 log10 G_p [dB], moved by the processing gain (log): the coordinate of the claims read
+  on the Fig. 9 sweep, which sets SNR_min itself along its fixed grid, so that only G_p moves their floors (a
+  threshold in the floor scale at the set's SNR_min would name a quantity the sweep never reads).
 
 If the claim holds at the box's end, the threshold is found by bisection on the path to ``RESOLUTION_DB`` of the
 coordinate (κ in dB of P_max); if it does not, the path is scanned at ``SCAN_POINTS`` evenly spaced points (a claim
@@ -62,6 +65,11 @@ def floor_scale_db(scn: Scenario) -> float:
     return float(scn.snr_min_db - 10 * math.log10(scn.processing_gain))
 
 
+def processing_gain_db(scn: Scenario) -> float:
+    """10 log10 G_p [dB]: along the Fig. 9 sweep's fixed SNR_min grid, the one quantity that scales its floors."""
+    return float(10 * math.log10(scn.processing_gain))
+
+
 @dataclass(frozen=True)
 class Coordinate:
     name: str
@@ -81,6 +89,8 @@ COORDINATES: dict[str, Coordinate] = {
     "kappa": Coordinate("kappa", "κ = P_max T / E^s", "1", ("p_max_w",), (), kappa, lambda v: 10 * math.log10(v)),
     "floor_scale_db": Coordinate("floor_scale_db", "floor scale SNR_min / G_p", "dB", ("processing_gain",),
                                  ("processing_gain",), floor_scale_db, lambda v: v),
+    "processing_gain_db": Coordinate("processing_gain_db", "processing gain G_p", "dB", ("processing_gain",),
+                                     ("processing_gain",), processing_gain_db, lambda v: v),
 }
 
 #: claim -> (the coordinate that decides it, the direction it needs: -1 lower, +1 higher), for the claims whose

@@ -157,7 +157,7 @@ def fig9_single_floor_rises(t: pd.DataFrame) -> Outcome:
     reason=("the floor scale: SNR_min at the grid's top over the bistatic ζ (processing gain, wavelength) and "
             "d_H,n² d_U,n², against E^s/T"),
     demonstrations=("far_low_start_slow_haps_low_floor", "documented_defaults"),
-    decided_by=("floor_scale_db", -1),
+    decided_by=("processing_gain_db", +1),
     changes=((2, "bistatic floor ratio ≤ 0.1 at every point of the grid (decided by where the grid ends)",
              ("grid-free: single-HAPs floor ≥ 10 × the bistatic floor at every point (both scale with SNR_min, eq "
               "9), so the bistatic floor is ≤ a tenth of the budget where the single-HAPs floor reaches it"),
@@ -216,7 +216,7 @@ def fig9_wider_feasible_region(t: pd.DataFrame) -> Outcome:
     kind=DISCRIMINATING,
     reason="whether C4 binds in (P8) near the bistatic feasibility edge inside the grid",
     demonstrations=("wide_orbit_weak_link_low_floor", "documented_defaults"),
-    decided_by=("floor_scale_db", +1),
+    decided_by=("processing_gain_db", -1),
 )
 def conclusion_monotone_decrease(t: pd.DataFrame) -> Outcome:
     f = _feasible(t, "bistatic_status").sort_values("snr_min_db")
