@@ -6,6 +6,7 @@ single-HAPs drop is zero for any profile while κ ≤ 1, and its table is the wo
 a profile outside the family drops further)."""
 
 import functools
+import math
 from pathlib import Path
 
 import numpy as np
@@ -19,7 +20,7 @@ from reproisar.study.claims import DEPENDS_ON, NOT_REPRODUCED, NOT_TESTABLE, REG
 from reproisar.study.demonstrations import BOX_SAMPLE, DEMO_SCENARIOS, box_problems, with_scenario
 from reproisar.study.judge import judge_claims
 from reproisar.study.kinds import DISCRIMINATING, STRUCTURAL, UNCLASSIFIED, UNREACHABLE
-from reproisar.study.single_haps import single_floor_step_bound
+from reproisar.study.single_haps import SCENES, single_floor_step_bound, single_floor_step_cases
 from reproisar.study.thresholds import user_snr_at_pmax_db
 
 CFG = C.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
@@ -95,6 +96,37 @@ def test_the_single_floor_derivation_closes_on_the_box():
     assert single_floor_step_bound(BOX) < 10 ** (np.diff(grid).min() / 10)
     # and the bound is not vacuous: it would not cover a grid of 3 dB steps
     assert single_floor_step_bound(BOX) > 10 ** (3.0 / 10)
+    # every pair of scenes is covered, the fallback to the orbit centre included (a run without a solution)
+    cases = single_floor_step_cases(BOX)
+    assert set(cases) == {(a, b) for a in SCENES for b in SCENES}
+    assert cases[(SCENES[0], SCENES[1])] == max(cases.values())  # the fallback decides the bound
+
+
+def test_the_wider_region_derivation_closes_on_the_box():
+    """fig9_wider_feasible_region: every premise of its derivation has a margin above 1 on the box (with the
+    solver's premise that phase I finds a start wherever no certificate applies)."""
+    premises = H.wider_region_premises(BOX, CFG["figures"]["fig9_snr_min_db"])
+    assert set(premises) == {"no_snr_free_certificate", "centre_over_bistatic_bound", "same_scene_over_grid_step",
+                             "lowest_point_bistatic_uncertified", "top_point_single_infeasible"}
+    assert all(v > 1 for v in premises.values()), premises
+    # and the premises can fail: a grid ending at -10 dB leaves the single-HAPs system feasible at its top corner
+    assert H.wider_region_premises(BOX, [-30.0, -25.0, -20.0, -15.0, -10.0])["top_point_single_infeasible"] < 1
+
+
+def test_the_fallback_case_needs_the_slots_summed():
+    """Per slot, beam centres at the far end of the reach against the orbit centre exceed the grid's factor at the
+    box's widest orbit and farthest start (the bound summed over the slots is what closes)."""
+    from reproisar.core.scenario import Scenario
+    from reproisar.solve.bounds import beam_reach_m
+    from reproisar.study.single_haps import max_mean_speed
+
+    scn = Scenario(uav_z0_m=max(BOX["uav_z0_m"]["range"]))
+    h2, r = scn.haps_altitude_m ** 2, max(BOX["haps_radius_m"]["range"])
+    s = math.hypot(max(BOX["uav_x0_m"]["range"]), max(BOX["uav_y0_m"]["range"]))
+    last = scn.n_slots * scn.slot_s * max_mean_speed(scn, scn.n_slots)  # the last slot's path bound
+    reach = float(beam_reach_m(last, scn.uav_z0_m, scn.z_max_m, math.tan(scn.observation_angle_rad))[0])
+    per_slot = ((h2 + (r + s + reach) ** 2) / (h2 + r ** 2)) ** 2
+    assert per_slot > 10 ** 0.5 > single_floor_step_cases(BOX)[(SCENES[0], SCENES[1])]
 
 
 @pytest.mark.slow

@@ -127,25 +127,114 @@ def table_drop_at(table: pd.DataFrame, kappa: float, spread: float) -> float | N
     return float(k[k.spread == k.spread.min()].largest_drop.iloc[0])
 
 
-def single_floor_step_bound(box: Mapping[str, Any]) -> float:
-    """The largest Σ d_k,n⁴ / Σ d_k+1,n⁴ of two runs of the Fig. 9 sweep on the box [1]: above it, the single-HAPs
-    floor ratio (eq 9, ∝ SNR_min Σ d_H,n⁴) could fall from one grid point to the next, whose SNR_min is that
-    factor higher.
+#: the scenes of the single-HAPs system in one run of the Fig. 9 sweep: the bistatic run's beam centres where that
+#: run has a solution, else the communication-only user, the orbit centre
+#: (:func:`reproisar.study.run_extras.run_extras`)
+SCENES = ("beam centres", "orbit centre")
 
-    Both runs share the HAPs positions p_n; each beam centre of slot n lies within the beam reach ρ_n of the UAV's
-    start q_0 (:func:`reproisar.solve.bounds.beam_reach_m` with the propulsion budget's mean-speed bound, at the
-    box's highest z_0), so with L_n = ‖p_n − q_0‖ ≤ the orbit radius plus the start's distance from the orbit
-    centre, d_k,n² / d_k+1,n² ≤ (H² + (L_n + ρ_n)²) / (H² + max(0, L_n − ρ_n)²), maximized over L_n. ``box`` is the
-    config's ``box`` (ranges).
+
+def single_floor_step_cases(box: Mapping[str, Any]) -> dict[tuple[str, str], float]:
+    """The bound on Σ d_k,n⁴ / Σ d_k+1,n⁴ of two runs k, k + 1 of the Fig. 9 sweep on the box [1], for each pair of
+    single-HAPs scenes (:data:`SCENES`: run k's, run k + 1's). Above it, the single-HAPs floor ratio (eq 9,
+    ∝ SNR_min Σ d_H,n⁴) could fall from one grid point to the next, whose SNR_min is that factor higher.
+
+    Both runs share the HAPs positions p_n, on the circle of radius r around the orbit centre at height H. A beam
+    centre of slot n lies within the beam reach ρ_n of the UAV's start q_0
+    (:func:`reproisar.solve.bounds.beam_reach_m` with the propulsion budget's mean-speed bound, at the box's highest
+    z_0), and L_n = ‖p_n − q_0‖ ≤ r + s (s: the start's distance from the orbit centre), so its horizontal distance
+    from the nadir lies in [max(0, L_n − ρ_n), L_n + ρ_n]; the orbit centre's is exactly r in every slot.
+
+    * (beam centres, beam centres): per slot, d_k,n² / d_k+1,n² ≤ (H² + (L + ρ_n)²) / (H² + max(0, L − ρ_n)²),
+      maximized over L ∈ [0, r_max + s_max];
+    * (beam centres, orbit centre): the denominator is N (H² + r²)² exactly, the numerator at most
+      Σ_n (H² + (r + s_max + ρ_n)²)², maximized over the box's radii. A bound per slot is not enough here (its
+      last slots' reach is largest), so the slots are summed;
+    * (orbit centre, beam centres): at most (H² + r_max²)² / H⁴ (the beam centre's distance is at least H);
+    * (orbit centre, orbit centre): 1 (the same distances).
+
+    ``box`` is the config's ``box`` (ranges).
     """
     hi = {k: max(abs(float(x)) for x in e["range"]) for k, e in box.items()}
     scn = Scenario(**{k: hi[k] for k in ("uav_z0_m",) if k in hi})
     start = math.hypot(hi.get("uav_x0_m", scn.uav_x0_m), hi.get("uav_y0_m", scn.uav_y0_m))
-    l_max = hi.get("haps_radius_m", scn.haps_radius_m) + start
+    r_lo, r_hi = (float(x) for x in box["haps_radius_m"]["range"]) if "haps_radius_m" in box else (
+        scn.haps_radius_m, scn.haps_radius_m)
     n = np.arange(1, scn.n_slots + 1)
     path = n * scn.slot_s * np.array([max_mean_speed(scn, int(k)) for k in n])
     rho = beam_reach_m(path, scn.uav_z0_m, scn.z_max_m, math.tan(scn.observation_angle_rad))
-    dist = np.linspace(0.0, l_max, 4001)[:, None]
     h2 = scn.haps_altitude_m ** 2
-    ratio_sq = (h2 + (dist + rho) ** 2) / (h2 + np.maximum(0.0, dist - rho) ** 2)
-    return float(ratio_sq.max() ** 2)
+    dist = np.linspace(0.0, r_hi + start, 4001)[:, None]
+    beam_beam = float((((h2 + (dist + rho) ** 2) / (h2 + np.maximum(0.0, dist - rho) ** 2)).max()) ** 2)
+    radii = np.geomspace(r_lo, r_hi, 801)[:, None]
+    beam_centre = float((((h2 + (radii + start + rho) ** 2) ** 2).mean(axis=1) / (h2 + radii[:, 0] ** 2) ** 2).max())
+    centre_beam = float(((h2 + r_hi ** 2) / h2) ** 2)
+    return {(SCENES[0], SCENES[0]): beam_beam, (SCENES[0], SCENES[1]): beam_centre,
+            (SCENES[1], SCENES[0]): centre_beam, (SCENES[1], SCENES[1]): 1.0}
+
+
+def single_floor_step_bound(box: Mapping[str, Any]) -> float:
+    """The largest Σ d_k,n⁴ / Σ d_k+1,n⁴ of two runs of the Fig. 9 sweep on the box [1], whichever scene each run's
+    single-HAPs system is judged on (:func:`single_floor_step_cases`)."""
+    return max(single_floor_step_cases(box).values())
+
+
+def wider_region_premises(box: Mapping[str, Any], grid_db) -> dict[str, float]:
+    """The premises of fig9_wider_feasible_region's derivation on the box, each a margin that must exceed 1 [1].
+
+    The single-HAPs system is judged on the bistatic run's beam centres where that run has a solution, else on the
+    orbit centre (:data:`SCENES`); a bistatic run without a solution is certified infeasible
+    (:func:`reproisar.solve.infeasibility.certificate`) or reported ``no_feasible_start`` when phase I finds no
+    start. Premise S, of the solver, not of the box: phase I finds a start wherever no certificate applies.
+
+    * ``no_snr_free_certificate``: the certificates that do not depend on SNR_min (C6 with C2, C6 with C1 and C2,
+      C3 with C6, C5) apply nowhere on the box: the certificate is None at the box's corners of z_0 and B (each bound
+      is monotone in them), at the grid's lowest SNR_min and the largest G_p (so that C4's cannot apply); reported
+      as 2 (none applies) or 0;
+    * ``centre_over_bistatic_bound``: the single-HAPs floor at the orbit centre over the bistatic floor's
+      certified lower bound, per slot, at least (H² + r²)² cos²α / ((H² + (r + s)²) z_0²) over the box: above 1, a
+      C4 certificate of the bistatic run (its floor bound above P_max or its energy above E^s) makes the
+      single-HAPs system infeasible too, so the bistatic run is never without a solution where it is feasible;
+    * ``same_scene_over_grid_step``: on the same scene the single-HAPs floor is d_H² / d_U² ≥ H² cos²α / z_max²
+      times the bistatic one; over the grid's factor 10^(step/10), the bistatic run is not certified at the first
+      grid point where the single-HAPs system turns infeasible (its bound there is at most the grid's factor times
+      the bistatic floor one step lower, itself at most the feasible single-HAPs floor over that ratio);
+    * ``lowest_point_bistatic_uncertified``: the budget over the bistatic floor's certified lower bound at the
+      grid's lowest SNR_min at the box's worst corner (at most SNR_min (H² + (r + s)²) z_0² / (cos²α K) per slot,
+      the largest z_0 and radius, the farthest start, the smallest G_p), the smaller of C8's and C9's: above 1, no
+      C4 certificate applies there, so the bistatic run has a solution at the grid's lowest point;
+    * ``top_point_single_infeasible``: the single-HAPs floor energy at the grid's top SNR_min at the box's best
+      corner (d_H = H, the largest G_p) over E^s: above 1, it is infeasible there.
+
+    With S, the five give: wherever the single-HAPs system is feasible the bistatic run is too (the first two), and
+    the bistatic run is feasible at a point where the single-HAPs system is not: at the grid's lowest point if the
+    single-HAPs system is infeasible there (the fourth), else at the first grid point where it turns infeasible,
+    which the fifth puts inside the grid (the third): strictly more points. ``box`` is the config's ``box``
+    (ranges), ``grid_db`` the Fig. 9 sweep's SNR_min grid [dB].
+    """
+    from ..solve.infeasibility import certificate
+
+    grid = np.sort(np.asarray(grid_db, dtype=float))
+    rng = {k: tuple(float(x) for x in e["range"]) for k, e in box.items()}
+    scn = Scenario()
+    g_lo, g_hi = rng.get("processing_gain", (scn.processing_gain,) * 2)
+    z_lo, z_hi = rng.get("uav_z0_m", (scn.uav_z0_m,) * 2)
+    b_lo, b_hi = rng.get("signal_bandwidth_hz", (scn.signal_bandwidth_hz,) * 2)
+    r_lo, r_hi = rng.get("haps_radius_m", (scn.haps_radius_m,) * 2)
+    p_lo, p_hi = rng.get("p_max_w", (scn.p_max_w,) * 2)
+    start = math.hypot(max(abs(x) for x in rng.get("uav_x0_m", (scn.uav_x0_m,))),
+                       max(abs(y) for y in rng.get("uav_y0_m", (scn.uav_y0_m,))))
+    free = all(certificate(Scenario(uav_z0_m=z, signal_bandwidth_hz=b, snr_min_db=float(grid[0]),
+                                    processing_gain=g_hi)) is None for z in (z_lo, z_hi) for b in (b_lo, b_hi))
+    h2, cos2 = scn.haps_altitude_m ** 2, math.cos(scn.observation_angle_rad) ** 2
+    radii = np.geomspace(r_lo, r_hi, 801)
+    centre = float(((h2 + radii ** 2) ** 2 * cos2 / ((h2 + (radii + start) ** 2) * z_hi ** 2)).min())
+    same = h2 * cos2 / scn.z_max_m ** 2 / 10 ** (np.diff(grid).min() / 10)
+    far = Scenario(uav_z0_m=z_hi, processing_gain=g_lo, snr_min_db=float(grid[0]))
+    bound = far.snr_min * (h2 + (r_hi + start) ** 2) * z_hi ** 2 / cos2 / far.sar_link_constant  # every slot
+    lowest = min(p_lo / bound, far.isarac_energy_j / (far.n_slots * far.slot_s * bound))
+    near = Scenario(processing_gain=g_hi, snr_min_db=float(grid[-1]))
+    top = near.n_slots * near.slot_s * near.snr_min * h2 ** 2 / near.sar_link_constant / near.isarac_energy_j
+    top = max(top, near.snr_min * h2 ** 2 / near.sar_link_constant / p_hi)
+    return {"no_snr_free_certificate": 2.0 if free else 0.0, "centre_over_bistatic_bound": centre,
+            "same_scene_over_grid_step": float(same), "lowest_point_bistatic_uncertified": float(lowest),
+            "top_point_single_infeasible": float(top)}

@@ -8,7 +8,7 @@ import pandas as pd
 from ...core.status import NO_SOLUTION
 from ..criteria import CLEAR, DEGRADE_FRACTION, FAR_BELOW, FLAT_FRACTION, MONOTONE_RTOL
 from ..kinds import CLIFF
-from .base import DISCRIMINATING, STRUCTURAL, UNCLASSIFIED, Outcome, _feasible, claim, judged, untestable
+from .base import DISCRIMINATING, STRUCTURAL, Outcome, _feasible, claim, judged, untestable
 
 
 def _single_feasible(s: pd.DataFrame) -> np.ndarray:
@@ -128,12 +128,16 @@ def fig9_single_floor_crosses(t: pd.DataFrame) -> Outcome:
                     "$\\mathrm{SNR}_{\\min}$ increases")),),
     kind=STRUCTURAL,
     reason=("L^H_n = SNR_min d_H,n⁴ / ζ_H (eq 9, monostatic), so the floor ratio of grid point k + 1 over that of "
-            "k is 10^(5/10) Σ d_k+1,n⁴ / Σ d_k,n⁴; the HAPs positions are the same in every run, and both beam "
-            "centres of slot n lie within the beam reach of slot n from the UAV's start "
-            "(solve.bounds.beam_reach_m with the propulsion budget's mean-speed bound), so d_k,n / d_k+1,n is "
-            "bounded by the box's extremes (the orbit radius, the start's distance, z_0): "
-            "single_haps.single_floor_step_bound() computes that bound to the fourth power, below the grid's "
-            "factor 10^(5/10) on the whole box, so the ratio rises at every step"),
+            "k is 10^(5/10) Σ d_k+1,n⁴ / Σ d_k,n⁴; the HAPs positions are the same in every run. The single-HAPs "
+            "scene of a run is its bistatic beam centres, each within the beam reach of slot n from the UAV's "
+            "start (solve.bounds.beam_reach_m with the propulsion budget's mean-speed bound), or, where the "
+            "bistatic run has no solution, the communication-only user at the orbit centre, at horizontal "
+            "distance r from every HAPs position. For each pair of scenes Σ d_k,n⁴ / Σ d_k+1,n⁴ is bounded by the "
+            "box's extremes (the orbit radius, the start's distance, z_0): per slot where both are beam centres, "
+            "summed over the slots where run k's beam centres meet run k + 1's orbit centre (per slot that bound "
+            "exceeds the grid's factor, the last slots reaching farthest); "
+            "single_haps.single_floor_step_cases() computes each, all below the grid's factor 10^(5/10) on the "
+            "whole box, so the ratio rises at every step"),
     changes=((1, "(no claim)",
              "single-HAPs floor ratio strictly increasing in SNR_min",
              "a rapidly increasing sensing-induced transmit-energy floor (l. 1223)"),),
@@ -187,12 +191,18 @@ def fig9_bistatic_floor_far_below(t: pd.DataFrame) -> Outcome:
               "and at strictly more points",
     quotes=((1226, "the proposed dual-platform design provides a wider feasible operating region"),
             (1231, "a wider feasible operating region under stringent SAR SNR requirements"),),
-    kind=UNCLASSIFIED,
-    reason=("no derivation: the single-HAPs system is judged on the bistatic run's scene, so it is feasible only "
-            "where the bistatic run is, and its floor lies at least (H / d_U,max)² above the bistatic one; a "
-            "failure needs the bistatic run infeasible at every grid point where the single-HAPs system is not, "
-            "for a reason other than its floor. No such scenario was found: it held in every scenario of the box "
-            "sample and of the demonstrations"),
+    kind=STRUCTURAL,
+    reason=("the single-HAPs system is judged on the bistatic run's beam centres where that run has a solution, else "
+            "on the orbit centre; a bistatic run without a solution carries a certificate (phase I finding a start "
+            "wherever none applies: the solver's premise). On the whole box no certificate independent of SNR_min "
+            "applies (C6, C3, C5 at the corners of z_0 and B), and the single-HAPs floor at the orbit centre is "
+            "more than the bistatic floor's certified lower bound in every slot, so a C4 certificate makes the "
+            "single-HAPs system infeasible too: the bistatic run has a solution wherever the single-HAPs system is "
+            "feasible. No C4 certificate applies at the grid's lowest SNR_min, and on the same scene the "
+            "single-HAPs floor is at least H² cos²α / z_max² times the bistatic one, more than the grid's step, "
+            "while at the grid's top the single-HAPs floor exceeds the budget: the bistatic run has a solution at "
+            "the lowest point or at the first point where the single-HAPs system turns infeasible, strictly more "
+            "points. single_haps.wider_region_premises() computes each premise's margin on the box"),
 )
 def fig9_wider_feasible_region(t: pd.DataFrame) -> Outcome:
     s = t.sort_values("snr_min_db")
