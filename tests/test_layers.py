@@ -64,6 +64,21 @@ def test_nothing_in_the_package_imports_its_public_face():
         assert "reproisar.api" not in set(_imports(path)), path
 
 
+#: the optional extras' packages, and the modules allowed to import them (none yet: ITU-Rpy is only the full
+#: suite's reference, tests/test_itu.py); the library, its pipeline and the quick loop must run without them
+OPTIONAL = {"itur": (), "astropy": (), "pyproj": ()}
+
+
+def test_no_module_imports_an_optional_extra():
+    """The default pipeline and the quick loop run without the optional extra ``itu``: no module of the package
+    imports its packages (at the top or inside a function), except where OPTIONAL names it."""
+    for path in MODULES:
+        rel = str(path.relative_to(SRC))
+        for name in _imports(path):
+            top = (name or "").split(".")[0]
+            assert top not in OPTIONAL or rel in OPTIONAL[top], (rel, name)
+
+
 @pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(SRC)))
 def test_imports_point_one_way(path):
     rel = path.relative_to(SRC)
