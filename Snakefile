@@ -2,6 +2,7 @@
 #   snakemake -c2            build everything (results/<set>/, recordings/<set>/, figures/<set>/)
 #   snakemake -n             list the jobs
 #   snakemake -c2 beyond     the studies beyond the paper (BEYOND.md)
+#   snakemake -c2 channel    rain over a mission at three sites (CHANNEL.md; the optional extra itu)
 # Config: config/config.yaml, its structure checked by workflow/schemas/config.schema.yaml and its meaning
 # by reproisar.study.config.validate_config (both in workflow/rules/common.smk, before any job runs).
 

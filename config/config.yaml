@@ -60,6 +60,21 @@ fading:
   mc_draws: 4000
   seed: 20261224
 
+# Rain over a mission (reproisar.study.rain; snakemake -c2 channel, which needs the optional extra itu): three
+# climates, each a city (ITU-R P.837/P.839/P.618 read at its coordinates), a P.1853 series of `days` at `sample_s`,
+# seeded, cut into missions; the outage time is counted against each SNR the user needs (an assumption: the paper
+# names none; 0 dB about a robust low-rate mode, 10 dB about 16-QAM).
+rain:
+  sites:
+    Thuwal: {latitude_deg: 22.30, longitude_deg: 39.10, climate: arid}
+    Munich: {latitude_deg: 48.14, longitude_deg: 11.58, climate: temperate}
+    Singapore: {latitude_deg: 1.35, longitude_deg: 103.82, climate: tropical}
+  exceedance_percent: [0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0]
+  days: 365.0
+  sample_s: 1.0
+  seed: 20261224
+  required_snr_db: [0.0, 10.0]
+
 # The AO's start ensemble (reproisar.study.start_ensemble; the paper gives no start: "Initialization: initial the
 # UAV path and power", Algorithm 1, l. 855). Every run of every set is solved from each start; each claim's verdict
 # is judged on the best solution over the ensemble and from every start (holds, fails, rests on the start, or

@@ -64,9 +64,9 @@ def test_nothing_in_the_package_imports_its_public_face():
         assert "reproisar.api" not in set(_imports(path)), path
 
 
-#: the optional extras' packages, and the modules allowed to import them (none yet: ITU-Rpy is only the full
-#: suite's reference, tests/test_itu.py); the library, its pipeline and the quick loop must run without them
-OPTIONAL = {"itur": (), "astropy": (), "pyproj": ()}
+#: the optional extras' packages, and the modules allowed to import them (the rain study, which the default target
+#: never runs: snakemake -c2 channel); the library, its default pipeline and the quick loop must run without them
+OPTIONAL = {"itur": ("study/rain.py", "jobs/rain.py"), "astropy": (), "pyproj": ()}
 
 
 def test_no_module_imports_an_optional_extra():

@@ -110,6 +110,17 @@ properties:
       outage_percent: {type: array, items: {type: number}, minItems: 1}
       mc_draws: {type: integer}
       seed: {type: integer}
+  rain:
+    description: rain over a mission at named sites (reproisar.study.rain_settings.RainSettings; snakemake -c2 channel, the optional extra itu)
+    type: object
+    additionalProperties: false
+    properties:
+      sites: {type: object, additionalProperties: {type: [object, "null"]}}
+      exceedance_percent: {type: array, items: {type: number}, minItems: 1}
+      days: {type: number}
+      sample_s: {type: number}
+      seed: {type: integer}
+      required_snr_db: {type: array, items: {type: number}, minItems: 1}
   start_ensemble:
     description: the AO's start ensemble (reproisar.study.start_settings.EnsembleSettings); every run of every set solved from each start
     type: object

@@ -39,7 +39,7 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"{origin}: the config must be a mapping; got {type(cfg).__name__}")
     known = {"scenario", "ao", "figures", "errata_variants", "beyond", "box", "scenario_sets", "imaging",
-             "motion_errors", "maps", "start_ensemble", "fading"}
+             "motion_errors", "maps", "start_ensemble", "fading", "rain"}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
@@ -63,6 +63,12 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
         from .fading_settings import FadingSettings
 
         FadingSettings.from_mapping(out["fading"], f"{origin}: fading")
+        from .rain_settings import RainSettings
+
+        rain = RainSettings.from_mapping(out["rain"], f"{origin}: rain")
+        longest = max([float(out["scenario"].get("duration_s", 30.0)),
+                       *[float(t) for t in (out["figures"].get("fig5_durations_s") or [])]])
+        rain.check_mission(longest, f"{origin}: rain")
         if out["start_ensemble"]:
             from .start_settings import EnsembleSettings
 

@@ -1,0 +1,74 @@
+"""CHANNEL.md, the page of the channel the paper leaves out (rain over a mission, ``snakemake -c2 channel``): the
+template ``templates/channel.md.j2`` filled from the rain study's tables (every number from a table)."""
+
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+import pandas as pd
+
+from ..study.rain_settings import RainSettings
+from .markdown import md_table
+
+
+def _pct(x: float, digits: int = 1) -> str:
+    return "—" if pd.isna(x) else f"{100 * x:.{digits}f} %"
+
+
+def _outage_cols(df: pd.DataFrame) -> list[float]:
+    return [float(c[len("outage_"):-len("db_time_share")]) for c in df.columns
+            if c.startswith("outage_") and c.endswith("db_time_share")]
+
+
+def channel_context(rain: Mapping[str, pd.DataFrame], sites: Mapping[str, pd.DataFrame],
+                    settings: RainSettings) -> dict[str, Any]:
+    """The page's context: per set, the default design at each site and the range over its designs; the sites'
+    climate and exceedance curves at 0.01 % and 1 %."""
+    from ..study.rain import MISSION_QUANTILE_PERCENT, outage_column
+
+    first = next(iter(sites.values()))
+    site_rows = []
+    for n, s in first.groupby("site", sort=False):
+        at = s.set_index("percent")
+        row = {"site": n, "climate": s.climate.iloc[0], "R0.01 [mm/h] (P.837)": f"{s.rain_rate_001_mmph.iloc[0]:.1f}",
+               "rain height [km] (P.839)": f"{s.rain_height_m.iloc[0] / 1e3:.2f}",
+               "rain [% of time] (P.837 / series)": f"{s.rain_probability_percent.iloc[0]:.2f} / "
+                                                    f"{s.series_rain_percent.iloc[0]:.2f}"}
+        for p in (0.01, 1.0):
+            if p in at.index:
+                row[f"A({p:g} %) [dB] P.618 / series"] = f"{at.p618_db[p]:.2f} / {at.series_db[p]:.2f}"
+        site_rows.append(row)
+    sets = []
+    for name, df in rain.items():
+        ok = df[df.mean_share.notna()] if "mean_share" in df else df.iloc[0:0]
+        snrs = _outage_cols(ok)
+        d = ok[ok.run_id == "default"]
+        rows = []
+        for r in d.itertuples():
+            row = {"site": r.site, "clear sky": _pct(r.clear_share), "mean": _pct(r.mean_share),
+                   f"{MISSION_QUANTILE_PERCENT:g} % of missions below": _pct(r.q1pct_share),
+                   "worst mission": _pct(r.worst_share),
+                   f"rain alone: mean / {MISSION_QUANTILE_PERCENT:g} %":
+                       f"{_pct(r.rain_mean_share, 2)} / {_pct(r.rain_q1pct_share, 2)}",
+                   "missions with rain": _pct(r.rainy_mission_share, 2)}
+            for g in snrs:
+                row[f"below {g:g} dB [h/year] (design)"] = (
+                    f"{getattr(r, outage_column(g, 'hours_per_year')):.1f} "
+                    f"({100 * getattr(r, outage_column(g, 'design_share')):.0f} % of slots)")
+            rows.append(row)
+        span = [{"site": n, "designs": len(g), "mean, lowest": _pct(g.mean_share.min()),
+                 "mean, highest": _pct(g.mean_share.max()),
+                 f"{MISSION_QUANTILE_PERCENT:g} %, lowest": _pct(g.q1pct_share.min())}
+                for n, g in ok.groupby("site", sort=False)]
+        loss = d.iloc[0] if len(d) else None
+        sets.append({"name": name, "default": md_table(pd.DataFrame(rows)) if rows else "",
+                     "span": md_table(pd.DataFrame(span)) if span else "",
+                     "design_loss": f"{loss.design_loss_db:.1f}" if loss is not None else "—",
+                     "clear_loss": f"{loss.clear_sky_loss_db:.1f}" if loss is not None else "—",
+                     "elevation": f"{loss.elevation_deg:.1f}" if loss is not None else "—",
+                     "missions": int(loss.missions) if loss is not None else 0})
+    return {"sites": md_table(pd.DataFrame(site_rows)), "sets": sets, "days": f"{settings.days:g}",
+            "sample_s": f"{settings.sample_s:g}", "seed": settings.seed,
+            "frequency": f"{first.frequency_ghz.iloc[0]:g}",
+            "required": ", ".join(f"{g:g} dB" for g in settings.required_snr_db),
+            "q_pct": f"{MISSION_QUANTILE_PERCENT:g}"}
