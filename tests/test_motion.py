@@ -240,12 +240,79 @@ def test_the_degradation_sweep_is_seeded_and_grows_with_sigma():
 
     scn, slots = _solved_default()
     settings = MotionSettings(sigmas_m=(0.0005, 0.05), draws=2)
+    from reproisar.study.motion_settings import AUTOFOCUS_MODES
+
     df = degradation(scn, slots, "default", settings)
-    assert len(df) == len(KINDS) * len(PLATFORMS) * 2 * 2 and df.seed.is_unique
+    assert len(df) == len(KINDS) * len(PLATFORMS) * 2 * 2 * len(AUTOFOCUS_MODES)
+    assert not df.duplicated(["seed", "autofocus"]).any() and set(df.autofocus) == set(AUTOFOCUS_MODES)
     again = degradation(scn, slots, "default", settings)
     __import__("pandas").testing.assert_frame_equal(df, again)
-    mean = df.groupby(["kind", "platform", "sigma_m"]).peak_loss_db.mean()
+    plain = df[df.autofocus == "none"]
+    mean = plain.groupby(["kind", "platform", "sigma_m"]).peak_loss_db.mean()
     for kind in KINDS:
         for plat in PLATFORMS:
             assert mean[(kind, plat, 0.05)] > mean[(kind, plat, 0.0005)] + 1.0, (kind, plat)
-    assert (df.clean_pslr_azimuth_db.round(9).nunique() == 1) and (df[df.sigma_m == 0.0005].peak_loss_db < 0.5).all()
+    assert (plain.clean_pslr_azimuth_db.round(9).nunique() == 1) and (plain[plain.sigma_m == 0.0005].peak_loss_db
+                                                                      < 0.5).all()
+    # the autofocus on the centre target gives back its focus at 5 cm, where the plain image lost more than 1 dB
+    ref = df[(df.autofocus == "reference") & (df.sigma_m == 0.05)]
+    assert (ref.peak_loss_db < 0.5).all() and not ref.loses_pslr.any(), ref[["kind", "platform", "peak_loss_db"]]
+
+
+# ----------------------------------------------------------------------------------------------- autofocus
+def _focused_cut(range_error_m, iterations=4):
+    """The azimuth cut through the target after the point autofocus at its planned position (the origin)."""
+    from reproisar.core.autofocus import point_autofocus
+
+    smp, tx, rx, start, n, keep, u_a = _geometry()
+    target = np.zeros(3)
+    rx_true = rx + np.asarray(range_error_m)[:, None] * im.unit_vector(rx - target)
+    data = im.range_compress(im.simulate_echoes(target, tx, rx_true, smp, start, n), smp, keep)
+    data, phase = point_autofocus(data, smp, start, tx, rx, target, iterations)
+    spacing, k = 0.02, np.arange(-1500, 1501)
+    vals = im.backproject(data, smp, start, tx, rx, target + (k * spacing)[:, None] * u_a)
+    return im.cut_metrics(vals, spacing), float(np.abs(vals).max()), phase
+
+
+@pytest.mark.parametrize("edge_phase", [math.pi / 2, math.pi, 3 * math.pi])
+def test_the_autofocus_removes_a_known_quadratic_phase_error(edge_phase):
+    """An injected edge QPE up to 3π: after the autofocus, PSLR within 0.1 dB of the clean image, the width within
+    1 %, the peak within 1 %, and the phase it removed is the injected one up to its constant (0.01 rad rms)."""
+    clean, clean_peak = _azimuth_cut(np.zeros_like(_x()))
+    phase = edge_phase * _x() ** 2
+    m, peak, removed = _focused_cut(_phase_to_range_m(phase))
+    assert m.pslr_db == pytest.approx(clean.pslr_db, abs=0.1)
+    assert m.width_3db_m == pytest.approx(clean.width_3db_m, rel=0.01) and peak == pytest.approx(clean_peak, rel=0.01)
+    # the echo's phase is −2π δR/λ: the autofocus removes that (up to a constant, modulo 2π), the sign included
+    r = np.exp(1j * (removed + phase))
+    resid = np.angle(r * np.conj(r.sum()))
+    assert np.sqrt(np.mean(resid ** 2)) < 0.01
+
+
+def test_the_autofocus_removes_a_known_drift_and_a_white_error():
+    """A seeded Gauss–Markov drift of 5 cm rms and a white error of 2 mm rms along the line of sight: after the
+    autofocus, PSLR within 0.2 dB of the clean image and the peak within 2 % (the plain image loses both)."""
+    t = _geometry()[0].pulse_times_s
+    rng = np.random.default_rng(7)
+    err = mo.gauss_markov_m(rng, t, 0.05, 10.0) + rng.normal(0.0, 0.002, len(t))
+    clean, clean_peak = _azimuth_cut(np.zeros_like(t))
+    plain, plain_peak = _azimuth_cut(err)
+    m, peak, _ = _focused_cut(err)
+    assert plain.pslr_db > clean.pslr_db + 1.0 or plain_peak < 0.9 * clean_peak  # the error does defocus
+    assert m.pslr_db == pytest.approx(clean.pslr_db, abs=0.2) and peak == pytest.approx(clean_peak, rel=0.02)
+
+
+def test_the_autofocus_cannot_fix_a_range_error_beyond_a_cell():
+    """A constant-free quadratic range error reaching several range cells (c/B = 2 m, here 6 m at the edges): the
+    autofocus is a phase correction and the peak stays lost (its stated limit)."""
+    _, clean_peak = _azimuth_cut(np.zeros_like(_x()))
+    _, peak, _ = _focused_cut(6.0 * _x() ** 2)
+    assert peak < 0.8 * clean_peak
+
+
+def test_the_autofocus_refuses_no_step():
+    from reproisar.core.autofocus import point_autofocus
+
+    smp, tx, rx, start, n, keep, _ = _geometry()
+    with pytest.raises(ValueError, match="iterations = 0: must be at least 1"):
+        point_autofocus(np.zeros((len(tx), 8), complex), smp, start, tx, rx, np.zeros(3), 0)

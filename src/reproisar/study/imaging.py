@@ -47,6 +47,7 @@ import pandas as pd
 from ..core import imaging as im
 from ..core import model
 from ..core import physics as ph
+from ..core.autofocus import point_autofocus
 from ..core.constants import SPEED_OF_LIGHT_MPS
 from ..core.scenario import Scenario
 from .imaging_settings import CPIS, ImagingSettings, cpi_slots
@@ -91,7 +92,7 @@ class CpiImage:
 
 def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingSettings = ImagingSettings(),
               errors: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]] | None = None,
-              centre_only: bool = False) -> CpiImage:
+              centre_only: bool = False, autofocus: int = 0, only: tuple[str, ...] | None = None) -> CpiImage:
     """Simulate, form and measure the images of the CPI ``which`` (one of :data:`CPIS`) of a solved run.
 
     ``slots`` is the run's per-slot table (``slots.csv``); the predicted resolutions are its
@@ -101,6 +102,13 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
     follow the true positions (planned + error) while the image is formed with the planned ones
     (:mod:`reproisar.core.motion`); the sampling is chosen on the planned tracks. ``centre_only``: the centre
     target alone, no image (its row's ``peak_amplitude`` is the azimuth cut's peak, 1 for a focused target).
+    ``only``: the labels of the targets measured ('centre', 'r+1a+1', ...; ``centre_only`` is ('centre',)), no
+    image unless the centre is among them and ``centre_only`` is false.
+    ``autofocus``: that many steps of the point autofocus (:func:`reproisar.core.autofocus.point_autofocus`) on the
+    centre target's pulses, at its planned position (the scene's reference scatterer); the phase it removes is
+    removed from every target's pulses before their images are formed (0: none). The centre target's row is then
+    the best case (the scatterer the estimate was taken on), another target's the correction carried across the
+    scene.
     """
     n = cpi_slots(scn)[which]
     row = slots.iloc[n - 1]
@@ -141,8 +149,14 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
     e_tx, e_rx = (0.0, 0.0) if errors is None else errors(smp.pulse_times_s)
     tx_true, rx_true = tx + e_tx, rx + e_rx
 
-    def data(target):
+    def raw(target):
         return im.range_compress(im.simulate_echoes(target, tx_true, rx_true, smp, start, n_samples), smp, keep)
+
+    focus = (np.exp(-1j * point_autofocus(raw(targets[0]), smp, start, tx, rx, targets[0], autofocus)[1])[:, None]
+             if autofocus else None)
+
+    def data(target):
+        return raw(target) if focus is None else raw(target) * focus
 
     # The iso-range lines are perpendicular to u_r, the iso-Doppler lines to the Doppler gradient u_d; in a
     # bistatic geometry they need not be perpendicular to each other (skew ε). The range response is measured
@@ -199,9 +213,12 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
     axis_r, axis_a = g * settings.pixel_fraction * dr, g * settings.pixel_fraction * da
     aperture = rx
     common = _cpi_columns(scn, which, n, t0, smp, centre, p_tx, p_rx, g_h, dr, da, settings, rx_of)
-    for (a, b), target in zip(offsets[:1] if centre_only else offsets, targets):
-        d = data(target)
+    wanted = ("centre",) if centre_only else only
+    for (a, b), target in zip(offsets, targets):
         label = "centre" if (a, b) == (0.0, 0.0) else f"r{int(np.sign(a)):+d}a{int(np.sign(b)):+d}"
+        if wanted is not None and label not in wanted:
+            continue
+        d = data(target)
         try:
             mr, ma, peak = cuts(d, target, refine=label == "centre")
             cut_u_r = measure(d, peak, u_r, dr, "range").width_3db_m

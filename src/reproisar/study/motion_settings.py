@@ -13,6 +13,14 @@ from .imaging_settings import CPIS
 PSLR_LOSS_DB = 1.0
 #: the confidence of the intervals of a failing share (Wilson score interval) [1]
 CONFIDENCE = 0.95
+#: the autofocus's steps (:func:`reproisar.core.autofocus.point_autofocus`; a known error is removed in one to two)
+AUTOFOCUS_ITERATIONS = 4
+#: the target the autofocus's correction, estimated on the centre target, is carried to: the grid's corner, a grid
+#: spacing away along both axes (:data:`reproisar.study.imaging_settings.ImagingSettings.grid_spacing_cells`)
+TRANSFER_TARGET = "r+1a+1"
+#: the image modes of the study: no autofocus (the centre target), the autofocus on the centre target measured on
+#: it (the best case: the scatterer the estimate was taken on), and the same correction on the transfer target
+AUTOFOCUS_MODES = ("none", "reference", "transferred")
 
 
 @dataclass(frozen=True)
