@@ -232,7 +232,7 @@ def _solved_default():
     return scn, record_of(run_ao(scn, AOOptions(max_iter=5)), "default", extras=False).slots
 
 
-def test_the_degradation_sweep_is_seeded_and_grows_with_sigma():
+def test_the_degradation_sweep_is_seeded_and_grows_with_sigma(tmp_path):
     """Every (kind, platform, σ, draw) once, the same rows from the same seed, and the centre target's peak loss
     larger at 5 cm than at 0.5 mm for every kind and platform (and the error-free image itself unchanged)."""
     from reproisar.study.motion_errors import KINDS, PLATFORMS, degradation
@@ -257,6 +257,10 @@ def test_the_degradation_sweep_is_seeded_and_grows_with_sigma():
     # the autofocus on the centre target gives back its focus at 5 cm, where the plain image lost more than 1 dB
     ref = df[(df.autofocus == "reference") & (df.sigma_m == 0.05)]
     assert (ref.peak_loss_db < 0.5).all() and not ref.loses_pslr.any(), ref[["kind", "platform", "peak_loss_db"]]
+    from reproisar.output.motion_figure import motion_figure
+
+    motion_figure(df, tmp_path / "motion.png")  # the study's figure draws from the table
+    assert (tmp_path / "motion.png").stat().st_size > 0 and (tmp_path / "motion.pdf").stat().st_size > 0
 
 
 # ----------------------------------------------------------------------------------------------- autofocus

@@ -20,3 +20,23 @@ rule motion_errors:
         motion=CFG["motion_errors"],
     script:
         "../scripts/motion_errors.py"
+
+
+rule motion_figure:
+    """One set's positioning-error figure: PSLR and width against σ, with and without autofocus."""
+    input:
+        lib("motion_figure.py"),
+        table="results/{scenario_set}/motion_errors.csv",
+    output:
+        png=report(
+            update(f"{P['figures']}/motion_errors.png"),
+            caption="../report/motion_errors.rst",
+            category="Figures ({scenario_set})",
+            subcategory="positioning errors",
+            labels={"figure": "motion_errors", "scenario set": "{scenario_set}", "item": "figure"},
+        ),
+        pdf=update(f"{P['figures']}/motion_errors.pdf"),
+    log:
+        "logs/motion_figure/{scenario_set}.log",
+    script:
+        "../scripts/motion_figure.py"

@@ -59,7 +59,8 @@ def motion_errors_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) 
                 row[f"fail d_min / lose PSLR: {_MODE[m]}"] = (f"{h.fails_d_min.astype(bool).mean():.0%} / "
                                                               f"{h.loses_pslr.astype(bool).mean():.0%}")
             curve.append(row)
-        sets.append({"name": name, "run": t.run_id.iloc[0], "clean_pslr": f"{t.clean_pslr_azimuth_db.iloc[0]:.2f}",
+        sets.append({"name": name, "run": t.run_id.iloc[0], "figure": f"../figures/{name}/motion_errors.png",
+                     "clean_pslr": f"{t.clean_pslr_azimuth_db.iloc[0]:.2f}",
                      "star": md_table(pd.DataFrame(star)), "curve": md_table(pd.DataFrame(curve))})
     return {**meta, "sets": sets, "pslr_loss": f"{PSLR_LOSS_DB:g} dB", "confidence": f"{CONFIDENCE:.0%}",
             "transfer": TRANSFER_TARGET}
