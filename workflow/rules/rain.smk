@@ -25,6 +25,25 @@ rule rain:
         "../scripts/rain.py"
 
 
+rule rain_margin:
+    """One set's rain-robust designs: the default scenario solved again with a fade margin that keeps its rate in
+    each site's P.618 rain at 0.1 % and 0.01 %, verified and certified, against the nominal design under the series."""
+    input:
+        lib("rain_margin.py"),
+        files=[f"{P['runs']}/default/{f}" for f in RUN_FILES],
+    output:
+        "results/{scenario_set}/rain_margin.csv",
+    log:
+        "logs/rain_margin/{scenario_set}.log",
+    benchmark:
+        "results/benchmarks/rain_margin/{scenario_set}.tsv"
+    params:
+        cfg=set_job_config("ao", "rain"),
+        run_dir=lambda w: f"{ROOTS[w.scenario_set]['runs']}/default",
+    script:
+        "../scripts/rain_margin.py"
+
+
 rule channel_figure:
     """The rain figure: each site's A(p), and each set's default design over the series."""
     input:
@@ -49,6 +68,7 @@ rule channel_report:
         template=template("channel.md.j2"),
         rain=[f"results/{s}/rain.csv" for s in SETS],
         sites=[f"results/{s}/rain_sites.csv" for s in SETS],
+        margin=[f"results/{s}/rain_margin.csv" for s in SETS],
         figure="figures/channel/rain.png",
     output:
         update("CHANNEL.md"),

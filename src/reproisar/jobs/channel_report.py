@@ -20,9 +20,10 @@ def draw_channel_figure(sites_csvs: Mapping[str, Any], cdf_csvs: Mapping[str, An
                 {s: io.read_table(p) for s, p in cdf_csvs.items()}, out_png)
 
 
-def write_channel(rain_csvs: Mapping[str, Any], sites_csvs: Mapping[str, Any], settings: Mapping[str, Any] | None,
-                  out_md) -> str:
-    """CHANNEL.md from each set's ``rain.csv`` and ``rain_sites.csv`` (set -> path)."""
+def write_channel(rain_csvs: Mapping[str, Any], sites_csvs: Mapping[str, Any], margin_csvs: Mapping[str, Any],
+                  settings: Mapping[str, Any] | None, out_md) -> str:
+    """CHANNEL.md from each set's ``rain.csv``, ``rain_sites.csv`` and ``rain_margin.csv`` (set -> path)."""
     ctx = channel_context({s: io.read_table(p) for s, p in rain_csvs.items()},
-                          {s: io.read_table(p) for s, p in sites_csvs.items()}, RainSettings.from_mapping(settings))
+                          {s: io.read_table(p) for s, p in sites_csvs.items()}, RainSettings.from_mapping(settings),
+                          {s: io.read_table(p) for s, p in margin_csvs.items()})
     return write_text_with_checksum(out_md, render("channel.md.j2", **ctx))

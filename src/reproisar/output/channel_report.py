@@ -21,7 +21,7 @@ def _outage_cols(df: pd.DataFrame) -> list[float]:
 
 
 def channel_context(rain: Mapping[str, pd.DataFrame], sites: Mapping[str, pd.DataFrame],
-                    settings: RainSettings) -> dict[str, Any]:
+                    settings: RainSettings, margins: Mapping[str, pd.DataFrame] | None = None) -> dict[str, Any]:
     """The page's context: per set, the default design at each site and the range over its designs; the sites'
     climate and exceedance curves at 0.01 % and 1 %."""
     from ..study.rain import MISSION_QUANTILE_PERCENT, outage_column
@@ -61,7 +61,27 @@ def channel_context(rain: Mapping[str, pd.DataFrame], sites: Mapping[str, pd.Dat
                  f"{MISSION_QUANTILE_PERCENT:g} %, lowest": _pct(g.q1pct_share.min())}
                 for n, g in ok.groupby("site", sort=False)]
         loss = d.iloc[0] if len(d) else None
-        sets.append({"name": name, "default": md_table(pd.DataFrame(rows)) if rows else "",
+        margin_rows = []
+        for r in (margins or {}).get(name, pd.DataFrame()).itertuples():
+            if not isinstance(getattr(r, "price_share", None), float) or pd.isna(r.price_share):
+                margin_rows.append({"site": r.site, "A(p) of P.618": f"{r.rain_db:.2f} dB at {r.margin_percent:g} %",
+                                    "margin": f"{r.margin_db:.2f} dB",
+                                    "status": f"{r.status} (verified: {r.verified})"})
+                continue
+            m = {"site": r.site, "A(p) of P.618": f"{r.rain_db:.2f} dB at {r.margin_percent:g} %",
+                 "margin": f"{r.margin_db:.2f} dB",
+                 "price (clear sky)": f"{_pct(r.price_share, 2)}{'' if r.price_resolved else ' (within resolution)'}",
+                 "mean: nominal → robust": f"{_pct(r.nominal_mean_share)} → {_pct(r.robust_mean_share)}",
+                 f"{MISSION_QUANTILE_PERCENT:g} %: nominal → robust":
+                     f"{_pct(r.nominal_q1pct_share)} → {_pct(r.robust_q1pct_share)}"}
+            for g in settings.required_snr_db:
+                col = outage_column(g, "hours_per_year")
+                m[f"below {g:g} dB [h/year]"] = (f"{getattr(r, 'nominal_' + col):.1f} → "
+                                                 f"{getattr(r, 'robust_' + col):.1f}")
+            m["certified gap"] = f"{r.certified_gap_rel:.1e}"
+            margin_rows.append(m)
+        sets.append({"name": name, "margin": md_table(pd.DataFrame(margin_rows)) if margin_rows else "",
+                     "default": md_table(pd.DataFrame(rows)) if rows else "",
                      "span": md_table(pd.DataFrame(span)) if span else "",
                      "design_loss": f"{loss.design_loss_db:.1f}" if loss is not None else "—",
                      "clear_loss": f"{loss.clear_sky_loss_db:.1f}" if loss is not None else "—",

@@ -113,12 +113,13 @@ def mission_starts(settings: RainSettings, duration_s: float) -> np.ndarray:
     return np.floor(np.arange(m) * duration_s / settings.sample_s + 1e-9).astype(np.int64)
 
 
-def design_rain(record: RunRecord, table: str, site: Site, series: np.ndarray, settings: RainSettings
-                ) -> dict[str, Any]:
+def design_rain(record: RunRecord, table: str, site: Site, series: np.ndarray, settings: RainSettings,
+                margin_db: float = 0.0) -> dict[str, Any]:
     """One row for a solved design at a site: its sum rate, the clear-sky rate, the mean, 1 % quantile and worst
     mission sum rate over the series (each also as a share of the design's), the share of missions with rain, and
     the outage time (share of time and hours a year) against each required SNR, beside the design's own (a run
-    without a solution: its status and no rates)."""
+    without a solution: its status and no rates). ``margin_db``: the fade margin the design was solved with
+    (``Scenario.fade_margin_db``), given back: the real channel has no margin in it."""
     row: dict[str, Any] = {"run_id": record.run_id, "table": table, "site": site.name, "climate": site.climate,
                            "status": record.summary.get("status")}
     if row["status"] in NO_SOLUTION or record.slots.empty:
@@ -127,7 +128,7 @@ def design_rain(record: RunRecord, table: str, site: Site, series: np.ndarray, s
     psi, b = slot_snr(record), scn.signal_bandwidth_hz
     design = float(slots.rate_bps.sum())
     clear_db = clear_sky_loss_db(scn)
-    g_clear = 10.0 ** ((scn.extra_loss_db - clear_db) / 10.0)
+    g_clear = 10.0 ** ((scn.extra_loss_db + margin_db - clear_db) / 10.0)
     t_mid = slots.t_s.to_numpy(float) - 0.5 * scn.slot_s  # a slot's mid-time from the mission's start
     offsets = np.floor(t_mid / settings.sample_s + 1e-9).astype(np.int64)
     starts = mission_starts(settings, scn.duration_s)
@@ -222,3 +223,75 @@ def rain_tables(records: Mapping[str, RunRecord], tables_of: Mapping[str, str], 
     cdf = pd.concat(cdfs, ignore_index=True) if cdfs else pd.DataFrame(columns=["run_id", "share", "missions_below",
                                                                                "site"])
     return pd.DataFrame(rows), pd.concat(sites, ignore_index=True), cdf
+
+
+#: the columns of a set's rain-margin table (results/<set>/rain_margin.csv)
+MARGIN_COLUMNS = ("site", "climate", "margin_percent", "rain_db", "margin_db", "status", "iterations", "verified",
+                  "worst_violation", "objective_bps", "upper_bound_bps", "certified_gap_rel", "resolution_rel",
+                  "nominal_clear_bps", "robust_clear_bps", "price_share", "price_resolved", "nominal_mean_share",
+                  "robust_mean_share", "nominal_q1pct_share", "robust_q1pct_share")
+
+
+def rain_margin_db(scn, rain_db: float) -> float:
+    """The margin a design needs to keep its rate in rain of ``rain_db`` [dB]: what the real path loses beyond the
+    loss the design assumed, L_clear + A − L, at least 0 (a design whose L covers the rain needs none)."""
+    return max(0.0, clear_sky_loss_db(scn) + rain_db - scn.extra_loss_db)
+
+
+def rain_margin_table(nominal: RunRecord, options, settings: RainSettings, percents=(0.1, 0.01),
+                      progress=None) -> pd.DataFrame:
+    """Per site and exceedance p of ``percents`` [%]: the design solved again by the same AO (the documented start)
+    with a fade margin that keeps its rate in P.618's A(p) at the site (:func:`rain_margin_db`), checked on C1–C9
+    and with its certified gap, against the nominal design; both under the site's series. The price is the
+    clear-sky rate given up (judged against the resolution: ξ or the larger certified gap), the gain the mission
+    rate's quantile and the outage time removed (``outage_*`` columns of both designs)."""
+    from ..solve.ao import run_ao
+    from .fade_margin import tol_xi
+    from .run_extras import record_of
+    from .verification import verified
+
+    scn = nominal.scenario
+    rows = []
+    for site in settings.sites:
+        series = synthesize_db(settings, site, frequency_ghz(scn), scn.budget_elevation_rad)
+        base = design_rain(nominal, "default", site, series, settings)
+        for p, a in zip(percents, exceedance_db(site, frequency_ghz(scn), scn.budget_elevation_rad, percents)):
+            margin = rain_margin_db(scn, float(a))
+            row: dict[str, Any] = {"site": site.name, "climate": site.climate, "margin_percent": p,
+                                   "rain_db": float(a), "margin_db": margin}
+            if nominal.summary.get("status") in NO_SOLUTION or nominal.slots.empty:
+                rows.append({**row, "status": f"nominal design: {nominal.summary.get('status')}"})
+                continue
+            robust = nominal if margin == 0.0 else record_of(run_ao(scn.replace(fade_margin_db=margin), options),
+                                                            f"rain_margin_{site.name}_{p:g}", variants=False)
+            ok, worst = verified(robust, options.feasibility_tol)
+            row.update({"status": robust.summary.get("status"), "iterations": robust.summary.get("iterations"),
+                        "verified": ok, "worst_violation": worst})
+            if row["status"] in NO_SOLUTION or not ok:
+                rows.append(row)
+                continue
+            got = design_rain(robust, "default", site, series, settings, margin)
+            objective = float(robust.summary["sum_rate_bps"])
+            bound = float((robust.summary.get("bounds") or {}).get("reachable_bps") or math.inf)
+            gap = (bound - objective) / objective if math.isfinite(bound) else math.nan
+            n_bound = float((nominal.summary.get("bounds") or {}).get("reachable_bps") or math.inf)
+            n_obj = float(nominal.summary["sum_rate_bps"])
+            n_gap = (n_bound - n_obj) / n_obj if math.isfinite(n_bound) else math.nan
+            resolution = max(tol_xi(nominal), *(g for g in (gap, n_gap) if math.isfinite(g)))
+            price = 1.0 - got["clear_sum_rate_bps"] / base["clear_sum_rate_bps"]
+            design = base["design_sum_rate_bps"]
+            row.update({"objective_bps": objective, "upper_bound_bps": bound, "certified_gap_rel": gap,
+                        "resolution_rel": resolution, "nominal_clear_bps": base["clear_sum_rate_bps"],
+                        "robust_clear_bps": got["clear_sum_rate_bps"], "price_share": price,
+                        "price_resolved": abs(price) > resolution, "nominal_mean_share": base["mean_share"],
+                        "robust_mean_share": got["mean_sum_rate_bps"] / design,
+                        "nominal_q1pct_share": base["q1pct_share"],
+                        "robust_q1pct_share": got["q1pct_sum_rate_bps"] / design})
+            for g in settings.required_snr_db:
+                row[f"nominal_{outage_column(g, 'hours_per_year')}"] = base[outage_column(g, "hours_per_year")]
+                row[f"robust_{outage_column(g, 'hours_per_year')}"] = got[outage_column(g, "hours_per_year")]
+            rows.append(row)
+            if progress is not None:
+                progress(f"{site.name}, A({p:g} %) = {a:.2f} dB: margin {margin:.2f} dB, {row['status']}")
+    df = pd.DataFrame(rows)
+    return df.reindex(columns=[*MARGIN_COLUMNS, *[c for c in df.columns if c not in MARGIN_COLUMNS]])
