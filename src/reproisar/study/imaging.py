@@ -102,8 +102,8 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
     follow the true positions (planned + error) while the image is formed with the planned ones
     (:mod:`reproisar.core.motion`); the sampling is chosen on the planned tracks. ``centre_only``: the centre
     target alone, no image (its row's ``peak_amplitude`` is the azimuth cut's peak, 1 for a focused target).
-    ``only``: the labels of the targets measured ('centre', 'r+1a+1', ...; ``centre_only`` is ('centre',)), no
-    image unless the centre is among them and ``centre_only`` is false.
+    ``only``: the labels of the targets measured ('centre', 'r+1a+1', ...; ``centre_only`` is ('centre',)), and no
+    image (the image is formed only when every target is measured).
     ``autofocus``: that many steps of the point autofocus (:func:`reproisar.core.autofocus.point_autofocus`) on the
     centre target's pulses, at its planned position (the scene's reference scatterer); the phase it removes is
     removed from every target's pulses before their images are formed (0: none). The centre target's row is then
@@ -227,7 +227,7 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
                          **dict.fromkeys(MEASURED, math.nan), "skew_deg": math.degrees(math.acos(min(1.0, cos_skew))),
                          "meets_d_min": False, "psf_beyond_scene": exc.axis})
             peak = None
-        if label == "centre" and not centre_only:
+        if label == "centre" and not centre_only and only is None:
             pix = target + (axis_r[:, None, None] * u_r + axis_a[None, :, None] * u_a).reshape(-1, 3)
             img = np.abs(im.backproject(d, smp, start, tx, rx, pix)).reshape(settings.pixels, settings.pixels) ** 2
             image_db = (10 * np.log10(np.maximum(img / img.max(), 1e-12))).astype(np.float32)
@@ -237,7 +237,7 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
         if peak is None:
             continue
         off = peak - target
-        if label != "centre" or centre_only:
+        if label != "centre" or centre_only or only is not None:
             peak_px = max(abs(np.dot(off, u_r)) / (settings.pixel_fraction * dr),
                           abs(np.dot(off, u_a)) / (settings.pixel_fraction * da))
         rows.append({
