@@ -79,7 +79,7 @@ def test_an_import_for_annotations_only_is_no_dependency(tmp_path):
     assert "core/status.py" in got and not {m for m in got if m.startswith("solve/")}
 
 
-MAP_JUDGING = ("map_batch.py", "map_refine.py", "map_robust.py", "map_dependence.py")
+MAP_JUDGING = ("map_batch.py", "map_refine.py", "map_robust.py", "map_dependence.py", "map_centre.py")
 
 
 def test_what_the_map_says_never_makes_its_judged_points_out_of_date():
@@ -169,3 +169,15 @@ def test_the_imaging_simulator_reruns_only_the_imaging():
         assert not users(m) - {"report_page.py"}, (m, users(m))
         assert not {s for s in MAP_JUDGING if m in closure(s)}, m
         assert m in closure("imaging_run.py"), m
+
+
+def test_the_channel_and_study_figures_rerun_no_solve_and_the_map_centre_judges():
+    """The rain study's tables, figure and page read runs and ITU-Rpy's numbers: an AO edit reruns none of them; its
+    margin's job solves (it is the one that may), the positioning-error figure draws from its table only, and the
+    map's centre stage judges points (so it is a judging job: editing the map's summary reruns it not)."""
+    for script in ("rain.py", "channel_report.py", "channel_figure.py", "motion_figure.py"):
+        assert not {m for m in closure(script) if m.startswith("solve/")}, script
+    assert "solve/ao.py" in closure("rain_margin.py") and "study/rain_margin.py" in closure("rain_margin.py")
+    assert "study/rain_margin.py" not in closure("rain.py")
+    assert "study/judge.py" in closure("map_centre.py") and "study/map_findings.py" not in closure("map_centre.py")
+    assert "study/wider_region.py" not in closure("report_page.py")

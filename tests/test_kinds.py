@@ -105,12 +105,14 @@ def test_the_single_floor_derivation_closes_on_the_box():
 def test_the_wider_region_derivation_closes_on_the_box():
     """fig9_wider_feasible_region: every premise of its derivation has a margin above 1 on the box (with the
     solver's premise that phase I finds a start wherever no certificate applies)."""
-    premises = H.wider_region_premises(BOX, CFG["figures"]["fig9_snr_min_db"])
+    from reproisar.study.wider_region import wider_region_premises
+
+    premises = wider_region_premises(BOX, CFG["figures"]["fig9_snr_min_db"])
     assert set(premises) == {"no_snr_free_certificate", "centre_over_bistatic_bound", "same_scene_over_grid_step",
                              "lowest_point_bistatic_uncertified", "top_point_single_infeasible"}
     assert all(v > 1 for v in premises.values()), premises
     # and the premises can fail: a grid ending at -10 dB leaves the single-HAPs system feasible at its top corner
-    assert H.wider_region_premises(BOX, [-30.0, -25.0, -20.0, -15.0, -10.0])["top_point_single_infeasible"] < 1
+    assert wider_region_premises(BOX, [-30.0, -25.0, -20.0, -15.0, -10.0])["top_point_single_infeasible"] < 1
 
 
 def test_the_fallback_case_needs_the_slots_summed():

@@ -66,7 +66,7 @@ def test_nothing_in_the_package_imports_its_public_face():
 
 #: the optional extras' packages, and the modules allowed to import them (the rain study, which the default target
 #: never runs: snakemake -c2 channel); the library, its default pipeline and the quick loop must run without them
-OPTIONAL = {"itur": ("study/rain.py", "jobs/rain.py"), "astropy": (), "pyproj": ()}
+OPTIONAL = {"itur": ("study/rain.py", "jobs/rain.py", "jobs/rain_margin.py"), "astropy": (), "pyproj": ()}
 
 
 def test_no_module_imports_an_optional_extra():

@@ -172,11 +172,12 @@ def test_the_rain_study_of_a_solved_design_and_its_page(tmp_path):
     assert (rows.mean_share <= rows.clear_share + 1e-12).all()  # rain only lowers a mission's rate
     assert set(sites.site) == {s.name for s in st.sites} and len(cdf)
     from reproisar.solve.options import AOOptions
+    from reproisar.study import rain_margin as RM
 
-    margin = RAIN.rain_margin_table(rec, AOOptions(), RainSettings(days=20.0, sites=(DEFAULT_SITES[2],)),
+    margin = RM.rain_margin_table(rec, AOOptions(), RainSettings(days=20.0, sites=(DEFAULT_SITES[2],)),
                                     percents=(0.01,))
     m = margin.iloc[0]
-    assert m.margin_db == pytest.approx(RAIN.rain_margin_db(rec.scenario, m.rain_db)) and m.margin_db > 0
+    assert m.margin_db == pytest.approx(RM.rain_margin_db(rec.scenario, m.rain_db)) and m.margin_db > 0
     assert bool(m.verified) and m.certified_gap_rel >= -1e-9 and m.resolution_rel >= m.certified_gap_rel
     text = render("channel.md.j2", **channel_context({"link_budget": rows}, {"link_budget": sites}, st,
                                                      {"link_budget": margin}))

@@ -247,7 +247,7 @@ def _committed_sets():
     (lambda b: b["scenario"]["haps_radius_m"].update(value=b["scenario"]["haps_radius_m"]["value"] * (1 + 1e-9)),
      "haps_radius_m"),
     (lambda b: b["scenario"].pop("uav_y0_m"), "no override of uav_y0_m"),
-    (lambda b: b["scenario"].update(snr_min_db={"value": 12.0}), "snr_min_db = 12.0 is not a parameter"),
+    (lambda b: b["scenario"].update(haps_speed_mps={"value": 30.0}), "haps_speed_mps = 30.0 is not a parameter"),
     (lambda b: b["map_point"].update(seed=1), "map_point.seed = 1"),
     (lambda b: b["map_point"].update(point=10**6), "is not a point of"),
     (lambda b: b.update(figures={"fig6_p_max_w": [40, 50]}), "figures ['fig6_p_max_w']"),

@@ -1,5 +1,5 @@
-"""What a rain margin costs for one scenario set (see reproisar.jobs.rain.make_rain_margin)."""
-from reproisar.jobs import rain
+"""What a rain margin costs for one scenario set (see reproisar.jobs.rain_margin.make_rain_margin)."""
+from reproisar.jobs import rain_margin
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-rain.make_rain_margin(dict(sm.params.cfg), sm.params.run_dir, sm.output[0], sm.log[0])
+rain_margin.make_rain_margin(dict(sm.params.cfg), sm.params.run_dir, sm.output[0], sm.log[0])

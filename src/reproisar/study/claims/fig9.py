@@ -202,7 +202,7 @@ def fig9_bistatic_floor_far_below(t: pd.DataFrame) -> Outcome:
             "single-HAPs floor is at least H² cos²α / z_max² times the bistatic one, more than the grid's step, "
             "while at the grid's top the single-HAPs floor exceeds the budget: the bistatic run has a solution at "
             "the lowest point or at the first point where the single-HAPs system turns infeasible, strictly more "
-            "points. single_haps.wider_region_premises() computes each premise's margin on the box"),
+            "points. study.wider_region.wider_region_premises() computes each premise's margin on the box"),
 )
 def fig9_wider_feasible_region(t: pd.DataFrame) -> Outcome:
     s = t.sort_values("snr_min_db")

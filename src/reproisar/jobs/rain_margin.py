@@ -1,0 +1,33 @@
+"""What a rain margin costs as a workflow job (:mod:`reproisar.study.rain_margin`, which needs the optional extra
+``itu``): one set's default run in (verified), its rain-robust designs solved and compared, one row per site and
+exceedance out. Its own module: the rain study's other job solves nothing, so an AO edit must not rerun it."""
+
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+import pandas as pd
+
+from ..output import io
+from ..study.rain_settings import RainSettings
+
+
+def make_rain_margin(cfg: Mapping[str, Any], run_dir, out_csv, log_path) -> pd.DataFrame:
+    """The rain-margin table of the set ``cfg`` (its ao and rain sections) against its default run in ``run_dir``,
+    written to ``out_csv``; one line per robust design in ``log_path``."""
+    try:
+        import itur  # noqa: F401 - the optional extra, named in one line when missing
+    except ImportError:
+        raise SystemExit("rain margin: ITU-Rpy is missing (the optional extra itu): pip install -c "
+                         "requirements/ci-lock.txt -e '.[itu]'") from None
+    from ..study.config import ao_options
+    from ..study.rain_margin import rain_margin_table
+
+    try:
+        nominal = io.read_run(run_dir)
+    except io.RunOutputError as exc:
+        raise SystemExit(f"rain margin: {exc}") from None
+    with open(log_path, "w") as log:
+        df = rain_margin_table(nominal, ao_options(cfg), RainSettings.from_mapping(cfg.get("rain")),
+                               progress=lambda line: print(line, file=log, flush=True))
+    return io.write_table(df, out_csv)
