@@ -5,13 +5,13 @@ exceedance curve and the default design's mission-rate distribution out."""
 from __future__ import annotations
 
 import time
-from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 import pandas as pd
 
 from ..output import io
 from ..study.rain_settings import RainSettings
+from .fading import read_designs
 
 
 def make_rain(run_dirs: Sequence, tables_of: Mapping[str, str], settings: Mapping[str, Any] | None, out_csv,
@@ -27,13 +27,7 @@ def make_rain(run_dirs: Sequence, tables_of: Mapping[str, str], settings: Mappin
     from ..study.rain import rain_tables
 
     t = time.process_time()
-    records = {}
-    for d in map(Path, run_dirs):
-        try:
-            rec = io.read_run(d)
-        except io.RunOutputError as exc:
-            raise SystemExit(f"rain: {exc}") from None
-        records[rec.run_id] = rec
+    records = read_designs(run_dirs, "rain")
     rows, sites, cdf = rain_tables(records, tables_of, "default", RainSettings.from_mapping(settings))
     with open(log_path, "w") as log:
         print(f"{len(rows)} design-site rows, {sites.site.nunique()} sites in {time.process_time() - t:.1f} CPU-s",
