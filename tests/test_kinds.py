@@ -68,10 +68,17 @@ def test_the_box_extra_loss_lies_inside_the_attenuation_budget_at_every_orbit_ra
 def test_the_box_extra_loss_cap_is_the_least_budget_rounded_down():
     """The cap is derived, not chosen: the attenuation budget's least value over the box's orbit radii, rounded down
     to 0.1 dB. A change of the budget (P.618/P.838) that moves its least value moves the cap with it."""
+    from reproisar.core import atmosphere as atm
+
     top = max(BOX["extra_loss_db"]["range"])
-    radii = np.geomspace(*BOX["haps_radius_m"]["range"], 400)
-    least = min(C.base_scenario(with_scenario(CFG, {"haps_radius_m": float(r)})).attenuation_budget_db for r in radii)
+    scn = C.base_scenario(CFG)
+    radii = np.geomspace(*BOX["haps_radius_m"]["range"], 4000)  # the budget's elevation is atan(H / r)
+    budget = atm.attenuation_budget_db(scn.wavelength_m, np.arctan2(scn.haps_altitude_m, radii), scn.haps_altitude_m)
+    least = float(np.min(budget))
     assert top == pytest.approx(np.floor(least * 10.0) / 10.0, abs=1e-12), (top, least)
+    # the scenario's own budget agrees with the vectorized one at its least point
+    r = float(radii[int(np.argmin(budget))])
+    assert C.base_scenario(with_scenario(CFG, {"haps_radius_m": r})).attenuation_budget_db == pytest.approx(least)
 
 
 def test_the_box_sample_reaches_the_corners():

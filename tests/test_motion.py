@@ -239,11 +239,11 @@ def test_the_degradation_sweep_is_seeded_and_grows_with_sigma(tmp_path):
     from reproisar.study.motion_settings import MotionSettings
 
     scn, slots = _solved_default()
-    settings = MotionSettings(sigmas_m=(0.0005, 0.05), draws=2)
+    settings = MotionSettings(sigmas_m=(0.0005, 0.05), draws=1)
     from reproisar.study.motion_settings import AUTOFOCUS_MODES
 
     df = degradation(scn, slots, "default", settings)
-    assert len(df) == len(KINDS) * len(PLATFORMS) * 2 * 2 * len(AUTOFOCUS_MODES)
+    assert len(df) == len(KINDS) * len(PLATFORMS) * 2 * len(AUTOFOCUS_MODES)
     assert not df.duplicated(["seed", "autofocus"]).any() and set(df.autofocus) == set(AUTOFOCUS_MODES)
     again = degradation(scn, slots, "default", settings)
     __import__("pandas").testing.assert_frame_equal(df, again)

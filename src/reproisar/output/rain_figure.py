@@ -49,5 +49,5 @@ def rain_figure(sites: Mapping[str, pd.DataFrame], cdfs: Mapping[str, pd.DataFra
     b.grid(alpha=0.3, which="both")
     b.legend(fontsize=5, ncol=2)
     save_figure(fig, Path(out_png), dpi=150)
-    save_figure(fig, Path(out_png).with_suffix(".pdf"))
+    save_figure(fig, Path(out_png).with_suffix(".pdf"), metadata={"CreationDate": None})
     plt.close(fig)

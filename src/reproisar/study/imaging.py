@@ -92,7 +92,8 @@ class CpiImage:
 
 def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingSettings = ImagingSettings(),
               errors: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]] | None = None,
-              centre_only: bool = False, autofocus: int = 0, only: tuple[str, ...] | None = None) -> CpiImage:
+              centre_only: bool = False, autofocus: int = 0, only: tuple[str, ...] | None = None,
+              plain_too: bool = False) -> CpiImage:
     """Simulate, form and measure the images of the CPI ``which`` (one of :data:`CPIS`) of a solved run.
 
     ``slots`` is the run's per-slot table (``slots.csv``); the predicted resolutions are its
@@ -108,7 +109,8 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
     centre target's pulses, at its planned position (the scene's reference scatterer); the phase it removes is
     removed from every target's pulses before their images are formed (0: none). The centre target's row is then
     the best case (the scatterer the estimate was taken on), another target's the correction carried across the
-    scene.
+    scene. ``plain_too``: the centre target is also measured without the correction (its row first, ``focused``
+    false), from the same echoes.
     """
     n = cpi_slots(scn)[which]
     row = slots.iloc[n - 1]
@@ -149,14 +151,20 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
     e_tx, e_rx = (0.0, 0.0) if errors is None else errors(smp.pulse_times_s)
     tx_true, rx_true = tx + e_tx, rx + e_rx
 
-    def raw(target):
-        return im.range_compress(im.simulate_echoes(target, tx_true, rx_true, smp, start, n_samples), smp, keep)
+    compressed: dict[tuple, np.ndarray] = {}
+
+    def raw(target):  # each target's echoes simulated and compressed once
+        key = tuple(np.round(target, 9))
+        if key not in compressed:
+            compressed[key] = im.range_compress(im.simulate_echoes(target, tx_true, rx_true, smp, start, n_samples),
+                                                smp, keep)
+        return compressed[key]
 
     focus = (np.exp(-1j * point_autofocus(raw(targets[0]), smp, start, tx, rx, targets[0], autofocus)[1])[:, None]
              if autofocus else None)
 
-    def data(target):
-        return raw(target) if focus is None else raw(target) * focus
+    def data(target, corrected=True):
+        return raw(target) if focus is None or not corrected else raw(target) * focus
 
     # The iso-range lines are perpendicular to u_r, the iso-Doppler lines to the Doppler gradient u_d; in a
     # bistatic geometry they need not be perpendicular to each other (skew ε). The range response is measured
@@ -214,18 +222,23 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
     aperture = rx
     common = _cpi_columns(scn, which, n, t0, smp, centre, p_tx, p_rx, g_h, dr, da, settings, rx_of)
     wanted = ("centre",) if centre_only else only
+    todo = []  # (label, offsets, target, corrected): the centre also uncorrected when ``plain_too``
     for (a, b), target in zip(offsets, targets):
         label = "centre" if (a, b) == (0.0, 0.0) else f"r{int(np.sign(a)):+d}a{int(np.sign(b)):+d}"
-        if wanted is not None and label not in wanted:
-            continue
-        d = data(target)
+        if wanted is None or label in wanted:
+            if plain_too and autofocus and label == "centre":
+                todo.append((label, a, b, target, False))
+            todo.append((label, a, b, target, True))
+    for label, a, b, target, corrected in todo:
+        d = data(target, corrected)
         try:
             mr, ma, peak = cuts(d, target, refine=label == "centre")
             cut_u_r = measure(d, peak, u_r, dr, "range").width_3db_m
         except PsfBeyondScene as exc:  # a finding, not a failure: the row says which axis, its numbers are NaN
             rows.append({**common, "target": label, "offset_range_m": a, "offset_azimuth_m": b,
                          **dict.fromkeys(MEASURED, math.nan), "skew_deg": math.degrees(math.acos(min(1.0, cos_skew))),
-                         "meets_d_min": False, "psf_beyond_scene": exc.axis})
+                         "meets_d_min": False, "psf_beyond_scene": exc.axis,
+                         "focused": bool(autofocus and corrected)})
             peak = None
         if label == "centre" and not centre_only and only is None:
             pix = target + (axis_r[:, None, None] * u_r + axis_a[None, :, None] * u_a).reshape(-1, 3)
@@ -253,7 +266,7 @@ def image_cpi(scn: Scenario, slots: pd.DataFrame, which: str, settings: ImagingS
             "peak_offset_px": float(peak_px),
             "meets_d_min": bool(mr.width_3db_m * cos_skew <= scn.range_resolution_min_m
                                 and ma.width_3db_m <= scn.azimuth_resolution_min_m),
-            "psf_beyond_scene": "no", "peak_amplitude": ma.peak,
+            "psf_beyond_scene": "no", "peak_amplitude": ma.peak, "focused": bool(autofocus and corrected),
         })
     return CpiImage(rows, image_db, axis_r, axis_a, aperture, targets)
 

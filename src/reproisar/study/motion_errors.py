@@ -88,9 +88,10 @@ def degradation(scn: Scenario, slots: pd.DataFrame, run_id: str, settings: Motio
                         zero = np.zeros_like(e)
                         return (zero, e) if plat == "uav" else (e, zero)
 
-                    plain = image_cpi(scn, slots, settings.cpi, imaging, errors=errors, centre_only=True).rows
-                    focused = {r["target"]: r for r in image_cpi(scn, slots, settings.cpi, imaging, errors=errors,
-                                                                  only=both, autofocus=AUTOFOCUS_ITERATIONS).rows}
+                    got = image_cpi(scn, slots, settings.cpi, imaging, errors=errors, only=both,
+                                    autofocus=AUTOFOCUS_ITERATIONS, plain_too=True).rows  # one set of echoes
+                    plain = [r for r in got if not r["focused"]]
+                    focused = {r["target"]: r for r in got if r["focused"]}
                     track = (rx_of if plat == "uav" else tx_of)(drawn["t"])
                     los = (track - centre) / np.linalg.norm(track - centre, axis=1)[:, None]
                     resid = motion.residual_after_linear_m(drawn["t"], np.sum(drawn["e"] * los, axis=1))
