@@ -77,22 +77,31 @@ def price_row(nominal: RunRecord, robust: RunRecord, outage_percent: float, k_mi
     if row["status"] in NO_SOLUTION or not ok:
         return row
     factor = 10.0 ** (margin / 10.0)
-    objective = float(robust.summary["sum_rate_bps"])
-    bound = float((robust.summary.get("bounds") or {}).get("reachable_bps") or math.inf)
+    objective, bound, gap = certified_gap(robust)
     los = los_sum_bps(robust, factor)
     out = outage_sum_bps(robust, factor, outage_percent, settings)
-    gap = (bound - objective) / objective if math.isfinite(bound) else math.nan
-    nominal_bound = float((nominal.summary.get("bounds") or {}).get("reachable_bps") or math.inf)
-    nominal_gap = (nominal_bound - los0) / los0 if math.isfinite(nominal_bound) else math.nan
-    # what the AO resolves: ξ, or the larger certified gap of the two designs compared (a difference below it
-    # compares two answers the solver does not tell apart)
-    resolution = max(tol_xi(nominal), *(g for g in (gap, nominal_gap) if math.isfinite(g)))
+    resolution = compared_resolution(nominal, robust)
     price, gain = 1.0 - los / los0, out / out0 - 1.0
     row.update({"objective_bps": objective, "upper_bound_bps": bound, "certified_gap_rel": gap,
                 "robust_los_bps": los, "price_share": price, "robust_outage_bps": out, "outage_gain_share": gain,
                 "resolution_rel": resolution, "price_resolved": abs(price) > resolution,
                 "gain_resolved": abs(gain) > resolution})
     return row
+
+
+def certified_gap(record: RunRecord) -> tuple[float, float, float]:
+    """(objective [bit/s], the closed-form reachable bound [bit/s], their relative gap [1]) of a solved run (the
+    gap NaN where the run carries no bound)."""
+    objective = float(record.summary["sum_rate_bps"])
+    bound = float((record.summary.get("bounds") or {}).get("reachable_bps") or math.inf)
+    return objective, bound, (bound - objective) / objective if math.isfinite(bound) else math.nan
+
+
+def compared_resolution(nominal: RunRecord, robust: RunRecord) -> float:
+    """What the AO resolves between two designs [1]: ξ, or the larger certified gap of the two (a difference below
+    it compares two answers the solver does not tell apart)."""
+    gaps = (certified_gap(robust)[2], certified_gap(nominal)[2])
+    return max(tol_xi(nominal), *(g for g in gaps if math.isfinite(g)))
 
 
 def tol_xi(record: RunRecord) -> float:

@@ -113,6 +113,24 @@ def mission_starts(settings: RainSettings, duration_s: float) -> np.ndarray:
     return np.floor(np.arange(m) * duration_s / settings.sample_s + 1e-9).astype(np.int64)
 
 
+def _missions(record: RunRecord, series: np.ndarray, settings: RainSettings, margin_db: float = 0.0
+              ) -> dict[str, Any]:
+    """A design over the series' missions: each slot's clear-sky SNR, the SNR of each slot of every mission with
+    rain in it and those missions' sum rates, the clear-sky sum rate and the number of missions (see the module
+    docstring; ``margin_db`` given back as in :func:`design_rain`)."""
+    scn, slots = record.scenario, record.slots
+    psi, b = slot_snr(record), scn.signal_bandwidth_hz
+    g_clear = 10.0 ** ((scn.extra_loss_db + margin_db - clear_sky_loss_db(scn)) / 10.0)
+    offsets = np.floor((slots.t_s.to_numpy(float) - 0.5 * scn.slot_s) / settings.sample_s + 1e-9).astype(np.int64)
+    starts = mission_starts(settings, scn.duration_s)
+    # a mission has rain where any sample it reads is above 0
+    wet = np.maximum.reduceat(series > 0, starts) if len(starts) else np.zeros(0, bool)
+    wet = wet.astype(bool) & (starts + int(offsets.max()) + 1 <= series.size)
+    snr_wet = psi[None, :] * g_clear * 10.0 ** (-series[starts[wet][:, None] + offsets[None, :]] / 10.0)
+    return {"psi_clear": psi * g_clear, "snr_wet": snr_wet, "rate_wet": achievable_rate(snr_wet, b).sum(axis=1),
+            "clear": float(achievable_rate(psi * g_clear, b).sum()), "m": len(starts)}
+
+
 def design_rain(record: RunRecord, table: str, site: Site, series: np.ndarray, settings: RainSettings,
                 margin_db: float = 0.0) -> dict[str, Any]:
     """One row for a solved design at a site: its sum rate, the clear-sky rate, the mean, 1 % quantile and worst
@@ -125,22 +143,11 @@ def design_rain(record: RunRecord, table: str, site: Site, series: np.ndarray, s
     if row["status"] in NO_SOLUTION or record.slots.empty:
         return row
     scn, slots = record.scenario, record.slots
-    psi, b = slot_snr(record), scn.signal_bandwidth_hz
     design = float(slots.rate_bps.sum())
     clear_db = clear_sky_loss_db(scn)
-    g_clear = 10.0 ** ((scn.extra_loss_db + margin_db - clear_db) / 10.0)
-    t_mid = slots.t_s.to_numpy(float) - 0.5 * scn.slot_s  # a slot's mid-time from the mission's start
-    offsets = np.floor(t_mid / settings.sample_s + 1e-9).astype(np.int64)
-    starts = mission_starts(settings, scn.duration_s)
-    span = int(offsets.max()) + 1
-    # a mission has rain where any sample it reads is above 0
-    wet = np.maximum.reduceat(series > 0, starts) if len(starts) else np.zeros(0, bool)
-    wet = wet.astype(bool) & (starts + span <= series.size)
-    idx = starts[wet][:, None] + offsets[None, :]
-    snr_wet = psi[None, :] * g_clear * 10.0 ** (-series[idx] / 10.0)
-    rate_wet = achievable_rate(snr_wet, b).sum(axis=1)
-    clear = float(achievable_rate(psi * g_clear, b).sum())
-    m, n_wet = len(starts), int(wet.sum())
+    mr = _missions(record, series, settings, margin_db)
+    psi_clear, snr_wet, rate_wet, clear, m = mr["psi_clear"], mr["snr_wet"], mr["rate_wet"], mr["clear"], mr["m"]
+    n_wet = len(rate_wet)
     total = (m - n_wet) * clear + float(rate_wet.sum())
     k = max(1, math.ceil(MISSION_QUANTILE_PERCENT / 100.0 * m))  # the k-th smallest mission rate
     srt = np.sort(rate_wet)
@@ -154,10 +161,10 @@ def design_rain(record: RunRecord, table: str, site: Site, series: np.ndarray, s
                 "rain_mean_share": total / m / clear, "rain_q1pct_share": q / clear})
     for gamma_db in settings.required_snr_db:
         gamma = 10.0 ** (gamma_db / 10.0)
-        low = ((m - n_wet) * int(np.sum(psi * g_clear < gamma)) + int(np.sum(snr_wet < gamma))) / (m * psi.size)
+        low = ((m - n_wet) * int(np.sum(psi_clear < gamma)) + int(np.sum(snr_wet < gamma))) / (m * psi_clear.size)
         row[outage_column(gamma_db)] = low
         row[outage_column(gamma_db, "hours_per_year")] = low * 8766.0
-        row[outage_column(gamma_db, "design_share")] = float(np.mean(psi < gamma))
+        row[outage_column(gamma_db, "design_share")] = float(np.mean(slot_snr(record) < gamma))
     return row
 
 
@@ -170,19 +177,11 @@ def outage_column(required_snr_db: float, what: str = "time_share") -> str:
 def mission_cdf(record: RunRecord, series: np.ndarray, settings: RainSettings, points: int = 200) -> pd.DataFrame:
     """The distribution of a design's mission sum rate over the series as (share of the design's rate, share of
     missions below it): the clear missions' atom and the rainy missions' sorted rates, thinned to ``points``."""
-    scn, slots = record.scenario, record.slots
-    psi, b = slot_snr(record), scn.signal_bandwidth_hz
-    design = float(slots.rate_bps.sum())
-    g_clear = 10.0 ** ((scn.extra_loss_db - clear_sky_loss_db(scn)) / 10.0)
-    offsets = np.floor((slots.t_s.to_numpy(float) - 0.5 * scn.slot_s) / settings.sample_s + 1e-9).astype(np.int64)
-    starts = mission_starts(settings, scn.duration_s)
-    wet = np.maximum.reduceat(series > 0, starts).astype(bool) & (starts + int(offsets.max()) + 1 <= series.size)
-    rates = np.sort(achievable_rate(psi[None, :] * g_clear * 10.0 ** (
-        -series[starts[wet][:, None] + offsets[None, :]] / 10.0), b).sum(axis=1))
-    m = len(starts)
+    design = float(record.slots.rate_bps.sum())
+    mr = _missions(record, series, settings)
+    rates, m, clear = np.sort(mr["rate_wet"]), mr["m"], mr["clear"]
     below = np.arange(1, len(rates) + 1) / m
     keep = np.unique(np.geomspace(1, max(len(rates), 1), points).astype(int) - 1) if len(rates) else np.zeros(0, int)
-    clear = float(achievable_rate(psi * g_clear, b).sum())
     return pd.DataFrame({"run_id": record.run_id, "share": np.append(rates[keep] / design, clear / design),
                          "missions_below": np.append(below[keep], 1.0)})
 

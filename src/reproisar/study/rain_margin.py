@@ -5,7 +5,6 @@ import closure."""
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 import pandas as pd
@@ -36,7 +35,7 @@ def rain_margin_table(nominal: RunRecord, options, settings: RainSettings, perce
     clear-sky rate given up (judged against the resolution: ξ or the larger certified gap), the gain the mission
     rate's quantile and the outage time removed (``outage_*`` columns of both designs)."""
     from ..solve.ao import run_ao
-    from .fade_margin import tol_xi
+    from .fade_margin import certified_gap, compared_resolution
     from .run_extras import record_of
     from .verification import verified
 
@@ -61,13 +60,8 @@ def rain_margin_table(nominal: RunRecord, options, settings: RainSettings, perce
                 rows.append(row)
                 continue
             got = design_rain(robust, "default", site, series, settings, margin)
-            objective = float(robust.summary["sum_rate_bps"])
-            bound = float((robust.summary.get("bounds") or {}).get("reachable_bps") or math.inf)
-            gap = (bound - objective) / objective if math.isfinite(bound) else math.nan
-            n_bound = float((nominal.summary.get("bounds") or {}).get("reachable_bps") or math.inf)
-            n_obj = float(nominal.summary["sum_rate_bps"])
-            n_gap = (n_bound - n_obj) / n_obj if math.isfinite(n_bound) else math.nan
-            resolution = max(tol_xi(nominal), *(g for g in (gap, n_gap) if math.isfinite(g)))
+            objective, bound, gap = certified_gap(robust)
+            resolution = compared_resolution(nominal, robust)
             price = 1.0 - got["clear_sum_rate_bps"] / base["clear_sum_rate_bps"]
             design = base["design_sum_rate_bps"]
             row.update({"objective_bps": objective, "upper_bound_bps": bound, "certified_gap_rel": gap,
