@@ -277,6 +277,9 @@ def test_every_claim_quotes_the_paper_verbatim_at_its_line():
         for line, quote in r.quotes:
             assert QUOTED_LINES[0] <= line <= QUOTED_LINES[1], (cid, line)
             assert quote in lines[line - 1], (cid, line, quote)
+    for cid, r in CL.FUTURE_WORK.items():  # the future-work sentences: the footnote of Sec. III and the closing lines
+        for line, quote in r.quotes:
+            assert quote in lines[line - 1], (cid, line, quote)
 
 
 def test_margins_agree_with_verdicts():

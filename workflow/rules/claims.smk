@@ -41,6 +41,23 @@ rule claims:
         "../scripts/claims_merge.py"
 
 
+rule future_work:
+    """The paper's future-work sentences judged on one set's study tables (positioning errors, fading, the fade
+    margin): results/<set>/future_work.csv."""
+    input:
+        lib("future_work.py"),
+        tables=lambda w: list(future_work_tables("default", w.scenario_set).values()),
+    output:
+        "results/{scenario_set}/future_work.csv",
+    log:
+        "logs/future_work/{scenario_set}.log",
+    params:
+        tables=lambda w: future_work_tables("default", w.scenario_set),
+        claim_ids=FUTURE_WORK_CLAIMS["default"],
+    script:
+        "../scripts/future_work.py"
+
+
 rule report_page:
     """One page of the report, from its template and its study's tables: a study page (report/<page>.md) or a
     part of REPRODUCTION.md (results/report/<page>.md)."""

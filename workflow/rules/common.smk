@@ -17,7 +17,8 @@ from reproisar.output.pages import pages, resolve_reads
 from reproisar.study import config as C
 from reproisar.study import scenario_sets as S
 from reproisar.study.certify import certified_points
-from reproisar.study.claims import CLAIM_TABLES
+from reproisar.study.claims import CLAIM_TABLES, FUTURE_WORK
+from reproisar.study.claims.future_work import OPTIONAL_TABLES
 from reproisar.study.start_settings import ensemble_settings
 from reproisar.study.tables import TABLES
 
@@ -65,6 +66,12 @@ FADING_TABLES = {
     for s in SETS
 }
 FADING_RUNS = {s: list(FADING_TABLES[s]) for s in SETS}
+#: the future-work claims each target judges: the default pipeline's, and the channel target's (their tables need
+#: the optional extra, reproisar.study.claims.future_work.OPTIONAL_TABLES)
+FUTURE_WORK_CLAIMS = {
+    part: [c for c, r in FUTURE_WORK.items() if (r.table in OPTIONAL_TABLES) == (part == "channel")]
+    for part in ("default", "channel")
+}
 #: scenario set -> the runs of its claims' tables (each solved from every start of the ensemble)
 CLAIM_RUNS = {s: sorted({r for t in CLAIM_TABLES for r in TABLES[t].run_ids(SET_CFG[s])}) for s in SETS}
 #: the same layout as path patterns over the {scenario_set} wildcard (the rules' inputs and outputs)
@@ -221,6 +228,13 @@ def fading_inputs(wildcards):
     """The run files of the designs one set's fading study reads."""
     s = wildcards.scenario_set
     return run_files(FADING_RUNS[s], ROOTS[s]["runs"])
+
+
+def future_work_tables(part, scenario_set):
+    """Table name -> path of the study tables one set's future-work claims of ``part`` are judged on."""
+    return {
+        FUTURE_WORK[c].table: f"results/{scenario_set}/{FUTURE_WORK[c].table}.csv" for c in FUTURE_WORK_CLAIMS[part]
+    }
 
 
 def imaging_inputs(wildcards):

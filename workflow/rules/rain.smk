@@ -61,6 +61,22 @@ rule channel_figure:
         "../scripts/channel_figure.py"
 
 
+rule future_work_channel:
+    """The paper's future-work sentences on rain judged on one set's rain table (the optional extra)."""
+    input:
+        lib("future_work.py"),
+        tables=lambda w: list(future_work_tables("channel", w.scenario_set).values()),
+    output:
+        "results/{scenario_set}/future_work_channel.csv",
+    log:
+        "logs/future_work_channel/{scenario_set}.log",
+    params:
+        tables=lambda w: future_work_tables("channel", w.scenario_set),
+        claim_ids=FUTURE_WORK_CLAIMS["channel"],
+    script:
+        "../scripts/future_work.py"
+
+
 rule channel_report:
     """CHANNEL.md from every set's rain tables."""
     input:
@@ -69,6 +85,7 @@ rule channel_report:
         rain=[f"results/{s}/rain.csv" for s in SETS],
         sites=[f"results/{s}/rain_sites.csv" for s in SETS],
         margin=[f"results/{s}/rain_margin.csv" for s in SETS],
+        claims=[f"results/{s}/future_work_channel.csv" for s in SETS],
         figure="figures/channel/rain.png",
     output:
         update("CHANNEL.md"),

@@ -8,6 +8,7 @@ from typing import Any, Mapping
 from ..output import io
 from ..output.channel_report import channel_context
 from ..output.checked import write_text_with_checksum
+from ..output.future_work import claim_sections
 from ..output.markdown import render
 from ..study.rain_settings import RainSettings
 
@@ -21,9 +22,11 @@ def draw_channel_figure(sites_csvs: Mapping[str, Any], cdf_csvs: Mapping[str, An
 
 
 def write_channel(rain_csvs: Mapping[str, Any], sites_csvs: Mapping[str, Any], margin_csvs: Mapping[str, Any],
-                  settings: Mapping[str, Any] | None, out_md) -> str:
-    """CHANNEL.md from each set's ``rain.csv``, ``rain_sites.csv`` and ``rain_margin.csv`` (set -> path)."""
+                  settings: Mapping[str, Any] | None, out_md, claims_csvs=()) -> str:
+    """CHANNEL.md from each set's ``rain.csv``, ``rain_sites.csv`` and ``rain_margin.csv`` (set -> path), with the
+    future-work claims judged on rain (``claims_csvs``: each set's ``future_work_channel.csv``)."""
     ctx = channel_context({s: io.read_table(p) for s, p in rain_csvs.items()},
                           {s: io.read_table(p) for s, p in sites_csvs.items()}, RainSettings.from_mapping(settings),
                           {s: io.read_table(p) for s, p in margin_csvs.items()})
+    ctx["claims"] = claim_sections([io.read_table(p) for p in claims_csvs])
     return write_text_with_checksum(out_md, render("channel.md.j2", **ctx))

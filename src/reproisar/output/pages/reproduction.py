@@ -16,7 +16,7 @@ import pandas as pd
 from ...core.constants import SPEED_OF_LIGHT_MPS
 from ...core.parameters import SPECS
 from ...core.scenario import Scenario
-from ...study.claims import NOT_REPRODUCED, NOT_TESTABLE, REGISTRY, REPRODUCED
+from ...study.claims import FUTURE_WORK, NOT_REPRODUCED, NOT_TESTABLE, REGISTRY, REPRODUCED
 from ...study.criteria import AUDITS, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
 from ...study.errata import ERRATA
 from ...study.kinds import DISCRIMINATING, STRUCTURAL, UNCLASSIFIED, UNREACHABLE
@@ -123,7 +123,13 @@ def kinds_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[
              if r.demonstrations else ""} for cid, r in REGISTRY.items()]
     scen = pd.DataFrame([{"scenario": n, **{k: f"{v:.4g}" for k, v in o.items()}}
                          for n, o in DEMO_SCENARIOS.items()]).fillna("default")
-    return {"kinds": md_table(pd.DataFrame(rows)), "scenarios": md_table(scen)}
+    future = [{"claim": cid, "kind": r.kind, "judged on": f"`results/<set>/{r.table}.csv`",
+               "why (derivation, or what decides it)": r.reason,
+               "demonstrations": f"holds in the {r.demonstrations[0]} set's design, fails in the "
+                                 f"{r.demonstrations[1]} set's" if r.demonstrations else ""}
+              for cid, r in FUTURE_WORK.items()]
+    return {"kinds": md_table(pd.DataFrame(rows)), "scenarios": md_table(scen),
+            "future_work": md_table(pd.DataFrame(future))}
 
 
 @page("criteria", "The criteria and the sentences they encode", 20)

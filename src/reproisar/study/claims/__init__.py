@@ -16,14 +16,17 @@ from typing import Mapping
 
 import pandas as pd
 
-from . import fig3_4, fig5_6, fig7_8, fig9  # noqa: F401  (each registers its claims)
-from .base import NOT_REPRODUCED, NOT_TESTABLE, REGISTRY, REPRODUCED, Claim, Registration
+from . import fig3_4, fig5_6, fig7_8, fig9, future_work  # noqa: F401  (each registers its claims)
+from .base import FUTURE_WORK, NOT_REPRODUCED, NOT_TESTABLE, REGISTRY, REPRODUCED, Claim, Registration
 
-__all__ = ["CLAIM_TABLES", "Claim", "DEPENDS_ON", "NOT_REPRODUCED", "NOT_TESTABLE", "REGISTRY", "REPRODUCED",
-           "Registration", "evaluate", "judge", "judged_together", "verdict_columns"]
+__all__ = ["CLAIM_TABLES", "Claim", "DEPENDS_ON", "FUTURE_WORK", "FUTURE_WORK_TABLES", "NOT_REPRODUCED",
+           "NOT_TESTABLE", "REGISTRY", "REPRODUCED", "Registration", "evaluate", "evaluate_future_work", "judge",
+           "judged_together", "verdict_columns"]
 
 #: the tables some claim is judged on, in the order of the claims
 CLAIM_TABLES = tuple(dict.fromkeys(r.table for r in REGISTRY.values()))
+#: the studies' tables some future-work claim is judged on (results/<set>/<table>.csv), in the order of the claims
+FUTURE_WORK_TABLES = tuple(dict.fromkeys(r.table for r in FUTURE_WORK.values()))
 
 #: explanatory claim -> the claim stating the phenomenon it explains (each registration's ``depends_on``). An
 #: explanation ("this saturation effect is attributed to C9") is judged only where its phenomenon is reproduced;
@@ -35,6 +38,8 @@ def __getattr__(name: str):
     """A registered check by its claim id (``claims.<claim id>(table)``)."""
     if name in REGISTRY:
         return REGISTRY[name].check
+    if name in FUTURE_WORK:
+        return FUTURE_WORK[name].check
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
@@ -64,12 +69,29 @@ def judge(tables: Mapping[str, pd.DataFrame], claim_ids=None) -> dict[str, Claim
         if r.table in tables:
             out[cid] = r.check(tables[r.table])
         else:
-            out[cid] = Claim(cid, r.figure, r.claim, f"not testable: table {r.table} missing", r.criterion,
-                             NOT_TESTABLE, quote=r.quote, kind=r.kind, depends_on=r.depends_on)
+            out[cid] = _not_testable(r, f"table {r.table} missing")
     for cid, phenomenon in DEPENDS_ON.items():
         if cid in out:
             out[cid] = _with_dependency(out[cid], out[phenomenon])
     return {c: out[c] for c in ids}
+
+
+def _not_testable(r: Registration, reason: str) -> Claim:
+    return Claim(r.claim_id, r.figure, r.claim, f"not testable: {reason}", r.criterion, NOT_TESTABLE, quote=r.quote,
+                 kind=r.kind, depends_on=r.depends_on)
+
+
+def evaluate_future_work(tables: Mapping[str, pd.DataFrame], claim_ids=None) -> pd.DataFrame:
+    """The future-work claims ``claim_ids`` (default: all of :data:`FUTURE_WORK`) on one set's study tables (name →
+    DataFrame, :data:`FUTURE_WORK_TABLES`), one row each as :func:`evaluate` gives; a missing table makes its
+    claims not testable."""
+    ids = list(FUTURE_WORK) if claim_ids is None else list(claim_ids)
+    unknown = [c for c in ids if c not in FUTURE_WORK]
+    if unknown:
+        raise ValueError(f"future-work claims: unknown id(s) {unknown}; expected some of {list(FUTURE_WORK)}")
+    rows = [FUTURE_WORK[c].check(tables[FUTURE_WORK[c].table]) if FUTURE_WORK[c].table in tables
+            else _not_testable(FUTURE_WORK[c], f"table {FUTURE_WORK[c].table} missing") for c in ids]
+    return pd.DataFrame([asdict(c) for c in rows], columns=list(Claim.__dataclass_fields__))
 
 
 def evaluate(tables: Mapping[str, pd.DataFrame]) -> pd.DataFrame:

@@ -101,21 +101,31 @@ class Registration:
         return "; ".join(f'l. {line}: "{q}"' for line, q in self.quotes)
 
 
-#: claim id -> its registration, in the order the claims are reported
+#: claim id -> its registration, in the order the claims are reported: the claims of Section IV and the Conclusion,
+#: judged on the runs' tables (the map, the start ensemble and the demonstrations judge these)
 REGISTRY: dict[str, Registration] = {}
+#: claim id -> its registration: the sentences in which the paper names what it leaves to future work (positioning
+#: errors, fading, rain, a robust design), judged per scenario set on the tables of the studies that measure them
+#: (reproisar.study.claims.future_work); a discriminating one names two scenario sets' designs as its demonstrations
+FUTURE_WORK: dict[str, Registration] = {}
 
 
 def claim(figure: str, table: str, *, claim: str, criterion: str, quotes, kind: str, reason: str,
           demonstrations=None, decided_by=None, depends_on=None, reading=None, changes=(), about="optimum",
-          path_share=1.0):
+          path_share=1.0, registry=None):
     """Register the decorated check as a claim; its name is the claim id.
 
     The decorated function takes the table (and optional keywords) and returns an :class:`Outcome`; the
     registered function returns the :class:`Claim`. ``depends_on`` is the registered check of the phenomenon
     this claim explains (registered before it). Raises ``ValueError`` at import for an inconsistent
     registration: an unknown kind, a discriminating claim without its two demonstrations, a kind without its
-    reason, no quote, an id registered twice.
+    reason, no quote, an id registered twice (in either registry). ``registry`` is where it goes: :data:`REGISTRY`
+    (the default) or :data:`FUTURE_WORK`.
     """
+    target = REGISTRY if registry is None else registry
+    if target is not REGISTRY and target is not FUTURE_WORK:
+        raise ValueError("claim: registry must be REGISTRY or FUTURE_WORK")
+
     def register(fn: Callable[..., Outcome]) -> Callable[..., Claim]:
         cid = fn.__name__
         dep = getattr(depends_on, "claim_id", depends_on) or ""
@@ -125,8 +135,8 @@ def claim(figure: str, table: str, *, claim: str, criterion: str, quotes, kind: 
              (kind == DISCRIMINATING) != (demonstrations is not None and len(demonstrations) == 2)),
             ("no reason (derivation, what decides it, or why unclassified)", not reason.strip()),
             ("no quote", not quotes),
-            ("registered twice", cid in REGISTRY),
-            (f"depends on {dep!r}, which is not registered before it", bool(dep) and dep not in REGISTRY),
+            ("registered twice", cid in REGISTRY or cid in FUTURE_WORK),
+            (f"depends on {dep!r}, which is not registered before it", bool(dep) and dep not in target),
             ("unclassified without 'no derivation' in its reason", kind == UNCLASSIFIED and "no derivation"
              not in reason),
             (f"about {about!r} not 'optimum' or 'path'", about not in ABOUT),
@@ -150,7 +160,7 @@ def claim(figure: str, table: str, *, claim: str, criterion: str, quotes, kind: 
                            tuple(decided_by) if decided_by else None, dep,
                            tuple(reading) if reading else None, tuple(changes), about, float(path_share))
         check.claim_id = cid
-        REGISTRY[cid] = reg
+        target[cid] = reg
         return check
     return register
 
@@ -159,5 +169,6 @@ def _feasible(df: pd.DataFrame, col: str = "isarac_status") -> pd.DataFrame:
     return df[~df[col].isin(NO_SOLUTION)]
 
 
-__all__ = ["Claim", "DISCRIMINATING", "NOT_REPRODUCED", "NOT_TESTABLE", "Outcome", "REGISTRY", "REPRODUCED",
+__all__ = ["Claim", "DISCRIMINATING", "FUTURE_WORK", "NOT_REPRODUCED", "NOT_TESTABLE", "Outcome", "REGISTRY",
+           "REPRODUCED",
            "Registration", "STRUCTURAL", "UNCLASSIFIED", "UNREACHABLE", "claim", "judged", "untestable"]
