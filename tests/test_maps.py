@@ -371,3 +371,23 @@ def test_a_share_is_dependence_only_beyond_both_controls():
     # without the start control, the round-off alone (0/16) makes 11/16 evidence
     assert F.beyond_controls(dep[dep.parameter != D.START]).set_index("parameter").loc[
         "haps_speed_mps", "beyond_controls"] == "yes"
+
+
+def test_a_dependence_stage_drawn_with_another_layout_is_named(tmp_path):
+    """The dependence moves' indices follow the layout, which the robustness settings move: a dependence file drawn
+    with other settings is refused by name (not as a point held twice), with the command that redraws it."""
+    from reproisar.jobs.maps import collect
+    from reproisar.output import io
+
+    map_cfg = {**MAP, "dependence": {"points": 1}}
+    cfg = {**CFG, "box": BOX, "maps": map_cfg}
+    io.write_table(pd.DataFrame({"point": range(map_cfg["points"]), "stage": "design"}), tmp_path / "b.csv")
+    moved = {**map_cfg, "robustness": {**map_cfg["robustness"], "neighbours": 8}}  # the old layout
+    old = pd.DataFrame({"point": [i for i, *_ in D.moves(moved, BOX)], "stage": "dependence"})
+    io.write_table(old, tmp_path / "d.csv")
+    with pytest.raises(ValueError, match="the dependence stage's point .*--forcerun map_dependence"):
+        collect(cfg, [tmp_path / "b.csv"], [], [], [tmp_path / "d.csv"], [], tmp_path / "out.csv")
+    now = pd.DataFrame({"point": [i for i, *_ in D.moves(map_cfg, BOX)], "stage": "dependence"})
+    io.write_table(now, tmp_path / "d.csv")
+    assert len(collect(cfg, [tmp_path / "b.csv"], [], [], [tmp_path / "d.csv"], [], tmp_path / "out.csv")) == \
+        map_cfg["points"] + len(now)

@@ -79,9 +79,19 @@ def collect(cfg: Mapping[str, Any], batch_csvs, round_csvs, robust_csvs, depende
             out_csv) -> pd.DataFrame:
     """Every point of the map (design, refinement rounds, robustness rounds, dependence, centre), each once, in
     index order (``round_csvs``, ``robust_csvs``: each round's jobs)."""
+    dependence = _read_all(dependence_csvs)
+    stray = sorted(set(dependence.point.astype(int)) - {i for i, *_ in D.moves(cfg["maps"], cfg["box"])}) \
+        if len(dependence) else []
+    if stray:  # its indices follow the layout, which the robustness settings move
+        raise ValueError(f"maps: the dependence stage's point {stray[0]} is not where the layout places it (it was "
+                         "drawn with other robustness or refinement settings); rerun that stage "
+                         "(snakemake -c2 maps --forcerun map_dependence)")
     parts = [_design(cfg, batch_csvs), *[_read_all(r) for r in round_csvs], *[_read_all(r) for r in robust_csvs],
-             _read_all(dependence_csvs), _read_all(centre_csvs)]
+             dependence, _read_all(centre_csvs)]
     points = pd.concat([p for p in parts if len(p)], ignore_index=True).sort_values("point").reset_index(drop=True)
     if points.point.duplicated().any():
-        raise ValueError(f"the map holds point {int(points.point[points.point.duplicated()].iloc[0])} twice")
+        twice = points[points.point == points.point[points.point.duplicated()].iloc[0]]
+        raise ValueError(f"the map holds point {int(twice.point.iloc[0])} twice (stages "
+                         f"{', '.join(map(str, twice.get('stage', pd.Series(['?'])).fillna('design')))}): a stage was "
+                         "drawn with another layout; rerun it")
     return io.write_table(points, out_csv)
