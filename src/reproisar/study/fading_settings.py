@@ -3,9 +3,10 @@ apart from it so that checking a config imports no integration code."""
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from typing import Any, Mapping
+
+from .settings_checks import check_keys, check_seed, is_real
 
 #: K at the horizon and at zenith [dB] (assumed: a scattered power equal to the LoS power near the horizon, and a
 #: strongly LoS-dominated link overhead, as measured for air-to-ground links at high elevation)
@@ -33,10 +34,6 @@ def outage_percents(columns) -> list[float]:
             if c.startswith("outage_") and c.endswith("pct_share")]
 
 
-def _real(v) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-
-
 @dataclass(frozen=True)
 class FadingSettings:
     """The study (``fading:``): the elevation model's K at the horizon and at zenith [dB], the K of the sweep [dB],
@@ -53,29 +50,24 @@ class FadingSettings:
     def from_mapping(cls, values: Mapping[str, Any] | None, origin: str = "fading") -> "FadingSettings":
         """Settings from a config mapping; ValueError in one line naming the key, the value and the allowed range."""
         v = dict(values or {})
-        keys = ("k_horizon_db", "k_zenith_db", "k_sweep_db", "outage_percent", "mc_draws", "seed")
-        unknown = sorted(set(v) - set(keys))
-        if unknown:
-            raise ValueError(f"{origin}: unknown key(s) {unknown}; expected some of {', '.join(keys)}")
+        check_keys(v, ("k_horizon_db", "k_zenith_db", "k_sweep_db", "outage_percent", "mc_draws", "seed"), origin)
         lo, hi = K_RANGE_DB
         for key in ("k_horizon_db", "k_zenith_db"):
             x = v.get(key, getattr(cls, key))
-            if not _real(x) or not lo <= x <= hi:
+            if not is_real(x) or not lo <= x <= hi:
                 raise ValueError(f"{origin}.{key} = {x!r}: must be a Rician factor in [{lo:g}, {hi:g}] dB")
         sweep = v.get("k_sweep_db", cls.k_sweep_db)
-        if (not isinstance(sweep, (list, tuple)) or not sweep or not all(_real(x) and lo <= x <= hi for x in sweep)
+        if (not isinstance(sweep, (list, tuple)) or not sweep or not all(is_real(x) and lo <= x <= hi for x in sweep)
                 or list(sweep) != sorted(set(sweep))):
             raise ValueError(f"{origin}.k_sweep_db = {sweep!r}: must be increasing Rician factors in [{lo:g}, {hi:g}] "
                              "dB")
         outage = v.get("outage_percent", cls.outage_percent)
-        if (not isinstance(outage, (list, tuple)) or not outage or not all(_real(x) and 0 < x < 100 for x in outage)
+        if (not isinstance(outage, (list, tuple)) or not outage or not all(is_real(x) and 0 < x < 100 for x in outage)
                 or list(outage) != sorted(set(outage))):
             raise ValueError(f"{origin}.outage_percent = {outage!r}: must be increasing probabilities in (0, 100) %")
         draws = v.get("mc_draws", cls.mc_draws)
         if isinstance(draws, bool) or not isinstance(draws, int) or not 100 <= draws <= 10**6:
             raise ValueError(f"{origin}.mc_draws = {draws!r}: must be an integer in [100, 1000000]")
-        seed = v.get("seed", cls.seed)
-        if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63:
-            raise ValueError(f"{origin}.seed = {seed!r}: must be an integer in [0, 2**63)")
+        seed = check_seed(v.get("seed", cls.seed), origin)
         return cls(float(v.get("k_horizon_db", cls.k_horizon_db)), float(v.get("k_zenith_db", cls.k_zenith_db)),
                    tuple(float(x) for x in sweep), tuple(float(x) for x in outage), draws, seed)

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from typing import Any, Mapping
 
 from .imaging_settings import CPIS
+from .settings_checks import check_keys, check_seed
 
 #: a PSLR rise above the error-free image's that counts as a loss [dB] (a criterion of the study, fixed before it ran)
 PSLR_LOSS_DB = 1.0
@@ -38,10 +39,7 @@ class MotionSettings:
     def from_mapping(cls, values: Mapping[str, Any] | None, origin: str = "motion_errors") -> "MotionSettings":
         """Settings from a config mapping; ValueError in one line naming the key, the value and the allowed range."""
         v = dict(values or {})
-        unknown = sorted(set(v) - {"sigmas_m", "draws", "seed", "drift_tau_s", "cpi"})
-        if unknown:
-            raise ValueError(f"{origin}: unknown key(s) {unknown}; expected some of cpi, draws, drift_tau_s, seed, "
-                             "sigmas_m")
+        check_keys(v, ("cpi", "draws", "drift_tau_s", "seed", "sigmas_m"), origin)
         s = v.get("sigmas_m", cls.sigmas_m)
         if (not isinstance(s, (list, tuple)) or not s
                 or not all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) and 0 < x <= 100
@@ -50,9 +48,7 @@ class MotionSettings:
         d = v.get("draws", cls.draws)
         if isinstance(d, bool) or not isinstance(d, int) or not 1 <= d <= 1000:
             raise ValueError(f"{origin}.draws = {d!r}: must be an integer in [1, 1000] (draws per error rms)")
-        seed = v.get("seed", cls.seed)
-        if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63:
-            raise ValueError(f"{origin}.seed = {seed!r}: must be an integer in [0, 2**63)")
+        seed = check_seed(v.get("seed", cls.seed), origin)
         tau = v.get("drift_tau_s", cls.drift_tau_s)
         if isinstance(tau, bool) or not isinstance(tau, (int, float)) or not (math.isfinite(tau) and 0 < tau <= 1e5):
             raise ValueError(f"{origin}.drift_tau_s = {tau!r}: must be a correlation time in (0, 1e5] s")

@@ -9,10 +9,11 @@ Thuwal (arid, Red Sea coast), Munich (temperate) and Singapore (tropical).
 
 from __future__ import annotations
 
-import math
 import re
 from dataclasses import dataclass
 from typing import Any, Mapping
+
+from .settings_checks import check_keys, check_seed, is_real
 
 #: the exceedance probabilities of P.618's rain method [%] (P.618-13 §2.2.1.1: 0.001 % to 5 %)
 P618_PERCENT_RANGE = (0.001, 5.0)
@@ -37,10 +38,6 @@ class Site:
 
 DEFAULT_SITES = (Site("Thuwal", 22.30, 39.10, "arid"), Site("Munich", 48.14, 11.58, "temperate"),
                  Site("Singapore", 1.35, 103.82, "tropical"))
-
-
-def _real(v) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
 
 
 @dataclass(frozen=True)
@@ -79,10 +76,7 @@ class RainSettings:
     def from_mapping(cls, values: Mapping[str, Any] | None, origin: str = "rain") -> "RainSettings":
         """Settings from a config mapping; ValueError in one line naming the key, the value and the allowed range."""
         v = dict(values or {})
-        keys = ("sites", "exceedance_percent", "days", "sample_s", "seed", "required_snr_db")
-        unknown = sorted(set(v) - set(keys))
-        if unknown:
-            raise ValueError(f"{origin}: unknown key(s) {unknown}; expected some of {', '.join(keys)}")
+        check_keys(v, ("sites", "exceedance_percent", "days", "sample_s", "seed", "required_snr_db"), origin)
         sites = cls.sites
         if "sites" in v:
             raw = v["sites"]
@@ -92,24 +86,22 @@ class RainSettings:
             sites = tuple(_site(name, e, f"{origin}.sites.{name}") for name, e in raw.items())
         lo, hi = P618_PERCENT_RANGE
         p = v.get("exceedance_percent", cls.exceedance_percent)
-        if (not isinstance(p, (list, tuple)) or not p or not all(_real(x) and lo <= x <= hi for x in p)
+        if (not isinstance(p, (list, tuple)) or not p or not all(is_real(x) and lo <= x <= hi for x in p)
                 or list(p) != sorted(set(p))):
             raise ValueError(f"{origin}.exceedance_percent = {p!r}: must be increasing probabilities in "
                              f"[{lo:g}, {hi:g}] % (P.618's rain method)")
         days = v.get("days", cls.days)
-        if not _real(days) or not DAYS_RANGE[0] <= days <= DAYS_RANGE[1]:
+        if not is_real(days) or not DAYS_RANGE[0] <= days <= DAYS_RANGE[1]:
             raise ValueError(f"{origin}.days = {days!r}: must be a length in [{DAYS_RANGE[0]:g}, {DAYS_RANGE[1]:g}] "
                              "days")
         ts = v.get("sample_s", cls.sample_s)
-        if not _real(ts) or not 0.1 <= ts <= 10.0:
+        if not is_real(ts) or not 0.1 <= ts <= 10.0:
             raise ValueError(f"{origin}.sample_s = {ts!r}: must be a sample time in [0.1, 10] s (P.1853 is defined "
                              "at 1 s)")
-        seed = v.get("seed", cls.seed)
-        if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63:
-            raise ValueError(f"{origin}.seed = {seed!r}: must be an integer in [0, 2**63)")
+        seed = check_seed(v.get("seed", cls.seed), origin)
         snr = v.get("required_snr_db", cls.required_snr_db)
         a, b = REQUIRED_SNR_RANGE_DB
-        if (not isinstance(snr, (list, tuple)) or not snr or not all(_real(x) and a <= x <= b for x in snr)
+        if (not isinstance(snr, (list, tuple)) or not snr or not all(is_real(x) and a <= x <= b for x in snr)
                 or list(snr) != sorted(set(snr))):
             raise ValueError(f"{origin}.required_snr_db = {snr!r}: must be increasing SNRs in [{a:g}, {b:g}] dB")
         out = cls(sites, tuple(float(x) for x in p), float(days), float(ts), seed, tuple(float(x) for x in snr))
@@ -135,9 +127,9 @@ def _site(name, entry, where: str) -> Site:
     if bad:
         raise ValueError(f"{where}: unknown key(s) {bad}; expected latitude_deg, longitude_deg, climate")
     lat, lon = entry.get("latitude_deg"), entry.get("longitude_deg")
-    if not _real(lat) or not -90 <= lat <= 90:
+    if not is_real(lat) or not -90 <= lat <= 90:
         raise ValueError(f"{where}.latitude_deg = {lat!r}: must be a latitude in [-90, 90] deg")
-    if not _real(lon) or not -180 <= lon <= 360:
+    if not is_real(lon) or not -180 <= lon <= 360:
         raise ValueError(f"{where}.longitude_deg = {lon!r}: must be a longitude in [-180, 360] deg")
     climate = entry.get("climate", "")
     if not isinstance(climate, str) or not climate:
