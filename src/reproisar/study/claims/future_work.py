@@ -226,12 +226,13 @@ def rain_reduces_rate(t: pd.DataFrame) -> Outcome:
                     "endurance must be considered simultaneously in order to achieve robust and efficient HAPs "
                     "mission operations.")),),
     kind=UNCLASSIFIED,
-    reason=("no derivation on the whole box. Where κ ≤ 1 it fails: C9 cannot bind, the rate rises with the power, "
-            "so every design sends P_max in every slot whatever the gain's scale, and the user's gain does not depend "
-            "on the UAV: the margin design is the nominal one. Where κ > 1 and C9 binds, the user at the orbit centre "
-            "has the same gain in every slot, so for a given trajectory the power is the same water level for any "
-            "margin; only a trajectory that trades C4's lower bounds against the level could move it, and no "
-            "derivation bounds that gain"),
+    reason=("no derivation on the whole box. The margin design maximizes the rate at the fade itself, so it is "
+            "not below the nominal design there beyond the AO's resolution; what it can win comes from weighting the "
+            "slots otherwise. Where κ ≤ 1, C9 cannot bind and the power sits at P_max in every slot whatever the "
+            "gain's scale, so only the trajectory can move (the served user is the scene, so the HAPs-to-scene "
+            "distance sets each slot's gain), and the scale changes the slots' log-rate weights by a second-order "
+            "amount; where C9 binds the water level moves too. No derivation bounds that gain below the resolution "
+            "on the whole box, and no scenario of the project shows it above"),
     reading=("robustness is read as the rate kept at the user's 1 % fade, efficiency as the nominal rate; "
              "'considered simultaneously' as the margin design, which weighs the fade against C8–C9 in one problem",
              "the nominal design is already as robust as a margin in (P1) can make it: there is no trade-off "
