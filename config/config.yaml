@@ -164,7 +164,7 @@ maps:
   # the top `candidates` points (and as many without extra loss), each with `neighbours` points in the cube of
   # half-width `radius` (a share of each coordinate's drawn range) around it; `rounds` times, each round on the best
   # points not yet measured (a neighbour may hold more claims than its centre)
-  robustness: {candidates: 8, neighbours: 16, radius: 0.03, rounds: 2}
+  robustness: {candidates: 4, neighbours: 16, radius: 0.03, rounds: 2}
   # the design's first `points` points, each raw parameter no coordinate carries moved to its range's ends with the
   # coordinates held (reproisar.study.map_dependence): whether a verdict depends on more than the coordinates
   dependence: {points: 8}
