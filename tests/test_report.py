@@ -9,7 +9,7 @@ from reproisar.jobs.reproduction import concatenate
 from reproisar.output import io
 from reproisar.output.figures import FIGURES
 from reproisar.output.pages import pages
-from reproisar.study.claims import CLAIM_TABLES, FUTURE_WORK, REGISTRY, evaluate, evaluate_future_work
+from reproisar.study.claims import CLAIM_TABLES, REGISTRY, evaluate
 from reproisar.study.start_ensemble import classify
 
 SETS = {"link_budget": {}, "other": {"p_max_w": 55.0}}
@@ -44,26 +44,8 @@ def claims_csv(tmp_path):
     return tmp_path / "claims.csv"
 
 
-@pytest.fixture
-def future_csvs(tmp_path):
-    """Each set's future_work.csv: every claim not testable in the first set; in the second the first claim holds
-    and the others fail."""
-    out = []
-    for i, s in enumerate(SETS):
-        df = evaluate_future_work({}).assign(scenario_set=s)
-        if i:
-            df["verdict"] = ["reproduced"] + ["not reproduced"] * (len(df) - 1)
-        io.write_table(df, tmp_path / f"future_{s}.csv")
-        out.append(tmp_path / f"future_{s}.csv")
-    return out
-
-
-def test_the_summary_counts_holds_and_fails_and_names_the_claims_that_rest_on_the_start(claims_csv, future_csvs,
-                                                                                       tmp_path):
-    md = write_page("summary", {"claims": claims_csv, "future_work": future_csvs}, PARAMS, tmp_path / "summary.md")
-    first, *rest = FUTURE_WORK
-    assert "- **link_budget**: holds: none; fails: none." in md
-    assert f"- **other**: holds: `{first}`; fails: " + ", ".join(f"`{c}`" for c in rest) + "." in md
+def test_the_summary_counts_holds_and_fails_and_names_the_claims_that_rest_on_the_start(claims_csv, tmp_path):
+    md = write_page("summary", {"claims": claims_csv}, PARAMS, tmp_path / "summary.md")
     n = len(REGISTRY)
     assert f"**link_budget**: **{n} hold and 0 fail**" in md and f"**other**: **{n - 1} hold and 0 fail**" in md
     assert f"rest on the start: `{FIRST}`" in md and "rest on the start: none" in md
@@ -90,10 +72,10 @@ def test_the_figure_page_names_each_claim_once_with_its_quote_and_figure(claims_
         assert md.count(f"`{cid}`") == 1 and r.quotes[0][1] in md, cid
 
 
-def test_reproduction_md_names_each_claim_at_most_twice_besides_the_lists_apart(claims_csv, future_csvs, tmp_path):
+def test_reproduction_md_names_each_claim_at_most_twice_besides_the_lists_apart(claims_csv, tmp_path):
     parts = [tmp_path / f"{p}.md" for p in ("summary", "figures")]
     for part in parts:
-        write_page(part.stem, {"claims": claims_csv, "future_work": future_csvs}, PARAMS, part)
+        write_page(part.stem, {"claims": claims_csv}, PARAMS, part)
     md = concatenate(parts, tmp_path / "REPRODUCTION.md")
     named = {cid: len(re.findall(rf"\b{cid}\b", md)) for cid in REGISTRY}
     # the summary's row and the figure section; a claim that rests on the start or lies within resolution is also

@@ -499,8 +499,8 @@ RENDERED = sum(spec.context is not None for spec in pages().values())
     ("output/templates/errata.md.j2", {"report_page": 1, "reproduction": 1, "all": 1}),  # a template: its page
     ("output/plotting.py", {"figures": 2, "all": 1}),  # plot code the figures of each set only
     # no run or table job (nor the start ensemble's runs); the thresholds' bisections and the ensemble's
-    # classification judge the claims, so they rerun
-    ("study/claims/fig9.py", {"verdicts": 2, "thresholds": 2, "start_ensemble": 2, "claims": 1,
+    # classification judge the claims, so they rerun, and the future-work judging (it imports the claims package)
+    ("study/claims/fig9.py", {"verdicts": 2, "thresholds": 2, "start_ensemble": 2, "claims": 1, "future_work": 2,
                               "report_page": RENDERED, "reproduction": 1, "all": 1}),
 ])
 def test_editing_a_library_module_reruns_exactly_what_can_run_it(copy_of_built, shared, module, expected):

@@ -8,7 +8,6 @@ from typing import Any, Mapping
 from ..output import io
 from ..output.channel_report import channel_context
 from ..output.checked import write_text_with_checksum
-from ..output.future_work import claim_sections
 from ..output.markdown import render
 from ..study.rain_settings import RainSettings
 
@@ -27,6 +26,6 @@ def write_channel(rain_csvs: Mapping[str, Any], sites_csvs: Mapping[str, Any], m
     future-work claims judged on rain (``claims_csvs``: each set's ``future_work_channel.csv``)."""
     ctx = channel_context({s: io.read_table(p) for s, p in rain_csvs.items()},
                           {s: io.read_table(p) for s, p in sites_csvs.items()}, RainSettings.from_mapping(settings),
-                          {s: io.read_table(p) for s, p in margin_csvs.items()})
-    ctx["claims"] = claim_sections([io.read_table(p) for p in claims_csvs])
+                          {s: io.read_table(p) for s, p in margin_csvs.items()},
+                          [io.read_table(p) for p in claims_csvs])
     return write_text_with_checksum(out_md, render("channel.md.j2", **ctx))

@@ -3,7 +3,7 @@ template ``templates/channel.md.j2`` filled from the rain study's tables (every 
 
 from __future__ import annotations
 
-from typing import Any, Mapping
+from typing import Any, Mapping, Sequence
 
 import pandas as pd
 
@@ -21,10 +21,13 @@ def _outage_cols(df: pd.DataFrame) -> list[float]:
 
 
 def channel_context(rain: Mapping[str, pd.DataFrame], sites: Mapping[str, pd.DataFrame],
-                    settings: RainSettings, margins: Mapping[str, pd.DataFrame] | None = None) -> dict[str, Any]:
+                    settings: RainSettings, margins: Mapping[str, pd.DataFrame] | None = None,
+                    claims: Sequence[pd.DataFrame] = ()) -> dict[str, Any]:
     """The page's context: per set, the default design at each site and the range over its designs; the sites'
-    climate and exceedance curves at 0.01 % and 1 %."""
+    climate and exceedance curves at 0.01 % and 1 %; the future-work claims judged on rain (``claims``: each set's
+    judged table, :func:`reproisar.output.future_work.claim_sections`)."""
     from ..study.rain import MISSION_QUANTILE_PERCENT, outage_column
+    from .future_work import claim_sections
 
     first = next(iter(sites.values()))
     site_rows = []
@@ -91,4 +94,4 @@ def channel_context(rain: Mapping[str, pd.DataFrame], sites: Mapping[str, pd.Dat
             "sample_s": f"{settings.sample_s:g}", "seed": settings.seed,
             "frequency": f"{first.frequency_ghz.iloc[0]:g}",
             "required": ", ".join(f"{g:g} dB" for g in settings.required_snr_db),
-            "q_pct": f"{MISSION_QUANTILE_PERCENT:g}"}
+            "q_pct": f"{MISSION_QUANTILE_PERCENT:g}", "claims": claim_sections(list(claims))}

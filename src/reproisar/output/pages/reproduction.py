@@ -68,8 +68,7 @@ def counts(claims: pd.DataFrame) -> dict[str, Any]:
 
 
 # ------------------------------------------------------------------------------------------ REPRODUCTION.md
-@page("summary", "Summary", 0, reads={"claims": "results/claims.csv",
-                                      "future_work": "results/{scenario_set}/future_work.csv"}, study=False)
+@page("summary", "Summary", 0, reads={"claims": "results/claims.csv"}, study=False)
 def summary_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict[str, Any]:
     """The first screen: each set's classes over the AO's start ensemble (holds and fails counted, the claims that
     rest on the start or lie within resolution named), one row per claim with its class in each set, and the study
@@ -87,14 +86,8 @@ def summary_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dic
                      "evidence": _short(c.evidence)})
     classes = {s: {k: [f"`{c}`" for c in by_set[s].index[by_set[s]["class"] == k]] for k in CLASS_MARKS}
                for s in sets}
-    future = []
-    for s, path in zip(sets, inputs["future_work"]):
-        fw = io.read_table(path)
-        future.append({"set": s, "held": [f"`{c}`" for c in fw.claim_id[fw.verdict == REPRODUCED]],
-                       "failed": [f"`{c}`" for c in fw.claim_id[fw.verdict == NOT_REPRODUCED]]})
     return {"sets": sets, "classes": classes, "starts": int(main.starts.iloc[0]), "marks": CLASS_MARKS,
-            "table": md_table(pd.DataFrame(rows)), "pages": [(p, pages()[p].title) for p in params["pages"]],
-            "future": future}
+            "table": md_table(pd.DataFrame(rows)), "pages": [(p, pages()[p].title) for p in params["pages"]]}
 
 
 # it links the figures (rule all builds them) and reads none of them
