@@ -16,7 +16,7 @@ def make_future_work(tables: Mapping[str, str], claim_ids: Sequence[str], out_cs
     name → path), written to ``out_csv`` with a ``scenario_set`` column."""
     try:
         read = {name: io.read_table(path) for name, path in tables.items()}
-    except (OSError, ValueError) as exc:
+    except io.RunOutputError as exc:  # a missing or damaged table (the guard names it too)
         raise SystemExit(f"future-work claims of {scenario_set}: {exc}") from None
     df = evaluate_future_work(read, claim_ids)
     df.insert(0, "scenario_set", scenario_set)

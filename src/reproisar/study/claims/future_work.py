@@ -24,7 +24,7 @@ import pandas as pd
 
 from ...core.motion import POSITIONING_PRESETS
 from ...core.status import NO_SOLUTION
-from .base import FUTURE_WORK, STRUCTURAL, UNCLASSIFIED, Outcome, claim, judged, untestable
+from .base import FUTURE_WORK, STRUCTURAL, UNCLASSIFIED, Outcome, _feasible, claim, judged, untestable
 
 #: the studies' tables built only by `snakemake -c2 channel`, through the optional extra (ITU-Rpy): the claims judged
 #: on them are judged there, the others by the default pipeline
@@ -49,10 +49,6 @@ _CHANNEL = ("The LoS-dominated free-space communication channel may also be affe
             "achievable rate.")
 _UNCERTAINTY = ("Time-varying channel uncertainties mainly affect the effective communication channel gain and "
                 "achievable rate")
-
-
-def _solved(df: pd.DataFrame, col: str = "status") -> pd.DataFrame:
-    return df[~df[col].isin(NO_SOLUTION)] if col in df else df
 
 
 def _sigma_eff(rows: pd.DataFrame) -> np.ndarray:
@@ -178,7 +174,7 @@ def autofocus_mitigates(t: pd.DataFrame) -> Outcome:
     registry=FUTURE_WORK,
 )
 def fading_reduces_rate(t: pd.DataFrame) -> Outcome:
-    f = _solved(t)
+    f = _feasible(t, "status")
     if f.empty:
         return untestable("no solved design")
     erg, out = f.ergodic_share.to_numpy(dtype=float), f.outage_1pct_share.to_numpy(dtype=float)
@@ -201,7 +197,7 @@ def fading_reduces_rate(t: pd.DataFrame) -> Outcome:
     registry=FUTURE_WORK,
 )
 def rain_reduces_rate(t: pd.DataFrame) -> Outcome:
-    f = _solved(t)
+    f = _feasible(t, "status")
     if f.empty:
         return untestable("no solved design")
     mean, q1 = f.rain_mean_share.to_numpy(dtype=float), f.rain_q1pct_share.to_numpy(dtype=float)
