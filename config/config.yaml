@@ -48,6 +48,16 @@ motion_errors:
   drift_tau_s: 10.0  # the drift's correlation time: minutes for standalone GNSS, seconds for RTK
   cpi: middle
 
+# A trajectory robust to the UAV's positioning error (reproisar.study.robust; the paper's future work, l. 1239): each
+# set's default scenario solved again with C4-C6 holding for every UAV position within a ball of radius eps around
+# the planned one (reproisar.core.robust), for each radius; every design checked on the exact worst case and at
+# `samples` seeded uniform positions per slot (and the three worst directions). Radii up to z_min (10 m): a larger
+# ball reaches below the ground at the lowest altitude C7 allows; standalone GNSS is about 3.3 m of 3-D rms, RTK 3 cm
+robust:
+  balls_m: [0.0, 0.03, 0.3, 1.5, 3.0, 5.0, 7.0, 8.0, 8.5, 9.0, 9.5, 10.0]
+  samples: 64
+  seed: 20261225
+
 # Small-scale fading on each design's rate (reproisar.study.fading; the paper's future work, l. 409, l. 435,
 # l. 1235): the default run's and the Fig. 5-6 designs' slots under unit-mean Rician fading, K from the HAPs
 # elevation (K in dB linear in the elevation between its horizon and zenith values: assumed), the ergodic and

@@ -89,6 +89,14 @@ properties:
       cut_fraction: {type: number}
       cut_half_cells: {type: number}
       max_pulses: {type: integer}
+  robust:
+    description: the robust-trajectory sweep of each set's default scenario (reproisar.study.robust_settings.RobustSettings)
+    type: object
+    additionalProperties: false
+    properties:
+      balls_m: {type: array, items: {type: number}, minItems: 1}
+      samples: {type: integer}
+      seed: {type: integer}
   motion_errors:
     description: the positioning-error sweep of each set's default run (reproisar.study.motion_errors.MotionSettings)
     type: object

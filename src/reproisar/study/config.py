@@ -39,7 +39,7 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"{origin}: the config must be a mapping; got {type(cfg).__name__}")
     known = {"scenario", "ao", "figures", "errata_variants", "beyond", "box", "scenario_sets", "imaging",
-             "motion_errors", "maps", "start_ensemble", "fading", "rain"}
+             "motion_errors", "maps", "start_ensemble", "fading", "rain", "robust"}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
@@ -75,7 +75,13 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
             EnsembleSettings.from_mapping(out["start_ensemble"], out["ao"], f"{origin}: start_ensemble")
     except ValueError as exc:
         raise ConfigError(str(exc)) from None
-    base_scenario(out)
+    base = base_scenario(out)
+    from .robust_settings import RobustSettings
+
+    try:
+        RobustSettings.from_mapping(out["robust"], f"{origin}: robust").check_scenario(base, f"{origin}: robust")
+    except ValueError as exc:
+        raise ConfigError(str(exc)) from None
     _check_box_budget(out, origin)
     opts = ao_options(out)
     bad = sorted(set(out["figures"]) ^ set(GRIDS))

@@ -59,12 +59,16 @@ def error_model(kind: str, sigma_m: float, drift_tau_s: float) -> motion.Positio
 
 
 def degradation(scn: Scenario, slots: pd.DataFrame, run_id: str, settings: MotionSettings = MotionSettings(),
-                imaging: ImagingSettings = ImagingSettings()) -> pd.DataFrame:
-    """One row per (kind, platform, σ, draw, autofocus mode) of a solved run (``slots``: its slots.csv),
+                imaging: ImagingSettings = ImagingSettings(), platforms: Sequence[str] = PLATFORMS) -> pd.DataFrame:
+    """One row per (kind, platform of ``platforms``, σ, draw, autofocus mode) of a solved run (``slots``: its
+    slots.csv; a platform's draws have the same seeds whichever others are asked),
     :data:`COLUMNS`: the centre target of the CPI ``settings.cpi`` without autofocus, then the point autofocus
     estimated on the centre target (:func:`reproisar.core.autofocus.point_autofocus`) measured on it ('reference',
     the best case) and on :data:`TRANSFER_TARGET` ('transferred'); each target's error-free image's PSLR and peak
     beside its rows. The autofocus never sees the true positions."""
+    bad = sorted(set(platforms) - set(PLATFORMS))
+    if bad:
+        raise ValueError(f"platforms: unknown {bad}; expected some of {list(PLATFORMS)}")
     both = ("centre", TRANSFER_TARGET)
     clean = {r["target"]: r for r in image_cpi(scn, slots, settings.cpi, imaging, only=both).rows}
     for t in both:
@@ -76,6 +80,8 @@ def degradation(scn: Scenario, slots: pd.DataFrame, run_id: str, settings: Motio
     rows = []
     for ki, kind in enumerate(KINDS):
         for pi, plat in enumerate(PLATFORMS):
+            if plat not in platforms:
+                continue
             for si, sigma in enumerate(settings.sigmas_m):
                 model = error_model(kind, sigma, settings.drift_tau_s)
                 for d in range(settings.draws):

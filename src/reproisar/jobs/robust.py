@@ -1,0 +1,53 @@
+"""The robust-trajectory study of one scenario set as a workflow job (:mod:`reproisar.study.robust`): the set's
+default run in (verified), one row per ball radius out, and the most robust design imaged under the UAV's
+positioning errors."""
+
+from __future__ import annotations
+
+import time
+from typing import Any, Mapping
+
+import pandas as pd
+
+from ..output import io
+from ..study.config import ao_options
+from ..study.imaging_settings import ImagingSettings
+from ..study.motion_errors import tolerances
+from ..study.motion_settings import MotionSettings
+from ..study.robust import imaged_ball, robust_image, robust_table
+from ..study.robust_settings import RobustSettings
+
+
+def make_robust(cfg: Mapping[str, Any], run_dir, out_csv, image_csv, image_tolerances_csv, log_path) -> pd.DataFrame:
+    """The robust designs of the set ``cfg`` (its ao, robust, motion_errors and imaging sections) against its
+    default run in ``run_dir``, written to ``out_csv``; the most robust design's positioning-error rows to
+    ``image_csv`` and their σ* to ``image_tolerances_csv``; one line per ball and the costs in ``log_path``."""
+    from ..solve.relaxation import relaxed_upper_bound
+
+    try:
+        nominal = io.read_run(run_dir)
+    except io.RunOutputError as exc:
+        raise SystemExit(f"robust: {exc}") from None
+    settings = RobustSettings.from_mapping(cfg["robust"])
+    with open(log_path, "w") as log:
+        t = time.process_time()
+        relaxed = relaxed_upper_bound(nominal.scenario).sum_rate_bps
+        reach = float((nominal.summary.get("bounds") or {}).get("reachable_bps") or float("inf"))
+        df, designs = robust_table(nominal, ao_options(cfg), settings, min(relaxed, reach),
+                                   progress=lambda line: print(line, file=log, flush=True))
+        print(f"{len(df)} balls in {time.process_time() - t:.1f} CPU-s", file=log, flush=True)
+        ball = imaged_ball(df, designs)
+        if ball is None:
+            rows = pd.DataFrame(columns=["run_id", "ball_m"])
+            tol = pd.DataFrame(columns=["run_id", "ball_m"])
+            print("no robust design beyond ε = 0 was solved: nothing imaged", file=log)
+        else:
+            t = time.process_time()
+            rows = robust_image(nominal.scenario, designs[ball], f"robust_{ball:g}m",
+                                MotionSettings.from_mapping(cfg["motion_errors"]),
+                                ImagingSettings.from_mapping(cfg["imaging"])).assign(ball_m=ball)
+            tol = tolerances(rows).assign(ball_m=ball)
+            print(f"ε = {ball:g} m imaged: {len(rows)} images in {time.process_time() - t:.1f} CPU-s", file=log)
+    io.write_table(rows, image_csv)
+    io.write_table(tol, image_tolerances_csv)
+    return io.write_table(df, out_csv)

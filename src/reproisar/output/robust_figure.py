@@ -1,0 +1,51 @@
+"""The figure of a set's robust-trajectory study: the price of robustness (the best robust design's sum rate
+against the nominal's) and the designs' worst sensing margin over the ball, against the ball radius ε (from the
+study's table)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from .checked import save_figure  # noqa: E402
+
+
+def robust_figure(table: pd.DataFrame, out_png: str | Path, title: str = "") -> None:
+    """Left: the price 1 − R_robust / R_nominal [%] against ε, with the resolution it is judged against shaded and
+    each ball without a robust design marked at the top; right: the exact worst normalized violation of C4–C6 over
+    the ball of the robust design and of the nominal one (≤ 0: met for every position in the ball)."""
+    out_png = Path(out_png)
+    t = table.sort_values("ball_m")
+    fig, (a, b) = plt.subplots(1, 2, figsize=(8.0, 3.2), layout="constrained")
+    ok = t[t.best_from != "none"]
+    a.fill_between(ok.ball_m, -100 * ok.resolution_rel, 100 * ok.resolution_rel, color="grey", alpha=0.25,
+                   label="resolution (ξ, certified gaps)")
+    a.plot(ok.ball_m, 100 * ok.price_share, "o-", color="tab:blue", ms=4, label="price of the best robust design")
+    none = t[t.best_from == "none"]
+    if len(none):
+        top = float(np.nanmax(100 * ok.resolution_rel)) if len(ok) else 1.0
+        a.plot(none.ball_m, np.full(len(none), top), "x", color="tab:red", label="no robust design found")
+    a.set_xlabel("ball radius ε [m]")
+    a.set_ylabel("sum rate given up [%]")
+    a.grid(alpha=0.3)
+    a.legend(fontsize=6)
+    solved = t[t.exact_worst.notna()]
+    b.plot(solved.ball_m, solved.exact_worst, "o-", color="tab:blue", ms=4, label="robust design")
+    b.plot(t.ball_m, t.nominal_exact_worst, "s--", color="k", ms=3, label="nominal design")
+    b.axhline(0.0, color="red", lw=0.8)
+    b.set_yscale("symlog", linthresh=0.1)
+    b.set_xlabel("ball radius ε [m]")
+    b.set_ylabel("worst C4–C6 violation over the ball [1]\n(≤ 0: met)")
+    b.grid(alpha=0.3)
+    b.legend(fontsize=6)
+    if title:
+        fig.suptitle(title, fontsize=9)
+    save_figure(fig, out_png, dpi=150)
+    save_figure(fig, out_png.with_suffix(".pdf"), metadata={"CreationDate": None})
+    plt.close(fig)

@@ -1,0 +1,216 @@
+"""The robust trajectory (reproisar.core.robust, reproisar.study.robust): the worst cases over a ball against
+sampled positions, the tightened scenario's implication, the checks and the certificate of a robust design, the
+bad input, the page and what the jobs rerun with."""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from reproisar.core import feasibility
+from reproisar.core import robust as rb
+from reproisar.core.errors import ScenarioError
+from reproisar.core.scenario import Scenario
+from reproisar.jobs.files import script_files
+from reproisar.output import io
+from reproisar.output.pages import page_text
+from reproisar.solve.ao import AOOptions, run_ao
+from reproisar.study import robust as study
+from reproisar.study.config import ConfigError, load_config, validate_config
+from reproisar.study.robust_settings import RobustSettings
+from reproisar.study.run_extras import record_of
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _unit(v):
+    return np.asarray(v, float) / np.linalg.norm(v)
+
+
+# ------------------------------------------------------------------------------------------- the closed forms
+@given(st.floats(0.05, 1.5), st.floats(1.0, 500.0), st.floats(0.0, 0.99), st.integers(0, 2**32 - 1))
+def test_the_worst_cases_bound_every_sampled_position_and_the_worst_direction_reaches_them(alpha, r, frac, seed):
+    eps = frac * r
+    v = r * np.array([np.sin(alpha), 0.0, np.cos(alpha)])  # the UAV seen from the scene, off-nadir α
+    rng = np.random.default_rng(seed)
+    e = rng.standard_normal((4000, 3))
+    e *= (eps * rng.random((4000, 1)) ** (1 / 3)) / np.linalg.norm(e, axis=1, keepdims=True)
+    w = v + e
+    off = np.arctan2(np.hypot(w[:, 0], w[:, 1]), w[:, 2])
+    assert np.linalg.norm(w, axis=1).max() <= rb.worst_slant_range_m(r, eps) * (1 + 1e-12)
+    assert off.min() >= rb.worst_off_nadir_rad(alpha, r, eps) - 1e-12
+    # the extreme positions: along the line of sight, and the cone's tangent point towards the zenith
+    assert np.linalg.norm(v + eps * _unit(v)) == pytest.approx(r + eps, rel=1e-12)
+    u, s = _unit(v), eps / r
+    zen = _unit(np.array([0.0, 0.0, 1.0]) - u[2] * u)
+    t = v + eps * (-s * u + math.sqrt(1 - s * s) * zen)
+    if r * math.sin(alpha) <= eps:  # the ball reaches the vertical: straight above the scene
+        t = np.array([0.0, 0.0, v[2]])
+    assert np.linalg.norm(t - v) == pytest.approx(eps, abs=1e-9 * r) or np.linalg.norm(t - v) <= eps
+    assert math.atan2(math.hypot(t[0], t[1]), t[2]) == pytest.approx(float(rb.worst_off_nadir_rad(alpha, r, eps)),
+                                                                     abs=1e-9)
+
+
+@given(st.floats(0.05, 1.5), st.floats(1.0, 100.0), st.floats(1.0, 20.0), st.floats(0.0, 1.0))
+def test_the_tightened_scenario_s_margins_bound_the_worst_case_at_every_allowed_altitude(alpha, z_min, z_over, frac):
+    eps, z = frac * z_min, z_min * z_over
+    r = z / math.cos(alpha)
+    # C4: (R + ε)² ≤ R² × the margin, with equality at z_min
+    assert (r + eps) ** 2 <= r ** 2 * 10 ** (float(rb.c4_margin_db(eps, z_min, alpha)) / 10) * (1 + 1e-12)
+    r0 = z_min / math.cos(alpha)
+    assert (r0 + eps) ** 2 == pytest.approx(r0 ** 2 * 10 ** (float(rb.c4_margin_db(eps, z_min, alpha)) / 10))
+    # C6: z + ε ≤ z d_a / d_a'
+    assert z + eps <= z * 20.0 / float(rb.c6_azimuth_resolution_m(20.0, eps, z_min)) * (1 + 1e-12)
+    # C5: the worst sin α' at this altitude is at least sin α − Δ of the z_min bound
+    d_r, band = 20.0, 150e6
+    delta = 3e8 / (band * float(rb.c5_range_resolution_m(d_r, band, eps, z_min, alpha))) - 3e8 / (band * d_r)
+    assert math.sin(float(rb.worst_off_nadir_rad(alpha, r, eps))) >= math.sin(alpha) - delta - 1e-9
+
+
+@pytest.fixture(scope="module")
+def short_nominal():
+    return record_of(run_ao(Scenario(duration_s=10.0), AOOptions()), "default", extras=False)
+
+
+def test_the_sensing_constraints_at_the_plan_are_the_check_s_and_the_samples_never_beat_the_exact_worst(short_nominal):
+    scn = short_nominal.scenario
+    plan = study.plan_arrays(short_nominal.slots)
+    q, V, P, g = plan
+    at = rb.sensing_at(scn, q, V, P, g, q)
+    res = feasibility.residuals(scn, q, V, P, g)
+    for k in study.SENSING:
+        assert at[k] == pytest.approx(res[k], rel=1e-9, abs=1e-12), k
+    exact0 = rb.exact_worst_residuals(scn, q, V, P, g, 0.0)
+    for k in study.SENSING:
+        assert exact0[k] == pytest.approx(res[k], rel=1e-9, abs=1e-12), k
+    for eps in (0.5, 5.0, 10.0):
+        exact = rb.exact_worst_residuals(scn, q, V, P, g, eps)
+        off = rb.ball_offsets_m(scn, q, g, eps, np.random.default_rng(3), 200)
+        assert np.linalg.norm(off, axis=-1).max() <= eps * (1 + 1e-12)
+        sampled = rb.sensing_at(scn, q, V, P, g, q[:, None, :] + off)
+        for k in study.SENSING:
+            assert sampled[k].max(axis=1) == pytest.approx(exact[k], rel=1e-7, abs=1e-9), (k, eps)  # reached
+            assert (sampled[k].max(axis=1) <= exact[k] + 1e-9 * (1 + abs(exact[k]))).all(), (k, eps)
+
+
+# ------------------------------------------------------------------------------------------- the scenario and its range
+def test_the_tightened_scenario_changes_three_parameters_and_names_the_ball():
+    scn = Scenario()
+    assert rb.robust_scenario(scn, 0.0) is scn
+    t = rb.robust_scenario(scn, 2.0)
+    changed = {k for k, v in scn.values().items() if v != getattr(t, k)}
+    assert changed == {"snr_min_db", "range_resolution_min_m", "azimuth_resolution_min_m"}
+    assert t.snr_min_db > scn.snr_min_db and t.range_resolution_min_m < scn.range_resolution_min_m
+    assert "2 m" in t.provenance["snr_min_db"].source and t.sar_link_constant == scn.sar_link_constant
+
+
+@pytest.mark.parametrize("bad", [-0.1, math.nan, math.inf, True, "1", 10.0001])
+def test_a_ball_past_its_range_is_one_line_naming_it(bad):
+    scn = Scenario()
+    lim, reason = rb.ball_limit_m(scn)
+    assert lim == scn.z_min_m and "ground" in reason
+    with pytest.raises(ScenarioError) as exc:
+        rb.robust_scenario(scn, bad)
+    msg = str(exc.value)
+    assert "\n" not in msg and "ball_m" in msg and f"{lim:.6g}" in msg
+
+
+def test_the_ball_s_limit_is_set_by_the_constraint_that_binds_first():
+    # a weak radar link: C4 at P_max binds before the ground does
+    weak = Scenario(processing_gain=1.5e3)
+    lim, reason = rb.ball_limit_m(weak)
+    assert reason.startswith("C4") and 0 <= lim < weak.z_min_m
+    scn = Scenario()
+    assert rb.ball_limit_m(scn.replace(z_min_m=5000.0, uav_z0_m=5000.0, z_max_m=6000.0))[1].startswith("C")
+    # C5 where c / (B d_min^r) > 1: a 1 MHz waveform cannot give 20 m at any ball
+    coarse = Scenario(signal_bandwidth_hz=1e6)
+    assert rb.ball_limit_m(coarse) == (0.0, rb.ball_limit_m(coarse)[1]) and "C5" in rb.ball_limit_m(coarse)[1]
+
+
+@pytest.mark.parametrize("values, key", [
+    ({"balls_m": [0.5, 1.0]}, "balls_m"), ({"balls_m": [0.0, 2.0, 1.0]}, "balls_m"),
+    ({"balls_m": []}, "balls_m"), ({"balls_m": [0.0, -1.0]}, "balls_m"), ({"samples": 0}, "samples"),
+    ({"samples": 1.5}, "samples"), ({"seed": -1}, "seed"), ({"eps": 1}, "unknown")])
+def test_bad_robust_settings_are_one_line_naming_the_key(values, key):
+    with pytest.raises(ValueError) as exc:
+        RobustSettings.from_mapping(values)
+    assert key in str(exc.value) and "\n" not in str(exc.value)
+
+
+def test_a_ball_past_a_set_s_range_stops_the_config_before_any_job():
+    cfg = load_config(ROOT / "config" / "config.yaml")
+    with pytest.raises(ConfigError) as exc:
+        validate_config({**cfg, "robust": {"balls_m": [0.0, 50.0]}})
+    msg = str(exc.value)
+    assert "robust.balls_m" in msg and "50" in msg and "\n" not in msg
+
+
+# ------------------------------------------------------------------------------------------- the study
+@pytest.fixture(scope="module")
+def short_table(short_nominal):
+    settings = RobustSettings(balls_m=(0.0, 1.5, 9.5, 10.0), samples=16)
+    return study.robust_table(short_nominal, AOOptions(), settings, upper_bound_bps=math.inf)
+
+
+def test_every_design_counted_as_robust_is_verified_on_the_exact_worst_case_and_the_samples(short_table,
+                                                                                          short_nominal):
+    table, designs = short_table
+    assert list(table.columns) == list(study.COLUMNS) and list(table.ball_m) == [0.0, 1.5, 9.5, 10.0]
+    assert table.iloc[0].best_from == "nominal design" and table.iloc[0].price_share == 0.0
+    for r in table.itertuples():
+        if r.best_from == "robust design":
+            assert r.verified and r.exact_worst <= 1e-6 and r.sampled_worst <= 1e-6
+            assert r.sampled_worst <= r.exact_worst + 1e-9 * (1 + abs(r.exact_worst))
+        if r.best_from == "nominal design":
+            assert r.nominal_robust and max(r.nominal_exact_worst, r.nominal_sampled_worst) <= 1e-6
+    for eps, res in designs.items():  # a design is robust on its tightened scenario's own check too
+        rep = feasibility.check_solution(rb.robust_scenario(short_nominal.scenario, eps), res.uav_m, res.speed_mps,
+                                         res.power_w, res.heading_rad)
+        assert rep.feasible
+    # the robust problem is a restriction of (P1): no verified robust design beats the nominal beyond ξ
+    nominal = float(short_nominal.summary["sum_rate_bps"])
+    assert (table.best_bps.dropna() <= nominal * (1 + 1e-4)).all()
+
+
+def test_the_bounds_on_p1_bound_every_robust_problem(short_nominal):
+    from reproisar.solve.bounds import sum_rate_upper_bound
+    from reproisar.solve.relaxation import relaxed_upper_bound
+
+    scn = short_nominal.scenario
+    tight = rb.robust_scenario(scn, 9.0)
+    assert relaxed_upper_bound(tight).sum_rate_bps == relaxed_upper_bound(scn).sum_rate_bps
+    assert sum_rate_upper_bound(tight, "reachable").sum_rate_bps == sum_rate_upper_bound(scn, "reachable").sum_rate_bps
+
+
+def test_the_page_gives_the_sweep_and_the_robust_design_s_image_tolerances(short_table, tmp_path):
+    import pandas as pd
+
+    table, _ = short_table
+    io.write_table(table, tmp_path / "r.csv")
+    tol = pd.DataFrame([{"run_id": "x", "kind": "white", "platform": "uav", "autofocus": "none",
+                         "criterion": "loses_pslr", "sigma_star_m": 0.008, "beyond_grid": False, "ball_m": 9.5}])
+    io.write_table(tol, tmp_path / "i.csv")
+    io.write_table(tol.assign(sigma_star_m=0.004).drop(columns="ball_m"), tmp_path / "n.csv")
+    text = page_text("robust", {"table": [tmp_path / "r.csv"], "image": [tmp_path / "i.csv"],
+                                "nominal_image": [tmp_path / "n.csv"]}, {"sets": ["one"]})
+    assert "## one" in text and "| 9.5 |" in text and "8 mm" in text and "4 mm" in text
+    assert "standalone gnss" in text and "l. 1239" in text
+
+
+def test_an_unknown_platform_is_refused_before_any_image():
+    from reproisar.study.motion_errors import degradation
+
+    with pytest.raises(ValueError, match="platforms"):
+        degradation(Scenario(), None, "x", platforms=("drone",))
+
+
+def test_the_robust_jobs_rerun_with_the_solver_and_the_figure_without_it():
+    closure = {str(Path(p).relative_to(ROOT / "src" / "reproisar"))
+               for p in script_files(ROOT / "workflow" / "scripts" / "robust.py")}
+    assert {"solve/ao.py", "core/robust.py", "study/robust.py", "study/motion_errors.py"} <= closure
+    fig = {str(Path(p).relative_to(ROOT / "src" / "reproisar"))
+           for p in script_files(ROOT / "workflow" / "scripts" / "robust_figure.py")}
+    assert "output/robust_figure.py" in fig and "solve/ao.py" not in fig
