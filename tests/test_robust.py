@@ -214,3 +214,34 @@ def test_the_robust_jobs_rerun_with_the_solver_and_the_figure_without_it():
     fig = {str(Path(p).relative_to(ROOT / "src" / "reproisar"))
            for p in script_files(ROOT / "workflow" / "scripts" / "robust_figure.py")}
     assert "output/robust_figure.py" in fig and "solve/ao.py" not in fig
+
+
+def test_the_workflow_s_config_check_refuses_a_ball_past_a_set_s_range_in_one_line(tmp_path, capsys, monkeypatch):
+    from reproisar.jobs import workflow_config as W
+
+    monkeypatch.chdir(ROOT)
+    path = tmp_path / "c.yaml"
+    path.write_text("robust:\n  balls_m: [0.0, 50.0]\n")
+    assert W.main([str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: bad config:") and "robust.balls_m" in err[0]
+    assert "50" in err[0] and "[0, 10] m" in err[0]
+
+
+def test_the_job_writes_its_tables_and_a_recording_of_every_verified_design(short_nominal, tmp_path):
+    from reproisar.jobs.robust import make_robust
+    from reproisar.output.recording import _entities
+
+    io.write_run(short_nominal, tmp_path / "run")
+    cfg = {"ao": {}, "robust": {"balls_m": [0.0, 2.0], "samples": 4},
+           "motion_errors": {"sigmas_m": [0.001], "draws": 1}, "imaging": {}}
+    out = tmp_path / "o"
+    table = make_robust(cfg, tmp_path / "run", out / "r.csv", out / "i.csv", out / "t.csv", out / "r.rrd",
+                        tmp_path / "log.txt")
+    assert list(table.ball_m) == [0.0, 2.0] and io.read_table(out / "r.csv").equals(table)
+    rows, tol = io.read_table(out / "i.csv"), io.read_table(out / "t.csv")
+    assert set(rows.platform) == {"uav"} and set(rows.ball_m) == {2.0} and set(tol.criterion) == {"fails_d_min",
+                                                                                                  "loses_pslr"}
+    found = _entities(out / "r.rrd")
+    assert {"/designs/robust/nominal", "/designs/robust/ball_2m", "/designs/robust/best"} <= found
+    assert "ε = 2 m imaged" in (tmp_path / "log.txt").read_text()

@@ -13,6 +13,7 @@ rule robust:
         table="results/{scenario_set}/robust.csv",
         image="results/{scenario_set}/robust_motion_errors.csv",
         image_tolerances="results/{scenario_set}/robust_motion_tolerances.csv",
+        recording=f"{P['recordings']}/robust.rrd",
     log:
         "logs/robust/{scenario_set}.log",
     benchmark:

@@ -3,4 +3,4 @@ from reproisar.jobs import robust
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 robust.make_robust(dict(sm.params.cfg), sm.params.run_dir, sm.output.table, sm.output.image, sm.output.image_tolerances,
-                   sm.log[0])
+                   sm.output.recording, sm.log[0])

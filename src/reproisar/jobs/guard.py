@@ -33,7 +33,7 @@ def map_drawing(argv: Sequence[str]) -> bool:
 
 
 #: the figures of the studies beyond Section IV that every set draws (figures/<set>/<name>.png and .pdf)
-STUDY_FIGURES = ("imaging", "fading", "motion_errors")
+STUDY_FIGURES = ("imaging", "fading", "motion_errors", "robust")
 
 
 def checked_files(set_roots: Mapping[str, Mapping[str, str]], study_pages: Sequence[str], maps: bool,

@@ -18,11 +18,16 @@ from ..study.robust import imaged_ball, robust_image, robust_table
 from ..study.robust_settings import RobustSettings
 
 
-def make_robust(cfg: Mapping[str, Any], run_dir, out_csv, image_csv, image_tolerances_csv, log_path) -> pd.DataFrame:
+def make_robust(cfg: Mapping[str, Any], run_dir, out_csv, image_csv, image_tolerances_csv, recording,
+                log_path) -> pd.DataFrame:
     """The robust designs of the set ``cfg`` (its ao, robust, motion_errors and imaging sections) against its
-    default run in ``run_dir``, written to ``out_csv``; the most robust design's positioning-error rows to
-    ``image_csv`` and their σ* to ``image_tolerances_csv``; one line per ball and the costs in ``log_path``."""
+    default run in ``run_dir``, written to ``out_csv``; every verified design's trajectory to ``recording`` (the
+    nominal one beside them, the most robust one on the slot timeline); the most robust design's positioning-error
+    rows to ``image_csv`` and their σ* to ``image_tolerances_csv``; one line per ball and the costs in
+    ``log_path``."""
+    from ..output.recording import write_trajectory_groups
     from ..solve.relaxation import relaxed_upper_bound
+    from ..study.run_extras import slots_frame
 
     try:
         nominal = io.read_run(run_dir)
@@ -48,6 +53,13 @@ def make_robust(cfg: Mapping[str, Any], run_dir, out_csv, image_csv, image_toler
                                 ImagingSettings.from_mapping(cfg["imaging"])).assign(ball_m=ball)
             tol = tolerances(rows).assign(ball_m=ball)
             print(f"ε = {ball:g} m imaged: {len(rows)} images in {time.process_time() - t:.1f} CPU-s", file=log)
+    members = {"nominal": nominal.slots[["x_m", "y_m", "z_m"]].to_numpy(float),
+               **{f"ball_{b:g}m": res.uav_m for b, res in designs.items()}}
+    top = {"robust": f"ball_{ball:g}m"} if ball is not None else {"robust": "nominal"}
+    write_trajectory_groups({"robust": members}, top, slots_frame(designs[ball]) if ball is not None else nominal.slots,
+                            nominal.scenario, recording, "designs",
+                            f"{len(designs)} verified robust designs of {len(df)} balls; on the timeline: "
+                            + (f"the design of ε = {ball:g} m" if ball is not None else "the nominal design"))
     io.write_table(rows, image_csv)
     io.write_table(tol, image_tolerances_csv)
     return io.write_table(df, out_csv)

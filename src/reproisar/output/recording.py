@@ -223,26 +223,40 @@ def write_ensemble_recording(trajectories: dict[str, dict[str, np.ndarray]], bes
     ``trajectories``: run id → start → (N, 3) positions [m] (a start without a solution left out); ``best``: run id
     → the start of its best solution; ``default_slots``: the default run's best slots table (slots.csv columns),
     or None when no start solved it; ``scenario``: the default run's scenario."""
+    return write_trajectory_groups(trajectories, best, default_slots, scenario, path, "ensemble",
+                                   "; ".join(f"{r}: best from {s}" for r, s in best.items())
+                                   or "no run solved from any start")
+
+
+def write_trajectory_groups(groups: dict[str, dict[str, np.ndarray]], best: dict[str, str], timeline_slots,
+                            scenario, path: str | Path, root: str, status: str) -> Path:
+    """Groups of trajectories as one recording: every member's trajectory (``/<root>/<group>/<member>``, static,
+    grey; ``=`` in a group name written ``_``) and each group's ``best`` member's again (``/<root>/<group>/best``,
+    black), the one-line ``status`` (``/status``) and one solution on the ``slot`` timeline (the ``/series/...`` of
+    :func:`write_recording`), read back before it replaces ``path``.
+
+    ``groups``: group → member → (N, 3) positions [m]; ``best``: group → its best member; ``timeline_slots``: the
+    slots table (slots.csv columns) of the solution put on the timeline, or None; ``scenario``: its scenario (its
+    SNR_min is drawn beside its SNR)."""
     import rerun as rr
 
     final = Path(path)
     final.parent.mkdir(parents=True, exist_ok=True)
     tmp = final.with_name(f".{final.name}.tmp{os.getpid()}")
     try:
-        rec = rr.RecordingStream("reproisar", recording_id=f"start_ensemble_{final.parent.name}")
+        rec = rr.RecordingStream("reproisar", recording_id=f"{final.stem}_{final.parent.name}")
         rec.save(str(tmp))
         rec.log("/world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
-        rec.log("/status", rr.TextDocument("; ".join(f"{r}: best from {s}" for r, s in best.items()) or
-                                           "no run solved from any start"), static=True)
-        for rid, by_start in trajectories.items():
+        rec.log("/status", rr.TextDocument(status), static=True)
+        for rid, by_start in groups.items():
             for s, q in by_start.items():
-                rec.log(f"/ensemble/{_entity(rid)}/{s}", rr.LineStrips3D([q], colors=[[150, 150, 150]]), static=True)
+                rec.log(f"/{root}/{_entity(rid)}/{s}", rr.LineStrips3D([q], colors=[[150, 150, 150]]), static=True)
             if rid in best:
-                rec.log(f"/ensemble/{_entity(rid)}/best", rr.LineStrips3D([by_start[best[rid]]], colors=[[20, 20, 20]],
-                                                                 radii=[3.0]), static=True)
+                rec.log(f"/{root}/{_entity(rid)}/best", rr.LineStrips3D([by_start[best[rid]]], colors=[[20, 20, 20]],
+                                                                radii=[3.0]), static=True)
         n = 0
-        if default_slots is not None and len(default_slots):
-            d = default_slots
+        if timeline_slots is not None and len(timeline_slots):
+            d = timeline_slots
             values = {"power_w": d.power_w, "speed_mps": d.speed_mps, "altitude_m": d.z_m,
                       "sar_snr_db": d.sar_snr_db, "sar_snr_min_db": np.full(len(d), scenario.snr_min_db),
                       "rate_mbps": d.rate_bps / 1e6}
@@ -257,7 +271,7 @@ def write_ensemble_recording(trajectories: dict[str, dict[str, np.ndarray]], bes
         rec.disconnect()
         verify_recording(tmp, n)
         found = _entities(tmp)
-        missing = sorted(f"/ensemble/{_entity(r)}/best" for r in best if f"/ensemble/{_entity(r)}/best" not in found)
+        missing = sorted(f"/{root}/{_entity(r)}/best" for r in best if f"/{root}/{_entity(r)}/best" not in found)
         if missing:
             raise RecordingError(f"{final}: lacks {missing[:3]} (truncated?)")
         os.replace(tmp, final)
