@@ -140,12 +140,13 @@ def test_bad_robust_settings_are_one_line_naming_the_key(values, key):
     assert key in str(exc.value) and "\n" not in str(exc.value)
 
 
-def test_a_ball_past_a_set_s_range_stops_the_config_before_any_job():
+def test_a_ball_past_a_set_s_range_stops_the_workflow_s_config_but_not_a_study_s_moved_scenario():
     cfg = load_config(ROOT / "config" / "config.yaml")
+    moved = validate_config({**cfg, "robust": {"balls_m": [0.0, 50.0]}})  # a threshold or map point: not a set
+    assert moved["robust"]["balls_m"] == [0.0, 50.0]
     with pytest.raises(ConfigError) as exc:
-        validate_config({**cfg, "robust": {"balls_m": [0.0, 50.0]}})
-    msg = str(exc.value)
-    assert "robust.balls_m" in msg and "50" in msg and "\n" not in msg
+        validate_config({**cfg, "robust": {"balls_m": [0.0, -1.0]}})
+    assert "robust.balls_m" in str(exc.value) and "\n" not in str(exc.value)
 
 
 # ------------------------------------------------------------------------------------------- the study

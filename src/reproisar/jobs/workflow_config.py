@@ -43,7 +43,20 @@ def validated_workflow_config(config: dict, base_dir: str | Path) -> tuple[dict,
     set_cfg = {s: S.set_config(cfg, s, base_dir) for s in sets}
     for s in sets:
         C.check_workflow_config(set_cfg[s], f"scenario set {s}")
+        _check_robust_balls(set_cfg[s], f"scenario set {s}")
     return cfg, sets, set_cfg
+
+
+def _check_robust_balls(set_cfg: Mapping, origin: str) -> None:
+    """Every ball of the robust study within the range a robust design of the set's default scenario can have
+    (:meth:`reproisar.study.robust_settings.RobustSettings.check_scenario`): checked for the scenario sets the
+    robust rule runs on, not for every scenario a study moves to (the thresholds, the map)."""
+    from ..study.robust_settings import RobustSettings
+
+    try:
+        RobustSettings.from_mapping(set_cfg["robust"]).check_scenario(C.base_scenario(set_cfg), f"{origin}: robust")
+    except ValueError as exc:
+        raise C.ConfigError(str(exc)) from None
 
 
 def _check_map_size(m: Mapping, origin: str) -> None:

@@ -69,19 +69,16 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
         longest = max([float(out["scenario"].get("duration_s", 30.0)),
                        *[float(t) for t in (out["figures"].get("fig5_durations_s") or [])]])
         rain.check_mission(longest, f"{origin}: rain")
+        from .robust_settings import RobustSettings
+
+        RobustSettings.from_mapping(out["robust"], f"{origin}: robust")
         if out["start_ensemble"]:
             from .start_settings import EnsembleSettings
 
             EnsembleSettings.from_mapping(out["start_ensemble"], out["ao"], f"{origin}: start_ensemble")
     except ValueError as exc:
         raise ConfigError(str(exc)) from None
-    base = base_scenario(out)
-    from .robust_settings import RobustSettings
-
-    try:
-        RobustSettings.from_mapping(out["robust"], f"{origin}: robust").check_scenario(base, f"{origin}: robust")
-    except ValueError as exc:
-        raise ConfigError(str(exc)) from None
+    base_scenario(out)
     _check_box_budget(out, origin)
     opts = ao_options(out)
     bad = sorted(set(out["figures"]) ^ set(GRIDS))
