@@ -51,10 +51,12 @@ motion_errors:
 # A trajectory robust to the UAV's positioning error (reproisar.study.robust; the paper's future work, l. 1239): each
 # set's default scenario solved again with C4-C6 holding for every UAV position within a ball of radius eps around
 # the planned one (reproisar.core.robust), for each radius; every design checked on the exact worst case and at
-# `samples` seeded uniform positions per slot (and the three worst directions). Radii up to z_min (10 m): a larger
-# ball reaches below the ground at the lowest altitude C7 allows; standalone GNSS is about 3.3 m of 3-D rms, RTK 3 cm
+# `samples` seeded uniform positions per slot (and the three worst positions). Radii: `balls_m` on a positioning
+# receiver's scale (standalone GNSS is about 3.3 m of 3-D rms, RTK 3 cm), and shares of each set's closed-form
+# limit (past it no design can exist), so that each sweep reaches where the robust problem becomes infeasible
 robust:
-  balls_m: [0.0, 0.03, 0.3, 1.5, 3.0, 5.0, 7.0, 8.0, 8.5, 9.0, 9.5, 10.0]
+  balls_m: [0.0, 0.03, 0.3, 1.5, 3.0, 5.0, 7.0, 8.0, 9.0, 10.0]
+  limit_fractions: [0.05, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0]
   samples: 64
   seed: 20261225
 

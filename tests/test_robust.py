@@ -86,10 +86,11 @@ def test_the_sensing_constraints_at_the_plan_are_the_check_s_and_the_samples_nev
     exact0 = rb.exact_worst_residuals(scn, q, V, P, g, 0.0)
     for k in study.SENSING:
         assert exact0[k] == pytest.approx(res[k], rel=1e-9, abs=1e-12), k
-    for eps in (0.5, 5.0, 10.0):
+    for eps in (0.5, 5.0, 10.0, 300.0):  # the last reaches below the ground: no position checked is there
         exact = rb.exact_worst_residuals(scn, q, V, P, g, eps)
         off = rb.ball_offsets_m(scn, q, g, eps, np.random.default_rng(3), 200)
         assert np.linalg.norm(off, axis=-1).max() <= eps * (1 + 1e-12)
+        assert (q[:, None, 2] + off[..., 2] >= 0).all()
         sampled = rb.sensing_at(scn, q, V, P, g, q[:, None, :] + off)
         for k in study.SENSING:
             assert sampled[k].max(axis=1) == pytest.approx(exact[k], rel=1e-7, abs=1e-9), (k, eps)  # reached
@@ -107,11 +108,12 @@ def test_the_tightened_scenario_changes_three_parameters_and_names_the_ball():
     assert "2 m" in t.provenance["snr_min_db"].source and t.sar_link_constant == scn.sar_link_constant
 
 
-@pytest.mark.parametrize("bad", [-0.1, math.nan, math.inf, True, "1", 10.0001])
+@pytest.mark.parametrize("bad", [-0.1, math.nan, math.inf, True, "1", 1.0001])
 def test_a_ball_past_its_range_is_one_line_naming_it(bad):
     scn = Scenario()
     lim, reason = rb.ball_limit_m(scn)
-    assert lim == scn.z_min_m and "ground" in reason
+    assert reason.startswith("C4") and scn.z_min_m < lim < scn.haps_altitude_m
+    bad = bad * lim if bad == 1.0001 else bad
     with pytest.raises(ScenarioError) as exc:
         rb.robust_scenario(scn, bad)
     msg = str(exc.value)
@@ -133,7 +135,9 @@ def test_the_ball_s_limit_is_set_by_the_constraint_that_binds_first():
 @pytest.mark.parametrize("values, key", [
     ({"balls_m": [0.5, 1.0]}, "balls_m"), ({"balls_m": [0.0, 2.0, 1.0]}, "balls_m"),
     ({"balls_m": []}, "balls_m"), ({"balls_m": [0.0, -1.0]}, "balls_m"), ({"samples": 0}, "samples"),
-    ({"samples": 1.5}, "samples"), ({"seed": -1}, "seed"), ({"eps": 1}, "unknown")])
+    ({"samples": 1.5}, "samples"), ({"seed": -1}, "seed"), ({"eps": 1}, "unknown"),
+    ({"limit_fractions": [0.5, 0.2]}, "limit_fractions"), ({"limit_fractions": [0.0]}, "limit_fractions"),
+    ({"limit_fractions": [1.5]}, "limit_fractions")])
 def test_bad_robust_settings_are_one_line_naming_the_key(values, key):
     with pytest.raises(ValueError) as exc:
         RobustSettings.from_mapping(values)
@@ -142,8 +146,8 @@ def test_bad_robust_settings_are_one_line_naming_the_key(values, key):
 
 def test_a_ball_past_a_set_s_range_stops_the_workflow_s_config_but_not_a_study_s_moved_scenario():
     cfg = load_config(ROOT / "config" / "config.yaml")
-    moved = validate_config({**cfg, "robust": {"balls_m": [0.0, 50.0]}})  # a threshold or map point: not a set
-    assert moved["robust"]["balls_m"] == [0.0, 50.0]
+    moved = validate_config({**cfg, "robust": {"balls_m": [0.0, 5000.0]}})  # a threshold or map point: not a set
+    assert moved["robust"]["balls_m"] == [0.0, 5000.0]
     with pytest.raises(ConfigError) as exc:
         validate_config({**cfg, "robust": {"balls_m": [0.0, -1.0]}})
     assert "robust.balls_m" in str(exc.value) and "\n" not in str(exc.value)
@@ -152,14 +156,20 @@ def test_a_ball_past_a_set_s_range_stops_the_workflow_s_config_but_not_a_study_s
 # ------------------------------------------------------------------------------------------- the study
 @pytest.fixture(scope="module")
 def short_table(short_nominal):
-    settings = RobustSettings(balls_m=(0.0, 1.5, 9.5, 10.0), samples=16)
-    return study.robust_table(short_nominal, AOOptions(), settings, upper_bound_bps=math.inf)
+    settings = RobustSettings(balls_m=(0.0, 1.5, 9.5, 10.0), limit_fractions=(1.0,), samples=16)
+    from reproisar.solve.bounds import sum_rate_upper_bound
+
+    bound = sum_rate_upper_bound(short_nominal.scenario, "reachable").sum_rate_bps
+    return study.robust_table(short_nominal, AOOptions(), settings, upper_bound_bps=bound)
 
 
 def test_every_design_counted_as_robust_is_verified_on_the_exact_worst_case_and_the_samples(short_table,
                                                                                           short_nominal):
     table, designs = short_table
-    assert list(table.columns) == list(study.COLUMNS) and list(table.ball_m) == [0.0, 1.5, 9.5, 10.0]
+    limit = rb.ball_limit_m(short_nominal.scenario)[0]
+    assert list(table.columns) == list(study.COLUMNS) and list(table.ball_m) == [0.0, 1.5, 9.5, 10.0,
+                                                                                  float(f"{limit:.6g}")]
+    assert list(table.ball_source) == ["balls_m"] * 4 + ["limit_fractions"]
     assert table.iloc[0].best_from == "nominal design" and table.iloc[0].price_share == 0.0
     for r in table.itertuples():
         if r.best_from == "robust design":
@@ -167,6 +177,8 @@ def test_every_design_counted_as_robust_is_verified_on_the_exact_worst_case_and_
             assert r.sampled_worst <= r.exact_worst + 1e-9 * (1 + abs(r.exact_worst))
         if r.best_from == "nominal design":
             assert r.nominal_robust and max(r.nominal_exact_worst, r.nominal_sampled_worst) <= 1e-6
+        if r.best_from != "none":  # the ceiling on the true price, and the measured price never beyond the resolution
+            assert r.price_share <= r.resolution_rel + 1e-12 and r.price_at_most >= r.price_share - 1e-12
     for eps, res in designs.items():  # a design is robust on its tightened scenario's own check too
         rep = feasibility.check_solution(rb.robust_scenario(short_nominal.scenario, eps), res.uav_m, res.speed_mps,
                                          res.power_w, res.heading_rad)
@@ -222,11 +234,11 @@ def test_the_workflow_s_config_check_refuses_a_ball_past_a_set_s_range_in_one_li
 
     monkeypatch.chdir(ROOT)
     path = tmp_path / "c.yaml"
-    path.write_text("robust:\n  balls_m: [0.0, 50.0]\n")
+    path.write_text("robust:\n  balls_m: [0.0, 5000.0]\n")
     assert W.main([str(path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("error: bad config:") and "robust.balls_m" in err[0]
-    assert "50" in err[0] and "[0, 10] m" in err[0]
+    assert "5000" in err[0] and "[0, 568.11] m" in err[0] and "C4" in err[0]
 
 
 def test_the_job_writes_its_tables_and_a_recording_of_every_verified_design(short_nominal, tmp_path):
@@ -234,7 +246,7 @@ def test_the_job_writes_its_tables_and_a_recording_of_every_verified_design(shor
     from reproisar.output.recording import _entities
 
     io.write_run(short_nominal, tmp_path / "run")
-    cfg = {"ao": {}, "robust": {"balls_m": [0.0, 2.0], "samples": 4},
+    cfg = {"ao": {}, "robust": {"balls_m": [0.0, 2.0], "limit_fractions": [], "samples": 4},
            "motion_errors": {"sigmas_m": [0.001], "draws": 1}, "imaging": {}}
     out = tmp_path / "o"
     table = make_robust(cfg, tmp_path / "run", out / "r.csv", out / "i.csv", out / "t.csv", out / "r.rrd",

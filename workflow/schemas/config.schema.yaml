@@ -95,6 +95,7 @@ properties:
     additionalProperties: false
     properties:
       balls_m: {type: array, items: {type: number}, minItems: 1}
+      limit_fractions: {type: array, items: {type: number}}
       samples: {type: integer}
       seed: {type: integer}
   motion_errors:

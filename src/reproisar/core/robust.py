@@ -31,9 +31,12 @@ Each bound is exact at z_n = z_min (where a sensing floor is cheapest, so where 
 conservative above it; :func:`exact_worst_residuals` gives the exact worst case of any design, so a study can measure
 how much the restriction gives away (and whether the nominal design was robust already).
 
-The ball's range (:func:`ball_limit_m`): 0 ≤ ε ≤ z_min (a larger ball holds positions below the ground at the lowest
-altitude C7 allows), and below the closed-form limits no design can pass: C6 at V and z_min, C4 at the least
-HAPs–scene distance H and the most power per slot, C5 where Δ makes κ' exceed 1.
+The ball's range (:func:`ball_limit_m`): 0 ≤ ε up to the closed-form limits past which no design can pass: C6 at V
+and z_min, C4 at the least HAPs–scene distance H and the most power per slot, C5 where its worst case would need
+cos β > 1. A ball may reach below the ground (ε > z_n); the positions there are impossible, and none of the worst
+cases lies there (each is at or above the planned altitude, or on the cone's tangent above the scene), so the closed
+forms hold for the ball's part above the ground too. The sampled check reflects a draw below the ground to above it
+(:func:`ball_offsets_m`).
 """
 
 from __future__ import annotations
@@ -179,15 +182,14 @@ def c6_azimuth_resolution_m(azimuth_resolution_min_m, ball_m, z_min_m):
 def ball_limit_m(scn: Scenario) -> tuple[float, str]:
     """The largest ball a robust design can have and what sets it: (ε_max [m], reason).
 
-    * the ground: ε ≤ z_min (a larger ball holds positions below the ground at the lowest altitude C7 allows);
     * C6 at the fastest speed and the lowest altitude: λ (z_min + ε) ≤ d_min^a T_w V cos α;
     * C4 at the least HAPs–scene distance H and the most power a slot can have, min(P_max, E^s / T):
       SNR_min H² (z_min sec α + ε)² ≤ min(P_max, E^s / T) · (eq 9's constant);
     * C5: where c / (B d_min^r) > 1, sin α'_min ≥ c / (B d_min^r) − 1 (cos β ≤ 1), i.e. at the largest R = z_max sec α
       (the mildest worst case) ε ≤ z_max sec α sin(α − asin(c / (B d_min^r) − 1)).
 
-    Apart from the ground's, these are necessary for the exact worst cases: above them no design meets C4–C6 over
-    the ball; below, one may or may not (and the tightened scenario of :func:`robust_scenario`, exact only at z_min,
+    These are necessary for the exact worst cases: above them no design meets C4–C6 over the ball; below, one may or
+    may not (and the tightened scenario of :func:`robust_scenario`, exact only at z_min,
     may fail earlier).
 
     Parameters
@@ -201,8 +203,7 @@ def ball_limit_m(scn: Scenario) -> tuple[float, str]:
         ε_max [m] and the limit that sets it.
     """
     a, z0 = scn.observation_angle_rad, scn.z_min_m
-    limits = {"the ground (z_min)": z0,
-              "C6 at V and z_min": scn.azimuth_resolution_min_m * scn.cpi_s * scn.v_max_mps * math.cos(a)
+    limits = {"C6 at V and z_min": scn.azimuth_resolution_min_m * scn.cpi_s * scn.v_max_mps * math.cos(a)
               / scn.wavelength_m - z0}
     p_slot = min(scn.p_max_w, scn.isarac_energy_j / scn.duration_s)
     limits["C4 at P_max, E^s/T and H"] = (math.sqrt(p_slot * scn.sar_link_constant / scn.snr_min)
@@ -353,7 +354,8 @@ def exact_worst_residuals(scn: Scenario, uav_m, speed_mps, power_w, heading_rad,
 def ball_offsets_m(scn: Scenario, uav_m, heading_rad, ball_m: float, rng: np.random.Generator, samples: int
                    ) -> np.ndarray:
     """Offsets e in the ball of radius ε for every slot, shape (N, samples + 3, 3): ``samples`` drawn uniformly in
-    the ball (``rng``), then each slot's three worst positions: away from the scene (C4, C6's slant reading), straight up (C6
+    the ball (``rng``; a draw below the ground reflected across the planned altitude, which keeps it in the ball),
+    then each slot's three worst positions: away from the scene (C4, C6's slant reading), straight up (C6
     as printed), and the cone's tangent point towards the scene's zenith (C5; straight above the scene where the ball
     reaches the vertical).
 
@@ -382,6 +384,9 @@ def ball_offsets_m(scn: Scenario, uav_m, heading_rad, ball_m: float, rng: np.ran
     g = rng.standard_normal((n, samples, 3))
     g /= np.linalg.norm(g, axis=-1, keepdims=True)
     uniform = g * (ball_m * rng.random((n, samples, 1)) ** (1.0 / 3.0))
+    q = np.asarray(uav_m, dtype=float)
+    below = q[:, None, 2] + uniform[..., 2] < 0.0  # an impossible position: reflected to above the planned altitude
+    uniform[..., 2] = np.where(below, -uniform[..., 2], uniform[..., 2])
     v = geo.uav_m - geo.beam_m
     u = v / np.linalg.norm(v, axis=1, keepdims=True)
     up = np.broadcast_to([0.0, 0.0, 1.0], (n, 3))

@@ -49,12 +49,15 @@ def validated_workflow_config(config: dict, base_dir: str | Path) -> tuple[dict,
 
 def _check_robust_balls(set_cfg: Mapping, origin: str) -> None:
     """Every ball of the robust study within the range a robust design of the set's default scenario can have
-    (:meth:`reproisar.study.robust_settings.RobustSettings.check_scenario`): checked for the scenario sets the
-    robust rule runs on, not for every scenario a study moves to (the thresholds, the map)."""
+    (:func:`reproisar.core.robust.ball_limit_m`, :meth:`reproisar.study.robust_settings.RobustSettings.balls_for`):
+    checked for the scenario sets the robust rule runs on, not for every scenario a study moves to (the thresholds,
+    the map)."""
+    from ..core.robust import ball_limit_m
     from ..study.robust_settings import RobustSettings
 
     try:
-        RobustSettings.from_mapping(set_cfg["robust"]).check_scenario(C.base_scenario(set_cfg), f"{origin}: robust")
+        RobustSettings.from_mapping(set_cfg["robust"]).balls_for(*ball_limit_m(C.base_scenario(set_cfg)),
+                                                                 origin=f"{origin}: robust")
     except ValueError as exc:
         raise C.ConfigError(str(exc)) from None
 

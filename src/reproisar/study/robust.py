@@ -18,7 +18,10 @@ robust already, and the best robust design known is the better of the two. The *
 1 − (best robust sum rate) / (nominal sum rate), judged against the resolution, the larger of ξ and the certified gaps
 of the designs compared (a smaller difference is no evidence). The **certificate**: both upper bounds on (P1)
 (:mod:`reproisar.solve.bounds`, :mod:`reproisar.solve.relaxation`) drop C4–C6, so they bound the robust problem at
-every ε too; each robust design's certified gap is measured to the smaller.
+every ε too; each robust design's certified gap is measured to the smaller, U. Since that bound cannot see the
+ball, the measured price is never beyond the robust design's own gap (so it is no evidence by itself); what the bound
+does certify is a ceiling on the true price: with OPT(P1) ≤ U and OPT(robust) ≥ the best robust design's rate R,
+1 − OPT(robust) / OPT(P1) ≤ 1 − R / U (``price_at_most``).
 
 The image (:func:`robust_image`): the design of the largest ε the AO solves (the most robust one) imaged under the
 UAV errors of the positioning-error study, with its settings and its seeds (the same draws), so that its σ* reads
@@ -40,11 +43,12 @@ from .record import RunRecord
 from .robust_settings import RobustSettings
 
 #: the columns of a set's table (results/<set>/robust.csv)
-COLUMNS = ("ball_m", "snr_margin_db", "range_resolution_min_m", "azimuth_resolution_min_m", "status", "iterations",
+COLUMNS = ("ball_m", "ball_source", "ball_limit_m", "limit_set_by", "snr_margin_db", "range_resolution_min_m",
+           "azimuth_resolution_min_m", "status", "iterations",
            "verified", "worst_violation", "exact_worst", "exact_binding", "sampled_worst", "samples_per_slot",
            "lowest_altitude_m", "objective_bps", "nominal_bps", "nominal_exact_worst", "nominal_sampled_worst",
            "nominal_robust", "best_bps", "best_from", "price_share", "upper_bound_bps", "certified_gap_rel",
-           "resolution_rel", "price_resolved")
+           "price_at_most", "resolution_rel")
 SENSING = ("C4", "C5", "C6")
 
 
@@ -69,23 +73,27 @@ def ball_checks(scn, plan, ball_m: float, rng: np.random.Generator, samples: int
 def robust_table(nominal: RunRecord, options, settings: RobustSettings = RobustSettings(),
                  upper_bound_bps: float = math.inf, progress: Callable[[str], None] | None = None
                  ) -> tuple[pd.DataFrame, dict[float, Any]]:
-    """One row per ball of ``settings`` (:data:`COLUMNS`) and the solved robust designs (ball -> AO result) of the
+    """One row per ball of ``settings`` (:meth:`~reproisar.study.robust_settings.RobustSettings.balls_for` the
+    scenario's limit; :data:`COLUMNS`) and the solved robust designs (ball -> AO result) of the
     nominal run ``nominal`` (its scenario, solved by the AO with ``options``); ``upper_bound_bps`` bounds (P1) and so
     every robust problem."""
     from ..solve.ao import run_ao
 
     scn = nominal.scenario
-    settings.check_scenario(scn)
+    limit_m, limit_by = rb.ball_limit_m(scn)
+    balls = settings.balls_for(limit_m, limit_by)
     nominal_bps = float(nominal.summary["sum_rate_bps"])
     plan0 = plan_arrays(nominal.slots)
     xi = float((nominal.summary.get("options") or {}).get("tol") or 0.0)
     gap0 = (upper_bound_bps - nominal_bps) / nominal_bps
     rows, designs = [], {}
-    for i, eps in enumerate(settings.balls_m):
+    for i, eps in enumerate(balls):
         tight = rb.robust_scenario(scn, eps)
         res = run_ao(tight, options)
         row: dict[str, Any] = {
-            "ball_m": eps, "snr_margin_db": tight.snr_min_db - scn.snr_min_db,
+            "ball_m": eps, "ball_source": "balls_m" if eps in settings.balls_m else "limit_fractions",
+            "ball_limit_m": limit_m, "limit_set_by": limit_by,
+            "snr_margin_db": tight.snr_min_db - scn.snr_min_db,
             "range_resolution_min_m": tight.range_resolution_min_m,
             "azimuth_resolution_min_m": tight.azimuth_resolution_min_m, "status": res.status,
             "iterations": res.iterations, "samples_per_slot": settings.samples + 3, "nominal_bps": nominal_bps,
@@ -112,10 +120,10 @@ def robust_table(nominal: RunRecord, options, settings: RobustSettings = RobustS
             gaps = [gap0, (upper_bound_bps - best) / best]
             resolution = max([xi, *(g for g in gaps if math.isfinite(g))])
             row.update({"best_bps": best, "best_from": best_from, "price_share": 1.0 - best / nominal_bps,
-                        "certified_gap_rel": (upper_bound_bps - best) / best, "resolution_rel": resolution,
-                        "price_resolved": bool(abs(1.0 - best / nominal_bps) > resolution)})
+                        "certified_gap_rel": (upper_bound_bps - best) / best,
+                        "price_at_most": 1.0 - best / upper_bound_bps, "resolution_rel": resolution})
         else:
-            row.update({"best_from": "none", "price_resolved": False})
+            row["best_from"] = "none"
         rows.append(row)
         if progress is not None:
             progress(f"ε = {eps:g} m: {res.status}, best {row['best_from']}")

@@ -11,37 +11,46 @@ from .settings_checks import check_keys, check_seed, is_real
 
 @dataclass(frozen=True)
 class RobustSettings:
-    """The sweep (``robust:`` in config/config.yaml): the balls' radii ε, the uniform draws per slot at which each
-    design is checked (beside each slot's three worst directions) and their seed."""
+    """The sweep (``robust:`` in config/config.yaml): the balls' radii ε, given two ways, the uniform draws per slot at
+    which each design is checked (beside each slot's three worst positions) and their seed.
 
-    balls_m: tuple[float, ...] = (0.0, 0.03, 0.3, 1.5, 3.0, 5.0, 7.0, 8.0, 8.5, 9.0, 9.5, 10.0)
+    ``balls_m`` are radii on a positioning receiver's scale (RTK to standalone GNSS and beyond), the same for every
+    set; ``limit_fractions`` are shares of each set's own closed-form limit (:func:`reproisar.core.robust.ball_limit_m`),
+    so that each set's sweep reaches the radius past which no design can exist (:meth:`balls_for`)."""
+
+    balls_m: tuple[float, ...] = (0.0, 0.03, 0.3, 1.5, 3.0, 5.0, 7.0, 8.0, 9.0, 10.0)
+    limit_fractions: tuple[float, ...] = (0.05, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0)
     samples: int = 64
     seed: int = 20261225
 
     @classmethod
     def from_mapping(cls, values: Mapping[str, Any] | None, origin: str = "robust") -> "RobustSettings":
         """Settings from a config mapping; ValueError in one line naming the key, the value and the allowed range
-        (a ball's upper end depends on the set's scenario: :meth:`check_scenario`)."""
+        (a ball's upper end depends on the set's scenario: :meth:`balls_for`)."""
         v = dict(values or {})
-        check_keys(v, ("balls_m", "samples", "seed"), origin)
+        check_keys(v, ("balls_m", "limit_fractions", "samples", "seed"), origin)
         b = v.get("balls_m", cls.balls_m)
         if (not isinstance(b, (list, tuple)) or not b or not all(is_real(x) and x >= 0 for x in b)
                 or list(b) != sorted(set(b)) or b[0] != 0):
             raise ValueError(f"{origin}.balls_m = {b!r}: must be increasing ball radii ≥ 0 m starting at 0 "
                              "(the nominal design the price is measured from)")
+        f = v.get("limit_fractions", cls.limit_fractions)
+        if (not isinstance(f, (list, tuple)) or not all(is_real(x) and 0 < x <= 1 for x in f)
+                or list(f) != sorted(set(f))):
+            raise ValueError(f"{origin}.limit_fractions = {f!r}: must be increasing shares in (0, 1] of a set's "
+                             "largest possible ball")
         n = v.get("samples", cls.samples)
         if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= 10000:
             raise ValueError(f"{origin}.samples = {n!r}: must be an integer in [1, 10000] (uniform draws per slot)")
-        return cls(tuple(float(x) for x in b), n, check_seed(v.get("seed", cls.seed), origin))
+        return cls(tuple(float(x) for x in b), tuple(float(x) for x in f), n, check_seed(v.get("seed", cls.seed),
+                                                                                         origin))
 
-    def check_scenario(self, scn, origin: str = "robust") -> None:
-        """ValueError in one line if a ball is past the largest a robust design of ``scn`` can have
-        (:func:`reproisar.core.robust.ball_limit_m`)."""
-        from ..core.errors import ScenarioError
-        from ..core.robust import check_ball
-
-        for b in self.balls_m:
-            try:
-                check_ball(scn, b, f"{origin}.balls_m")
-            except ScenarioError as exc:
-                raise ValueError(str(exc)) from None
+    def balls_for(self, limit_m: float, reason: str = "the closed-form limit", origin: str = "robust"
+                  ) -> tuple[float, ...]:
+        """The radii of one set whose largest possible ball is ``limit_m`` [m] (set by ``reason``): ``balls_m`` and
+        each fraction of the limit, in increasing order; ValueError in one line if a ball of ``balls_m`` is past it."""
+        past = [b for b in self.balls_m if b > limit_m]
+        if past:
+            raise ValueError(f"{origin}.balls_m = {past[0]:g} m: must lie in [0, {limit_m:.6g}] m for this scenario "
+                             f"(set by {reason}; beyond it no design meets C4–C6 over the ball)")
+        return tuple(sorted({*self.balls_m, *(float(f"{f * limit_m:.6g}") for f in self.limit_fractions)}))

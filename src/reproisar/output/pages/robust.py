@@ -45,7 +45,7 @@ def robust_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict
     sets = []
     for name, t_path, i_path, n_path in zip(params["sets"], inputs["table"], inputs["image"], inputs["nominal_image"]):
         t, img, nom = io.read_table(t_path), io.read_table(i_path), io.read_table(n_path)
-        rows = [{"ε [m]": f"{r.ball_m:g}", "SNR_min + [dB]": f"{r.snr_margin_db:.2f}",
+        rows = [{"ε [m]": f"{r.ball_m:g}" + ("" if r.ball_source == "balls_m" else " (share of the limit)"), "SNR_min + [dB]": f"{r.snr_margin_db:.2f}",
                  "d_min^r', d_min^a' [m]": f"{r.range_resolution_min_m:.3g}, {r.azimuth_resolution_min_m:.3g}",
                  "status": r.status, "verified": "yes" if bool(r.verified) else "no",
                  "worst over the ball: exact, sampled": (f"{_num(r.exact_worst, '.3g')}, "
@@ -56,15 +56,16 @@ def robust_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict
                  f"no ({_num(r.nominal_exact_worst, '.3g')})",
                  "best robust": r.best_from, "price": _num(r.price_share, ".2e"),
                  "resolution": _num(r.resolution_rel, ".2e"),
-                 "resolved": "yes" if bool(r.price_resolved) else "no",
-                 "certified gap": _num(r.certified_gap_rel, ".2e")} for r in t.itertuples()]
+                 "certified gap": _num(r.certified_gap_rel, ".2e"),
+                 "price at most": _num(r.price_at_most, ".2e")} for r in t.itertuples()]
         meets = t[t.nominal_robust.astype(bool)]
         none = t[t.best_from == "none"]
-        priced = t[t.best_from != "none"]
-        worst = priced.loc[priced.price_share.idxmax()] if len(priced) else None
         ok = t[t.best_from != "none"]
+        top = ok.loc[ok.ball_m.idxmax()] if len(ok) else None
+        small = ok[ok.ball_source == "balls_m"]
         checked = bool(((ok.best_from == "nominal design")
-                        | (ok.verified.astype(bool) & (ok.exact_worst <= DEFAULT_TOL) & (ok.sampled_worst <= DEFAULT_TOL))).all())
+                        | (ok.verified.astype(bool) & (ok.exact_worst <= DEFAULT_TOL)
+                           & (ok.sampled_worst <= DEFAULT_TOL))).all())
         image = []
         for crit in ("fails_d_min", "loses_pslr"):
             for kind in ("white", "drift"):
@@ -80,18 +81,18 @@ def robust_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict
             "name": name, "table": md_table(pd.DataFrame(rows)), "figure": f"../figures/{name}/robust.png",
             "meets_up_to": f"{meets.ball_m.max():g} m" if len(meets) else "no ball",
             "meets_all": len(meets) == len(t),
+            "limit": f"{t.ball_limit_m.iloc[0]:.4g} m", "limit_by": str(t.limit_set_by.iloc[0]),
             "first_none": f"{none.ball_m.min():g} m" if len(none) else None,
-            "none_status": str(none.status.iloc[0]) if len(none) else None,
-            "worst_ball": f"{worst.ball_m:g} m" if worst is not None else "—",
-            "worst_price": _num(None if worst is None else float(worst.price_share), ".2e"),
-            "worst_resolution": _num(None if worst is None else float(worst.resolution_rel), ".2e"),
-            "worst_resolved": bool(worst is not None and worst.price_resolved),
-            "any_resolved": bool(t.price_resolved.astype(bool).any()), "checked": checked,
+            "none_status": ", ".join(f"`{x}`" for x in none.status.unique()) if len(none) else None,
+            "top_ball": f"{top.ball_m:g} m" if top is not None else "—",
+            "top_ceiling": _num(None if top is None else float(top.price_at_most), ".2e"),
+            "small_ceiling": _num(float(small.price_at_most.max()) if len(small) else None, ".2e"),
+            "receiver_max": f"{t[t.ball_source == 'balls_m'].ball_m.max():g} m", "checked": checked,
             "imaged_ball": f"{img.ball_m.iloc[0]:g} m" if len(img) else None,
             "image": md_table(pd.DataFrame(image)) if image else ""})
     first = io.read_table(inputs["table"][0]) if inputs["table"] else pd.DataFrame()
     return {"sets": sets, "tol": f"{DEFAULT_TOL:g}",
-            "balls": ", ".join(f"{b:g}" for b in first.ball_m) if len(first) else "",
+            "balls": ", ".join(f"{b:g}" for b in first[first.ball_source == "balls_m"].ball_m) if len(first) else "",
             "samples": int(first.samples_per_slot.iloc[0]) - 3 if len(first) else 0,
             "presets": ", ".join(f"{k.replace('_', ' ')} {_rms_3d_m(p):.2g} m"
                                  for k, p in POSITIONING_PRESETS.items())}
