@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 
 from reproisar.core import feasibility
 from reproisar.core import robust as rb
+from reproisar.core.constants import SPEED_OF_LIGHT_MPS
 from reproisar.core.errors import ScenarioError
 from reproisar.core.scenario import Scenario
 from reproisar.jobs.files import script_files
@@ -66,7 +67,9 @@ def test_the_tightened_scenario_s_margins_bound_the_worst_case_at_every_allowed_
     assert z + eps <= z * 20.0 / float(rb.c6_azimuth_resolution_m(20.0, eps, z_min)) * (1 + 1e-12)
     # C5: the worst sin α' at this altitude is at least sin α − Δ of the z_min bound
     d_r, band = 20.0, 150e6
-    delta = 3e8 / (band * float(rb.c5_range_resolution_m(d_r, band, eps, z_min, alpha))) - 3e8 / (band * d_r)
+    worst_z_min = rb.worst_off_nadir_rad(alpha, z_min / math.cos(alpha), eps)
+    c = SPEED_OF_LIGHT_MPS
+    delta = c / (band * float(rb.c5_range_resolution_m(d_r, band, alpha, worst_z_min))) - c / (band * d_r)
     assert math.sin(float(rb.worst_off_nadir_rad(alpha, r, eps))) >= math.sin(alpha) - delta - 1e-9
 
 

@@ -272,8 +272,12 @@ def set_targets(s):
         + [f"results/{s}/fading.csv", f"results/{s}/fading_k_sweep.csv", f"results/{s}/fade_margin.csv"]
         + expand(f"{r['figures']}/fading.{{ext}}", ext=("png", "pdf"))
         + expand(f"{r['figures']}/motion_errors.{{ext}}", ext=("png", "pdf"))
-        + [f"results/{s}/robust.csv", f"results/{s}/robust_motion_errors.csv",
-           f"results/{s}/robust_motion_tolerances.csv", f"{r['recordings']}/robust.rrd"]
+        + [
+            f"results/{s}/robust.csv",
+            f"results/{s}/robust_motion_errors.csv",
+            f"results/{s}/robust_motion_tolerances.csv",
+            f"{r['recordings']}/robust.rrd",
+        ]
         + expand(f"{r['figures']}/robust.{{ext}}", ext=("png", "pdf"))
         # the files the guard checks are targets, so that a deleted or invalidated one is rebuilt (Snakemake does
         # not rebuild a missing intermediate file while what was built from it is up to date)

@@ -24,7 +24,7 @@ the same bounds take unchanged:
 
 * C4: R + ε ≤ R (1 + ε cos α / z_min), so SNR_min' = SNR_min (1 + ε cos α / z_min)² (:func:`c4_margin_db`);
 * C5: sin α − sin α'_min ≤ Δ := sin α − sin(max(0, α − asin(ε cos α / z_min))) (asin's argument falls as R grows), so
-  c / (B d_min^r') = c / (B d_min^r) + Δ (:func:`c5_range_resolution_m`);
+  c / (B d_min^r') = c / (B d_min^r) + Δ (:func:`c5_range_resolution_m` at that worst angle);
 * C6: z + ε ≤ z (1 + ε / z_min), so d_min^a' = d_min^a / (1 + ε / z_min) (:func:`c6_azimuth_resolution_m`).
 
 Each bound is exact at z_n = z_min (where a sensing floor is cheapest, so where designs fly when it binds) and
@@ -125,12 +125,13 @@ def c4_margin_db(ball_m, z_min_m, alpha_rad):
     return 20.0 * np.log10(1.0 + np.asarray(ball_m, dtype=float) * math.cos(alpha_rad) / z_min_m)
 
 
-def c5_range_resolution_m(range_resolution_min_m, bandwidth_hz, ball_m, z_min_m, alpha_rad):
-    """The range resolution to ask of the plan so that C5 holds over the ball at every allowed altitude [m].
+def c5_range_resolution_m(range_resolution_min_m, bandwidth_hz, alpha_rad, worst_alpha_rad):
+    """The range resolution to ask of the plan so that C5 holds wherever the UAV's off-nadir angle falls from α to
+    ``worst_alpha_rad`` [m].
 
-    C5 over the ball reads sin α'_min + cos β ≥ c / (B d_min^r). asin(ε / R) ≤ asin(ε cos α / z_min) for R ≥ z_min
-    sec α, so sin α'_min ≥ sin α − Δ with Δ = sin α − sin(max(0, α − asin(min(1, ε cos α / z_min))))
-    (:func:`worst_off_nadir_rad`), and the plan's C5 with c / (B d_min^r') = c / (B d_min^r) + Δ implies it.
+    C5 at the worst angle reads sin α' + cos β ≥ c / (B d_min^r); with Δ = sin α − sin α' it follows from the plan's C5
+    with c / (B d_min^r') = c / (B d_min^r) + Δ. At the ball's worst angle at z_min (:func:`worst_off_nadir_rad` with
+    R = z_min sec α) it holds at every allowed altitude: asin(ε / R) falls as R grows.
 
     Parameters
     ----------
@@ -138,20 +139,17 @@ def c5_range_resolution_m(range_resolution_min_m, bandwidth_hz, ball_m, z_min_m,
         d_min^r [m].
     bandwidth_hz : float
         B [Hz].
-    ball_m : float or array
-        ε ≥ 0 [m].
-    z_min_m : float
-        z_min > 0 [m].
     alpha_rad : float
-        α [rad].
+        The planned off-nadir angle α [rad].
+    worst_alpha_rad : float or array
+        The smallest off-nadir angle to allow for, ≤ α [rad].
 
     Returns
     -------
     array
         d_min^r' ≤ d_min^r [m].
     """
-    worst = worst_off_nadir_rad(alpha_rad, z_min_m / math.cos(alpha_rad), ball_m)
-    delta = math.sin(alpha_rad) - np.sin(worst)
+    delta = math.sin(alpha_rad) - np.sin(np.asarray(worst_alpha_rad, dtype=float))
     return SPEED_OF_LIGHT_MPS / (SPEED_OF_LIGHT_MPS / range_resolution_min_m + bandwidth_hz * delta)
 
 
@@ -195,7 +193,7 @@ def ball_limit_m(scn: Scenario) -> tuple[float, str]:
     Parameters
     ----------
     scn : Scenario
-        The scenario [-].
+        The nominal scenario, whose C4–C6 the ball must keep [-].
 
     Returns
     -------
@@ -265,8 +263,8 @@ def robust_scenario(scn: Scenario, ball_m: float) -> Scenario:
         return scn
     a, z0 = scn.observation_angle_rad, scn.z_min_m
     new = {"snr_min_db": scn.snr_min_db + float(c4_margin_db(eps, z0, a)),
-           "range_resolution_min_m": float(c5_range_resolution_m(scn.range_resolution_min_m, scn.signal_bandwidth_hz,
-                                                                 eps, z0, a)),
+           "range_resolution_min_m": float(c5_range_resolution_m(
+               scn.range_resolution_min_m, scn.signal_bandwidth_hz, a, worst_off_nadir_rad(a, z0 / math.cos(a), eps))),
            "azimuth_resolution_min_m": float(c6_azimuth_resolution_m(scn.azimuth_resolution_min_m, eps, z0))}
     values = {k: v for k, v in scn.values().items() if scn.provenance[k].kind != "derived"}
     prov = {k: p for k, p in scn.provenance.items() if k in values}
@@ -362,11 +360,11 @@ def ball_offsets_m(scn: Scenario, uav_m, heading_rad, ball_m: float, rng: np.ran
     Parameters
     ----------
     scn : Scenario
-        The scenario [-].
+        The scenario that places the HAPs and the scene [-].
     uav_m : (N, 3) array
-        Planned UAV positions [m].
+        The plan's UAV positions, the balls' centres [m].
     heading_rad : (N,) array
-        Beam headings γ_n [rad].
+        The plan's beam headings γ_n, which place the scene [rad].
     ball_m : float
         ε ≥ 0 [m].
     rng : numpy.random.Generator

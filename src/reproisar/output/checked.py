@@ -63,6 +63,19 @@ def save_figure(fig, path: str | Path, **savefig_kwargs) -> None:
     write_with_checksum(path, buf.getvalue())
 
 
+def save_png_and_pdf(fig, out_png: str | Path, title: str = "") -> None:
+    """A study's figure under its ``title`` (none if empty) as ``out_png`` (150 dpi) and the PDF beside it (without a
+    creation date, so that the same table gives the same bytes), each by :func:`save_figure`; the figure is closed."""
+    import matplotlib.pyplot as plt
+
+    out_png = Path(out_png)
+    if title:
+        fig.suptitle(title, fontsize=9)
+    save_figure(fig, out_png, dpi=150)
+    save_figure(fig, out_png.with_suffix(".pdf"), metadata={"CreationDate": None})
+    plt.close(fig)
+
+
 def file_digest(path: str | Path) -> tuple[int, str]:
     """(size [bytes], SHA-256 hex digest) of a file, read in blocks (a huge file is hashed, not held in memory)."""
     h, n = hashlib.sha256(), 0

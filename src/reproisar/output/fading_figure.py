@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from ..study.fading_settings import outage_column, outage_percents, quantile_column  # noqa: E402
-from .checked import save_figure  # noqa: E402
+from .checked import save_png_and_pdf  # noqa: E402
 
 
 def fading_figure(designs: pd.DataFrame, sweep: pd.DataFrame, out_png: str | Path, title: str = "") -> None:
@@ -55,8 +55,4 @@ def fading_figure(designs: pd.DataFrame, sweep: pd.DataFrame, out_png: str | Pat
     b.set_title("(b) K from the HAPs elevation")
     b.set_ylim(0, 1.02)
     b.grid(alpha=0.3)
-    if title:
-        fig.suptitle(title, fontsize=9)
-    save_figure(fig, out_png, dpi=150)
-    save_figure(fig, out_png.with_suffix(".pdf"), metadata={"CreationDate": None})
-    plt.close(fig)
+    save_png_and_pdf(fig, out_png, title)

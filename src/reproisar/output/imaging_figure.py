@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from ..study.imaging import CPIS  # noqa: E402
-from .checked import save_figure  # noqa: E402
+from .checked import save_png_and_pdf  # noqa: E402
 from .imaging import DB_FLOOR  # noqa: E402
 
 
@@ -48,8 +48,4 @@ def imaging_figure(table: pd.DataFrame, images: Mapping[str, Mapping[str, Mappin
             ax.grid(False)
     fig.colorbar(im, ax=axes, shrink=0.6, label="|I|² over its peak [dB]")
     fig.suptitle("Bistatic SAR images of the centre target (white: −3 dB; red dashed: the paper's cell)", fontsize=8)
-    out_png = Path(out_png)
-    save_figure(fig, out_png, dpi=150)
-    # no timestamp in the PDF: the same table and images give the same bytes (as the other figures)
-    save_figure(fig, out_png.with_suffix(".pdf"), metadata={"CreationDate": None})
-    plt.close(fig)
+    save_png_and_pdf(fig, out_png)

@@ -13,7 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from ..study.motion_settings import AUTOFOCUS_MODES, TRANSFER_TARGET  # noqa: E402
-from .checked import save_figure  # noqa: E402
+from .checked import save_png_and_pdf  # noqa: E402
 
 STYLE = {"none": ("k", "o"), "reference": ("tab:green", "s"), "transferred": ("tab:orange", "^")}
 LABEL = {"none": "no autofocus", "reference": "autofocus, reference target", "transferred":
@@ -47,8 +47,4 @@ def motion_figure(table: pd.DataFrame, out_png: str | Path, title: str = "") -> 
     axes[0, 0].set_ylabel("azimuth PSLR [dB]")
     axes[1, 0].set_ylabel("azimuth −3 dB width [m]\n(red: d_min)")
     axes[0, 0].legend(fontsize=6)
-    if title:
-        fig.suptitle(title, fontsize=9)
-    save_figure(fig, out_png, dpi=150)
-    save_figure(fig, out_png.with_suffix(".pdf"), metadata={"CreationDate": None})
-    plt.close(fig)
+    save_png_and_pdf(fig, out_png, title)

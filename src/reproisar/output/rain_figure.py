@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from .checked import save_figure  # noqa: E402
+from .checked import save_png_and_pdf  # noqa: E402
 
 COLOURS = ("tab:orange", "tab:green", "tab:blue", "tab:red", "tab:purple", "tab:brown")
 STYLES = ("-", "--", ":", "-.")
@@ -48,6 +48,4 @@ def rain_figure(sites: Mapping[str, pd.DataFrame], cdfs: Mapping[str, pd.DataFra
     b.set_title("(b) the default design over the series", fontsize=9)
     b.grid(alpha=0.3, which="both")
     b.legend(fontsize=5, ncol=2)
-    save_figure(fig, Path(out_png), dpi=150)
-    save_figure(fig, Path(out_png).with_suffix(".pdf"), metadata={"CreationDate": None})
-    plt.close(fig)
+    save_png_and_pdf(fig, out_png)

@@ -13,13 +13,14 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from .checked import save_figure  # noqa: E402
+from .checked import save_png_and_pdf  # noqa: E402
 
 
 def robust_figure(table: pd.DataFrame, out_png: str | Path, title: str = "") -> None:
     """Left: the measured price 1 − R_robust / R_nominal [%] and its certified ceiling 1 − R_robust / U against ε
-    (symmetric-log axis), with the resolution shaded and each ball without a robust design marked at the top; right: the exact worst normalized violation of C4–C6 over
-    the ball of the robust design and of the nominal one (≤ 0: met for every position in the ball)."""
+    (symmetric-log axis), with the resolution shaded and each ball without a robust design marked at the top; right:
+    the exact worst normalized violation of C4–C6 over the ball of the robust design and of the nominal one (≤ 0: met
+    for every position in the ball)."""
     out_png = Path(out_png)
     t = table.sort_values("ball_m")
     fig, (a, b) = plt.subplots(1, 2, figsize=(8.0, 3.2), layout="constrained")
@@ -47,8 +48,4 @@ def robust_figure(table: pd.DataFrame, out_png: str | Path, title: str = "") -> 
     b.set_ylabel("worst C4–C6 violation over the ball [1]\n(≤ 0: met)")
     b.grid(alpha=0.3)
     b.legend(fontsize=6)
-    if title:
-        fig.suptitle(title, fontsize=9)
-    save_figure(fig, out_png, dpi=150)
-    save_figure(fig, out_png.with_suffix(".pdf"), metadata={"CreationDate": None})
-    plt.close(fig)
+    save_png_and_pdf(fig, out_png, title)

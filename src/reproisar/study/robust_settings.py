@@ -15,8 +15,9 @@ class RobustSettings:
     which each design is checked (beside each slot's three worst positions) and their seed.
 
     ``balls_m`` are radii on a positioning receiver's scale (RTK to standalone GNSS and beyond), the same for every
-    set; ``limit_fractions`` are shares of each set's own closed-form limit (:func:`reproisar.core.robust.ball_limit_m`),
-    so that each set's sweep reaches the radius past which no design can exist (:meth:`balls_for`)."""
+    set; ``limit_fractions`` are shares of each set's own closed-form limit
+    (:func:`reproisar.core.robust.ball_limit_m`), so that each set's sweep reaches the radius past which no design can
+    exist (:meth:`balls_for`)."""
 
     balls_m: tuple[float, ...] = (0.0, 0.03, 0.3, 1.5, 3.0, 5.0, 7.0, 8.0, 9.0, 10.0)
     limit_fractions: tuple[float, ...] = (0.05, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0)

@@ -45,7 +45,8 @@ def robust_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict
     sets = []
     for name, t_path, i_path, n_path in zip(params["sets"], inputs["table"], inputs["image"], inputs["nominal_image"]):
         t, img, nom = io.read_table(t_path), io.read_table(i_path), io.read_table(n_path)
-        rows = [{"ε [m]": f"{r.ball_m:g}" + ("" if r.ball_source == "balls_m" else " (share of the limit)"), "SNR_min + [dB]": f"{r.snr_margin_db:.2f}",
+        rows = [{"ε [m]": f"{r.ball_m:g}" + ("" if r.ball_source == "balls_m" else " (share of the limit)"),
+                 "SNR_min + [dB]": f"{r.snr_margin_db:.2f}",
                  "d_min^r', d_min^a' [m]": f"{r.range_resolution_min_m:.3g}, {r.azimuth_resolution_min_m:.3g}",
                  "status": r.status, "verified": "yes" if bool(r.verified) else "no",
                  "worst over the ball: exact, sampled": (f"{_num(r.exact_worst, '.3g')}, "
