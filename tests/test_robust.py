@@ -213,7 +213,9 @@ def test_the_page_gives_the_sweep_and_the_robust_design_s_image_tolerances(short
     text = page_text("robust", {"table": [tmp_path / "r.csv"], "image": [tmp_path / "i.csv"],
                                 "nominal_image": [tmp_path / "n.csv"]}, {"sets": ["one"]})
     assert "## one" in text and "| 9.5 |" in text and "8 mm" in text and "4 mm" in text
-    assert "standalone gnss" in text and "l. 1239" in text
+    assert "`standalone_gnss` 3.3 m" in text and "l. 1239" in text
+    assert "does. From" in text or "grid. From" in text or "grid. A robust" in text
+    assert "\n\n| ε [m] |" in text
 
 
 def test_an_unknown_platform_is_refused_before_any_image():

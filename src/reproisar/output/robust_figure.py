@@ -44,6 +44,8 @@ def robust_figure(table: pd.DataFrame, out_png: str | Path, title: str = "") -> 
     b.axhline(0.0, color="red", lw=0.8)
     b.set_yscale("symlog", linthresh=0.1)
     b.set_xscale("symlog", linthresh=0.01)
+    for ax in (a, b):
+        ax.set_xlim(0.0, 1.3 * float(t.ball_m.max()))
     b.set_xlabel("ball radius ε [m]")
     b.set_ylabel("worst C4–C6 violation over the ball [1]\n(≤ 0: met)")
     b.grid(alpha=0.3)

@@ -34,7 +34,7 @@ def _rms_3d_m(preset) -> float:
     return float(np.sqrt(np.sum(np.square(preset.white_sigma_m)) + np.sum(np.square(preset.drift_sigma_m))))
 
 
-@page("robust", "A trajectory robust to the UAV's positioning error, and what it costs", 76,
+@page("robust", "A trajectory robust to positioning errors", 76,
       reads={"table": "results/{scenario_set}/robust.csv",
              "image": "results/{scenario_set}/robust_motion_tolerances.csv",
              "nominal_image": "results/{scenario_set}/motion_tolerances.csv"})
@@ -88,12 +88,12 @@ def robust_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> dict
             "top_ball": f"{top.ball_m:g} m" if top is not None else "—",
             "top_ceiling": _num(None if top is None else float(top.price_at_most), ".2e"),
             "small_ceiling": _num(float(small.price_at_most.max()) if len(small) else None, ".2e"),
-            "receiver_max": f"{t[t.ball_source == 'balls_m'].ball_m.max():g} m", "checked": checked,
+            "receiver_max": f"{small.ball_m.max():g} m" if len(small) else "—", "checked": checked,
             "imaged_ball": f"{img.ball_m.iloc[0]:g} m" if len(img) else None,
             "image": md_table(pd.DataFrame(image)) if image else ""})
     first = io.read_table(inputs["table"][0]) if inputs["table"] else pd.DataFrame()
     return {"sets": sets, "tol": f"{DEFAULT_TOL:g}",
             "balls": ", ".join(f"{b:g}" for b in first[first.ball_source == "balls_m"].ball_m) if len(first) else "",
             "samples": int(first.samples_per_slot.iloc[0]) - 3 if len(first) else 0,
-            "presets": ", ".join(f"{k.replace('_', ' ')} {_rms_3d_m(p):.2g} m"
+            "presets": ", ".join(f"`{k}` {_rms_3d_m(p):.2g} m"
                                  for k, p in POSITIONING_PRESETS.items())}
