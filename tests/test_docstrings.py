@@ -48,6 +48,11 @@ def entries(lines: list[str]) -> list[tuple[list[str], str]]:
 CASES = [(p, f) for p in MODULES for f in public_functions(p)]
 
 
+#: a wrapper's one line (pvlib's habit): "uses :func:`reproisar.core.physics.<name>`", whose docstring has the block
+USES = re.compile(r"[Uu]ses\s+:func:`reproisar\.core\.physics\.(\w+)`")
+PHYSICS = {f.name: f for f in public_functions(ROOT / "src" / "reproisar" / "core" / "physics.py")}
+
+
 @pytest.mark.parametrize("path, fn", CASES, ids=[f"{p.stem}.{f.name}" for p, f in CASES])
 def test_each_equation_documents_its_parameters_in_order_with_units(path, fn):
     doc = ast.get_docstring(fn) or ""
@@ -55,6 +60,15 @@ def test_each_equation_documents_its_parameters_in_order_with_units(path, fn):
     a = fn.args
     args = [x.arg for x in a.args + a.kwonlyargs] + ([f"*{a.vararg.arg}"] if a.vararg else []) \
         + ([f"**{a.kwarg.arg}"] if a.kwarg else [])
+    wraps = USES.search(doc)
+    if wraps and path.name == "model.py" and not section(doc, "Parameters"):
+        # a wrapper of one physics equation: it names each of its arguments and the units of what it returns, and
+        # the equation it uses is documented in full (this same test)
+        assert wraps.group(1) in PHYSICS, f"{fn.name}: uses physics.{wraps.group(1)}, which does not exist"
+        for name in args:
+            assert f"``{name}``" in doc, f"{fn.name}: the one-line docstring does not name ``{name}``"
+        assert UNIT.search(doc), f"{fn.name}: no unit in brackets"
+        return
     found = entries(section(doc, "Parameters"))
     assert [n for names, _ in found for n in names] == args, f"{fn.name}: Parameters differ from the signature {args}"
     for names, text in found:

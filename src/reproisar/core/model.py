@@ -3,7 +3,8 @@
 These functions tie :mod:`reproisar.core.physics` to a :class:`~reproisar.core.scenario.Scenario`:
 they are what the power step, the trajectory step, the benchmarks and the
 feasibility check all use, so every part of the library computes a quantity
-the same way.
+the same way. A function that only unpacks the scenario for one equation of :mod:`reproisar.core.physics` says in
+one line which it uses (pvlib's habit); that equation's docstring has the parameters and units.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ def slot_indices(scn: Scenario) -> np.ndarray:
     Parameters
     ----------
     scn : Scenario
-        The scenario (its parameters carry their units) [-].
+        The scenario, whose N = T / δ is read [-].
 
     Returns
     -------
@@ -38,7 +39,7 @@ def slot_times_s(scn: Scenario) -> np.ndarray:
     Parameters
     ----------
     scn : Scenario
-        The scenario (its parameters carry their units) [-].
+        The scenario, whose N and slot length δ are read [-].
 
     Returns
     -------
@@ -49,18 +50,8 @@ def slot_times_s(scn: Scenario) -> np.ndarray:
 
 
 def haps_orbit(scn: Scenario) -> np.ndarray:
-    """The HAPs positions p_1..p_N on its circular orbit (eq 2, :func:`reproisar.core.physics.haps_position`).
-
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario (its parameters carry their units) [-].
-
-    Returns
-    -------
-    numpy.ndarray, shape (N, 3)
-        p_n [m].
-    """
+    """The HAPs positions p_1..p_N [m], (N, 3), on its circular orbit (eq 2) of ``scn``: uses
+    :func:`reproisar.core.physics.haps_position`."""
     return ph.haps_position(slot_indices(scn), scn.haps_radius_m, scn.haps_speed_mps, scn.haps_theta0_rad,
                             scn.haps_altitude_m, scn.slot_s)
 
@@ -71,7 +62,7 @@ def uav_start(scn: Scenario) -> np.ndarray:
     Parameters
     ----------
     scn : Scenario
-        The scenario (its parameters carry their units) [-].
+        The scenario, whose start coordinates are read [-].
 
     Returns
     -------
@@ -82,20 +73,8 @@ def uav_start(scn: Scenario) -> np.ndarray:
 
 
 def previous_positions(scn: Scenario, uav_m) -> np.ndarray:
-    """q_{n−1} for n = 1..N, starting from the scenario's q_0 (C1, eq 1).
-
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario (its parameters carry their units) [-].
-    uav_m : (N, 3) array
-        UAV positions q_1..q_N [m].
-
-    Returns
-    -------
-    numpy.ndarray, shape (N, 3)
-        q_0..q_{N−1} [m].
-    """
+    """q_0..q_{N−1} [m], (N, 3), of the UAV positions ``uav_m`` q_1..q_N [m], from ``scn``'s q_0 (C1, eq 1): uses
+    :func:`reproisar.core.physics.previous_positions`."""
     return ph.previous_positions(uav_m, uav_start(scn))
 
 
@@ -106,7 +85,7 @@ def haps_beam_centre(scn: Scenario) -> np.ndarray:
     Parameters
     ----------
     scn : Scenario
-        The scenario (its parameters carry their units) [-].
+        The scenario, whose orbit is centred on the origin [-].
 
     Returns
     -------
@@ -123,7 +102,7 @@ def comm_user(scn: Scenario) -> np.ndarray:
     Parameters
     ----------
     scn : Scenario
-        The scenario (its parameters carry their units) [-].
+        The scenario, whose user coordinates are read [-].
 
     Returns
     -------
@@ -134,20 +113,8 @@ def comm_user(scn: Scenario) -> np.ndarray:
 
 
 def propulsion_power(scn: Scenario, speed_mps) -> np.ndarray:
-    """The UAV's propulsion power P(V) of eq (4) with the scenario's rotor parameters.
-
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario (its parameters carry their units) [-].
-    speed_mps : float or array
-        Flight speed V [m/s].
-
-    Returns
-    -------
-    numpy.ndarray
-        P(V) [W], the shape of ``speed_mps``.
-    """
+    """The UAV's propulsion power P(V) [W] of eq (4) at the speeds ``speed_mps`` [m/s] (its shape), with ``scn``'s
+    rotor parameters: uses :func:`reproisar.core.physics.propulsion_power`."""
     return ph.propulsion_power(speed_mps, scn.p0_w, scn.p1_w, scn.u_tip_mps, scn.v0_mps, scn.fuselage_drag_ratio,
                                scn.air_density_kgpm3, scn.rotor_solidity, scn.rotor_disc_area_m2)
 
@@ -159,7 +126,7 @@ def min_power_speed(scn: Scenario) -> float:
     Parameters
     ----------
     scn : Scenario
-        The scenario (its parameters carry their units) [-].
+        The scenario, whose rotor parameters and V_max are read [-].
 
     Returns
     -------
@@ -185,7 +152,7 @@ def comm_gain_per_watt(scn: Scenario, haps_to_user_sq_m2) -> np.ndarray:
     Parameters
     ----------
     scn : Scenario
-        The scenario (its parameters carry their units) [-].
+        The scenario, whose gains, ρ0, losses and noise make the constant [-].
     haps_to_user_sq_m2 : float or array
         Squared HAPs-to-user distance ‖p_n − user‖² [m²].
 
@@ -198,22 +165,8 @@ def comm_gain_per_watt(scn: Scenario, haps_to_user_sq_m2) -> np.ndarray:
 
 
 def rate_bps(scn: Scenario, power_w, a_per_w) -> np.ndarray:
-    """The achievable rate R(n) = B log2(1 + a_n P_n) (eq 10).
-
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario (its parameters carry their units) [-].
-    power_w : float or array
-        Transmit power P_n [W].
-    a_per_w : float or array
-        Gain per watt a_n [1/W].
-
-    Returns
-    -------
-    numpy.ndarray
-        R(n) [bit/s].
-    """
+    """The achievable rate R(n) = B log2(1 + a_n P_n) [bit/s] (eq 10) of the powers ``power_w`` [W] and the gains per
+    watt ``a_per_w`` [1/W], over ``scn``'s bandwidth B: uses :func:`reproisar.core.physics.achievable_rate`."""
     return ph.achievable_rate(np.asarray(power_w) * np.asarray(a_per_w), scn.comm_bandwidth_hz)
 
 
@@ -237,7 +190,7 @@ def geometry(scn: Scenario, uav_m, heading_rad=None) -> Geometry:
     Parameters
     ----------
     scn : Scenario
-        The scenario (its parameters carry their units) [-].
+        The scenario, whose orbit, start and look angle α place the HAPs and the beam [-].
     uav_m : (N, 3) array
         UAV positions q_1..q_N [m].
     heading_rad : (N,) array or float, optional
@@ -260,79 +213,28 @@ def geometry(scn: Scenario, uav_m, heading_rad=None) -> Geometry:
 
 
 def bistatic_power_floor(scn: Scenario, geo: Geometry) -> np.ndarray:
-    """The sensing floor L̃_n: the least transmit power meeting C4 (SNR_min, eq 9) on this geometry.
-
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario (its parameters carry their units) [-].
-    geo : Geometry
-        The trajectory's geometry (:func:`geometry`) [-].
-
-    Returns
-    -------
-    numpy.ndarray, shape (N,)
-        L̃_n [W].
-    """
+    """The sensing floor L̃_n [W], (N,), the least transmit power meeting C4 (eq 9) on the geometry ``geo``
+    (:func:`geometry`) at ``scn``'s SNR_min: uses :func:`reproisar.core.physics.bistatic_power_floor`."""
     return ph.bistatic_power_floor(geo.haps_to_beam_sq_m2, geo.uav_to_beam_sq_m2, scn.snr_min,
                                    scn.sar_link_constant)
 
 
 def sar_snr(scn: Scenario, geo: Geometry, power_w) -> np.ndarray:
-    """The bistatic SAR SNR of eq (9), linear.
-
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario (its parameters carry their units) [-].
-    geo : Geometry
-        The trajectory's geometry (:func:`geometry`) [-].
-    power_w : (N,) array
-        Transmit power P_n [W].
-
-    Returns
-    -------
-    numpy.ndarray, shape (N,)
-        SNR_n [1].
-    """
+    """The bistatic SAR SNR_n of eq (9), linear [1], (N,), of the powers ``power_w`` [W] on the geometry ``geo``
+    (:func:`geometry`) with ``scn``'s link constant: uses :func:`reproisar.core.physics.sar_snr`."""
     return ph.sar_snr(power_w, geo.haps_to_beam_sq_m2, geo.uav_to_beam_sq_m2, scn.sar_link_constant)
 
 
 def range_resolution_m(scn: Scenario, geo: Geometry) -> np.ndarray:
-    """The bistatic ground-range resolution c / (B (sin α + cos β_n)) of C5.
-
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario (its parameters carry their units) [-].
-    geo : Geometry
-        The trajectory's geometry (:func:`geometry`) [-].
-
-    Returns
-    -------
-    numpy.ndarray, shape (N,)
-        δ^r_n [m].
-    """
+    """The bistatic ground-range resolution δ^r_n = c / (B (sin α + cos β_n)) [m], (N,), of C5 on the geometry ``geo``
+    (:func:`geometry`) with ``scn``'s α and B: uses :func:`reproisar.core.physics.range_resolution`."""
     return ph.range_resolution(geo.cos_beta, scn.observation_angle_rad, scn.signal_bandwidth_hz)
 
 
 def azimuth_resolution_m(scn: Scenario, geo: Geometry, speed_mps) -> np.ndarray:
-    """The azimuth resolution λ z_n / (T_w V_n cos α) of C6.
-
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario (its parameters carry their units) [-].
-    geo : Geometry
-        The trajectory's geometry (:func:`geometry`) [-].
-    speed_mps : (N,) array
-        UAV speed V_n [m/s].
-
-    Returns
-    -------
-    numpy.ndarray, shape (N,)
-        δ^a_n [m].
-    """
+    """The azimuth resolution δ^a_n = λ z_n / (T_w V_n cos α) [m], (N,), of C6 at the altitudes of ``geo``
+    (:func:`geometry`) and the speeds ``speed_mps`` [m/s], with ``scn``'s λ, T_w and α: uses
+    :func:`reproisar.core.physics.azimuth_resolution`."""
     return ph.azimuth_resolution(geo.uav_m[:, 2], speed_mps, scn.wavelength_m, scn.cpi_s, scn.observation_angle_rad)
 
 
@@ -342,9 +244,9 @@ def sum_rate_bps(scn: Scenario, geo: Geometry, power_w) -> float:
     Parameters
     ----------
     scn : Scenario
-        The scenario (its parameters carry their units) [-].
+        The scenario, whose link budget gives a_n and whose B the rate [-].
     geo : Geometry
-        The trajectory's geometry (:func:`geometry`) [-].
+        The trajectory's geometry (:func:`geometry`), whose beam centres serve the user [-].
     power_w : (N,) array
         Transmit power P_n [W].
 
