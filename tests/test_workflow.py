@@ -446,8 +446,8 @@ def test_a_failing_job_keeps_the_committed_files(copy_of_built, shared):
     errata = work / "report" / "errata.md"
     page_before, repro_before = errata.read_bytes(), (work / "REPRODUCTION.md").read_bytes()
     tpl = shared / "pkg" / "reproisar" / "output" / "templates" / "errata.md.j2"
-    text, st = tpl.read_text(), tpl.stat()
-    with _locked(shared, fcntl.LOCK_EX):
+    with _locked(shared, fcntl.LOCK_EX):  # read under the lock too: another worker may be editing it
+        text, st = tpl.read_text(), tpl.stat()
         try:
             tpl.write_text(text + "\n{{ no_such_macro() }}\n")
             out = snakemake(work, "-c2", "report/errata.md", lock=False)
@@ -504,11 +504,12 @@ RENDERED = sum(spec.context is not None for spec in pages().values())
                               "report_page": RENDERED, "reproduction": 1, "all": 1}),
 ])
 def test_editing_a_library_module_reruns_exactly_what_can_run_it(copy_of_built, shared, module, expected):
-    """A comment appended to one module of the package (the shared copy, under the exclusive lock, restored
-    with its modification time afterwards): `snakemake -n` lists exactly the jobs whose scripts import it."""
+    """A comment appended to one module of the package (the shared copy, read, edited and restored with its
+    modification time under the exclusive lock: read outside it, a worker could keep and "restore" another test's
+    edit): `snakemake -n` lists exactly the jobs whose scripts import it."""
     path = shared / "pkg" / "reproisar" / module
-    text, st = path.read_text(), path.stat()
-    with _locked(shared, fcntl.LOCK_EX):
+    with _locked(shared, fcntl.LOCK_EX):  # read under the lock too: another worker may be editing it
+        text, st = path.read_text(), path.stat()
         try:
             path.write_text(text + "\n# an edit\n")
             out = snakemake(copy_of_built, "-n", lock=False)
