@@ -186,7 +186,7 @@ def test_the_study_s_job_runs_the_imaging_and_never_a_solve():
 
 
 def test_wilson_interval_against_its_closed_form():
-    from reproisar.study.motion_errors import wilson_interval
+    from reproisar.study.intervals import wilson_interval
 
     lo, hi = wilson_interval(5, 10)
     assert lo == pytest.approx(0.2366, abs=1e-4) and hi == pytest.approx(0.7634, abs=1e-4)

@@ -5,12 +5,14 @@ pages (it reads the map's findings, whose module imports the map's judge)."""
 
 from __future__ import annotations
 
+import math
 from typing import Any, Mapping
 
 import pandas as pd
 
 from ..study import map_findings as F
 from ..study import map_refine as R
+from ..study.intervals import CONFIDENCE, wilson_interval
 from ..study.map_dependence import ROUND_OFF, START
 from ..study.maps import NAMES
 from .markdown import md_table, render
@@ -51,7 +53,17 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
 
     edge = {r.scenario_set: {**about(int(r.knife_edge)), "same": int(r.knife_edge) == int(r.chosen)}
             for r in t["knife_edge"].itertuples()}
-    held = [{**about(int(r.point)), "against": r.against, "beats": bool(r.beats_chosen)}
+    def share_interval(p: int) -> str:
+        """The Wilson interval of a point's region share, from its count of neighbours keeping the claims."""
+        r = rob.loc[p]
+        n = int(r.neighbours)
+        lo, hi = wilson_interval(int(round(float(r.region_share) * n)), n) if n and pd.notna(r.region_share) \
+            else (math.nan, math.nan)
+        return f"{_pct(lo)}–{_pct(hi)} %"
+
+    held = [{**about(int(r.point)), "against": r.against, "beats": bool(r.beats_chosen),
+             "interval": share_interval(int(r.point)), "chosen_interval": share_interval(int(r.chosen)),
+             "chosen_pct": _pct(rob.loc[int(r.chosen)].region_share)}
             for r in t["hold_out"].itertuples()]
     cand = rob.reset_index()
     cand_table = cand.assign(
@@ -106,6 +118,7 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
         n_robust=int(points.stage.str.startswith("robust").sum()), n_candidates=len(rob), n_disc=n_disc,
         robust_rounds=int(map_cfg["robustness"]["rounds"]),
         coordinates=md_table(coords), best=about(int(chosen["physical"]), "physical"),
+        confidence=f"{100 * CONFIDENCE:g} %",
         free=about(int(chosen["free_space"]), "free_space") if "free_space" in chosen else None,
         edge=edge, held=held, hold_every=R.HOLD_OUT_EVERY, region_pct=_pct(F.REGION_SHARE),
         candidates=md_table(cand_table), n_coords=len(NAMES),

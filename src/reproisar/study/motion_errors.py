@@ -33,6 +33,7 @@ from ..core import motion
 from ..core.scenario import Scenario
 from .imaging import image_cpi, platform_tracks
 from .imaging_settings import ImagingSettings, cpi_slots
+from .intervals import wilson_interval
 from .motion_settings import (
     AUTOFOCUS_ITERATIONS,
     AUTOFOCUS_MODES,
@@ -130,35 +131,6 @@ def _measured(r, clean) -> dict:
             "clean_pslr_azimuth_db": clean["pslr_azimuth_db"]}
 
 
-def wilson_interval(k: int, n: int, z: float | None = None) -> tuple[float, float]:
-    """The Wilson score interval of a share k / n at the normal quantile ``z`` (by default the two-sided quantile
-    of :data:`reproisar.study.motion_settings.CONFIDENCE`).
-
-    Parameters
-    ----------
-    k : int
-        Successes [1].
-    n : int
-        Trials, n ≥ 1 [1].
-    z : float, optional
-        The normal quantile [1].
-
-
-    Returns
-    -------
-    tuple of float
-        (low, high) of the share [1].
-    """
-    if z is None:
-        from statistics import NormalDist
-
-        z = NormalDist().inv_cdf(0.5 + CONFIDENCE / 2)
-    p = k / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return (0.0 if k == 0 else max(0.0, centre - half)), (1.0 if k == n else min(1.0, centre + half))
-
-
 def tolerances(df: pd.DataFrame, criteria: Sequence[str] = ("fails_d_min", "loses_pslr")) -> pd.DataFrame:
     """σ* per (run, kind, platform, autofocus mode, criterion) of a :func:`degradation` table: the smallest σ at which
     more than half
@@ -175,7 +147,8 @@ def tolerances(df: pd.DataFrame, criteria: Sequence[str] = ("fails_d_min", "lose
             failing = (k / n > 0.5)
             sig = failing[failing].index.min() if failing.any() else math.nan
             below = failing.index[failing.index < sig] if failing.any() else failing.index
-            lo, hi = wilson_interval(int(k.loc[sig]), int(n.loc[sig])) if failing.any() else (math.nan, math.nan)
+            lo, hi = (wilson_interval(int(k.loc[sig]), int(n.loc[sig]), CONFIDENCE) if failing.any()
+                      else (math.nan, math.nan))
             out.append({"run_id": rid, "kind": kind, "platform": plat, "autofocus": mode, "criterion": crit,
                         "sigma_star_m": sig,
                         "sigma_below_m": float(below.max()) if len(below) else math.nan,

@@ -8,12 +8,11 @@ from dataclasses import dataclass
 from typing import Any, Mapping
 
 from .imaging_settings import CPIS
+from .intervals import CONFIDENCE as CONFIDENCE  # the intervals' confidence, re-exported for the study
 from .settings_checks import check_keys, check_seed
 
 #: a PSLR rise above the error-free image's that counts as a loss [dB] (a criterion of the study, fixed before it ran)
 PSLR_LOSS_DB = 1.0
-#: the confidence of the intervals of a failing share (Wilson score interval) [1]
-CONFIDENCE = 0.95
 #: the autofocus's steps (:func:`reproisar.core.autofocus.point_autofocus`; a known error is removed in one to two)
 AUTOFOCUS_ITERATIONS = 4
 #: the target the autofocus's correction, estimated on the centre target, is carried to: the grid's corner, a grid
