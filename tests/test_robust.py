@@ -198,6 +198,8 @@ def test_the_bounds_on_p1_bound_every_robust_problem(short_nominal):
     scn = short_nominal.scenario
     tight = rb.robust_scenario(scn, 9.0)
     assert relaxed_upper_bound(tight).sum_rate_bps == relaxed_upper_bound(scn).sum_rate_bps
+    # the study's default bound: the relaxation's, the run carrying no closed-form bound (extras not computed)
+    assert study.certified_bound_bps(short_nominal) == relaxed_upper_bound(scn).sum_rate_bps
     assert sum_rate_upper_bound(tight, "reachable").sum_rate_bps == sum_rate_upper_bound(scn, "reachable").sum_rate_bps
 
 

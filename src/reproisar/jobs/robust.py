@@ -26,7 +26,6 @@ def make_robust(cfg: Mapping[str, Any], run_dir, out_csv, image_csv, image_toler
     rows to ``image_csv`` and their σ* to ``image_tolerances_csv``; one line per ball and the costs in
     ``log_path``."""
     from ..output.recording import write_trajectory_groups
-    from ..solve.relaxation import relaxed_upper_bound
     from ..study.run_extras import slots_frame
 
     try:
@@ -36,9 +35,7 @@ def make_robust(cfg: Mapping[str, Any], run_dir, out_csv, image_csv, image_toler
     settings = RobustSettings.from_mapping(cfg["robust"])
     with open(log_path, "w") as log:
         t = time.process_time()
-        relaxed = relaxed_upper_bound(nominal.scenario).sum_rate_bps
-        reach = float((nominal.summary.get("bounds") or {}).get("reachable_bps") or float("inf"))
-        df, designs = robust_table(nominal, ao_options(cfg), settings, min(relaxed, reach),
+        df, designs = robust_table(nominal, ao_options(cfg), settings,
                                    progress=lambda line: print(line, file=log, flush=True))
         print(f"{len(df)} balls in {time.process_time() - t:.1f} CPU-s", file=log, flush=True)
         ball = imaged_ball(df, designs)

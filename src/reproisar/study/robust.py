@@ -70,16 +70,28 @@ def ball_checks(scn, plan, ball_m: float, rng: np.random.Generator, samples: int
             "sampled_worst": max(float(np.max(v)) for v in sampled.values())}
 
 
+def certified_bound_bps(nominal: RunRecord) -> float:
+    """U: the smaller of the convex relaxation's bound and the closed-form reachable bound (the run's summary) on
+    (P1) of the nominal run's scenario, which bounds every robust problem too (both drop C4–C6) [bit/s]."""
+    from ..solve.relaxation import relaxed_upper_bound
+
+    reach = float((nominal.summary.get("bounds") or {}).get("reachable_bps") or math.inf)
+    return min(relaxed_upper_bound(nominal.scenario).sum_rate_bps, reach)
+
+
 def robust_table(nominal: RunRecord, options, settings: RobustSettings = RobustSettings(),
-                 upper_bound_bps: float = math.inf, progress: Callable[[str], None] | None = None
+                 upper_bound_bps: float | None = None, progress: Callable[[str], None] | None = None
                  ) -> tuple[pd.DataFrame, dict[float, Any]]:
     """One row per ball of ``settings`` (:meth:`~reproisar.study.robust_settings.RobustSettings.balls_for` the
     scenario's limit; :data:`COLUMNS`) and the solved robust designs (ball -> AO result) of the
-    nominal run ``nominal`` (its scenario, solved by the AO with ``options``); ``upper_bound_bps`` bounds (P1) and so
+    nominal run ``nominal`` (its scenario, solved by the AO with ``options``); ``upper_bound_bps`` (by default
+    :func:`certified_bound_bps`) bounds (P1) and so
     every robust problem."""
     from ..solve.ao import run_ao
 
     scn = nominal.scenario
+    if upper_bound_bps is None:
+        upper_bound_bps = certified_bound_bps(nominal)
     limit_m, limit_by = rb.ball_limit_m(scn)
     balls = settings.balls_for(limit_m, limit_by)
     nominal_bps = float(nominal.summary["sum_rate_bps"])
