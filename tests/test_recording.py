@@ -210,3 +210,98 @@ def test_an_edited_committed_record_is_refused_before_any_job(tmp_path):
                                               r"restore it \(git checkout -- .*map_points\.csv"):
             guard({}, dry_run=dry, results=str(tmp_path / "results"), records=[str(rec)])
     assert rec.exists() and io.checksum_path(rec).exists()  # nothing deleted
+
+
+# --------------------------------------------------------------------------- a sweep's manifest
+@pytest.fixture
+def swept(recorded, tmp_path):
+    """Two runs of one sweep (the same solved run written twice, each recording with its run's checksum) and
+    their manifest, as an AO job writes them."""
+    from reproisar.jobs import verify
+
+    res, _ = recorded
+    runs = {}
+    for rid in ("a", "b"):
+        io.write_run(record_of(res, rid), tmp_path / "runs" / rid)
+        own = io.read_summary(tmp_path / "runs" / rid / "summary.json")[io.SELF_KEY]
+        runs[rid] = (tmp_path / "runs" / rid, write_recording(res, tmp_path / "rec" / f"{rid}.rrd", rid, own))
+    manifest = tmp_path / "sweeps" / "s.json"
+    verify.write_manifest(runs, manifest)
+    return runs, manifest
+
+
+def test_a_manifest_lists_every_run_and_recording_it_was_written_with(swept):
+    from reproisar.jobs import verify
+
+    runs, manifest = swept
+    listed = io.read_manifest(manifest)
+    assert sorted(listed) == ["a", "b"] and listed["a"]["folder"] == str(runs["a"][0])
+    assert listed["b"]["recording"] == str(runs["b"][1]) and listed["b"]["recording_bytes"] > 0
+    assert verify.manifest_problem(manifest, [d for d, _ in runs.values()]) is None
+    assert not verify.stale_manifests({str(manifest): [str(d) for d, _ in runs.values()]})
+
+
+@pytest.mark.parametrize("damage, needle", [
+    ("swap_recordings", "recording"),  # each still reads back as a recording; not the one the manifest records
+    ("delete_run", "summary.json is missing"),
+    ("rewrite_summary", "summary.json is missing or not the one"),
+    ("edit_manifest", "edited"),
+    ("other_sweep", "lists other runs"),
+])
+def test_a_stale_manifest_is_deleted_with_what_was_built_from_it(swept, tmp_path, damage, needle):
+    """The manifest is a sweep job's one declared output: when it no longer says what its runs hold, the guard
+    deletes it (so that Snakemake reruns the job) and the first consumer's output (Snakemake would not rebuild a
+    missing intermediate file under an up-to-date one)."""
+    from reproisar.jobs import verify
+
+    runs, manifest = swept
+    folders = [str(d) for d, _ in runs.values()]
+    if damage == "swap_recordings":
+        a, b = runs["a"][1], runs["b"][1]
+        data = a.read_bytes()
+        a.write_bytes(b.read_bytes())
+        b.write_bytes(data)
+    elif damage == "delete_run":
+        shutil.rmtree(runs["b"][0])
+    elif damage == "rewrite_summary":  # a valid summary, but not the one listed (another run's, moved in)
+        s = io.read_summary(runs["a"][0] / "summary.json")
+        s["run_id"] = "moved"
+        s[io.SELF_KEY] = io.summary_checksum(s)
+        (runs["a"][0] / "summary.json").write_text(__import__("json").dumps(s))
+    elif damage == "edit_manifest":
+        manifest.write_text(manifest.read_text().replace('"a"', '"c"'))
+    else:
+        folders = folders[:1]
+    downstream = tmp_path / "check.txt"
+    downstream.write_text("built\n")
+    plans = verify.stale_manifests({str(manifest): folders}, downstream=downstream)
+    assert [p.target for p in plans] == [str(manifest), str(downstream)] and needle in plans[0].problem
+    lines = verify.apply_rebuilds(plans, dry_run=True, out=__import__("io").StringIO())
+    assert manifest.exists() and downstream.exists() and len(lines) == 2  # -n deletes nothing
+    verify.apply_rebuilds(plans, dry_run=False, out=__import__("io").StringIO())
+    assert not manifest.exists() and not io.checksum_path(manifest).exists() and not downstream.exists()
+
+
+def test_a_manifest_of_a_rebuilt_run_or_a_missing_one_invalidates_downstream(swept, tmp_path):
+    from reproisar.jobs import verify
+
+    runs, manifest = swept
+    folders = [str(d) for d, _ in runs.values()]
+    downstream = tmp_path / "check.txt"
+    downstream.write_text("built\n")
+    plans = verify.stale_manifests({str(manifest): folders}, rebuilt=[folders[1]], downstream=downstream)
+    assert [p.target for p in plans] == [str(manifest), str(downstream)] and "is rebuilt" in plans[0].problem
+    manifest.unlink()
+    plans = verify.stale_manifests({str(manifest): folders}, downstream=downstream)
+    assert [p.target for p in plans] == [str(downstream)]
+    assert verify.stale_manifests({str(manifest): folders}, downstream=tmp_path / "never_built") == []
+
+
+def test_a_manifest_is_not_written_over_a_run_that_does_not_read_back(swept, tmp_path):
+    from reproisar.jobs import verify
+
+    runs, _ = swept
+    runs["b"][1].write_bytes(b"")  # 0 bytes: `rerun rrd verify` would accept it
+    with pytest.raises(io.RunOutputError):
+        verify.write_manifest(runs, tmp_path / "new.json")
+    assert not (tmp_path / "new.json").exists()

@@ -264,7 +264,9 @@ def test_the_in_process_judge_classifies_as_the_workflow_s_jobs(tmp_path):
     for rid, rec in solve_runs(cfg, ensemble.claim_run_ids(cfg)).items():  # the documented start: the ao section's
         io.write_run(rec, tmp_path / "runs" / rid)
     roots = {s.name: tmp_path / "starts" / s.name for s in ens.others}
-    solve_starts(cfg, ensemble.claim_run_ids(cfg), roots, tmp_path / "solve.log")
+    solve_starts(cfg, ensemble.claim_run_ids(cfg), roots, tmp_path / "starts.json", tmp_path / "solve.log")
+    assert sorted(io.read_manifest(tmp_path / "starts.json")) == sorted(  # every run listed, under its start
+        f"{s}/{r}" for s in roots for r in ensemble.claim_run_ids(cfg))
     files = ensemble_job.make_ensemble(cfg, tmp_path / "runs", roots, tmp_path / "e.csv", tmp_path / "r.csv",
                             tmp_path / "e.rrd", tmp_path / "e.log")
     classes_in_process, runs = judge_ensemble(cfg)

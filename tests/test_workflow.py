@@ -30,6 +30,8 @@ pytestmark = pytest.mark.workflow  # every test here runs Snakemake
 TINY = REPO / "tests" / "data" / "tiny_config.yaml"
 #: where the link-budget set's run folders and recordings go (the layout of reproisar.study.scenario_sets.roots)
 RUNS, RECS = Path(S.roots("link_budget")["runs"]), Path(S.roots("link_budget")["recordings"])
+#: the manifest of the link-budget set's default sweep (rule ao_runs's output for it)
+SWEEP_DEFAULT = f"{S.roots('link_budget')['sweeps']}/default.json"
 
 
 @pytest.fixture(scope="session")
@@ -186,7 +188,7 @@ def test_changing_a_config_value_reruns_what_depends_on_it(built, tmp_path):
     out = snakemake(built, "-n", "--nolock", config=changed)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-2000:]
-    assert "ao_runs_link_budget_default" in text and "Nothing to be done" not in text
+    assert "rule ao_runs:" in text and SWEEP_DEFAULT in text and "Nothing to be done" not in text
 
 
 @pytest.mark.parametrize("old,new,name", [
@@ -233,7 +235,7 @@ def test_a_truncated_run_output_is_detected_and_rebuilt(copy_of_built):
     out = _rerun_log(work)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-3000:]
-    assert "rebuilding results/link_budget/runs/default" in text and "ao_runs_link_budget_default" in text
+    assert "rebuilding results/link_budget/runs/default" in text and "rule ao_runs:" in text and SWEEP_DEFAULT in text
     assert io.verify_run(slots.parent)["files"]["slots.csv"]["rows"] == len(pd.read_csv(slots)) > 0
     assert "Nothing to be done" in (lambda o: o.stdout + o.stderr)(snakemake(work, "-n", CHECK))
 
@@ -241,13 +243,17 @@ def test_a_truncated_run_output_is_detected_and_rebuilt(copy_of_built):
 def test_deleted_outputs_and_an_empty_recording_are_rebuilt(copy_of_built):
     work = copy_of_built
     cfg = C.load_config(TINY)
+    sweeps = C.run_batches(cfg)
     rid = [r for r in C.all_run_ids(cfg) if r != "default"][0]
+    other = next(b for b, ids in sweeps.items() if b != "default" and rid not in ids)  # a third sweep
     (work / RUNS / rid / "history.csv").unlink()
     (work / RECS / "default.rrd").write_bytes(b"")  # 0 bytes: `rerun rrd verify` would accept it
+    (work / RECS / f"{sweeps[other][0]}.rrd").unlink()  # no declared output: its sweep's manifest names it
     out = _rerun_log(work)
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-3000:]
     assert "rebuilding results/link_budget/runs/default" in text
+    assert f"rebuilding {S.roots('link_budget')['sweeps']}/{other}.json" in text
     assert not verify.check_outputs(
         [work / RUNS / r for r in C.all_run_ids(cfg)],
         {str(work / RUNS / r): work / RECS / f"{r}.rrd" for r in C.all_run_ids(cfg)})
@@ -273,7 +279,7 @@ def test_the_dag_runs_through_a_cluster_executor(tmp_path):
     cfg.write_text(TINY.read_text())
     submit = REPO / "workflow" / "profiles" / "local-cluster" / "submit.sh"
     # one scenario set's runs, tables, figures, verdicts and certified gaps
-    targets = [S.roots("link_budget")[k] for k in ("claims", "certificates")] + [f"{RECS}/default.rrd",
+    targets = [S.roots("link_budget")[k] for k in ("claims", "certificates")] + [SWEEP_DEFAULT,
                                                                                 "figures/link_budget/fig2_haps_orbit.png"]
     out = snakemake(tmp_path, "--executor", "cluster-generic", "--cluster-generic-submit-cmd", str(submit),
                     "--jobs", "4", "--latency-wait", "5", "--seconds-between-status-checks", "1", *targets,
@@ -281,7 +287,7 @@ def test_the_dag_runs_through_a_cluster_executor(tmp_path):
     text = out.stdout + out.stderr
     assert out.returncode == 0, text[-3000:]
     submitted = sorted(p.name for p in (tmp_path / "logs" / "cluster").glob("snakejob.*.sh.out"))
-    assert sum(n.startswith("snakejob.ao_runs_") for n in submitted) == len(C.run_batches(C.load_config(cfg)))
+    assert sum(n.startswith("snakejob.ao_runs.") for n in submitted) == len(C.run_batches(C.load_config(cfg)))
     assert sum(n.startswith("snakejob.figures.") for n in submitted) == 1
     runs = [tmp_path / RUNS / r for r in C.all_run_ids(C.load_config(cfg))]
     assert not verify.check_outputs(runs, {str(d): tmp_path / RECS / f"{d.name}.rrd" for d in runs})

@@ -36,13 +36,15 @@ rule multistart_table:
     input:
         lib("multistart_table.py"),
         points=expand("results/beyond/multistart/{run_id}.csv", run_id=MULTISTART_IDS),
-        summaries=expand(f"{LB['runs']}/{{run_id}}/summary.json", run_id=MULTISTART_IDS),
+        runs=sweep_manifests(S.LINK_BUDGET, MULTISTART_IDS),
     output:
         "results/beyond/multistart.csv",
     log:
         "logs/multistart_table.log",
     benchmark:
         "results/benchmarks/multistart_table.tsv"
+    params:
+        run_dirs=[f"{LB['runs']}/{r}" for r in MULTISTART_IDS],
     script:
         "../scripts/multistart_table.py"
 

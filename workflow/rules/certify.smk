@@ -15,5 +15,6 @@ rule certify:
         "results/benchmarks/certify/{scenario_set}.tsv"
     params:
         cfg=set_job_config("scenario", "figures", "ao"),
+        run_root=lambda w: ROOTS[w.scenario_set]["runs"],
     script:
         "../scripts/certify.py"

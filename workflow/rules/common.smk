@@ -79,6 +79,8 @@ P = S.roots("{scenario_set}")
 RUN_IDS = {s: C.all_run_ids(SET_CFG[s]) for s in SETS}
 #: scenario set -> sweep -> its run ids (one AO job per sweep, workflow/rules/runs.smk)
 BATCHES = {s: C.run_batches(SET_CFG[s]) for s in SETS}
+#: scenario set -> run id -> its sweep (whose job writes the run, and whose manifest lists it)
+SWEEP_OF = {s: {r: b for b, ids in BATCHES[s].items() for r in ids} for s in SETS}
 #: scenario set -> the runs whose bistatic SAR images are formed (the default run and Fig. 4's)
 IMAGED = {s: C.imaged_run_ids(SET_CFG[s]) for s in SETS}
 ERRATA = CFG["errata_variants"]
@@ -100,6 +102,7 @@ wildcard_constraints:
     run_id=r"[^/]+",
     step=r"\d+",
     batch=r"\d+",
+    sweep="|".join(sorted({b for s in SETS for b in BATCHES[s]})),
     round=r"\d+",
     job=r"\d+",
 
@@ -172,8 +175,26 @@ CAPTIONS = write_captions(Path(".snakemake") / "report_captions", write=not DRYR
 
 
 def run_files(run_ids, root):
-    """Every file of the given runs under ``root``."""
+    """Every file of the given runs under ``root`` (the errata's, which one job writes as declared outputs)."""
     return [f"{root}/{r}/{f}" for r in run_ids for f in RUN_FILES]
+
+
+def sweep_manifests(s, run_ids):
+    """The manifests of the sweeps of set ``s`` that write ``run_ids`` (rule ao_runs's outputs, in sweep order):
+    what a rule reading those runs takes as its input, since a sweep's job declares its manifest alone."""
+    sweeps = {SWEEP_OF[s][r] for r in run_ids}
+    return [f"{ROOTS[s]['sweeps']}/{b}.json" for b in BATCHES[s] if b in sweeps]
+
+
+def run_manifest(run_id):
+    """An input function: the manifest of the sweep of the rule's set that writes run ``run_id`` (a run id, or
+    None for the rule's ``{run_id}`` wildcard)."""
+    return lambda w: sweep_manifests(w.scenario_set, [run_id or w.run_id])
+
+
+def run_dir(run_id):
+    """A param function: the folder of run ``run_id`` of the rule's set (None: the ``{run_id}`` wildcard's)."""
+    return lambda w: f"{ROOTS[w.scenario_set]['runs']}/{run_id or w.run_id}"
 
 
 def job_config(*sections, scenario_set=None, **narrowed):
@@ -196,18 +217,20 @@ def table_runs(s):
 
 
 def table_inputs(wildcards):
-    """The run files and recordings the tables of one set aggregate."""
-    s, r = wildcards.scenario_set, ROOTS[wildcards.scenario_set]
-    return {
-        "runs": run_files(table_runs(s), r["runs"]),
-        "recordings": [f"{r['recordings']}/{rid}.rrd" for rid in table_runs(s)],
-    }
+    """The manifests of the runs the tables of one set aggregate (each run's files and recording)."""
+    return {"runs": sweep_manifests(wildcards.scenario_set, table_runs(wildcards.scenario_set))}
+
+
+def table_recordings(wildcards):
+    """The recordings of the runs the tables of one set aggregate (a param: the tables job reads each back)."""
+    r = ROOTS[wildcards.scenario_set]
+    return [f"{r['recordings']}/{rid}.rrd" for rid in table_runs(wildcards.scenario_set)]
 
 
 def certify_inputs(wildcards):
-    """The run files of the sweep points one set certifies (Figs. 5-6)."""
+    """The manifests of the sweep points one set certifies (Figs. 5-6)."""
     s = wildcards.scenario_set
-    return run_files(sorted({rid for _, rid in certified_points(SET_CFG[s])}), ROOTS[s]["runs"])
+    return sweep_manifests(s, sorted({rid for _, rid in certified_points(SET_CFG[s])}))
 
 
 def start_root(s, start):
@@ -216,18 +239,16 @@ def start_root(s, start):
 
 
 def ensemble_inputs(wildcards):
-    """The run files of one set from every start of the ensemble (the documented start's are the set's own runs)."""
+    """The manifests of one set's runs from every start of the ensemble (the documented start's are the set's own
+    runs)."""
     s = wildcards.scenario_set
-    return {
-        "documented": run_files(CLAIM_RUNS[s], ROOTS[s]["runs"]),
-        "starts": [f for st in ENSEMBLE.others for f in run_files(CLAIM_RUNS[s], start_root(s, st.name))],
-    }
+    return {"documented": sweep_manifests(s, CLAIM_RUNS[s]), "starts": ROOTS[s]["starts_manifest"]}
 
 
 def fading_inputs(wildcards):
-    """The run files of the designs one set's fading study reads."""
+    """The manifests of the designs one set's fading study reads."""
     s = wildcards.scenario_set
-    return run_files(FADING_RUNS[s], ROOTS[s]["runs"])
+    return sweep_manifests(s, FADING_RUNS[s])
 
 
 def future_work_tables(part, scenario_set):
@@ -263,7 +284,8 @@ def set_targets(s):
     return (
         expand(f"{r['figures']}/{{fig}}.{{ext}}", fig=FIGURES, ext=("png", "pdf"))
         + expand(f"{r['tables']}/{{table}}.csv", table=TABLES)
-        + expand(f"{r['recordings']}/{{run_id}}.rrd", run_id=RUN_IDS[s])
+        + sweep_manifests(s, RUN_IDS[s])
+        + [r["starts_manifest"]]
         + [r["check"], r["claims"], r["certificates"], f"{r['tables']}/imaging.csv"]
         + expand(f"{r['figures']}/imaging.{{ext}}", ext=("png", "pdf"))
         + expand(f"{r['recordings']}/imaging/{{run_id}}.rrd", run_id=IMAGED[s])

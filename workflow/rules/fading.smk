@@ -49,7 +49,7 @@ rule fade_margin:
     as a margin on the user's channel gain, against the nominal design (price and gain, judged at the resolution)."""
     input:
         lib("fade_margin.py"),
-        files=[f"{P['runs']}/default/{f}" for f in RUN_FILES],
+        files=run_manifest("default"),
     output:
         "results/{scenario_set}/fade_margin.csv",
     log:

@@ -6,7 +6,7 @@ rule imaging:
     """Form and measure the images of one run's first, middle and last CPI; its rows, images and recording."""
     input:
         lib("imaging_run.py"),
-        files=[f"{P['runs']}/{{run_id}}/{f}" for f in RUN_FILES],
+        files=run_manifest(None),
     output:
         table=f"{P['imaging']}/{{run_id}}.csv",
         images=f"{P['imaging']}/{{run_id}}.npz",
@@ -17,6 +17,7 @@ rule imaging:
         "results/benchmarks/imaging/{scenario_set}/{run_id}.tsv"
     params:
         imaging=CFG["imaging"],
+        run_dir=run_dir(None),
     script:
         "../scripts/imaging_run.py"
 

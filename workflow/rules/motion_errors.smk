@@ -7,7 +7,7 @@ rule motion_errors:
     the planned ones, for every error rms, kind, platform and draw of the config's motion_errors."""
     input:
         lib("motion_errors.py"),
-        files=[f"{P['runs']}/default/{f}" for f in RUN_FILES],
+        files=run_manifest("default"),
     output:
         table="results/{scenario_set}/motion_errors.csv",
         tolerances="results/{scenario_set}/motion_tolerances.csv",
@@ -18,6 +18,7 @@ rule motion_errors:
     params:
         imaging=CFG["imaging"],
         motion=CFG["motion_errors"],
+        run_dir=run_dir("default"),
     script:
         "../scripts/motion_errors.py"
 

@@ -30,7 +30,7 @@ rule rain_margin:
     each site's P.618 rain at 0.1 % and 0.01 %, verified and certified, against the nominal design under the series."""
     input:
         lib("rain_margin.py"),
-        files=[f"{P['runs']}/default/{f}" for f in RUN_FILES],
+        files=run_manifest("default"),
     output:
         "results/{scenario_set}/rain_margin.csv",
     log:

@@ -8,7 +8,7 @@ rule robust:
     on the exact worst case and at sampled positions, certified, and the most robust one imaged."""
     input:
         lib("robust.py"),
-        files=[f"{P['runs']}/default/{f}" for f in RUN_FILES],
+        files=run_manifest("default"),
     output:
         table="results/{scenario_set}/robust.csv",
         image="results/{scenario_set}/robust_motion_errors.csv",

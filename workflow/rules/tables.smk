@@ -12,6 +12,8 @@ rule tables:
         "results/benchmarks/tables/{scenario_set}.tsv"
     params:
         cfg=set_job_config("scenario", "figures"),
+        run_root=lambda w: ROOTS[w.scenario_set]["runs"],
+        recordings=table_recordings,
     script:
         "../scripts/tables.py"
 

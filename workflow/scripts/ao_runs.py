@@ -3,4 +3,4 @@ from reproisar.jobs import runs
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 runs.run_batch(dict(sm.params.cfg), sm.params.run_ids, sm.params.run_dirs,
-               sm.output.recordings, sm.log[0])
+               sm.params.recordings, sm.output.manifest, sm.log[0])

@@ -5,5 +5,5 @@ from reproisar.jobs import certify
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    certify.certify_set(dict(sm.params.cfg), Path(sm.input.runs[0]).parents[1],
+    certify.certify_set(dict(sm.params.cfg), Path(sm.params.run_root),
                         sm.output[0], log)

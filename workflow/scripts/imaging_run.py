@@ -5,5 +5,5 @@ from reproisar.jobs import imaging
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
-    imaging.image_one_run(Path(sm.input.files[0]).parent, sm.params.imaging, sm.output.table, sm.output.images,
+    imaging.image_one_run(Path(sm.params.run_dir), sm.params.imaging, sm.output.table, sm.output.images,
                           sm.output.recording, log)

@@ -4,5 +4,5 @@ from pathlib import Path
 from reproisar.jobs import motion_errors
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-motion_errors.make_motion_errors(Path(sm.input.files[0]).parent, sm.params.imaging, sm.params.motion,
+motion_errors.make_motion_errors(Path(sm.params.run_dir), sm.params.imaging, sm.params.motion,
                                  sm.output.table, sm.output.tolerances, sm.log[0])

@@ -2,4 +2,5 @@
 from reproisar.jobs import start_runs
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-start_runs.solve_starts(dict(sm.params.cfg), sm.params.run_ids, dict(sm.params.start_roots), sm.log[0])
+start_runs.solve_starts(dict(sm.params.cfg), sm.params.run_ids, dict(sm.params.start_roots), sm.output.manifest,
+                        sm.log[0])

@@ -82,6 +82,8 @@ def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str
 
     - a run folder (of each set, and of the ``errata`` variants) whose files disagree with the checksums in its
       summary.json, or whose recording does not read back (the start ensemble's runs too, without recordings);
+    - an AO job's manifest (a sweep's, the start ensemble's) that one of those runs invalidates, or that no longer
+      says what its runs hold (:func:`~reproisar.jobs.verify.stale_manifests`): the job's one declared output;
     - a run's images: an edited or partial image file or a swapped recording reruns that run's imaging;
     - an edited table (its checksum, written beside it, differs), in every folder of ``results`` that holds a
       table, the run folders aside;
@@ -109,21 +111,28 @@ def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str
         check_map_sets(records[0], map_sets, map_seed)
     plans = []
     for s, cfg in set_cfgs.items():
-        roots, ids = S.roots(s), C.all_run_ids(cfg)
-        sweep_of = {r: sweep for sweep, rs in C.run_batches(cfg).items() for r in rs}
-        writes = {f"{roots['runs']}/{r}": [*(f"{roots['runs']}/{q}" for q in C.run_batches(cfg)[sweep_of[r]]),
-                                           roots["runs"], roots["recordings"]] for r in ids if r in sweep_of}
-        plans += verify.corrupt_runs([f"{roots['runs']}/{r}" for r in ids],
-                                {f"{roots['runs']}/{r}": f"{roots['recordings']}/{r}.rrd" for r in ids},
-                                downstream=roots["check"], writes=writes)
+        roots, ids, sweeps = S.roots(s), C.all_run_ids(cfg), C.run_batches(cfg)
+        sweep_of = {r: sweep for sweep, rs in sweeps.items() for r in rs}
+        writes = {f"{roots['runs']}/{r}": [*(f"{roots['runs']}/{q}" for q in sweeps[sweep_of[r]]),
+                                           roots["runs"], roots["recordings"], roots["sweeps"]] for r in ids}
+        bad = verify.corrupt_runs([f"{roots['runs']}/{r}" for r in ids],
+                                  {f"{roots['runs']}/{r}": f"{roots['recordings']}/{r}.rrd" for r in ids},
+                                  downstream=roots["check"], writes=writes)
+        manifests = {f"{roots['sweeps']}/{sweep}.json": [f"{roots['runs']}/{r}" for r in rs]
+                     for sweep, rs in sweeps.items()}
+        plans += bad + verify.stale_manifests(manifests, [p.target for p in bad],
+                                              None if any(p.target == roots["check"] for p in bad) else roots["check"])
         if cfg.get("start_ensemble"):  # the ensemble's runs: one job per set writes every other start's
             from ..study.start_ensemble import claim_run_ids
             from ..study.start_settings import ensemble_settings
 
             folders = [f"{roots['starts']}/{st.name}" for st in ensemble_settings(cfg).others]
             dirs = [f"{f}/{r}" for f in folders for r in claim_run_ids(cfg)]
-            plans += verify.corrupt_runs(dirs, downstream=roots["ensemble"],
-                                         writes={d: [*dirs, *folders, roots["starts"]] for d in dirs})
+            bad = verify.corrupt_runs(dirs, downstream=roots["ensemble"],
+                                      writes={d: [*dirs, *folders, roots["starts"]] for d in dirs})
+            plans += bad + verify.stale_manifests(
+                {roots["starts_manifest"]: dirs}, [p.target for p in bad],
+                None if any(p.target == roots["ensemble"] for p in bad) else roots["ensemble"])
     if errata:  # the errata runs: one job writes them, their recordings and their table
         runs = [f"{results}/errata/runs/{v}" for v in errata]
         plans += verify.corrupt_runs(runs, {d: f"recordings/errata/{Path(d).name}.rrd" for d in runs},

@@ -12,6 +12,7 @@ from ..solve.ao import AOOptions, AOResult, IterationRecord, run_ao
 from ..study import config as C
 from ..study.errata import table_errata
 from ..study.run_extras import record_of
+from . import verify
 
 
 def progress_printer(stream=None, prefix: str = "") -> Callable[[IterationRecord], None]:
@@ -50,10 +51,11 @@ def run_scenario(scn: Scenario, options: AOOptions, outdir: str | Path, recordin
 
 
 def run_batch(cfg: Mapping[str, Any], run_ids: Sequence[str], run_dirs: Sequence, recording_paths: Sequence,
-              log_path) -> None:
+              manifest_path, log_path) -> None:
     """Run each of ``run_ids`` of a scenario set's config (one batch of :func:`reproisar.study.config.run_batches`)
     into its ``run_dirs`` entry (its four files) and its ``recording_paths`` entry, one after another in this
-    process; every run's lines in ``log_path`` start with its id."""
+    process, then write the sweep's manifest ``manifest_path`` (every run verified and read back:
+    :func:`reproisar.jobs.verify.write_manifest`); every run's lines in ``log_path`` start with its id."""
     known = C.all_run_ids(cfg)
     bad = [r for r in run_ids if r not in known]
     if bad:
@@ -61,6 +63,7 @@ def run_batch(cfg: Mapping[str, Any], run_ids: Sequence[str], run_dirs: Sequence
     with open(log_path, "w") as log:
         for rid, run_dir, rec in zip(run_ids, run_dirs, recording_paths, strict=True):
             run_scenario(C.scenario_for(cfg, rid), C.ao_options(cfg), run_dir, rec, rid, log)
+    verify.write_manifest({rid: (d, rec) for rid, d, rec in zip(run_ids, run_dirs, recording_paths)}, manifest_path)
 
 
 def run_errata(cfg: Mapping[str, Any], variants: Sequence[str], run_root, recording_root, table_csv,

@@ -10,12 +10,15 @@ from typing import Any, Mapping, Sequence
 from ..output import io
 from ..study.solving import solve_runs
 from ..study.start_settings import at_start, ensemble_settings
+from . import verify
 
 
-def solve_starts(cfg: Mapping[str, Any], run_ids: Sequence[str], start_roots: Mapping[str, Any], log_path) -> None:
+def solve_starts(cfg: Mapping[str, Any], run_ids: Sequence[str], start_roots: Mapping[str, Any], manifest_path,
+                 log_path) -> None:
     """Every run of ``run_ids`` (the runs of the claims' tables of the set ``cfg``) solved from each start of
-    ``start_roots`` (start name → its run root) into ``<root>/<run id>/`` (the four files of a run, verified when
-    read); one line per run in ``log_path``."""
+    ``start_roots`` (start name → its run root) into ``<root>/<run id>/`` (the four files of a run), then the job's
+    manifest ``manifest_path`` (every run verified, keyed ``<start>/<run id>``:
+    :func:`reproisar.jobs.verify.write_manifest`); one line per run in ``log_path``."""
     ens = ensemble_settings(cfg)
     with open(log_path, "w") as log:
         for name, root in start_roots.items():
@@ -25,3 +28,5 @@ def solve_starts(cfg: Mapping[str, Any], run_ids: Sequence[str], start_roots: Ma
                 io.write_run(rec, Path(root) / rid)
                 print(f"  {rid}: {rec.summary['status']}, sum rate {rec.summary.get('sum_rate_bps')}, "
                       f"{rec.summary.get('iterations')} iterations", file=log, flush=True)
+    verify.write_manifest({f"{name}/{rid}": (Path(root) / rid, None) for name, root in start_roots.items()
+                           for rid in run_ids}, manifest_path)

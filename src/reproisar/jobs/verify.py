@@ -152,6 +152,85 @@ def corrupt_runs(run_dirs: Iterable, recordings: Mapping[str, Any] | None = None
     return plans
 
 
+def write_manifest(runs: Mapping[str, tuple[Any, Any]], path) -> None:
+    """Verify every run of ``runs`` (run id -> (its folder, its recording or None): the files its summary.json
+    records, and the recording read back with the run's slots) and write the job's manifest
+    (:func:`reproisar.output.io.write_manifest`); :class:`~reproisar.output.io.RunOutputError` naming the first
+    problem, and no manifest, if any run is not as written."""
+    entries = {}
+    for rid, (folder, rec) in runs.items():
+        s, bad = _file_problems(Path(folder), rec)
+        if bad or s is None:
+            raise io.RunOutputError(bad[0] if bad else f"{folder}: unreadable")
+        entry = {"folder": str(folder), "summary_sha256": s[io.SELF_KEY]}
+        if rec is not None:
+            size, digest = checked.file_digest(rec)
+            entry.update(recording=str(rec), recording_bytes=size, recording_sha256=digest)
+        entries[rid] = entry
+    io.write_manifest(entries, path)
+
+
+def manifest_problem(path, folders: Sequence) -> str | None:
+    """Why the manifest ``path`` no longer says what its runs hold, or None: unreadable or edited, not listing
+    exactly the run ``folders`` its job writes, or a run whose summary.json (its checksum) or recording differs
+    from the one the manifest recorded (rewritten by hand or by another job, swapped, deleted). The run's other
+    files are checked against its summary.json by :func:`corrupt_runs`."""
+    try:
+        runs = io.read_manifest(path)
+    except io.RunOutputError as exc:
+        return str(exc)
+    except OSError as exc:
+        return f"{path}: cannot be read ({exc.strerror or exc})"
+    listed = sorted(e["folder"] for e in runs.values())
+    if listed != sorted(map(str, folders)):
+        return f"{path}: lists other runs than its job writes (the config changed its sweep)"
+    for rid, e in runs.items():
+        summary = Path(e["folder"]) / "summary.json"
+        try:
+            own = io.read_summary(summary).get(io.SELF_KEY) if summary.is_file() else None
+        except (OSError, ValueError, UnicodeDecodeError, AttributeError, RecursionError):
+            own = None
+        if own != e["summary_sha256"]:
+            return f"{path}: run {rid}'s summary.json is missing or not the one this manifest records"
+        if "recording" in e:
+            rec = Path(e["recording"])
+            try:
+                size, digest = checked.file_digest(rec) if rec.is_file() else (None, None)
+            except OSError:
+                size, digest = None, None
+            if (size, digest) != (e.get("recording_bytes"), e.get("recording_sha256")):
+                return f"{path}: run {rid}'s recording {rec} is missing or not the one this manifest records"
+    return None
+
+
+def stale_manifests(manifests: Mapping[str, Sequence], rebuilt: Iterable[str] = (),
+                    downstream: str | Path | None = None) -> list[Rebuild]:
+    """A plan per manifest of ``manifests`` (path -> the run folders its job writes) that is stale: one of its
+    runs is ``rebuilt`` (a plan of :func:`corrupt_runs`), or :func:`manifest_problem`. The manifest is each job's
+    one declared output, so deleting it is what makes Snakemake rerun the job. A manifest missing (or deleted
+    here) while ``downstream`` (its first consumer's output) exists deletes ``downstream`` too: Snakemake does not
+    rebuild a missing intermediate file while what was built from it is up to date."""
+    rebuilt, plans = set(map(str, rebuilt)), []
+    for path, folders in manifests.items():
+        writes = (Path(path).parent, *(Path(f) for f in folders), *(Path(f).parent for f in folders))
+        hit = sorted(set(map(str, folders)) & rebuilt)
+        if not Path(path).exists():
+            missing = True
+        elif hit:
+            plans.append(Rebuild(str(path), f"its run {hit[0]} is rebuilt", (Path(path), checked.checksum_path(path)),
+                                 writes))
+            missing = True
+        else:
+            bad = manifest_problem(path, folders)
+            if bad:
+                plans.append(Rebuild(str(path), bad, (Path(path), checked.checksum_path(path)), writes))
+            missing = bad is not None
+        if missing and downstream is not None and Path(downstream).exists() and not any(
+                p.target == str(downstream) for p in plans):
+            plans.append(Rebuild(str(downstream), f"built from a manifest rebuilt ({path})", (Path(downstream),)))
+    return plans
+
+
 def invalidate_corrupt_runs(run_dirs: Iterable, recordings: Mapping[str, Any] | None = None, out=None,
                             dry_run: bool = False, downstream: str | Path | None = None) -> list[str]:
     """Make this ``snakemake`` invocation rebuild every run folder that is missing, partial, edited, or whose

@@ -154,6 +154,38 @@ def write_table(df: pd.DataFrame, path: str | Path, checksum: bool = True) -> pd
     return df
 
 
+#: what a manifest records of each run: its folder and summary.json's own checksum (which pins the run's other
+#: files), and, for a run with a recording, the recording's path, size and SHA-256
+MANIFEST_KEYS = ("folder", "summary_sha256")
+MANIFEST_RECORDING_KEYS = ("recording", "recording_bytes", "recording_sha256")
+
+
+def write_manifest(entries: dict[str, dict[str, Any]], path: str | Path) -> None:
+    """Write the manifest of one AO job (one sweep's runs, or one set's runs from the ensemble's other starts):
+    run id -> :data:`MANIFEST_KEYS` (and :data:`MANIFEST_RECORDING_KEYS`), as JSON with its SHA-256 beside it.
+    The job's one declared output: the workflow's rule is written once over wildcards, and the guard checks every
+    run it lists (:func:`reproisar.jobs.verify.manifest_problem`)."""
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    write_with_checksum(path, (json.dumps({"runs": entries}, sort_keys=True, indent=1) + "\n").encode())
+
+
+def read_manifest(path: str | Path) -> dict[str, dict[str, Any]]:
+    """A manifest written by :func:`write_manifest` (run id -> what it records of the run), after checking its
+    checksum and its form; :class:`RunOutputError` names the file."""
+    bad = file_problem(path)
+    if bad:
+        raise RunOutputError(f"{bad}; rerun the job that writes it")
+    try:
+        runs = json.loads(Path(path).read_text(encoding="utf-8"))["runs"]
+        ok = isinstance(runs, dict) and all(
+            isinstance(e, dict) and all(isinstance(e.get(k), str) for k in MANIFEST_KEYS) for e in runs.values())
+    except (ValueError, UnicodeDecodeError, KeyError, TypeError, RecursionError):
+        ok = False
+    if not ok:
+        raise RunOutputError(f"{path}: not a manifest this project writes (malformed); rerun the job that writes it")
+    return runs
+
+
 def table_problem(path: str | Path) -> str | None:
     """Why a table written by :func:`write_table` cannot be used (missing, edited), or None
     (:func:`reproisar.output.checked.file_problem`)."""

@@ -25,7 +25,8 @@ RESERVED = frozenset({"beyond", "maps", "errata", "benchmarks", "runs", "report"
 
 def roots(name: str) -> dict[str, str]:
     """Where a set's outputs go, the same layout for every set: ``results/<set>/`` (run folders, tables,
-    verdicts, check, certified gaps), ``figures/<set>/`` and ``recordings/<set>/``. With ``name =
+    verdicts, check, certified gaps; the manifests of the AO jobs, ``sweeps/<sweep>.json`` and ``starts.json``, each
+    listing the runs its job wrote), ``figures/<set>/`` and ``recordings/<set>/``. With ``name =
     "{scenario_set}"`` these are the workflow's path patterns."""
     base = f"results/{name}"
     return {"runs": f"{base}/runs", "tables": f"{base}/tables", "figures": f"figures/{name}",
@@ -33,7 +34,7 @@ def roots(name: str) -> dict[str, str]:
             "check": f"{base}/check.txt", "certificates": f"{base}/certificates.csv",
             "imaging": f"{base}/imaging", "thresholds": f"{base}/thresholds",
             "ensemble": f"{base}/start_ensemble.csv", "start_runs": f"{base}/start_runs.csv",
-            "starts": f"{base}/starts",
+            "starts": f"{base}/starts", "sweeps": f"{base}/sweeps", "starts_manifest": f"{base}/starts.json",
             "ensemble_recording": f"recordings/{name}/start_ensemble.rrd"}
 
 
