@@ -1,8 +1,11 @@
 """The library is documented the pvlib way: every public function of every module of core/ and solve/ has a
 numpydoc docstring whose Parameters section names every argument, in the signature's order, each with its unit in
-brackets ([-] for an object that carries its own), and a Returns section with its unit."""
+brackets ([-] for an object that carries its own), and a Returns section with its unit. The docstring checked is the
+one a user reads, with the shared entries of :mod:`reproisar.core.docstrings` filled in."""
 
 import ast
+import importlib
+import inspect
 import re
 from pathlib import Path
 
@@ -55,7 +58,8 @@ PHYSICS = {f.name: f for f in public_functions(ROOT / "src" / "reproisar" / "cor
 
 @pytest.mark.parametrize("path, fn", CASES, ids=[f"{p.stem}.{f.name}" for p, f in CASES])
 def test_each_equation_documents_its_parameters_in_order_with_units(path, fn):
-    doc = ast.get_docstring(fn) or ""
+    # the docstring a user reads: shared entries filled in (reproisar.core.docstrings), as help() and Sphinx show it
+    doc = inspect.getdoc(getattr(importlib.import_module(f"reproisar.{path.parent.name}.{path.stem}"), fn.name)) or ""
     assert doc, f"{fn.name}: no docstring"
     a = fn.args
     args = [x.arg for x in a.args + a.kwonlyargs] + ([f"*{a.vararg.arg}"] if a.vararg else []) \
@@ -84,3 +88,12 @@ def test_the_checker_sees_a_missing_parameter_and_a_missing_unit():
     found = entries(section(ast.get_docstring(fn), "Parameters"))
     assert [n for names, _ in found for n in names] == ["a_m"] != ["a_m", "b"]
     assert not UNIT.search(entries(["b : float", "    B."])[0][1])
+
+
+def test_a_shared_entry_is_filled_in_at_its_indentation_and_an_unknown_one_is_refused():
+    from reproisar.core.docstrings import entry, fill, substitute
+
+    doc = substitute("F.\n\n    Parameters\n    ----------\n    %(a)s\n", {"a": entry("a_m", "float", "A [m].")})
+    assert doc == "F.\n\n    Parameters\n    ----------\n    a_m : float\n        A [m].\n"
+    with pytest.raises(KeyError, match="%\\(b\\)s has no entry"):
+        fill({})(type("G", (), {"__doc__": "    %(b)s"}))

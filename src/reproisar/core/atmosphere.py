@@ -41,6 +41,7 @@ import math
 import numpy as np
 
 from .constants import BOLTZMANN_JPK, SPEED_OF_LIGHT_MPS
+from .docstrings import entry, fill
 
 #: the reference temperature of the noise figure [K] (IEEE definition)
 T0_K = 290.0
@@ -84,6 +85,27 @@ _ALPHA_V = ((-0.07771, 0.56727, -0.20238, -48.2991, 48.5833), (2.33840, 0.95545,
 #: (τ = 45°, P.838-3 §1), the HAPs antenna the budget's polarization-mismatch term assumes
 #: (:data:`DETERMINISTIC_LOSSES_DB`)
 BUDGET_POLARIZATION_TILT_RAD = math.pi / 4
+
+
+_FREQ = entry("freq_hz", "float or array", "Carrier frequency f [Hz].")
+_GROUND_ELEVATION = entry("elevation_rad", "float or array",
+                          "Elevation of the transmitter seen from the ground θ [rad].")
+_RAIN_TOP = entry("platform_height_m", "float, optional",
+                  "Height of the transmitter; the rain top is the lower of it and the rain height [m].")
+#: the numpydoc entries several functions of this module share (:mod:`reproisar.core.docstrings`)
+_DOC = {
+    "rain_path": "\n".join((_FREQ, _GROUND_ELEVATION,
+                            entry("rain_rate_mmph", "float, optional",
+                                  "Rain rate R exceeded 0.01 % of an average year [mm/h]."),
+                            entry("rain_height_m", "float, optional", "Rain height h_R above the ground station [m]."),
+                            _RAIN_TOP)),
+    "tilt_rad": entry("tilt_rad", "float or array, optional",
+                      "Polarization tilt angle τ relative to the horizontal [rad]; circular polarization is τ = π/4."),
+    "path_elevation_rad": entry("elevation_rad", "float or array, optional", "Path elevation θ [rad]."),
+    "freq_hz": _FREQ,
+    "ground_elevation_rad": _GROUND_ELEVATION,
+    "rain_top": _RAIN_TOP,
+}
 #: the frequency range of P.838-3 [Hz]
 P838_RANGE_HZ = (1e9, 1000e9)
 
@@ -129,6 +151,7 @@ def _p838(coeffs, freq_hz):
     return sum(aj * np.exp(-(((x - bj) / cj) ** 2)) for aj, bj, cj in zip(a, b, c)) + m * x + c0
 
 
+@fill(_DOC)
 def rain_coefficients(freq_hz, elevation_rad=0.0, tilt_rad=BUDGET_POLARIZATION_TILT_RAD):
     """The power-law coefficients k and α of rain's specific attenuation, ITU-R P.838-3 eqs (2)–(5): k_H, k_V, α_H,
     α_V of Tables 1–4 (eqs 2–3), combined for the path elevation θ and the polarization tilt τ,
@@ -141,12 +164,9 @@ def rain_coefficients(freq_hz, elevation_rad=0.0, tilt_rad=BUDGET_POLARIZATION_T
 
     Parameters
     ----------
-    freq_hz : float or array
-        Carrier frequency f [Hz].
-    elevation_rad : float or array, optional
-        Path elevation θ [rad].
-    tilt_rad : float or array, optional
-        Polarization tilt angle τ relative to the horizontal [rad]; circular polarization is τ = π/4.
+    %(freq_hz)s
+    %(path_elevation_rad)s
+    %(tilt_rad)s
 
     Returns
     -------
@@ -160,6 +180,7 @@ def rain_coefficients(freq_hz, elevation_rad=0.0, tilt_rad=BUDGET_POLARIZATION_T
     return k, (k_h * a_h + k_v * a_v + (k_h * a_h - k_v * a_v) * w) / (2.0 * k)
 
 
+@fill(_DOC)
 def rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph, elevation_rad=0.0,
                                         tilt_rad=BUDGET_POLARIZATION_TILT_RAD):
     """Rain specific attenuation γ_R = k R^α, ITU-R P.838-3 eq (1), with k and α for the path elevation and the
@@ -167,14 +188,11 @@ def rain_specific_attenuation_db_per_km(freq_hz, rain_rate_mmph, elevation_rad=0
 
     Parameters
     ----------
-    freq_hz : float or array
-        Carrier frequency f [Hz].
+    %(freq_hz)s
     rain_rate_mmph : float or array
         Rain rate R [mm/h].
-    elevation_rad : float or array, optional
-        Path elevation θ [rad].
-    tilt_rad : float or array, optional
-        Polarization tilt angle τ relative to the horizontal [rad].
+    %(path_elevation_rad)s
+    %(tilt_rad)s
 
     Returns
     -------
@@ -190,6 +208,7 @@ def _rain_top_km(rain_height_m, platform_height_m):
     return np.minimum(np.asarray(rain_height_m, dtype=float), np.asarray(platform_height_m, dtype=float)) / 1e3
 
 
+@fill(_DOC)
 def rain_attenuation_p618_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_RATE_MMPH,
                              rain_height_m=BUDGET_RAIN_HEIGHT_M, platform_height_m=np.inf, latitude_deg=0.0,
                              tilt_rad=BUDGET_POLARIZATION_TILT_RAD):
@@ -206,20 +225,10 @@ def rain_attenuation_p618_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_
 
     Parameters
     ----------
-    freq_hz : float or array
-        Carrier frequency f [Hz].
-    elevation_rad : float or array
-        Elevation of the transmitter seen from the ground θ [rad].
-    rain_rate_mmph : float, optional
-        Rain rate R exceeded 0.01 % of an average year [mm/h].
-    rain_height_m : float, optional
-        Rain height h_R above the ground station [m].
-    platform_height_m : float, optional
-        Height of the transmitter; the rain top is the lower of it and the rain height [m].
+    %(rain_path)s
     latitude_deg : float, optional
         Latitude φ of the ground station [deg].
-    tilt_rad : float, optional
-        Polarization tilt angle τ relative to the horizontal [rad]; circular polarization is τ = π/4.
+    %(tilt_rad)s
 
     Returns
     -------
@@ -244,6 +253,7 @@ def rain_attenuation_p618_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_
     return gamma * path * v
 
 
+@fill(_DOC)
 def worst_case_rain_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_RATE_MMPH,
                        rain_height_m=BUDGET_RAIN_HEIGHT_M, platform_height_m=np.inf,
                        tilt_rad=BUDGET_POLARIZATION_TILT_RAD):
@@ -254,18 +264,8 @@ def worst_case_rain_db(freq_hz, elevation_rad, rain_rate_mmph=BUDGET_RAIN_RATE_M
 
     Parameters
     ----------
-    freq_hz : float or array
-        Carrier frequency f [Hz].
-    elevation_rad : float or array
-        Elevation of the transmitter seen from the ground θ [rad].
-    rain_rate_mmph : float, optional
-        Rain rate R exceeded 0.01 % of an average year [mm/h].
-    rain_height_m : float, optional
-        Rain height h_R above the ground station [m].
-    platform_height_m : float, optional
-        Height of the transmitter; the rain top is the lower of it and the rain height [m].
-    tilt_rad : float, optional
-        Polarization tilt angle τ relative to the horizontal [rad].
+    %(rain_path)s
+    %(tilt_rad)s
 
     Returns
     -------
@@ -304,6 +304,7 @@ def slant_path_m(elevation_rad, top_height_m, earth_radius_m=EARTH_RADIUS_M):
     return rise / (np.sqrt(rise + (rad * sin_el) ** 2) + rad * sin_el)
 
 
+@fill(_DOC)
 def gas_cloud_allowance_db(elevation_rad, zenith_db=BUDGET_GAS_CLOUD_ZENITH_DB, platform_height_m=np.inf,
                            layer_height_m=GAS_CLOUD_LAYER_HEIGHT_M):
     """The gas (P.676) and cloud (P.840) allowance on the slant path: ``zenith_db`` over a layer of height
@@ -313,8 +314,7 @@ def gas_cloud_allowance_db(elevation_rad, zenith_db=BUDGET_GAS_CLOUD_ZENITH_DB, 
 
     Parameters
     ----------
-    elevation_rad : float or array
-        Elevation of the transmitter seen from the ground θ [rad].
+    %(ground_elevation_rad)s
     zenith_db : float, optional
         The allowance at zenith through the whole layer [dB].
     platform_height_m : float, optional
@@ -348,6 +348,7 @@ P618_MIN_ELEVATION_RAD = math.radians(5.0)
 P618_MAX_FREQ_HZ = 55e9
 
 
+@fill(_DOC)
 def budget_rain_db(freq_hz, elevation_rad, platform_height_m=np.inf):
     """The rain part of the budget: P.618 at 0.01 % (:func:`rain_attenuation_p618_db`) at the elevation and
     frequency clamped to its method's domain, [5°, 90°] and at most :data:`P618_MAX_FREQ_HZ`: at a lower path or a
@@ -356,12 +357,9 @@ def budget_rain_db(freq_hz, elevation_rad, platform_height_m=np.inf):
 
     Parameters
     ----------
-    freq_hz : float or array
-        Carrier frequency f [Hz].
-    elevation_rad : float or array
-        Elevation of the transmitter seen from the ground θ [rad].
-    platform_height_m : float, optional
-        Height of the transmitter; the rain top is the lower of it and the rain height [m].
+    %(freq_hz)s
+    %(ground_elevation_rad)s
+    %(rain_top)s
 
     Returns
     -------
@@ -395,6 +393,7 @@ def budget_ceiling_db(freq_hz):
     return rain + float(gas_cloud_allowance_db(0.0)) + deterministic_loss_db()
 
 
+@fill(_DOC)
 def attenuation_budget_parts_db(wavelength_m, elevation_rad, platform_height_m=np.inf) -> dict[str, float]:
     """The parts of :func:`attenuation_budget_db`, and the P.838 worst case beside them (not in the sum).
 
@@ -404,8 +403,7 @@ def attenuation_budget_parts_db(wavelength_m, elevation_rad, platform_height_m=n
         Carrier wavelength λ [m].
     elevation_rad : float
         Elevation of the transmitter seen from the ground θ [rad].
-    platform_height_m : float, optional
-        Height of the transmitter; the rain top is the lower of it and the rain height [m].
+    %(rain_top)s
 
     Returns
     -------
@@ -422,6 +420,7 @@ def attenuation_budget_parts_db(wavelength_m, elevation_rad, platform_height_m=n
     return parts
 
 
+@fill(_DOC)
 def attenuation_budget_db(wavelength_m, elevation_rad, platform_height_m=np.inf):
     """The largest loss beyond free space on a slant path to the ground: P.618 rain at 0.01 % of an average
     year, plus the gas and cloud allowance, plus the Remark's deterministic losses at their bounds.
@@ -430,10 +429,8 @@ def attenuation_budget_db(wavelength_m, elevation_rad, platform_height_m=np.inf)
     ----------
     wavelength_m : float or array
         Carrier wavelength λ [m].
-    elevation_rad : float or array
-        Elevation of the transmitter seen from the ground θ [rad].
-    platform_height_m : float, optional
-        Height of the transmitter; the rain top is the lower of it and the rain height [m].
+    %(ground_elevation_rad)s
+    %(rain_top)s
 
     Returns
     -------

@@ -6,16 +6,15 @@ from __future__ import annotations
 from typing import Any
 
 from . import atmosphere as atm
+from .docstrings import fill
 from .parameters import SPECS
 
 
+@fill()
 def quantities(self) -> dict[str, dict[str, Any]]:
     """Quantities derived from the scenario ``self``, with formula and unit.
 
-    Parameters
-    ----------
-    self : Scenario
-        The scenario [-].
+    %(scenario_self)s
 
     Returns
     -------
@@ -58,13 +57,11 @@ def quantities(self) -> dict[str, dict[str, Any]]:
     }
 
 
+@fill()
 def table(self) -> str:
     """The parameter table of the scenario ``self`` with provenance, as fixed-width text.
 
-    Parameters
-    ----------
-    self : Scenario
-        The scenario [-].
+    %(scenario_self)s
 
     Returns
     -------

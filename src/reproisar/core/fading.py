@@ -26,6 +26,7 @@ import math
 import numpy as np
 from scipy import integrate, special, stats
 
+from .docstrings import fill
 from .physics import achievable_rate
 
 
@@ -67,38 +68,39 @@ def _power(k):
     return stats.ncx2(2, 2.0 * k, scale=1.0 / (2.0 * (k + 1.0)))
 
 
+#: the entries of the Rician power's distribution functions (:mod:`reproisar.core.docstrings`)
+_DOC = {
+    "power_gain": """\
+Parameters
+----------
+x : float or array
+    Power gain x ≥ 0 [1].
+k : float or array
+    Rician factor K ≥ 0 [1].
+
+Returns
+-------
+numpy.ndarray
+""",
+}
+
+
+@fill(_DOC)
 def rician_power_cdf(x, k):
     """CDF of the unit-mean Rician power |h|²: F(x) = P[X ≤ 2 (K + 1) x], X noncentral χ²(2, 2K).
 
-    Parameters
-    ----------
-    x : float or array
-        Power gain x ≥ 0 [1].
-    k : float or array
-        Rician factor K ≥ 0 [1].
-
-    Returns
-    -------
-    numpy.ndarray
+    %(power_gain)s
         F(x) [1].
     """
     return _power(k).cdf(np.asarray(x, dtype=float))
 
 
+@fill(_DOC)
 def rician_power_sf(x, k):
     """Survival function 1 − F(x) of the unit-mean Rician power |h|² (:func:`rician_power_cdf`), computed directly
     (no cancellation in the tail).
 
-    Parameters
-    ----------
-    x : float or array
-        Power gain x ≥ 0 [1].
-    k : float or array
-        Rician factor K ≥ 0 [1].
-
-    Returns
-    -------
-    numpy.ndarray
+    %(power_gain)s
         1 − F(x) [1].
     """
     return _power(k).sf(np.asarray(x, dtype=float))

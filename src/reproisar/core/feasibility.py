@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import model
+from .docstrings import fill
 from .scenario import Scenario
 
 DEFAULT_TOL = 1e-6
@@ -102,6 +103,24 @@ def _worst(v: np.ndarray) -> tuple[float, int]:
 TOTALS = ("C3", "C9")
 
 
+#: the design (q, V, P, γ) every check of C1–C9 reads (:mod:`reproisar.core.docstrings`)
+_DOC = {
+    "design": """\
+scn : Scenario
+    The scenario [-].
+uav_m : (N, 3) array
+    UAV positions q_n [m].
+speed_mps : (N,) array
+    Speed variables V_n [m/s].
+power_w : (N,) array
+    Transmit powers P_n [W].
+heading_rad : (N,) array, optional
+    Beam headings γ_n [rad]; by default the flight direction of ``uav_m`` (eq 3).
+""",
+}
+
+
+@fill(_DOC)
 def residuals(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, smooth: bool = False
               ) -> dict[str, np.ndarray]:
     """The normalized violation of each constraint C1–C9 of (P1), per slot (C3, C9: one value): ≤ 0 where met.
@@ -111,16 +130,7 @@ def residuals(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, smooth
 
     Parameters
     ----------
-    scn : Scenario
-        The scenario [-].
-    uav_m : (N, 3) array
-        UAV positions q_n [m].
-    speed_mps : (N,) array
-        Speed variables V_n [m/s].
-    power_w : (N,) array
-        Transmit powers P_n [W].
-    heading_rad : (N,) array, optional
-        Beam headings γ_n [rad]; by default the flight direction of ``uav_m`` (eq 3).
+    %(design)s
     smooth : bool, optional
         [-] Write C4 and C6 in forms with the same sign that are smooth where a gradient method needs them:
         C4 as ln(SNR_min / SNR_n) (+inf where SNR_n ≤ 0) instead of the linear ratio, C6 as
@@ -175,6 +185,7 @@ def _report(res: dict[str, np.ndarray], tol: float) -> "FeasibilityReport":
                              {n: None if n in TOTALS else i for n, (_, i) in worst.items()}, tol)
 
 
+@fill(_DOC)
 def check_solution(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, tol: float = DEFAULT_TOL
                    ) -> FeasibilityReport:
     """Check (q, V, P, γ) against C1–C9 of (P1): the worst of each constraint's :func:`residuals`; see the
@@ -182,16 +193,7 @@ def check_solution(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, t
 
     Parameters
     ----------
-    scn : Scenario
-        The scenario [-].
-    uav_m : (N, 3) array
-        UAV positions q_n [m].
-    speed_mps : (N,) array
-        Speed variables V_n [m/s].
-    power_w : (N,) array
-        Transmit powers P_n [W].
-    heading_rad : (N,) array, optional
-        Beam headings γ_n [rad]; by default the flight direction of ``uav_m`` (eq 3).
+    %(design)s
     tol : float, optional
         Tolerance on each normalized violation [1].
 
@@ -207,13 +209,11 @@ def check_solution(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, t
     return _report(residuals(scn, uav_m, speed_mps, power_w, heading_rad), tol)
 
 
+@fill()
 def check_power_only(scn: Scenario, power_w, sensing_snr=None, tol: float = DEFAULT_TOL) -> FeasibilityReport:
     """Check a power-only benchmark: C8, C9 and, if ``sensing_snr`` is given, its SNR ≥ SNR_min (as C4).
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     power_w : (N,) array
         Transmit powers P_n [W].
     sensing_snr : (N,) array, optional

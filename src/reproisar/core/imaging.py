@@ -40,6 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .constants import SPEED_OF_LIGHT_MPS
+from .docstrings import fill
 
 #: −3 dB width of |sinc|² over its peak-to-first-null distance (an unweighted aperture) [1]
 SINC_3DB_OVER_RAYLEIGH = 0.8858929413
@@ -258,6 +259,20 @@ def choose_sampling(scene_m, tx_of_t, rx_of_t, t0_s, cpi_s, wavelength_m, bandwi
     return Sampling(wavelength_m, bandwidth_hz, pulse_s, range_oversampling * bandwidth_hz, prf, times, bd, swath)
 
 
+#: the entries of one CPI's pulses the imaging functions share (:mod:`reproisar.core.docstrings`)
+_DOC = {
+    "pulses": """\
+tx_m : (K, 3) array
+    Transmitter at each pulse [m].
+rx_m : (K, 3) array
+    Receiver at each pulse [m].
+smp : Sampling
+    The CPI's sampling (:func:`choose_sampling`) [-].
+""",
+}
+
+
+@fill(_DOC)
 def fast_time_window(scene_m, tx_m, rx_m, smp: Sampling, guard_samples=32, scene_spacing_m=0.0):
     """Each pulse's fast-time window: its start [s], its length [samples] and the number of compressed
     samples that hold the scene (the ``keep`` of :func:`range_compress`).
@@ -270,12 +285,7 @@ def fast_time_window(scene_m, tx_m, rx_m, smp: Sampling, guard_samples=32, scene
     ----------
     scene_m : (P, 3) array
         Points sampling the scene [m].
-    tx_m : (K, 3) array
-        Transmitter at each pulse [m].
-    rx_m : (K, 3) array
-        Receiver at each pulse [m].
-    smp : Sampling
-        The CPI's sampling (:func:`choose_sampling`) [-].
+    %(pulses)s
     guard_samples : int, optional
         Guard on each side of the scene's delays [samples].
     scene_spacing_m : float, optional
@@ -294,6 +304,7 @@ def fast_time_window(scene_m, tx_m, rx_m, smp: Sampling, guard_samples=32, scene
     return start, keep + int(np.ceil(smp.pulse_s * smp.sample_rate_hz)), keep
 
 
+@fill(_DOC)
 def simulate_echoes(target_m, tx_m, rx_m, smp: Sampling, window_start_s, n_samples):
     """Baseband echoes of one point target, one row per pulse (K, n_samples) [1].
 
@@ -305,12 +316,7 @@ def simulate_echoes(target_m, tx_m, rx_m, smp: Sampling, window_start_s, n_sampl
     ----------
     target_m : (3,) array
         The point target x [m].
-    tx_m : (K, 3) array
-        Transmitter at each pulse [m].
-    rx_m : (K, 3) array
-        Receiver at each pulse [m].
-    smp : Sampling
-        The CPI's sampling (:func:`choose_sampling`) [-].
+    %(pulses)s
     window_start_s : (K,) array
         Each pulse's window start [s].
     n_samples : int

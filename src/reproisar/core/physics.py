@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .constants import BOLTZMANN_JPK, FOUR_PI_CUBED, SPEED_OF_LIGHT_MPS
+from .docstrings import entry, fill
 
 
 # --------------------------------------------------------------------------- geometry
@@ -72,15 +73,24 @@ def beam_center(uav_position_m, heading_rad, alpha_rad):
     return np.stack([q[..., 0] + off * np.sin(g), q[..., 1] - off * np.cos(g), np.zeros_like(off)], axis=-1)
 
 
+#: the entries of the trajectory's functions (:mod:`reproisar.core.docstrings`)
+_DOC = {
+    "trajectory": """\
+uav_position_m : (N, 3) array
+    q_1..q_N [m].
+start_m : (3,) array
+    q_0 [m].
+""",
+}
+
+
+@fill(_DOC)
 def previous_positions(uav_position_m, start_m):
     """q_{n−1} for n = 1..N: the start q_0 followed by q_1..q_{N−1} [m] (C1, eq 1).
 
     Parameters
     ----------
-    uav_position_m : (N, 3) array
-        q_1..q_N [m].
-    start_m : (3,) array
-        q_0 [m].
+    %(trajectory)s
 
     Returns
     -------
@@ -90,6 +100,7 @@ def previous_positions(uav_position_m, start_m):
     return np.vstack([np.asarray(start_m, dtype=float)[None, :], q[:-1]])
 
 
+@fill(_DOC)
 def flight_heading(uav_position_m, start_m, fallback_rad=0.0, eps_m=1e-9):
     """Flight direction γ_n of slot n: the angle of q_n − q_{n−1} from the x axis (eq 3).
 
@@ -98,10 +109,7 @@ def flight_heading(uav_position_m, start_m, fallback_rad=0.0, eps_m=1e-9):
 
     Parameters
     ----------
-    uav_position_m : (N, 3) array
-        q_1..q_N [m].
-    start_m : (3,) array
-        q_0 [m].
+    %(trajectory)s
     fallback_rad : float
         Heading of a first slot without horizontal motion [rad].
     eps_m : float
@@ -163,6 +171,18 @@ def cos_grazing_angle(haps_position_m, beam_center_m):
 
 
 # --------------------------------------------------------------------------- propulsion
+#: the numpydoc entries eq (4) and its slack form share (:mod:`reproisar.core.docstrings`)
+_PROPULSION_DOC = {
+    "speed": entry("speed_mps", "array", "UAV speed V_n [m/s]."),
+    "hover": entry("p0_w, p1_w", "float", "Blade profile and induced power in hover P0, P1 [W]."),
+    "airframe": "\n".join((entry("d0", "float", "Fuselage drag ratio d0 [1]."),
+                           entry("air_density_kgpm3", "float", "ϱ [kg/m³]."),
+                           entry("solidity", "float", "Rotor solidity s [1]."),
+                           entry("disc_area_m2", "float", "Rotor disc area A [m²]."))),
+}
+
+
+@fill(_PROPULSION_DOC)
 def propulsion_power(speed_mps, p0_w, p1_w, u_tip_mps, v0_mps, d0, air_density_kgpm3, solidity,
                      disc_area_m2):
     """Rotary-wing propulsion power P_n(V_n) [W] (eq 4, Zeng et al. 2019).
@@ -171,29 +191,19 @@ def propulsion_power(speed_mps, p0_w, p1_w, u_tip_mps, v0_mps, d0, air_density_k
 
     Parameters
     ----------
-    speed_mps : array
-        UAV speed V_n [m/s].
-    p0_w, p1_w : float
-        Blade profile and induced power in hover P0, P1 [W].
+    %(speed)s
+    %(hover)s
     u_tip_mps, v0_mps : float
         Rotor tip speed u_tip and mean induced velocity in hover v0 [m/s].
-    d0 : float
-        Fuselage drag ratio d0 [1].
-    air_density_kgpm3 : float
-        ϱ [kg/m³].
-    solidity : float
-        Rotor solidity s [1].
-    disc_area_m2 : float
-        Rotor disc area A [m²].
+    %(airframe)s
 
     Returns
     -------
     array [W]
     """
     v = np.asarray(speed_mps, dtype=float)
-    return (p0_w * (1.0 + 3.0 * v ** 2 / u_tip_mps ** 2)
-            + 0.5 * d0 * air_density_kgpm3 * solidity * disc_area_m2 * v ** 3
-            + p1_w * induced_velocity_ratio(v, v0_mps))
+    return propulsion_power_h(v, induced_velocity_ratio(v, v0_mps), p0_w, p1_w, u_tip_mps, d0, air_density_kgpm3,
+                              solidity, disc_area_m2)
 
 
 def induced_velocity_ratio(speed_mps, v0_mps):
@@ -217,6 +227,7 @@ def induced_velocity_ratio(speed_mps, v0_mps):
     return np.sqrt(1.0 / (np.sqrt(1.0 + x ** 2) + x))
 
 
+@fill(_PROPULSION_DOC)
 def propulsion_power_h(speed_mps, h, p0_w, p1_w, u_tip_mps, d0, air_density_kgpm3, solidity, disc_area_m2):
     """Propulsion power with the induced term's slack, P̃_n(V_n, h_n) [W] (text after eq 21).
 
@@ -226,22 +237,13 @@ def propulsion_power_h(speed_mps, h, p0_w, p1_w, u_tip_mps, d0, air_density_kgpm
 
     Parameters
     ----------
-    speed_mps : array
-        UAV speed V_n [m/s].
+    %(speed)s
     h : array
         The slack h_n of eq (20) [1].
-    p0_w, p1_w : float
-        Blade profile and induced power in hover P0, P1 [W].
+    %(hover)s
     u_tip_mps : float
         Rotor tip speed u_tip [m/s].
-    d0 : float
-        Fuselage drag ratio d0 [1].
-    air_density_kgpm3 : float
-        ϱ [kg/m³].
-    solidity : float
-        Rotor solidity s [1].
-    disc_area_m2 : float
-        Rotor disc area A [m²].
+    %(airframe)s
 
     Returns
     -------
@@ -253,19 +255,20 @@ def propulsion_power_h(speed_mps, h, p0_w, p1_w, u_tip_mps, d0, air_density_kgpm
 
 
 # --------------------------------------------------------------------------- SAR
+#: the receiver's entries eq (9)'s noise term and link constant share
+_SAR_DOC = {"receiver": "\n".join((entry("receiver_temperature_k", "float", "Receiver temperature T_b [K]."),
+                                   entry("noise_figure", "float", "F_n, linear [1]."),
+                                   entry("receiver_bandwidth_hz", "float", "B_r [Hz]."),
+                                   entry("system_loss", "float", "L_s, linear [1].")))}
+
+
+@fill(_SAR_DOC)
 def sar_noise_power(receiver_temperature_k, noise_figure, receiver_bandwidth_hz, system_loss):
     """The SAR receiver's noise-and-loss term K T_b F_n B_r L_s of eq (9) [W].
 
     Parameters
     ----------
-    receiver_temperature_k : float
-        Receiver temperature T_b [K].
-    noise_figure : float
-        F_n, linear [1].
-    receiver_bandwidth_hz : float
-        B_r [Hz].
-    system_loss : float
-        L_s, linear [1].
+    %(receiver)s
 
     Returns
     -------
@@ -274,6 +277,7 @@ def sar_noise_power(receiver_temperature_k, noise_figure, receiver_bandwidth_hz,
     return BOLTZMANN_JPK * receiver_temperature_k * noise_figure * receiver_bandwidth_hz * system_loss
 
 
+@fill(_SAR_DOC)
 def sar_link_constant(g_t, g_r, wavelength_m, rcs_m2, processing_gain, receiver_temperature_k, noise_figure,
                       receiver_bandwidth_hz, system_loss):
     """The constant of the bistatic radar equation: G_t G_r λ³ σ0 A_p / ((4π)³ K T_b F_n B_r L_s) (eq 9).
@@ -288,14 +292,7 @@ def sar_link_constant(g_t, g_r, wavelength_m, rcs_m2, processing_gain, receiver_
         Radar cross section σ0 [m²].
     processing_gain : float
         SAR processing gain A_p [1].
-    receiver_temperature_k : float
-        Receiver temperature T_b [K].
-    noise_figure : float
-        F_n, linear [1].
-    receiver_bandwidth_hz : float
-        B_r [Hz].
-    system_loss : float
-        L_s, linear [1].
+    %(receiver)s
 
     Returns
     -------

@@ -48,6 +48,7 @@ import numpy as np
 from . import model
 from . import physics as ph
 from .constants import SPEED_OF_LIGHT_MPS
+from .docstrings import fill
 from .errors import ScenarioError
 from .parameters import _assumed
 from .scenario import Scenario
@@ -214,14 +215,12 @@ def ball_limit_m(scn: Scenario) -> tuple[float, str]:
     return max(limits[reason], 0.0), reason  # 0: only the nominal problem (ε = 0) is left
 
 
+@fill()
 def check_ball(scn: Scenario, ball_m, name: str = "ball_m") -> float:
     """``ball_m`` as a float if 0 ≤ ε ≤ :func:`ball_limit_m`, else :class:`ScenarioError` in one line naming it, its
     value and the allowed range.
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     ball_m : float
         ε [m].
     name : str, optional

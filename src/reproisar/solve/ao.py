@@ -39,6 +39,7 @@ import numpy as np
 
 from ..core import model
 from ..core import physics as ph
+from ..core.docstrings import fill
 from ..core.feasibility import FeasibilityReport, check_solution
 from ..core.scenario import Scenario
 from .compiled import problem_for
@@ -193,13 +194,11 @@ def _start(scn: Scenario, options: AOOptions, initial, heading_of, phase_progres
     return Iterate(q, V, gamma, geo, a, floor, alloc, model.sum_rate_bps(scn, geo, alloc.power_w)), evidence, ""
 
 
+@fill()
 def power_step(scn: Scenario, it: Iterate) -> Iterate:
     """Step 1 of an iteration: capped water-filling (Prop. 1) at the current trajectory, kept if not worse.
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     it : Iterate
         The current iterate (trajectory [m], speeds [m/s], powers [W]) [-].
 
@@ -217,14 +216,12 @@ def power_step(scn: Scenario, it: Iterate) -> Iterate:
     return replace(it, alloc=alloc, sum_rate_bps=rate)
 
 
+@fill()
 def trajectory_step(scn: Scenario, options: AOOptions, prob: TrajectoryProblem, it: Iterate, iteration: int,
                     attempt: int, trust_region_m: float, heading_of) -> tuple[IterationRecord, Iterate | None]:
     """Steps 2-3: one solve of (P8) around ``it`` at its powers, judged on the true objective and C1–C9.
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     options : AOOptions
         The AO's options [-].
     prob : TrajectoryProblem
@@ -324,6 +321,7 @@ def _finalize(scn: Scenario, options: AOOptions, it: Iterate, status: str, reaso
         evidence=evidence)
 
 
+@fill()
 def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
            progress: Callable[[IterationRecord], None] | None = None,
            initial: tuple[np.ndarray, np.ndarray] | None = None,
@@ -340,10 +338,7 @@ def run_ao(scn: Scenario, options: AOOptions = AOOptions(),
     The returned solution has passed :func:`~reproisar.core.feasibility.check_solution`;
     a violation raises :class:`~reproisar.core.feasibility.FeasibilityError`.
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     options : AOOptions, optional
         The AO's options [-].
     progress : callable, optional

@@ -21,6 +21,7 @@ import numpy as np
 
 from ..core import model
 from ..core import physics as ph
+from ..core.docstrings import fill
 from ..core.feasibility import FeasibilityReport, check_power_only
 from ..core.scenario import Scenario
 from .power import PowerAllocation, PowerCase, capped_water_filling
@@ -53,13 +54,11 @@ def _result(system, scn, a, floor, snr_fn) -> BaselineResult:
     return BaselineResult(system, "optimal", P, r, float(np.sum(r)), ratio, alloc, rep)
 
 
+@fill()
 def communication_only(scn: Scenario) -> BaselineResult:
     """(P9): max Σ R(n) s.t. C8, C9 with the user at the HAPs beam centre (see module doc).
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
 
     Returns
     -------
@@ -70,6 +69,7 @@ def communication_only(scn: Scenario) -> BaselineResult:
     return _result("communication-only", scn, model.comm_gain_per_watt(scn, d2), np.zeros(scn.n_slots), None)
 
 
+@fill()
 def single_haps_isarac(scn: Scenario, scene_m=None) -> BaselineResult:
     """(P_H), Appendix B: monostatic HAPs ISARAC over scene centres ``scene_m`` (N, 2|3) [m].
 
@@ -77,10 +77,7 @@ def single_haps_isarac(scn: Scenario, scene_m=None) -> BaselineResult:
     slot; pass the bistatic beam centres q_c^n to compare on the same scene
     (Sec. IV-B: "the illuminated ground scene [is] kept the same").
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     scene_m : (N, 2) or (N, 3) array, optional
         Scene centres [m].
 

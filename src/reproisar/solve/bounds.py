@@ -27,6 +27,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..core import model
+from ..core.docstrings import fill
 from ..core.scenario import Scenario
 from .power import PowerCase, capped_water_filling
 
@@ -62,6 +63,7 @@ def _propulsion_envelope(scn: Scenario) -> tuple[np.ndarray, np.ndarray, float]:
     return hv, hp, float(p.min())
 
 
+@fill()
 def max_mean_speed(scn: Scenario, n: int) -> float:
     """An upper bound on the mean speed over the first n slots that C2 and C3 allow [m/s].
 
@@ -70,10 +72,7 @@ def max_mean_speed(scn: Scenario, n: int) -> float:
     ≤ E/δ − (N − n) P_min, so V̄ ≤ max{V ≤ V_max : P̆(V) ≤ that / n}. Using the
     envelope (not P itself) keeps the bound valid although eq (4) is not convex.
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     n : int
         The number of first slots [1].
 
@@ -125,15 +124,24 @@ def beam_reach_m(path_m, z0_m, z_max_m, tan_alpha, n_grid=2001):
     return val.max(axis=1) + step * (1 + tan_alpha)
 
 
+#: the entries the distance and rate bounds share (:mod:`reproisar.core.docstrings`)
+_DOC = {
+    "bound_method": """\
+scn : Scenario
+    The scenario [-].
+method : str, optional
+    'nadir' or 'reachable' [-].
+""",
+}
+
+
+@fill(_DOC)
 def min_distance_sq(scn: Scenario, method: str = "reachable") -> np.ndarray:
     """d̲_n² [m²] for ``method`` 'nadir' or 'reachable' (see the module docstring).
 
     Parameters
     ----------
-    scn : Scenario
-        The scenario [-].
-    method : str, optional
-        'nadir' or 'reachable' [-].
+    %(bound_method)s
 
     Returns
     -------
@@ -154,15 +162,13 @@ def min_distance_sq(scn: Scenario, method: str = "reachable") -> np.ndarray:
     return H2 + gap ** 2
 
 
+@fill(_DOC)
 def sum_rate_upper_bound(scn: Scenario, method: str = "reachable") -> UpperBound:
     """Upper bound on the optimal sum rate of (P1) [bit/s] (valid for every feasible point).
 
     Parameters
     ----------
-    scn : Scenario
-        The scenario [-].
-    method : str, optional
-        'nadir' or 'reachable' [-].
+    %(bound_method)s
 
     Returns
     -------

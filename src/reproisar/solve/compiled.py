@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from typing import Literal
 
+from ..core.docstrings import fill
 from ..core.scenario import Scenario
 from .options import COMPILED_CACHE_SIZE, Errata
 from .trajectory import TrajectoryProblem, structure_key
@@ -37,6 +38,7 @@ def cached() -> int:
     return len(_CACHE)
 
 
+@fill()
 def problem_for(scn: Scenario, errata: Errata = Errata(), solver_options: dict | None = None,
                 dpp: Literal["auto", "always", "never"] = "auto",
                 heading_model: Literal["frozen", "linearized"] = "frozen", phase_one: bool = False
@@ -48,10 +50,7 @@ def problem_for(scn: Scenario, errata: Errata = Errata(), solver_options: dict |
     process and structure rather than once per AO run: a sweep, a judge or a test solving many scenarios of
     the same N shares it. Only DPP problems are kept (without DPP every solve re-canonicalizes anyway).
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     errata : Errata, optional
         Which printed forms (P8) uses [-].
     solver_options : dict, optional

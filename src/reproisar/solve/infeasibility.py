@@ -39,6 +39,7 @@ import numpy as np
 
 from ..core import model
 from ..core import physics as ph
+from ..core.docstrings import fill
 from ..core.feasibility import DEFAULT_TOL, check_solution
 from ..core.scenario import Scenario
 from .options import AOOptions
@@ -64,13 +65,11 @@ def _min_azimuth_speed(scn: Scenario, z_m: float) -> float:
     return scn.min_speed_for_azimuth_per_m * z_m
 
 
+@fill()
 def power_floor_lower_bound_w(scn: Scenario) -> np.ndarray:
     """A lower bound on the power floor L̃_n of every slot over every allowed trajectory [W] (N,).
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
 
     Returns
     -------
@@ -88,16 +87,14 @@ def power_floor_lower_bound_w(scn: Scenario) -> np.ndarray:
     return ph.bistatic_power_floor(d_p2, d_q2, scn.snr_min, scn.sar_link_constant)
 
 
+@fill()
 def first_slot_speed_bound_mps(scn: Scenario) -> float:
     """The least speed C6 and C1 allow in slot 1: V_1 ≥ max(c z_min, c z_0 / (1 + c δ)) [m/s].
 
     C6 is λ z_1 ≤ d_min^a T_w cos α V_1, i.e. V_1 ≥ c z_1 with c = λ / (d_min^a T_w cos α); C1 bounds the
     descent of slot 1 by its own speed, z_1 ≥ z_0 − V_1 δ, and C7 gives z_1 ≥ z_min.
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
 
     Returns
     -------
@@ -108,13 +105,11 @@ def first_slot_speed_bound_mps(scn: Scenario) -> float:
     return max(c * scn.z_min_m, c * scn.uav_z0_m / (1.0 + c * scn.slot_s))
 
 
+@fill()
 def certificate(scn: Scenario) -> Evidence | None:
     """A closed-form proof that ``scn`` has no feasible point, or None (see the module docstring).
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
 
     Returns
     -------
@@ -239,6 +234,7 @@ def _refine(scn: Scenario, q, v, tol: float, maxiter: int, tick):
     return q, v, rep, worst, solves, False
 
 
+@fill()
 def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter: int = 100,
               progress=None) -> Evidence:
     """Search for a feasible (q, V): every start of :data:`PHASE_ONE_STARTS`, then phase I's SCA from the best.
@@ -256,10 +252,7 @@ def phase_one(scn: Scenario, tol: float = DEFAULT_TOL, refine: int = 3, maxiter:
     reaches ``maxiter`` is said to in the evidence. ``progress`` (a callable taking one line of text) hears
     of each stage, and of each refinement every 5 s (the only use of the clock).
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     tol : float, optional
         Feasibility tolerance on each normalized violation [1].
     refine : int, optional

@@ -10,6 +10,7 @@ import numbers
 from dataclasses import dataclass, field
 from typing import Literal
 
+from ..core.docstrings import fill
 from ..core.errors import short_repr
 from ..core.feasibility import DEFAULT_TOL
 from ..core.scenario import Scenario
@@ -262,13 +263,11 @@ class ProblemTooLarge(ValueError):
     """The trajectory step of this scenario would not fit in the memory limit (bad input, not a crash)."""
 
 
+@fill()
 def check_problem_size(scn: Scenario, options: "AOOptions") -> int:
     """Refuse, before anything is built, a scenario whose trajectory step exceeds the memory limit.
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     options : AOOptions
         The AO's options (its memory limit in GiB) [-].
 

@@ -22,6 +22,7 @@ from functools import cached_property
 
 import numpy as np
 
+from ..core.docstrings import fill
 from .water_level import anchored_level, bisect_level, solve_in_frame, water_level
 
 
@@ -138,6 +139,32 @@ def _infeasibility(lower, p_max, energy_j, slot_s):
     return None
 
 
+#: the entries of (P̃2) every power solver shares (:mod:`reproisar.core.docstrings`)
+_DOC = {
+    "power_problem": """\
+a : (N,) array
+    Gain per watt a_n > 0 [1/W].
+lower_w : (N,) array or float
+    Sensing floors L̃_n [W].
+p_max_w : float
+    Peak power P_max [W].
+energy_j : float
+    Energy budget E^s [J].
+slot_s : float
+    Slot length δ [s].
+""",
+    "gain_floors_cap": """\
+a : (N,) array
+    Gain per watt a_n > 0 [1/W].
+lower : (N,) array
+    Sensing floors L̃_n [W].
+p_max : float
+    Peak power P_max [W].
+""",
+}
+
+
+@fill(_DOC)
 def kkt_certificate(a, lower, p_max, energy_j, slot_s, power_w, energy_multiplier, rtol=1e-12):
     """KKT residuals of an allocation for (P̃2); see :class:`KKTCertificate`.
 
@@ -147,12 +174,7 @@ def kkt_certificate(a, lower, p_max, energy_j, slot_s, power_w, energy_multiplie
 
     Parameters
     ----------
-    a : (N,) array
-        Gain per watt a_n > 0 [1/W].
-    lower : (N,) array
-        Sensing floors L̃_n [W].
-    p_max : float
-        Peak power P_max [W].
+    %(gain_floors_cap)s
     energy_j : float
         Energy budget E^s [J].
     slot_s : float
@@ -193,6 +215,7 @@ def kkt_certificate(a, lower, p_max, energy_j, slot_s, power_w, energy_multiplie
     return KKTCertificate(primal, dual, float(np.max(stat)) / scale, comp)
 
 
+@fill(_DOC)
 def water_level_sum(mu, a, lower, p_max):
     """S(μ) = Σ_n [μ − 1/a_n]_{L_n}^{P_max} [W] (Prop. 1); vectorized over μ.
 
@@ -200,12 +223,7 @@ def water_level_sum(mu, a, lower, p_max):
     ----------
     mu : float or array
         Water level μ [W].
-    a : (N,) array
-        Gain per watt a_n > 0 [1/W].
-    lower : (N,) array
-        Sensing floors L̃_n [W].
-    p_max : float
-        Peak power P_max [W].
+    %(gain_floors_cap)s
 
     Returns
     -------
@@ -287,21 +305,13 @@ def capped_water_filling(a, lower_w, p_max_w, energy_j, slot_s):
     return _finish(a, lower, p_max, energy_j, slot_s, float(inv[r]) + mu_r, shifted, mu_r)
 
 
+@fill(_DOC)
 def capped_water_filling_bisection(a, lower_w, p_max_w, energy_j, slot_s, rtol=1e-13, max_iter=200):
     """The paper's bisection on S(μ) = E^s/δ (footnote to Prop. 1); O(N log(1/ε)).
 
     Parameters
     ----------
-    a : (N,) array
-        Gain per watt a_n > 0 [1/W].
-    lower_w : (N,) array or float
-        Sensing floors L̃_n [W].
-    p_max_w : float
-        Peak power P_max [W].
-    energy_j : float
-        Energy budget E^s [J].
-    slot_s : float
-        Slot length δ [s].
+    %(power_problem)s
     rtol : float, optional
         Relative width at which the bisection stops [1].
     max_iter : int, optional
@@ -327,6 +337,7 @@ class ReferenceSolverError(RuntimeError):
         super().__init__(message)
 
 
+@fill(_DOC)
 def capped_water_filling_cvxpy(a, lower_w, p_max_w, energy_j, slot_s, **solver_options):
     """(P̃2) through cvxpy + Clarabel, the reference implementation for the tests and benchmark.
 
@@ -337,16 +348,7 @@ def capped_water_filling_cvxpy(a, lower_w, p_max_w, energy_j, slot_s, **solver_o
 
     Parameters
     ----------
-    a : (N,) array
-        Gain per watt a_n > 0 [1/W].
-    lower_w : (N,) array or float
-        Sensing floors L̃_n [W].
-    p_max_w : float
-        Peak power P_max [W].
-    energy_j : float
-        Energy budget E^s [J].
-    slot_s : float
-        Slot length δ [s].
+    %(power_problem)s
     **solver_options : keyword arguments
         Clarabel's options [-].
 

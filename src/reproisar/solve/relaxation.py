@@ -54,6 +54,7 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from ..core import model
+from ..core.docstrings import fill
 from ..core.scenario import Scenario
 from .bounds import _lower_convex_envelope, _propulsion_envelope, min_distance_sq, sum_rate_upper_bound
 
@@ -77,13 +78,11 @@ class RelaxedBound:
     failed: int  # solves that did not end 'optimal' (not used for the bound)
 
 
+@fill()
 def dual_rate(scn: Scenario, horizontal_distance_m, mu_per_j: float) -> np.ndarray:
     """g(ρ; μ) = max_{0 ≤ P ≤ P_max} B log2(1 + a(ρ) P) − μ δ P [bit/s] (module docstring).
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     horizontal_distance_m : array
         ρ = ‖p_n − c_n‖ [m].
     mu_per_j : float
@@ -104,13 +103,11 @@ def dual_rate(scn: Scenario, horizontal_distance_m, mu_per_j: float) -> np.ndarr
     return model.rate_bps(scn, p, a) - mu_per_j * dt * p
 
 
+@fill()
 def majorant_lines(scn: Scenario, mu_per_j: float, rho_max_m: float, n_grid: int = 4001):
     """Edges of a concave piecewise-linear majorant of g(·; μ) on [0, ρ_max].
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     mu_per_j : float
         Multiplier μ ≥ 0 of C9 [bit/s per J].
     rho_max_m : float
@@ -198,6 +195,7 @@ class RelaxedProblem:
         return slopes[j], intercepts[j]
 
 
+@fill()
 def relaxed_upper_bound(scn: Scenario, n_lines: int = 8, max_evals: int = 14) -> RelaxedBound:
     """Upper bound on the optimal sum rate of (P1) from the convex relaxation [bit/s].
 
@@ -212,10 +210,7 @@ def relaxed_upper_bound(scn: Scenario, n_lines: int = 8, max_evals: int = 14) ->
     RelaxationError
         If no solve ended ``optimal``.
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     n_lines : int, optional
         Lines of the majorant per solve [1].
     max_evals : int, optional

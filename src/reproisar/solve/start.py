@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..core import model
+from ..core.docstrings import fill
 from ..core.feasibility import check_solution
 from ..core.model import min_power_speed
 from ..core.scenario import Scenario
@@ -19,6 +20,7 @@ class ScenarioInfeasible(Exception):
         super().__init__(message)
 
 
+@fill()
 def initial_trajectory(scn: Scenario, heading_rad: float | None = None, heading_offset_rad: float = 0.0,
                        speed_factor: float = 1.0, profile: str = "auto") -> tuple[np.ndarray, np.ndarray]:
     """A feasible start for Algorithm 1, or :class:`ScenarioInfeasible` naming the constraint.
@@ -32,10 +34,7 @@ def initial_trajectory(scn: Scenario, heading_rad: float | None = None, heading_
     if C4 fails at z_0). Every candidate is checked against C1–C9 with the
     water-filling powers.
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     heading_rad : float, optional
         A fixed flight direction [rad].
     heading_offset_rad : float, optional

@@ -11,9 +11,31 @@ import numpy as np
 
 from ..core import model
 from ..core import physics as ph
+from ..core.docstrings import fill
 from ..core.scenario import Scenario
 
+#: the geometry the C4 surrogates share (:mod:`reproisar.core.docstrings`)
+_DOC = {
+    "geometry": """\
+haps_m : (N, 3) array
+    HAPs positions p_n [m].
+uav_m : (N, 3) array
+    UAV positions q_n [m].
+heading_rad : (N,) array
+    Headings γ_n [rad].
+alpha_rad : float
+    Observation angle α [rad].
+""",
+    "rate": """\
+scn : Scenario
+    The scenario [-].
+power_w : float or array
+    Transmit power P_n [W].
+""",
+}
 
+
+@fill(_DOC)
 def rate_slope(scn: Scenario, power_w, haps_to_beam_sq_m2):
     """N^(k)(n) = B log2(e) P c / (D⁴ + D² P c), c = G_t G_r^c ρ0 / σ̃0² [bit/s per m²] (text after P3).
 
@@ -22,10 +44,7 @@ def rate_slope(scn: Scenario, power_w, haps_to_beam_sq_m2):
 
     Parameters
     ----------
-    scn : Scenario
-        The scenario [-].
-    power_w : float or array
-        Transmit power P_n [W].
+    %(rate)s
     haps_to_beam_sq_m2 : float or array
         D_k² = ‖p_n − q_c^n‖² [m²].
 
@@ -39,15 +58,13 @@ def rate_slope(scn: Scenario, power_w, haps_to_beam_sq_m2):
     return scn.comm_bandwidth_hz * math.log2(math.e) * pc / (d2 ** 2 + d2 * pc)
 
 
+@fill(_DOC)
 def rate_surrogate(scn: Scenario, power_w, ref_sq_m2, new_sq_m2):
     """R̃(n) = M − N (D² − D_k²) [bit/s]: the first-order lower bound of R(n) in D² (before P4).
 
     Parameters
     ----------
-    scn : Scenario
-        The scenario [-].
-    power_w : float or array
-        Transmit power P_n [W].
+    %(rate)s
     ref_sq_m2 : float or array
         D_k², where it is expanded [m²].
     new_sq_m2 : float or array
@@ -88,6 +105,7 @@ def g4_linearization(h_k, speed_k_mps, h, speed_mps, v0_mps):
             + 2 * speed_k_mps / v0_mps ** 2 * (speed_mps - speed_k_mps))
 
 
+@fill(_DOC)
 def g5_sq_gradient(haps_m, uav_m, heading_rad, alpha_rad, paper_form: bool = False):
     """∇_q ‖p_n − q_c^n‖² at fixed heading (Appendix A), shape (N, 3).
 
@@ -96,14 +114,7 @@ def g5_sq_gradient(haps_m, uav_m, heading_rad, alpha_rad, paper_form: bool = Fal
 
     Parameters
     ----------
-    haps_m : (N, 3) array
-        HAPs positions p_n [m].
-    uav_m : (N, 3) array
-        UAV positions q_n [m].
-    heading_rad : (N,) array
-        Headings γ_n [rad].
-    alpha_rad : float
-        Observation angle α [rad].
+    %(geometry)s
     paper_form : bool, optional
         Eq (28) as printed (without the factor 2) [-].
 
@@ -120,6 +131,7 @@ def g5_sq_gradient(haps_m, uav_m, heading_rad, alpha_rad, paper_form: bool = Fal
     return g if paper_form else 2.0 * g
 
 
+@fill(_DOC)
 def c4_surrogate_lhs(haps_m, uav_m, heading_rad, alpha_rad, lin_uav_m, paper_gradient: bool = False):
     """(g5 + g6)² − g̃5² − g̃6² [m²] at ``uav_m``, linearized at ``lin_uav_m`` (C̃4; both at the same heading).
 
@@ -127,14 +139,7 @@ def c4_surrogate_lhs(haps_m, uav_m, heading_rad, alpha_rad, lin_uav_m, paper_gra
 
     Parameters
     ----------
-    haps_m : (N, 3) array
-        HAPs positions p_n [m].
-    uav_m : (N, 3) array
-        UAV positions q_n [m].
-    heading_rad : (N,) array
-        Headings γ_n [rad].
-    alpha_rad : float
-        Observation angle α [rad].
+    %(geometry)s
     lin_uav_m : (N, 3) array
         Where it is linearized [m].
     paper_gradient : bool, optional

@@ -67,6 +67,7 @@ import numpy as np
 
 from ..core import model
 from ..core import physics as ph
+from ..core.docstrings import fill
 from ..core.scenario import Scenario
 from .options import DPP_MAX_SLOTS, Errata
 from .surrogates import rate_slope, rate_surrogate
@@ -98,16 +99,14 @@ class StepResult:
     worst_bound: float | None = None
 
 
+@fill()
 def structure_key(scn: Scenario, errata: Errata, solver_options: dict | None, dpp: str, heading_model: str,
                   phase_one: bool = False) -> tuple:
     """What :meth:`TrajectoryProblem.set_scenario` cannot change: N, the errata, whether the DPP fast path is
     used, the heading model, whether C5 is a constraint (the corrected form needs it only for κ > 0), the
     solver options and whether it is phase I's form.
 
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario [-].
+    %(scenario)s
     errata : Errata
         Which printed forms (P8) uses [-].
     solver_options : dict or None

@@ -9,7 +9,21 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..core.docstrings import fill
 
+#: the entries of the water level's problem its solvers share (:mod:`reproisar.core.docstrings`)
+_FLOORS = """\
+lower : (N,) array
+    Sensing floors L̃_n [W].
+p_max : float
+    Peak power P_max [W].
+target : float
+    Σ P_n, E^s/δ [W].
+"""
+_DOC = {"floors": _FLOORS, "level": "inv : (N,) array\n    1/a_n in any frame [W].\n" + _FLOORS}
+
+
+@fill(_DOC)
 def anchored_level(a, inv, lower, p_max, target):
     """The water level in the frame of a slot r at the water line: (r, d, μ') with d_n = 1/a_n − 1/a_r.
 
@@ -28,12 +42,7 @@ def anchored_level(a, inv, lower, p_max, target):
         Gain per watt a_n > 0 [1/W].
     inv : (N,) array
         1/a_n [W].
-    lower : (N,) array
-        Sensing floors L̃_n [W].
-    p_max : float
-        Peak power P_max [W].
-    target : float
-        Σ P_n, E^s/δ [W].
+    %(floors)s
 
     Returns
     -------
@@ -66,6 +75,7 @@ def anchored_level(a, inv, lower, p_max, target):
     return solve_in_frame(a, int(owner[k]), lower, p_max, target, eps)
 
 
+@fill(_DOC)
 def solve_in_frame(a, r, lower, p_max, target, eps):
     """(r, d, μ') solved in slot r's frame d_n = 1/a_n − 1/a_r (see :func:`anchored_level`), or None when the
     split into floor, cap and near slots does not hold up (r is not at the water line). ``eps`` bounds how far
@@ -77,12 +87,7 @@ def solve_in_frame(a, r, lower, p_max, target, eps):
         Gain per watt a_n > 0 [1/W].
     r : int
         The anchor slot [1].
-    lower : (N,) array
-        Sensing floors L̃_n [W].
-    p_max : float
-        Peak power P_max [W].
-    target : float
-        Σ P_n, E^s/δ [W].
+    %(floors)s
     eps : float
         How far the level may lie from r's band beyond 2 P_max [W].
 
@@ -104,20 +109,14 @@ def solve_in_frame(a, r, lower, p_max, target, eps):
     return r, d, mu_r
 
 
+@fill(_DOC)
 def water_level(inv, lower, p_max, target) -> float:
     """The water level μ with Σ_n [μ − inv_n]_{L_n}^{P_max} = target, by the breakpoint search (see
     :func:`capped_water_filling`), in the frame of ``inv`` (any shift of 1/a_n).
 
     Parameters
     ----------
-    inv : (N,) array
-        1/a_n in any frame [W].
-    lower : (N,) array
-        Sensing floors L̃_n [W].
-    p_max : float
-        Peak power P_max [W].
-    target : float
-        Σ P_n, E^s/δ [W].
+    %(level)s
 
     Returns
     -------
@@ -148,20 +147,14 @@ def water_level(inv, lower, p_max, target) -> float:
     return bisect_level(inv, lower, p_max, target)  # round-off in the prefix sums put a flat piece below the target
 
 
+@fill(_DOC)
 def bisect_level(inv, lower, p_max, target, rtol=0.0, max_iter=200) -> float:
     """The water level by bisection on S(μ) = Σ_n [μ − inv_n]_{L_n}^{P_max} = target (the paper's footnote to
     Prop. 1), in the frame of ``inv``; stops after ``max_iter`` halvings or at a relative width ``rtol``.
 
     Parameters
     ----------
-    inv : (N,) array
-        1/a_n in any frame [W].
-    lower : (N,) array
-        Sensing floors L̃_n [W].
-    p_max : float
-        Peak power P_max [W].
-    target : float
-        Σ P_n, E^s/δ [W].
+    %(level)s
     rtol : float, optional
         Relative width at which it stops [1].
     max_iter : int, optional
