@@ -180,7 +180,7 @@ def run_files(run_ids, root):
 
 
 def sweep_manifests(s, run_ids):
-    """The manifests of the sweeps of set ``s`` that write ``run_ids`` (rule ao_runs's outputs, in sweep order):
+    """The manifests of the sweeps of set ``s`` that write ``run_ids`` (the ao_runs jobs' outputs, in sweep order);
     what a rule reading those runs takes as its input, since a sweep's job declares its manifest alone."""
     sweeps = {SWEEP_OF[s][r] for r in run_ids}
     return [f"{ROOTS[s]['sweeps']}/{b}.json" for b in BATCHES[s] if b in sweeps]
