@@ -25,11 +25,17 @@ include: "workflow/rules/common.smk"
 include: "workflow/rules/guard.smk"
 
 
-# every other rule file, each a study's rules over {scenario_set} (a new study adds its file, no line here)
+# every other rule file, each a study's rules over {scenario_set} (a new study adds its file, no line here), and
+# each study folder's (src/reproisar/studies/<name>/rules.smk, reproisar.studies)
 for _rules in sorted(Path(workflow.basedir, "workflow", "rules").glob("*.smk")):
     if _rules.name not in ("common.smk", "guard.smk"):
 
         include: _rules
+
+
+for _rules in study_rule_files():
+
+    include: _rules
 
 
 report: "workflow/report/workflow.rst"

@@ -48,9 +48,9 @@ motion_errors:
   drift_tau_s: 10.0  # the drift's correlation time: minutes for standalone GNSS, seconds for RTK
   cpi: middle
 
-# A trajectory robust to the UAV's positioning error (reproisar.study.robust; the paper's future work, l. 1239): each
+# A trajectory robust to the UAV's positioning error (reproisar.studies.robust.compute; the paper's future work, l. 1239): each
 # set's default scenario solved again with C4-C6 holding for every UAV position within a ball of radius eps around
-# the planned one (reproisar.core.robust), for each radius; every design checked on the exact worst case and at
+# the planned one (reproisar.studies.robust.model), for each radius; every design checked on the exact worst case and at
 # `samples` seeded uniform positions per slot (and the three worst positions). Radii: `balls_m` on a positioning
 # receiver's scale (standalone GNSS is about 3.3 m of 3-D rms, RTK 3 cm), and shares of each set's closed-form
 # limit (past it no design can exist), so that each sweep reaches where the robust problem becomes infeasible

@@ -18,11 +18,13 @@ RESULT = re.compile(r"(?<![\w.^/-])[−-]?\d+(?:[.,·]\d+)?(?:\s?(?:%|Mbit/s|kbi
 PROSE = [ROOT / "README.md", ROOT / "CONTRIBUTING.md",
          *sorted(p for p in (ROOT / "docs").glob("*.md") if p.name != "benchmarks.md")]
 REPORT_CODE = sorted((ROOT / "src/reproisar/output/pages").glob("*.py")) + \
+    sorted((ROOT / "src/reproisar/studies").glob("*/page.py")) + \
     [ROOT / "src/reproisar/output" / f for f in ("maps_report.py", "beyond_report.py")] + \
     [ROOT / "src/reproisar/study/kinds.py"]
 #: definitions that look like results: the −3 dB (half-power) width of a PSF, an n × n grid
 DEFINITIONS = re.compile(r"[−-]3 dB (?:width|range|azimuth|\[m\])|, [−-]3 dB|\b(\d+) × \1\b")
-TEMPLATES = sorted((ROOT / "src/reproisar/output/templates").glob("*.j2"))
+TEMPLATES = sorted((ROOT / "src/reproisar/output/templates").glob("*.j2")) + \
+    sorted((ROOT / "src/reproisar/studies").glob("*/*.j2"))
 
 
 def prose_lines(text: str):
@@ -75,13 +77,13 @@ def test_the_layer_table_lists_every_module_of_the_package():
     table = {}
     for line in (ROOT / "docs" / "library.md").read_text().splitlines():
         m = re.match(r"\| `(\w+)` \| (.*?) \|", line)
-        if m and m.group(1) in ("core", "solve", "study", "output", "jobs"):
+        if m and m.group(1) in ("core", "solve", "study", "output", "jobs", "studies"):
             table[m.group(1)] = set(re.findall(r"`(\w+)`", m.group(2)))
-    assert sorted(table) == ["core", "jobs", "output", "solve", "study"]
+    assert sorted(table) == ["core", "jobs", "output", "solve", "studies", "study"]
     for pkg, listed in table.items():
         d = ROOT / "src" / "reproisar" / pkg
         there = {p.stem for p in d.glob("*.py") if p.stem != "__init__"} | \
-            {p.name for p in d.iterdir() if (p / "__init__.py").is_file()}
+            {p.name for p in d.iterdir() if (p / "__init__.py").is_file()}  # the studies: each study's folder
         assert listed == there, f"{pkg}: missing {sorted(there - listed)}, gone {sorted(listed - there)}"
 
 

@@ -25,12 +25,27 @@ def code_lines(path: Path) -> int:
     return len(text.splitlines()) - doc
 
 
+def _study_layer(rest: list[str]) -> int:
+    """The layer of a module of a study folder (the parts after ``studies``) by its name (reproisar.studies.ROLES):
+    the registry and a study's ``__init__`` are study-layer, its workflow scripts sit above every layer."""
+    from reproisar.studies import ROLES
+
+    if len(rest) <= 1 or rest[1] == "__init__":
+        return LAYERS.index("study")
+    if rest[1] == "scripts":
+        return len(LAYERS)
+    assert rest[1] in ROLES, f"studies/{'/'.join(rest)}: a study's file must be one of {sorted(ROLES)}"
+    return LAYERS.index(ROLES[rest[1]])
+
+
 def _layer(module: str) -> int | None:
     parts = module.split(".")
     if parts[0] != "reproisar" or len(parts) == 1:
         return None  # third-party, or the package root (its __version__)
     if parts[1] in ("__main__", "api"):
         return len(LAYERS)
+    if parts[1] == "studies":
+        return _study_layer(parts[2:])
     return LAYERS.index(parts[1]) if parts[1] in LAYERS else None  # e.g. reproisar.__version__
 
 
@@ -83,7 +98,8 @@ def test_no_module_imports_an_optional_extra():
 def test_imports_point_one_way(path):
     rel = path.relative_to(SRC)
     # the command line and the public face (reproisar.api) sit above every layer
-    own = len(LAYERS) if rel.name in TOP else (None if len(rel.parts) == 1 else LAYERS.index(rel.parts[0]))
+    own = len(LAYERS) if rel.name in TOP else (None if len(rel.parts) == 1 else _layer(
+        ".".join(("reproisar", *rel.with_suffix("").parts)).removesuffix(".__init__")))
     if own is None:  # the package root: it may import only core (Scenario) and its version
         assert all(_layer(m) in (None, 0) for m in _imports(path)), path
         return
@@ -95,7 +111,9 @@ def test_imports_point_one_way(path):
 def test_every_module_is_in_a_layer_and_short():
     for path in MODULES:
         rel = path.relative_to(SRC)
-        assert len(rel.parts) == 1 and rel.name in ("__init__.py", *TOP) or rel.parts[0] in LAYERS, rel
+        assert len(rel.parts) == 1 and rel.name in ("__init__.py", *TOP) or rel.parts[0] in (*LAYERS, "studies"), rel
+        if rel.parts[0] == "studies":  # a study's file is named by its role, so its layer is known
+            assert _layer(".".join(("reproisar", *rel.with_suffix("").parts))) is not None, rel
         assert code_lines(path) <= MAX_LINES, f"{rel} is over {MAX_LINES} lines of code"
 
 
@@ -226,3 +244,26 @@ def test_the_report_s_summary_learns_of_the_studies_only_through_their_registrat
     planted.parent.mkdir(parents=True)
     planted.write_text("from .fading import fading_context\nfrom . import page, pages\n")
     assert page_imports(planted, tmp_path) == {"reproisar.output.pages.fading"}
+
+
+def test_a_study_is_named_only_in_its_folder():
+    """Nothing outside a study's folder imports it: the config check, the guard, the pages, the templates and the
+    workflow find it through its registration (reproisar.studies), so adding one edits no central code. The
+    summary, in particular, imports no study's page."""
+    for path in MODULES:
+        rel = path.relative_to(SRC)
+        for mod in _imports(path):
+            parts = (mod or "").split(".")
+            if parts[:2] == ["reproisar", "studies"] and len(parts) > 2 and (SRC / "studies" / parts[2]).is_dir():
+                assert rel.parts[:2] == ("studies", parts[2]), f"{rel} imports {mod}, a study outside its folder"
+    summary = set(_imports(SRC / "output" / "pages" / "reproduction.py"))
+    assert not {m for m in summary if m.startswith("reproisar.studies")}, summary
+
+
+def test_the_study_layer_rule_sees_a_page_imported_by_a_computation(tmp_path):
+    """Inside a study's folder the layers hold too: a computation importing the study's page is named."""
+    bad = tmp_path / "reproisar" / "studies" / "probe" / "compute.py"
+    bad.parent.mkdir(parents=True)
+    bad.write_text("from .page import context\n")
+    (mod,) = _imports(bad, tmp_path)
+    assert mod == "reproisar.studies.probe.page" and _layer(mod) > _layer("reproisar.studies.probe.compute")

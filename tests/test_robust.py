@@ -1,4 +1,4 @@
-"""The robust trajectory (reproisar.core.robust, reproisar.study.robust): the worst cases over a ball against
+"""The robust trajectory (reproisar.studies.robust: model, compute): the worst cases over a ball against
 sampled positions, the tightened scenario's implication, the checks and the certificate of a robust design, the
 bad input, the page and what the jobs rerun with."""
 
@@ -11,7 +11,6 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from reproisar.core import feasibility
-from reproisar.core import robust as rb
 from reproisar.core.constants import SPEED_OF_LIGHT_MPS
 from reproisar.core.errors import ScenarioError
 from reproisar.core.scenario import Scenario
@@ -19,9 +18,10 @@ from reproisar.jobs.files import script_files
 from reproisar.output import io
 from reproisar.output.pages import page_text
 from reproisar.solve.ao import AOOptions, run_ao
-from reproisar.study import robust as study
+from reproisar.studies.robust import compute as study
+from reproisar.studies.robust import model as rb
+from reproisar.studies.robust.settings import RobustSettings
 from reproisar.study.config import ConfigError, load_config, validate_config
-from reproisar.study.robust_settings import RobustSettings
 from reproisar.study.run_extras import record_of
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -228,12 +228,19 @@ def test_an_unknown_platform_is_refused_before_any_image():
 
 
 def test_the_robust_jobs_rerun_with_the_solver_and_the_figure_without_it():
-    closure = {str(Path(p).relative_to(ROOT / "src" / "reproisar"))
-               for p in script_files(ROOT / "workflow" / "scripts" / "robust.py")}
-    assert {"solve/ao.py", "core/robust.py", "study/robust.py", "study/motion_errors.py"} <= closure
-    fig = {str(Path(p).relative_to(ROOT / "src" / "reproisar"))
-           for p in script_files(ROOT / "workflow" / "scripts" / "robust_figure.py")}
-    assert "output/robust_figure.py" in fig and "solve/ao.py" not in fig
+    scripts = ROOT / "src" / "reproisar" / "studies" / "robust" / "scripts"
+    closure = {str(Path(p).relative_to(ROOT / "src" / "reproisar")) for p in script_files(scripts / "robust.py")}
+    assert {"solve/ao.py", "studies/robust/model.py", "studies/robust/compute.py", "study/motion_errors.py"} <= closure
+    assert not {"studies/robust/page.py", "studies/robust/figure.py"} & closure  # a page or figure edit reruns no solve
+    fig = {str(Path(p).relative_to(ROOT / "src" / "reproisar")) for p in script_files(scripts / "robust_figure.py")}
+    assert "studies/robust/figure.py" in fig and not {"solve/ao.py", "studies/robust/compute.py"} & fig
+    pages = {str(Path(p).relative_to(ROOT / "src" / "reproisar"))
+             for p in script_files(ROOT / "workflow" / "scripts" / "report_page.py")}
+    assert "studies/robust/page.py" in pages and not {"studies/robust/compute.py", "solve/ao.py"} & pages
+    for other in ("ao_runs.py", "tables.py", "claims.py", "figures.py"):  # no other job reruns with the study's code
+        got = {str(Path(p).relative_to(ROOT / "src" / "reproisar"))
+               for p in script_files(ROOT / "workflow" / "scripts" / other)}
+        assert not {f for f in got if f.startswith("studies/robust/") and not f.endswith("__init__.py")}, other
 
 
 def test_the_workflow_s_config_check_refuses_a_ball_past_a_set_s_range_in_one_line(tmp_path, capsys, monkeypatch):
@@ -249,8 +256,8 @@ def test_the_workflow_s_config_check_refuses_a_ball_past_a_set_s_range_in_one_li
 
 
 def test_the_job_writes_its_tables_and_a_recording_of_every_verified_design(short_nominal, tmp_path):
-    from reproisar.jobs.robust import make_robust
     from reproisar.output.recording import _entities
+    from reproisar.studies.robust.job import make_robust
 
     io.write_run(short_nominal, tmp_path / "run")
     cfg = {"ao": {}, "robust": {"balls_m": [0.0, 2.0], "limit_fractions": [], "samples": 4},

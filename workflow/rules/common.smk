@@ -13,6 +13,7 @@ from reproisar.jobs import guard as guard_files
 from reproisar.jobs.workflow_config import validated_workflow_config
 from reproisar.jobs.figures import write_captions
 from reproisar.output.figures import FIGURES
+from reproisar.output.markdown import template_path
 from reproisar.output.pages import pages, resolve_reads
 from reproisar.study import config as C
 from reproisar.study import scenario_sets as S
@@ -21,6 +22,7 @@ from reproisar.study.claims import CLAIM_TABLES, FUTURE_WORK
 from reproisar.study.claims.future_work import OPTIONAL_TABLES
 from reproisar.study.start_settings import ensemble_settings
 from reproisar.study.tables import TABLES
+from reproisar.studies import rule_files as study_rule_files
 
 
 def _bad_config(message):
@@ -118,9 +120,10 @@ def _package_path(p):
 
 
 def lib(script):
-    """The library modules ``workflow/scripts/<script>`` can execute (its import closure, reproisar.jobs.files):
-    a rule's first input, so that editing a module reruns exactly the rules that can run it."""
-    return [_package_path(p) for p in files.script_files(SCRIPTS / script)]
+    """The library modules a workflow script can execute (its import closure, reproisar.jobs.files): a rule's first
+    input, so that editing a module reruns exactly the rules that can run it. ``script``: a name in workflow/scripts,
+    or the path of a study's script (studies/<name>/scripts/)."""
+    return [_package_path(p) for p in files.script_files(script if isinstance(script, Path) else SCRIPTS / script)]
 
 
 RUN_FILES = ("summary.json", "slots.csv", "history.csv", "scenario.json")
@@ -278,6 +281,10 @@ def imaged_runs(wildcards):
     return IMAGED[wildcards.scenario_set]
 
 
+#: each study folder's per-set targets: its rules.smk appends a function of the set (reproisar.studies)
+STUDY_SET_TARGETS = []
+
+
 def set_targets(s):
     """Every output of scenario set ``s``."""
     r = ROOTS[s]
@@ -294,13 +301,7 @@ def set_targets(s):
         + [f"results/{s}/fading.csv", f"results/{s}/fading_k_sweep.csv", f"results/{s}/fade_margin.csv"]
         + expand(f"{r['figures']}/fading.{{ext}}", ext=("png", "pdf"))
         + expand(f"{r['figures']}/motion_errors.{{ext}}", ext=("png", "pdf"))
-        + [
-            f"results/{s}/robust.csv",
-            f"results/{s}/robust_motion_errors.csv",
-            f"results/{s}/robust_motion_tolerances.csv",
-            f"{r['recordings']}/robust.rrd",
-        ]
-        + expand(f"{r['figures']}/robust.{{ext}}", ext=("png", "pdf"))
+        + [f for targets in STUDY_SET_TARGETS for f in targets(s)]
         # the files the guard checks are targets, so that a deleted or invalidated one is rebuilt (Snakemake does
         # not rebuild a missing intermediate file while what was built from it is up to date)
         + expand(f"{r['imaging']}/{{run_id}}.{{ext}}", run_id=IMAGED[s], ext=("csv", "npz"))
@@ -360,9 +361,9 @@ def map_rounds_before(wildcards):
 
 
 def template(name):
-    """A report template of the package (output/templates/<name>): an input of the rule that renders it, so that
-    editing it reruns only that page."""
-    return _package_path(_PKG / "output" / "templates" / name)
+    """A report template of the package (output/templates/<name>, or a study folder's): an input of the rule that
+    renders it, so that editing it reruns only that page."""
+    return _package_path(template_path(name))
 
 
 def page_inputs(wildcards):

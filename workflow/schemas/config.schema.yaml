@@ -90,7 +90,7 @@ properties:
       cut_half_cells: {type: number}
       max_pulses: {type: integer}
   robust:
-    description: the robust-trajectory sweep of each set's default scenario (reproisar.study.robust_settings.RobustSettings)
+    description: the robust-trajectory sweep of each set's default scenario (reproisar.studies.robust.settings.RobustSettings)
     type: object
     additionalProperties: false
     properties:

@@ -55,6 +55,17 @@ def _discovers_submodules(tree: ast.Module) -> bool:
                and isinstance(n.value, ast.Constant) and n.value.value is True for n in tree.body)
 
 
+def _discovers_also(tree: ast.Module) -> tuple[str, ...]:
+    """The globs (relative to the package's folder) of a module-level ``DISCOVERS_ALSO = (...)``: the modules
+    outside its own folder that a registry imports by discovery (:mod:`reproisar.studies`: each study's
+    ``__init__``; :mod:`reproisar.output.pages`: each study's page)."""
+    for n in tree.body:
+        if (isinstance(n, ast.Assign) and any(isinstance(t, ast.Name) and t.id == "DISCOVERS_ALSO" for t in n.targets)
+                and isinstance(n.value, ast.Tuple)):
+            return tuple(e.value for e in n.value.elts if isinstance(e, ast.Constant) and isinstance(e.value, str))
+    return ()
+
+
 @lru_cache(maxsize=None)
 def _imported(path: Path, package: str) -> frozenset[str]:
     """The ``reproisar`` modules ``path`` imports (``from m import x`` counts ``m.x`` when it is a module); an
@@ -66,6 +77,9 @@ def _imported(path: Path, package: str) -> frozenset[str]:
     tree = ast.parse(path.read_text(encoding="utf-8"))
     if path.name == "__init__.py" and _discovers_submodules(tree):
         out |= {f"{package}.{p.stem}" for p in path.parent.glob("*.py") if p.stem != "__init__"}
+    for pattern in _discovers_also(tree):  # modules elsewhere in the package it imports by discovery
+        out |= {".".join(("reproisar", *p.relative_to(_PKG).with_suffix("").parts)).removesuffix(".__init__")
+                for p in sorted(_PKG.glob(pattern))}
     for node in _executed_nodes(tree):
         if isinstance(node, ast.Import):
             names = [a.name for a in node.names]

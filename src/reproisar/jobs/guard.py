@@ -8,6 +8,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
+from .. import studies
 from ..output import io
 from ..study import config as C
 from ..study import scenario_sets as S
@@ -32,8 +33,9 @@ def map_drawing(argv: Sequence[str]) -> bool:
     return any(a in ("maps", "map_adopt") or a.startswith("results/maps/points") for a in argv)
 
 
-#: the figures of the studies beyond Section IV that every set draws (figures/<set>/<name>.png and .pdf)
-STUDY_FIGURES = ("imaging", "fading", "motion_errors", "robust")
+#: the figures of the studies beyond Section IV that every set draws (figures/<set>/<name>.png and .pdf), besides
+#: those of the study folders (reproisar.studies.set_figures)
+STUDY_FIGURES = ("imaging", "fading", "motion_errors")
 
 
 def checked_files(set_roots: Mapping[str, Mapping[str, str]], study_pages: Sequence[str], maps: bool,
@@ -45,7 +47,8 @@ def checked_files(set_roots: Mapping[str, Mapping[str, str]], study_pages: Seque
     from ..output.figures import FIGURES
 
     ext = ("png", "pdf")
-    figs = [f"{r['figures']}/{f}.{e}" for r in set_roots.values() for f in [*FIGURES, *STUDY_FIGURES] for e in ext]
+    per_set = [*FIGURES, *STUDY_FIGURES, *studies.set_figures()]
+    figs = [f"{r['figures']}/{f}.{e}" for r in set_roots.values() for f in per_set for e in ext]
     map_figs = [f"figures/maps/{f}.{e}" for f in ("verdict_count", "boundaries") for e in ext] if maps else []
     beyond_files = ["BEYOND.md", *BEYOND_FIGURES.values()] if beyond else []
     verdicts = [f"{r['verdicts']}/{f}.html" for r in set_roots.values() for f in FIGURES]

@@ -16,6 +16,7 @@ import sys
 from pathlib import Path
 from typing import Mapping, Sequence
 
+from .. import studies
 from ..core.scenario import ScenarioError
 from ..core.yamlfile import load_yaml
 from ..study import config as C
@@ -43,23 +44,11 @@ def validated_workflow_config(config: dict, base_dir: str | Path) -> tuple[dict,
     set_cfg = {s: S.set_config(cfg, s, base_dir) for s in sets}
     for s in sets:
         C.check_workflow_config(set_cfg[s], f"scenario set {s}")
-        _check_robust_balls(set_cfg[s], f"scenario set {s}")
+        try:  # each study's check against the set (reproisar.studies: the robust study's balls within its limit)
+            studies.check_set_config(set_cfg[s], f"scenario set {s}")
+        except ValueError as exc:
+            raise C.ConfigError(str(exc)) from None
     return cfg, sets, set_cfg
-
-
-def _check_robust_balls(set_cfg: Mapping, origin: str) -> None:
-    """Every ball of the robust study within the range a robust design of the set's default scenario can have
-    (:func:`reproisar.core.robust.ball_limit_m`, :meth:`reproisar.study.robust_settings.RobustSettings.balls_for`):
-    checked for the scenario sets the robust rule runs on, not for every scenario a study moves to (the thresholds,
-    the map)."""
-    from ..core.robust import ball_limit_m
-    from ..study.robust_settings import RobustSettings
-
-    try:
-        RobustSettings.from_mapping(set_cfg["robust"]).balls_for(*ball_limit_m(C.base_scenario(set_cfg)),
-                                                                 origin=f"{origin}: robust")
-    except ValueError as exc:
-        raise C.ConfigError(str(exc)) from None
 
 
 def _check_map_size(m: Mapping, origin: str) -> None:

@@ -19,14 +19,29 @@ def fmt_rate(x) -> str:
     return "-" if pd.isna(x) else f"{x / 1e6:.6f}"
 
 
-def render(template: str, **context) -> str:
-    """The report template ``output/templates/<template>`` filled with ``context`` (Jinja2; an undefined name is
-    an error, never an empty string). The prose lives in the templates; every number comes in ``context``."""
+def template_folders() -> list:
+    """Where the report's templates lie: ``output/templates/`` and every study folder (:mod:`reproisar.studies`)."""
     from pathlib import Path
 
+    from ..studies import template_folders as study_folders
+
+    return [Path(__file__).parent / "templates", *study_folders()]
+
+
+def template_path(template: str):
+    """The file of the report template ``template`` (the first of :func:`template_folders` that holds it)."""
+    for folder in template_folders():
+        if (folder / template).is_file():
+            return folder / template
+    raise FileNotFoundError(f"no report template {template!r} in {', '.join(map(str, template_folders()))}")
+
+
+def render(template: str, **context) -> str:
+    """The report template ``template`` (:func:`template_path`) filled with ``context`` (Jinja2; an undefined name
+    is an error, never an empty string). The prose lives in the templates; every number comes in ``context``."""
     import jinja2
 
-    env = jinja2.Environment(loader=jinja2.FileSystemLoader(Path(__file__).parent / "templates"),
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(template_folders()),
                              undefined=jinja2.StrictUndefined, keep_trailing_newline=True, trim_blocks=True,
                              lstrip_blocks=True)
     return env.get_template(template).render(**context)

@@ -1,7 +1,8 @@
 """The report's pages, each registered once beside its context builder (as the claims are, with ``@claim``).
 
 A page is its template ``output/templates/<name>.md.j2`` (all its prose) and a context builder
-``(inputs, params) -> dict`` in a module of this package, registered with :func:`page`: its title, its place in
+``(inputs, params) -> dict`` in a module of this package, registered with :func:`page` (or a study folder's
+``page.py`` and ``<name>.md.j2``, :mod:`reproisar.studies`): its title, its place in
 the report, and the files it reads. ``reads`` maps each input name to a path: a pattern with a field of
 :func:`reproisar.study.scenario_sets.roots` (``"{tables}/imaging.csv"``) or the set's name
 (``"results/{scenario_set}/start_runs.csv"``) stands for one file per scenario set, in the sets' order; a
@@ -24,8 +25,10 @@ from typing import Any, Callable, Mapping
 
 from ..markdown import render
 
-#: read by :mod:`reproisar.jobs.files`: importing this package can import every module in it (:func:`pages`)
+#: read by :mod:`reproisar.jobs.files`: importing this package can import every module in it (:func:`pages`), and
+#: every study folder's page (:mod:`reproisar.studies`)
 DISCOVERS_SUBMODULES = True
+DISCOVERS_ALSO = ("studies/*/page.py",)
 
 Context = Callable[[Mapping[str, Any], Mapping[str, Any]], dict]
 
@@ -66,8 +69,13 @@ def page(name: str, title: str, order: int, reads: Mapping[str, str] | None = No
 
 def pages() -> dict[str, Page]:
     """Every registered page, in the report's order (each module of this package imported once)."""
+    from ...studies import studies
+
     for mod in pkgutil.iter_modules(__path__):
         importlib.import_module(f"{__name__}.{mod.name}")
+    for study in studies().values():  # a study folder's page registers itself the same way
+        if (study.folder / "page.py").is_file():
+            importlib.import_module(f"reproisar.studies.{study.name}.page")
     return dict(sorted(_REGISTRY.items(), key=lambda kv: kv[1].order))
 
 

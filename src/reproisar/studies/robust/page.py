@@ -1,6 +1,6 @@
-"""The numbers of the report's page on the robust trajectory (:mod:`reproisar.study.robust`), every number from each
-set's ``robust.csv``, ``robust_motion_tolerances.csv`` and (for the nominal design's σ*) ``motion_tolerances.csv``
-(no solver imported here)."""
+"""The numbers of the report's page on the robust trajectory (:mod:`reproisar.studies.robust.compute`), every number
+from each set's ``robust.csv``, ``robust_motion_tolerances.csv`` and (for the nominal design's σ*)
+``motion_tolerances.csv`` (no solver imported here)."""
 
 from __future__ import annotations
 
@@ -12,10 +12,10 @@ import pandas as pd
 
 from ...core.feasibility import DEFAULT_TOL
 from ...core.motion import POSITIONING_PRESETS
+from ...output import io
+from ...output.markdown import md_table
+from ...output.pages import page
 from ...study.motion_settings import PSLR_LOSS_DB
-from .. import io
-from ..markdown import md_table
-from . import page
 
 _MODE = {"none": "none", "reference": "on the centre target", "transferred": "carried across the scene"}
 _CRIT = {"fails_d_min": "width above d_min", "loses_pslr": f"{PSLR_LOSS_DB:g} dB of PSLR"}

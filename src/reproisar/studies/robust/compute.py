@@ -2,15 +2,16 @@
 design under UAV positioning errors", l. 1239).
 
 For each ball radius ε of the settings, (P1) is solved again by the same AO (the documented start) on the tightened
-scenario of :func:`reproisar.core.robust.robust_scenario`, whose C4–C6 imply C4–C6 for every UAV position within ε of
-the planned one (the scene and the HAPs where the plan puts them; the bounds and their proofs are that module's).
+scenario of :func:`reproisar.studies.robust.model.robust_scenario`, whose C4–C6 imply C4–C6 for every UAV position
+within ε of the planned one (the scene and the HAPs where the plan puts them; the bounds and their proofs are that
+module's).
 Each design is checked three ways before it counts:
 
 * on C1–C9 of the tightened scenario (the AO's own check: ``verified``);
 * on the exact worst case of C4–C6 over the ball at every slot's own geometry (the closed forms,
-  :func:`reproisar.core.robust.exact_worst_residuals`: ``exact_worst``);
+  :func:`reproisar.studies.robust.model.exact_worst_residuals`: ``exact_worst``);
 * on the original C4–C6 with the UAV moved to ``samples`` uniform draws in the ball per slot and to each slot's three
-  worst directions (:func:`reproisar.core.robust.ball_offsets_m`, seeded by ``(seed, ball index)``:
+  worst directions (:func:`reproisar.studies.robust.model.ball_offsets_m`, seeded by ``(seed, ball index)``:
   ``sampled_worst``).
 
 The nominal design (the set's default run) is checked the same way at every ε (``nominal_*``): where it passes, it is
@@ -36,11 +37,11 @@ from typing import Any, Callable
 import numpy as np
 import pandas as pd
 
-from ..core import robust as rb
-from ..core.feasibility import DEFAULT_TOL
-from ..core.status import SOLVED
-from .record import RunRecord
-from .robust_settings import RobustSettings
+from ...core.feasibility import DEFAULT_TOL
+from ...core.status import SOLVED
+from ...study.record import RunRecord
+from . import model as rb
+from .settings import RobustSettings
 
 #: the columns of a set's table (results/<set>/robust.csv)
 COLUMNS = ("ball_m", "ball_source", "ball_limit_m", "limit_set_by", "snr_margin_db", "range_resolution_min_m",
@@ -73,7 +74,7 @@ def ball_checks(scn, plan, ball_m: float, rng: np.random.Generator, samples: int
 def certified_bound_bps(nominal: RunRecord) -> float:
     """U: the smaller of the convex relaxation's bound and the closed-form reachable bound (the run's summary) on
     (P1) of the nominal run's scenario, which bounds every robust problem too (both drop C4–C6) [bit/s]."""
-    from ..solve.relaxation import relaxed_upper_bound
+    from ...solve.relaxation import relaxed_upper_bound
 
     reach = float((nominal.summary.get("bounds") or {}).get("reachable_bps") or math.inf)
     return min(relaxed_upper_bound(nominal.scenario).sum_rate_bps, reach)
@@ -82,12 +83,12 @@ def certified_bound_bps(nominal: RunRecord) -> float:
 def robust_table(nominal: RunRecord, options, settings: RobustSettings = RobustSettings(),
                  upper_bound_bps: float | None = None, progress: Callable[[str], None] | None = None
                  ) -> tuple[pd.DataFrame, dict[float, Any]]:
-    """One row per ball of ``settings`` (:meth:`~reproisar.study.robust_settings.RobustSettings.balls_for` the
+    """One row per ball of ``settings`` (:meth:`~reproisar.studies.robust.settings.RobustSettings.balls_for` the
     scenario's limit; :data:`COLUMNS`) and the solved robust designs (ball -> AO result) of the
     nominal run ``nominal`` (its scenario, solved by the AO with ``options``); ``upper_bound_bps`` (by default
     :func:`certified_bound_bps`) bounds (P1) and so
     every robust problem."""
-    from ..solve.ao import run_ao
+    from ...solve.ao import run_ao
 
     scn = nominal.scenario
     if upper_bound_bps is None:
@@ -152,7 +153,7 @@ def robust_image(scn, res, run_id: str, motion, imaging) -> pd.DataFrame:
     """The positioning-error rows (:func:`reproisar.study.motion_errors.degradation`, the UAV's errors only, the same
     seeds as the nominal design's) of one robust design ``res`` (an AO result), judged against the nominal
     scenario ``scn``'s d_min (what C5–C6 promise the user; the tightened values only steer the design)."""
-    from .motion_errors import degradation
-    from .run_extras import slots_frame
+    from ...study.motion_errors import degradation
+    from ...study.run_extras import slots_frame
 
     return degradation(scn, slots_frame(res), run_id, motion, imaging, platforms=("uav",))

@@ -1,5 +1,5 @@
-"""The robust-trajectory study of one scenario set as a workflow job (:mod:`reproisar.study.robust`): the set's
-default run in (verified), one row per ball radius out, and the most robust design imaged under the UAV's
+"""The robust-trajectory study of one scenario set as a workflow job (:mod:`reproisar.studies.robust.compute`): the
+set's default run in (verified), one row per ball radius out, and the most robust design imaged under the UAV's
 positioning errors."""
 
 from __future__ import annotations
@@ -9,13 +9,13 @@ from typing import Any, Mapping
 
 import pandas as pd
 
-from ..output import io
-from ..study.config import ao_options
-from ..study.imaging_settings import ImagingSettings
-from ..study.motion_errors import tolerances
-from ..study.motion_settings import MotionSettings
-from ..study.robust import imaged_ball, robust_image, robust_table
-from ..study.robust_settings import RobustSettings
+from ...output import io
+from ...study.config import ao_options
+from ...study.imaging_settings import ImagingSettings
+from ...study.motion_errors import tolerances
+from ...study.motion_settings import MotionSettings
+from .compute import imaged_ball, robust_image, robust_table
+from .settings import RobustSettings
 
 
 def make_robust(cfg: Mapping[str, Any], run_dir, out_csv, image_csv, image_tolerances_csv, recording,
@@ -25,8 +25,8 @@ def make_robust(cfg: Mapping[str, Any], run_dir, out_csv, image_csv, image_toler
     nominal one beside them, the most robust one on the slot timeline); the most robust design's positioning-error
     rows to ``image_csv`` and their σ* to ``image_tolerances_csv``; one line per ball and the costs in
     ``log_path``."""
-    from ..output.recording import write_trajectory_groups
-    from ..study.run_extras import slots_frame
+    from ...output.recording import write_trajectory_groups
+    from ...study.run_extras import slots_frame
 
     try:
         nominal = io.read_run(run_dir)

@@ -3,8 +3,8 @@ never the study's solves)."""
 
 from __future__ import annotations
 
-from ..output import io
-from ..output.robust_figure import robust_figure
+from ...output import io
+from .figure import robust_figure
 
 
 def draw_robust_figure(table_csv, out_png, scenario_set: str) -> None:

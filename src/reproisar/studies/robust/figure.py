@@ -13,7 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from .checked import save_png_and_pdf  # noqa: E402
+from ...output.checked import save_png_and_pdf  # noqa: E402
 
 
 def robust_figure(table: pd.DataFrame, out_png: str | Path, title: str = "") -> None:

@@ -45,13 +45,13 @@ import math
 
 import numpy as np
 
-from . import model
-from . import physics as ph
-from .constants import SPEED_OF_LIGHT_MPS
-from .docstrings import fill
-from .errors import ScenarioError
-from .parameters import _assumed
-from .scenario import Scenario
+from ...core import model
+from ...core import physics as ph
+from ...core.constants import SPEED_OF_LIGHT_MPS
+from ...core.docstrings import fill
+from ...core.errors import ScenarioError
+from ...core.parameters import _assumed
+from ...core.scenario import Scenario
 
 
 def worst_slant_range_m(slant_range_m, ball_m):
@@ -269,7 +269,7 @@ def robust_scenario(scn: Scenario, ball_m: float) -> Scenario:
     prov = {k: p for k, p in scn.provenance.items() if k in values}
     for k in new:
         prov[k] = _assumed(f"{scn.provenance[k].kind} value {getattr(scn, k):.10g} tightened for a UAV position "
-                           f"error ball of {eps:g} m (reproisar.core.robust)")
+                           f"error ball of {eps:g} m (reproisar.studies.robust.model)")
     return Scenario(provenance=prov, allow_unphysical=scn.allow_unphysical, **{**values, **new})
 
 

@@ -1,12 +1,12 @@
 """The settings of the robust-trajectory study (``robust:`` in config/config.yaml; the study is
-:mod:`reproisar.study.robust`), apart from it so that checking a config imports no solver."""
+:mod:`reproisar.studies.robust.compute`), apart from it so that checking a config imports no solver."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from .settings_checks import check_keys, check_seed, is_real
+from ...study.settings_checks import check_keys, check_seed, is_real
 
 
 @dataclass(frozen=True)
@@ -16,8 +16,8 @@ class RobustSettings:
 
     ``balls_m`` are radii on a positioning receiver's scale (RTK to standalone GNSS and beyond), the same for every
     set; ``limit_fractions`` are shares of each set's own closed-form limit
-    (:func:`reproisar.core.robust.ball_limit_m`), so that each set's sweep reaches the radius past which no design can
-    exist (:meth:`balls_for`)."""
+    (:func:`reproisar.studies.robust.model.ball_limit_m`), so that each set's sweep reaches the radius past which no
+    design can exist (:meth:`balls_for`)."""
 
     balls_m: tuple[float, ...] = (0.0, 0.03, 0.3, 1.5, 3.0, 5.0, 7.0, 8.0, 9.0, 10.0)
     limit_fractions: tuple[float, ...] = (0.05, 0.1, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0)
@@ -55,3 +55,20 @@ class RobustSettings:
             raise ValueError(f"{origin}.balls_m = {past[0]:g} m: must lie in [0, {limit_m:.6g}] m for this scenario "
                              f"(set by {reason}; beyond it no design meets C4–C6 over the ball)")
         return tuple(sorted({*self.balls_m, *(float(f"{f * limit_m:.6g}") for f in self.limit_fractions)}))
+
+
+def check_section(section: Mapping[str, Any], cfg: Mapping[str, Any], origin: str) -> None:
+    """The config's ``robust:`` section as :meth:`RobustSettings.from_mapping` reads it (the study's registered
+    check, :func:`reproisar.studies.check_config`); ValueError in one line naming the key."""
+    RobustSettings.from_mapping(section, origin)
+
+
+def check_set(set_cfg: Mapping[str, Any], origin: str) -> None:
+    """Every ball of the sweep within the range a robust design of the set's default scenario can have
+    (:func:`reproisar.studies.robust.model.ball_limit_m`, :meth:`RobustSettings.balls_for`): checked for the scenario
+    sets the robust rule runs on, not for every scenario a study moves to (the thresholds, the map)."""
+    from ...study.config import base_scenario
+    from .model import ball_limit_m
+
+    RobustSettings.from_mapping(set_cfg.get("robust")).balls_for(*ball_limit_m(base_scenario(set_cfg)),
+                                                                 origin=f"{origin}: robust")
