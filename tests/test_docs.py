@@ -9,8 +9,16 @@ docs/library.md's layer table lists every module of the package, and no other.
 """
 
 import ast
+import math
 import re
 from pathlib import Path
+
+import pytest
+
+from reproisar.core import atmosphere as atm
+from reproisar.core import physics as ph
+from reproisar.core.derived import quantities
+from reproisar.core.scenario import Scenario
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULT = re.compile(r"(?<![\w.^/-])[−-]?\d+(?:[.,·]\d+)?(?:\s?(?:%|Mbit/s|kbit/s|bit/s|×|dB\b)|\s+of\s+\d+\s+"
@@ -91,3 +99,56 @@ def test_the_generated_reports_say_who_wrote_them():
     for name in ("REPRODUCTION.md", "BEYOND.md"):
         head = (ROOT / name).read_text(encoding="utf-8")[:600]
         assert "Written by" in head and "snakemake -c2" in head, name
+
+
+#: each derived quantity's printed formula (core.derived.quantities, printed in report/parameters.md), with the
+#: value the formula gives as it reads, computed here from the scenario's own parameters independently of the code
+def _printed_formulas(s):
+    k_b = 1.380649e-23
+    geo = (s.g_t * s.g_r * s.wavelength_m ** 3 * s.rcs_m2 * s.processing_gain
+           / ((4 * math.pi) ** 3 * k_b * s.receiver_temperature_k * s.noise_figure * s.receiver_bandwidth_hz
+              * s.system_loss))
+    theta_3db = math.radians(math.sqrt(41253.0 / s.g_t))  # θ_3dB² = 41253 deg² / G_t
+    user = math.atan2(s.haps_altitude_m, s.haps_radius_m)
+    return {
+        "n_slots": ("T / δ", s.duration_s / s.slot_s),
+        "sar_noise_power_w": ("Boltzmann · T_b · F_n · B_r · L_s", k_b * s.receiver_temperature_k * s.noise_figure
+                              * s.receiver_bandwidth_hz * s.system_loss),
+        "sar_link_constant_m4pw": ("G_t G_r λ³ σ0 A_p / ((4π)³ K T_b F_n B_r L_s)", geo),
+        "zeta_m4pw": ("G_t G_r λ³ σ0 A_p / ((4π)³ SNR_min K T_b F_n B_r L_s)", geo / s.snr_min),
+        "comm_gain_constant_m2pw": ("G_t G_r^c ρ0 10^(−(L_atm+L_add+M_f)/10) / σ̃0²", s.g_t * s.g_r_c * s.rho0
+                                    * 10 ** (-(s.extra_loss_db + s.fade_margin_db) / 10) / s.noise_power_w),
+        "range_cos_beta_min": ("c / (B d_min^r) − sin α  (C5: cos β_n ≥ κ)",
+                               299_792_458.0 / (s.signal_bandwidth_hz * s.range_resolution_min_m)
+                               - math.sin(s.observation_angle_rad)),
+        "azimuth_min_speed_per_altitude_1ps": ("C6: V_n ≥ this · z_n", s.wavelength_m / (
+            s.azimuth_resolution_min_m * s.cpi_s * math.cos(s.observation_angle_rad))),
+        "hover_power_w": ("eq (4) at V = 0", float(ph.propulsion_power(
+            0.0, s.p0_w, s.p1_w, s.u_tip_mps, s.v0_mps, s.fuselage_drag_ratio, s.air_density_kgpm3, s.rotor_solidity,
+            s.rotor_disc_area_m2))),
+        "free_space_rho0_db": ("free-space gain at 1 m (l. 383–385)", 20 * math.log10(s.wavelength_m / (4 * math.pi))),
+        "thermal_noise_dbm": ("Boltzmann · 290 K · B (the floor of σ̃0²)",
+                              10 * math.log10(k_b * 290.0 * s.comm_bandwidth_hz * 1e3)),
+        "beam_footprint_radius_m": ("H tan(θ_3dB / 2), θ_3dB² = 41253 deg² / G_t",
+                                    s.haps_altitude_m * math.tan(theta_3db / 2)),
+        "attenuation_budget_db": ("P.618 rain at 0.01 % + gases/clouds + L_add (polarization, pointing, "
+                                  "implementation), at the elevation atan(H/r) of the user at the beam centre, the "
+                                  "orbit's centre",
+                                  float(atm.attenuation_budget_db(s.wavelength_m, user, s.haps_altitude_m))),
+    }
+
+
+@pytest.mark.parametrize("overrides", [{}, {"haps_radius_m": 5000.0, "haps_altitude_m": 18000.0},
+                                        {"fade_margin_db": 3.0, "extra_loss_db": 5.0, "snr_min_db": 20.0,
+                                         "wavelength_m": 0.0857}])
+def test_every_printed_formula_of_a_derived_quantity_is_what_the_code_computes(overrides):
+    """The formula beside each derived quantity in report/parameters.md, computed from the parameters as it
+    reads, equals the value printed beside it (the budget's elevation, the fade margin in the user's gain: a
+    formula that drifts from the code fails here). Every quantity with a formula is checked, the budget's parts
+    aside (each a term of its sum, checked by tests/test_atmosphere.py)."""
+    s = Scenario(**overrides)
+    got = {k: d for k, d in quantities(s).items() if not k.startswith("budget_")}
+    assert set(got) == set(_printed_formulas(s)), "a derived quantity without its printed formula checked here"
+    for name, (text, value) in _printed_formulas(s).items():
+        assert got[name]["formula"] == text, f"{name}: the printed formula changed; check it here too"
+        assert got[name]["value"] == pytest.approx(value, rel=1e-9), name

@@ -31,7 +31,7 @@ def quantities(self) -> dict[str, dict[str, Any]]:
                       "formula": "G_t G_r λ³ σ0 A_p / ((4π)³ SNR_min K T_b F_n B_r L_s)"},
         "comm_gain_constant_m2pw": {"value": self.comm_gain_constant, "unit": "m^2/W",
                                     "symbol": "G_t G_r^c ρ0 / σ̃0²",
-                                    "formula": "G_t G_r^c ρ0 10^(−(L_atm+L_add)/10) / σ̃0²"},
+                                    "formula": "G_t G_r^c ρ0 10^(−(L_atm+L_add+M_f)/10) / σ̃0²"},
         "range_cos_beta_min": {"value": self.range_cos_beta_min, "unit": "1", "symbol": "κ",
                                "formula": "c / (B d_min^r) − sin α  (C5: cos β_n ≥ κ)"},
         "azimuth_min_speed_per_altitude_1ps": {"value": self.min_speed_for_azimuth_per_m, "unit": "1/s",
