@@ -199,3 +199,21 @@ def test_the_fade_margin_job_reruns_with_the_solver():
     closure = {str(Path(p).relative_to(ROOT / "src" / "reproisar"))
                for p in script_files(ROOT / "workflow" / "scripts" / "fade_margin.py")}
     assert {"solve/ao.py", "study/fade_margin.py", "core/fading.py"} <= closure
+
+
+def test_the_fade_margin_job_records_every_solved_design_beside_the_nominal_one(short_design, tmp_path):
+    """Every optimized trajectory goes to a recording: the job's fade-margin designs, beside the nominal design, the
+    one of the deepest fade (the largest margin solved) on the slot timeline; the recording is read back."""
+    from reproisar.jobs.fade_margin import make_fade_margin
+    from reproisar.output.recording import _entities, read_series
+
+    io.write_run(short_design, tmp_path / "run")
+    cfg = {"ao": {}, "fading": {"outage_percent": [1.0, 10.0]}}
+    table = make_fade_margin(cfg, tmp_path / "run", tmp_path / "m.csv", tmp_path / "m.rrd", tmp_path / "log.txt")
+    solved = [f"margin_{p:g}pct" for p, s in zip(table.outage_percent, table.status) if s in ("converged",
+                                                                                           "iteration_cap")]
+    assert solved, table.status.tolist()
+    found = _entities(tmp_path / "m.rrd")
+    assert {"/designs/fade_margin/nominal", "/designs/fade_margin/best",
+            *(f"/designs/fade_margin/{r}" for r in solved)} <= found
+    assert len(read_series(tmp_path / "m.rrd")["/series/power_w"]) == short_design.scenario.n_slots

@@ -184,3 +184,23 @@ def test_the_rain_study_of_a_solved_design_and_its_page(tmp_path):
     assert "## `link_budget`" in text and "Munich" in text and "What a margin costs" in text
     assert math.isfinite(float(rows.rain_mean_share.min()))
     Path(tmp_path / "CHANNEL.md").write_text(text)
+
+
+def test_the_rain_margin_job_records_every_solved_design_beside_the_nominal_one(tmp_path):
+    """Every optimized trajectory goes to a recording: the rain-margin job's designs (one site here, both of its
+    exceedances), beside the nominal design, read back."""
+    from reproisar.jobs.rain_margin import make_rain_margin
+    from reproisar.output import io
+    from reproisar.output.recording import _entities
+    from reproisar.solve.ao import run_ao
+    from reproisar.study.run_extras import record_of
+
+    io.write_run(record_of(run_ao(Scenario(duration_s=10.0)), "default", extras=False), tmp_path / "run")
+    cfg = {"ao": {}, "rain": {"days": 20.0, "sites": {"Singapore": {"latitude_deg": 1.35, "longitude_deg": 103.82,
+                                                                    "climate": "tropical"}}}}
+    table = make_rain_margin(cfg, tmp_path / "run", tmp_path / "m.csv", tmp_path / "m.rrd", tmp_path / "log.txt")
+    solved = [f"rain_margin_Singapore_{p:g}" for p, s, m in zip(table.margin_percent, table.status, table.margin_db)
+              if s in ("converged", "iteration_cap") and m > 0]
+    assert solved, table[["margin_percent", "status", "margin_db"]]
+    assert {"/designs/rain_margin/nominal", "/designs/rain_margin/best",
+            *(f"/designs/rain_margin/{r}" for r in solved)} <= _entities(tmp_path / "m.rrd")

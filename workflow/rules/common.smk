@@ -299,6 +299,7 @@ def set_targets(s):
         + expand(f"{r['verdicts']}/{{fig}}.html", fig=FIGURES)
         + [f"{r['thresholds']}.csv", r["ensemble"], r["start_runs"], r["ensemble_recording"]]
         + [f"results/{s}/fading.csv", f"results/{s}/fading_k_sweep.csv", f"results/{s}/fade_margin.csv"]
+        + [f"{r['recordings']}/fade_margin.rrd"]
         + expand(f"{r['figures']}/fading.{{ext}}", ext=("png", "pdf"))
         + expand(f"{r['figures']}/motion_errors.{{ext}}", ext=("png", "pdf"))
         + [f for targets in STUDY_SET_TARGETS for f in targets(s)]

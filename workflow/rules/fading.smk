@@ -51,7 +51,8 @@ rule fade_margin:
         lib("fade_margin.py"),
         files=run_manifest("default"),
     output:
-        "results/{scenario_set}/fade_margin.csv",
+        table="results/{scenario_set}/fade_margin.csv",
+        recording=f"{P['recordings']}/fade_margin.rrd",
     log:
         "logs/fade_margin/{scenario_set}.log",
     benchmark:

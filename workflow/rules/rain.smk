@@ -32,7 +32,8 @@ rule rain_margin:
         lib("rain_margin.py"),
         files=run_manifest("default"),
     output:
-        "results/{scenario_set}/rain_margin.csv",
+        table="results/{scenario_set}/rain_margin.csv",
+        recording=f"{P['recordings']}/rain_margin.rrd",
     log:
         "logs/rain_margin/{scenario_set}.log",
     benchmark:
@@ -102,3 +103,4 @@ rule channel:
     """The channel the paper leaves out: snakemake -c2 channel (needs the optional extra itu)."""
     input:
         "CHANNEL.md",
+        [f"{ROOTS[s]['recordings']}/rain_margin.rrd" for s in SETS],

@@ -2,4 +2,4 @@
 from reproisar.jobs import fade_margin
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
-fade_margin.make_fade_margin(dict(sm.params.cfg), sm.params.run_dir, sm.output[0], sm.log[0])
+fade_margin.make_fade_margin(dict(sm.params.cfg), sm.params.run_dir, sm.output.table, sm.output.recording, sm.log[0])

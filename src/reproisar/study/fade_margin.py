@@ -110,9 +110,10 @@ def tol_xi(record: RunRecord) -> float:
 
 
 def fade_margin_table(nominal: RunRecord, scn: Scenario, options, settings: FadingSettings = FadingSettings(),
-                      progress=None) -> pd.DataFrame:
+                      progress=None, designs: dict | None = None) -> pd.DataFrame:
     """One row per ε of ``settings.outage_percent``: the robust design of ``scn`` (the nominal run's scenario) with the
-    margin M_ε, solved by the AO with ``options`` (the documented start), against the nominal design ``nominal``."""
+    margin M_ε, solved by the AO with ``options`` (the documented start), against the nominal design ``nominal``.
+    ``designs``, if given, receives each design's run record by its id (``margin_<ε>pct``), for its recording."""
     from ..solve.ao import run_ao
     from .run_extras import record_of
 
@@ -125,6 +126,8 @@ def fade_margin_table(nominal: RunRecord, scn: Scenario, options, settings: Fadi
         robust = record_of(run_ao(scn.replace(fade_margin_db=margin), options), f"margin_{p:g}pct", extras=True,
                            variants=False)
         rows.append(price_row(nominal, robust, p, k_min_db, margin, settings, options.feasibility_tol))
+        if designs is not None:
+            designs[robust.run_id] = robust
         if progress is not None:
             progress(f"{p:g} % outage: margin {margin:.2f} dB, {robust.summary.get('status')}")
     return pd.DataFrame(rows).reindex(columns=list(COLUMNS))

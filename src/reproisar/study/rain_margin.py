@@ -28,12 +28,13 @@ def rain_margin_db(scn, rain_db: float) -> float:
 
 
 def rain_margin_table(nominal: RunRecord, options, settings: RainSettings, percents=(0.1, 0.01),
-                      progress=None) -> pd.DataFrame:
+                      progress=None, designs: dict | None = None) -> pd.DataFrame:
     """Per site and exceedance p of ``percents`` [%]: the design solved again by the same AO (the documented start)
     with a fade margin that keeps its rate in P.618's A(p) at the site (:func:`rain_margin_db`), checked on C1–C9
     and with its certified gap, against the nominal design; both under the site's series. The price is the
     clear-sky rate given up (judged against the resolution: ξ or the larger certified gap), the gain the mission
-    rate's quantile and the outage time removed (``outage_*`` columns of both designs)."""
+    rate's quantile and the outage time removed (``outage_*`` columns of both designs). ``designs``, if given,
+    receives each design solved with a margin by its run id, for its recording."""
     from ..solve.ao import run_ao
     from .fade_margin import certified_gap, compared_resolution
     from .run_extras import record_of
@@ -53,6 +54,8 @@ def rain_margin_table(nominal: RunRecord, options, settings: RainSettings, perce
                 continue
             robust = nominal if margin == 0.0 else record_of(run_ao(scn.replace(fade_margin_db=margin), options),
                                                             f"rain_margin_{site.name}_{p:g}", variants=False)
+            if designs is not None and robust is not nominal:
+                designs[robust.run_id] = robust
             ok, worst = verified(robust, options.feasibility_tol)
             row.update({"status": robust.summary.get("status"), "iterations": robust.summary.get("iterations"),
                         "verified": ok, "worst_violation": worst})
