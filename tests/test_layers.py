@@ -26,9 +26,9 @@ def code_lines(path: Path) -> int:
 
 
 def _study_layer(rest: list[str]) -> int:
-    """The layer of a module of a study folder (the parts after ``studies``) by its name (reproisar.studies.ROLES):
+    """The layer of a module of a study folder (the parts after ``studies``) by its name (study_folders.ROLES):
     the registry and a study's ``__init__`` are study-layer, its workflow scripts sit above every layer."""
-    from reproisar.studies import ROLES
+    from reproisar.study.study_folders import ROLES
 
     if len(rest) <= 1 or rest[1] == "__init__":
         return LAYERS.index("study")

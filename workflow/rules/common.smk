@@ -22,7 +22,7 @@ from reproisar.study.claims import CLAIM_TABLES, FUTURE_WORK
 from reproisar.study.claims.future_work import OPTIONAL_TABLES
 from reproisar.study.start_settings import ensemble_settings
 from reproisar.study.tables import TABLES
-from reproisar.studies import rule_files as study_rule_files
+from reproisar.study.study_folders import rule_files as study_rule_files
 
 
 def _bad_config(message):

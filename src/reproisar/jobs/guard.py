@@ -8,10 +8,10 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-from .. import studies
 from ..output import io
 from ..study import config as C
 from ..study import scenario_sets as S
+from ..study import study_folders
 from . import imaging as I
 from . import verify
 
@@ -34,7 +34,7 @@ def map_drawing(argv: Sequence[str]) -> bool:
 
 
 #: the figures of the studies beyond Section IV that every set draws (figures/<set>/<name>.png and .pdf), besides
-#: those of the study folders (reproisar.studies.set_figures)
+#: those of the study folders (reproisar.study.study_folders.set_figures)
 STUDY_FIGURES = ("imaging", "fading", "motion_errors")
 
 
@@ -47,7 +47,7 @@ def checked_files(set_roots: Mapping[str, Mapping[str, str]], study_pages: Seque
     from ..output.figures import FIGURES
 
     ext = ("png", "pdf")
-    per_set = [*FIGURES, *STUDY_FIGURES, *studies.set_figures()]
+    per_set = [*FIGURES, *STUDY_FIGURES, *study_folders.set_figures()]
     figs = [f"{r['figures']}/{f}.{e}" for r in set_roots.values() for f in per_set for e in ext]
     map_figs = [f"figures/maps/{f}.{e}" for f in ("verdict_count", "boundaries") for e in ext] if maps else []
     beyond_files = ["BEYOND.md", *BEYOND_FIGURES.values()] if beyond else []

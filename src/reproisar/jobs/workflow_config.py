@@ -16,11 +16,11 @@ import sys
 from pathlib import Path
 from typing import Mapping, Sequence
 
-from .. import studies
 from ..core.scenario import ScenarioError
 from ..core.yamlfile import load_yaml
 from ..study import config as C
 from ..study import scenario_sets as S
+from ..study import study_folders
 
 SCHEMA = Path("workflow") / "schemas" / "config.schema.yaml"
 
@@ -44,8 +44,8 @@ def validated_workflow_config(config: dict, base_dir: str | Path) -> tuple[dict,
     set_cfg = {s: S.set_config(cfg, s, base_dir) for s in sets}
     for s in sets:
         C.check_workflow_config(set_cfg[s], f"scenario set {s}")
-        try:  # each study's check against the set (reproisar.studies: the robust study's balls within its limit)
-            studies.check_set_config(set_cfg[s], f"scenario set {s}")
+        try:  # each study's check against the set (study_folders: the robust study's balls within its limit)
+            study_folders.check_set_config(set_cfg[s], f"scenario set {s}")
         except ValueError as exc:
             raise C.ConfigError(str(exc)) from None
     return cfg, sets, set_cfg

@@ -23,7 +23,7 @@ def template_folders() -> list:
     """Where the report's templates lie: ``output/templates/`` and every study folder (:mod:`reproisar.studies`)."""
     from pathlib import Path
 
-    from ..studies import template_folders as study_folders
+    from ..study.study_folders import template_folders as study_folders
 
     return [Path(__file__).parent / "templates", *study_folders()]
 

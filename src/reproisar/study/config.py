@@ -38,10 +38,10 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     """Check every value of the workflow config that the schema cannot; returns it as plain dicts."""
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"{origin}: the config must be a mapping; got {type(cfg).__name__}")
-    from .. import studies  # each study folder's config section (reproisar.studies)
+    from . import study_folders  # each study folder's config section (reproisar.studies)
 
     known = {"scenario", "ao", "figures", "errata_variants", "beyond", "box", "scenario_sets", "imaging",
-             "motion_errors", "maps", "start_ensemble", "fading", "rain", *studies.config_sections()}
+             "motion_errors", "maps", "start_ensemble", "fading", "rain", *study_folders.config_sections()}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
@@ -71,7 +71,7 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
         longest = max([float(out["scenario"].get("duration_s", 30.0)),
                        *[float(t) for t in (out["figures"].get("fig5_durations_s") or [])]])
         rain.check_mission(longest, f"{origin}: rain")
-        studies.check_config(out, origin)
+        study_folders.check_config(out, origin)
         if out["start_ensemble"]:
             from .start_settings import EnsembleSettings
 

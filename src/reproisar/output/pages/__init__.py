@@ -69,7 +69,7 @@ def page(name: str, title: str, order: int, reads: Mapping[str, str] | None = No
 
 def pages() -> dict[str, Page]:
     """Every registered page, in the report's order (each module of this package imported once)."""
-    from ...studies import studies
+    from ...study.study_folders import studies
 
     for mod in pkgutil.iter_modules(__path__):
         importlib.import_module(f"{__name__}.{mod.name}")

@@ -13,7 +13,7 @@ for each radius of the config's ``robust:`` section.
 Tests: tests/test_robust.py.
 """
 
-from .. import register_study
+from ...study.study_folders import register_study
 
 register_study("robust", config_section="robust", check="settings:check_section", check_set="settings:check_set",
                set_figures=("robust",))

@@ -59,7 +59,7 @@ class RobustSettings:
 
 def check_section(section: Mapping[str, Any], cfg: Mapping[str, Any], origin: str) -> None:
     """The config's ``robust:`` section as :meth:`RobustSettings.from_mapping` reads it (the study's registered
-    check, :func:`reproisar.studies.check_config`); ValueError in one line naming the key."""
+    check, :func:`reproisar.study.study_folders.check_config`); ValueError in one line naming the key."""
     RobustSettings.from_mapping(section, origin)
 
 
