@@ -59,6 +59,6 @@ rule fade_margin:
         "results/benchmarks/fade_margin/{scenario_set}.tsv"
     params:
         cfg=set_job_config("ao", "fading"),
-        run_dir=lambda w: f"{ROOTS[w.scenario_set]['runs']}/default",
+        run_dir=run_dir("default"),
     script:
         "../scripts/fade_margin.py"

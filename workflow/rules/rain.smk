@@ -40,7 +40,7 @@ rule rain_margin:
         "results/benchmarks/rain_margin/{scenario_set}.tsv"
     params:
         cfg=set_job_config("ao", "rain"),
-        run_dir=lambda w: f"{ROOTS[w.scenario_set]['runs']}/default",
+        run_dir=run_dir("default"),
     script:
         "../scripts/rain_margin.py"
 

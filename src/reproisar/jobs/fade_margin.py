@@ -18,15 +18,25 @@ def make_fade_margin(cfg: Mapping[str, Any], run_dir, out_csv, recording, log_pa
     written to ``out_csv``; every solved design's trajectory beside the nominal one in ``recording`` (the design of
     the deepest fade, the largest margin solved, on the slot timeline); one line per robust design in
     ``log_path``."""
+    settings = FadingSettings.from_mapping(cfg["fading"])
+    return margin_job(run_dir, "fade margin", lambda nominal, progress, designs: fade_margin_table(
+        nominal, nominal.scenario, ao_options(cfg), settings, progress=progress, designs=designs),
+        out_csv, recording, "outage probabilities", log_path)
+
+
+def margin_job(run_dir, name: str, table, out_csv, recording, of: str, log_path) -> pd.DataFrame:
+    """A margin study's job (the fade margin's, the rain margin's): the set's default run in ``run_dir`` read
+    verified (one line naming ``name`` if not), ``table(nominal, progress, designs)`` (its table; it fills
+    ``designs``, run id -> each design's run record) with one line per design in ``log_path``, every design in
+    ``recording`` (:func:`record_margin_designs`; ``of`` says what the rows are) and the table in ``out_csv``."""
     try:
         nominal = io.read_run(run_dir)
     except io.RunOutputError as exc:
-        raise SystemExit(f"fade margin: {exc}") from None
+        raise SystemExit(f"{name}: {exc}") from None
     designs: dict = {}
     with open(log_path, "w") as log:
-        df = fade_margin_table(nominal, nominal.scenario, ao_options(cfg), FadingSettings.from_mapping(cfg["fading"]),
-                               progress=lambda line: print(line, file=log, flush=True), designs=designs)
-    record_margin_designs(nominal, designs, recording, "fade_margin", f"{len(df)} outage probabilities")
+        df = table(nominal, lambda line: print(line, file=log, flush=True), designs)
+    record_margin_designs(nominal, designs, recording, name.replace(" ", "_"), f"{len(df)} {of}")
     return io.write_table(df, out_csv)
 
 

@@ -8,14 +8,13 @@ from typing import Any, Mapping
 
 import pandas as pd
 
-from ..output import io
 from ..study.rain_settings import RainSettings
 
 
 def make_rain_margin(cfg: Mapping[str, Any], run_dir, out_csv, recording, log_path) -> pd.DataFrame:
     """The rain-margin table of the set ``cfg`` (its ao and rain sections) against its default run in ``run_dir``,
     written to ``out_csv``; every solved design's trajectory beside the nominal one in ``recording``
-    (:func:`reproisar.jobs.fade_margin.record_margin_designs`); one line per robust design in ``log_path``."""
+    (:func:`reproisar.jobs.fade_margin.margin_job`); one line per robust design in ``log_path``."""
     try:
         import itur  # noqa: F401 - the optional extra, named in one line when missing
     except ImportError:
@@ -23,15 +22,9 @@ def make_rain_margin(cfg: Mapping[str, Any], run_dir, out_csv, recording, log_pa
                          "requirements/ci-lock.txt -e '.[itu]'") from None
     from ..study.config import ao_options
     from ..study.rain_margin import rain_margin_table
-    from .fade_margin import record_margin_designs
+    from .fade_margin import margin_job
 
-    try:
-        nominal = io.read_run(run_dir)
-    except io.RunOutputError as exc:
-        raise SystemExit(f"rain margin: {exc}") from None
-    designs: dict = {}
-    with open(log_path, "w") as log:
-        df = rain_margin_table(nominal, ao_options(cfg), RainSettings.from_mapping(cfg.get("rain")),
-                               progress=lambda line: print(line, file=log, flush=True), designs=designs)
-    record_margin_designs(nominal, designs, recording, "rain_margin", f"{len(df)} sites and exceedances")
-    return io.write_table(df, out_csv)
+    settings = RainSettings.from_mapping(cfg.get("rain"))
+    return margin_job(run_dir, "rain margin", lambda nominal, progress, designs: rain_margin_table(
+        nominal, ao_options(cfg), settings, progress=progress, designs=designs),
+        out_csv, recording, "sites and exceedances", log_path)

@@ -33,7 +33,7 @@ rule robust:
         "results/benchmarks/robust/{scenario_set}.tsv"
     params:
         cfg=set_job_config("ao", "robust", "motion_errors", "imaging"),
-        run_dir=lambda w: f"{ROOTS[w.scenario_set]['runs']}/default",
+        run_dir=run_dir("default"),
     script:
         "scripts/robust.py"
 
