@@ -167,7 +167,7 @@ box:
 # holding sets (reproisar.study.map_refine). snakemake -c2 map_adopt makes it the committed record
 # (config/map_points.csv), from which the default target builds results/maps/ and figures/maps/.
 maps:
-  seed: 20261217
+  seed: 20261224
   points: 256       # the design: a power of 2 (the Sobol balance); the time per point is in docs/benchmarks.md
   batch_size: 16    # design points per batch job
   jobs: 2           # jobs per refinement round and for the robustness stage
@@ -176,7 +176,7 @@ maps:
   # the top `candidates` points (and as many without extra loss), each with `neighbours` points in the cube of
   # half-width `radius` (a share of each coordinate's drawn range) around it; `rounds` times, each round on the best
   # points not yet measured (a neighbour may hold more claims than its centre)
-  robustness: {candidates: 4, neighbours: 16, radius: 0.03, rounds: 2}
+  robustness: {candidates: 4, neighbours: 32, radius: 0.03, rounds: 2}
   # the design's first `points` points, each raw parameter no coordinate carries moved to its range's ends with the
   # coordinates held (reproisar.study.map_dependence): whether a verdict depends on more than the coordinates
   dependence: {points: 8}

@@ -268,6 +268,27 @@ def test_the_choice_takes_the_region_with_the_most_claims_holding_from_every_sta
     assert F.choose(none) == {"physical": 5, "free_space": 5}
 
 
+def test_a_held_back_point_beats_the_choice_only_beyond_sampling_error():
+    """As many claims from every start and a larger share beats the chosen point only when Fisher's exact test puts
+    the difference beyond sampling error (one-sided, HOLD_OUT_LEVEL): one neighbour of 16 does not; 16 of 16
+    against 8 of 16 does; a held-back point that is no region never beats."""
+    def rob(held_kept: int, chosen_kept: int, n: int = 16, region: bool = True) -> pd.DataFrame:
+        return pd.DataFrame({"point": [3, 11], "holding": [5, 5], "holds_every_start": [5, 5],
+                             "region_share": [chosen_kept / n, held_kept / n], "neighbours": [n, n],
+                             "region": [True, region], "pool": ["all", "held_out"]})
+
+    close = F.hold_out_check(rob(14, 13), {"physical": 3}).iloc[0]
+    assert bool(close.larger_share) and not bool(close.beats_chosen) and close.share_p > F.HOLD_OUT_LEVEL
+    far = F.hold_out_check(rob(16, 8), {"physical": 3}).iloc[0]
+    assert bool(far.beats_chosen) and far.share_p < F.HOLD_OUT_LEVEL
+    assert not F.hold_out_check(rob(16, 8, region=False), {"physical": 3}).beats_chosen.any()
+    # the test is exact: 16 of 16 against 8 of 16 is p = C(16, 8) / C(32, 16) summed over the tail
+    from math import comb
+    tail = sum(comb(16, k) * comb(16, 24 - k) for k in range(16, 17)) / comb(32, 24)
+    assert far.share_p == pytest.approx(tail, rel=1e-9)
+    assert F.share_exceeds_p(3, 0, 1, 4) == 1.0  # no neighbour: no evidence
+
+
 def test_points_near_both_boundaries_are_counted():
     df = synthetic()
     for n in R.U_COLS:

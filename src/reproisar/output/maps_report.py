@@ -63,7 +63,9 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
 
     held = [{**about(int(r.point)), "against": r.against, "beats": bool(r.beats_chosen),
              "interval": share_interval(int(r.point)), "chosen_interval": share_interval(int(r.chosen)),
-             "chosen_pct": _pct(rob.loc[int(r.chosen)].region_share)}
+             "chosen_pct": _pct(rob.loc[int(r.chosen)].region_share), "larger_share": bool(r.larger_share),
+             "same_count": int(r.holds_every_start) == int(r.chosen_holds_every_start),
+             "more": int(r.holds_every_start) > int(r.chosen_holds_every_start), "share_p": f"{float(r.share_p):.2g}"}
             for r in t["hold_out"].itertuples()]
     cand = rob.reset_index()
     cand_table = cand.assign(
@@ -120,7 +122,7 @@ def map_section(t: Mapping[str, pd.DataFrame], map_cfg: Mapping[str, Any], point
         coordinates=md_table(coords), best=about(int(chosen["physical"]), "physical"),
         confidence=f"{100 * CONFIDENCE:g} %",
         free=about(int(chosen["free_space"]), "free_space") if "free_space" in chosen else None,
-        edge=edge, held=held, hold_every=R.HOLD_OUT_EVERY, region_pct=_pct(F.REGION_SHARE),
+        edge=edge, held=held, hold_every=R.HOLD_OUT_EVERY, hold_level=F.HOLD_OUT_LEVEL, region_pct=_pct(F.REGION_SHARE),
         candidates=md_table(cand_table), n_coords=len(NAMES),
         pipeline=({r.scenario_set: (r.pipeline_differs if isinstance(r.pipeline_differs, str) else "")
                    for r in t["chosen"].itertuples()} if "pipeline_differs" in t["chosen"] else None),

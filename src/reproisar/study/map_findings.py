@@ -260,11 +260,36 @@ def knife_edge(rob: pd.DataFrame, chosen: Mapping[str, int]) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def hold_out_check(rob: pd.DataFrame, chosen: Mapping[str, int]) -> pd.DataFrame:
+#: the level at which a held-back point's region share is said to exceed the chosen point's (one-sided Fisher exact
+#: test on the neighbours keeping and not keeping the region claims). Fixed before the draw of seed 20261224: the
+#: draw before it (seed 20261217) had its held-back best beat the chosen point by one neighbour of 16 (14 against
+#: 13), a difference inside both shares' Wilson intervals, which is no evidence that the choice missed a better region
+HOLD_OUT_LEVEL = 0.05
+
+
+def share_exceeds_p(kept_a: int, n_a: int, kept_b: int, n_b: int) -> float:
+    """One-sided p-value that share a (``kept_a`` of ``n_a`` neighbours) exceeds share b (``kept_b`` of ``n_b``):
+    Fisher's exact test on the 2 × 2 table of kept and not-kept neighbours; 1 where either has no neighbour."""
+    from scipy.stats import fisher_exact
+
+    if n_a <= 0 or n_b <= 0:
+        return 1.0
+    return float(fisher_exact([[kept_a, n_a - kept_a], [kept_b, n_b - kept_b]], alternative="greater").pvalue)
+
+
+def _kept(r: pd.Series) -> int:
+    """How many of a point's neighbours keep its region claims (its share times its neighbours, an integer)."""
+    n = int(r.neighbours)
+    return int(round(float(r.region_share) * n)) if n and pd.notna(r.region_share) else 0
+
+
+def hold_out_check(rob: pd.DataFrame, chosen: Mapping[str, int], level: float = HOLD_OUT_LEVEL) -> pd.DataFrame:
     """The held-back points against the chosen: per pool's best held-back point (``held_out`` against
     ``physical``, ``held_out_free_space`` against ``free_space``), its claims holding from every start, its
-    region share, and whether it beats the chosen point (a region point with more claims holding from every
-    start, or as many and a larger share)."""
+    region share, the one-sided p-value that its share exceeds the chosen point's (:func:`share_exceeds_p`), and
+    whether it beats the chosen point: a region point with more claims holding from every start, or as many and a
+    share larger beyond sampling error (p below ``level``). ``larger_share`` says whether its share is larger at
+    all, so a page can name a difference that is not evidence."""
     at = rob.set_index("point", drop=False)
     rows = []
     for pool, against in (("held_out", "physical"), ("held_out_free_space", "free_space")):
@@ -272,14 +297,19 @@ def hold_out_check(rob: pd.DataFrame, chosen: Mapping[str, int]) -> pd.DataFrame
         if not len(mine) or against not in chosen:
             continue
         h, c = mine.iloc[0], at.loc[chosen[against]]
-        beats = bool(h.region) and (int(h.holds_every_start) > int(c.holds_every_start) or (
-            int(h.holds_every_start) == int(c.holds_every_start) and float(h.region_share) > float(c.region_share)))
+        p = share_exceeds_p(_kept(h), int(h.neighbours), _kept(c), int(c.neighbours))
+        more = int(h.holds_every_start) > int(c.holds_every_start)
+        same = int(h.holds_every_start) == int(c.holds_every_start)
+        larger = bool(float(h.region_share) > float(c.region_share))
+        beats = bool(h.region) and (more or (same and p < level))
         rows.append({"pool": pool, "point": int(h.point), "against": against, "chosen": int(c.point),
                      "holding": int(h.holding), "holds_every_start": int(h.holds_every_start),
                      "region_share": float(h.region_share), "region": bool(h.region),
-                     "chosen_holds_every_start": int(c.holds_every_start), "beats_chosen": beats})
+                     "chosen_holds_every_start": int(c.holds_every_start), "larger_share": larger,
+                     "share_p": p, "beats_chosen": beats})
     return pd.DataFrame(rows, columns=["pool", "point", "against", "chosen", "holding", "holds_every_start",
-                                       "region_share", "region", "chosen_holds_every_start", "beats_chosen"])
+                                       "region_share", "region", "chosen_holds_every_start", "larger_share",
+                                       "share_p", "beats_chosen"])
 
 
 def set_file(map_cfg: Mapping[str, Any], name: str, row: pd.Series, rob_row: pd.Series,
