@@ -569,6 +569,14 @@ def test_the_map_builds_refines_is_adopted_and_a_batch_rerun_gives_its_rows(tmp_
     assert chosen["seed"] == 3 and chosen["point"] in set(points.point)
     # a set the config does not name (free_space, when the choice needs loss) goes into the working directory
     assert {p.name: p.read_bytes() for p in (REPO / "config").glob("*.yaml")} == committed
+    # a new seed: its map may be drawn (map_adopt rewrites the sets from it); nothing else builds on the old sets
+    body["maps"]["seed"] = 4
+    cfg4 = tmp_path / "map4.yaml"
+    cfg4.write_text(yaml.safe_dump(body))
+    out = snakemake(tmp_path, "-n", "maps", config=cfg4)
+    assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]
+    out = snakemake(tmp_path, "-n", "report/maps.md", config=cfg4)
+    assert out.returncode == 1 and "map_point.seed = 3, but the claim map's seed is 4" in out.stdout + out.stderr
     out = snakemake(tmp_path, "-c2", "report/maps.md", config=cfg)
     assert out.returncode == 0, (out.stdout + out.stderr)[-3000:]
     assert (tmp_path / "report" / "maps.md").read_text().startswith("# Where each claim holds")

@@ -100,7 +100,8 @@ def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str
     that draws a new map, which needs no record yet.
 
     ``map_sets`` (set -> its overrides file, the sets chosen from the map) must each be exactly the point of the
-    record (``records[0]``) it names, with the map's ``map_seed`` (:func:`check_map_sets`), in every invocation.
+    record (``records[0]``) it names, with the map's ``map_seed`` (:func:`check_map_sets`), in every invocation
+    but one that draws or adopts a map (the workflow passes none then: map_adopt writes them from the new map).
 
     Under ``dry_run`` (Snakemake executes no job: -n, --lint, --report, --dag, --unlock, ...) it only names what
     a real run would rebuild and changes no file. Returns the lines it printed."""
