@@ -3,7 +3,7 @@ import pandas as pd
 
 from reproisar.core.scenario import Scenario
 from reproisar.solve.ao import initial_trajectory, run_ao
-from reproisar.study import beyond
+from reproisar.studies.beyond import compute as beyond
 from reproisar.study import config as pipeline
 
 TINY = Scenario(duration_s=3.0)
@@ -87,3 +87,27 @@ def test_heading_model_is_validated():
         AOOptions(heading_model="exact")
     with pytest.raises(ValueError, match="heading_model"):
         TrajectoryProblem(TINY, heading_model="exact")
+
+
+def test_a_wording_edit_reruns_beyond_md_and_a_figure_edit_its_figures_never_a_point():
+    """Each script's library closure (its rule's inputs, reproisar.jobs.files): the page's code and template run in
+    the page job only, the figures' code in the figure job only, and the report pages of the default target
+    never run with a beyond job."""
+    from pathlib import Path
+
+    from reproisar.jobs.files import script_files
+
+    pkg = Path(__file__).resolve().parents[1] / "src" / "reproisar"
+    scripts = pkg / "studies" / "beyond" / "scripts"
+    names = {p.name for p in scripts.glob("*.py")}
+    assert names == {"multistart_point.py", "multistart_table.py", "crosscheck.py", "long_apertures.py",
+                     "sensitivity_point.py", "sensitivity_table.py", "figures.py", "page.py"}
+    closure = {n: {str(Path(p).relative_to(pkg)) for p in script_files(scripts / n)} for n in names}
+    for m in ("studies/beyond/page.py", "studies/beyond/page_job.py", "output/markdown.py"):
+        assert {n for n in names if m in closure[n]} == {"page.py"}, m
+    for m in ("studies/beyond/figure.py", "studies/beyond/figure_job.py", "output/plotting.py"):
+        assert {n for n in names if m in closure[n]} == {"figures.py"}, m
+    assert "solve/ao.py" in closure["multistart_point.py"] and "studies/beyond/compute.py" in closure["crosscheck.py"]
+    for m in ("output/pages/reproduction.py", "output/pages/single_haps.py", "output/pages/certificates.py",
+              "jobs/report.py"):
+        assert not {n for n in names if m in closure[n]}, m

@@ -27,7 +27,7 @@ PROSE = [ROOT / "README.md", ROOT / "CONTRIBUTING.md",
          *sorted(p for p in (ROOT / "docs").glob("*.md") if p.name != "benchmarks.md")]
 REPORT_CODE = sorted((ROOT / "src/reproisar/output/pages").glob("*.py")) + \
     sorted((ROOT / "src/reproisar/studies").glob("*/page.py")) + \
-    [ROOT / "src/reproisar/output" / f for f in ("maps_report.py", "beyond_report.py")] + \
+    [ROOT / "src/reproisar/output/maps_report.py"] + \
     [ROOT / "src/reproisar/study/kinds.py"]
 #: definitions that look like results: the −3 dB (half-power) width of a PSF, an n × n grid
 DEFINITIONS = re.compile(r"[−-]3 dB (?:width|range|azimuth|\[m\])|, [−-]3 dB|\b(\d+) × \1\b")

@@ -32,18 +32,6 @@ def test_report_code_reruns_only_the_report():
     assert not {"solve/ao.py", "solve/trajectory.py", "solve/compiled.py"} & closure("report_page.py")
 
 
-def test_report_code_reruns_no_beyond_point():
-    # the beyond-the-paper jobs (`snakemake -c2 beyond`) too: a wording edit reruns BEYOND.md, not its point jobs
-    beyond = {"multistart_point.py", "multistart_table.py", "crosscheck.py", "long_apertures.py",
-              "sensitivity_point.py", "sensitivity_table.py", "beyond_figure.py", "beyond_report.py"}
-    assert beyond <= {p.name for p in SCRIPTS.glob("*.py")}
-    for m in ("output/pages/reproduction.py", "output/pages/single_haps.py", "output/pages/certificates.py",
-              "jobs/report.py"):
-        assert not {s for s in beyond if m in closure(s)}, m
-    for m in ("output/beyond_report.py", "jobs/beyond_report.py", "output/markdown.py"):
-        assert {s for s in beyond if m in closure(s)} == {"beyond_report.py"}, m
-
-
 def test_imaging_figure_code_reruns_only_the_imaging_figure():
     for m in ("output/imaging_figure.py", "jobs/imaging_figure.py", "output/plotting.py"):
         assert {s for s in ("imaging_run.py", "imaging_table.py") if m in closure(s)} == set(), m

@@ -22,6 +22,7 @@ from reproisar.study.claims import CLAIM_TABLES, FUTURE_WORK
 from reproisar.study.claims.future_work import OPTIONAL_TABLES
 from reproisar.study.start_settings import ensemble_settings
 from reproisar.study.tables import TABLES
+from reproisar.study import study_folders
 from reproisar.study.study_folders import rule_files as study_rule_files
 
 
@@ -309,20 +310,18 @@ def set_targets(s):
     )
 
 
-#: the figures of the studies beyond the paper (snakemake -c2 beyond): name -> file
-BEYOND_FIGURES = guard_files.BEYOND_FIGURES
 #: the two parts REPRODUCTION.md is concatenated from (rule reproduction)
 REPORT_PARTS = list(guard_files.REPORT_PARTS)
-#: True when this invocation names a target of the studies beyond the paper (the beyond target and its outputs): only
-#: then does the guard check BEYOND.md and its figures, which the default target does not rebuild
-BEYOND_ASKED = guard_files.beyond_asked(sys.argv[1:])
+#: the committed outputs of the studies this invocation names (a study's target, such as beyond, or one of its
+#: outputs): only then does the guard check them, as the default target does not rebuild them
+STUDY_OUTPUTS_ASKED = study_folders.asked_outputs(sys.argv[1:])
 #: True when this invocation draws or adopts a claim map (which needs no committed record yet)
 MAP_DRAWING = guard_files.map_drawing(sys.argv[1:])
 
 
 def checked_outputs():
     """Every output this invocation's targets write with its checksum beside it (reproisar.jobs.guard.checked_files)."""
-    return guard_files.checked_files({s: ROOTS[s] for s in SETS}, STUDY_PAGES, bool(MAPS), BEYOND_ASKED)
+    return guard_files.checked_files({s: ROOTS[s] for s in SETS}, STUDY_PAGES, bool(MAPS), STUDY_OUTPUTS_ASKED)
 
 
 def batch_mem_mb(s, run_ids):

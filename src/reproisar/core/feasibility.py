@@ -126,7 +126,7 @@ def residuals(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, smooth
     """The normalized violation of each constraint C1–C9 of (P1), per slot (C3, C9: one value): ≤ 0 where met.
 
     The one home of (P1)'s constraints as numbers: :func:`check_solution` takes their worst, and the SLSQP
-    cross-check of (P3) (:mod:`reproisar.study.beyond`) their negatives with ``smooth``.
+    cross-check of (P3) (:mod:`reproisar.studies.beyond.compute`) their negatives with ``smooth``.
 
     Parameters
     ----------

@@ -16,16 +16,8 @@ from . import imaging as I
 from . import verify
 
 #: the figures of the studies beyond the paper (``snakemake -c2 beyond``): name -> file
-BEYOND_FIGURES = {k: f"figures/beyond/{k}.png" for k in ("multistart", "long_apertures", "sensitivity")}
 #: the two parts REPRODUCTION.md is concatenated from (rule ``reproduction``)
 REPORT_PARTS = ("results/report/summary.md", "results/report/figures.md")
-
-
-def beyond_asked(argv: Sequence[str]) -> bool:
-    """Whether a Snakemake command line (``argv``, without the program) names a target of the studies beyond the
-    paper: only then does the guard check BEYOND.md and its figures, which the default target does not rebuild."""
-    return any(a in ("beyond", "beyond_report", "beyond_figures", "BEYOND.md") or a.startswith("figures/beyond/")
-               for a in argv)
 
 
 def map_drawing(argv: Sequence[str]) -> bool:
@@ -39,20 +31,20 @@ STUDY_FIGURES = ("imaging", "fading", "motion_errors")
 
 
 def checked_files(set_roots: Mapping[str, Mapping[str, str]], study_pages: Sequence[str], maps: bool,
-                  beyond: bool) -> list[str]:
+                  asked: Sequence[str] = ()) -> list[str]:
     """Every output an invocation's targets write with its checksum beside it, which the guard checks: the
     committed ones (every set's figures, the map's figures and page when the config has a map, the report's study
-    pages, REPRODUCTION.md, and BEYOND.md with its figures when ``beyond``), the parts of REPRODUCTION.md and each
-    set's verdict pages. ``set_roots``: set -> its roots (:func:`reproisar.study.scenario_sets.roots`)."""
+    pages, REPRODUCTION.md, and ``asked``: the committed outputs of the studies the invocation names,
+    :func:`reproisar.study.study_folders.asked_outputs`), the parts of REPRODUCTION.md and each set's verdict
+    pages. ``set_roots``: set -> its roots (:func:`reproisar.study.scenario_sets.roots`)."""
     from ..output.figures import FIGURES
 
     ext = ("png", "pdf")
     per_set = [*FIGURES, *STUDY_FIGURES, *study_folders.set_figures()]
     figs = [f"{r['figures']}/{f}.{e}" for r in set_roots.values() for f in per_set for e in ext]
     map_figs = [f"figures/maps/{f}.{e}" for f in ("verdict_count", "boundaries") for e in ext] if maps else []
-    beyond_files = ["BEYOND.md", *BEYOND_FIGURES.values()] if beyond else []
     verdicts = [f"{r['verdicts']}/{f}.html" for r in set_roots.values() for f in FIGURES]
-    return [*figs, *map_figs, *(f"report/{p}.md" for p in study_pages), "REPRODUCTION.md", *beyond_files,
+    return [*figs, *map_figs, *(f"report/{p}.md" for p in study_pages), "REPRODUCTION.md", *asked,
             *REPORT_PARTS, *verdicts]
 
 
@@ -91,8 +83,8 @@ def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str
     - an edited table (its checksum, written beside it, differs), in every folder of ``results`` that holds a
       table, the run folders aside;
     - an output of ``checked`` written with its checksum beside it (the committed figures, report pages,
-      REPRODUCTION.md and BEYOND.md, whose checksums are committed too; the parts of REPRODUCTION.md; the verdict
-      pages) that is truncated or edited (its checksum differs, or is missing).
+      REPRODUCTION.md and the studies' committed outputs, whose checksums are committed too; the parts of
+      REPRODUCTION.md; the verdict pages) that is truncated or edited (its checksum differs, or is missing).
 
     ``records`` are committed tables that jobs read and no rule rebuilds (the claim map's record): one missing, or
     present and disagreeing with its checksum, is :class:`~reproisar.jobs.verify.GuardError` naming it, in every

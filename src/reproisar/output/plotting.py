@@ -29,7 +29,9 @@ STYLE = {"font.size": 8, "axes.labelsize": 8, "legend.fontsize": 7, "xtick.label
          "savefig.dpi": 200, "figure.dpi": 100}
 
 
-def _save(fig, outputs: Sequence[str | Path]) -> None:
+def save(fig, outputs: Sequence[str | Path]) -> None:
+    """``fig`` saved to each of ``outputs`` (its format from the suffix, no timestamp, its checksum beside it) and
+    closed."""
     for out in outputs:
         # no timestamps in the files: the same table gives the same bytes; each with its checksum beside it
         meta = {"CreationDate": None} if str(out).endswith(".pdf") else {}
@@ -65,7 +67,7 @@ def fig2(table: pd.DataFrame, outputs) -> None:
         ax.set_ylabel("y [km]")
         ax.set_zlabel("z [km]")
         ax.legend(loc="upper left", bbox_to_anchor=(0.0, 1.12), fontsize=6, frameon=False, ncol=2)
-        _save(fig, outputs)
+        save(fig, outputs)
 
 
 def fig3(table: pd.DataFrame, outputs) -> None:
@@ -92,7 +94,7 @@ def fig3(table: pd.DataFrame, outputs) -> None:
         ax.set_ylabel("sum rate − R(0)  [% of R(0)]")
         ax.set_title(f"R(0) = {r0 / 1e6:.4f} Mbit/s; " + "; ".join(notes), fontsize=6)
         ax.legend(loc="upper left", bbox_to_anchor=(0, -0.25), fontsize=6, ncol=1, frameon=False)
-        _save(fig, outputs)
+        save(fig, outputs)
 
 
 def fig4(table: pd.DataFrame, outputs) -> None:
@@ -132,7 +134,7 @@ def fig4(table: pd.DataFrame, outputs) -> None:
             fig.legend(handles, labels, loc="lower center", ncol=4, fontsize=6, frameon=False,
                        bbox_to_anchor=(0.5, -0.02))
         fig.text(0.5, 0.97, "same axis limits in every panel", ha="center", fontsize=6)
-        _save(fig, outputs)
+        save(fig, outputs)
 
 
 def _sweep_plot(table, xcol, xlabel, outputs):
@@ -159,7 +161,7 @@ def _sweep_plot(table, xcol, xlabel, outputs):
         ax2.axhline(0, color="k", lw=0.6)
         ax2.set_ylabel("minus comm.-only\n[Mbit/s]")
         ax2.set_xlabel(xlabel)
-        _save(fig, outputs)
+        save(fig, outputs)
 
 
 def fig5(table: pd.DataFrame, outputs) -> None:
@@ -225,7 +227,7 @@ def _traces(table, col, ylabel, unit, outputs, cap=False):
         if note:
             ax.set_title("\n".join(n.replace(")", f" {unit})") for n in note), fontsize=5)
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=6, frameon=False)
-        _save(fig, outputs)
+        save(fig, outputs)
 
 
 def fig7(table: pd.DataFrame, outputs) -> None:
@@ -269,7 +271,7 @@ def fig9a(table: pd.DataFrame, outputs) -> None:
             strip.plot(x[mask], np.full(int(mask.sum()), row), "x", color="crimson", ms=5, mew=1.3)
         strip.set_ylabel("infeasible (×)", fontsize=6)
         strip.set_xlabel("SAR SNR threshold SNR_min [dB]")
-        _save(fig, outputs)
+        save(fig, outputs)
 
 
 def fig9b(table: pd.DataFrame, outputs) -> None:
@@ -283,69 +285,4 @@ def fig9b(table: pd.DataFrame, outputs) -> None:
         ax.set_xlabel("SAR SNR threshold SNR_min [dB]")
         ax.set_ylabel("energy floor Σ L_n δ / E^s")
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=6, frameon=False)
-        _save(fig, outputs)
-
-
-# --------------------------------------------------------------------------- beyond the paper
-def beyond_multistart(summary: pd.DataFrame, trajectories: pd.DataFrame, outputs) -> None:
-    """Left: the ground tracks the multi-start AO reaches (default T); right: the spread per T."""
-    with plt.rc_context(STYLE):
-        fig, (ax, ax2) = plt.subplots(1, 2, figsize=(2 * COLUMN_IN, 2.8))
-        for start, d in trajectories.groupby("start"):
-            ax.plot(d.x_m, d.y_m, "-", lw=0.6, alpha=0.7)
-            ax.plot(d.beam_x_m, d.beam_y_m, ":", lw=0.5, alpha=0.5)
-        ax.set_xlabel("x [m]")
-        ax.set_ylabel("y [m]")
-        ax.set_title("UAV tracks (solid) and beam centres (dotted), all starts", fontsize=7)
-        ax.set_aspect("equal", adjustable="datalim")
-        ax2.semilogy(summary.duration_s, summary.spread_rel, "o-", label="(max − min) / max over starts")
-        ax2.semilogy(summary.duration_s, summary.best_gain_over_default_rel.clip(lower=1e-12), "s--",
-                     label="best start vs default start")
-        ax2.set_xlabel("T [s]")
-        ax2.set_ylabel("relative sum-rate difference")
-        ax2.legend()
-        _save(fig, outputs)
-
-
-def beyond_long_apertures(table: pd.DataFrame, outputs) -> None:
-    with plt.rc_context(STYLE):
-        fig, ax = plt.subplots(figsize=(COLUMN_IN, 2.6))
-        n, w = table.n_slots.to_numpy(float), table.wall_s.to_numpy(float)
-        ax.loglog(n, w, "o-", label="AO wall time (measured)")
-        ax.loglog(n, table.solve_s, "s--", label="Clarabel solve time (sum)")
-        ax.loglog(n, w[0] * (n / n[0]) ** 3, "k:", label="∝ N³ (paper's analysis)")
-        k = np.polyfit(np.log(n), np.log(w), 1)[0]
-        ax.set_title(f"fitted AO time ∝ N^{k:.2f}", fontsize=7)
-        ax.set_xlabel("number of slots N")
-        ax.set_ylabel("time [s]")
-        ax.legend()
-        _save(fig, outputs)
-
-
-def beyond_sensitivity(points: pd.DataFrame, params: Sequence[str], outputs, default: pd.DataFrame | None = None,
-                       default_values: dict | None = None) -> None:
-    """Verdict grid (value × claim) for the given assumed parameters; the default scenario as one row."""
-    code = {"reproduced": 2, "not testable": 1, "not reproduced": 0}
-    from matplotlib.colors import ListedColormap
-
-    cmap = ListedColormap(["#cf222e", "#d4a72c", "#1a7f37"])
-    with plt.rc_context(STYLE):
-        fig, axes = plt.subplots(len(params), 1, figsize=(2 * COLUMN_IN, 1.0 + 0.9 * len(params) * 1.6),
-                                 squeeze=False)
-        for i, (ax, name) in enumerate(zip(axes[:, 0], params)):
-            d = points[points.parameter == name]
-            if default is not None and default_values and name in default_values:
-                d = pd.concat([d, default.assign(parameter=name, value=default_values[name])], ignore_index=True)
-            claims = list(dict.fromkeys(d.claim_id))
-            values = sorted(d.value.unique())
-            grid = np.array([[code[d[(d.value == v) & (d.claim_id == c)].verdict.iloc[0]] for c in claims]
-                             for v in values])
-            ax.imshow(grid, cmap=cmap, vmin=0, vmax=2, aspect="auto")
-            dv = (default_values or {}).get(name)
-            ax.set_yticks(range(len(values)), [f"{v:g}" + (" (default)" if v == dv else "") for v in values])
-            last = i == len(params) - 1
-            ax.set_xticks(range(len(claims)), claims if last else [], rotation=60, ha="right", fontsize=5)
-            ax.grid(False)
-            ax.set_ylabel(name)
-        axes[0, 0].set_title("green: reproduced, red: not reproduced, yellow: not testable", fontsize=7)
-        _save(fig, outputs)
+        save(fig, outputs)

@@ -40,7 +40,7 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
         raise ConfigError(f"{origin}: the config must be a mapping; got {type(cfg).__name__}")
     from . import study_folders  # each study folder's config section (reproisar.studies)
 
-    known = {"scenario", "ao", "figures", "errata_variants", "beyond", "box", "scenario_sets", "imaging",
+    known = {"scenario", "ao", "figures", "errata_variants", "box", "scenario_sets", "imaging",
              "motion_errors", "maps", "start_ensemble", "fading", "rain", *study_folders.config_sections()}
     unknown = sorted(set(cfg) - known)
     if unknown:
@@ -71,7 +71,6 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
         longest = max([float(out["scenario"].get("duration_s", 30.0)),
                        *[float(t) for t in (out["figures"].get("fig5_durations_s") or [])]])
         rain.check_mission(longest, f"{origin}: rain")
-        study_folders.check_config(out, origin)
         if out["start_ensemble"]:
             from .start_settings import EnsembleSettings
 
@@ -105,12 +104,10 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
             raise ConfigError(f"{origin}: errata_variants: unknown variant {name!r}; expected some of "
                               f"{sorted(ERRATA_VARIANTS)}")
         errata_options(out, name)
-    _check_beyond(out, opts, origin)
-    for name, entry in (out["beyond"].get("sensitivity") or {}).items():
-        if name not in SPECS:
-            raise ConfigError(f"{origin}: beyond.sensitivity: unknown scenario parameter {name!r}")
-        for v in entry["values"]:
-            run_id(out, name, v)
+    try:  # each study's section last: its checks may build the base scenario and the runs of the figures' grids
+        study_folders.check_config(out, origin)
+    except ValueError as exc:
+        raise ConfigError(str(exc)) from None
     return out
 
 
@@ -203,25 +200,6 @@ def _check_box_budget(cfg: Mapping[str, Any], origin: str) -> None:
         raise ConfigError(f"{origin}: box.extra_loss_db.range reaches {top:g} dB, above the attenuation budget "
                           f"{least:.2f} dB at haps_radius_m = {radius:.6g} m (the least over the box's radii "
                           f"[{float(r_lo):g}, {float(r_hi):g}] m): lower its high end to at most {least:.2f} dB")
-
-
-def _check_beyond(cfg: Mapping[str, Any], opts: AOOptions, origin: str) -> None:
-    """The beyond-the-paper settings: each value a valid scenario that fits in memory."""
-    beyond = cfg["beyond"]
-    grid = beyond.get("multistart_grid")
-    if grid is not None and grid not in GRIDS:
-        raise ConfigError(f"{origin}: beyond.multistart_grid = {grid!r} must be one of {sorted(GRIDS)}")
-    base = base_scenario(cfg)
-    checks = [("crosscheck_duration_s", "duration_s", [beyond["crosscheck_duration_s"]])
-              if "crosscheck_duration_s" in beyond else None,
-              ("long_aperture_slots_s", "slot_s", list(beyond.get("long_aperture_slots_s") or []))]
-    for key, param, values in filter(None, checks):
-        for v in values:
-            try:
-                scn = base.replace(**{param: v})
-                check_problem_size(scn, opts)
-            except (ScenarioError, ValueError, TypeError) as exc:
-                raise ConfigError(f"{origin}: beyond.{key} value {v!r}: {' '.join(str(exc).split())}") from None
 
 
 def schema_error(cfg: Mapping[str, Any], schema_path: str | Path) -> str:

@@ -21,7 +21,8 @@ from typing import Any, Mapping
 DISCOVERS_ALSO = ("studies/*/__init__.py",)
 #: the layer of each file name a study folder may hold (the package's layers, :mod:`reproisar`)
 ROLES = {"__init__": "study", "model": "core", "settings": "study", "compute": "study", "figure": "output",
-         "page": "output", "job": "jobs", "figure_job": "jobs"}
+         "page": "output", "job": "jobs", "figure_job": "jobs",
+         "page_job": "jobs"}
 FOLDER = Path(__file__).parents[1] / "studies"
 PACKAGE = "reproisar.studies"
 
@@ -30,14 +31,24 @@ PACKAGE = "reproisar.studies"
 class Study:
     """One registered study: its folder's name, its config section (None: it reads none), the module:function
     that checks that section (``check(section, config, origin)``, a ValueError in one line naming the key) and the
-    one that checks it against one scenario set's config (``check_set(set_config, origin)``), and the figures it
-    draws per set (``figures/<set>/<figure>.png``, checked by the guard)."""
+    one that checks it against one scenario set's config (``check_set(set_config, origin)``), the figures it
+    draws per set (``figures/<set>/<figure>.png``, checked by the guard), the committed files it writes outside
+    the sets' trees with their checksums (``outputs``, checked by the guard when an invocation asks for them) and
+    the command-line targets that ask for them (``targets``: a rule's name, a file, or a path's beginning ending
+    in ``/``)."""
 
     name: str
     config_section: str | None = None
     check: str | None = None
     check_set: str | None = None
     set_figures: tuple[str, ...] = ()
+    outputs: tuple[str, ...] = ()
+    targets: tuple[str, ...] = ()
+
+    def asked(self, argv) -> bool:
+        """Whether a Snakemake command line (``argv``) names one of the study's :attr:`targets`."""
+        return any(a in self.targets or any(t.endswith("/") and a.startswith(t) for t in self.targets)
+                   for a in argv)
 
     @property
     def folder(self) -> Path:
@@ -55,12 +66,15 @@ _REGISTRY: dict[str, Study] = {}
 
 
 def register_study(name: str, config_section: str | None = None, check: str | None = None,
-                   check_set: str | None = None, set_figures: tuple[str, ...] = ()) -> Study:
+                   check_set: str | None = None, set_figures: tuple[str, ...] = (), outputs: tuple[str, ...] = (),
+                   targets: tuple[str, ...] = ()) -> Study:
     """Register the study of folder ``name`` (see :class:`Study`); a second study of that name or config section is
-    an error."""
+    an error, and so are outputs without a target that asks for them."""
     if name in _REGISTRY or (config_section and any(s.config_section == config_section for s in _REGISTRY.values())):
         raise ValueError(f"study {name!r} (config section {config_section!r}): registered already")
-    spec = Study(name, config_section, check, check_set, tuple(set_figures))
+    if outputs and not targets:
+        raise ValueError(f"study {name!r}: outputs {list(outputs)} need the targets that ask for them")
+    spec = Study(name, config_section, check, check_set, tuple(set_figures), tuple(outputs), tuple(targets))
     _REGISTRY[name] = spec
     return spec
 
@@ -93,6 +107,12 @@ def check_set_config(set_cfg: Mapping[str, Any], origin: str) -> None:
 def set_figures() -> tuple[str, ...]:
     """The per-set figures of every study (``figures/<set>/<name>.png`` and ``.pdf``)."""
     return tuple(f for s in studies().values() for f in s.set_figures)
+
+
+def asked_outputs(argv) -> list[str]:
+    """The committed outputs of every study whose targets the Snakemake command line ``argv`` names
+    (:attr:`Study.outputs`), for the guard to check."""
+    return [f for s in studies().values() if s.asked(argv) for f in s.outputs]
 
 
 def rule_files() -> list[Path]:

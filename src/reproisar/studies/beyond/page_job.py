@@ -5,10 +5,10 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
-from ..output import io
-from ..output.beyond_report import beyond_context
-from ..output.checked import write_text_with_checksum
-from ..output.markdown import render
+from ...output import io
+from ...output.checked import write_text_with_checksum
+from ...output.markdown import render
+from .page import beyond_context
 
 
 def write_beyond(inputs: Mapping[str, Any], out_md) -> str:

@@ -20,11 +20,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import minimize
 
-from ..core import model
-from ..core import physics as ph
-from ..core.feasibility import FeasibilityReport, check_solution, residuals
-from ..core.scenario import Scenario
-from ..solve.ao import (
+from ...core import model
+from ...core import physics as ph
+from ...core.feasibility import FeasibilityReport, check_solution, residuals
+from ...core.scenario import Scenario
+from ...solve.ao import (
     AOOptions,
     AOResult,
     ScenarioInfeasible,

@@ -6,7 +6,12 @@
 #   sensitivity:     snakemake -c2 figures/beyond/sensitivity.png
 #   long apertures:  snakemake -c2 figures/beyond/long_apertures.png
 # Every setting (grid, slots, cross-check size, sensitivity ranges) is in config/config.yaml, "beyond".
+# The study's folder is reproisar.studies.beyond; the Snakefile includes this file with every study's rules.
 import re
+
+from reproisar.studies.beyond import FIGURES as BEYOND_FIGURES
+
+_BEYOND_DIR = Path(workflow.current_basedir)
 
 MULTISTART_IDS = C.grid_run_ids(CFG, CFG["beyond"]["multistart_grid"])
 SENSITIVITY_PARAMS = list(CFG["beyond"]["sensitivity"])
@@ -16,7 +21,7 @@ LB = ROOTS[S.LINK_BUDGET]
 rule multistart_point:
     """The AO from several starts at one sweep point of the link-budget set."""
     input:
-        lib("multistart_point.py"),
+        lib(_BEYOND_DIR / "scripts" / "multistart_point.py"),
     output:
         starts="results/beyond/multistart/{run_id}.csv",
         trajectories="results/beyond/multistart/{run_id}_trajectories.csv",
@@ -29,12 +34,12 @@ rule multistart_point:
     params:
         cfg=job_config("scenario", "figures", "ao"),
     script:
-        "../scripts/multistart_point.py"
+        "scripts/multistart_point.py"
 
 
 rule multistart_table:
     input:
-        lib("multistart_table.py"),
+        lib(_BEYOND_DIR / "scripts" / "multistart_table.py"),
         points=expand("results/beyond/multistart/{run_id}.csv", run_id=MULTISTART_IDS),
         runs=sweep_manifests(S.LINK_BUDGET, MULTISTART_IDS),
     output:
@@ -46,13 +51,13 @@ rule multistart_table:
     params:
         run_dirs=[f"{LB['runs']}/{r}" for r in MULTISTART_IDS],
     script:
-        "../scripts/multistart_table.py"
+        "scripts/multistart_table.py"
 
 
 rule crosscheck:
     """(P3) by SLSQP from the AO's answer and from its start, on a short aperture."""
     input:
-        lib("crosscheck.py"),
+        lib(_BEYOND_DIR / "scripts" / "crosscheck.py"),
     output:
         "results/beyond/crosscheck.csv",
     log:
@@ -62,13 +67,13 @@ rule crosscheck:
     params:
         cfg=job_config("scenario", "ao", beyond={"crosscheck_duration_s": CFG["beyond"]["crosscheck_duration_s"]}),
     script:
-        "../scripts/crosscheck.py"
+        "scripts/crosscheck.py"
 
 
 rule long_apertures:
     """AO time vs N; runs alone (all cores reserved) so that the timings are not shared."""
     input:
-        lib("long_apertures.py"),
+        lib(_BEYOND_DIR / "scripts" / "long_apertures.py"),
     output:
         "results/beyond/long_apertures.csv",
     log:
@@ -79,14 +84,14 @@ rule long_apertures:
     params:
         cfg=job_config("scenario", "ao", beyond={"long_aperture_slots_s": CFG["beyond"]["long_aperture_slots_s"]}),
     script:
-        "../scripts/long_apertures.py"
+        "scripts/long_apertures.py"
 
 
 rule sensitivity_parameter:
     """Every claim with one assumed parameter changed, for each of its values (runs, tables and claims in
     one process, no run files)."""
     input:
-        lib("sensitivity_point.py"),
+        lib(_BEYOND_DIR / "scripts" / "sensitivity_point.py"),
     output:
         "results/beyond/sensitivity/{parameter}.csv",
     log:
@@ -104,12 +109,12 @@ rule sensitivity_parameter:
             beyond={"sensitivity": {wc.parameter: CFG["beyond"]["sensitivity"][wc.parameter]}},
         ),
     script:
-        "../scripts/sensitivity_point.py"
+        "scripts/sensitivity_point.py"
 
 
 rule sensitivity_table:
     input:
-        lib("sensitivity_table.py"),
+        lib(_BEYOND_DIR / "scripts" / "sensitivity_table.py"),
         points=expand("results/beyond/sensitivity/{parameter}.csv", parameter=SENSITIVITY_PARAMS),
         default=LB["claims"],
     output:
@@ -121,12 +126,12 @@ rule sensitivity_table:
     params:
         cfg=job_config(beyond={"sensitivity": CFG["beyond"]["sensitivity"]}),
     script:
-        "../scripts/sensitivity_table.py"
+        "scripts/sensitivity_table.py"
 
 
 rule beyond_figures:
     input:
-        lib("beyond_figure.py"),
+        lib(_BEYOND_DIR / "scripts" / "figures.py"),
         multistart="results/beyond/multistart.csv",
         trajectories="results/beyond/multistart/default_trajectories.csv",
         long_apertures="results/beyond/long_apertures.csv",
@@ -142,12 +147,12 @@ rule beyond_figures:
     params:
         cfg=job_config("scenario"),
     script:
-        "../scripts/beyond_figure.py"
+        "scripts/figures.py"
 
 
 rule beyond_report:
     input:
-        lib("beyond_report.py"),
+        lib(_BEYOND_DIR / "scripts" / "page.py"),
         template=template("beyond.md.j2"),
         bounds=f"{LB['tables']}/fig5_sum_rate_vs_T.csv",
         multistart="results/beyond/multistart.csv",
@@ -162,7 +167,7 @@ rule beyond_report:
     benchmark:
         "results/benchmarks/beyond_report.tsv"
     script:
-        "../scripts/beyond_report.py"
+        "scripts/page.py"
 
 
 rule beyond:

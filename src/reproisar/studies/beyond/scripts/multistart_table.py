@@ -1,7 +1,7 @@
-"""Spread and best of the multi-start runs (see reproisar.jobs.beyond.multistart_table)."""
+"""Spread and best of the multi-start runs (see reproisar.studies.beyond.job.multistart_table)."""
 from pathlib import Path
 
-from reproisar.jobs import beyond
+from reproisar.studies.beyond import job as beyond
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

@@ -1,5 +1,5 @@
-"""Assumption x claim table (see reproisar.jobs.beyond.sensitivity_table)."""
-from reproisar.jobs import beyond
+"""Assumption x claim table (see reproisar.studies.beyond.job.sensitivity_table)."""
+from reproisar.studies.beyond import job as beyond
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

@@ -1,5 +1,5 @@
-"""SLSQP cross-check of the trajectory subproblem (see reproisar.jobs.beyond.crosscheck_table)."""
-from reproisar.jobs import beyond
+"""SLSQP cross-check of the trajectory subproblem (see reproisar.studies.beyond.job.crosscheck_table)."""
+from reproisar.studies.beyond import job as beyond
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

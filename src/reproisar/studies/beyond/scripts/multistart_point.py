@@ -1,5 +1,5 @@
-"""Multi-start AO at one sweep point (see reproisar.jobs.beyond.multistart_point)."""
-from reproisar.jobs import beyond
+"""Multi-start AO at one sweep point (see reproisar.studies.beyond.job.multistart_point)."""
+from reproisar.studies.beyond import job as beyond
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

@@ -1,4 +1,4 @@
-"""The numbers of BEYOND.md (the studies beyond the paper; the prose is ``templates/beyond.md.j2``)."""
+"""The numbers of BEYOND.md (the studies beyond the paper; the prose is ``beyond.md.j2`` beside it)."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ from typing import Any, Mapping
 import numpy as np
 import pandas as pd
 
-from .markdown import fmt_rate, md_table
+from ...output.markdown import fmt_rate, md_table
 
 
 def beyond_context(t: Mapping[str, pd.DataFrame]) -> dict[str, Any]:

@@ -1,5 +1,5 @@
-"""AO time vs N (see reproisar.jobs.beyond.long_aperture_table)."""
-from reproisar.jobs import beyond
+"""AO time vs N (see reproisar.studies.beyond.job.long_aperture_table)."""
+from reproisar.studies.beyond import job as beyond
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

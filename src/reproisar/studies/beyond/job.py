@@ -1,4 +1,5 @@
-"""The beyond-the-paper studies as workflow jobs: multi-start, SLSQP cross-check, long apertures, sensitivity."""
+"""The beyond-the-paper studies as workflow jobs: multi-start, SLSQP cross-check, long apertures, sensitivity
+(rules in ``rules.smk`` beside it)."""
 
 from __future__ import annotations
 
@@ -6,14 +7,15 @@ from typing import Any, Iterable, Mapping
 
 import pandas as pd
 
-from ..output import io
-from ..study import beyond as B
-from ..study import config as C
-from ..study.judge import judge_scenario
+from ...output import io
+from ...study import config as C
+from ...study.judge import judge_scenario
+from . import compute as B
 
 
 def multistart_point(cfg: Mapping[str, Any], rid: str, out_csv, out_traj_csv) -> pd.DataFrame:
-    """The AO from every start of :func:`reproisar.study.beyond.start_family` on the scenario of run ``rid``."""
+    """The AO from every start of :func:`reproisar.studies.beyond.compute.start_family` on the scenario of run
+    ``rid``."""
     df, traj = B.multistart_rows(C.scenario_for(cfg, rid), rid, C.ao_options(cfg))
     io.write_table(traj, out_traj_csv)
     return io.write_table(df, out_csv)
@@ -56,7 +58,3 @@ def sensitivity_table(cfg: Mapping[str, Any], point_csvs: Iterable, default_clai
     points = pd.concat([io.read_table(p) for p in point_csvs], ignore_index=True)
     reasons = {p: e["reason"] for p, e in cfg["beyond"]["sensitivity"].items()}
     return io.write_table(B.sensitivity_summary(points, io.read_table(default_claims_csv), reasons), out_csv)
-
-
-def top_sensitive_parameters(sensitivity_csv, k: int = 2) -> list[str]:
-    return io.read_table(sensitivity_csv).head(k).parameter.tolist()

@@ -1,5 +1,0 @@
-"""All claims under each value of one assumed parameter (see reproisar.jobs.beyond.sensitivity_parameter)."""
-from reproisar.jobs import beyond
-
-sm = snakemake  # noqa: F821 - injected by Snakemake
-beyond.sensitivity_parameter(dict(sm.params.cfg), sm.wildcards.parameter, sm.output[0], sm.log[0])
