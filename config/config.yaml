@@ -60,7 +60,7 @@ robust:
   samples: 64
   seed: 20261225
 
-# Small-scale fading on each design's rate (reproisar.study.fading; the paper's future work, l. 409, l. 435,
+# Small-scale fading on each design's rate (reproisar.studies.channel.fading_compute; the paper's future work, l. 409, l. 435,
 # l. 1235): the default run's and the Fig. 5-6 designs' slots under unit-mean Rician fading, K from the HAPs
 # elevation (K in dB linear in the elevation between its horizon and zenith values: assumed), the ergodic and
 # outage sum rates exact slot by slot, and the default run's sweep over a constant K with a seeded Monte Carlo check
@@ -72,7 +72,7 @@ fading:
   mc_draws: 4000
   seed: 20261224
 
-# Rain over a mission (reproisar.study.rain; snakemake -c2 channel, which needs the optional extra itu): three
+# Rain over a mission (reproisar.studies.channel.rain_compute; snakemake -c2 channel, which needs the optional extra itu): three
 # climates, each a city (ITU-R P.837/P.839/P.618 read at its coordinates), a P.1853 series of `days` at `sample_s`,
 # seeded, cut into missions; the outage time is counted against each SNR the user needs (an assumption: the paper
 # names none; 0 dB about a robust low-rate mode, 10 dB about 16-QAM).

@@ -1,4 +1,4 @@
-"""Small-scale fading on the rate (reproisar.core.fading, reproisar.study.fading): the Rician model against closed
+"""Small-scale fading on the rate (reproisar.core.fading, reproisar.studies.channel): the Rician model against closed
 forms and independent integration (K = 0 is Rayleigh's known ergodic rate, K → ∞ the LoS rate, Monte Carlo within its
 stated error of the integral), the settings' one-line errors, a design's rows, the page and the scripts' closures."""
 
@@ -17,11 +17,13 @@ from reproisar.jobs.files import script_files
 from reproisar.output import io
 from reproisar.output.pages import page_text
 from reproisar.solve.ao import AOOptions, run_ao
-from reproisar.study import fading as study
-from reproisar.study.fading_settings import FadingSettings
+from reproisar.studies.channel import fading_compute as study
+from reproisar.studies.channel.fading_settings import FadingSettings
 from reproisar.study.run_extras import record_of
 
 ROOT = Path(__file__).resolve().parents[1]
+#: the channel study's workflow scripts (reproisar.studies.channel)
+SCRIPTS = ROOT / "src" / "reproisar" / "studies" / "channel" / "scripts"
 
 
 @settings(max_examples=25)  # each example an adaptive quadrature
@@ -146,7 +148,7 @@ def test_a_design_s_rows_are_shares_of_its_los_rate(short_design):
 def test_the_page_gives_each_set_s_shares_and_its_monte_carlo_check(short_design, tmp_path):
     s = FadingSettings(k_sweep_db=(10.0,), mc_draws=400)
     rows, sweep = study.fading_tables({"default": short_design}, {"default": "default"}, "default", s)
-    from reproisar.study.fade_margin import fade_margin_table
+    from reproisar.studies.channel.fade_margin_compute import fade_margin_table
 
     io.write_table(rows, tmp_path / "d.csv")
     io.write_table(sweep, tmp_path / "s.csv")
@@ -160,11 +162,12 @@ def test_the_page_gives_each_set_s_shares_and_its_monte_carlo_check(short_design
 
 
 def test_the_fading_jobs_rerun_with_the_study_never_with_the_solver():
-    for script, must in (("fading.py", {"core/fading.py", "study/fading.py"}),
-                         ("fading_figure.py", {"output/fading_figure.py"})):
-        closure = {str(Path(p).relative_to(ROOT / "src" / "reproisar"))
-                   for p in script_files(ROOT / "workflow" / "scripts" / script)}
+    for script, must in (("fading.py", {"core/fading.py", "studies/channel/fading_compute.py"}),
+                         ("fading_figure.py", {"studies/channel/fading_figure.py"})):
+        closure = {str(Path(p).relative_to(ROOT / "src" / "reproisar")) for p in script_files(SCRIPTS / script)}
         assert must <= closure and "solve/ao.py" not in closure, script
+        # the rain study's code never reruns a fading job
+        assert not {m for m in closure if m.startswith("studies/channel/rain")}, script
 
 
 # ------------------------------------------------------------------------------------------- the fade margin
@@ -177,7 +180,7 @@ def test_a_fade_margin_divides_the_user_s_channel_gain_and_nothing_else():
 
 
 def test_the_robust_design_is_verified_certified_and_delivers_its_objective_at_its_fade(short_design):
-    from reproisar.study import fade_margin as fm
+    from reproisar.studies.channel import fade_margin_compute as fm
 
     s = FadingSettings(outage_percent=(1.0,))
     table = fm.fade_margin_table(short_design, short_design.scenario, AOOptions(), s)
@@ -196,16 +199,15 @@ def test_the_robust_design_is_verified_certified_and_delivers_its_objective_at_i
 
 
 def test_the_fade_margin_job_reruns_with_the_solver():
-    closure = {str(Path(p).relative_to(ROOT / "src" / "reproisar"))
-               for p in script_files(ROOT / "workflow" / "scripts" / "fade_margin.py")}
-    assert {"solve/ao.py", "study/fade_margin.py", "core/fading.py"} <= closure
+    closure = {str(Path(p).relative_to(ROOT / "src" / "reproisar")) for p in script_files(SCRIPTS / "fade_margin.py")}
+    assert {"solve/ao.py", "studies/channel/fade_margin_compute.py", "core/fading.py"} <= closure
 
 
 def test_the_fade_margin_job_records_every_solved_design_beside_the_nominal_one(short_design, tmp_path):
     """Every optimized trajectory goes to a recording: the job's fade-margin designs, beside the nominal design, the
     one of the deepest fade (the largest margin solved) on the slot timeline; the recording is read back."""
-    from reproisar.jobs.fade_margin import make_fade_margin
     from reproisar.output.recording import _entities, read_series
+    from reproisar.studies.channel.fade_margin_job import make_fade_margin
 
     io.write_run(short_design, tmp_path / "run")
     cfg = {"ao": {}, "fading": {"outage_percent": [1.0, 10.0]}}

@@ -160,12 +160,8 @@ def test_the_imaging_simulator_reruns_only_the_imaging():
 
 
 def test_the_channel_and_study_figures_rerun_no_solve_and_the_map_centre_judges():
-    """The rain study's tables, figure and page read runs and ITU-Rpy's numbers: an AO edit reruns none of them; its
-    margin's job solves (it is the one that may), the positioning-error figure draws from its table only, and the
-    map's centre stage judges points (so it is a judging job: editing the map's summary reruns it not)."""
-    for script in ("rain.py", "channel_report.py", "channel_figure.py", "motion_figure.py"):
-        assert not {m for m in closure(script) if m.startswith("solve/")}, script
-    assert "solve/ao.py" in closure("rain_margin.py") and "study/rain_margin.py" in closure("rain_margin.py")
-    assert "study/rain_margin.py" not in closure("rain.py")
+    """The positioning-error figure draws from its table only, and the map's centre stage judges points (so it is a
+    judging job: editing the map's summary reruns it not). The channel study's closures: tests/test_rain.py."""
+    assert not {m for m in closure("motion_figure.py") if m.startswith("solve/")}
     assert "study/judge.py" in closure("map_centre.py") and "study/map_findings.py" not in closure("map_centre.py")
     assert "study/wider_region.py" not in closure("report_page.py")

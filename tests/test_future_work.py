@@ -13,10 +13,10 @@ import pytest
 
 from reproisar.core import fading
 from reproisar.core.motion import residual_after_linear_m
+from reproisar.studies.channel.fading_settings import K_RANGE_DB
 from reproisar.study import claims as CL
 from reproisar.study import config as C
 from reproisar.study.claims.future_work import GNSS_SIGMA_M, OPTIONAL_TABLES, ROBUST_OUTAGE_PERCENT
-from reproisar.study.fading_settings import K_RANGE_DB
 from reproisar.study.kinds import DISCRIMINATING, KIND_NAMES, UNCLASSIFIED
 from reproisar.study.motion_settings import MotionSettings
 
@@ -170,7 +170,7 @@ def test_every_rain_site_has_rain():
     site (ITU-Rpy, the optional extra)."""
     import itur
 
-    from reproisar.study.rain_settings import RainSettings
+    from reproisar.studies.channel.rain_settings import RainSettings
 
     cfg = C.load_config(REPO / "config" / "config.yaml")
     for site in RainSettings.from_mapping(cfg.get("rain")).sites:

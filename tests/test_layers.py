@@ -28,14 +28,15 @@ def code_lines(path: Path) -> int:
 def _study_layer(rest: list[str]) -> int:
     """The layer of a module of a study folder (the parts after ``studies``) by its name (study_folders.ROLES):
     the registry and a study's ``__init__`` are study-layer, its workflow scripts sit above every layer."""
-    from reproisar.study.study_folders import ROLES
+    from reproisar.study.study_folders import ROLES, role_of
 
     if len(rest) <= 1 or rest[1] == "__init__":
         return LAYERS.index("study")
     if rest[1] == "scripts":
         return len(LAYERS)
-    assert rest[1] in ROLES, f"studies/{'/'.join(rest)}: a study's file must be one of {sorted(ROLES)}"
-    return LAYERS.index(ROLES[rest[1]])
+    role = role_of(rest[1])
+    assert role, f"studies/{'/'.join(rest)}: a study's file must be one of {sorted(ROLES)} or <part>_<one of them>"
+    return LAYERS.index(ROLES[role])
 
 
 def _layer(module: str) -> int | None:
@@ -81,7 +82,8 @@ def test_nothing_in_the_package_imports_its_public_face():
 
 #: the optional extras' packages, and the modules allowed to import them (the rain study, which the default target
 #: never runs: snakemake -c2 channel); the library, its default pipeline and the quick loop must run without them
-OPTIONAL = {"itur": ("study/rain.py", "jobs/rain.py", "jobs/rain_margin.py"), "astropy": (), "pyproj": ()}
+OPTIONAL = {"itur": tuple(f"studies/channel/{m}.py" for m in ("rain_compute", "rain_job", "rain_margin_job")),
+            "astropy": (), "pyproj": ()}
 
 
 def test_no_module_imports_an_optional_extra():

@@ -1,4 +1,5 @@
-"""The rain study (reproisar.study.rain, snakemake -c2 channel): its settings' bad input, the mission arithmetic on
+"""The rain study (reproisar.studies.channel.rain_compute, snakemake -c2 channel): its settings' bad input, the
+mission arithmetic on
 series whose answer is known in closed form, and (slow, with the optional extra itu) the P.1853 series against
 P.618's exceedance curve and the study on a solved design."""
 
@@ -13,8 +14,8 @@ import pytest
 
 from reproisar.core.physics import achievable_rate
 from reproisar.core.scenario import Scenario
-from reproisar.study import rain as RAIN
-from reproisar.study.rain_settings import DEFAULT_SITES, RainSettings, rain_settings
+from reproisar.studies.channel import rain_compute as RAIN
+from reproisar.studies.channel.rain_settings import DEFAULT_SITES, RainSettings, rain_settings
 from reproisar.study.record import RunRecord
 
 SITE = DEFAULT_SITES[1]
@@ -159,9 +160,9 @@ def test_the_rain_study_of_a_solved_design_and_its_page(tmp_path):
     """The study on one solved default run (the documented scenario), a short series: every site a row, the page
     rendered from the tables."""
     _itur()
-    from reproisar.output.channel_report import channel_context
     from reproisar.output.markdown import render
     from reproisar.solve.ao import run_ao
+    from reproisar.studies.channel.channel_page import channel_context
     from reproisar.study.run_extras import record_of
 
     rec = record_of(run_ao(Scenario()), "default", extras=False)
@@ -172,7 +173,7 @@ def test_the_rain_study_of_a_solved_design_and_its_page(tmp_path):
     assert (rows.mean_share <= rows.clear_share + 1e-12).all()  # rain only lowers a mission's rate
     assert set(sites.site) == {s.name for s in st.sites} and len(cdf)
     from reproisar.solve.options import AOOptions
-    from reproisar.study import rain_margin as RM
+    from reproisar.studies.channel import rain_margin_compute as RM
 
     margin = RM.rain_margin_table(rec, AOOptions(), RainSettings(days=20.0, sites=(DEFAULT_SITES[2],)),
                                     percents=(0.01,))
@@ -189,10 +190,10 @@ def test_the_rain_study_of_a_solved_design_and_its_page(tmp_path):
 def test_the_rain_margin_job_records_every_solved_design_beside_the_nominal_one(tmp_path):
     """Every optimized trajectory goes to a recording: the rain-margin job's designs (one site here, both of its
     exceedances), beside the nominal design, read back."""
-    from reproisar.jobs.rain_margin import make_rain_margin
     from reproisar.output import io
     from reproisar.output.recording import _entities
     from reproisar.solve.ao import run_ao
+    from reproisar.studies.channel.rain_margin_job import make_rain_margin
     from reproisar.study.run_extras import record_of
 
     io.write_run(record_of(run_ao(Scenario(duration_s=10.0)), "default", extras=False), tmp_path / "run")
@@ -204,3 +205,20 @@ def test_the_rain_margin_job_records_every_solved_design_beside_the_nominal_one(
     assert solved, table[["margin_percent", "status", "margin_db"]]
     assert {"/designs/rain_margin/nominal", "/designs/rain_margin/best",
             *(f"/designs/rain_margin/{r}" for r in solved)} <= _entities(tmp_path / "m.rrd")
+
+
+def test_the_rain_tables_figure_and_page_rerun_no_solve_and_its_margin_job_does():
+    """The rain study's tables, figure and page read runs and ITU-Rpy's numbers: an AO edit reruns none of them; its
+    margin's job solves (it is the one that may)."""
+    from reproisar.jobs.files import script_files
+
+    pkg = Path(__file__).resolve().parents[1] / "src" / "reproisar"
+
+    def closure(script):
+        return {str(Path(p).relative_to(pkg)) for p in script_files(pkg / "studies" / "channel" / "scripts" / script)}
+
+    for script in ("rain.py", "channel_report.py", "channel_figure.py"):
+        assert not {m for m in closure(script) if m.startswith("solve/")}, script
+    margin = "studies/channel/rain_margin_compute.py"
+    assert "solve/ao.py" in closure("rain_margin.py") and margin in closure("rain_margin.py")
+    assert margin not in closure("rain.py")

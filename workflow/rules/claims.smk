@@ -58,6 +58,22 @@ rule future_work:
         "../scripts/future_work.py"
 
 
+rule future_work_channel:
+    """The paper's future-work sentences on rain judged on one set's rain table (the optional extra)."""
+    input:
+        lib("future_work.py"),
+        tables=lambda w: list(future_work_tables("channel", w.scenario_set).values()),
+    output:
+        "results/{scenario_set}/future_work_channel.csv",
+    log:
+        "logs/future_work_channel/{scenario_set}.log",
+    params:
+        tables=lambda w: future_work_tables("channel", w.scenario_set),
+        claim_ids=FUTURE_WORK_CLAIMS["channel"],
+    script:
+        "../scripts/future_work.py"
+
+
 rule report_page:
     """One page of the report, from its template and its study's tables: a study page (report/<page>.md) or a
     part of REPRODUCTION.md (results/report/<page>.md)."""

@@ -55,20 +55,6 @@ except (C.ConfigError, ScenarioError) as exc:
 ROOTS = {s: S.roots(s) for s in SETS}
 #: the AO's start ensemble (start_ensemble: in the config), the same for every set
 ENSEMBLE = ensemble_settings(CFG)
-#: scenario set -> run id -> the figure table of the designs the fading study reads (the default run, Figs. 5-6)
-FADING_TABLES = {
-    s: {
-        "default": "default",
-        **{
-            r: t
-            for t in ("fig5_sum_rate_vs_T", "fig6_sum_rate_vs_pmax")
-            for r in TABLES[t].run_ids(SET_CFG[s])
-            if r != "default"
-        },
-    }
-    for s in SETS
-}
-FADING_RUNS = {s: list(FADING_TABLES[s]) for s in SETS}
 #: the future-work claims each target judges: the default pipeline's, and the channel target's (their tables need
 #: the optional extra, reproisar.study.claims.future_work.OPTIONAL_TABLES)
 FUTURE_WORK_CLAIMS = {
@@ -249,12 +235,6 @@ def ensemble_inputs(wildcards):
     return {"documented": sweep_manifests(s, CLAIM_RUNS[s]), "starts": ROOTS[s]["starts_manifest"]}
 
 
-def fading_inputs(wildcards):
-    """The manifests of the designs one set's fading study reads."""
-    s = wildcards.scenario_set
-    return sweep_manifests(s, FADING_RUNS[s])
-
-
 def future_work_tables(part, scenario_set):
     """Table name -> path of the study tables one set's future-work claims of ``part`` are judged on."""
     return {
@@ -299,9 +279,6 @@ def set_targets(s):
         + expand(f"{r['recordings']}/imaging/{{run_id}}.rrd", run_id=IMAGED[s])
         + expand(f"{r['verdicts']}/{{fig}}.html", fig=FIGURES)
         + [f"{r['thresholds']}.csv", r["ensemble"], r["start_runs"], r["ensemble_recording"]]
-        + [f"results/{s}/fading.csv", f"results/{s}/fading_k_sweep.csv", f"results/{s}/fade_margin.csv"]
-        + [f"{r['recordings']}/fade_margin.rrd"]
-        + expand(f"{r['figures']}/fading.{{ext}}", ext=("png", "pdf"))
         + expand(f"{r['figures']}/motion_errors.{{ext}}", ext=("png", "pdf"))
         + [f for targets in STUDY_SET_TARGETS for f in targets(s)]
         # the files the guard checks are targets, so that a deleted or invalidated one is rebuilt (Snakemake does

@@ -109,7 +109,7 @@ properties:
       drift_tau_s: {type: number}
       cpi: {type: string}
   fading:
-    description: Rician fading on each design's rate (reproisar.study.fading_settings.FadingSettings)
+    description: Rician fading on each design's rate (reproisar.studies.channel.fading_settings.FadingSettings)
     type: object
     additionalProperties: false
     properties:
@@ -120,7 +120,7 @@ properties:
       mc_draws: {type: integer}
       seed: {type: integer}
   rain:
-    description: rain over a mission at named sites (reproisar.study.rain_settings.RainSettings; snakemake -c2 channel, the optional extra itu)
+    description: rain over a mission at named sites (reproisar.studies.channel.rain_settings.RainSettings; snakemake -c2 channel, the optional extra itu)
     type: object
     additionalProperties: false
     properties:

@@ -15,7 +15,8 @@ the rate is B log2(1 + ψ |h|²):
 
 The factor K follows the elevation (:func:`rician_k_factor`: K in dB linear in the elevation angle between a value
 at the horizon and one at zenith, the exponential model K(θ) = A1 exp(A2 θ) of You & Zhang, arXiv:1901.04106,
-with end values the study assumes, :class:`reproisar.study.fading_settings.FadingSettings`). One vectorized function
+with end values the study assumes, :class:`reproisar.studies.channel.fading_settings.FadingSettings`). One vectorized
+function
 per equation, SI units in the names (K in linear units unless the name says dB).
 """
 

@@ -199,7 +199,8 @@ PARAMETERS: tuple[ParamSpec, ...] = (
                     "of Rayleigh fading (40 dB)"), 0.0,
               _assumed("not in the paper: (P1) solved for the channel gain divided by 10^(M_f/10), so that the rate "
                        "it optimizes is one the design delivers whenever the fade is no deeper than M_f "
-                       "(reproisar.study.fade_margin); a design choice, not a loss of the channel, so not bounded by "
+                       "(reproisar.studies.channel.fade_margin_compute); a design choice, not a loss of the channel, "
+                       "so not bounded by "
                        "the attenuation budget; 0 dB is the paper's (P1)")),
     ParamSpec("user_rx_gain_dbi", "G_r^c", "dBi", "ground user receive gain",
               Range(-30.0, 60.0, "[]", "from a shielded handset to a large dish"), 0.0,

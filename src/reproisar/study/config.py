@@ -41,7 +41,7 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     from . import study_folders  # each study folder's config section (reproisar.studies)
 
     known = {"scenario", "ao", "figures", "errata_variants", "box", "scenario_sets", "imaging",
-             "motion_errors", "maps", "start_ensemble", "fading", "rain", *study_folders.config_sections()}
+             "motion_errors", "maps", "start_ensemble", *study_folders.config_sections()}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
@@ -62,15 +62,6 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
         from .motion_settings import MotionSettings
 
         MotionSettings.from_mapping(out["motion_errors"], f"{origin}: motion_errors")
-        from .fading_settings import FadingSettings
-
-        FadingSettings.from_mapping(out["fading"], f"{origin}: fading")
-        from .rain_settings import RainSettings
-
-        rain = RainSettings.from_mapping(out["rain"], f"{origin}: rain")
-        longest = max([float(out["scenario"].get("duration_s", 30.0)),
-                       *[float(t) for t in (out["figures"].get("fig5_durations_s") or [])]])
-        rain.check_mission(longest, f"{origin}: rain")
         if out["start_ensemble"]:
             from .start_settings import EnsembleSettings
 

@@ -13,13 +13,14 @@ from __future__ import annotations
 
 import importlib
 import pkgutil
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
 #: read by :mod:`reproisar.jobs.files`: importing this module can import every study's ``__init__`` (:func:`studies`)
 DISCOVERS_ALSO = ("studies/*/__init__.py",)
-#: the layer of each file name a study folder may hold (the package's layers, :mod:`reproisar`)
+#: the layer of each file name a study folder may hold (the package's layers, :mod:`reproisar`); a study of several
+#: parts names a part's file ``<part>_<role>`` (``rain_compute``, ``fading_figure_job``: :func:`role_of`)
 ROLES = {"__init__": "study", "model": "core", "settings": "study", "compute": "study", "figure": "output",
          "page": "output", "job": "jobs", "figure_job": "jobs",
          "page_job": "jobs"}
@@ -27,19 +28,28 @@ FOLDER = Path(__file__).parents[1] / "studies"
 PACKAGE = "reproisar.studies"
 
 
+def role_of(module_name: str) -> str | None:
+    """The role (a key of :data:`ROLES`) of a study folder's module ``module_name``: the name itself, or the longest
+    role it ends with after an underscore (``rain_margin_compute`` -> ``compute``, ``fading_figure_job`` ->
+    ``figure_job``); None if it has none."""
+    if module_name in ROLES:
+        return module_name
+    ends = [r for r in ROLES if r != "__init__" and module_name.endswith(f"_{r}")]
+    return max(ends, key=len) if ends else None
+
+
 @dataclass(frozen=True)
 class Study:
-    """One registered study: its folder's name, its config section (None: it reads none), the module:function
-    that checks that section (``check(section, config, origin)``, a ValueError in one line naming the key) and the
-    one that checks it against one scenario set's config (``check_set(set_config, origin)``), the figures it
+    """One registered study: its folder's name, its config sections, each with the module:function that checks it
+    (``config``: section -> ``check(section, config, origin)``, a ValueError in one line naming the key), the
+    function that checks them against one scenario set's config (``check_set(set_config, origin)``), the figures it
     draws per set (``figures/<set>/<figure>.png``, checked by the guard), the committed files it writes outside
     the sets' trees with their checksums (``outputs``, checked by the guard when an invocation asks for them) and
     the command-line targets that ask for them (``targets``: a rule's name, a file, or a path's beginning ending
     in ``/``)."""
 
     name: str
-    config_section: str | None = None
-    check: str | None = None
+    config: Mapping[str, str] = field(default_factory=dict)
     check_set: str | None = None
     set_figures: tuple[str, ...] = ()
     outputs: tuple[str, ...] = ()
@@ -65,16 +75,18 @@ class Study:
 _REGISTRY: dict[str, Study] = {}
 
 
-def register_study(name: str, config_section: str | None = None, check: str | None = None,
-                   check_set: str | None = None, set_figures: tuple[str, ...] = (), outputs: tuple[str, ...] = (),
+def register_study(name: str, config: Mapping[str, str] | None = None, check_set: str | None = None,
+                   set_figures: tuple[str, ...] = (), outputs: tuple[str, ...] = (),
                    targets: tuple[str, ...] = ()) -> Study:
-    """Register the study of folder ``name`` (see :class:`Study`); a second study of that name or config section is
-    an error, and so are outputs without a target that asks for them."""
-    if name in _REGISTRY or (config_section and any(s.config_section == config_section for s in _REGISTRY.values())):
-        raise ValueError(f"study {name!r} (config section {config_section!r}): registered already")
+    """Register the study of folder ``name`` (see :class:`Study`); a second study of that name, a config section
+    another study reads, and outputs without a target that asks for them are errors."""
+    config = dict(config or {})
+    taken = sorted(set(config) & {k for s in _REGISTRY.values() for k in s.config})
+    if name in _REGISTRY or taken:
+        raise ValueError(f"study {name!r} (config sections {sorted(config)}): registered already ({taken or name})")
     if outputs and not targets:
         raise ValueError(f"study {name!r}: outputs {list(outputs)} need the targets that ask for them")
-    spec = Study(name, config_section, check, check_set, tuple(set_figures), tuple(outputs), tuple(targets))
+    spec = Study(name, config, check_set, tuple(set_figures), tuple(outputs), tuple(targets))
     _REGISTRY[name] = spec
     return spec
 
@@ -89,13 +101,13 @@ def studies() -> dict[str, Study]:
 
 def config_sections() -> dict[str, Study]:
     """Config section -> the study that reads it."""
-    return {s.config_section: s for s in studies().values() if s.config_section}
+    return {k: s for s in studies().values() for k in s.config}
 
 
 def check_config(cfg: Mapping[str, Any], origin: str) -> None:
-    """Every study's check of its config section (ValueError in one line naming the key)."""
-    for study in config_sections().values():
-        study.call(study.check, dict(cfg.get(study.config_section) or {}), cfg, f"{origin}: {study.config_section}")
+    """Every study's check of each of its config sections (ValueError in one line naming the key)."""
+    for section, study in config_sections().items():
+        study.call(study.config[section], dict(cfg.get(section) or {}), cfg, f"{origin}: {section}")
 
 
 def check_set_config(set_cfg: Mapping[str, Any], origin: str) -> None:

@@ -28,7 +28,7 @@ from ..markdown import render
 #: read by :mod:`reproisar.jobs.files`: importing this package can import every module in it (:func:`pages`), and
 #: every study folder's page (:mod:`reproisar.studies`)
 DISCOVERS_SUBMODULES = True
-DISCOVERS_ALSO = ("studies/*/page.py",)
+DISCOVERS_ALSO = ("studies/*/page.py", "studies/*/*_page.py")
 
 Context = Callable[[Mapping[str, Any], Mapping[str, Any]], dict]
 
@@ -69,13 +69,14 @@ def page(name: str, title: str, order: int, reads: Mapping[str, str] | None = No
 
 def pages() -> dict[str, Page]:
     """Every registered page, in the report's order (each module of this package imported once)."""
-    from ...study.study_folders import studies
+    from ...study.study_folders import role_of, studies
 
     for mod in pkgutil.iter_modules(__path__):
         importlib.import_module(f"{__name__}.{mod.name}")
-    for study in studies().values():  # a study folder's page registers itself the same way
-        if (study.folder / "page.py").is_file():
-            importlib.import_module(f"reproisar.studies.{study.name}.page")
+    for study in studies().values():  # a study folder's pages (page.py, <part>_page.py) register themselves so
+        for path in sorted(study.folder.glob("*.py")):
+            if role_of(path.stem) == "page":
+                importlib.import_module(f"reproisar.studies.{study.name}.{path.stem}")
     return dict(sorted(_REGISTRY.items(), key=lambda kv: kv[1].order))
 
 

@@ -15,6 +15,6 @@ from ...study.study_folders import register_study
 #: the study's figures: name -> file (committed, with their checksums)
 FIGURES = {k: f"figures/beyond/{k}.png" for k in ("multistart", "long_apertures", "sensitivity")}
 
-register_study("beyond", config_section="beyond", check="settings:check_section",
+register_study("beyond", config={"beyond": "settings:check_section"},
                outputs=("BEYOND.md", *FIGURES.values()),
                targets=("beyond", "beyond_report", "beyond_figures", "BEYOND.md", "figures/beyond/"))

@@ -15,5 +15,5 @@ Tests: tests/test_robust.py.
 
 from ...study.study_folders import register_study
 
-register_study("robust", config_section="robust", check="settings:check_section", check_set="settings:check_set",
+register_study("robust", config={"robust": "settings:check_section"}, check_set="settings:check_set",
                set_figures=("robust",))

@@ -6,8 +6,9 @@ the image, l. 434 and l. 1236; fading and rain on the rate, l. 435 and l. 1235) 
 the robustness a design should have (l. 1123). Each sentence is judged here on the tables of the study that
 measures it, per scenario set: the positioning-error study (``motion_tolerances``,
 :mod:`reproisar.study.motion_errors`), the fading study and its fade margin (``fading``, ``fade_margin``,
-:mod:`reproisar.study.fading`, :mod:`reproisar.study.fade_margin`) and the rain study (``rain``,
-:mod:`reproisar.study.rain`, through the optional extra). They are registered in
+:mod:`reproisar.studies.channel.fading_compute`, :mod:`reproisar.studies.channel.fade_margin_compute`) and the rain
+study (``rain``,
+:mod:`reproisar.studies.channel.rain_compute`, through the optional extra). They are registered in
 :data:`reproisar.study.claims.base.FUTURE_WORK`, not with the claims of Section IV: those are judged on the runs'
 tables at every map point and from every start, these on studies that run on each set's designs only.
 

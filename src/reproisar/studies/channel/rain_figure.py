@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from .checked import save_png_and_pdf  # noqa: E402
+from ...output.checked import save_png_and_pdf  # noqa: E402
 
 COLOURS = ("tab:orange", "tab:green", "tab:blue", "tab:red", "tab:purple", "tab:brown")
 STYLES = ("-", "--", ":", "-.")

@@ -1,4 +1,5 @@
-"""The rain study of one scenario set as a workflow job (:mod:`reproisar.study.rain`, which needs the optional extra
+"""The rain study of one scenario set as a workflow job (:mod:`reproisar.studies.channel.rain_compute`, which needs
+the optional extra
 ``itu``): the set's default run and its Fig. 5–6 sweep runs in (verified), one row per design and site, each site's
 exceedance curve and the default design's mission-rate distribution out."""
 
@@ -9,9 +10,9 @@ from typing import Any, Mapping, Sequence
 
 import pandas as pd
 
-from ..output import io
-from ..study.rain_settings import RainSettings
-from .fading import read_designs
+from ...output import io
+from .fading_job import read_designs
+from .rain_settings import RainSettings
 
 
 def make_rain(run_dirs: Sequence, tables_of: Mapping[str, str], settings: Mapping[str, Any] | None, out_csv,
@@ -24,7 +25,7 @@ def make_rain(run_dirs: Sequence, tables_of: Mapping[str, str], settings: Mappin
     except ImportError:
         raise SystemExit("rain: ITU-Rpy is missing (the optional extra itu): pip install -c requirements/ci-lock.txt "
                          "-e '.[itu]'") from None
-    from ..study.rain import rain_tables
+    from .rain_compute import rain_tables
 
     t = time.process_time()
     records = read_designs(run_dirs, "rain")

@@ -5,16 +5,16 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
-from ..output import io
-from ..output.channel_report import channel_context
-from ..output.checked import write_text_with_checksum
-from ..output.markdown import render
-from ..study.rain_settings import RainSettings
+from ...output import io
+from ...output.checked import write_text_with_checksum
+from ...output.markdown import render
+from .channel_page import channel_context
+from .rain_settings import RainSettings
 
 
 def draw_channel_figure(sites_csvs: Mapping[str, Any], cdf_csvs: Mapping[str, Any], out_png) -> None:
     """The figure from each set's ``rain_sites.csv`` and ``rain_cdf.csv`` (set -> path)."""
-    from ..output.rain_figure import rain_figure
+    from .rain_figure import rain_figure
 
     rain_figure({s: io.read_table(p) for s, p in sites_csvs.items()},
                 {s: io.read_table(p) for s, p in cdf_csvs.items()}, out_png)

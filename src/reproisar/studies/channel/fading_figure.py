@@ -12,8 +12,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from ..study.fading_settings import outage_column, outage_percents, quantile_column  # noqa: E402
-from .checked import save_png_and_pdf  # noqa: E402
+from ...output.checked import save_png_and_pdf  # noqa: E402
+from .fading_settings import outage_column, outage_percents, quantile_column  # noqa: E402
 
 
 def fading_figure(designs: pd.DataFrame, sweep: pd.DataFrame, out_png: str | Path, title: str = "") -> None:

@@ -1,4 +1,5 @@
-"""The settings of the fading study (``fading:`` in config/config.yaml; the study is :mod:`reproisar.study.fading`),
+"""The settings of the fading study (``fading:`` in config/config.yaml; the study is
+:mod:`reproisar.studies.channel.fading_compute`),
 apart from it so that checking a config imports no integration code."""
 
 from __future__ import annotations
@@ -6,7 +7,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from .settings_checks import check_keys, check_seed, is_real
+from ...study.settings_checks import check_keys, check_seed, is_real
 
 #: K at the horizon and at zenith [dB] (assumed: a scattered power equal to the LoS power near the horizon, and a
 #: strongly LoS-dominated link overhead, as measured for air-to-ground links at high elevation)
@@ -71,3 +72,9 @@ class FadingSettings:
         seed = check_seed(v.get("seed", cls.seed), origin)
         return cls(float(v.get("k_horizon_db", cls.k_horizon_db)), float(v.get("k_zenith_db", cls.k_zenith_db)),
                    tuple(float(x) for x in sweep), tuple(float(x) for x in outage), draws, seed)
+
+
+def check_section(section: Mapping[str, Any], cfg: Mapping[str, Any], origin: str) -> None:
+    """The config's ``fading:`` section as :meth:`FadingSettings.from_mapping` reads it (the study's registered
+    check, :func:`reproisar.study.study_folders.check_config`); ValueError in one line naming the key."""
+    FadingSettings.from_mapping(section, origin)

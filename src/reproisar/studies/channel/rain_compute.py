@@ -32,13 +32,13 @@ from typing import Any, Mapping
 import numpy as np
 import pandas as pd
 
-from ..core import atmosphere as atm
-from ..core.constants import SPEED_OF_LIGHT_MPS
-from ..core.physics import achievable_rate
-from ..core.status import NO_SOLUTION
-from .fading import slot_snr
+from ...core import atmosphere as atm
+from ...core.constants import SPEED_OF_LIGHT_MPS
+from ...core.physics import achievable_rate
+from ...core.status import NO_SOLUTION
+from ...study.record import RunRecord
+from .fading_compute import slot_snr
 from .rain_settings import RainSettings, Site
-from .record import RunRecord
 
 #: the polarization tilt of the path [deg]: circular, as the budget's (core.atmosphere.BUDGET_POLARIZATION_TILT_RAD)
 TILT_DEG = math.degrees(atm.BUDGET_POLARIZATION_TILT_RAD)

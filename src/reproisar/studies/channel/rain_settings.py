@@ -1,4 +1,5 @@
-"""The settings of the rain study (``rain:`` in config/config.yaml; the study is :mod:`reproisar.study.rain`), apart
+"""The settings of the rain study (``rain:`` in config/config.yaml; the study is
+:mod:`reproisar.studies.channel.rain_compute`), apart
 from it so that checking a config imports neither ITU-Rpy nor the study.
 
 A site is a named place with its climate: ITU-R P.837 (its rain rate), P.839 (its rain height) and P.618 (its
@@ -13,7 +14,7 @@ import re
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from .settings_checks import check_keys, check_seed, is_real
+from ...study.settings_checks import check_keys, check_seed, is_real
 
 #: the exceedance probabilities of P.618's rain method [%] (P.618-13 §2.2.1.1: 0.001 % to 5 %)
 P618_PERCENT_RANGE = (0.001, 5.0)
@@ -140,3 +141,14 @@ def _site(name, entry, where: str) -> Site:
 def rain_settings(cfg: Mapping[str, Any]) -> RainSettings:
     """The rain study's settings of a config (its ``rain`` section, defaults where absent)."""
     return RainSettings.from_mapping(cfg.get("rain"))
+
+
+def check_section(section: Mapping[str, Any], cfg: Mapping[str, Any], origin: str) -> None:
+    """The config's ``rain:`` section as :meth:`RainSettings.from_mapping` reads it, and the longest mission the
+    config solves (its scenario's T and Fig. 5's) within the series' span (:meth:`RainSettings.check_mission`; the
+    study's registered check, :func:`reproisar.study.study_folders.check_config`); ValueError in one line naming the
+    key."""
+    rain = RainSettings.from_mapping(section, origin)
+    longest = max([float((cfg.get("scenario") or {}).get("duration_s", 30.0)),
+                   *[float(t) for t in ((cfg.get("figures") or {}).get("fig5_durations_s") or [])]])
+    rain.check_mission(longest, origin)

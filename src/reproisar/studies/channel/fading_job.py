@@ -1,4 +1,5 @@
-"""The fading study of one scenario set as a workflow job (:mod:`reproisar.study.fading`): the set's default run and
+"""The fading study of one scenario set as a workflow job (:mod:`reproisar.studies.channel.fading_compute`): the
+set's default run and
 its Fig. 5–6 sweep runs in (verified), one row per design and the default run's K sweep out."""
 
 from __future__ import annotations
@@ -9,9 +10,9 @@ from typing import Any, Mapping, Sequence
 
 import pandas as pd
 
-from ..output import io
-from ..study.fading import fading_tables
-from ..study.fading_settings import FadingSettings
+from ...output import io
+from .fading_compute import fading_tables
+from .fading_settings import FadingSettings
 
 
 def read_designs(run_dirs: Sequence, study: str) -> dict:

@@ -1,4 +1,5 @@
-"""What a rain margin costs (the rain study's robust designs, :mod:`reproisar.study.rain`): the default scenario
+"""What a rain margin costs (the rain study's robust designs, :mod:`reproisar.studies.channel.rain_compute`): the
+default scenario
 solved again by the AO with a margin that keeps its rate in a site's P.618 rain, against the nominal design under
 the site's series. Its own module, so that the rain study's other tables (which solve nothing) stay out of the AO's
 import closure."""
@@ -9,10 +10,10 @@ from typing import Any
 
 import pandas as pd
 
-from ..core.status import NO_SOLUTION
-from .rain import clear_sky_loss_db, design_rain, exceedance_db, frequency_ghz, outage_column, synthesize_db
+from ...core.status import NO_SOLUTION
+from ...study.record import RunRecord
+from .rain_compute import clear_sky_loss_db, design_rain, exceedance_db, frequency_ghz, outage_column, synthesize_db
 from .rain_settings import RainSettings
-from .record import RunRecord
 
 #: the columns of a set's rain-margin table (results/<set>/rain_margin.csv)
 MARGIN_COLUMNS = ("site", "climate", "margin_percent", "rain_db", "margin_db", "status", "iterations", "verified",
@@ -35,10 +36,10 @@ def rain_margin_table(nominal: RunRecord, options, settings: RainSettings, perce
     clear-sky rate given up (judged against the resolution: ξ or the larger certified gap), the gain the mission
     rate's quantile and the outage time removed (``outage_*`` columns of both designs). ``designs``, if given,
     receives each design solved with a margin by its run id, for its recording."""
-    from ..solve.ao import run_ao
-    from .fade_margin import certified_gap, compared_resolution
-    from .run_extras import record_of
-    from .verification import verified
+    from ...solve.ao import run_ao
+    from ...study.run_extras import record_of
+    from ...study.verification import verified
+    from .fade_margin_compute import certified_gap, compared_resolution
 
     scn = nominal.scenario
     rows = []

@@ -1,4 +1,5 @@
-"""The numbers of the report's page on small-scale fading (:mod:`reproisar.study.fading`), every number from each
+"""The numbers of the report's page on small-scale fading (:mod:`reproisar.studies.channel.fading_compute`), every
+number from each
 set's ``fading.csv`` and ``fading_k_sweep.csv`` (no integration code imported here)."""
 
 from __future__ import annotations
@@ -7,10 +8,10 @@ from typing import Any, Mapping
 
 import pandas as pd
 
-from ...study.fading_settings import CONFIDENCE, outage_column, outage_percents, quantile_column
-from .. import io
-from ..markdown import md_table
-from . import page
+from ...output import io
+from ...output.markdown import md_table
+from ...output.pages import page
+from .fading_settings import CONFIDENCE, outage_column, outage_percents, quantile_column
 
 
 def _pct(x) -> str:

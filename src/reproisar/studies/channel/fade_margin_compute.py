@@ -25,14 +25,14 @@ from typing import Any
 
 import pandas as pd
 
-from ..core import fading
-from ..core.physics import achievable_rate
-from ..core.scenario import Scenario
-from ..core.status import NO_SOLUTION
-from .fading import slot_elevation_rad, slot_snr
+from ...core import fading
+from ...core.physics import achievable_rate
+from ...core.scenario import Scenario
+from ...core.status import NO_SOLUTION
+from ...study.record import RunRecord
+from ...study.verification import verified
+from .fading_compute import slot_elevation_rad, slot_snr
 from .fading_settings import FadingSettings
-from .record import RunRecord
-from .verification import verified
 
 #: the columns of a set's table (results/<set>/fade_margin.csv)
 COLUMNS = ("outage_percent", "k_min_db", "margin_db", "status", "iterations", "verified", "worst_violation",
@@ -114,8 +114,8 @@ def fade_margin_table(nominal: RunRecord, scn: Scenario, options, settings: Fadi
     """One row per ε of ``settings.outage_percent``: the robust design of ``scn`` (the nominal run's scenario) with the
     margin M_ε, solved by the AO with ``options`` (the documented start), against the nominal design ``nominal``.
     ``designs``, if given, receives each design's run record by its id (``margin_<ε>pct``), for its recording."""
-    from ..solve.ao import run_ao
-    from .run_extras import record_of
+    from ...solve.ao import run_ao
+    from ...study.run_extras import record_of
 
     if nominal.summary.get("status") in NO_SOLUTION or nominal.slots.empty:
         return pd.DataFrame([{"outage_percent": p, "status": f"nominal design: {nominal.summary.get('status')}"}

@@ -1,4 +1,5 @@
-"""What a fade margin costs as a workflow job (:mod:`reproisar.study.fade_margin`): one set's default run in
+"""What a fade margin costs as a workflow job (:mod:`reproisar.studies.channel.fade_margin_compute`): one set's
+default run in
 (verified), its robust designs solved and compared, one row per outage probability out."""
 
 from __future__ import annotations
@@ -7,10 +8,10 @@ from typing import Any, Mapping
 
 import pandas as pd
 
-from ..output import io
-from ..study.config import ao_options
-from ..study.fade_margin import fade_margin_table
-from ..study.fading_settings import FadingSettings
+from ...output import io
+from ...study.config import ao_options
+from .fade_margin_compute import fade_margin_table
+from .fading_settings import FadingSettings
 
 
 def make_fade_margin(cfg: Mapping[str, Any], run_dir, out_csv, recording, log_path) -> pd.DataFrame:
@@ -44,8 +45,8 @@ def record_margin_designs(nominal, designs: Mapping[str, Any], recording, group:
     """Every solved design of ``designs`` (run id -> its run record: a margin study's, each the nominal scenario
     with a fade margin) beside the ``nominal`` one in ``recording`` (group ``group``), the design of the largest
     margin solved on the slot timeline; ``of`` says what the designs were solved for (the status line)."""
-    from ..core.status import SOLVED
-    from ..output.recording import write_trajectory_groups
+    from ...core.status import SOLVED
+    from ...output.recording import write_trajectory_groups
 
     solved = {rid: d for rid, d in designs.items() if d.summary.get("status") in SOLVED and not d.slots.empty}
     xyz = ["x_m", "y_m", "z_m"]

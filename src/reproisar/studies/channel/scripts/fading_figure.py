@@ -1,5 +1,5 @@
-"""Draw one set's fading figure from its tables (see reproisar.jobs.fading_figure)."""
-from reproisar.jobs import fading_figure
+"""Draw one set's fading figure from its tables (see reproisar.studies.channel.fading_figure_job)."""
+from reproisar.studies.channel import fading_figure_job as fading_figure
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

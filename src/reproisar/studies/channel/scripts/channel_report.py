@@ -1,5 +1,5 @@
-"""Write CHANNEL.md (see reproisar.output.channel_report and templates/channel.md.j2)."""
-from reproisar.jobs import channel_report
+"""Write CHANNEL.md (see reproisar.studies.channel.channel_page and channel.md.j2)."""
+from reproisar.studies.channel import channel_page_job as channel_report
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

@@ -3,8 +3,8 @@ study's table)."""
 
 from __future__ import annotations
 
-from ..output import io
-from ..output.fading_figure import fading_figure
+from ...output import io
+from .fading_figure import fading_figure
 
 
 def draw_fading_figure(table_csv, sweep_csv, out_png, scenario_set: str) -> None:

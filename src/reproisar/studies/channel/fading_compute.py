@@ -14,7 +14,8 @@ fading`), independent from slot to slot (a slot of 0.5 s holds hundreds of coher
   (within one coherence time) must succeed with probability 1 − ε;
 * a **Monte Carlo** check of the ergodic sum (seeded, its standard error beside it), and the empirical ε-quantile of
   the mission's sum rate when each slot sees one fade (a whole slot in one coherence time: the slow-fading end), with
-  its order-statistic interval (:data:`reproisar.study.fading_settings.CONFIDENCE`): no closed form exists for the
+  its order-statistic interval (:data:`reproisar.studies.channel.fading_settings.CONFIDENCE`): no closed form exists
+  for the
   distribution of a sum of Rician rates.
 
 Every share is against the design's LoS sum rate (the paper's objective). Nothing here writes files.
@@ -28,11 +29,11 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from ..core import fading
-from ..core.physics import achievable_rate
-from ..core.status import NO_SOLUTION
+from ...core import fading
+from ...core.physics import achievable_rate
+from ...core.status import NO_SOLUTION
+from ...study.record import RunRecord
 from .fading_settings import Z_CONFIDENCE, FadingSettings, outage_column, quantile_column
-from .record import RunRecord
 
 
 def slot_snr(record: RunRecord) -> np.ndarray:
@@ -73,7 +74,7 @@ def monte_carlo(psi: np.ndarray, k, bandwidth_hz: float, draws: int, seed: Seque
                 outage_percent: Sequence[float]) -> dict[str, float]:
     """The mission's sum rate Σ_n B log2(1 + ψ_n |h_n|²) over ``draws`` seeded draws of independent fades (one per
     slot): its mean with the standard error of the mean, and each ε-quantile with its order-statistic interval
-    (:data:`reproisar.study.fading_settings.CONFIDENCE`) [bit/s]."""
+    (:data:`reproisar.studies.channel.fading_settings.CONFIDENCE`) [bit/s]."""
     rng = np.random.default_rng(list(seed))
     h2 = fading.rician_power_samples(np.broadcast_to(k, psi.shape), (draws, psi.size), rng)
     total = achievable_rate(psi[None, :] * h2, bandwidth_hz).sum(axis=1)

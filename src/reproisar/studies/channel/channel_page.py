@@ -1,5 +1,5 @@
 """CHANNEL.md, the page of the channel the paper leaves out (rain over a mission, ``snakemake -c2 channel``): the
-template ``templates/channel.md.j2`` filled from the rain study's tables (every number from a table)."""
+template ``channel.md.j2`` beside it filled from the rain study's tables (every number from a table)."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ from typing import Any, Mapping, Sequence
 
 import pandas as pd
 
-from ..study.rain_settings import RainSettings
-from .markdown import md_table
+from ...output.markdown import md_table
+from .rain_settings import RainSettings
 
 
 def _pct(x: float, digits: int = 1) -> str:
@@ -26,8 +26,8 @@ def channel_context(rain: Mapping[str, pd.DataFrame], sites: Mapping[str, pd.Dat
     """The page's context: per set, the default design at each site and the range over its designs; the sites'
     climate and exceedance curves at 0.01 % and 1 %; the future-work claims judged on rain (``claims``: each set's
     judged table, :func:`reproisar.output.future_work.claim_sections`)."""
-    from ..study.rain import MISSION_QUANTILE_PERCENT, outage_column
-    from .future_work import claim_sections
+    from ...output.future_work import claim_sections
+    from .rain_compute import MISSION_QUANTILE_PERCENT, outage_column
 
     first = next(iter(sites.values()))
     site_rows = []

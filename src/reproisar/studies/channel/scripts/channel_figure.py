@@ -1,5 +1,5 @@
-"""Draw the rain study's figure (see reproisar.jobs.channel_report)."""
-from reproisar.jobs import channel_report
+"""Draw the rain study's figure (see reproisar.studies.channel.channel_page_job)."""
+from reproisar.studies.channel import channel_page_job as channel_report
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:
