@@ -34,18 +34,13 @@ STUDY_SET_TARGETS.append(
 )
 
 
-def fading_inputs(wildcards):
-    """The manifests of the designs one set's fading study reads."""
-    s = wildcards.scenario_set
-    return sweep_manifests(s, FADING_RUNS[s])
-
-
 rule fading:
     """One set's designs under Rician fading: the ergodic and outage sum rates against the LoS rate (exact, slot by
     slot), and the default run's sweep over K with its Monte Carlo check."""
     input:
         lib(_CHANNEL_DIR / "scripts" / "fading.py"),
-        files=fading_inputs,
+        # the manifests of the designs the study reads
+        files=lambda w: sweep_manifests(w.scenario_set, FADING_RUNS[w.scenario_set]),
     output:
         table="results/{scenario_set}/fading.csv",
         sweep="results/{scenario_set}/fading_k_sweep.csv",
@@ -107,7 +102,8 @@ rule rain:
     outage time; each site's exceedance curve (P.618 and the series); the default design's distribution."""
     input:
         lib(_CHANNEL_DIR / "scripts" / "rain.py"),
-        files=fading_inputs,
+        # the manifests of the designs the study reads
+        files=lambda w: sweep_manifests(w.scenario_set, FADING_RUNS[w.scenario_set]),
     output:
         table="results/{scenario_set}/rain.csv",
         sites="results/{scenario_set}/rain_sites.csv",
