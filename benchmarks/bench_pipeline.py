@@ -28,11 +28,11 @@ from _machine import machine, today
 
 from reproisar.jobs.thresholds import cached_judge
 from reproisar.solve.ao import run_ao
+from reproisar.studies.certificates.compute import certificate, certified_points
 from reproisar.study import config as C
 from reproisar.study import scenario_sets as S
 from reproisar.study import start_ensemble as ensemble
 from reproisar.study import thresholds as T
-from reproisar.study.certify import certificate, certified_points
 from reproisar.study.claims import CLAIM_TABLES, evaluate
 from reproisar.study.imaging import image_run
 from reproisar.study.imaging_settings import ImagingSettings

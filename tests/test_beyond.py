@@ -108,6 +108,6 @@ def test_a_wording_edit_reruns_beyond_md_and_a_figure_edit_its_figures_never_a_p
     for m in ("studies/beyond/figure.py", "studies/beyond/figure_job.py", "output/plotting.py"):
         assert {n for n in names if m in closure[n]} == {"figures.py"}, m
     assert "solve/ao.py" in closure["multistart_point.py"] and "studies/beyond/compute.py" in closure["crosscheck.py"]
-    for m in ("output/pages/reproduction.py", "output/pages/single_haps.py", "output/pages/certificates.py",
+    for m in ("output/pages/reproduction.py", "output/pages/single_haps.py", "studies/certificates/page.py",
               "jobs/report.py"):
         assert not {n for n in names if m in closure[n]}, m

@@ -8,12 +8,14 @@ from reproisar.jobs.files import script_files
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPTS = ROOT / "workflow" / "scripts"
 PKG = ROOT / "src" / "reproisar"
+#: a study folder's scripts by their names (reproisar.studies: studies/<study>/scripts/)
+STUDY_SCRIPTS = {"certify.py": PKG / "studies" / "certificates" / "scripts" / "certify.py"}
 DEFAULT_TARGET = ("ao_runs.py", "errata_run.py", "tables.py", "claims.py", "claims_merge.py", "figures.py",
                   "certify.py", "thresholds.py", "report_page.py", "reproduction.py")
 
 
 def closure(script):
-    return {str(Path(p).relative_to(PKG)) for p in script_files(SCRIPTS / script)}
+    return {str(Path(p).relative_to(PKG)) for p in script_files(STUDY_SCRIPTS.get(script, SCRIPTS / script))}
 
 
 def users(module):

@@ -89,7 +89,7 @@ def test_relaxation_is_tighter_than_the_closed_form_bound_on_a_weak_link():
 
 def test_certificate_brackets_the_optimum():
     """The certificate's best answer is at least the paper's AO, and its bound lies above both answers."""
-    from reproisar.study.certify import certificate
+    from reproisar.studies.certificates.compute import certificate
 
     s = Scenario(duration_s=5.0, rho0_db=-68.0, extra_loss_db=36.0, haps_radius_m=2000.0, **WEAK_LINK)
     frozen = run_ao(s, AOOptions())

@@ -17,7 +17,6 @@ from reproisar.output.markdown import template_path
 from reproisar.output.pages import pages, resolve_reads
 from reproisar.study import config as C
 from reproisar.study import scenario_sets as S
-from reproisar.study.certify import certified_points
 from reproisar.study.claims import CLAIM_TABLES, FUTURE_WORK
 from reproisar.study.claims.future_work import OPTIONAL_TABLES
 from reproisar.study.start_settings import ensemble_settings
@@ -217,12 +216,6 @@ def table_recordings(wildcards):
     return [f"{r['recordings']}/{rid}.rrd" for rid in table_runs(wildcards.scenario_set)]
 
 
-def certify_inputs(wildcards):
-    """The manifests of the sweep points one set certifies (Figs. 5-6)."""
-    s = wildcards.scenario_set
-    return sweep_manifests(s, sorted({rid for _, rid in certified_points(SET_CFG[s])}))
-
-
 def start_root(s, start):
     """Where scenario set ``s``'s claim runs solved from the ensemble's ``start`` go (one folder per run)."""
     return f"{ROOTS[s]['starts']}/{start}"
@@ -274,7 +267,7 @@ def set_targets(s):
         + expand(f"{r['tables']}/{{table}}.csv", table=TABLES)
         + sweep_manifests(s, RUN_IDS[s])
         + [r["starts_manifest"]]
-        + [r["check"], r["claims"], r["certificates"], f"{r['tables']}/imaging.csv"]
+        + [r["check"], r["claims"], f"{r['tables']}/imaging.csv"]
         + expand(f"{r['figures']}/imaging.{{ext}}", ext=("png", "pdf"))
         + expand(f"{r['recordings']}/imaging/{{run_id}}.rrd", run_id=IMAGED[s])
         + expand(f"{r['verdicts']}/{{fig}}.html", fig=FIGURES)

@@ -25,7 +25,7 @@ SMALL, CLEAR, FAR = (STRENGTH[k][0] for k in ("small", "clear", "far"))
 
 # Thresholds: every strength word of the paper maps to one value (reproisar.study.criteria.STRENGTH).
 #: the certified-gap target: the AO within this fraction of the upper bound at every certified point
-#: (reproisar.study.certify)
+#: (reproisar.studies.certificates)
 TARGET_GAP_REL = 0.005
 #: "nondecreasing" up to solver noise: a step may drop by at most this fraction of the largest value
 MONOTONE_RTOL = 1e-6

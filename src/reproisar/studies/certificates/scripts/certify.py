@@ -1,7 +1,7 @@
-"""Certify the AO at the sweep points of Figs. 5-6 of one scenario set (see reproisar.jobs.certify)."""
+"""Certify the AO at the sweep points of Figs. 5-6 of one scenario set (see reproisar.studies.certificates.job)."""
 from pathlib import Path
 
-from reproisar.jobs import certify
+from reproisar.studies.certificates import job as certify
 
 sm = snakemake  # noqa: F821 - injected by Snakemake
 with open(sm.log[0], "w") as log:

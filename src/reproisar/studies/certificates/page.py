@@ -1,5 +1,5 @@
 """The certified optimality gaps (from each scenario set's certificates.csv, written by
-:mod:`reproisar.jobs.certify`): reading them, and the numbers of the report's page on them."""
+:mod:`reproisar.studies.certificates.job`): reading them, and the numbers of the report's page on them."""
 
 from __future__ import annotations
 
@@ -7,10 +7,10 @@ from typing import Any, Mapping
 
 import pandas as pd
 
+from ...output import io
+from ...output.markdown import fmt_rate, md_table
+from ...output.pages import page
 from ...study.criteria import TARGET_GAP_REL
-from .. import io
-from ..markdown import fmt_rate, md_table
-from . import page
 
 CERTIFICATE_COLUMNS = ("table", "run_id", "frozen_sum_rate_bps", "linearized_sum_rate_bps", "reachable_bound_bps",
                        "relaxed_bound_bps", "upper_bound_bps", "tighter_bound", "best_from", "frozen_gap_rel",

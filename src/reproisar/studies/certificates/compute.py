@@ -16,11 +16,11 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any, Mapping
 
-from ..core.scenario import Scenario
-from ..core.status import SOLVED
-from ..solve.options import AOOptions
-from .config import grid_run_ids
-from .tables import TABLES
+from ...core.scenario import Scenario
+from ...core.status import SOLVED
+from ...solve.options import AOOptions
+from ...study.config import grid_run_ids
+from ...study.tables import TABLES
 
 #: the figure tables whose sweep points are certified (the certified-gap target)
 CERTIFIED_TABLES = ("fig5_sum_rate_vs_T", "fig6_sum_rate_vs_pmax")
@@ -38,9 +38,9 @@ def certificate(scn: Scenario, frozen_status: str, frozen_sum_rate_bps: float | 
     ``frozen_*`` is the figure run's (verified) answer. A point without a verified solution has no gap
     (``certified_gap_rel`` None) and says why in ``note``.
     """
-    from ..solve.ao import run_ao  # cvxpy: imported by the job, not by the workflow's config checks
-    from ..solve.bounds import sum_rate_upper_bound
-    from ..solve.relaxation import relaxed_upper_bound
+    from ...solve.ao import run_ao  # cvxpy: imported by the job, not by the workflow's config checks
+    from ...solve.bounds import sum_rate_upper_bound
+    from ...solve.relaxation import relaxed_upper_bound
 
     lin = run_ao(scn, replace(options, heading_model="linearized"))
     reach = sum_rate_upper_bound(scn, "reachable").sum_rate_bps

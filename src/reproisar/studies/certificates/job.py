@@ -6,13 +6,13 @@ from typing import Any, Mapping, TextIO
 
 import pandas as pd
 
-from ..output import io
-from ..study import config as C
-from ..study.certify import certificate, certified_points
+from ...output import io
+from ...study import config as C
+from .compute import certificate, certified_points
 
 
 def certify_set(cfg: Mapping[str, Any], runs_root: str, out_csv, log: TextIO | None = None) -> pd.DataFrame:
-    """One row per sweep point of :data:`~reproisar.study.certify.CERTIFIED_TABLES`: the figure run's AO
+    """One row per sweep point of :data:`~reproisar.studies.certificates.compute.CERTIFIED_TABLES`: the figure run's AO
     (read from its verified run folder), the linearized-heading AO, both upper bounds and the certified gap."""
     rows = []
     points = certified_points(cfg)
