@@ -8,7 +8,9 @@ from reproisar.jobs.files import script_files
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPTS = ROOT / "workflow" / "scripts"
 PKG = ROOT / "src" / "reproisar"
-#: a study folder's scripts by their names (reproisar.studies: studies/<study>/scripts/)
+#: every workflow script: workflow/scripts/ and each study folder's (reproisar.studies: studies/<study>/scripts/)
+ALL_SCRIPTS = sorted([*SCRIPTS.glob("*.py"), *PKG.glob("studies/*/scripts/*.py")])
+#: a study folder's scripts of the default target by their names
 STUDY_SCRIPTS = {"certify.py": PKG / "studies" / "certificates" / "scripts" / "certify.py"}
 DEFAULT_TARGET = ("ao_runs.py", "errata_run.py", "tables.py", "claims.py", "claims_merge.py", "figures.py",
                   "certify.py", "thresholds.py", "report_page.py", "reproduction.py")
@@ -95,14 +97,14 @@ def test_the_map_s_record_never_draws_and_the_single_haps_drop_runs_no_ao():
 
 
 def test_every_workflow_script_is_named_by_a_closure_test():
-    """Each script under workflow/scripts is named (``"<script>.py"``) in a test module that checks import
-    closures (here, or its study's own test module, which imports ``script_files``): a new script is classified
-    when it is added, by whoever adds it."""
+    """Each workflow script (workflow/scripts and every study folder's) is named (``"<script>.py"``) in a test
+    module that checks import closures (here, or its study's own test module, which imports ``script_files``): a
+    new script is classified when it is added, by whoever adds it."""
     checking = [p.read_text(encoding="utf-8") for p in Path(__file__).parent.glob("test_*.py")]
     checking = [t for t in checking if "script_files" in t]
-    unnamed = [p.name for p in SCRIPTS.glob("*.py") if not any(f'"{p.name}"' in t for t in checking)]
+    unnamed = [str(p.relative_to(ROOT)) for p in ALL_SCRIPTS if not any(f'"{p.name}"' in t for t in checking)]
     assert not unnamed, f"workflow scripts no closure test names: {unnamed}"
-    assert set(DEFAULT_TARGET) | set(MAP_JUDGING) <= {p.name for p in SCRIPTS.glob("*.py")}
+    assert set(DEFAULT_TARGET) | set(MAP_JUDGING) <= {p.name for p in SCRIPTS.glob("*.py")} | set(STUDY_SCRIPTS)
 
 
 def test_no_workflow_script_reads_the_config():
@@ -110,7 +112,7 @@ def test_no_workflow_script_reads_the_config():
     uses are its rule's params, so a change to them, and only to them, reruns it."""
     import re
 
-    bad = [p.name for p in SCRIPTS.glob("*.py") if re.search(r"\b(?:sm|snakemake)\.config\b", p.read_text())]
+    bad = [p.name for p in ALL_SCRIPTS if re.search(r"\b(?:sm|snakemake)\.config\b", p.read_text())]
     assert not bad, bad
 
 

@@ -12,9 +12,10 @@ PATH = re.compile(r"(?<![\w./-])((?:src|tests|workflow|config|benchmarks|docs|re
 OUTPUT_PREFIXES = ("results/", "recordings/", "figures/", "logs/")
 SOURCES = [ROOT / "README.md", ROOT / "CONTRIBUTING.md", *sorted((ROOT / "docs").glob("*.md")),
            ROOT / "REPRODUCTION.md",
-           ROOT / "BEYOND.md",
+           ROOT / "BEYOND.md", ROOT / "CHANNEL.md",
            ROOT / "CALIBRATION.md", *sorted((ROOT / "config").glob("*.yaml")),
            *sorted((ROOT / "src" / "reproisar").rglob("*.py")), *sorted((ROOT / "workflow").rglob("*.smk")),
+           *sorted((ROOT / "src" / "reproisar" / "studies").glob("*/rules.smk")),
            *sorted((ROOT / "workflow" / "scripts").glob("*.py")), ROOT / "Snakefile"]
 
 
