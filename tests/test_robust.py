@@ -272,3 +272,16 @@ def test_the_job_writes_its_tables_and_a_recording_of_every_verified_design(shor
     found = _entities(out / "r.rrd")
     assert {"/designs/robust/nominal", "/designs/robust/ball_2m", "/designs/robust/best"} <= found
     assert "ε = 2 m imaged" in (tmp_path / "log.txt").read_text()
+
+
+@given(st.floats(1e-3, 1e4, allow_nan=False), st.sampled_from((0.05, 0.5, 0.9, 0.999999, 1.0)))
+def test_a_fraction_of_the_limit_is_never_past_the_limit(limit_m, fraction):
+    """The sweep's balls keep six significant digits, rounded down where rounding to nearest would pass the limit
+    (a fraction 1 of a limit of 928.7496 m once gave 928.75 m, which the model refuses): every ball lies in
+    [0, limit] and within one unit of the sixth digit below its exact value."""
+    from reproisar.studies.robust.settings import RobustSettings
+
+    balls = RobustSettings(balls_m=(0.0,), limit_fractions=(fraction,)).balls_for(limit_m)
+    b = max(balls)
+    assert 0.0 <= b <= limit_m
+    assert fraction * limit_m - b <= 10.0 ** (math.floor(math.log10(fraction * limit_m)) - 5) * (1 + 1e-9)

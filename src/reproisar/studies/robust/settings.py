@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
@@ -54,7 +55,16 @@ class RobustSettings:
         if past:
             raise ValueError(f"{origin}.balls_m = {past[0]:g} m: must lie in [0, {limit_m:.6g}] m for this scenario "
                              f"(set by {reason}; beyond it no design meets C4–C6 over the ball)")
-        return tuple(sorted({*self.balls_m, *(float(f"{f * limit_m:.6g}") for f in self.limit_fractions)}))
+        return tuple(sorted({*self.balls_m, *(_at_most(f * limit_m) for f in self.limit_fractions)}))
+
+
+def _at_most(x_m: float) -> float:
+    """``x_m`` [m] to six significant digits, rounded down when rounding to nearest would pass it: a fraction 1 of
+    the limit is a ball at the limit, never one a rounding puts past it (which the model refuses)."""
+    v = float(f"{x_m:.6g}")
+    if v > x_m > 0.0:
+        v = float(f"{v - 10.0 ** (math.floor(math.log10(x_m)) - 5):.6g}")
+    return v
 
 
 def check_section(section: Mapping[str, Any], cfg: Mapping[str, Any], origin: str) -> None:
