@@ -3,6 +3,8 @@
 # runs; the report's page reads the tables (the default target). Rain over a mission: not part of the default
 # target, it needs the optional extra itu (ITU-Rpy); `snakemake -c2 channel` builds CHANNEL.md: one job per set
 # reads the same designs and puts them under each site's P.1853 rain series.
+from reproisar.studies.channel import RAIN_FIGURES
+
 _CHANNEL_DIR = Path(workflow.current_basedir)
 
 
@@ -147,8 +149,8 @@ rule channel_figure:
         sites=[f"results/{s}/rain_sites.csv" for s in SETS],
         cdf=[f"results/{s}/rain_cdf.csv" for s in SETS],
     output:
-        png=update("figures/channel/rain.png"),
-        pdf=update("figures/channel/rain.pdf"),
+        png=update(RAIN_FIGURES[0]),
+        pdf=update(RAIN_FIGURES[1]),
     log:
         "logs/channel_figure.log",
     params:
@@ -166,7 +168,7 @@ rule channel_report:
         sites=[f"results/{s}/rain_sites.csv" for s in SETS],
         margin=[f"results/{s}/rain_margin.csv" for s in SETS],
         claims=[f"results/{s}/future_work_channel.csv" for s in SETS],
-        figure="figures/channel/rain.png",
+        figure=RAIN_FIGURES[0],
     output:
         update("CHANNEL.md"),
     log:
