@@ -37,7 +37,7 @@ imaging:
   azimuth_oversampling: 1.25
   range_oversampling: 1.25
 
-# Positioning errors on the image (reproisar.study.motion_errors; the paper's future work, l. 434 and l. 1236): each
+# Positioning errors on the image (reproisar.studies.motion_errors.compute; the paper's future work, l. 434 and l. 1236): each
 # set's default run, its middle CPI's centre target imaged with the echoes from the true positions (planned + a
 # white or a Gauss-Markov drift error of rms sigma per axis, on the UAV or on the HAPs) and the image from the
 # planned ones; `draws` seeded draws per sigma, log-spaced from 1 mm to 2 m

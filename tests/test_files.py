@@ -163,9 +163,8 @@ def test_the_imaging_simulator_reruns_only_the_imaging():
         assert m in closure("imaging_run.py"), m
 
 
-def test_the_channel_and_study_figures_rerun_no_solve_and_the_map_centre_judges():
-    """The positioning-error figure draws from its table only, and the map's centre stage judges points (so it is a
-    judging job: editing the map's summary reruns it not). The channel study's closures: tests/test_rain.py."""
-    assert not {m for m in closure("motion_figure.py") if m.startswith("solve/")}
+def test_the_map_centre_judges_and_the_report_never_reads_the_wider_region():
+    """The map's centre stage judges points (so it is a judging job: editing the map's summary reruns it not). The
+    study folders' closures are in their own test modules (tests/test_rain.py, tests/test_motion.py)."""
     assert "study/judge.py" in closure("map_centre.py") and "study/map_findings.py" not in closure("map_centre.py")
     assert "study/wider_region.py" not in closure("report_page.py")

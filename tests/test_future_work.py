@@ -14,11 +14,11 @@ import pytest
 from reproisar.core import fading
 from reproisar.core.motion import residual_after_linear_m
 from reproisar.studies.channel.fading_settings import K_RANGE_DB
+from reproisar.studies.motion_errors.settings import MotionSettings
 from reproisar.study import claims as CL
 from reproisar.study import config as C
 from reproisar.study.claims.future_work import GNSS_SIGMA_M, OPTIONAL_TABLES, ROBUST_OUTAGE_PERCENT
 from reproisar.study.kinds import DISCRIMINATING, KIND_NAMES, UNCLASSIFIED
-from reproisar.study.motion_settings import MotionSettings
 
 REPO = Path(__file__).resolve().parents[1]
 FW = CL.FUTURE_WORK
@@ -160,7 +160,7 @@ def test_the_claims_job_runs_the_registry_and_no_study():
     closure = {Path(p).relative_to(REPO / "src" / "reproisar").as_posix()
                for p in script_files(REPO / "workflow" / "scripts" / "future_work.py")}
     assert {"study/claims/future_work.py", "jobs/future_work.py", "output/io.py"} <= closure
-    assert not closure & {"study/motion_errors.py", "study/fading.py", "study/rain.py", "solve/ao.py",
+    assert not closure & {"studies/motion_errors/compute.py", "study/fading.py", "study/rain.py", "solve/ao.py",
                           "study/imaging.py"}
 
 

@@ -248,16 +248,31 @@ def test_the_report_s_summary_learns_of_the_studies_only_through_their_registrat
     assert page_imports(planted, tmp_path) == {"reproisar.output.pages.fading"}
 
 
+def _foreign_study_imports(path: Path, root: Path, allowed) -> list[str]:
+    """The study-folder modules ``path`` imports that lie outside its own folder and outside the folders of the
+    studies its own study requires (``allowed``: study -> the studies it may import)."""
+    rel = path.relative_to(root / "reproisar")
+    own = rel.parts[1] if rel.parts[0] == "studies" and len(rel.parts) > 2 else None
+    bad = []
+    for mod in _imports(path, root):
+        parts = (mod or "").split(".")
+        folder = root / "reproisar" / "studies" / parts[2] if len(parts) > 2 else None
+        if parts[:2] == ["reproisar", "studies"] and folder is not None and folder.is_dir():
+            if parts[2] != own and parts[2] not in allowed.get(own, ()):
+                bad.append(mod)
+    return bad
+
+
 def test_a_study_is_named_only_in_its_folder():
     """Nothing outside a study's folder imports it: the config check, the guard, the pages, the templates and the
-    workflow find it through its registration (reproisar.studies), so adding one edits no central code. The
-    summary, in particular, imports no study's page."""
+    workflow find it through its registration (reproisar.studies), so adding one edits no central code; a study
+    imports another only when its registration requires it (study_folders.requirements). The summary, in
+    particular, imports no study's page."""
+    from reproisar.study.study_folders import requirements
+
+    allowed = requirements()
     for path in MODULES:
-        rel = path.relative_to(SRC)
-        for mod in _imports(path):
-            parts = (mod or "").split(".")
-            if parts[:2] == ["reproisar", "studies"] and len(parts) > 2 and (SRC / "studies" / parts[2]).is_dir():
-                assert rel.parts[:2] == ("studies", parts[2]), f"{rel} imports {mod}, a study outside its folder"
+        assert not _foreign_study_imports(path, SRC.parent, allowed), path
     summary = set(_imports(SRC / "output" / "pages" / "reproduction.py"))
     assert not {m for m in summary if m.startswith("reproisar.studies")}, summary
 
@@ -269,3 +284,33 @@ def test_the_study_layer_rule_sees_a_page_imported_by_a_computation(tmp_path):
     bad.write_text("from .page import context\n")
     (mod,) = _imports(bad, tmp_path)
     assert mod == "reproisar.studies.probe.page" and _layer(mod) > _layer("reproisar.studies.probe.compute")
+
+
+def test_a_study_importing_one_it_does_not_require_is_named(tmp_path):
+    """The folder rule can fail: a study's job importing another study's computation is named unless its
+    registration requires that study; the centre (study, output, jobs) may import none."""
+    for name in ("probe", "other"):
+        (tmp_path / "reproisar" / "studies" / name).mkdir(parents=True)
+    job = tmp_path / "reproisar" / "studies" / "probe" / "job.py"
+    job.write_text("from ..other.compute import f\n")
+    central = tmp_path / "reproisar" / "output" / "pages" / "reproduction.py"
+    central.parent.mkdir(parents=True)
+    central.write_text("from ...studies.other.page import context\n")
+    assert _foreign_study_imports(job, tmp_path, {}) == ["reproisar.studies.other.compute"]
+    assert _foreign_study_imports(job, tmp_path, {"probe": {"other"}}) == []
+    assert _foreign_study_imports(central, tmp_path, {"probe": {"other"}}) == ["reproisar.studies.other.page"]
+
+
+def test_study_requirements_are_registered_and_never_loop(monkeypatch):
+    """requirements() names a study required but not registered, and a loop of requirements."""
+    from reproisar.study import study_folders as sf
+
+    real = sf.studies()
+    assert "motion_errors" in sf.requirements()["robust"]
+    monkeypatch.setattr(sf, "studies", lambda: {**real, "a": sf.Study("a", requires=("b",)),
+                                                "b": sf.Study("b", requires=("a",))})
+    with pytest.raises(ValueError, match="loop: a -> b -> a"):
+        sf.requirements()
+    monkeypatch.setattr(sf, "studies", lambda: {**real, "a": sf.Study("a", requires=("nowhere",))})
+    with pytest.raises(ValueError, match="requires \\['nowhere'\\]"):
+        sf.requirements()

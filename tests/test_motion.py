@@ -173,16 +173,30 @@ def test_a_bad_error_model_is_refused_naming_the_parameter(kw, name):
         mo.PositioningError(**{**base, **kw})
 
 
-# --------------------------------------------------------------------------- the study (reproisar.study.motion_errors)
-def test_the_study_s_job_runs_the_imaging_and_never_a_solve():
+# ------------------------------------------------------------------ the study (reproisar.studies.motion_errors)
+def _closure(script: str) -> set[str]:
+    """The import closure of the study's workflow script ``script`` (its scripts/ folder), package-relative."""
+    from pathlib import Path
+
     from reproisar.jobs.files import script_files
 
-    root = __import__("pathlib").Path(__file__).resolve().parents[1]
-    pkg = root / "src" / "reproisar"
-    closure = {str(p.relative_to(pkg)) for p in map(__import__("pathlib").Path,
-                                                     script_files(root / "workflow" / "scripts" / "motion_errors.py"))}
-    assert {"study/motion_errors.py", "study/imaging.py", "core/imaging.py", "core/motion.py"} <= closure
+    pkg = Path(__file__).resolve().parents[1] / "src" / "reproisar"
+    return {str(Path(p).relative_to(pkg)) for p in script_files(pkg / "studies" / "motion_errors" / "scripts" / script)}
+
+
+def test_the_study_s_job_runs_the_imaging_and_never_a_solve():
+    closure = _closure("motion_errors.py")
+    assert {"studies/motion_errors/compute.py", "study/imaging.py", "core/imaging.py", "core/motion.py"} <= closure
     assert not {"solve/ao.py", "solve/trajectory.py", "study/claims/__init__.py"} & closure
+    assert not {m for m in closure if m.startswith("output/pages/") or m.endswith(("page.py", "figure.py"))}
+
+
+def test_the_figure_draws_from_the_table_and_reruns_no_imaging_or_solve():
+    """Restyling the positioning-error figure reruns only the figure: no solver, no imaging, not the study's sweep."""
+    closure = _closure("motion_figure.py")
+    assert "studies/motion_errors/figure.py" in closure
+    assert not {m for m in closure if m.startswith("solve/")}
+    assert not {"studies/motion_errors/compute.py", "study/imaging.py", "core/imaging.py"} & closure
 
 
 def test_wilson_interval_against_its_closed_form():
@@ -196,7 +210,7 @@ def test_wilson_interval_against_its_closed_form():
 def test_sigma_star_is_the_first_sigma_where_more_than_half_fail():
     import pandas as pd
 
-    from reproisar.study.motion_errors import tolerances
+    from reproisar.studies.motion_errors.compute import tolerances
 
     rows = []
     for sigma, fails in ((0.001, [0, 0, 0, 0]), (0.01, [1, 1, 0, 0]), (0.1, [1, 1, 1, 0]), (1.0, [1, 1, 1, 1])):
@@ -216,7 +230,7 @@ def test_sigma_star_is_the_first_sigma_where_more_than_half_fail():
     ({"draws": 0}, "draws"), ({"draws": 1.5}, "draws"), ({"drift_tau_s": 0}, "drift_tau_s"), ({"seed": -1}, "seed"),
     ({"cpi": "centre"}, "cpi"), ({"sigma": 1}, "unknown")])
 def test_bad_study_settings_are_one_line_naming_the_key(values, name):
-    from reproisar.study.motion_settings import MotionSettings
+    from reproisar.studies.motion_errors.settings import MotionSettings
 
     with pytest.raises(ValueError, match=name) as err:
         MotionSettings.from_mapping(values)
@@ -235,12 +249,12 @@ def _solved_default():
 def test_the_degradation_sweep_is_seeded_and_grows_with_sigma(tmp_path):
     """Every (kind, platform, σ, draw) once, the same rows from the same seed, and the centre target's peak loss
     larger at 5 cm than at 0.5 mm for every kind and platform (and the error-free image itself unchanged)."""
-    from reproisar.study.motion_errors import KINDS, PLATFORMS, degradation
-    from reproisar.study.motion_settings import MotionSettings
+    from reproisar.studies.motion_errors.compute import KINDS, PLATFORMS, degradation
+    from reproisar.studies.motion_errors.settings import MotionSettings
 
     scn, slots = _solved_default()
     settings = MotionSettings(sigmas_m=(0.0005, 0.05), draws=1)
-    from reproisar.study.motion_settings import AUTOFOCUS_MODES
+    from reproisar.studies.motion_errors.settings import AUTOFOCUS_MODES
 
     df = degradation(scn, slots, "default", settings)
     assert len(df) == len(KINDS) * len(PLATFORMS) * 2 * len(AUTOFOCUS_MODES)
@@ -257,7 +271,7 @@ def test_the_degradation_sweep_is_seeded_and_grows_with_sigma(tmp_path):
     # the autofocus on the centre target gives back its focus at 5 cm, where the plain image lost more than 1 dB
     ref = df[(df.autofocus == "reference") & (df.sigma_m == 0.05)]
     assert (ref.peak_loss_db < 0.5).all() and not ref.loses_pslr.any(), ref[["kind", "platform", "peak_loss_db"]]
-    from reproisar.output.motion_figure import motion_figure
+    from reproisar.studies.motion_errors.figure import motion_figure
 
     motion_figure(df, tmp_path / "motion.png")  # the study's figure draws from the table
     assert (tmp_path / "motion.png").stat().st_size > 0 and (tmp_path / "motion.pdf").stat().st_size > 0

@@ -221,7 +221,7 @@ def test_the_page_gives_the_sweep_and_the_robust_design_s_image_tolerances(short
 
 
 def test_an_unknown_platform_is_refused_before_any_image():
-    from reproisar.study.motion_errors import degradation
+    from reproisar.studies.motion_errors.compute import degradation
 
     with pytest.raises(ValueError, match="platforms"):
         degradation(Scenario(), None, "x", platforms=("drone",))
@@ -230,7 +230,8 @@ def test_an_unknown_platform_is_refused_before_any_image():
 def test_the_robust_jobs_rerun_with_the_solver_and_the_figure_without_it():
     scripts = ROOT / "src" / "reproisar" / "studies" / "robust" / "scripts"
     closure = {str(Path(p).relative_to(ROOT / "src" / "reproisar")) for p in script_files(scripts / "robust.py")}
-    assert {"solve/ao.py", "studies/robust/model.py", "studies/robust/compute.py", "study/motion_errors.py"} <= closure
+    assert {"solve/ao.py", "studies/robust/model.py", "studies/robust/compute.py",
+            "studies/motion_errors/compute.py"} <= closure
     assert not {"studies/robust/page.py", "studies/robust/figure.py"} & closure  # a page or figure edit reruns no solve
     fig = {str(Path(p).relative_to(ROOT / "src" / "reproisar")) for p in script_files(scripts / "robust_figure.py")}
     assert "studies/robust/figure.py" in fig and not {"solve/ao.py", "studies/robust/compute.py"} & fig

@@ -272,7 +272,6 @@ def set_targets(s):
         + expand(f"{r['recordings']}/imaging/{{run_id}}.rrd", run_id=IMAGED[s])
         + expand(f"{r['verdicts']}/{{fig}}.html", fig=FIGURES)
         + [f"{r['thresholds']}.csv", r["ensemble"], r["start_runs"], r["ensemble_recording"]]
-        + expand(f"{r['figures']}/motion_errors.{{ext}}", ext=("png", "pdf"))
         + [f for targets in STUDY_SET_TARGETS for f in targets(s)]
         # the files the guard checks are targets, so that a deleted or invalidated one is rebuilt (Snakemake does
         # not rebuild a missing intermediate file while what was built from it is up to date)

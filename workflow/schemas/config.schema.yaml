@@ -99,7 +99,7 @@ properties:
       samples: {type: integer}
       seed: {type: integer}
   motion_errors:
-    description: the positioning-error sweep of each set's default run (reproisar.study.motion_errors.MotionSettings)
+    description: the positioning-error sweep of each set's default run (reproisar.studies.motion_errors.compute.MotionSettings)
     type: object
     additionalProperties: false
     properties:

@@ -27,7 +27,7 @@ def map_drawing(argv: Sequence[str]) -> bool:
 
 #: the figures of the studies beyond Section IV that every set draws (figures/<set>/<name>.png and .pdf), besides
 #: those of the study folders (reproisar.study.study_folders.set_figures)
-STUDY_FIGURES = ("imaging", "motion_errors")
+STUDY_FIGURES = ("imaging",)
 
 
 def checked_files(set_roots: Mapping[str, Mapping[str, str]], study_pages: Sequence[str], maps: bool,

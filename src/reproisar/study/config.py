@@ -41,7 +41,7 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
     from . import study_folders  # each study folder's config section (reproisar.studies)
 
     known = {"scenario", "ao", "figures", "errata_variants", "box", "scenario_sets", "imaging",
-             "motion_errors", "maps", "start_ensemble", *study_folders.config_sections()}
+             "maps", "start_ensemble", *study_folders.config_sections()}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
@@ -59,9 +59,6 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
 
     try:
         ImagingSettings.from_mapping(out["imaging"], f"{origin}: imaging")
-        from .motion_settings import MotionSettings
-
-        MotionSettings.from_mapping(out["motion_errors"], f"{origin}: motion_errors")
         if out["start_ensemble"]:
             from .start_settings import EnsembleSettings
 

@@ -46,7 +46,9 @@ class Study:
     draws per set (``figures/<set>/<figure>.png``, checked by the guard), the committed files it writes outside
     the sets' trees with their checksums (``outputs``, checked by the guard when an invocation asks for them) and
     the command-line targets that ask for them (``targets``: a rule's name, a file, or a path's beginning ending
-    in ``/``)."""
+    in ``/``), and the studies whose folders its files may import (``requires``: a study built on another's
+    computation, such as the robust design imaging its plan under positioning errors; no other study folder may
+    be imported, and requirements never loop)."""
 
     name: str
     config: Mapping[str, str] = field(default_factory=dict)
@@ -54,6 +56,7 @@ class Study:
     set_figures: tuple[str, ...] = ()
     outputs: tuple[str, ...] = ()
     targets: tuple[str, ...] = ()
+    requires: tuple[str, ...] = ()
 
     def asked(self, argv) -> bool:
         """Whether a Snakemake command line (``argv``) names one of the study's :attr:`targets`."""
@@ -77,16 +80,19 @@ _REGISTRY: dict[str, Study] = {}
 
 def register_study(name: str, config: Mapping[str, str] | None = None, check_set: str | None = None,
                    set_figures: tuple[str, ...] = (), outputs: tuple[str, ...] = (),
-                   targets: tuple[str, ...] = ()) -> Study:
+                   targets: tuple[str, ...] = (), requires: tuple[str, ...] = ()) -> Study:
     """Register the study of folder ``name`` (see :class:`Study`); a second study of that name, a config section
-    another study reads, and outputs without a target that asks for them are errors."""
+    another study reads, outputs without a target that asks for them, and a study requiring itself are errors
+    (:func:`requirements` checks the rest: each required study exists, no requirement loops)."""
     config = dict(config or {})
     taken = sorted(set(config) & {k for s in _REGISTRY.values() for k in s.config})
     if name in _REGISTRY or taken:
         raise ValueError(f"study {name!r} (config sections {sorted(config)}): registered already ({taken or name})")
     if outputs and not targets:
         raise ValueError(f"study {name!r}: outputs {list(outputs)} need the targets that ask for them")
-    spec = Study(name, config, check_set, tuple(set_figures), tuple(outputs), tuple(targets))
+    if name in requires:
+        raise ValueError(f"study {name!r}: requires itself")
+    spec = Study(name, config, check_set, tuple(set_figures), tuple(outputs), tuple(targets), tuple(requires))
     _REGISTRY[name] = spec
     return spec
 
@@ -97,6 +103,28 @@ def studies() -> dict[str, Study]:
         if mod.ispkg:
             importlib.import_module(f"{PACKAGE}.{mod.name}")
     return dict(sorted(_REGISTRY.items()))
+
+
+def requirements() -> dict[str, frozenset[str]]:
+    """Study -> every study its files may import: those it requires, and theirs (the transitive closure). A
+    required study that is not registered, and a requirement that loops, are errors (ValueError naming them)."""
+    registered = studies()
+    out: dict[str, frozenset[str]] = {}
+
+    def closure(name: str, path: tuple[str, ...]) -> frozenset[str]:
+        if name in path:
+            raise ValueError(f"study requirements loop: {' -> '.join((*path, name))}")
+        if name not in out:
+            missing = [r for r in registered[name].requires if r not in registered]
+            if missing:
+                raise ValueError(f"study {name!r} requires {missing}, which no study folder registers")
+            out[name] = frozenset(registered[name].requires).union(
+                *(closure(r, (*path, name)) for r in registered[name].requires))
+        return out[name]
+
+    for name in registered:
+        closure(name, ())
+    return out
 
 
 def config_sections() -> dict[str, Study]:

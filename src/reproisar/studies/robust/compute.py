@@ -150,10 +150,10 @@ def imaged_ball(table: pd.DataFrame, designs: dict[float, Any]) -> float | None:
 
 
 def robust_image(scn, res, run_id: str, motion, imaging) -> pd.DataFrame:
-    """The positioning-error rows (:func:`reproisar.study.motion_errors.degradation`, the UAV's errors only, the same
-    seeds as the nominal design's) of one robust design ``res`` (an AO result), judged against the nominal
-    scenario ``scn``'s d_min (what C5–C6 promise the user; the tightened values only steer the design)."""
-    from ...study.motion_errors import degradation
+    """The positioning-error rows (:func:`reproisar.studies.motion_errors.compute.degradation`, the UAV's errors
+    only, the same seeds as the nominal design's) of one robust design ``res`` (an AO result), judged against the
+    nominal scenario ``scn``'s d_min (what C5–C6 promise the user; the tightened values only steer the design)."""
     from ...study.run_extras import slots_frame
+    from ..motion_errors.compute import degradation
 
     return degradation(scn, slots_frame(res), run_id, motion, imaging, platforms=("uav",))

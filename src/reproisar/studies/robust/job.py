@@ -12,8 +12,8 @@ import pandas as pd
 from ...output import io
 from ...study.config import ao_options
 from ...study.imaging_settings import ImagingSettings
-from ...study.motion_errors import tolerances
-from ...study.motion_settings import MotionSettings
+from ..motion_errors.compute import tolerances
+from ..motion_errors.settings import MotionSettings
 from .compute import imaged_ball, robust_image, robust_table
 from .settings import RobustSettings
 

@@ -15,7 +15,7 @@ from ...core.motion import POSITIONING_PRESETS
 from ...output import io
 from ...output.markdown import md_table
 from ...output.pages import page
-from ...study.motion_settings import PSLR_LOSS_DB
+from ..motion_errors.settings import PSLR_LOSS_DB
 
 _MODE = {"none": "none", "reference": "on the centre target", "transferred": "carried across the scene"}
 _CRIT = {"fails_d_min": "width above d_min", "loses_pslr": f"{PSLR_LOSS_DB:g} dB of PSLR"}

@@ -5,7 +5,7 @@ The paper's model is nominal: "The proposed formulation assumes nominal platform
 the image, l. 434 and l. 1236; fading and rain on the rate, l. 435 and l. 1235) and the Conclusion of Fig. 7 names
 the robustness a design should have (l. 1123). Each sentence is judged here on the tables of the study that
 measures it, per scenario set: the positioning-error study (``motion_tolerances``,
-:mod:`reproisar.study.motion_errors`), the fading study and its fade margin (``fading``, ``fade_margin``,
+:mod:`reproisar.studies.motion_errors.compute`), the fading study and its fade margin (``fading``, ``fade_margin``,
 :mod:`reproisar.studies.channel.fading_compute`, :mod:`reproisar.studies.channel.fade_margin_compute`) and the rain
 study (``rain``,
 :mod:`reproisar.studies.channel.rain_compute`, through the optional extra). They are registered in

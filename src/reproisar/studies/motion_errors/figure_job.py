@@ -3,8 +3,8 @@ never the study's imaging)."""
 
 from __future__ import annotations
 
-from ..output import io
-from ..output.motion_figure import motion_figure
+from ...output import io
+from .figure import motion_figure
 
 
 def draw_motion_figure(table_csv, out_png, scenario_set: str) -> None:

@@ -1,5 +1,5 @@
-"""The positioning-error study of one scenario set as a workflow job (:mod:`reproisar.study.motion_errors`): the
-set's default run in, one row per (kind, platform, σ, draw) out."""
+"""The positioning-error study of one scenario set as a workflow job (:mod:`reproisar.studies.motion_errors.compute`):
+the set's default run in, one row per (kind, platform, σ, draw) out."""
 
 from __future__ import annotations
 
@@ -7,17 +7,17 @@ from typing import Any, Mapping
 
 import pandas as pd
 
-from ..output import io
-from ..study.imaging_settings import ImagingSettings
-from ..study.motion_errors import degradation, tolerances
-from ..study.motion_settings import MotionSettings
+from ...output import io
+from ...study.imaging_settings import ImagingSettings
+from .compute import degradation, tolerances
+from .settings import MotionSettings
 
 
 def make_motion_errors(run_dir, imaging: Mapping[str, Any] | None, motion: Mapping[str, Any] | None, out_csv,
                        tolerances_csv, log_path) -> pd.DataFrame:
     """The degradation table of the run in ``run_dir`` (verified first), written to ``out_csv``, and its tolerances
-    σ* (:func:`reproisar.study.motion_errors.tolerances`) to ``tolerances_csv``; its size and cost are a line of
-    ``log_path``."""
+    σ* (:func:`reproisar.studies.motion_errors.compute.tolerances`) to ``tolerances_csv``; its size and cost are a
+    line of ``log_path``."""
     import time
 
     run = io.read_run(run_dir)

@@ -1,5 +1,5 @@
 """The settings of the positioning-error study (``motion_errors:`` in config/config.yaml; the study is
-:mod:`reproisar.study.motion_errors`), apart from it so that checking a config imports no imaging code."""
+:mod:`reproisar.studies.motion_errors.compute`), apart from it so that checking a config imports no imaging code."""
 
 from __future__ import annotations
 
@@ -7,9 +7,9 @@ import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from .imaging_settings import CPIS
-from .intervals import CONFIDENCE as CONFIDENCE  # the intervals' confidence, re-exported for the study
-from .settings_checks import check_keys, check_seed
+from ...study.imaging_settings import CPIS
+from ...study.intervals import CONFIDENCE as CONFIDENCE  # the intervals' confidence, re-exported for the study
+from ...study.settings_checks import check_keys, check_seed
 
 #: a PSLR rise above the error-free image's that counts as a loss [dB] (a criterion of the study, fixed before it ran)
 PSLR_LOSS_DB = 1.0
@@ -55,3 +55,9 @@ class MotionSettings:
         if cpi not in CPIS:
             raise ValueError(f"{origin}.cpi = {cpi!r}: must be one of {list(CPIS)}")
         return cls(tuple(float(x) for x in s), d, seed, float(tau), cpi)
+
+
+def check_section(section: Mapping[str, Any], cfg: Mapping[str, Any], origin: str) -> None:
+    """The config's ``motion_errors:`` section as :meth:`MotionSettings.from_mapping` reads it (the study's
+    registered check, :func:`reproisar.study.study_folders.check_config`); ValueError in one line naming the key."""
+    MotionSettings.from_mapping(section, origin)

@@ -12,8 +12,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from ..study.motion_settings import AUTOFOCUS_MODES, TRANSFER_TARGET  # noqa: E402
-from .checked import save_png_and_pdf  # noqa: E402
+from ...output.checked import save_png_and_pdf  # noqa: E402
+from .settings import AUTOFOCUS_MODES, TRANSFER_TARGET  # noqa: E402
 
 STYLE = {"none": ("k", "o"), "reference": ("tab:green", "s"), "transferred": ("tab:orange", "^")}
 LABEL = {"none": "no autofocus", "reference": "autofocus, reference target", "transferred":

@@ -1,5 +1,5 @@
-"""The numbers of the report's page on positioning errors (:mod:`reproisar.study.motion_errors`), every number from
-each set's ``motion_errors.csv`` and ``motion_tolerances.csv`` (no imaging code imported here)."""
+"""The numbers of the report's page on positioning errors (:mod:`reproisar.studies.motion_errors.compute`), every
+number from each set's ``motion_errors.csv`` and ``motion_tolerances.csv`` (no imaging code imported here)."""
 
 from __future__ import annotations
 
@@ -8,10 +8,10 @@ from typing import Any, Mapping
 import numpy as np
 import pandas as pd
 
-from ...study.motion_settings import AUTOFOCUS_MODES, CONFIDENCE, PSLR_LOSS_DB, TRANSFER_TARGET
-from .. import io
-from ..markdown import md_table
-from . import page
+from ...output import io
+from ...output.markdown import md_table
+from ...output.pages import page
+from .settings import AUTOFOCUS_MODES, CONFIDENCE, PSLR_LOSS_DB, TRANSFER_TARGET
 
 _CRITERIA = {"fails_d_min": "the −3 dB width above d_min (C5–C6's promise)",
              "loses_pslr": f"{PSLR_LOSS_DB:g} dB of azimuth PSLR"}

@@ -9,7 +9,7 @@ the image is formed with the planned ones), for every error rms σ of a log-spac
 pulse; drift: a first-order Gauss–Markov process of correlation time ``drift_tau_s``; :mod:`reproisar.core.motion`),
 each platform (the UAV alone, the HAPs alone) and ``draws`` seeded draws; every draw's seed is
 ``(seed, kind, platform, σ index, draw)``, so a row can be drawn again. Each draw is imaged three ways
-(:data:`reproisar.study.motion_settings.AUTOFOCUS_MODES`): without autofocus, and with the point autofocus of
+(:data:`reproisar.studies.motion_errors.settings.AUTOFOCUS_MODES`): without autofocus, and with the point autofocus of
 :mod:`reproisar.core.autofocus` estimated on the centre target, measured on that target (the best case) and on
 another target of the scene's grid with the same correction (how far the correction carries).
 
@@ -29,12 +29,12 @@ from typing import Sequence
 import numpy as np
 import pandas as pd
 
-from ..core import motion
-from ..core.scenario import Scenario
-from .imaging import image_cpi, platform_tracks
-from .imaging_settings import ImagingSettings, cpi_slots
-from .intervals import wilson_interval
-from .motion_settings import (
+from ...core import motion
+from ...core.scenario import Scenario
+from ...study.imaging import image_cpi, platform_tracks
+from ...study.imaging_settings import ImagingSettings, cpi_slots
+from ...study.intervals import wilson_interval
+from .settings import (
     AUTOFOCUS_ITERATIONS,
     AUTOFOCUS_MODES,
     CONFIDENCE,
