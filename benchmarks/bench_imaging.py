@@ -20,7 +20,7 @@ from _machine import machine, today
 
 from reproisar.core import imaging as im
 from reproisar.output import io
-from reproisar.study import imaging as si
+from reproisar.studies.imaging import compute as si
 
 LAM, B, V, Z = 0.03, 150e6, 100.0, 110.0
 ROOT = Path(__file__).resolve().parents[1]

@@ -24,8 +24,8 @@ figures:
   # energy floor to cross the budget under the default scenario)
   fig9_snr_min_db: [-30, -25, -20, -15, -10, -5, 0, 5, 10, 15, 20]
 
-# The bistatic SAR images of the default run and of Fig. 4's trajectories (reproisar.study.imaging; the ranges
-# and reasons of each setting are in reproisar.study.imaging_settings.SETTING_RANGES): how finely the point-spread function
+# The bistatic SAR images of the default run and of Fig. 4's trajectories (reproisar.studies.imaging.compute; the ranges
+# and reasons of each setting are in reproisar.studies.imaging.settings.SETTING_RANGES): how finely the point-spread function
 # is sampled and measured, not what it is. The PSF of a matched-filtered LFM depends on B, not on T_p, once
 # T_p B >> 1; T_p B = 300 keeps the echoes short (the processing-gain assumption's 10 us would give the same PSF
 # at five times the samples).

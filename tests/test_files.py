@@ -36,12 +36,6 @@ def test_report_code_reruns_only_the_report():
     assert not {"solve/ao.py", "solve/trajectory.py", "solve/compiled.py"} & closure("report_page.py")
 
 
-def test_imaging_figure_code_reruns_only_the_imaging_figure():
-    for m in ("output/imaging_figure.py", "jobs/imaging_figure.py", "output/plotting.py"):
-        assert {s for s in ("imaging_run.py", "imaging_table.py") if m in closure(s)} == set(), m
-    assert "output/imaging_figure.py" in closure("imaging_figure.py")
-
-
 def test_plot_code_reruns_only_the_figures():
     assert users("output/plotting.py") == {"figures.py"}
 
@@ -119,7 +113,7 @@ def test_no_workflow_script_reads_the_config():
 def test_reading_tables_to_judge_or_draw_never_imports_the_solver():
     """The claims, their merge, the figures and the imaging read tables and run outputs only: no solver module in
     their closures, so a solver edit reruns the runs and what reads them, not the judging of tables by itself."""
-    for s in ("claims.py", "claims_merge.py", "figures.py", "reproduction.py", "imaging_run.py", "imaging_table.py"):
+    for s in ("claims.py", "claims_merge.py", "figures.py", "reproduction.py"):
         assert not {m for m in closure(s) if m.startswith("solve/")}, s
 
 
@@ -154,17 +148,17 @@ def test_every_page_reads_only_what_the_workflow_can_name():
             assert all(p.endswith(".csv") for p in ([paths] if isinstance(paths, str) else paths)), (name, key)
 
 
-def test_the_imaging_simulator_reruns_only_the_imaging():
+def test_the_imaging_simulator_reruns_no_solve_judge_or_map_point():
     """Checking a config needs which slots the CPIs are centred on, not the simulator: editing the simulation
-    (core/imaging, study/imaging) reruns the imaging jobs, never a solve, a judge or a map point."""
-    for m in ("core/imaging.py", "study/imaging.py"):
+    (core/imaging, the imaging study's computation) reruns none of the default target's solves or judges, and no
+    map point (the imaging jobs' own closures: tests/test_imaging.py)."""
+    for m in ("core/imaging.py", "studies/imaging/compute.py"):
         assert not users(m) - {"report_page.py"}, (m, users(m))
         assert not {s for s in MAP_JUDGING if m in closure(s)}, m
-        assert m in closure("imaging_run.py"), m
 
 
 def test_the_map_centre_judges_and_the_report_never_reads_the_wider_region():
     """The map's centre stage judges points (so it is a judging job: editing the map's summary reruns it not). The
-    study folders' closures are in their own test modules (tests/test_rain.py, tests/test_motion.py)."""
+    study folders' closures are in their own test modules (tests/test_rain.py, tests/test_motion.py, ...)."""
     assert "study/judge.py" in closure("map_centre.py") and "study/map_findings.py" not in closure("map_centre.py")
     assert "study/wider_region.py" not in closure("report_page.py")

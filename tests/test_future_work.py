@@ -160,8 +160,8 @@ def test_the_claims_job_runs_the_registry_and_no_study():
     closure = {Path(p).relative_to(REPO / "src" / "reproisar").as_posix()
                for p in script_files(REPO / "workflow" / "scripts" / "future_work.py")}
     assert {"study/claims/future_work.py", "jobs/future_work.py", "output/io.py"} <= closure
-    assert not closure & {"studies/motion_errors/compute.py", "study/fading.py", "study/rain.py", "solve/ao.py",
-                          "study/imaging.py"}
+    assert not closure & {"studies/motion_errors/compute.py", "studies/channel/fading_compute.py",
+                          "studies/channel/rain_compute.py", "solve/ao.py", "studies/imaging/compute.py"}
 
 
 @pytest.mark.slow
@@ -184,7 +184,7 @@ def test_a_correction_carried_a_grid_spacing_misses_the_haps_error_by_little():
     at the box's widest bandwidth a range cell (0.5 m) holds three rms of twice the 5 cm bound."""
     from reproisar.core.constants import SPEED_OF_LIGHT_MPS
     from reproisar.core.scenario import Scenario
-    from reproisar.study.imaging_settings import ImagingSettings
+    from reproisar.studies.imaging.settings import ImagingSettings
 
     box = C.load_config(REPO / "config" / "config.yaml")["box"]
     assert not {"haps_altitude_m", "azimuth_resolution_min_m", "range_resolution_min_m", "cpi_s"} & set(box)

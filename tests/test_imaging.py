@@ -1,5 +1,5 @@
 """The bistatic SAR simulator (reproisar.core.imaging) against textbook cases, and its use on a run
-(reproisar.study.imaging)."""
+(reproisar.studies.imaging.compute)."""
 
 import math
 
@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from reproisar.core import imaging as im
 from reproisar.core.constants import SPEED_OF_LIGHT_MPS as C_MPS
-from reproisar.study.imaging_settings import ImagingSettings
+from reproisar.studies.imaging.settings import ImagingSettings
 
 LAM = 0.03
 
@@ -160,8 +160,8 @@ def test_the_imaging_figure_carries_no_timestamp(tmp_path):
     # the same table and images must give the same bytes (as the other figures): no CreationDate in the PDF
     import pandas as pd
 
-    from reproisar.output.imaging_figure import imaging_figure
-    from reproisar.study.imaging import CPIS
+    from reproisar.studies.imaging.compute import CPIS
+    from reproisar.studies.imaging.figure import imaging_figure
 
     axis = np.linspace(-3.0, 3.0, 13)
     db = -3.0 * (axis[:, None] ** 2 + axis[None, :] ** 2)
@@ -184,7 +184,7 @@ def psf_past_the_scene():
     from reproisar.core.scenario import Scenario
     from reproisar.solve.ao import run_ao
     from reproisar.solve.options import AOOptions
-    from reproisar.study import imaging as si
+    from reproisar.studies.imaging import compute as si
     from reproisar.study.run_extras import slots_frame
 
     scn = Scenario(duration_s=5.0)
@@ -195,8 +195,8 @@ def psf_past_the_scene():
 
 
 def test_a_psf_past_the_scene_is_a_finding_not_a_failure(psf_past_the_scene):
-    from reproisar.output.imaging import check_table
-    from reproisar.study.imaging import MEASURED
+    from reproisar.studies.imaging.compute import MEASURED
+    from reproisar.studies.imaging.files import check_table
 
     img, df = psf_past_the_scene
     assert img.image_db.shape == (ImagingSettings().pixels,) * 2  # the image is still formed
@@ -207,7 +207,7 @@ def test_a_psf_past_the_scene_is_a_finding_not_a_failure(psf_past_the_scene):
 
 
 def test_the_imaging_table_refuses_a_nan_a_measured_row_cannot_have(psf_past_the_scene):
-    from reproisar.output.imaging import ImagingOutputError, check_table
+    from reproisar.studies.imaging.files import ImagingOutputError, check_table
 
     _, df = psf_past_the_scene
     for bad in (df.assign(psf_beyond_scene="no"),  # NaN widths on a row said to be measured
@@ -219,7 +219,7 @@ def test_the_imaging_table_refuses_a_nan_a_measured_row_cannot_have(psf_past_the
 
 
 def test_the_report_counts_the_targets_past_the_scene(psf_past_the_scene):
-    from reproisar.output.pages.imaging import _findings
+    from reproisar.studies.imaging.page import _findings
 
     _, df = psf_past_the_scene
     f = _findings(df)
@@ -246,7 +246,7 @@ def test_a_target_that_was_not_imaged_is_an_error_not_a_finding(monkeypatch):
     from reproisar.core.scenario import Scenario
     from reproisar.solve.ao import run_ao
     from reproisar.solve.options import AOOptions
-    from reproisar.study import imaging as si
+    from reproisar.studies.imaging import compute as si
     from reproisar.study.run_extras import slots_frame
 
     scn = Scenario(duration_s=5.0)
@@ -259,3 +259,30 @@ def test_a_target_that_was_not_imaged_is_an_error_not_a_finding(monkeypatch):
     with pytest.raises(ValueError, match="first CPI, slot .*: the cut holds no energy") as err:
         si.image_cpi(scn, slots, "first", ImagingSettings(pixels=16))
     assert not isinstance(err.value, si.PsfBeyondScene)
+
+
+# ------------------------------------------------------------------ the study's closures (reproisar.studies.imaging)
+def _closure(script: str) -> set[str]:
+    """The import closure of the imaging study's workflow script ``script`` (its scripts/ folder), package-relative."""
+    from pathlib import Path
+
+    from reproisar.jobs.files import script_files
+
+    pkg = Path(__file__).resolve().parents[1] / "src" / "reproisar"
+    return {str(Path(p).relative_to(pkg)) for p in script_files(pkg / "studies" / "imaging" / "scripts" / script)}
+
+
+def test_the_imaging_jobs_run_the_simulator_and_never_a_solve():
+    """The run's imaging and the set's table read run outputs only (no solver module), and run the simulator; a
+    figure or page edit reruns neither."""
+    for s in ("imaging_run.py", "imaging_table.py"):
+        closure = _closure(s)
+        assert not {m for m in closure if m.startswith("solve/")}, s
+        assert not {"studies/imaging/figure.py", "studies/imaging/page.py", "output/plotting.py"} & closure, s
+    assert {"core/imaging.py", "studies/imaging/compute.py"} <= _closure("imaging_run.py")
+
+
+def test_the_imaging_figure_reruns_only_the_figure():
+    """Restyling the imaging figure reruns the figure job only: its module is in no imaging run's or table's closure."""
+    assert "studies/imaging/figure.py" in _closure("imaging_figure.py")
+    assert not {m for m in _closure("imaging_figure.py") if m.startswith("solve/")}

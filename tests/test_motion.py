@@ -186,7 +186,8 @@ def _closure(script: str) -> set[str]:
 
 def test_the_study_s_job_runs_the_imaging_and_never_a_solve():
     closure = _closure("motion_errors.py")
-    assert {"studies/motion_errors/compute.py", "study/imaging.py", "core/imaging.py", "core/motion.py"} <= closure
+    assert {"studies/motion_errors/compute.py", "studies/imaging/compute.py", "core/imaging.py",
+            "core/motion.py"} <= closure
     assert not {"solve/ao.py", "solve/trajectory.py", "study/claims/__init__.py"} & closure
     assert not {m for m in closure if m.startswith("output/pages/") or m.endswith(("page.py", "figure.py"))}
 
@@ -196,7 +197,7 @@ def test_the_figure_draws_from_the_table_and_reruns_no_imaging_or_solve():
     closure = _closure("motion_figure.py")
     assert "studies/motion_errors/figure.py" in closure
     assert not {m for m in closure if m.startswith("solve/")}
-    assert not {"studies/motion_errors/compute.py", "study/imaging.py", "core/imaging.py"} & closure
+    assert not {"studies/motion_errors/compute.py", "studies/imaging/compute.py", "core/imaging.py"} & closure
 
 
 def test_wilson_interval_against_its_closed_form():

@@ -153,7 +153,7 @@ def test_a_huge_summary_is_named_not_read(tmp_path):
 def test_an_image_file_or_imaging_recording_that_is_a_fifo_is_named_without_blocking(tmp_path, which):
     import pandas as pd
 
-    from reproisar.jobs.imaging import corrupt_images
+    from reproisar.studies.imaging.job import corrupt_images
 
     table, npz, rrd = tmp_path / "r.csv", tmp_path / "r.npz", tmp_path / "r.rrd"
     io.write_table(pd.DataFrame({"a": [1]}), table)

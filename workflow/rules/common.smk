@@ -69,8 +69,6 @@ RUN_IDS = {s: C.all_run_ids(SET_CFG[s]) for s in SETS}
 BATCHES = {s: C.run_batches(SET_CFG[s]) for s in SETS}
 #: scenario set -> run id -> its sweep (whose job writes the run, and whose manifest lists it)
 SWEEP_OF = {s: {r: b for b, ids in BATCHES[s].items() for r in ids} for s in SETS}
-#: scenario set -> the runs whose bistatic SAR images are formed (the default run and Fig. 4's)
-IMAGED = {s: C.imaged_run_ids(SET_CFG[s]) for s in SETS}
 ERRATA = CFG["errata_variants"]
 #: the claim map's settings (workflow/rules/maps.smk), empty in a config without a map: then no map job, and
 #: REPRODUCTION.md has no map section
@@ -235,26 +233,6 @@ def future_work_tables(part, scenario_set):
     }
 
 
-def imaging_inputs(wildcards):
-    """Every imaged run's rows, images and imaging recording of one set."""
-    s, r = wildcards.scenario_set, ROOTS[wildcards.scenario_set]
-    return {
-        "tables": [f"{r['imaging']}/{rid}.csv" for rid in IMAGED[s]],
-        "images": [f"{r['imaging']}/{rid}.npz" for rid in IMAGED[s]],
-        "recordings": [f"{r['recordings']}/imaging/{rid}.rrd" for rid in IMAGED[s]],
-    }
-
-
-def imaging_images(wildcards):
-    """The image files of one set's imaged runs (the figure's input)."""
-    return imaging_inputs(wildcards)["images"]
-
-
-def imaged_runs(wildcards):
-    """The imaged run ids of one set, in order (a param: the scripts pair them with the inputs)."""
-    return IMAGED[wildcards.scenario_set]
-
-
 #: each study folder's per-set targets: its rules.smk appends a function of the set (reproisar.studies)
 STUDY_SET_TARGETS = []
 
@@ -267,15 +245,10 @@ def set_targets(s):
         + expand(f"{r['tables']}/{{table}}.csv", table=TABLES)
         + sweep_manifests(s, RUN_IDS[s])
         + [r["starts_manifest"]]
-        + [r["check"], r["claims"], f"{r['tables']}/imaging.csv"]
-        + expand(f"{r['figures']}/imaging.{{ext}}", ext=("png", "pdf"))
-        + expand(f"{r['recordings']}/imaging/{{run_id}}.rrd", run_id=IMAGED[s])
+        + [r["check"], r["claims"]]
         + expand(f"{r['verdicts']}/{{fig}}.html", fig=FIGURES)
         + [f"{r['thresholds']}.csv", r["ensemble"], r["start_runs"], r["ensemble_recording"]]
         + [f for targets in STUDY_SET_TARGETS for f in targets(s)]
-        # the files the guard checks are targets, so that a deleted or invalidated one is rebuilt (Snakemake does
-        # not rebuild a missing intermediate file while what was built from it is up to date)
-        + expand(f"{r['imaging']}/{{run_id}}.{{ext}}", run_id=IMAGED[s], ext=("csv", "npz"))
     )
 
 

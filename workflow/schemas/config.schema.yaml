@@ -76,7 +76,7 @@ properties:
             values: {$ref: "#/$defs/grid"}
             reason: {type: string, minLength: 1}
   imaging:
-    description: how the bistatic SAR images are simulated and measured (reproisar.study.imaging_settings.ImagingSettings)
+    description: how the bistatic SAR images are simulated and measured (reproisar.studies.imaging.settings.ImagingSettings)
     type: object
     additionalProperties: false
     properties:

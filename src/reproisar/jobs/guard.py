@@ -12,7 +12,6 @@ from ..output import io
 from ..study import config as C
 from ..study import scenario_sets as S
 from ..study import study_folders
-from . import imaging as I
 from . import verify
 
 #: the figures of the studies beyond the paper (``snakemake -c2 beyond``): name -> file
@@ -25,11 +24,6 @@ def map_drawing(argv: Sequence[str]) -> bool:
     return any(a in ("maps", "map_adopt") or a.startswith("results/maps/points") for a in argv)
 
 
-#: the figures of the studies beyond Section IV that every set draws (figures/<set>/<name>.png and .pdf), besides
-#: those of the study folders (reproisar.study.study_folders.set_figures)
-STUDY_FIGURES = ("imaging",)
-
-
 def checked_files(set_roots: Mapping[str, Mapping[str, str]], study_pages: Sequence[str], maps: bool,
                   asked: Sequence[str] = ()) -> list[str]:
     """Every output an invocation's targets write with its checksum beside it, which the guard checks: the
@@ -40,7 +34,7 @@ def checked_files(set_roots: Mapping[str, Mapping[str, str]], study_pages: Seque
     from ..output.figures import FIGURES
 
     ext = ("png", "pdf")
-    per_set = [*FIGURES, *STUDY_FIGURES, *study_folders.set_figures()]
+    per_set = [*FIGURES, *study_folders.set_figures()]
     figs = [f"{r['figures']}/{f}.{e}" for r in set_roots.values() for f in per_set for e in ext]
     map_figs = [f"figures/maps/{f}.{e}" for f in ("verdict_count", "boundaries") for e in ext] if maps else []
     verdicts = [f"{r['verdicts']}/{f}.html" for r in set_roots.values() for f in FIGURES]
@@ -134,9 +128,7 @@ def guard(set_cfgs: Mapping[str, Mapping[str, Any]], dry_run: bool, results: str
         plans += verify.corrupt_runs(runs, {d: f"recordings/errata/{Path(d).name}.rrd" for d in runs},
                                 downstream=f"{results}/errata/errata_effects.csv",
                                 writes={d: [*runs, f"{results}/errata/runs", "recordings/errata"] for d in runs})
-    plans += I.corrupt_images(
-        [(f"{S.roots(s)['imaging']}/{r}.csv", f"{S.roots(s)['imaging']}/{r}.npz",
-          f"{S.roots(s)['recordings']}/imaging/{r}.rrd") for s, cfg in set_cfgs.items() for r in C.imaged_run_ids(cfg)])
+    plans += study_folders.guard_plans(set_cfgs)  # each study's own files (the imaging's run images)
     plans += verify.edited_tables(verify.table_folders(results))
     plans += verify.damaged_committed(checked)
     return verify.apply_rebuilds(plans, dry_run)

@@ -40,8 +40,8 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
         raise ConfigError(f"{origin}: the config must be a mapping; got {type(cfg).__name__}")
     from . import study_folders  # each study folder's config section (reproisar.studies)
 
-    known = {"scenario", "ao", "figures", "errata_variants", "box", "scenario_sets", "imaging",
-             "maps", "start_ensemble", *study_folders.config_sections()}
+    known = {"scenario", "ao", "figures", "errata_variants", "box", "scenario_sets", "maps", "start_ensemble",
+             *study_folders.config_sections()}
     unknown = sorted(set(cfg) - known)
     if unknown:
         raise ConfigError(f"{origin}: unknown key(s) {unknown}; expected {sorted(known)}")
@@ -55,10 +55,7 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
             raise ConfigError(f"{origin}: box: {name!r} is derived "
                               f"({SPECS[name].provenance.source}), not searched")
     _check_maps(out["maps"], origin)
-    from .imaging_settings import ImagingSettings
-
     try:
-        ImagingSettings.from_mapping(out["imaging"], f"{origin}: imaging")
         if out["start_ensemble"]:
             from .start_settings import EnsembleSettings
 
@@ -101,23 +98,14 @@ def validate_config(cfg: Mapping[str, Any], origin: str = "config") -> dict[str,
 
 def check_workflow_config(cfg: Mapping[str, Any], origin: str = "config") -> None:
     """What the workflow needs beyond a valid config (a library caller may leave these out): at least one
-    errata variant, since the errata runs are part of REPRODUCTION.md, and a CPI (``cpi_s``) that every imaged
-    run holds."""
+    errata variant, since the errata runs are part of REPRODUCTION.md (each study's checks against a scenario
+    set, such as a CPI that every imaged run holds, are its own:
+    :func:`reproisar.study.study_folders.check_set_config`)."""
     from .errata import ERRATA_VARIANTS
 
     if not cfg.get("errata_variants"):
         raise ConfigError(f"{origin}: errata_variants is empty; name at least one of {sorted(ERRATA_VARIANTS)} "
                           "(the errata runs are part of REPRODUCTION.md)")
-    from .imaging_settings import cpi_slots
-
-    for rid in imaged_run_ids(cfg):  # every imaged run must hold its first, middle and last CPI
-        scn = scenario_for(cfg, rid)
-        try:
-            cpi_slots(scn)
-        except ValueError:
-            raise ConfigError(f"{origin}: cpi_s = {scn.cpi_s:g} s does not fit the imaged run {rid!r} "
-                              f"(T = {scn.duration_s:g} s): each imaged run needs its three CPIs inside [0, T]; "
-                              "shorten cpi_s or the Fig. 4 durations") from None
 
 
 def _check_box_ranges(params: Mapping[str, Any], origin: str) -> None:
@@ -330,7 +318,7 @@ def run_batches(cfg: Mapping[str, Any]) -> dict[str, list[str]]:
 
 
 def imaged_run_ids(cfg: Mapping[str, Any]) -> list[str]:
-    """The runs whose images are formed (reproisar.study.imaging): the default run and Fig. 4's trajectories."""
+    """The runs whose images are formed (reproisar.studies.imaging): the default run and Fig. 4's trajectories."""
     ids = ["default"] + grid_run_ids(cfg, "fig4_durations_s")
     return sorted(set(ids), key=ids.index)
 

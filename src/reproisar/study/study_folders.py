@@ -22,8 +22,8 @@ DISCOVERS_ALSO = ("studies/*/__init__.py",)
 #: the layer of each file name a study folder may hold (the package's layers, :mod:`reproisar`); a study of several
 #: parts names a part's file ``<part>_<role>`` (``rain_compute``, ``fading_figure_job``: :func:`role_of`)
 ROLES = {"__init__": "study", "model": "core", "settings": "study", "compute": "study", "figure": "output",
-         "page": "output", "job": "jobs", "figure_job": "jobs",
-         "page_job": "jobs"}
+         "page": "output", "files": "output", "checks": "study", "job": "jobs", "figure_job": "jobs",
+         "page_job": "jobs", "guard": "jobs"}
 FOLDER = Path(__file__).parents[1] / "studies"
 PACKAGE = "reproisar.studies"
 
@@ -46,9 +46,11 @@ class Study:
     draws per set (``figures/<set>/<figure>.png``, checked by the guard), the committed files it writes outside
     the sets' trees with their checksums (``outputs``, checked by the guard when an invocation asks for them) and
     the command-line targets that ask for them (``targets``: a rule's name, a file, or a path's beginning ending
-    in ``/``), and the studies whose folders its files may import (``requires``: a study built on another's
-    computation, such as the robust design imaging its plan under positioning errors; no other study folder may
-    be imported, and requirements never loop)."""
+    in ``/``), the module:function the guard calls before the DAG is built (``guard(set_configs)``: set -> its
+    config, returning :class:`reproisar.jobs.verify.Rebuild` plans for the study's files that disagree with their
+    checksums or with each other), and the studies whose folders its files may import (``requires``: a study
+    built on another's computation, such as the robust design imaging its plan under positioning errors; no other
+    study folder may be imported, and requirements never loop)."""
 
     name: str
     config: Mapping[str, str] = field(default_factory=dict)
@@ -57,6 +59,7 @@ class Study:
     outputs: tuple[str, ...] = ()
     targets: tuple[str, ...] = ()
     requires: tuple[str, ...] = ()
+    guard: str | None = None
 
     def asked(self, argv) -> bool:
         """Whether a Snakemake command line (``argv``) names one of the study's :attr:`targets`."""
@@ -80,7 +83,7 @@ _REGISTRY: dict[str, Study] = {}
 
 def register_study(name: str, config: Mapping[str, str] | None = None, check_set: str | None = None,
                    set_figures: tuple[str, ...] = (), outputs: tuple[str, ...] = (),
-                   targets: tuple[str, ...] = (), requires: tuple[str, ...] = ()) -> Study:
+                   targets: tuple[str, ...] = (), requires: tuple[str, ...] = (), guard: str | None = None) -> Study:
     """Register the study of folder ``name`` (see :class:`Study`); a second study of that name, a config section
     another study reads, outputs without a target that asks for them, and a study requiring itself are errors
     (:func:`requirements` checks the rest: each required study exists, no requirement loops)."""
@@ -92,7 +95,7 @@ def register_study(name: str, config: Mapping[str, str] | None = None, check_set
         raise ValueError(f"study {name!r}: outputs {list(outputs)} need the targets that ask for them")
     if name in requires:
         raise ValueError(f"study {name!r}: requires itself")
-    spec = Study(name, config, check_set, tuple(set_figures), tuple(outputs), tuple(targets), tuple(requires))
+    spec = Study(name, config, check_set, tuple(set_figures), tuple(outputs), tuple(targets), tuple(requires), guard)
     _REGISTRY[name] = spec
     return spec
 
@@ -153,6 +156,12 @@ def asked_outputs(argv) -> list[str]:
     """The committed outputs of every study whose targets the Snakemake command line ``argv`` names
     (:attr:`Study.outputs`), for the guard to check."""
     return [f for s in studies().values() if s.asked(argv) for f in s.outputs]
+
+
+def guard_plans(set_cfgs: Mapping[str, Mapping[str, Any]]) -> list:
+    """Every study's guard (:attr:`Study.guard`) on the scenario sets' configs (set -> its config): the rebuild plans
+    of the study files that disagree with their checksums or with each other."""
+    return [plan for s in studies().values() for plan in (s.call(s.guard, set_cfgs) or [])]
 
 
 def rule_files() -> list[Path]:

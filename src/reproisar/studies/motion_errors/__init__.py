@@ -9,9 +9,12 @@ and the image formed from the planned ones, for every error rms, kind, platform 
   ``report/motion_errors.md``.
 * :mod:`.job`, :mod:`.figure_job` — the workflow's entry points (``rules.smk``, ``scripts/``).
 
+Requires the imaging study (:mod:`reproisar.studies.imaging`): its simulator forms every image.
+
 Tests: tests/test_motion.py.
 """
 
 from ...study.study_folders import register_study
 
-register_study("motion_errors", config={"motion_errors": "settings:check_section"}, set_figures=("motion_errors",))
+register_study("motion_errors", config={"motion_errors": "settings:check_section"}, set_figures=("motion_errors",),
+               requires=("imaging",))

@@ -4,14 +4,14 @@ errors in SAR imaging", l. 434; "practical image quality further depends on ... 
 UAV positioning and trajectory uncertainties", l. 1236).
 
 For one solved run (a set's default run) and one CPI (the middle one), the centre target is imaged again and again
-(:func:`reproisar.study.imaging.image_cpi` with ``errors``: the echoes follow the true positions, planned + error,
-the image is formed with the planned ones), for every error rms σ of a log-spaced grid, each error kind (white: per
-pulse; drift: a first-order Gauss–Markov process of correlation time ``drift_tau_s``; :mod:`reproisar.core.motion`),
-each platform (the UAV alone, the HAPs alone) and ``draws`` seeded draws; every draw's seed is
-``(seed, kind, platform, σ index, draw)``, so a row can be drawn again. Each draw is imaged three ways
+(:func:`reproisar.studies.imaging.compute.image_cpi` with ``errors``: the echoes follow the true positions, planned +
+error, the image is formed with the planned ones), for every error rms σ of a log-spaced grid, each error kind (white:
+per pulse; drift: a first-order Gauss–Markov process of correlation time ``drift_tau_s``; :mod:`reproisar.core.motion`),
+each platform (the UAV alone, the HAPs alone) and ``draws`` seeded draws; every draw's seed is ``(seed, kind, platform,
+σ index, draw)``, so a row can be drawn again. Each draw is imaged three ways
 (:data:`reproisar.studies.motion_errors.settings.AUTOFOCUS_MODES`): without autofocus, and with the point autofocus of
-:mod:`reproisar.core.autofocus` estimated on the centre target, measured on that target (the best case) and on
-another target of the scene's grid with the same correction (how far the correction carries).
+:mod:`reproisar.core.autofocus` estimated on the centre target, measured on that target (the best case) and on another
+target of the scene's grid with the same correction (how far the correction carries).
 
 The tolerances (:func:`tolerances`), criteria fixed before any sweep was run: at each σ, a draw **fails C5–C6's
 promise** when the centre target's −3 dB width exceeds d_min along either axis or its main lobe reaches past the
@@ -31,9 +31,9 @@ import pandas as pd
 
 from ...core import motion
 from ...core.scenario import Scenario
-from ...study.imaging import image_cpi, platform_tracks
-from ...study.imaging_settings import ImagingSettings, cpi_slots
 from ...study.intervals import wilson_interval
+from ..imaging.compute import image_cpi, platform_tracks
+from ..imaging.settings import ImagingSettings, cpi_slots
 from .settings import (
     AUTOFOCUS_ITERATIONS,
     AUTOFOCUS_MODES,
@@ -115,8 +115,8 @@ def degradation(scn: Scenario, slots: pd.DataFrame, run_id: str, settings: Motio
 
 
 def _measured(r, clean) -> dict:
-    """A target's row of :func:`reproisar.study.imaging.image_cpi` as the study's columns, against its error-free
-    image ``clean``."""
+    """A target's row of :func:`reproisar.studies.imaging.compute.image_cpi` as the study's columns, against its
+    error-free image ``clean``."""
     beyond = r.get("psf_beyond_scene", "no") != "no"
     pslr = float(r.get("pslr_azimuth_db", math.nan))
     peak = r.get("peak_amplitude")

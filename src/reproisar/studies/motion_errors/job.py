@@ -8,7 +8,7 @@ from typing import Any, Mapping
 import pandas as pd
 
 from ...output import io
-from ...study.imaging_settings import ImagingSettings
+from ..imaging.settings import ImagingSettings
 from .compute import degradation, tolerances
 from .settings import MotionSettings
 

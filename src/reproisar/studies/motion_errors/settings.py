@@ -7,16 +7,16 @@ import math
 from dataclasses import dataclass
 from typing import Any, Mapping
 
-from ...study.imaging_settings import CPIS
 from ...study.intervals import CONFIDENCE as CONFIDENCE  # the intervals' confidence, re-exported for the study
 from ...study.settings_checks import check_keys, check_seed
+from ..imaging.settings import CPIS
 
 #: a PSLR rise above the error-free image's that counts as a loss [dB] (a criterion of the study, fixed before it ran)
 PSLR_LOSS_DB = 1.0
 #: the autofocus's steps (:func:`reproisar.core.autofocus.point_autofocus`; a known error is removed in one to two)
 AUTOFOCUS_ITERATIONS = 4
 #: the target the autofocus's correction, estimated on the centre target, is carried to: the grid's corner, a grid
-#: spacing away along both axes (:data:`reproisar.study.imaging_settings.ImagingSettings.grid_spacing_cells`)
+#: spacing away along both axes (:data:`reproisar.studies.imaging.settings.ImagingSettings.grid_spacing_cells`)
 TRANSFER_TARGET = "r+1a+1"
 #: the image modes of the study: no autofocus (the centre target), the autofocus on the centre target measured on
 #: it (the best case: the scatterer the estimate was taken on), and the same correction on the transfer target

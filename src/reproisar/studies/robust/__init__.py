@@ -10,8 +10,8 @@ for each radius of the config's ``robust:`` section.
 * :mod:`.figure`, :mod:`.page` (template ``robust.md.j2``) — ``figures/<set>/robust.png``, ``report/robust.md``.
 * :mod:`.job`, :mod:`.figure_job` — the workflow's entry points (``rules.smk``, ``scripts/``).
 
-Requires the positioning-error study (:mod:`reproisar.studies.motion_errors`): the designs are imaged under
-its errors and judged by its tolerances.
+Requires the imaging and positioning-error studies (:mod:`reproisar.studies.imaging`,
+:mod:`reproisar.studies.motion_errors`): the designs are imaged under its errors and judged by its tolerances.
 
 Tests: tests/test_robust.py.
 """
@@ -19,4 +19,4 @@ Tests: tests/test_robust.py.
 from ...study.study_folders import register_study
 
 register_study("robust", config={"robust": "settings:check_section"}, check_set="settings:check_set",
-               set_figures=("robust",), requires=("motion_errors",))
+               set_figures=("robust",), requires=("imaging", "motion_errors"))

@@ -11,7 +11,7 @@ import pandas as pd
 
 from ...output import io
 from ...study.config import ao_options
-from ...study.imaging_settings import ImagingSettings
+from ..imaging.settings import ImagingSettings
 from ..motion_errors.compute import tolerances
 from ..motion_errors.settings import MotionSettings
 from .compute import imaged_ball, robust_image, robust_table

@@ -1,4 +1,4 @@
-"""Imaging outputs (:mod:`reproisar.study.imaging`): the images of a run (``.npz``), its table rows and its
+"""Imaging outputs (:mod:`reproisar.studies.imaging.compute`): the images of a run (``.npz``), its table rows and its
 imaging recording, each checked on read (the figure is :mod:`.imaging_figure`, the REPRODUCTION.md section
 :mod:`.pages.imaging`).
 
@@ -27,8 +27,8 @@ from typing import Mapping
 import numpy as np
 import pandas as pd
 
-from ..study.imaging import COLUMNS, CPIS, MEASURED, PSF_FLAGS, CpiImage
-from .checked import atomic_write as _atomic_write
+from ...output.checked import atomic_write as _atomic_write
+from .compute import COLUMNS, CPIS, MEASURED, PSF_FLAGS, CpiImage
 
 #: the 8-bit image of the recording maps DB_FLOOR..0 dB to black..white
 DB_FLOOR = -40.0
@@ -76,7 +76,7 @@ def check_table(df: pd.DataFrame, origin: str, rows: int | None = None) -> pd.Da
     """An imaging table has :data:`COLUMNS`, (when given) ``rows`` rows and finite numbers, except the
     :data:`MEASURED` columns of a row whose PSF reaches past the imaged scene (NaN there, and nowhere else)."""
     if list(df.columns) != list(COLUMNS):
-        raise ImagingOutputError(f"{origin}: columns differ from reproisar.study.imaging.COLUMNS; rerun it")
+        raise ImagingOutputError(f"{origin}: columns differ from reproisar.studies.imaging.compute.COLUMNS; rerun it")
     if rows is not None and len(df) != rows:
         raise ImagingOutputError(f"{origin}: {len(df)} rows, expected {rows} (3 CPIs × 9 targets)")
     flag = df["psf_beyond_scene"].astype(str)

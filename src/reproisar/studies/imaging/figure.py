@@ -12,9 +12,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from ..study.imaging import CPIS  # noqa: E402
-from .checked import save_png_and_pdf  # noqa: E402
-from .imaging import DB_FLOOR  # noqa: E402
+from ...output.checked import save_png_and_pdf  # noqa: E402
+from .compute import CPIS  # noqa: E402
+from .files import DB_FLOOR  # noqa: E402
 
 
 def imaging_figure(table: pd.DataFrame, images: Mapping[str, Mapping[str, Mapping[str, np.ndarray]]],

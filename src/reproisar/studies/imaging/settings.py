@@ -1,5 +1,5 @@
 """How the bistatic SAR images are simulated and measured (``imaging:`` in config/config.yaml), apart from
-the simulation (:mod:`reproisar.study.imaging`) so that checking a config imports no imaging code: editing the
+the simulation (:mod:`reproisar.studies.imaging.compute`) so that checking a config imports no imaging code: editing the
 simulator reruns the imaging jobs, not the AO runs."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Mapping
 
 if TYPE_CHECKING:
-    from ..core.scenario import Scenario
+    from ...core.scenario import Scenario
 
 
 #: the CPIs imaged per run, in time order (:func:`cpi_slots`)
@@ -71,3 +71,4 @@ def cpi_slots(scn: "Scenario") -> dict[str, int]:
         raise ValueError(f"duration_s = {scn.duration_s} s holds no CPI of cpi_s = {scn.cpi_s} s centred on a slot "
                          f"(slot_s = {dt} s): nothing to image")
     return {"first": first, "middle": (first + last) // 2, "last": last}
+

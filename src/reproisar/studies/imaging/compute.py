@@ -5,7 +5,7 @@ Geometry of one CPI (a coherent processing interval of T_w = ``cpi_s``, Table II
 
 * it is centred on a slot time t_n = n δ and lies inside [0, T]: the first CPI is centred on the
   first slot with t_n ≥ T_w/2, the last on the last slot with t_n ≤ T − T_w/2, the middle one
-  half-way (:func:`reproisar.study.imaging_settings.cpi_slots`);
+  half-way (:func:`reproisar.studies.imaging.settings.cpi_slots`);
 * the UAV moves on straight lines between its slot positions q_0, q_1, ..., q_N (the paper's
   constant velocity over a slot, eq (1)); the HAPs moves on its circle (Sec. II-B), exactly;
 * the scene centre is the slot's beam centre q_c^n (eq 3) on the ground; the image axes are the
@@ -31,7 +31,7 @@ Geometry of one CPI (a coherent processing interval of T_w = ``cpi_s``, Table II
   radar illuminating a wider footprint needs the footprint's Doppler bandwidth (``doppler_bandwidth_hz``
   is the imaged region's).
 
-Everything here is numbers in, numbers out (no files): :mod:`reproisar.jobs.imaging` reads the runs
+Everything here is numbers in, numbers out (no files): :mod:`reproisar.studies.imaging.job` reads the runs
 and writes the tables, the images and the recordings.
 """
 
@@ -44,13 +44,13 @@ from typing import Any, Callable, Mapping
 import numpy as np
 import pandas as pd
 
-from ..core import imaging as im
-from ..core import model
-from ..core import physics as ph
-from ..core.autofocus import point_autofocus
-from ..core.constants import SPEED_OF_LIGHT_MPS
-from ..core.scenario import Scenario
-from .imaging_settings import CPIS, ImagingSettings, cpi_slots
+from ...core import imaging as im
+from ...core import model
+from ...core import physics as ph
+from ...core.autofocus import point_autofocus
+from ...core.constants import SPEED_OF_LIGHT_MPS
+from ...core.scenario import Scenario
+from .settings import CPIS, ImagingSettings, cpi_slots
 
 
 class PsfBeyondScene(ValueError):

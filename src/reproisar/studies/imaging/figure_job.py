@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from typing import Sequence
 
-from ..output import imaging as out
-from ..output import io
-from ..output.imaging_figure import imaging_figure
+from ...output import io
+from . import files as out
+from .figure import imaging_figure
 
 
 def draw_imaging_figure(table_csv, run_ids: Sequence[str], images: Sequence, out_png) -> None:

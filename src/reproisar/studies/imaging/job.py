@@ -9,12 +9,12 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from ..core import model
-from ..output import imaging as out
-from ..output import io
-from ..study import imaging as si
-from ..study.imaging_settings import ImagingSettings
-from .verify import Rebuild, apply_rebuilds
+from ...core import model
+from ...jobs.verify import Rebuild, apply_rebuilds
+from ...output import io
+from . import compute as si
+from . import files as out
+from .settings import ImagingSettings
 
 
 def image_one_run(run_dir, settings: Mapping[str, Any] | None, table_csv, images_npz, recording, log) -> pd.DataFrame:
@@ -99,3 +99,4 @@ def invalidate_corrupt_images(entries: Iterable, out=None, dry_run: bool = False
     partial or swapped: its table is deleted, so the imaging job reruns. Missing outputs Snakemake rebuilds by
     itself. One line each; under ``dry_run`` only named."""
     return apply_rebuilds(corrupt_images(entries), dry_run, out)
+

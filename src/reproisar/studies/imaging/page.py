@@ -1,5 +1,5 @@
 """The numbers of the report's page on the images the optimized trajectories form (every number from the sets'
-imaging tables; the prose is ``templates/imaging.md.j2``)."""
+imaging tables; the prose is ``imaging.md.j2``)."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ from typing import Any, Mapping
 import numpy as np
 import pandas as pd
 
-from .. import io
-from ..markdown import md_table
-from . import page
+from ...output import io
+from ...output.markdown import md_table
+from ...output.pages import page
 
 
 def _span(s: pd.Series, fmt: str = "{:.2f}") -> str:

@@ -1,9 +1,0 @@
-"""Image one run: first, middle and last CPI (see reproisar.jobs.imaging.image_one_run)."""
-from pathlib import Path
-
-from reproisar.jobs import imaging
-
-sm = snakemake  # noqa: F821 - injected by Snakemake
-with open(sm.log[0], "w") as log:
-    imaging.image_one_run(Path(sm.params.run_dir), sm.params.imaging, sm.output.table, sm.output.images,
-                          sm.output.recording, log)
