@@ -26,17 +26,17 @@ from pathlib import Path
 import pandas as pd
 from _machine import machine, today
 
-from reproisar.jobs.thresholds import cached_judge
 from reproisar.solve.ao import run_ao
 from reproisar.studies.certificates.compute import certificate, certified_points
 from reproisar.studies.imaging.compute import image_run
 from reproisar.studies.imaging.settings import ImagingSettings
 from reproisar.studies.motion_errors.compute import degradation
 from reproisar.studies.motion_errors.settings import MotionSettings
+from reproisar.studies.thresholds import compute as T
+from reproisar.studies.thresholds.job import cached_judge
 from reproisar.study import config as C
 from reproisar.study import scenario_sets as S
 from reproisar.study import start_ensemble as ensemble
-from reproisar.study import thresholds as T
 from reproisar.study.claims import CLAIM_TABLES, evaluate
 from reproisar.study.solving import solve_runs
 from reproisar.study.start_settings import at_start, ensemble_settings

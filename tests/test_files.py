@@ -11,7 +11,8 @@ PKG = ROOT / "src" / "reproisar"
 #: every workflow script: workflow/scripts/ and each study folder's (reproisar.studies: studies/<study>/scripts/)
 ALL_SCRIPTS = sorted([*SCRIPTS.glob("*.py"), *PKG.glob("studies/*/scripts/*.py")])
 #: a study folder's scripts of the default target by their names
-STUDY_SCRIPTS = {"certify.py": PKG / "studies" / "certificates" / "scripts" / "certify.py"}
+STUDY_SCRIPTS = {"certify.py": PKG / "studies" / "certificates" / "scripts" / "certify.py",
+                 "thresholds.py": PKG / "studies" / "thresholds" / "scripts" / "thresholds.py"}
 DEFAULT_TARGET = ("ao_runs.py", "errata_run.py", "tables.py", "claims.py", "claims_merge.py", "figures.py",
                   "certify.py", "thresholds.py", "report_page.py", "reproduction.py")
 

@@ -17,11 +17,11 @@ from hypothesis import strategies as st
 from reproisar.study import config as C
 from reproisar.study import single_haps as H
 from reproisar.study.claims import DEPENDS_ON, NOT_REPRODUCED, NOT_TESTABLE, REGISTRY, REPRODUCED
+from reproisar.study.coordinates import user_snr_at_pmax_db
 from reproisar.study.demonstrations import BOX_SAMPLE, DEMO_SCENARIOS, box_problems, with_scenario
 from reproisar.study.judge import judge_claims
 from reproisar.study.kinds import DISCRIMINATING, STRUCTURAL, UNCLASSIFIED, UNREACHABLE
 from reproisar.study.single_haps import SCENES, single_floor_step_bound, single_floor_step_cases
-from reproisar.study.thresholds import user_snr_at_pmax_db
 
 CFG = C.load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
 BOX = CFG["box"]

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
+from reproisar.studies.thresholds import compute as T
 from reproisar.study import config as C
-from reproisar.study import thresholds as T
 from reproisar.study.claims import NOT_REPRODUCED, REGISTRY, REPRODUCED
 from reproisar.study.demonstrations import box_problems
 from reproisar.study.kinds import DISCRIMINATING

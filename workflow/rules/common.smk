@@ -247,7 +247,7 @@ def set_targets(s):
         + [r["starts_manifest"]]
         + [r["check"], r["claims"]]
         + expand(f"{r['verdicts']}/{{fig}}.html", fig=FIGURES)
-        + [f"{r['thresholds']}.csv", r["ensemble"], r["start_runs"], r["ensemble_recording"]]
+        + [r["ensemble"], r["start_runs"], r["ensemble_recording"]]
         + [f for targets in STUDY_SET_TARGETS for f in targets(s)]
     )
 

@@ -4,7 +4,7 @@ The raw box (``box``: 13 dimensions) collapses, for the claims, into seven coord
 (:data:`MAP_COORDINATES`), each with its derivation from the model:
 
 * ``user_snr_at_pmax_db`` = 10 log10(G_t G_r^c ρ0 10^(−L/10) P_max / (k T0 B F_u (H² + r²))) [dB]: the
-  communication-only user's SNR at P_max (:func:`reproisar.study.thresholds.user_snr_at_pmax_db`). The link
+  communication-only user's SNR at P_max (:func:`reproisar.study.coordinates.user_snr_at_pmax_db`). The link
   parameters reach the user only through it. Going down it is carried by the user's noise figure F_u, then its
   receive gain G_r^c, and only then by the extra loss L; going up by F_u, then G_r^c; each is moved from its
   link-budget value to its range's end in that order (:data:`SNR_CARRIERS`) until the target is met. The
@@ -44,7 +44,7 @@ import pandas as pd
 from ..core.errors import one_line
 from .claims import REGISTRY, REPRODUCED
 from .config import base_scenario, validate_config, without_sensitivity
-from .thresholds import floor_scale_db, kappa, user_snr_at_pmax_db
+from .coordinates import floor_scale_db, kappa, user_snr_at_pmax_db
 
 #: the raw parameters that carry the user SNR, in the order they are moved (each to its range's end before
 #: the next moves). Going down: a noisier and then a weaker receiver, then loss beyond free space. Going up: a

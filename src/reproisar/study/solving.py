@@ -1,5 +1,5 @@
 """Solve runs of a configuration in this process, as records and tables (no files): the loop the in-process
-judges share (:mod:`reproisar.study.judge`, :mod:`reproisar.study.thresholds`,
+judges share (:mod:`reproisar.study.judge`, :mod:`reproisar.studies.thresholds.compute`,
 :mod:`reproisar.study.demonstrations`)."""
 
 from __future__ import annotations

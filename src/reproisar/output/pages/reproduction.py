@@ -17,11 +17,11 @@ from ...core.constants import SPEED_OF_LIGHT_MPS
 from ...core.parameters import SPECS
 from ...core.scenario import Scenario
 from ...study.claims import FUTURE_WORK, NOT_REPRODUCED, NOT_TESTABLE, REGISTRY, REPRODUCED
+from ...study.coordinates import user_snr_at_pmax_db
 from ...study.criteria import AUDITS, QUOTED_LINES, SECTION_IV_LINES, STRENGTH
 from ...study.errata import ERRATA
 from ...study.kinds import DISCRIMINATING, STRUCTURAL, UNCLASSIFIED, UNREACHABLE
 from ...study.start_settings import CLASSES
-from ...study.thresholds import user_snr_at_pmax_db
 from .. import io
 from ..figures import FIGURES, figures_of
 from ..markdown import fmt_rate, md_table

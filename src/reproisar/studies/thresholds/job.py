@@ -1,5 +1,5 @@
-"""What each claim a set does not reproduce needs in the quantity that decides it (reproisar.study.thresholds), as
-one workflow job per set: the set's verdicts in, one row per claim out, each claim bisected in this process."""
+"""What each claim a set does not reproduce needs in the quantity that decides it (:mod:`reproisar.studies.thresholds`),
+as one workflow job per set: the set's verdicts in, one row per claim out, each claim bisected in this process."""
 
 from __future__ import annotations
 
@@ -7,13 +7,13 @@ from typing import Any, Callable, Mapping
 
 import pandas as pd
 
-from ..output import io
-from ..study import thresholds as T
-from ..study.judge import judge_claims
+from ...output import io
+from ...study.judge import judge_claims
+from . import compute as T
 
 
 def cached_judge() -> Callable[[Mapping[str, Any], str], str]:
-    """A judge for :func:`reproisar.study.thresholds.thresholds` that solves each (scenario, table) once: the
+    """A judge for :func:`reproisar.studies.thresholds.compute.thresholds` that solves each (scenario, table) once: the
     claims along one coordinate share the points of its path (the scan, the box's end)."""
     cache: dict = {}
     return lambda cfg, claim_id: judge_claims(cfg, [claim_id], cache)[claim_id].verdict

@@ -36,38 +36,16 @@ from typing import Any, Callable, Mapping
 import numpy as np
 import pandas as pd
 
-from ..core import model
-from ..core.scenario import Scenario
-from .claims import DEPENDS_ON, REGISTRY, REPRODUCED
-from .config import base_scenario, validate_config, without_sensitivity
+from ...core.scenario import Scenario
+from ...study.claims import DEPENDS_ON, REGISTRY, REPRODUCED
+from ...study.config import base_scenario, validate_config, without_sensitivity
+from ...study.coordinates import floor_scale_db, kappa, processing_gain_db, user_snr_at_pmax_db
 
 #: the bisection's resolution in the coordinate [dB] (κ: dB of P_max)
 RESOLUTION_DB = 0.25
 #: where the claim does not hold at the box's end, it is judged at this many evenly spaced points of the path
 #: (the end included) before the box is said not to reach it along the coordinate
 SCAN_POINTS = 8
-
-
-def user_snr_at_pmax_db(scn: Scenario) -> float:
-    """The communication-only user's SNR at P_max from the first HAPs position [dB]: the one number the link
-    parameters collapse into, G_t G_r^c ρ0 10^(−L/10) P_max / (k T0 B F_u (H² + r²))."""
-    d2 = float(((model.haps_orbit(scn)[0] - model.comm_user(scn)) ** 2).sum())
-    return float(10 * np.log10(scn.comm_gain_constant * scn.p_max_w / d2))
-
-
-def kappa(scn: Scenario) -> float:
-    """κ = P_max T / E^s [1]: above 1 the energy budget C9 binds before the cap C8."""
-    return float(scn.p_max_w * scn.duration_s / scn.isarac_energy_j)
-
-
-def floor_scale_db(scn: Scenario) -> float:
-    """10 log10(SNR_min / G_p) [dB]: every sensing floor of eq (9) scales with it (monostatic and bistatic)."""
-    return float(scn.snr_min_db - 10 * math.log10(scn.processing_gain))
-
-
-def processing_gain_db(scn: Scenario) -> float:
-    """10 log10 G_p [dB]: along the Fig. 9 sweep's fixed SNR_min grid, the one quantity that scales its floors."""
-    return float(10 * math.log10(scn.processing_gain))
 
 
 @dataclass(frozen=True)

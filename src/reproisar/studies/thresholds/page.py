@@ -1,5 +1,5 @@
 """The numbers of the report's page on what each claim needs in the quantity that decides it
-(:mod:`reproisar.study.thresholds`), every number from each set's ``thresholds.csv``."""
+(:mod:`reproisar.studies.thresholds.compute`), every number from each set's ``thresholds.csv``."""
 
 from __future__ import annotations
 
@@ -7,9 +7,9 @@ from typing import Any, Mapping
 
 import pandas as pd
 
-from .. import io
-from ..markdown import md_table
-from . import page
+from ...output import io
+from ...output.markdown import md_table
+from ...output.pages import page
 
 
 def _v(x: float, unit: str) -> str:
@@ -23,7 +23,7 @@ def thresholds_context(inputs: Mapping[str, Any], params: Mapping[str, Any]) -> 
     bisection, the range of that coordinate the box reaches from the set (its extremes named) and, for the user
     SNR, the set's value under the paper's free-space model; the other claims it does not reproduce with what
     decides them."""
-    from ...study.thresholds import COORDINATES, RESOLUTION_DB
+    from .compute import COORDINATES, RESOLUTION_DB
 
     sets = []
     for s, path in zip(params["sets"], inputs["thresholds"]):
