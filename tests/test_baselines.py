@@ -1,7 +1,6 @@
 import numpy as np
 import pytest
 
-from reproisar.core import model
 from reproisar.core.scenario import Scenario
 from reproisar.solve.baselines import communication_only, single_haps_isarac
 
@@ -56,7 +55,7 @@ def test_default_scenario_lets_fig9_energy_floor_cross_one_inside_the_sweep():
 
 def test_single_haps_on_given_scene():
     s = Scenario(snr_min_db=-30.0)
-    p = model.haps_orbit(s)
+    p = s.haps_m
     scene = p[:, :2] * 0.5
     r = single_haps_isarac(s, scene)
     d2 = np.sum((p - np.c_[scene, np.zeros(len(scene))]) ** 2, axis=1)

@@ -72,7 +72,7 @@ def test_power_floor_bound_holds_on_random_reachable_trajectories(seed, x0, z0):
     s = Scenario(uav_x0_m=x0, uav_z0_m=z0, duration_s=10.0)
     rng = np.random.default_rng(seed)
     bound = power_floor_lower_bound_w(s)
-    q = model.uav_start(s)
+    q = s.uav_start_m
     traj = []
     for _ in range(s.n_slots):  # a random walk at speeds up to V, heading anywhere, inside [z_min, z_max]
         step = rng.normal(size=3)
@@ -115,7 +115,7 @@ def test_the_first_slot_speed_bound_is_tight(slot_s, z0, d_az, shortfall):
     first slot fails C6 even with the deepest descent C1 allows (so it is a bound)."""
     s = Scenario(slot_s=slot_s, uav_z0_m=z0, azimuth_resolution_min_m=d_az, duration_s=2.0)
     bound = first_slot_speed_bound_mps(s)
-    q0 = model.uav_start(s)
+    q0 = s.uav_start_m
 
     def c6_first_slot(v1):
         q = np.tile(q0, (s.n_slots, 1))
@@ -140,11 +140,11 @@ def test_phase_ones_problem_is_solved_at_any_linearization_point(seed, jitter_m)
 
     s = Scenario(duration_s=6.0, snr_min_db=18.0)
     rng = np.random.default_rng(seed)
-    q = model.uav_start(s) + np.cumsum(rng.normal(0.0, 20.0, (s.n_slots, 3)), axis=0)
+    q = s.uav_start_m + np.cumsum(rng.normal(0.0, 20.0, (s.n_slots, 3)), axis=0)
     q[:, 2] = np.clip(q[:, 2] + rng.normal(0.0, jitter_m, s.n_slots), s.z_min_m, s.z_max_m)
     v = rng.uniform(0.0, s.v_max_mps, s.n_slots)
     prob = problem_for(s, phase_one=True)
-    lin = Linearization(q, v, ph.induced_velocity_ratio(v, s.v0_mps), ph.flight_heading(q, model.uav_start(s)),
+    lin = Linearization(q, v, ph.induced_velocity_ratio(v, s.v0_mps), ph.flight_heading(q, s.uav_start_m),
                         np.full(s.n_slots, s.p_max_w))
     step = prob.solve(lin, 200.0)
     assert step.status in ("optimal", "optimal_inaccurate") and np.isfinite(step.worst_bound)
@@ -172,7 +172,7 @@ def test_a_speed_certificate_never_refuses_what_the_check_accepts(excess):
     v = first_slot_speed_bound_mps(Scenario(**base)) / (1 + excess)
     s = Scenario(**base, v_max_mps=v)
     c = certificate(s)
-    q = np.tile(model.uav_start(s), (s.n_slots, 1))
+    q = np.tile(s.uav_start_m, (s.n_slots, 1))
     q[:, 2] -= np.arange(1, s.n_slots + 1) * v * s.slot_s  # straight down at V in every slot
     floor = model.bistatic_power_floor(s, model.geometry(s, q, np.zeros(s.n_slots)))
     rep = check_solution(s, q, np.full(s.n_slots, v), floor, np.zeros(s.n_slots))

@@ -8,6 +8,7 @@ from hypothesis import strategies as st
 from test_ao import scenarios
 
 from reproisar.core import model
+from reproisar.core import physics as ph
 from reproisar.core.scenario import Scenario
 from reproisar.solve.ao import AOOptions, run_ao
 from reproisar.solve.bounds import sum_rate_upper_bound
@@ -38,7 +39,7 @@ def random_feasible_points(s: Scenario, rng: np.random.Generator, count: int):
     their sum rate under the best power for them (capped water-filling, C8 and C9). Half of them fly
     towards the HAPs' ground point with a random heading offset, the others in random directions."""
     N, dt = s.n_slots, s.slot_s
-    p, q0 = model.haps_orbit(s), model.uav_start(s)
+    p, q0 = s.haps_m, s.uav_start_m
     out = []
     for k in range(count):
         speed = rng.uniform(0.0, s.v_max_mps) * rng.uniform(0.2, 1.0, N) ** rng.uniform(0.0, 2.0)
@@ -52,13 +53,13 @@ def random_feasible_points(s: Scenario, rng: np.random.Generator, count: int):
             nxt = prev + d * speed[n] * dt
             nxt[2] = np.clip(nxt[2], s.z_min_m, s.z_max_m)
             q[n], prev = nxt, nxt
-        V = np.linalg.norm(q - model.previous_positions(s, q), axis=1) / dt  # C1 with equality, C2
+        V = np.linalg.norm(q - ph.previous_positions(q, s.uav_start_m), axis=1) / dt  # C1 with equality, C2
         if np.sum(model.propulsion_power(s, V)) * dt > s.uav_energy_j or np.any(V > s.v_max_mps):  # C3
             continue
         geo = model.geometry(s, q)  # headings: the flight direction (eq 3)
-        a = model.comm_gain_per_watt(s, geo.haps_to_beam_sq_m2)
+        a = ph.comm_gain_per_watt(s.comm_gain_constant, geo.haps_to_beam_sq_m2)
         alloc = capped_water_filling(a, np.zeros(N), s.p_max_w, s.isarac_energy_j, s.slot_s)
-        out.append(float(np.sum(model.rate_bps(s, alloc.power_w, a))))
+        out.append(float(np.sum(ph.achievable_rate(alloc.power_w * a, s.comm_bandwidth_hz))))
     return out
 
 

@@ -22,11 +22,12 @@ pos = st.floats(1e-3, 1e3)
 @given(st.floats(1e6, 1e10), st.floats(1e6, 1e10), st.floats(0.0, 100.0))
 def test_rate_surrogate_is_a_lower_bound_tight_at_the_point(ref_sq, new_sq, power):
     s = Scenario()
-    true = model.rate_bps(s, power, model.comm_gain_per_watt(s, new_sq))
+    true = ph.achievable_rate(power * ph.comm_gain_per_watt(s.comm_gain_constant, new_sq), s.comm_bandwidth_hz)
     sur = rate_surrogate(s, power, ref_sq, new_sq)
     assert sur <= true * (1 + 1e-12) + 1e-6
     at = rate_surrogate(s, power, ref_sq, ref_sq)
-    assert at == pytest.approx(model.rate_bps(s, power, model.comm_gain_per_watt(s, ref_sq)), rel=1e-14)
+    at_ref = ph.achievable_rate(power * ph.comm_gain_per_watt(s.comm_gain_constant, ref_sq), s.comm_bandwidth_hz)
+    assert at == pytest.approx(at_ref, rel=1e-14)
 
 
 @given(st.floats(1e-3, 1.0), st.floats(0, 100), st.floats(1e-3, 2.0), st.floats(0, 100))
@@ -112,7 +113,7 @@ def test_one_step_from_a_feasible_point_is_optimal_and_feasible():
     s = Scenario()
     q, v = initial_trajectory(s)
     prob = TrajectoryProblem(s)
-    g = ph.flight_heading(q, model.uav_start(s))
+    g = ph.flight_heading(q, s.uav_start_m)
     res = prob.solve(Linearization(q, v, ph.induced_velocity_ratio(v, s.v0_mps), g, np.full(s.n_slots, 50.0)), 100.0)
     assert res.status == "optimal"
     # with the frozen headings every original constraint holds (C4 at P = 50 W)
@@ -126,7 +127,7 @@ def test_paper_c5_slacks_accept_a_point_that_violates_c5():
     s = Scenario(duration_s=1.0, signal_bandwidth_hz=10e6)
     kappa = s.range_cos_beta_min
     assert kappa > 0
-    p = model.haps_orbit(s)
+    p = s.haps_m
     beam = p[:, :2].copy()  # beam centre right below the HAPs: cos β = 0 < κ, C5 violated
     H = s.haps_altitude_m / 1000
     t, u = cp.Variable(s.n_slots), cp.Variable(s.n_slots)
@@ -143,7 +144,6 @@ def test_paper_c5_slacks_accept_a_point_that_violates_c5():
 
 
 def test_constraints_are_keyed_by_the_papers_labels():
-    from reproisar.core import model
     from reproisar.core import physics as ph
     from reproisar.solve.start import initial_trajectory
     from reproisar.solve.trajectory import Linearization, TrajectoryProblem
@@ -155,7 +155,7 @@ def test_constraints_are_keyed_by_the_papers_labels():
         prob.constraint("C9")  # C8 and C9 belong to the power step
     q, v = initial_trajectory(s)
     P = np.full(s.n_slots, s.p_max_w)
-    lin = Linearization(q, v, ph.induced_velocity_ratio(v, s.v0_mps), ph.flight_heading(q, model.uav_start(s)), P)
+    lin = Linearization(q, v, ph.induced_velocity_ratio(v, s.v0_mps), ph.flight_heading(q, s.uav_start_m), P)
     step = prob.solve(lin, 50.0)
     assert step.status == "optimal"
     assert all(c.value() for c in prob.constraint("C7"))

@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import model
+from . import physics as ph
 from .docstrings import fill
 from .scenario import Scenario
 
@@ -145,7 +146,7 @@ def residuals(scn: Scenario, uav_m, speed_mps, power_w, heading_rad=None, smooth
     V = np.asarray(speed_mps, dtype=float)
     P = np.asarray(power_w, dtype=float)
     geo = model.geometry(scn, q, heading_rad)
-    step = np.linalg.norm(q - model.previous_positions(scn, q), axis=1)
+    step = np.linalg.norm(q - ph.previous_positions(q, scn.uav_start_m), axis=1)
     e_uav = float(np.sum(model.propulsion_power(scn, np.maximum(V, 0.0))) * scn.slot_s)
     snr = model.sar_snr(scn, geo, P)
     z, d_a = q[:, 2], scn.azimuth_resolution_min_m

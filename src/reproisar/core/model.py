@@ -1,10 +1,15 @@
 """The system model of Sec. II evaluated for one scenario and one trajectory.
 
-These functions tie :mod:`reproisar.core.physics` to a :class:`~reproisar.core.scenario.Scenario`:
-they are what the power step, the trajectory step, the benchmarks and the
-feasibility check all use, so every part of the library computes a quantity
-the same way. A function that only unpacks the scenario for one equation of :mod:`reproisar.core.physics` says in
-one line which it uses (pvlib's habit); that equation's docstring has the parameters and units.
+These functions tie :mod:`reproisar.core.physics` to a :class:`~reproisar.core.scenario.Scenario` where a
+trajectory enters (its geometry, sensing floor, SNR, resolutions, sum rate) or where the scenario's rotor
+parameters make an equation (the propulsion power and its least-power speed): the power step, the trajectory
+step, the benchmarks and the feasibility check all use them, so every part of the library computes a quantity the
+same way. What the scenario fixes by itself is read from it once (its time grid ``scn.slot_indices``,
+``scn.slot_times_s``; its fixed points ``scn.uav_start_m``, ``scn.comm_user_m``, ``scn.haps_beam_centre_m``; the
+HAPs orbit ``scn.haps_m``), and the equations that take plain numbers are called in :mod:`reproisar.core.physics`
+itself (the rate ``achievable_rate``, the gain per watt ``comm_gain_per_watt``, the previous positions). A function
+here that only unpacks the scenario for one equation says in one line which it uses (pvlib's habit); that
+equation's docstring has the parameters and units.
 """
 
 from __future__ import annotations
@@ -15,101 +20,6 @@ import numpy as np
 
 from . import physics as ph
 from .scenario import Scenario
-
-
-def slot_indices(scn: Scenario) -> np.ndarray:
-    """The slot indices n = 1..N.
-
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario, whose N = T / δ is read [-].
-
-    Returns
-    -------
-    numpy.ndarray of int, shape (N,)
-        n [1].
-    """
-    return np.arange(1, scn.n_slots + 1)
-
-
-def slot_times_s(scn: Scenario) -> np.ndarray:
-    """The slot end times t_n = n δ for n = 1..N.
-
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario, whose N and slot length δ are read [-].
-
-    Returns
-    -------
-    numpy.ndarray, shape (N,)
-        t_n [s].
-    """
-    return slot_indices(scn) * scn.slot_s
-
-
-def haps_orbit(scn: Scenario) -> np.ndarray:
-    """The HAPs positions p_1..p_N [m], (N, 3), on its circular orbit (eq 2) of ``scn``: uses
-    :func:`reproisar.core.physics.haps_position`."""
-    return ph.haps_position(slot_indices(scn), scn.haps_radius_m, scn.haps_speed_mps, scn.haps_theta0_rad,
-                            scn.haps_altitude_m, scn.slot_s)
-
-
-def uav_start(scn: Scenario) -> np.ndarray:
-    """The UAV's start q_0.
-
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario, whose start coordinates are read [-].
-
-    Returns
-    -------
-    numpy.ndarray, shape (3,)
-        q_0 [m].
-    """
-    return np.array([scn.uav_x0_m, scn.uav_y0_m, scn.uav_z0_m])
-
-
-def previous_positions(scn: Scenario, uav_m) -> np.ndarray:
-    """q_0..q_{N−1} [m], (N, 3), of the UAV positions ``uav_m`` q_1..q_N [m], from ``scn``'s q_0 (C1, eq 1): uses
-    :func:`reproisar.core.physics.previous_positions`."""
-    return ph.previous_positions(uav_m, uav_start(scn))
-
-
-def haps_beam_centre(scn: Scenario) -> np.ndarray:
-    """The HAPs beam centre on the ground: the orbit centre, where a station-keeping HAPs steers its
-    beam (the centre of the coverage of Fig. 2).
-
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario, whose orbit is centred on the origin [-].
-
-    Returns
-    -------
-    numpy.ndarray, shape (3,)
-        The beam centre [m].
-    """
-    return np.zeros(3)
-
-
-def comm_user(scn: Scenario) -> np.ndarray:
-    """The ground position of the communication-only user: the HAPs beam centre (l. 1052), derived
-    (:data:`reproisar.core.parameters.DERIVED`) unless a study outside physics moved it.
-
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario, whose user coordinates are read [-].
-
-    Returns
-    -------
-    numpy.ndarray, shape (3,)
-        The user's position [m].
-    """
-    return np.array([scn.comm_user_x_m, scn.comm_user_y_m, 0.0])
 
 
 def propulsion_power(scn: Scenario, speed_mps) -> np.ndarray:
@@ -143,31 +53,6 @@ def min_power_speed(scn: Scenario) -> float:
     res = minimize_scalar(lambda s: float(propulsion_power(scn, s)), bounds=(lo, hi), method="bounded",
                           options={"xatol": 1e-9})
     return float(res.x)
-
-
-def comm_gain_per_watt(scn: Scenario, haps_to_user_sq_m2) -> np.ndarray:
-    """The communication gain per watt a_n = G_t G_r^c ρ0 / (‖p_n − user‖² σ̃0²) (Prop. 1; Appendix B for
-    a_H,n).
-
-    Parameters
-    ----------
-    scn : Scenario
-        The scenario, whose gains, ρ0, losses and noise make the constant [-].
-    haps_to_user_sq_m2 : float or array
-        Squared HAPs-to-user distance ‖p_n − user‖² [m²].
-
-    Returns
-    -------
-    numpy.ndarray
-        a_n [1/W].
-    """
-    return scn.comm_gain_constant / np.asarray(haps_to_user_sq_m2, dtype=float)
-
-
-def rate_bps(scn: Scenario, power_w, a_per_w) -> np.ndarray:
-    """The achievable rate R(n) = B log2(1 + a_n P_n) [bit/s] (eq 10) of the powers ``power_w`` [W] and the gains per
-    watt ``a_per_w`` [1/W], over ``scn``'s bandwidth B: uses :func:`reproisar.core.physics.achievable_rate`."""
-    return ph.achievable_rate(np.asarray(power_w) * np.asarray(a_per_w), scn.comm_bandwidth_hz)
 
 
 @dataclass(frozen=True)
@@ -205,9 +90,9 @@ def geometry(scn: Scenario, uav_m, heading_rad=None) -> Geometry:
     if q.shape != (scn.n_slots, 3):
         raise ValueError(f"trajectory must have shape (N, 3) = ({scn.n_slots}, 3); got {q.shape}")
     if heading_rad is None:
-        heading_rad = ph.flight_heading(q, uav_start(scn))
+        heading_rad = ph.flight_heading(q, scn.uav_start_m)
     g = np.broadcast_to(np.asarray(heading_rad, dtype=float), (scn.n_slots,)).copy()
-    p = haps_orbit(scn)
+    p = scn.haps_m
     c = ph.beam_center(q, g, scn.observation_angle_rad)
     return Geometry(p, q, g, c, ph.squared_distance(p, c), ph.squared_distance(q, c), ph.cos_grazing_angle(p, c))
 
@@ -255,4 +140,5 @@ def sum_rate_bps(scn: Scenario, geo: Geometry, power_w) -> float:
     float
         The sum rate [bit/s].
     """
-    return float(np.sum(rate_bps(scn, power_w, comm_gain_per_watt(scn, geo.haps_to_beam_sq_m2))))
+    a = ph.comm_gain_per_watt(scn.comm_gain_constant, geo.haps_to_beam_sq_m2)
+    return float(np.sum(ph.achievable_rate(np.asarray(power_w) * np.asarray(a), scn.comm_bandwidth_hz)))

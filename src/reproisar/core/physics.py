@@ -477,6 +477,25 @@ def user_snr(transmit_power_w, channel_gain_lin, g_t, g_r_c, noise_power_w):
     return np.asarray(transmit_power_w, dtype=float) * g_t * g_r_c * np.asarray(channel_gain_lin) / noise_power_w
 
 
+def comm_gain_per_watt(comm_gain_constant, haps_to_user_sq_m2):
+    """The communication gain per watt a_n = G_t G_r^c ρ0 / (‖p_n − user‖² σ̃0²) (Prop. 1; Appendix B for a_H,n):
+    the user's SNR per watt of transmit power.
+
+    Parameters
+    ----------
+    comm_gain_constant : float
+        G_t G_r^c ρ0 / σ̃0², the scenario's link budget to the user at 1 m
+        (:attr:`reproisar.core.scenario.Scenario.comm_gain_constant`) [m²/W].
+    haps_to_user_sq_m2 : float or array
+        Squared HAPs-to-user distance ‖p_n − user‖² [m²].
+
+    Returns
+    -------
+    array [1/W]
+    """
+    return comm_gain_constant / np.asarray(haps_to_user_sq_m2, dtype=float)
+
+
 def achievable_rate(snr, bandwidth_hz):
     """Achievable rate R(n) = B log2(1 + ψ_n) [bit/s] (Sec. II-D, the objective of P1).
 

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
+import numpy as np
 import yaml
 
 from . import atmosphere as atm
@@ -307,6 +308,41 @@ class Scenario(_ScenarioFields):  # type: ignore[misc, valid-type]
     def n_slots(self) -> int:
         """N = T / δ."""
         return int(round(self.duration_s / self.slot_s))
+
+    # -- the scenario's fixed points and its time grid (arrays) ----------------------
+    @property
+    def slot_indices(self) -> np.ndarray:
+        """The slot indices n = 1..N [1], shape (N,)."""
+        return np.arange(1, self.n_slots + 1)
+
+    @property
+    def slot_times_s(self) -> np.ndarray:
+        """The slot end times t_n = n δ [s], shape (N,)."""
+        return self.slot_indices * self.slot_s
+
+    @property
+    def haps_m(self) -> np.ndarray:
+        """The HAPs positions p_1..p_N [m], shape (N, 3), on its circular orbit (eq 2):
+        :func:`reproisar.core.physics.haps_position` at the slot indices."""
+        return ph.haps_position(self.slot_indices, self.haps_radius_m, self.haps_speed_mps, self.haps_theta0_rad,
+                                self.haps_altitude_m, self.slot_s)
+
+    @property
+    def uav_start_m(self) -> np.ndarray:
+        """The UAV's start q_0 [m], shape (3,)."""
+        return np.array([self.uav_x0_m, self.uav_y0_m, self.uav_z0_m])
+
+    @property
+    def haps_beam_centre_m(self) -> np.ndarray:
+        """The HAPs beam centre on the ground [m], shape (3,): the orbit centre, where a station-keeping HAPs steers
+        its beam (the centre of the coverage of Fig. 2)."""
+        return np.zeros(3)
+
+    @property
+    def comm_user_m(self) -> np.ndarray:
+        """The communication-only user's ground position [m], shape (3,): the HAPs beam centre (l. 1052), derived
+        (:data:`reproisar.core.parameters.DERIVED`) unless a study outside physics moved it."""
+        return np.array([self.comm_user_x_m, self.comm_user_y_m, 0.0])
 
     @property
     def g_t(self) -> float:

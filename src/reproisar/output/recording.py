@@ -31,8 +31,6 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..core import model
-
 if TYPE_CHECKING:  # annotations only: reading a recording back never imports the solver
     from ..solve.ao import AOResult
 
@@ -87,12 +85,12 @@ def write_recording(res: AOResult, path: str | Path, run_id: str, run_checksum: 
         rec.log("/world/haps/orbit", rr.LineStrips3D([orbit], colors=[[220, 40, 40]]), static=True)
         rec.log("/world/haps/sensing_arc", rr.LineStrips3D([res.haps_m], colors=[[40, 80, 230]], radii=[8.0]),
                 static=True)
-        start = model.uav_start(scn)
+        start = scn.uav_start_m
         rec.log("/world/uav/trajectory", rr.LineStrips3D([np.vstack([start, res.uav_m])], colors=[[30, 30, 30]]),
                 static=True)
         rec.log("/world/uav/start", rr.Points3D([start], colors=[[0, 160, 0]], radii=[6.0]), static=True)
         rec.log("/world/beam/ground_track", rr.LineStrips3D([res.beam_m], colors=[[230, 30, 30]]), static=True)
-        t = model.slot_times_s(scn)
+        t = scn.slot_times_s
         snr_db = 10 * np.log10(res.sar_snr)
         values = {
             "power_w": res.power_w, "speed_mps": res.speed_mps, "altitude_m": res.uav_m[:, 2],

@@ -121,7 +121,7 @@ class AOResult:
 
 def _true_state(scn: Scenario, q, heading_rad):
     geo = model.geometry(scn, q, heading_rad)
-    a = model.comm_gain_per_watt(scn, geo.haps_to_beam_sq_m2)
+    a = ph.comm_gain_per_watt(scn.comm_gain_constant, geo.haps_to_beam_sq_m2)
     return geo, a, model.bistatic_power_floor(scn, geo)
 
 
@@ -155,7 +155,7 @@ def _heading_rule(scn: Scenario, options: AOOptions) -> Callable[[np.ndarray], n
     fixed = options.heading_rad
     if fixed is not None:
         return lambda q: np.full(scn.n_slots, float(fixed))
-    return lambda q: ph.flight_heading(q, model.uav_start(scn))
+    return lambda q: ph.flight_heading(q, scn.uav_start_m)
 
 
 def _start(scn: Scenario, options: AOOptions, initial, heading_of, phase_progress=None
@@ -315,7 +315,7 @@ def _finalize(scn: Scenario, options: AOOptions, it: Iterate, status: str, reaso
         haps_m=geo.haps_m, power_w=P, sar_snr=model.sar_snr(scn, geo, P),
         range_resolution_m=model.range_resolution_m(scn, geo),
         azimuth_resolution_m=model.azimuth_resolution_m(scn, geo, V),
-        propulsion_w=model.propulsion_power(scn, V), rate_bps=model.rate_bps(scn, P, it.a),
+        propulsion_w=model.propulsion_power(scn, V), rate_bps=ph.achievable_rate(P * it.a, scn.comm_bandwidth_hz),
         sum_rate_bps=it.sum_rate_bps, power_case=it.alloc.case.value,
         floor_energy_ratio=float(np.sum(it.floor_w) * scn.slot_s / scn.isarac_energy_j), feasibility=rep,
         evidence=evidence)

@@ -19,7 +19,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core import model
 from ..core import physics as ph
 from ..core.docstrings import fill
 from ..core.feasibility import FeasibilityReport, check_power_only
@@ -50,7 +49,7 @@ def _result(system, scn, a, floor, snr_fn) -> BaselineResult:
                               alloc.infeasibility.message())
     P = alloc.power_w
     rep = check_power_only(scn, P, None if snr_fn is None else snr_fn(P)).raise_if_infeasible()
-    r = model.rate_bps(scn, P, a)
+    r = ph.achievable_rate(P * a, scn.comm_bandwidth_hz)
     return BaselineResult(system, "optimal", P, r, float(np.sum(r)), ratio, alloc, rep)
 
 
@@ -65,8 +64,9 @@ def communication_only(scn: Scenario) -> BaselineResult:
     BaselineResult
         The powers [W], the sum rate [bit/s] and the status [-].
     """
-    d2 = ph.squared_distance(model.haps_orbit(scn), model.comm_user(scn))
-    return _result("communication-only", scn, model.comm_gain_per_watt(scn, d2), np.zeros(scn.n_slots), None)
+    d2 = ph.squared_distance(scn.haps_m, scn.comm_user_m)
+    return _result("communication-only", scn, ph.comm_gain_per_watt(scn.comm_gain_constant, d2), np.zeros(scn.n_slots),
+                   None)
 
 
 @fill()
@@ -86,14 +86,14 @@ def single_haps_isarac(scn: Scenario, scene_m=None) -> BaselineResult:
     BaselineResult
         The powers [W], the sum rate [bit/s], the floor's energy ratio [1] and the status [-].
     """
-    p = model.haps_orbit(scn)
+    p = scn.haps_m
     if scene_m is None:
-        scene_m = np.broadcast_to(model.comm_user(scn), p.shape)
+        scene_m = np.broadcast_to(scn.comm_user_m, p.shape)
     s = np.asarray(scene_m, dtype=float)
     if s.shape[0] != scn.n_slots:
         raise ValueError(f"scene_m must have N = {scn.n_slots} rows; got shape {s.shape}")
     d2 = ph.squared_distance(p, s)
     d = np.sqrt(d2)
     floor = ph.monostatic_power_floor(d, scn.snr_min, scn.sar_link_constant)
-    return _result("single-HAPs ISARAC", scn, model.comm_gain_per_watt(scn, d2), floor,
+    return _result("single-HAPs ISARAC", scn, ph.comm_gain_per_watt(scn.comm_gain_constant, d2), floor,
                    lambda P: ph.monostatic_snr(P, d, scn.sar_link_constant))

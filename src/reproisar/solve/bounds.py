@@ -27,6 +27,7 @@ from functools import lru_cache
 import numpy as np
 
 from ..core import model
+from ..core import physics as ph
 from ..core.docstrings import fill
 from ..core.scenario import Scenario
 from .power import PowerCase, capped_water_filling
@@ -153,8 +154,8 @@ def min_distance_sq(scn: Scenario, method: str = "reachable") -> np.ndarray:
         return np.full(scn.n_slots, H2)
     if method != "reachable":
         raise ValueError(f"method must be 'nadir' or 'reachable'; got {method!r}")
-    p = model.haps_orbit(scn)
-    q0 = model.uav_start(scn)
+    p = scn.haps_m
+    q0 = scn.uav_start_m
     n = np.arange(1, scn.n_slots + 1)
     path = n * scn.slot_s * np.array([max_mean_speed(scn, int(k)) for k in n])  # 3D path length bound L_n
     reach = beam_reach_m(path, scn.uav_z0_m, scn.z_max_m, np.tan(scn.observation_angle_rad))
@@ -176,8 +177,8 @@ def sum_rate_upper_bound(scn: Scenario, method: str = "reachable") -> UpperBound
         The bound [bit/s] with its per-slot distances [m²] and powers [W].
     """
     d2 = min_distance_sq(scn, method)
-    a = model.comm_gain_per_watt(scn, d2)
+    a = ph.comm_gain_per_watt(scn.comm_gain_constant, d2)
     alloc = capped_water_filling(a, np.zeros(scn.n_slots), scn.p_max_w, scn.isarac_energy_j, scn.slot_s)
     assert alloc.case is not PowerCase.INFEASIBLE  # no floors: always feasible
-    rate = float(np.sum(model.rate_bps(scn, alloc.power_w, a)))
+    rate = float(np.sum(ph.achievable_rate(alloc.power_w * a, scn.comm_bandwidth_hz)))
     return UpperBound(method, rate, np.sqrt(d2), alloc.power_w)

@@ -76,9 +76,9 @@ def power_floor_lower_bound_w(scn: Scenario) -> np.ndarray:
     numpy.ndarray, shape (N,)
         The bound on L̃_n [W].
     """
-    p = model.haps_orbit(scn)
-    q0 = model.uav_start(scn)
-    n = model.slot_indices(scn)
+    p = scn.haps_m
+    q0 = scn.uav_start_m
+    n = scn.slot_indices
     reach = n * scn.slot_s * scn.v_max_mps + scn.z_max_m * math.tan(scn.observation_angle_rad)
     rho = np.maximum(np.hypot(p[:, 0] - q0[0], p[:, 1] - q0[1]) - reach, 0.0)
     d_p2 = scn.haps_altitude_m ** 2 + rho ** 2
@@ -179,12 +179,12 @@ def _floor_powers(scn: Scenario, q, gamma=None):
 def _start(scn: Scenario, heading_offset_deg: float, profile: str, speed_factor: float):
     """The straight start of :func:`reproisar.solve.start.initial_trajectory`, without its feasibility check."""
 
-    q0 = model.uav_start(scn)
-    p1 = model.haps_orbit(scn)[0]
+    q0 = scn.uav_start_m
+    p1 = scn.haps_m[0]
     d = p1[:2] - q0[:2]
     gamma = (math.atan2(d[1], d[0]) if math.hypot(*d) > 1e-9 else 0.0) + math.radians(heading_offset_deg)
     v = min(max(model.min_power_speed(scn) * speed_factor, _min_azimuth_speed(scn, scn.uav_z0_m)), scn.v_max_mps)
-    n = model.slot_indices(scn)[:, None]
+    n = scn.slot_indices[:, None]
     target = {"level": scn.uav_z0_m, "descend": scn.z_min_m, "climb": scn.z_max_m}[profile]
     vh = v if profile == "level" else v / math.sqrt(2.0)
     q = q0[None, :] + n * vh * scn.slot_s * np.array([math.cos(gamma), math.sin(gamma), 0.0])
@@ -218,7 +218,7 @@ def _refine(scn: Scenario, q, v, tol: float, maxiter: int, tick):
     while merit > -PHASE_ONE_MARGIN and tr >= _TRUST.trust_region_min_m:
         if solves >= maxiter:
             return q, v, rep, worst, solves, True
-        lin = Linearization(q, v, ph.induced_velocity_ratio(v, scn.v0_mps), ph.flight_heading(q, model.uav_start(scn)),
+        lin = Linearization(q, v, ph.induced_velocity_ratio(v, scn.v0_mps), ph.flight_heading(q, scn.uav_start_m),
                             np.full(scn.n_slots, scn.p_max_w))
         step = prob.solve(lin, tr)
         solves += 1

@@ -53,7 +53,7 @@ import cvxpy as cp
 import numpy as np
 from scipy.optimize import minimize_scalar
 
-from ..core import model
+from ..core import physics as ph
 from ..core.docstrings import fill
 from ..core.scenario import Scenario
 from .bounds import _lower_convex_envelope, _propulsion_envelope, min_distance_sq, sum_rate_upper_bound
@@ -94,13 +94,13 @@ def dual_rate(scn: Scenario, horizontal_distance_m, mu_per_j: float) -> np.ndarr
         g(ρ; μ), the shape of ``horizontal_distance_m`` [bit/s].
     """
     rho = np.asarray(horizontal_distance_m, dtype=float)
-    a = model.comm_gain_per_watt(scn, scn.haps_altitude_m ** 2 + rho ** 2)
+    a = ph.comm_gain_per_watt(scn.comm_gain_constant, scn.haps_altitude_m ** 2 + rho ** 2)
     B, dt = scn.comm_bandwidth_hz, scn.slot_s
     if mu_per_j <= 0:
         p = np.full_like(a, scn.p_max_w)
     else:
         p = np.clip(B / (mu_per_j * dt * np.log(2.0)) - 1.0 / a, 0.0, scn.p_max_w)
-    return model.rate_bps(scn, p, a) - mu_per_j * dt * p
+    return ph.achievable_rate(p * a, scn.comm_bandwidth_hz) - mu_per_j * dt * p
 
 
 @fill()
@@ -143,7 +143,7 @@ class RelaxedProblem:
     def __init__(self, scn: Scenario, n_lines: int = 8, n_propulsion_lines: int = 64):
         N, dt, ta = scn.n_slots, scn.slot_s, float(np.tan(scn.observation_angle_rad))
         self.scn, self.n_lines = scn, n_lines
-        p, q0 = model.haps_orbit(scn) / KM, model.uav_start(scn) / KM
+        p, q0 = scn.haps_m / KM, scn.uav_start_m / KM
         self.start_gap_m = np.hypot(p[:, 0] - q0[0], p[:, 1] - q0[1]) * KM
         self.rho_max_m = float(self.start_gap_m.max() + N * dt * scn.v_max_mps + scn.z_max_m * ta)
         hv, hp, _ = _propulsion_envelope(scn)
@@ -258,6 +258,6 @@ def relaxed_upper_bound(scn: Scenario, n_lines: int = 8, max_evals: int = 14) ->
 def _water_level_mu(scn: Scenario) -> float:
     """μ at the water level of the capped water-filling on the closed-form bound's distances [bit/s per J]."""
     ub = sum_rate_upper_bound(scn, "reachable")
-    a = model.comm_gain_per_watt(scn, ub.min_distance_m ** 2)
+    a = ph.comm_gain_per_watt(scn.comm_gain_constant, ub.min_distance_m ** 2)
     level = float(np.max(ub.power_w + 1.0 / a))
     return scn.comm_bandwidth_hz / (np.log(2.0) * level * scn.slot_s)

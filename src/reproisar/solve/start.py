@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..core import model
+from ..core import physics as ph
 from ..core.docstrings import fill
 from ..core.feasibility import check_solution
 from ..core.model import min_power_speed
@@ -53,8 +54,8 @@ def initial_trajectory(scn: Scenario, heading_rad: float | None = None, heading_
         raise ValueError(f"profile must be 'auto', 'level', 'descend' or 'climb'; got {profile!r}")
     if not speed_factor > 0:
         raise ValueError(f"speed_factor must be > 0; got {speed_factor!r}")
-    q0 = model.uav_start(scn)
-    p1 = model.haps_orbit(scn)[0]
+    q0 = scn.uav_start_m
+    p1 = scn.haps_m[0]
     if heading_rad is None:
         d = p1[:2] - q0[:2]
         gamma = (float(np.arctan2(d[1], d[0])) if np.hypot(*d) > 1e-9 else 0.0) + heading_offset_rad
@@ -90,8 +91,8 @@ def initial_trajectory(scn: Scenario, heading_rad: float | None = None, heading_
         speed = np.full(N, v)
         geo = model.geometry(scn, q, heading_rad)
         floor = model.bistatic_power_floor(scn, geo)
-        alloc = capped_water_filling(model.comm_gain_per_watt(scn, geo.haps_to_beam_sq_m2), floor, scn.p_max_w,
-                                     scn.isarac_energy_j, scn.slot_s)
+        alloc = capped_water_filling(ph.comm_gain_per_watt(scn.comm_gain_constant, geo.haps_to_beam_sq_m2), floor,
+                                     scn.p_max_w, scn.isarac_energy_j, scn.slot_s)
         if alloc.case is PowerCase.INFEASIBLE:
             last = alloc.infeasibility.message()
             continue

@@ -9,7 +9,6 @@ import math
 
 import numpy as np
 
-from ..core import model
 from ..core import physics as ph
 from ..core.docstrings import fill
 from ..core.scenario import Scenario
@@ -75,8 +74,8 @@ def rate_surrogate(scn: Scenario, power_w, ref_sq_m2, new_sq_m2):
     numpy.ndarray
         R̃(n) [bit/s].
     """
-    a = model.comm_gain_per_watt(scn, ref_sq_m2)
-    m = model.rate_bps(scn, power_w, a)
+    a = ph.comm_gain_per_watt(scn.comm_gain_constant, ref_sq_m2)
+    m = ph.achievable_rate(power_w * a, scn.comm_bandwidth_hz)
     return m - rate_slope(scn, power_w, ref_sq_m2) * (np.asarray(new_sq_m2) - np.asarray(ref_sq_m2))
 
 

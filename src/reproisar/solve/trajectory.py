@@ -65,7 +65,6 @@ from typing import Literal
 import cvxpy as cp
 import numpy as np
 
-from ..core import model
 from ..core import physics as ph
 from ..core.docstrings import fill
 from ..core.scenario import Scenario
@@ -190,8 +189,8 @@ class TrajectoryProblem:
         # cvxpy keeps the last Clarabel solver and updates its data in place on the next solve (warm_start);
         # a run starts with a new solver, so its result is the same whichever runs this process solved before
         self.problem._solver_cache.clear()
-        self.haps_m = model.haps_orbit(scn)
-        self.start_m = model.uav_start(scn)
+        self.haps_m = scn.haps_m
+        self.start_m = scn.uav_start_m
         self.tan_a = math.tan(scn.observation_angle_rad)
         self.c6 = 1.0 / math.cos(scn.observation_angle_rad)
         self.kappa = scn.range_cos_beta_min

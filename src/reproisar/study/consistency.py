@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from ..core import coverage, model
+from ..core import coverage
 from ..core.scenario import Scenario
 
 #: a constraint counts as active (binding) within this relative distance of its bound
@@ -49,7 +49,7 @@ def solution_consistency(scn: Scenario, slots: pd.DataFrame) -> dict[str, Any]:
     n = len(slots)
     half = float(coverage.half_power_beamwidth_rad(scn.g_t)) / 2
     off = coverage.off_boresight_rad(slots[["haps_x_m", "haps_y_m", "haps_z_m"]].to_numpy(),
-                                     model.haps_beam_centre(scn), slots[["beam_x_m", "beam_y_m"]].to_numpy())
+                                     scn.haps_beam_centre_m, slots[["beam_x_m", "beam_y_m"]].to_numpy())
     power = slots.power_w.to_numpy()
     energy = float(np.sum(power) * scn.slot_s)
     propulsion = float(np.sum(slots.propulsion_w.to_numpy()) * scn.slot_s)

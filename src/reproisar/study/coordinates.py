@@ -9,14 +9,13 @@ import math
 
 import numpy as np
 
-from ..core import model
 from ..core.scenario import Scenario
 
 
 def user_snr_at_pmax_db(scn: Scenario) -> float:
     """The communication-only user's SNR at P_max from the first HAPs position [dB]: the one number the link
     parameters collapse into, G_t G_r^c ρ0 10^(−L/10) P_max / (k T0 B F_u (H² + r²))."""
-    d2 = float(((model.haps_orbit(scn)[0] - model.comm_user(scn)) ** 2).sum())
+    d2 = float(((scn.haps_m[0] - scn.comm_user_m) ** 2).sum())
     return float(10 * np.log10(scn.comm_gain_constant * scn.p_max_w / d2))
 
 

@@ -13,6 +13,7 @@ import pandas as pd
 
 from .. import __version__
 from ..core import model
+from ..core import physics as ph
 from .consistency import consistency
 from .record import SLOT_COLUMNS, RunRecord, clean_tree
 
@@ -26,11 +27,11 @@ def slots_frame(res: AOResult) -> pd.DataFrame:
         raise ValueError(f"run is {res.status}: {res.stop_reason}; it has no slots")
     scn = res.scenario
     q = res.uav_m
-    prev = model.previous_positions(scn, q)
+    prev = ph.previous_positions(q, scn.uav_start_m)
     geo = model.geometry(scn, q, res.heading_rad)
     return pd.DataFrame({
-        "slot": model.slot_indices(scn),
-        "t_s": model.slot_times_s(scn),
+        "slot": scn.slot_indices,
+        "t_s": scn.slot_times_s,
         "x_m": q[:, 0], "y_m": q[:, 1], "z_m": q[:, 2],
         "speed_mps": res.speed_mps,
         "ground_speed_mps": np.linalg.norm(q - prev, axis=1) / scn.slot_s,

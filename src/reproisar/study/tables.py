@@ -26,13 +26,13 @@ def fig2_haps_orbit(scn: Scenario, runs: Sequence[RunRecord] = ()) -> pd.DataFra
     rows = [pd.DataFrame({"kind": "orbit", "index": np.arange(theta.size),
                           "x_m": scn.haps_radius_m * np.cos(theta), "y_m": scn.haps_radius_m * np.sin(theta),
                           "z_m": scn.haps_altitude_m})]
-    p = model.haps_orbit(scn)
+    p = scn.haps_m
     rows.append(pd.DataFrame({"kind": "sensing_arc", "index": np.arange(len(p)), "x_m": p[:, 0], "y_m": p[:, 1],
                               "z_m": p[:, 2]}))
     half = coverage.half_power_beamwidth_rad(scn.g_t) / 2
     for label, n in (("footprint_start", 0), ("footprint_mid", len(p) // 2), ("footprint_end", len(p) - 1)):
         try:
-            fp = coverage.cone_ground_footprint(p[n], model.comm_user(scn), half)
+            fp = coverage.cone_ground_footprint(p[n], scn.comm_user_m, half)
         except ValueError:  # a beam wider than the horizon: no closed footprint to draw (a NaN row says so)
             fp = np.full((1, 2), np.nan)
         rows.append(pd.DataFrame({"kind": label, "index": np.arange(len(fp)), "x_m": fp[:, 0], "y_m": fp[:, 1],
@@ -69,7 +69,7 @@ def _scene_columns(s: Scenario, slots: pd.DataFrame) -> pd.DataFrame:
     (the HAPs beam is aimed at the communication-only user, as in Fig. 2)."""
     haps = slots[["haps_x_m", "haps_y_m", "haps_z_m"]].to_numpy()
     beam = slots[["beam_x_m", "beam_y_m"]].to_numpy()
-    user = model.comm_user(s)
+    user = s.comm_user_m
     return pd.DataFrame({
         "beam_to_nadir_m": np.hypot(*(beam - haps[:, :2]).T),
         "comm_user_to_nadir_m": np.hypot(*(user[None, :2] - haps[:, :2]).T),

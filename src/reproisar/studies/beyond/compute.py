@@ -20,7 +20,6 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import minimize
 
-from ...core import model
 from ...core import physics as ph
 from ...core.feasibility import FeasibilityReport, check_solution, residuals
 from ...core.scenario import Scenario
@@ -84,10 +83,10 @@ class CrossCheck:
 def _p3_functions(scn: Scenario, power_w: np.ndarray):
     N = scn.n_slots
     KM = 1000.0
-    q0 = model.uav_start(scn)
-    p = model.haps_orbit(scn)
+    q0 = scn.uav_start_m
+    p = scn.haps_m
     c_rate = scn.comm_gain_constant
-    ref = float(np.sum(model.rate_bps(scn, power_w, c_rate / scn.haps_altitude_m ** 2)))
+    ref = float(np.sum(ph.achievable_rate(power_w * (c_rate / scn.haps_altitude_m ** 2), scn.comm_bandwidth_hz)))
 
     def unpack(x):
         q = x[: 3 * N].reshape(N, 3) * KM
@@ -98,7 +97,7 @@ def _p3_functions(scn: Scenario, power_w: np.ndarray):
         q, _ = unpack(x)
         c = ph.beam_center(q, ph.flight_heading(q, q0), scn.observation_angle_rad)
         d2 = ph.squared_distance(p, c)
-        return -float(np.sum(model.rate_bps(scn, power_w, c_rate / d2))) / ref
+        return -float(np.sum(ph.achievable_rate(power_w * (c_rate / d2), scn.comm_bandwidth_hz))) / ref
 
     def constraints(x):  # C1, C3-C6 as SLSQP's g(x) ≥ 0, in their smooth forms; C2 and C7 are the bounds
         q, v = unpack(x)

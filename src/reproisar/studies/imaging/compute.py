@@ -45,7 +45,6 @@ import numpy as np
 import pandas as pd
 
 from ...core import imaging as im
-from ...core import model
 from ...core import physics as ph
 from ...core.autofocus import point_autofocus
 from ...core.constants import SPEED_OF_LIGHT_MPS
@@ -65,7 +64,7 @@ class PsfBeyondScene(ValueError):
 def platform_tracks(scn: Scenario, uav_m: np.ndarray):
     """``tx(t)``, ``rx(t)`` [m] at any times t [s] in [0, T]: the HAPs on its circle, the UAV on straight
     lines through q_0, ..., q_N at t = 0, δ, ..., N δ."""
-    q = np.vstack([model.uav_start(scn), np.asarray(uav_m, dtype=float)])
+    q = np.vstack([scn.uav_start_m, np.asarray(uav_m, dtype=float)])
     tq = np.arange(len(q)) * scn.slot_s
 
     def tx(t):

@@ -9,7 +9,6 @@ from typing import Any, Iterable, Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from ...core import model
 from ...jobs.verify import Rebuild, apply_rebuilds
 from ...output import io
 from . import compute as si
@@ -34,7 +33,7 @@ def image_one_run(run_dir, settings: Mapping[str, Any] | None, table_csv, images
               f"{r['azimuth_rayleigh_m']:.3g} m (paper {r['azimuth_res_paper_m']:.3g} m)", file=log, flush=True)
     io.write_table(table, table_csv)
     out.write_images(images, images_npz)
-    track = np.vstack([model.uav_start(rec.scenario), rec.slots[["x_m", "y_m", "z_m"]].to_numpy()])
+    track = np.vstack([rec.scenario.uav_start_m, rec.slots[["x_m", "y_m", "z_m"]].to_numpy()])
     out.write_imaging_recording(recording, rec.run_id, track, images)
     return table
 
