@@ -14,7 +14,6 @@ from ..study import scenario_sets as S
 from ..study import study_folders
 from . import verify
 
-#: the figures of the studies beyond the paper (``snakemake -c2 beyond``): name -> file
 #: the two parts REPRODUCTION.md is concatenated from (rule ``reproduction``)
 REPORT_PARTS = ("results/report/summary.md", "results/report/figures.md")
 
