@@ -91,15 +91,33 @@ def test_the_map_s_record_never_draws_and_the_single_haps_drop_runs_no_ao():
     assert "solve/power.py" in closure("single_haps_drop.py")
 
 
+def _names_script(text: str, script: Path) -> bool:
+    """Whether a test module's ``text`` names ``script`` where its closure can be meant: ``"<script>.py"`` in a
+    module that also names the script's folder (``"workflow"`` for workflow/scripts, the study's name for a study
+    folder's), so that two scripts of one name in two folders (studies/beyond/scripts/figures.py beside
+    workflow/scripts/figures.py) are each named by a test of their own."""
+    folder = "workflow" if script.parent == SCRIPTS else script.parts[-3]
+    return f'"{script.name}"' in text and (f'"{folder}"' in text or f"studies/{folder}" in text)
+
+
 def test_every_workflow_script_is_named_by_a_closure_test():
     """Each workflow script (workflow/scripts and every study folder's) is named (``"<script>.py"``) in a test
-    module that checks import closures (here, or its study's own test module, which imports ``script_files``): a
-    new script is classified when it is added, by whoever adds it."""
+    module that checks import closures (here, or its study's own test module, which imports ``script_files``) and
+    names the script's folder: a new script is classified when it is added, by whoever adds it."""
     checking = [p.read_text(encoding="utf-8") for p in Path(__file__).parent.glob("test_*.py")]
     checking = [t for t in checking if "script_files" in t]
-    unnamed = [str(p.relative_to(ROOT)) for p in ALL_SCRIPTS if not any(f'"{p.name}"' in t for t in checking)]
+    unnamed = [str(p.relative_to(ROOT)) for p in ALL_SCRIPTS if not any(_names_script(t, p) for t in checking)]
     assert not unnamed, f"workflow scripts no closure test names: {unnamed}"
     assert set(DEFAULT_TARGET) | set(MAP_JUDGING) <= {p.name for p in SCRIPTS.glob("*.py")} | set(STUDY_SCRIPTS)
+
+
+def test_a_study_script_is_not_named_by_its_workflow_namesake_s_test():
+    """The naming rule tells two scripts of one name apart: a module naming workflow/scripts/figures.py does not
+    name studies/beyond/scripts/figures.py, and one naming the study's does."""
+    study = PKG / "studies" / "beyond" / "scripts" / "figures.py"
+    workflow = 'SCRIPTS = ROOT / "workflow" / "scripts"\nclosure("figures.py")'
+    assert _names_script(workflow, SCRIPTS / "figures.py") and not _names_script(workflow, study)
+    assert _names_script('PKG / "studies" / "beyond"\n_closure("figures.py")', study)
 
 
 def test_no_workflow_script_reads_the_config():
