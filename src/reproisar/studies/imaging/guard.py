@@ -8,6 +8,13 @@ from typing import Any, Mapping
 from .job import corrupt_images
 
 
+def run_files(roots: Mapping[str, str], run_id: str) -> tuple[str, str, str]:
+    """The imaging outputs of one run, (its table rows, its images, its recording), under a scenario set's roots
+    (:func:`reproisar.study.scenario_sets.roots`): the paths the guard checks and the set's table reads."""
+    return (f"{roots['imaging']}/{run_id}.csv", f"{roots['imaging']}/{run_id}.npz",
+            f"{roots['recordings']}/imaging/{run_id}.rrd")
+
+
 def guard_plans(set_cfgs: Mapping[str, Mapping[str, Any]]) -> list:
     """The study's guard (registered, :func:`reproisar.study.study_folders.guard_plans`): the rebuild plans of every
     imaged run of the sets (``set_cfgs``: set -> its config) whose table, images or recording is edited, partial or
@@ -15,6 +22,4 @@ def guard_plans(set_cfgs: Mapping[str, Mapping[str, Any]]) -> list:
     from ...study import config as C
     from ...study import scenario_sets as S
 
-    return corrupt_images([(f"{S.roots(s)['imaging']}/{r}.csv", f"{S.roots(s)['imaging']}/{r}.npz",
-                            f"{S.roots(s)['recordings']}/imaging/{r}.rrd")
-                           for s, cfg in set_cfgs.items() for r in C.imaged_run_ids(cfg)])
+    return corrupt_images([run_files(S.roots(s), r) for s, cfg in set_cfgs.items() for r in C.imaged_run_ids(cfg)])

@@ -1,27 +1,26 @@
 # Bistatic SAR images of each set's default run and Fig. 4 trajectories (reproisar.studies.imaging): one job per
 # run, then the set's table (every run's outputs checked) and its figure. Included by the Snakefile with every
 # study's rules.
+from reproisar.studies.imaging.guard import run_files as _imaging_files
+
 _IMAGING_DIR = Path(workflow.current_basedir)
 #: scenario set -> the runs whose bistatic SAR images are formed (the default run and Fig. 4's)
 IMAGED = {s: C.imaged_run_ids(SET_CFG[s]) for s in SETS}
 #: one set's imaged runs' rows, images and imaging recordings (the table's inputs)
-_imaging_inputs = lambda wildcards: {
-    kind: [pattern.format(r=ROOTS[wildcards.scenario_set], rid=rid) for rid in IMAGED[wildcards.scenario_set]]
-    for kind, pattern in (
-        ("tables", "{r[imaging]}/{rid}.csv"),
-        ("images", "{r[imaging]}/{rid}.npz"),
-        ("recordings", "{r[recordings]}/imaging/{rid}.rrd"),
+_imaging_inputs = lambda wildcards: dict(
+    zip(
+        ("tables", "images", "recordings"),
+        map(list, zip(*(_imaging_files(ROOTS[wildcards.scenario_set], r) for r in IMAGED[wildcards.scenario_set]))),
     )
-}
+)
 
 
 STUDY_SET_TARGETS.append(
     lambda s: [f"{ROOTS[s]['tables']}/imaging.csv"]
     + expand(f"{ROOTS[s]['figures']}/imaging.{{ext}}", ext=("png", "pdf"))
-    + expand(f"{ROOTS[s]['recordings']}/imaging/{{run_id}}.rrd", run_id=IMAGED[s])
-    # the files the guard checks are targets, so that a deleted or invalidated one is rebuilt (Snakemake does not
-    # rebuild a missing intermediate file while what was built from it is up to date)
-    + expand(f"{ROOTS[s]['imaging']}/{{run_id}}.{{ext}}", run_id=IMAGED[s], ext=("csv", "npz"))
+    # every imaged run's files, which the guard checks, are targets, so that a deleted or invalidated one is rebuilt
+    # (Snakemake does not rebuild a missing intermediate file while what was built from it is up to date)
+    + [f for r in IMAGED[s] for f in _imaging_files(ROOTS[s], r)]
 )
 
 
